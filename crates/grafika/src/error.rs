@@ -1,0 +1,52 @@
+//! The library's error type: every fallible operation says what was wrong with its input.
+
+use std::path::PathBuf;
+
+/// What went wrong.
+#[derive(Debug, thiserror::Error)]
+pub enum Error {
+    /// A size, radius or semi-axis was negative where only non-negative values make sense.
+    #[error("{what} must be non-negative, got {value}")]
+    Negative {
+        /// Which quantity.
+        what: &'static str,
+        /// The offending value.
+        value: i64,
+    },
+    /// The primitive reaches outside the representable pixel coordinates or would overflow the
+    /// algorithm's exact integer arithmetic.
+    #[error("{what} is too large: {detail}")]
+    TooLarge {
+        /// Which quantity.
+        what: &'static str,
+        /// Why, with the limit.
+        detail: String,
+    },
+    /// An argument is outside its documented domain (for example a zero-sized canvas).
+    #[error("invalid {what}: {detail}")]
+    Invalid {
+        /// Which argument.
+        what: &'static str,
+        /// Why.
+        detail: String,
+    },
+    /// Reading or writing a file failed.
+    #[error("{path}: {source}")]
+    Io {
+        /// The file.
+        path: PathBuf,
+        /// The underlying error.
+        source: std::io::Error,
+    },
+    /// A PNG could not be encoded or decoded.
+    #[error("{path}: PNG error: {detail}")]
+    Png {
+        /// The file.
+        path: PathBuf,
+        /// The decoder's or encoder's message.
+        detail: String,
+    },
+}
+
+/// `Result` with grafika's [`Error`].
+pub type Result<T, E = Error> = std::result::Result<T, E>;
