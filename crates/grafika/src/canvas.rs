@@ -259,6 +259,47 @@ impl Canvas {
         }
     }
 
+    /// Copies `src` with its bottom-left corner at (x, y); whatever falls outside is dropped.
+    pub fn blit(&mut self, src: &Canvas, x: i32, y: i32) {
+        for sy in 0..src.height as i32 {
+            let ty = i64::from(y) + i64::from(sy);
+            if ty < 0 || ty >= i64::from(self.height) {
+                continue;
+            }
+            let x_start = i64::from(x).max(0);
+            let x_end = (i64::from(x) + i64::from(src.width)).min(i64::from(self.width));
+            if x_start >= x_end {
+                continue;
+            }
+            let src_row = sy as usize * src.width as usize;
+            let src_x = (x_start - i64::from(x)) as usize;
+            let dst_row = ty as usize * self.width as usize;
+            let n = (x_end - x_start) as usize;
+            self.pixels[dst_row + x_start as usize..dst_row + x_start as usize + n]
+                .copy_from_slice(&src.pixels[src_row + src_x..src_row + src_x + n]);
+        }
+    }
+
+    /// The canvas magnified `k` times, each pixel a k × k block (nearest neighbour).
+    pub fn magnified(&self, k: u32) -> Result<Canvas> {
+        let (w, h) = (
+            u64::from(self.width) * u64::from(k),
+            u64::from(self.height) * u64::from(k),
+        );
+        if k == 0 || w > u64::from(u32::MAX) || h > u64::from(u32::MAX) {
+            return Err(Error::Invalid {
+                what: "magnification",
+                detail: format!("{k}× of {}×{}", self.width, self.height),
+            });
+        }
+        let mut out = Canvas::new(w as u32, h as u32)?;
+        for (i, c) in out.pixels.iter_mut().enumerate() {
+            let (x, y) = (i % w as usize, i / w as usize);
+            *c = self.pixels[(y / k as usize) * self.width as usize + x / k as usize];
+        }
+        Ok(out)
+    }
+
     /// The pixels, rows bottom first.
     pub fn pixels(&self) -> &[Rgba8] {
         &self.pixels
@@ -396,6 +437,25 @@ mod tests {
             &Solid(Rgba8::BLUE),
         );
         assert_eq!(c.get(2, 2), Some(Rgba8::TRANSPARENT));
+    }
+
+    #[test]
+    fn blit_clips_and_magnify_repeats() {
+        let mut src = Canvas::filled(2, 2, Rgba8::RED).unwrap();
+        src.set(1, 1, Rgba8::BLUE);
+        let mut dst = Canvas::filled(3, 3, Rgba8::WHITE).unwrap();
+        dst.blit(&src, 2, 2); // only src (0, 0) lands, at (2, 2)
+        dst.blit(&src, -5, i32::MAX);
+        assert_eq!(dst.get(2, 2), Some(Rgba8::RED));
+        assert_eq!(
+            dst.pixels().iter().filter(|&&c| c == Rgba8::WHITE).count(),
+            8
+        );
+        let big = src.magnified(3).unwrap();
+        assert_eq!((big.width(), big.height()), (6, 6));
+        assert_eq!(big.get(5, 5), Some(Rgba8::BLUE));
+        assert_eq!(big.get(2, 2), Some(Rgba8::RED));
+        assert!(src.magnified(0).is_err());
     }
 
     #[test]

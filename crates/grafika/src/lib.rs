@@ -15,9 +15,9 @@
 pub mod canvas;
 pub mod color;
 pub mod error;
-//pub mod figure;
+pub mod figure;
 pub mod raster;
-//pub mod showcase;
+pub mod showcase;
 
 pub use canvas::{Canvas, Pixel, Span};
 pub use color::Rgba8;

@@ -170,8 +170,13 @@ proptest! {
             let set: HashSet<_> = pixels.iter().copied().collect();
             for &p in &pixels {
                 let (x, y) = (i64::from(p.x - xc), i64::from(p.y - yc));
-                // 8-way symmetry.
-                for (u, v) in [(x, y), (y, x), (-x, y), (x, -y), (-y, -x)] {
+                // 8-way symmetry (the explicit method mirrors a quarter: 4-way).
+                let images: &[(i64, i64)] = if alg == circle::Algorithm::Explicit {
+                    &[(-x, y), (x, -y), (-x, -y)]
+                } else {
+                    &[(y, x), (-x, y), (x, -y), (-y, -x)]
+                };
+                for &(u, v) in images {
                     prop_assert!(set.contains(&Pixel::new(xc + u as i32, yc + v as i32)));
                 }
                 if alg.is_connected() {

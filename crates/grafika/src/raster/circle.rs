@@ -1,8 +1,11 @@
-//! Circle scan conversion (slides 61–71), all with 8-way symmetry (slide 63): one octant,
-//! x from 0 while x ≤ y, is computed and mirrored.
+//! Circle scan conversion (slides 61–71). Each method computes part of the circle and mirrors
+//! it: the explicit method a quarter (slide 61), the others an octant, x from 0 while x ≤ y,
+//! mirrored eight ways (slide 63).
 //!
-//! - [`Algorithm::Explicit`]: y = √(R² − x²), rounded (slide 61) — exact integer square roots,
-//!   so it is right for any radius; gaps appear near the octant's end where the slope nears −1.
+//! - [`Algorithm::Explicit`]: y = √(R² − x²), rounded, for x from 0 to R (slide 61), mirrored
+//!   four ways — exact integer square roots, so it is right for any radius. It is "not uniform":
+//!   where the slope is steeper than −1 y jumps by more than a pixel per column, leaving gaps near
+//!   the x axis.
 //! - [`Algorithm::Polar`]: x = R·cos θ, y = R·sin θ for θ from 90° down to 45° in steps of 1/R
 //!   radian (slide 62), rounded, repeated points dropped; each step moves at most one pixel.
 //! - [`Algorithm::Midpoint`]: the midpoint algorithm with first-order differences (slides
@@ -121,8 +124,7 @@ fn checked(centre: Pixel, r: i64) -> Result<(i64, i64)> {
 
 /// The whole circle of radius `r` about `centre`, by `algorithm`.
 pub fn circle(algorithm: Algorithm, centre: impl Into<Pixel>, r: i64) -> Result<Circle> {
-    let centre = centre.into();
-    let c = checked(centre, r)?;
+    let c = checked(centre.into(), r)?;
     Ok(Circle(match algorithm {
         Algorithm::Midpoint => {
             Inner::First(Symmetric::new(MidpointOctant::new(r), Symmetry::Eight, c))
@@ -130,18 +132,7 @@ pub fn circle(algorithm: Algorithm, centre: impl Into<Pixel>, r: i64) -> Result<
         Algorithm::Midpoint2 => {
             Inner::Second(Symmetric::new(MidpointOctant::new(r), Symmetry::Eight, c))
         }
-        Algorithm::Polar => Inner::Polar(Clipped::new(
-            PolarArc::new(r),
-            Symmetry::Eight,
-            c,
-            EVERYWHERE,
-        )),
-        Algorithm::Explicit => Inner::Explicit(Clipped::new(
-            ExplicitArc::new(r),
-            Symmetry::Eight,
-            c,
-            EVERYWHERE,
-        )),
+        _ => closed_form(algorithm, r, c, EVERYWHERE),
     }))
 }
 
@@ -153,18 +144,22 @@ pub fn clipped(
     r: i64,
     rect: PixelRect,
 ) -> Result<Circle> {
-    let centre = centre.into();
-    let c = checked(centre, r)?;
-    Ok(Circle(match algorithm {
+    let c = checked(centre.into(), r)?;
+    Ok(Circle(closed_form(algorithm, r, c, rect)))
+}
+
+/// The algorithm's pixels inside `rect` from its closed form.
+fn closed_form(algorithm: Algorithm, r: i64, c: (i64, i64), rect: PixelRect) -> Inner {
+    match algorithm {
         // Both midpoint forms choose the same pixels, so they share the closed form.
         Algorithm::Midpoint | Algorithm::Midpoint2 => {
             Inner::Midpoint(Clipped::new(MidpointArc::new(r), Symmetry::Eight, c, rect))
         }
         Algorithm::Polar => Inner::Polar(Clipped::new(PolarArc::new(r), Symmetry::Eight, c, rect)),
         Algorithm::Explicit => {
-            Inner::Explicit(Clipped::new(ExplicitArc::new(r), Symmetry::Eight, c, rect))
+            Inner::Explicit(Clipped::new(ExplicitArc::new(r), Symmetry::Four, c, rect))
         }
-    }))
+    }
 }
 
 /// The midpoint algorithm on the first octant (u = x, v = y), as the slides run it;
@@ -189,9 +184,9 @@ pub struct CircleStep {
     pub x: i64,
     /// The octant pixel drawn at this step.
     pub y: i64,
-    /// The decision variable h = F(M) − ¼ towards the next pixel (none after the last).
+    /// The decision variable h = F(M) − ¼ that chose the next step (none at the diagonal).
     pub h: Option<i64>,
-    /// E or SE (none after the last).
+    /// E or SE (none when the octant ends on the diagonal).
     pub choice: Option<Move>,
     /// Δ_E = 2x + 3 at this pixel.
     pub delta_e: i64,
@@ -243,7 +238,9 @@ impl<const SECOND_ORDER: bool> MidpointOctant<SECOND_ORDER> {
                 (2 * x + 3, 2 * x - 2 * y + 5)
             };
             octant.next();
-            let choice = (!octant.done).then_some(if octant.y < y { Move::SE } else { Move::E });
+            // The last step may lead past the diagonal (and so draw nothing); it is still shown.
+            let stepped = octant.x != x;
+            let choice = stepped.then_some(if octant.y < y { Move::SE } else { Move::E });
             let row = CircleStep {
                 step,
                 x,
@@ -331,19 +328,15 @@ impl ClosedPath for MidpointArc {
     }
 }
 
-/// The explicit method's octant: y = round(√(R² − x²)).
+/// The explicit method's quarter: y = round(√(R² − x²)) for x = 0 ..= R.
 #[derive(Clone, Debug)]
 struct ExplicitArc {
     r: i64,
-    len: u64,
 }
 
 impl ExplicitArc {
     fn new(r: i64) -> Self {
-        ExplicitArc {
-            r,
-            len: octant_len(r, |x| explicit_y(r, x)),
-        }
+        ExplicitArc { r }
     }
 }
 
@@ -355,7 +348,7 @@ fn explicit_y(r: i64, x: i64) -> i64 {
 
 impl ClosedPath for ExplicitArc {
     fn len(&self) -> u64 {
-        self.len
+        self.r as u64 + 1
     }
     fn at(&self, i: u64) -> (i64, i64) {
         (i as i64, explicit_y(self.r, i as i64))
@@ -466,7 +459,7 @@ pub fn polar_trace(r: i64) -> Result<impl Iterator<Item = PolarStep>> {
     }))
 }
 
-/// The explicit method's trace over its octant.
+/// The explicit method's trace over its quarter.
 pub fn explicit_trace(r: i64) -> Result<impl Iterator<Item = ExplicitStep>> {
     checked(Pixel::default(), r)?;
     let arc = ExplicitArc::new(r);
@@ -501,7 +494,7 @@ mod tests {
 
     #[test]
     fn radius_eight_octant() {
-        // The classic R = 8 example: (0,8) (1,8) (2,8) (3,7) (4,7) (5,6) (6,5) stops before x > y.
+        // R = 8: the step from (5, 6) goes SE to (6, 5), past the diagonal, which ends the octant.
         assert_eq!(
             octant::<false>(8),
             [(0, 8), (1, 8), (2, 8), (3, 7), (4, 7), (5, 6)]

@@ -197,15 +197,24 @@ impl Midpoint {
         (2 * self.axes.b, 2 * (self.axes.b - self.axes.a))
     }
 
-    /// The trace: one row per pixel with the decision variable and the move that follows.
+    /// The trace: one row per pixel with the decision variable and the move it chooses (also
+    /// at the last pixel of a clipped line, whose next pixel lies outside).
     pub fn trace(self) -> impl Iterator<Item = LineStep> {
         let mut line = self;
         std::iter::from_fn(move || {
             let pixel = line.peek()?;
-            let step = line.step;
-            let d = line.d;
+            let (step, d) = (line.step, line.d);
+            let choice = (step < line.axes.a as u64).then(|| {
+                let minor = line.minor
+                    + if d > line.threshold {
+                        line.axes.minor_step
+                    } else {
+                        0
+                    };
+                let next = line.axes.pixel(line.major + line.axes.major_step, minor);
+                Move::between(pixel, next).expect("a step moves to a neighbour")
+            });
             line.next();
-            let choice = line.peek().and_then(|next| Move::between(pixel, next));
             Some(LineStep {
                 step,
                 x: pixel.x,

@@ -1,0 +1,267 @@
+//! The `grafika` command as a user runs it.
+
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+fn grafika(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_grafika"))
+        .args(args)
+        .output()
+        .expect("the grafika binary runs")
+}
+
+fn stdout(o: &Output) -> String {
+    String::from_utf8(o.stdout.clone()).unwrap()
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("grafika-cli-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+#[test]
+fn midpoint_line_of_the_slides() {
+    let o = grafika(&["raster", "line", "0", "0", "8", "3"]);
+    assert!(o.status.success());
+    assert_eq!(stdout(&o), "0 0\n1 0\n2 1\n3 1\n4 1\n5 2\n6 2\n7 3\n8 3\n");
+}
+
+#[test]
+fn negative_coordinates_and_algorithms() {
+    let o = grafika(&["raster", "line", "-2", "-1", "2", "1", "--algorithm", "dda"]);
+    // y = −1 + ½·i, rounded half up: −½ rounds to 0.
+    assert_eq!(stdout(&o), "-2 -1\n-1 0\n0 0\n1 1\n2 1\n");
+    let o = grafika(&["raster", "circle", "-5", "5", "1", "--algorithm", "polar"]);
+    assert_eq!(stdout(&o), "-5 6\n-4 5\n-5 4\n-6 5\n");
+    let o = grafika(&["raster", "ellipse", "0", "0", "2", "0"]);
+    assert_eq!(stdout(&o), "0 0\n1 0\n-1 0\n2 0\n-2 0\n");
+}
+
+#[test]
+fn traces_are_tables_with_a_header() {
+    let o = grafika(&["raster", "line", "0", "0", "8", "3", "--trace"]);
+    let text = stdout(&o);
+    let mut lines = text.lines();
+    let header: Vec<_> = lines.next().unwrap().split_whitespace().collect();
+    assert_eq!(header, ["step", "x", "y", "d", "choice"]);
+    let first: Vec<_> = lines.next().unwrap().split_whitespace().collect();
+    assert_eq!(first, ["0", "0", "0", "-2", "E"]);
+    assert_eq!(text.lines().count(), 10);
+    for (args, columns) in [
+        (
+            vec!["circle", "0", "0", "10", "--trace"],
+            "step x y h choice delta_E delta_SE",
+        ),
+        (
+            vec![
+                "circle",
+                "0",
+                "0",
+                "10",
+                "--trace",
+                "--algorithm",
+                "midpoint2",
+            ],
+            "step x y h choice delta_E delta_SE",
+        ),
+        (
+            vec!["circle", "0", "0", "10", "--trace", "--algorithm", "polar"],
+            "step theta x y drawn",
+        ),
+        (
+            vec!["ellipse", "0", "0", "8", "6", "--trace"],
+            "step region x y d choice",
+        ),
+        (
+            vec!["line", "0", "0", "5", "2", "--trace", "--algorithm", "dda"],
+            "step x y minor m",
+        ),
+    ] {
+        let mut full = vec!["raster"];
+        full.extend(args);
+        let o = grafika(&full);
+        assert!(o.status.success(), "{full:?}");
+        let text = stdout(&o);
+        let header = text
+            .lines()
+            .next()
+            .unwrap()
+            .split_whitespace()
+            .collect::<Vec<_>>()
+            .join(" ");
+        assert_eq!(header, columns);
+    }
+}
+
+#[test]
+fn clipping_huge_primitives_is_immediate() {
+    let o = grafika(&[
+        "raster",
+        "line",
+        "-1000000000",
+        "-1000000000",
+        "1000000000",
+        "1000000000",
+        "--clip",
+        "256x256",
+    ]);
+    assert!(o.status.success());
+    let text = stdout(&o);
+    assert_eq!(text.lines().count(), 256);
+    assert!(text.starts_with("0 0\n1 1\n") && text.ends_with("255 255\n"));
+    let o = grafika(&[
+        "raster",
+        "circle",
+        "128",
+        "-999999872",
+        "1000000000",
+        "--clip",
+        "256x256",
+    ]);
+    assert!(o.status.success());
+    assert_eq!(stdout(&o).lines().count(), 256);
+    // A trace of a clipped line starts where the line enters, with the exact decision variable.
+    let o = grafika(&[
+        "raster", "line", "-8", "-3", "8", "3", "--clip", "4x4", "--trace",
+    ]);
+    let text = stdout(&o);
+    let full = stdout(&grafika(&[
+        "raster", "line", "-8", "-3", "8", "3", "--trace",
+    ]));
+    assert_eq!(text.lines().count(), 1 + 4);
+    let row = text
+        .lines()
+        .nth(1)
+        .unwrap()
+        .split_whitespace()
+        .collect::<Vec<_>>();
+    let same = full
+        .lines()
+        .map(|l| l.split_whitespace().collect::<Vec<_>>())
+        .find(|r| r.get(1) == row.get(1) && r.get(2) == row.get(2))
+        .unwrap();
+    assert_eq!(row[1..], same[1..]);
+}
+
+#[test]
+fn bad_input_is_refused_clearly() {
+    for (args, needle) in [
+        (
+            vec!["raster", "line", "zero", "0", "1", "1"],
+            "invalid value",
+        ),
+        (
+            vec!["raster", "circle", "0", "0", "-3"],
+            "radius must be non-negative",
+        ),
+        (
+            vec![
+                "raster",
+                "circle",
+                "0",
+                "0",
+                "3",
+                "--algorithm",
+                "bresenham",
+            ],
+            "bresenham",
+        ),
+        (
+            vec!["raster", "ellipse", "0", "0", "3", "-1"],
+            "semi-axis b",
+        ),
+        (
+            vec!["raster", "ellipse", "0", "0", "3", "99999999999"],
+            "too large",
+        ),
+        (
+            vec!["raster", "line", "0", "0", "1", "1", "--clip", "0x5"],
+            "both sides",
+        ),
+        (
+            vec!["raster", "line", "0", "0", "1", "1", "--clip", "wide"],
+            "not a size",
+        ),
+        (
+            vec![
+                "raster", "circle", "0", "0", "3", "--clip", "8x8", "--trace",
+            ],
+            "cannot be combined",
+        ),
+        (
+            vec![
+                "raster",
+                "line",
+                "0",
+                "0",
+                "99999",
+                "0",
+                "--png",
+                "/tmp/never.png",
+            ],
+            "too large",
+        ),
+    ] {
+        let o = grafika(&args);
+        assert!(!o.status.success(), "{args:?} succeeded");
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(err.contains(needle), "{args:?}: {err}");
+        assert!(o.stdout.is_empty(), "{args:?}");
+    }
+}
+
+#[test]
+fn png_figures_are_written() {
+    let dir = scratch("png");
+    let file = dir.join("circle.png");
+    let o = grafika(&[
+        "raster",
+        "circle",
+        "0",
+        "0",
+        "5",
+        "--png",
+        file.to_str().unwrap(),
+        "--scale",
+        "10",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let c = grafika::Canvas::read_png(&file).unwrap();
+    // Fitted to the circle with one cell of margin: 13 × 13 cells of 10 pixels.
+    assert_eq!((c.width(), c.height()), (130, 130));
+    let clipped = dir.join("clipped.png");
+    let o = grafika(&[
+        "raster",
+        "line",
+        "-50",
+        "-20",
+        "50",
+        "20",
+        "--clip",
+        "8x6",
+        "--png",
+        clipped.to_str().unwrap(),
+    ]);
+    assert!(o.status.success());
+    let c = grafika::Canvas::read_png(&clipped).unwrap();
+    assert_eq!((c.width(), c.height()), (160, 120));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn showcase_writes_every_plate_and_an_index() {
+    let dir = scratch("showcase");
+    let out = dir.join("gallery");
+    let o = grafika(&["showcase", "--out", out.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let index = std::fs::read_to_string(out.join("index.html")).unwrap();
+    for plate in grafika::showcase::PLATES {
+        let png = out.join(format!("{}.png", plate.name));
+        assert!(png.exists(), "{}", plate.name);
+        assert!(index.contains(&format!("src=\"{}.png\"", plate.name)));
+        assert!(stdout(&o).contains(&format!("{}.png", plate.name)));
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}

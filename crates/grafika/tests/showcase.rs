@@ -1,0 +1,43 @@
+//! Every showcase plate renders, deterministically, into a picture that is not blank.
+
+use std::collections::HashSet;
+
+use grafika::showcase::{write_showcase, PLATES};
+
+#[test]
+fn every_plate_renders_deterministically_and_is_not_blank() {
+    assert!(PLATES.len() >= 8);
+    for plate in PLATES {
+        let a = (plate.render)().unwrap_or_else(|e| panic!("{}: {e}", plate.name));
+        let b = (plate.render)().unwrap();
+        assert_eq!(a, b, "{} is not deterministic", plate.name);
+        let colours: HashSet<_> = a.pixels().iter().collect();
+        assert!(
+            colours.len() >= 3,
+            "{} has only {} colours",
+            plate.name,
+            colours.len()
+        );
+        assert!(a.width() >= 100 && a.height() >= 100, "{}", plate.name);
+        assert!(!plate.caption.is_empty() && !plate.chapter.is_empty());
+    }
+}
+
+#[test]
+fn the_gallery_lists_every_plate() {
+    let dir = std::env::temp_dir().join(format!("grafika-showcase-{}", std::process::id()));
+    let written = write_showcase(&dir).unwrap();
+    assert_eq!(written.len(), PLATES.len() + 1);
+    let index = std::fs::read_to_string(dir.join("index.html")).unwrap();
+    for plate in PLATES {
+        let png = grafika::Canvas::read_png(dir.join(format!("{}.png", plate.name))).unwrap();
+        assert_eq!(
+            png,
+            (plate.render)().unwrap(),
+            "{} PNG round trip",
+            plate.name
+        );
+        assert!(index.contains(&format!("id=\"{}\"", plate.name)));
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
