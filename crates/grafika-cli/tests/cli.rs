@@ -34,7 +34,10 @@ fn negative_coordinates_and_algorithms() {
     // y = −1 + ½·i, rounded half up: −½ rounds to 0.
     assert_eq!(stdout(&o), "-2 -1\n-1 0\n0 0\n1 1\n2 1\n");
     let o = grafika(&["raster", "circle", "-5", "5", "1", "--algorithm", "polar"]);
-    assert_eq!(stdout(&o), "-5 6\n-4 5\n-5 4\n-6 5\n");
+    assert_eq!(
+        stdout(&o),
+        "-5 6\n-4 5\n-5 4\n-6 5\n-4 6\n-4 4\n-6 4\n-6 6\n"
+    );
     let o = grafika(&["raster", "ellipse", "0", "0", "2", "0"]);
     assert_eq!(stdout(&o), "0 0\n1 0\n-1 0\n2 0\n-2 0\n");
 }

@@ -186,8 +186,11 @@ proptest! {
                     prop_assert!(dist.abs() <= 0.75, "{:?} {} {} {}", alg, x, y, dist);
                 }
             }
+            if alg != circle::Algorithm::Explicit {
+                // The polar method steps at most one pixel per 1/R radian: no gaps either.
+                prop_assert!(is_connected_closed(&pixels), "{:?}", alg);
+            }
             if alg.is_connected() {
-                prop_assert!(is_connected_closed(&pixels));
                 // No gaps: every pixel has at least two 8-neighbours on the curve.
                 let gaps = pixels.iter().filter(|p| neighbours(&set, **p) < 2).count();
                 prop_assert!(gaps == 0 || r == 0);
@@ -242,6 +245,32 @@ proptest! {
     ) {
         let all: Vec<_> = ellipse::ellipse((xc, yc), a, b).unwrap().filter(|p| rect.contains(*p)).collect();
         let clipped: Vec<_> = ellipse::clipped((xc, yc), a, b, rect).unwrap().collect();
+        prop_assert_eq!(clipped, all);
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 40, ..ProptestConfig::default() })]
+
+    /// Large curves passing through a small window anywhere along them: the closed forms hold far
+    /// from the start, including around the 45° points.
+    #[test]
+    fn large_curves_clip_exactly(
+        r in 1_000i64..150_000, a in 1_000i64..150_000, b in 1_000i64..150_000,
+        theta in 0.0f64..std::f64::consts::TAU, window in rect()
+    ) {
+        let (cx, cy) = (f64::from(window.x_min + window.x_max) / 2.0, f64::from(window.y_min + window.y_max) / 2.0);
+        let centre = ((cx - r as f64 * theta.cos()) as i32, (cy - r as f64 * theta.sin()) as i32);
+        for alg in circle::Algorithm::ALL {
+            let all: Vec<_> = circle::circle(alg, centre, r).unwrap().filter(|p| window.contains(*p)).collect();
+            let clipped: Vec<_> = circle::clipped(alg, centre, r, window).unwrap().collect();
+            prop_assert!(!all.is_empty() || alg == circle::Algorithm::Explicit);
+            prop_assert_eq!(clipped, all, "{:?}", alg);
+        }
+        let centre = ((cx - a as f64 * theta.cos()) as i32, (cy - b as f64 * theta.sin()) as i32);
+        let all: Vec<_> = ellipse::ellipse(centre, a, b).unwrap().filter(|p| window.contains(*p)).collect();
+        let clipped: Vec<_> = ellipse::clipped(centre, a, b, window).unwrap().collect();
+        prop_assert!(!all.is_empty());
         prop_assert_eq!(clipped, all);
     }
 }

@@ -7,7 +7,8 @@
 //!   where the slope is steeper than −1 y jumps by more than a pixel per column, leaving gaps near
 //!   the x axis.
 //! - [`Algorithm::Polar`]: x = R·cos θ, y = R·sin θ for θ from 90° down to 45° in steps of 1/R
-//!   radian (slide 62), rounded, repeated points dropped; each step moves at most one pixel.
+//!   radian and a last step onto 45° itself (slide 62), rounded, repeated points dropped; each
+//!   step moves at most one pixel, so the outline has no gaps.
 //! - [`Algorithm::Midpoint`]: the midpoint algorithm with first-order differences (slides
 //!   64–69). Start (0, R) with h = 1 − R (h = d − ¼ keeps it integer, slide 68); choose E when
 //!   h < 0 and add Δ_E = 2x_p + 3, otherwise SE and add Δ_SE = 2x_p − 2y_p + 5, where (x_p, y_p)
@@ -355,7 +356,7 @@ impl ClosedPath for ExplicitArc {
     }
 }
 
-/// The polar method's octant: θ = 90° − k/R, k = 0 ..= ⌊R·π/4⌋.
+/// The polar method's octant: θ = 90° − k/R for k = 0 ..= ⌊R·π/4⌋, then θ = 45°.
 #[derive(Clone, Debug)]
 struct PolarArc {
     r: i64,
@@ -366,19 +367,24 @@ impl PolarArc {
         PolarArc { r }
     }
 
-    /// The angle from the y axis (90° − θ) of step k, in radians.
+    /// The angle from the y axis (90° − θ) of step k, in radians: k/R, and exactly 45° for the
+    /// last step, so the octant ends on the diagonal and meets its mirror image without a gap.
     fn angle(&self, k: u64) -> f64 {
         if self.r == 0 {
             0.0
         } else {
-            k as f64 / self.r as f64
+            (k as f64 / self.r as f64).min(std::f64::consts::FRAC_PI_4)
         }
     }
 }
 
 impl ClosedPath for PolarArc {
     fn len(&self) -> u64 {
-        (self.r as f64 * std::f64::consts::FRAC_PI_4).floor() as u64 + 1
+        if self.r == 0 {
+            1
+        } else {
+            (self.r as f64 * std::f64::consts::FRAC_PI_4).floor() as u64 + 2
+        }
     }
     fn at(&self, k: u64) -> (i64, i64) {
         let a = self.angle(k);
