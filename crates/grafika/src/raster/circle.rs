@@ -112,7 +112,7 @@ impl Iterator for Circle {
     }
 }
 
-fn checked(centre: Pixel, r: i64) -> Result<(i64, i64)> {
+pub(crate) fn checked(centre: Pixel, r: i64) -> Result<(i64, i64)> {
     if r < 0 {
         return Err(Error::Negative {
             what: "radius",
@@ -298,13 +298,13 @@ fn octant_len(r: i64, y: impl Fn(i64) -> i64) -> u64 {
 
 /// The midpoint circle's octant in closed form.
 #[derive(Clone, Debug)]
-struct MidpointArc {
+pub(crate) struct MidpointArc {
     r: i64,
     len: u64,
 }
 
 impl MidpointArc {
-    fn new(r: i64) -> Self {
+    pub(crate) fn new(r: i64) -> Self {
         MidpointArc {
             r,
             len: octant_len(r, |x| midpoint_y(r, x)),

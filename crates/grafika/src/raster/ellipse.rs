@@ -269,7 +269,7 @@ impl Iterator for Ellipse {
     }
 }
 
-fn checked(centre: Pixel, a: i64, b: i64) -> Result<(i64, i64)> {
+pub(crate) fn checked(centre: Pixel, a: i64, b: i64) -> Result<(i64, i64)> {
     for (what, v) in [("semi-axis a", a), ("semi-axis b", b)] {
         if v < 0 {
             return Err(Error::Negative { what, value: v });
@@ -337,7 +337,7 @@ pub fn trace(a: i64, b: i64) -> Result<Box<dyn Iterator<Item = EllipseStep>>> {
 /// the curve and region 2 catches up one pixel a row — the incremental algorithm itself is run
 /// from an exact state, and its pixels are kept.
 #[derive(Clone, Debug)]
-struct EllipseArc {
+pub(crate) struct EllipseArc {
     a: u128,
     b: u128,
     /// Region 1's closed form covers columns 0..x_a.
@@ -352,7 +352,7 @@ struct EllipseArc {
 }
 
 impl EllipseArc {
-    fn new(a: i64, b: i64) -> Self {
+    pub(crate) fn new(a: i64, b: i64) -> Self {
         let mut arc = EllipseArc {
             a: a as u128,
             b: b as u128,

@@ -13,6 +13,7 @@
 
 pub mod circle;
 pub mod ellipse;
+pub mod fill;
 pub mod line;
 mod symmetry;
 

@@ -119,6 +119,27 @@ pub(crate) trait ClosedPath {
     }
 }
 
+/// The largest |x| of the curve's pixels on the row at height `t ≥ 0` above (or below) the
+/// centre, `None` if the curve has no pixel there. O(log n).
+pub(crate) fn row_extent<P: ClosedPath>(path: &P, symmetry: Symmetry, t: i64) -> Option<i64> {
+    let n = path.len();
+    // Points with v = t lie on the row as (±u, ±t): the last of them has the largest u.
+    let last = super::partition_point(n, |i| path.at(i).1 >= t);
+    let mut extent = (last > 0)
+        .then(|| path.at(last - 1))
+        .filter(|&(_, v)| v == t)
+        .map(|(u, _)| u);
+    // With eight-way symmetry the point with u = t is mirrored onto the row as (±v, ±t).
+    if symmetry == Symmetry::Eight {
+        let first = super::partition_point(n, |i| path.at(i).0 < t);
+        if let Some((u, v)) = (first < n).then(|| path.at(first)).filter(|&(u, _)| u == t) {
+            debug_assert_eq!(u, t);
+            extent = Some(extent.map_or(v, |e| e.max(v)));
+        }
+    }
+    extent
+}
+
 /// The pixels of a symmetric closed-form curve inside a rectangle, in path order.
 #[derive(Clone, Debug)]
 pub(crate) struct Clipped<P> {
