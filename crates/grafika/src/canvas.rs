@@ -109,6 +109,17 @@ impl Sink for Vec<Pixel> {
 pub trait Paint {
     /// The colour for pixel (x, y), or `None` to leave it unchanged.
     fn color_at(&self, x: i32, y: i32) -> Option<Rgba8>;
+
+    /// Paints a run of row `y` whose first cell is pixel `x_start`; by default pixel by pixel.
+    /// Paints override it to write whole runs at once (a solid fill, pattern rows copied).
+    #[inline]
+    fn paint_run(&self, cells: &mut [Rgba8], x_start: i32, y: i32) {
+        for (x, cell) in (x_start..).zip(cells) {
+            if let Some(c) = self.color_at(x, y) {
+                *cell = c;
+            }
+        }
+    }
 }
 
 /// One colour everywhere.
@@ -119,6 +130,11 @@ impl Paint for Solid {
     #[inline]
     fn color_at(&self, _x: i32, _y: i32) -> Option<Rgba8> {
         Some(self.0)
+    }
+
+    #[inline]
+    fn paint_run(&self, cells: &mut [Rgba8], _x_start: i32, _y: i32) {
+        cells.fill(self.0);
     }
 }
 
@@ -219,12 +235,11 @@ impl Canvas {
             return;
         }
         let row = s.y as usize * self.width as usize;
-        let cells = &mut self.pixels[row + x_start as usize..row + x_end as usize];
-        for (x, cell) in (x_start..x_end).zip(cells) {
-            if let Some(c) = paint.color_at(x, s.y) {
-                *cell = c;
-            }
-        }
+        paint.paint_run(
+            &mut self.pixels[row + x_start as usize..row + x_end as usize],
+            x_start,
+            s.y,
+        );
     }
 
     /// Writes `paint` at one pixel, if it lies on the canvas.
@@ -234,6 +249,24 @@ impl Canvas {
             if let Some(c) = paint.color_at(p.x, p.y) {
                 self.pixels[i] = c;
             }
+        }
+    }
+
+    /// Blends `color` over pixel `p` with weight `coverage` × its alpha (0..1, clamped):
+    /// result = color·α + old·(1 − α), rounded to nearest. Outside the canvas nothing happens.
+    pub fn blend(&mut self, p: Pixel, color: Rgba8, coverage: f64) {
+        if let Some(i) = self.index(p.x, p.y) {
+            let alpha = coverage.clamp(0.0, 1.0) * f64::from(color.a) / 255.0;
+            let old = self.pixels[i];
+            let mix =
+                |s: u8, d: u8| (f64::from(s) * alpha + f64::from(d) * (1.0 - alpha) + 0.5) as u8;
+            let a = (alpha * 255.0 + f64::from(old.a) * (1.0 - alpha) + 0.5) as u8;
+            self.pixels[i] = Rgba8::new(
+                mix(color.r, old.r),
+                mix(color.g, old.g),
+                mix(color.b, old.b),
+                a,
+            );
         }
     }
 

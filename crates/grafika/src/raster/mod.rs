@@ -1,4 +1,5 @@
-//! 2D scan conversion (course slides 44–77): lines, circles and ellipses.
+//! 2D scan conversion (course slides 44–149): lines, circles and ellipses; filling, patterns,
+//! thick primitives, line styles and antialiased lines.
 //!
 //! Every algorithm is an iterator of [`Pixel`]s in the algorithm's own order, and can also yield
 //! its trace — one row per step with the decision variable and the choice, like the slides'
@@ -15,7 +16,11 @@ pub mod circle;
 pub mod ellipse;
 pub mod fill;
 pub mod line;
+pub mod pattern;
+pub mod smooth;
+pub mod style;
 mod symmetry;
+pub mod thick;
 
 use crate::canvas::{Pixel, PixelRect};
 
