@@ -1,5 +1,6 @@
 //! The `grafika` command. With no subcommand it renders the showcase into `./grafika-out/`.
 
+mod area;
 mod raster;
 
 use std::path::PathBuf;

@@ -1,4 +1,6 @@
-//! `grafika raster line|circle|ellipse`: pixels, traces and magnified figures.
+//! `grafika raster ...`: pixels, traces and magnified figures of the raster algorithms. Lines,
+//! circles and ellipses are run here; the area primitives (fills, thick and styled lines) in
+//! [`crate::area`].
 
 use std::io::{self, BufWriter, Write};
 use std::path::PathBuf;
@@ -11,6 +13,8 @@ use grafika::Rgba8;
 
 #[derive(Subcommand, Debug)]
 pub enum Primitive {
+    #[command(flatten)]
+    Area(crate::area::AreaPrimitive),
     /// A line from (X0, Y0) to (X1, Y1).
     #[command(allow_negative_numbers = true)]
     Line {
@@ -85,16 +89,16 @@ pub struct Output {
     /// Keep only the pixels inside a W×H canvas, [0, W) × [0, H), computed without visiting the
     /// rest of the primitive.
     #[arg(long, value_name = "WxH", value_parser = parse_size)]
-    clip: Option<PixelRect>,
+    pub clip: Option<PixelRect>,
     /// Print the algorithm's steps (decision variable, choice, …) as a table instead of pixels.
     #[arg(long, conflicts_with = "png")]
-    trace: bool,
+    pub trace: bool,
     /// Write a magnified picture of the pixel grid to FILE instead of printing pixels.
     #[arg(long, value_name = "FILE")]
-    png: Option<PathBuf>,
+    pub png: Option<PathBuf>,
     /// Picture pixels per grid cell (with --png).
     #[arg(long, value_name = "K", default_value_t = 20, requires = "png")]
-    scale: u32,
+    pub scale: u32,
 }
 
 fn parse_size(s: &str) -> Result<PixelRect, String> {
@@ -117,6 +121,7 @@ const IDEAL: Rgba8 = Rgba8::rgb(220, 30, 40);
 pub fn run(primitive: Primitive) -> Result<(), String> {
     let err = |e: grafika::Error| e.to_string();
     match primitive {
+        Primitive::Area(area) => crate::area::run(area),
         Primitive::Line {
             x0,
             y0,
@@ -156,7 +161,7 @@ pub fn run(primitive: Primitive) -> Result<(), String> {
                 (f64::from(x1), f64::from(y1)),
             ];
             let extent = GridFigure::fit([p0, p1], &ideal, 1);
-            emit(&output, pixels, extent, ideal)
+            emit(&output, pixels, extent, vec![ideal])
         }
         Primitive::Circle {
             xc,
@@ -194,7 +199,7 @@ pub fn run(primitive: Primitive) -> Result<(), String> {
                 &output,
                 pixels,
                 extent,
-                figure::circle_points(x, y, r, curve_points(r)),
+                vec![figure::circle_points(x, y, r, curve_points(r))],
             )
         }
         Primitive::Ellipse {
@@ -220,13 +225,19 @@ pub fn run(primitive: Primitive) -> Result<(), String> {
                 &output,
                 pixels,
                 extent,
-                figure::ellipse_points(x, y, af, bf, curve_points(af.max(bf))),
+                vec![figure::ellipse_points(
+                    x,
+                    y,
+                    af,
+                    bf,
+                    curve_points(af.max(bf)),
+                )],
             )
         }
     }
 }
 
-fn no_clip_with_trace(output: &Output) -> Result<(), String> {
+pub(crate) fn no_clip_with_trace(output: &Output) -> Result<(), String> {
     if output.clip.is_some() {
         return Err("--trace shows the octant or quadrant the algorithm computes; it cannot be combined with --clip".into());
     }
@@ -234,16 +245,16 @@ fn no_clip_with_trace(output: &Output) -> Result<(), String> {
 }
 
 /// Enough polyline points for a smooth ideal curve of size `r` in the figure.
-fn curve_points(r: f64) -> usize {
+pub(crate) fn curve_points(r: f64) -> usize {
     ((r * 16.0) as usize).clamp(64, 4096)
 }
 
 /// Prints the pixels, or writes the figure when --png is given.
-fn emit<I: Iterator<Item = Pixel>>(
+pub(crate) fn emit<I: Iterator<Item = Pixel>>(
     output: &Output,
     pixels: impl Fn() -> I,
     extent: Option<PixelRect>,
-    ideal: Vec<(f64, f64)>,
+    ideal: Vec<Vec<(f64, f64)>>,
 ) -> Result<(), String> {
     let Some(path) = &output.png else {
         return print_pixels(pixels());
@@ -251,7 +262,9 @@ fn emit<I: Iterator<Item = Pixel>>(
     let bounds = output.clip.or(extent).ok_or("nothing to draw")?;
     let mut fig = GridFigure::new(bounds, output.scale).map_err(|e| e.to_string())?;
     fig.light_all(pixels(), INK);
-    fig.curve(ideal, IDEAL);
+    for curve in ideal {
+        fig.curve(curve, IDEAL);
+    }
     fig.render()
         .and_then(|c| c.write_png(path))
         .map_err(|e| e.to_string())?;
@@ -269,7 +282,7 @@ fn finish(result: io::Result<()>) -> Result<(), String> {
     }
 }
 
-fn print_pixels(pixels: impl Iterator<Item = Pixel>) -> Result<(), String> {
+pub(crate) fn print_pixels(pixels: impl Iterator<Item = Pixel>) -> Result<(), String> {
     let mut out = BufWriter::new(io::stdout().lock());
     let result = (|| {
         for p in pixels {
@@ -280,7 +293,7 @@ fn print_pixels(pixels: impl Iterator<Item = Pixel>) -> Result<(), String> {
     finish(result)
 }
 
-fn print_trace<R: TraceRow>(rows: impl Iterator<Item = R>) -> Result<(), String> {
+pub(crate) fn print_trace<R: TraceRow>(rows: impl Iterator<Item = R>) -> Result<(), String> {
     let widths: Vec<usize> = R::HEADER.iter().map(|h| h.len().max(6)).collect();
     let format = |cells: &[String]| {
         let text: Vec<String> = cells

@@ -268,3 +268,147 @@ fn showcase_writes_every_plate_and_an_index() {
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn area_primitives_print_their_pixels() {
+    let o = grafika(&["raster", "rect", "0", "0", "3", "2"]);
+    assert_eq!(stdout(&o), "0 0\n1 0\n2 0\n0 1\n1 1\n2 1\n");
+    // A triangle with integer vertices: bottom and left edges in, right and top out.
+    let o = grafika(&["raster", "polygon", "0,0 4,0 0,4"]);
+    assert!(o.status.success());
+    assert_eq!(stdout(&o).lines().count(), 4 + 3 + 2 + 1);
+    // A hole: even-odd leaves it out, non-zero (same winding) fills it.
+    let square = "0,0 6,0 6,6 0,6; 2,2 4,2 4,4 2,4";
+    let even = grafika(&["raster", "polygon", square]);
+    let nonzero = grafika(&["raster", "polygon", square, "--rule", "nonzero"]);
+    assert_eq!(stdout(&even).lines().count(), 36 - 4);
+    assert_eq!(stdout(&nonzero).lines().count(), 36);
+    let o = grafika(&["raster", "fill-circle", "0", "0", "1"]);
+    assert_eq!(stdout(&o).lines().count(), 5);
+    let o = grafika(&["raster", "fill-ellipse", "0", "0", "3", "0"]);
+    assert_eq!(stdout(&o).lines().count(), 7);
+    for method in ["replicate", "pen-square", "pen-circle", "area"] {
+        let o = grafika(&[
+            "raster",
+            "thick-line",
+            "0",
+            "0",
+            "20",
+            "5",
+            "--width",
+            "3",
+            "--method",
+            method,
+        ]);
+        assert!(o.status.success(), "{method}");
+        let n = stdout(&o).lines().count();
+        assert!((50..=110).contains(&n), "{method}: {n}");
+    }
+    // Slide 148: 0x3F07 draws 3 on, 5 off, 6 on, 2 off.
+    let o = grafika(&[
+        "raster",
+        "styled-line",
+        "0",
+        "0",
+        "15",
+        "0",
+        "--pattern",
+        "0x3F07",
+    ]);
+    let xs: Vec<String> = stdout(&o)
+        .lines()
+        .map(|l| l.split(' ').next().unwrap().to_string())
+        .collect();
+    assert_eq!(xs, ["0", "1", "2", "8", "9", "10", "11", "12", "13"]);
+}
+
+#[test]
+fn polygon_trace_shows_the_edge_tables() {
+    let o = grafika(&["raster", "polygon", "2,3 7,1 13,5 13,11 7,7 2,9", "--trace"]);
+    assert!(o.status.success());
+    let text = stdout(&o);
+    assert!(text.contains("edge table (ET)") && text.contains("active edge table (AET)"));
+    let row8 = text
+        .lines()
+        .find(|l| l.trim_start().starts_with("8 "))
+        .unwrap();
+    assert!(
+        row8.contains("2.000/9 4.500/9 8.500/11 13.000/11") && row8.contains("[2,5) [9,13)"),
+        "{row8}"
+    );
+    let o = grafika(&[
+        "raster",
+        "styled-line",
+        "0",
+        "0",
+        "4",
+        "0",
+        "--pattern",
+        "5",
+        "--trace",
+    ]);
+    assert!(stdout(&o).starts_with("  step"));
+}
+
+#[test]
+fn area_primitives_refuse_bad_input() {
+    for (args, needle) in [
+        (vec!["raster", "polygon", "0,0 1,x"], "not a number"),
+        (vec!["raster", "polygon", "0,0 nan,1 2,2"], "finite"),
+        (
+            vec!["raster", "thick-line", "0", "0", "5", "5", "--width", "0"],
+            "width",
+        ),
+        (
+            vec![
+                "raster",
+                "thick-line",
+                "0",
+                "0",
+                "5",
+                "5",
+                "--width",
+                "2.5",
+                "--method",
+                "replicate",
+            ],
+            "whole number",
+        ),
+        (
+            vec![
+                "raster",
+                "styled-line",
+                "0",
+                "0",
+                "5",
+                "5",
+                "--pattern",
+                "0x1FFFF",
+            ],
+            "16-bit",
+        ),
+        (
+            vec!["raster", "rect", "0", "0", "5", "5", "--trace"],
+            "no decisions",
+        ),
+        (
+            vec!["raster", "fill-circle", "0", "0", "-2"],
+            "non-negative",
+        ),
+    ] {
+        let o = grafika(&args);
+        assert!(!o.status.success(), "{args:?}");
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(err.contains(needle), "{args:?}: {err}");
+    }
+    // Huge coordinates are clipped in bounded time.
+    let o = grafika(&[
+        "raster",
+        "polygon",
+        "-1e9,-1e9 1e9,-1e9 0,1e9",
+        "--clip",
+        "16x16",
+    ]);
+    assert!(o.status.success());
+    assert_eq!(stdout(&o).lines().count(), 256);
+}

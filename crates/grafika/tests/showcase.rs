@@ -1,6 +1,6 @@
 //! Every showcase plate renders, deterministically, into a picture that is not blank.
 
-use std::collections::HashSet;
+use std::collections::HashMap;
 
 use grafika::showcase::{write_showcase, PLATES};
 
@@ -11,12 +11,16 @@ fn every_plate_renders_deterministically_and_is_not_blank() {
         let a = (plate.render)().unwrap_or_else(|e| panic!("{}: {e}", plate.name));
         let b = (plate.render)().unwrap();
         assert_eq!(a, b, "{} is not deterministic", plate.name);
-        let colours: HashSet<_> = a.pixels().iter().collect();
+        // Not blank: at least 0.2% of the pixels differ from the most common colour.
+        let mut counts: HashMap<_, usize> = HashMap::new();
+        for c in a.pixels() {
+            *counts.entry(c).or_default() += 1;
+        }
+        let most = counts.values().max().copied().unwrap_or(0);
         assert!(
-            colours.len() >= 3,
-            "{} has only {} colours",
-            plate.name,
-            colours.len()
+            (a.pixels().len() - most) * 500 >= a.pixels().len(),
+            "{} is nearly blank",
+            plate.name
         );
         assert!(a.width() >= 100 && a.height() >= 100, "{}", plate.name);
         assert!(!plate.caption.is_empty() && !plate.chapter.is_empty());

@@ -99,7 +99,7 @@ pub(crate) fn cell<T: std::fmt::Display>(v: Option<T>) -> String {
 }
 
 /// The pixel rectangle of all representable coordinates: "no clipping".
-pub(crate) const EVERYWHERE: PixelRect = PixelRect {
+pub const EVERYWHERE: PixelRect = PixelRect {
     x_min: i32::MIN,
     y_min: i32::MIN,
     x_max: i32::MAX,

@@ -64,6 +64,54 @@ pub fn stippled_line(
         .filter_map(move |(p, s)| stipple.is_on(s).then_some(p))
 }
 
+/// One pixel of a stippled line's trace.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct StippleStep {
+    /// The stipple counter s (the pixel's step along the line).
+    pub step: u64,
+    /// The pixel.
+    pub x: i32,
+    /// The pixel.
+    pub y: i32,
+    /// The pattern bit that decides it, ⌊s / factor⌋ mod 16.
+    pub bit: u32,
+    /// Whether it is drawn.
+    pub drawn: bool,
+}
+
+impl super::TraceRow for StippleStep {
+    const HEADER: &'static [&'static str] = &["step", "x", "y", "bit", "drawn"];
+    fn cells(&self) -> Vec<String> {
+        vec![
+            self.step.to_string(),
+            self.x.to_string(),
+            self.y.to_string(),
+            self.bit.to_string(),
+            if self.drawn { "yes" } else { "no" }.to_string(),
+        ]
+    }
+}
+
+/// The trace of a stippled line inside `rect`: every pixel of the line there with its counter
+/// and pattern bit (the counter is the step along the whole line, so clipping does not shift the
+/// pattern).
+pub fn stippled_trace(
+    p0: impl Into<Pixel>,
+    p1: impl Into<Pixel>,
+    stipple: LineStipple,
+    rect: crate::canvas::PixelRect,
+) -> impl Iterator<Item = StippleStep> {
+    line::Midpoint::clipped(p0, p1, rect)
+        .trace()
+        .map(move |s| StippleStep {
+            step: s.step,
+            x: s.x,
+            y: s.y,
+            bit: ((s.step / u64::from(stipple.factor)) % 16) as u32,
+            drawn: stipple.is_on(s.step),
+        })
+}
+
 /// A stippled line strip (or loop when `closed`): one counter across all its segments. A
 /// segment's first pixel is the previous segment's last one, so it is drawn (and counted) once.
 pub fn stippled_strip(points: &[Pixel], stipple: LineStipple, closed: bool) -> Vec<Pixel> {

@@ -1,0 +1,303 @@
+//! The showcase: a registry of plates, each one picture of what grafika does, with the course
+//! chapter it illustrates. [`write_showcase`] renders every plate into a folder as PNG files
+//! with an `index.html` gallery; adding a plate to [`PLATES`] adds it to the command, the gallery
+//! and the test that every plate renders.
+
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+mod areas;
+mod colour;
+mod lines;
+
+use crate::canvas::{Canvas, PixelRect};
+use crate::color::{Rgb, Rgba8};
+use crate::error::{Error, Result};
+
+/// One picture of the showcase.
+#[derive(Clone, Copy, Debug)]
+pub struct Plate {
+    /// File name stem (`<name>.png`).
+    pub name: &'static str,
+    /// A short title.
+    pub title: &'static str,
+    /// What the picture shows.
+    pub caption: &'static str,
+    /// The course chapter and slides it illustrates.
+    pub chapter: &'static str,
+    /// Draws the plate.
+    pub render: fn() -> Result<Canvas>,
+}
+
+/// Every plate, in the course's order.
+pub const PLATES: &[Plate] = &[
+    Plate {
+        name: "lines-octants",
+        title: "Lines in all eight octants",
+        caption: "Sixteen lines from the centre into every octant, along the axes and the diagonals, \
+                  magnified. Left: the midpoint (Bresenham) algorithm; right: the basic incremental \
+                  algorithm (DDA). Orange pixels are where they differ: only where the ideal line \
+                  passes exactly through a midpoint, which the midpoint algorithm resolves towards \
+                  the start (E going right) and the DDA rounds up.",
+        chapter: "Lines, slides 45–55",
+        render: lines::lines_octants,
+    },
+    Plate {
+        name: "line-density",
+        title: "Pixel density depends on the slope",
+        caption: "A fan of equally long lines, 0° to 90°, drawn by the midpoint algorithm and \
+                  magnified 3×. Left: every pixel at full intensity — the diagonal has as many \
+                  pixels as the horizontal line but is √2 times longer, so it looks fainter. \
+                  Right: the remedy of slide 56, intensity scaled by the length each pixel covers.",
+        chapter: "Lines, slide 56",
+        render: lines::line_density,
+    },
+    Plate {
+        name: "circle-midpoint",
+        title: "Midpoint circle, R = 10",
+        caption: "The midpoint circle with the ideal circle over it. Blue: the octant the algorithm \
+                  computes (x from 0 while x ≤ y, choosing E or SE by the sign of h); grey: its seven \
+                  mirror images.",
+        chapter: "Circles, slides 63–69",
+        render: lines::circle_midpoint,
+    },
+    Plate {
+        name: "circle-algorithms",
+        title: "Three ways to draw a circle, R = 9",
+        caption: "Left to right: the explicit method y = √(R² − x²) for x from 0 to R, mirrored four \
+                  ways; the polar method and the midpoint method, each on one octant mirrored eight \
+                  ways. The explicit method is not uniform: where the circle is steep, y jumps by \
+                  more than a pixel per column and leaves gaps.",
+        chapter: "Circles, slides 61–69",
+        render: lines::circle_algorithms,
+    },
+    Plate {
+        name: "ellipse-midpoint",
+        title: "Midpoint (Da Silva) ellipse, a = 15, b = 7",
+        caption: "Blue: region 1, where x steps every time (E or SE); green: the catch-up along the \
+                  row where region 1 hands over; orange: region 2, where y steps every time (SE or \
+                  S). The ideal ellipse is drawn over the pixels.",
+        chapter: "Ellipses, slides 72–77",
+        render: lines::ellipse_midpoint,
+    },
+    Plate {
+        name: "fill-polygons",
+        title: "Polygon fill: parity and non-zero winding",
+        caption: "A convex, a concave, a self-intersecting and a holed polygon, filled by scanline \
+                  with an edge table and an active edge table. Top row: the parity (even-odd) rule; \
+                  bottom row: the non-zero winding rule, under which the star's centre and the \
+                  hole (wound the same way as the outside) are inside. Grid points on left and \
+                  bottom edges are inside, on right and top edges outside.",
+        chapter: "Filling, slides 80–105",
+        render: areas::fill_polygons,
+    },
+    Plate {
+        name: "fill-slivers",
+        title: "Slivers",
+        caption: "Thin triangles whose area holds few grid points: the span rules leave whole \
+                  scanlines of them empty — the missing pixels of slide 96.",
+        chapter: "Filling, slide 96",
+        render: areas::fill_slivers,
+    },
+    Plate {
+        name: "et-aet",
+        title: "Edge table and active edge table",
+        caption: "The example polygon of slides 102–106. On scanline 8 (green) the AÉT holds the \
+                  edges crossing it at x = 2, 4.5, 8.5 and 13 (orange ticks): the parity rule pairs \
+                  them into the spans [2, 5) and [9, 13) (blue) — 2 is a left end and inside, 4.5 \
+                  rounds down, 8.5 rounds up, 13 is a right end and outside. \
+                  `grafika raster polygon \"2,3 7,1 13,5 13,11 7,7 2,9\" --trace` prints the tables.",
+        chapter: "Filling, slides 101–106",
+        render: areas::et_aet,
+    },
+    Plate {
+        name: "brick-house",
+        title: "Rectangle writes with raster operations: the brick house",
+        caption: "Slide 119's sequence: (a) mountains, (b) the house's lines, (c) the house filled, \
+                  (d) (c) erased from (a) with and-not, (e) a brick pattern, (f) (e) and (c), or (b), \
+                  (g) (f) or-ed into (d).",
+        chapter: "Pattern fill, slides 117–119",
+        render: areas::brick_house,
+    },
+    Plate {
+        name: "thick-lines",
+        title: "Four ways to draw a 5-pixel line",
+        caption: "Left to right: pixel replication, the moving square pen, the moving circular pen \
+                  and area fill, each at 0°, 22.5°, 45°, 67.5° and 90°. Replication thins out and \
+                  the square pen thickens on diagonals; the circular pen and area fill keep the \
+                  width at every slope.",
+        chapter: "Thick primitives, slides 125–133",
+        render: areas::thick_lines,
+    },
+    Plate {
+        name: "stippled-pentagon",
+        title: "The stippled pentagon",
+        caption: "Slide 149's exercise: a pentagon drawn as one closed line loop with glLineStipple \
+                  patterns (factor, pattern): (1, 0x0101), (1, 0x00FF), (1, 0x1C47), (2, 0x3F07), \
+                  (3, 0xAAAA). The pattern runs on across the corners.",
+        chapter: "Line style, slides 145–149",
+        render: areas::stippled_pentagon,
+    },
+    Plate {
+        name: "antialiased-lines",
+        title: "Aliased and antialiased lines",
+        caption: "A fan of lines, magnified 4×. Left: the midpoint algorithm, one intensity. Middle \
+                  and right: width 1 and 2.5 with each pixel's intensity the exact area of it that \
+                  the line covers.",
+        chapter: "Antialiasing, slide 142",
+        render: areas::antialiased_lines,
+    },
+    Plate {
+        name: "rgb-cube",
+        title: "The RGB cube, unfolded",
+        caption: "The six faces of the RGB colour cube: black at (0, 0, 0), white at (1, 1, 1); the \
+                  centre row holds the faces B = 0, R = 1, B = 1, R = 0, with G = 1 above and G = 0 \
+                  below.",
+        chapter: "Colour models, slides 439–440",
+        render: colour::rgb_cube,
+    },
+    Plate {
+        name: "hsv-wheel",
+        title: "HSV: hue and saturation",
+        caption: "Hue is the angle (0° red, 120° green, 240° blue), saturation the distance from the \
+                  centre, value 1. Below, value falls from 1 to 0 at full saturation.",
+        chapter: "Colour models, slide 446",
+        render: colour::hsv_wheel,
+    },
+    Plate {
+        name: "cmyk-separations",
+        title: "CMYK separations",
+        caption: "An image (left) and its four printing plates: cyan, magenta, yellow and black, with \
+                  K = min(C, M, Y) taken out of the other three, each shown as its ink on white.",
+        chapter: "Colour models, slides 441–445",
+        render: colour::cmyk_separations,
+    },
+];
+
+/// Renders every plate into `dir` (created if missing) with an `index.html`; returns the files
+/// written, the index last.
+pub fn write_showcase(dir: &Path) -> Result<Vec<PathBuf>> {
+    std::fs::create_dir_all(dir).map_err(|source| Error::Io {
+        path: dir.to_path_buf(),
+        source,
+    })?;
+    let mut written = Vec::new();
+    let mut html = String::from(
+        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>grafika showcase</title>\n\
+         <style>body{font-family:sans-serif;max-width:60em;margin:2em auto;color:#223}\
+         figure{margin:2em 0}img{max-width:100%;image-rendering:pixelated;border:1px solid #ccd}\
+         .chapter{color:#667;font-size:90%}</style>\n</head>\n<body>\n<h1>grafika showcase</h1>\n",
+    );
+    for plate in PLATES {
+        let canvas = (plate.render)()?;
+        let file = dir.join(format!("{}.png", plate.name));
+        canvas.write_png(&file)?;
+        written.push(file);
+        let _ = write!(
+            html,
+            "<figure id=\"{name}\">\n<h2>{title}</h2>\n<img src=\"{name}.png\" width=\"{w}\" height=\"{h}\" alt=\"{title}\">\n\
+             <figcaption>{caption}<br><span class=\"chapter\">{chapter}</span></figcaption>\n</figure>\n",
+            name = plate.name,
+            title = escape(plate.title),
+            caption = escape(plate.caption),
+            chapter = escape(plate.chapter),
+            w = canvas.width(),
+            h = canvas.height(),
+        );
+    }
+    html.push_str("</body>\n</html>\n");
+    let index = dir.join("index.html");
+    std::fs::write(&index, html).map_err(|source| Error::Io {
+        path: index.clone(),
+        source,
+    })?;
+    written.push(index);
+    Ok(written)
+}
+
+fn escape(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+}
+
+pub(super) const INK: Rgba8 = Rgba8::rgb(40, 40, 60);
+pub(super) const BLUE: Rgba8 = Rgba8::rgb(40, 90, 200);
+pub(super) const ORANGE: Rgba8 = Rgba8::rgb(235, 130, 20);
+pub(super) const GREEN: Rgba8 = Rgba8::rgb(40, 160, 80);
+pub(super) const GREY: Rgba8 = Rgba8::rgb(110, 110, 125);
+pub(super) const IDEAL: Rgba8 = Rgba8::rgb(220, 30, 40);
+pub(super) const BACKDROP: Rgba8 = Rgba8::rgb(255, 255, 255);
+
+/// Panels side by side, bottoms aligned, `gap` pixels apart.
+pub(super) fn side_by_side(panels: &[Canvas], gap: u32) -> Result<Canvas> {
+    let w = panels.iter().map(Canvas::width).sum::<u32>()
+        + gap * (panels.len() as u32).saturating_sub(1);
+    let h = panels.iter().map(Canvas::height).max().unwrap_or(1);
+    let mut out = Canvas::filled(w.max(1), h, BACKDROP)?;
+    let mut x = 0;
+    for p in panels {
+        out.blit(p, x as i32, 0);
+        x += p.width() + gap;
+    }
+    Ok(out)
+}
+
+/// Rows of panels, the first row on top, `gap` pixels apart.
+pub(super) fn rows_of(rows: Vec<Vec<Canvas>>, gap: u32) -> Result<Canvas> {
+    let rows = rows
+        .iter()
+        .map(|r| side_by_side(r, gap))
+        .collect::<Result<Vec<_>>>()?;
+    let w = rows.iter().map(Canvas::width).max().unwrap_or(1);
+    let h =
+        rows.iter().map(Canvas::height).sum::<u32>() + gap * (rows.len() as u32).saturating_sub(1);
+    let mut out = Canvas::filled(w, h.max(1), BACKDROP)?;
+    let mut y = h;
+    for r in &rows {
+        y -= r.height();
+        out.blit(r, 0, y as i32);
+        y = y.saturating_sub(gap);
+    }
+    Ok(out)
+}
+
+pub(super) fn centred(r: i32) -> PixelRect {
+    PixelRect {
+        x_min: -r,
+        y_min: -r,
+        x_max: r,
+        y_max: r,
+    }
+}
+
+pub(super) fn face(size: u32, color: impl Fn(f64, f64) -> Rgb) -> Result<Canvas> {
+    let mut c = Canvas::new(size, size)?;
+    let n = f64::from(size - 1);
+    for y in 0..size {
+        for x in 0..size {
+            c.set(
+                x as i32,
+                y as i32,
+                color(f64::from(x) / n, f64::from(y) / n).to_rgba8(),
+            );
+        }
+    }
+    Ok(c)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn plate_names_are_unique_file_stems() {
+        for (i, p) in PLATES.iter().enumerate() {
+            assert!(p
+                .name
+                .chars()
+                .all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '-'));
+            assert!(PLATES[..i].iter().all(|q| q.name != p.name), "{}", p.name);
+        }
+    }
+}
