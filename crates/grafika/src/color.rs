@@ -17,8 +17,10 @@
 //! floating-point rounding (for achromatic colours the hue is 0 by convention, as in Python's
 //! `colorsys`, against which the conversions are tested).
 
-/// An 8-bit-per-channel RGBA colour, the canvas's storage format.
+/// An 8-bit-per-channel RGBA colour, the canvas's storage format. Aligned as a `u32`, so runs of
+/// pixels are written with word (and vector) stores.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+#[repr(C, align(4))]
 pub struct Rgba8 {
     /// Red.
     pub r: u8,

@@ -146,6 +146,49 @@ pub fn stippled_strip(points: &[Pixel], stipple: LineStipple, closed: bool) -> V
     out
 }
 
+/// OpenGL's line primitives.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum LineMode {
+    /// GL_LINES: separate segments from consecutive pairs of points; the counter restarts for
+    /// each.
+    Lines,
+    /// GL_LINE_STRIP: one counter along the whole strip.
+    Strip,
+    /// GL_LINE_LOOP: a strip closed back to its first point.
+    Loop,
+}
+
+/// Stippled lines as OpenGL draws them between pixel centres: every segment is half-open — its
+/// first pixel drawn, its last not (the diamond-exit rule of the specification, §3.5, for
+/// endpoints at pixel centres) — and the stipple counter restarts with each primitive (each
+/// segment for [`LineMode::Lines`], once for strips and loops). Segments use the midpoint line,
+/// which for horizontal, vertical and diagonal segments is exactly OpenGL's pixel set.
+pub fn gl_stippled(points: &[Pixel], stipple: Option<LineStipple>, mode: LineMode) -> Vec<Pixel> {
+    let segments: Vec<(Pixel, Pixel)> = match mode {
+        LineMode::Lines => points.chunks_exact(2).map(|p| (p[0], p[1])).collect(),
+        LineMode::Strip => points.windows(2).map(|p| (p[0], p[1])).collect(),
+        LineMode::Loop if points.len() > 1 => (0..points.len())
+            .map(|i| (points[i], points[(i + 1) % points.len()]))
+            .collect(),
+        LineMode::Loop => Vec::new(),
+    };
+    let mut out = Vec::new();
+    let mut s = 0u64;
+    for (a, b) in segments {
+        if mode == LineMode::Lines {
+            s = 0;
+        }
+        let n = line::Midpoint::new(a, b).count();
+        for p in line::Midpoint::new(a, b).take(n - 1) {
+            if stipple.is_none_or(|st| st.is_on(s)) {
+                out.push(p);
+            }
+            s += 1;
+        }
+    }
+    out
+}
+
 /// The midpoint line drawn in dashes measured along it: `pattern` alternates drawn and skipped
 /// lengths in pixels (starting with drawn), repeated; pixel i, at distance i·L/n from `p0` along
 /// the line (L its length, n its steps), is drawn when that distance falls in a drawn length.
@@ -240,6 +283,35 @@ mod tests {
             true,
         );
         assert_eq!(square.len(), 16);
+    }
+
+    #[test]
+    fn gl_segments_are_half_open() {
+        let pts = [Pixel::new(0, 0), Pixel::new(3, 0), Pixel::new(3, 2)];
+        let strip = gl_stippled(&pts, None, LineMode::Strip);
+        assert_eq!(
+            strip,
+            [
+                Pixel::new(0, 0),
+                Pixel::new(1, 0),
+                Pixel::new(2, 0),
+                Pixel::new(3, 0),
+                Pixel::new(3, 1)
+            ]
+        );
+        assert_eq!(gl_stippled(&pts, None, LineMode::Loop).len(), 3 + 2 + 3);
+        // GL_LINES restarts the counter: pattern 0x0001 draws only each segment's first pixel.
+        let lines = gl_stippled(
+            &[
+                Pixel::new(0, 0),
+                Pixel::new(5, 0),
+                Pixel::new(0, 1),
+                Pixel::new(5, 1),
+            ],
+            Some(LineStipple::new(1, 1)),
+            LineMode::Lines,
+        );
+        assert_eq!(lines, [Pixel::new(0, 0), Pixel::new(0, 1)]);
     }
 
     #[test]

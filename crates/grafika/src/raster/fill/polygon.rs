@@ -14,7 +14,7 @@
 //! count as inside under the rule.
 
 use super::{ceil_div, clip_span, snap, FillRule, ONE};
-use crate::canvas::{PixelRect, Span};
+use crate::canvas::{PixelRect, Sink, Span};
 use crate::error::Result;
 use crate::raster::{TraceRow, EVERYWHERE};
 
@@ -58,20 +58,42 @@ impl Edge {
     /// The edge's walker positioned on scanline `y` (which must be in [`Edge::rows`]), computed
     /// exactly rather than by stepping.
     pub(crate) fn at(&self, y: i64) -> EdgeWalk {
-        let (dx, dy) = (i128::from(self.x1 - self.x0), i128::from(self.y1 - self.y0));
-        let one = i128::from(ONE);
-        // x(y) = (x0·dy + (y·256 − y0)·dx) / (256·dy), in pixels.
-        let num = i128::from(self.x0) * dy + (i128::from(y) * one - i128::from(self.y0)) * dx;
-        let den = one * dy;
-        let x = ceil_div(num, den);
-        let step = one * dx;
-        let q = step.div_euclid(den);
+        // x(y) = (x0·dy + (y·256 − y0)·dx) / (256·dy), in pixels. Within ±2²⁰ pixels every
+        // product fits in i64; beyond, the same in i128.
+        const SMALL: i64 = 1 << 28;
+        let small = [self.x0, self.y0, self.x1, self.y1, y.saturating_mul(ONE)]
+            .iter()
+            .all(|v| v.abs() < SMALL);
+        let (x, rem, den, q, t) = if small {
+            let (dx, dy) = (self.x1 - self.x0, self.y1 - self.y0);
+            let num = self.x0 * dy + (y * ONE - self.y0) * dx;
+            let den = ONE * dy;
+            let x = -(-num).div_euclid(den);
+            let step = ONE * dx;
+            let q = step.div_euclid(den);
+            (x, x * den - num, den, q, step - q * den)
+        } else {
+            let (dx, dy) = (i128::from(self.x1 - self.x0), i128::from(self.y1 - self.y0));
+            let one = i128::from(ONE);
+            let num = i128::from(self.x0) * dy + (i128::from(y) * one - i128::from(self.y0)) * dx;
+            let den = one * dy;
+            let x = ceil_div(num, den);
+            let step = one * dx;
+            let q = step.div_euclid(den);
+            (
+                x as i64,
+                (x * den - num) as i64,
+                den as i64,
+                q as i64,
+                (step - q * den) as i64,
+            )
+        };
         EdgeWalk {
-            x: x as i64,
-            rem: (x * den - num) as i64,
-            den: den as i64,
-            q: q as i64,
-            t: (step - q * den) as i64,
+            x,
+            rem,
+            den,
+            q,
+            t,
             y_end: self.y_end,
             dir: self.dir,
         }
@@ -213,19 +235,16 @@ impl EdgeTable {
                 edges.extend(Edge::new(a, b));
             }
         }
-        // Bucket by first scanline; within a bucket by x there, then by inverse slope.
-        edges.sort_by(|p, q| {
-            p.y_first
-                .cmp(&q.y_first)
-                .then(p.x_at(p.y_first).total_cmp(&q.x_at(q.y_first)))
-                .then(p.inverse_slope().total_cmp(&q.inverse_slope()))
-        });
+        // Bucket by first scanline. (Within a bucket the slides also order by x and 1/m; the AÉT
+        // is sorted on every scanline anyway, so that order is only made for display.)
+        edges.sort_unstable_by_key(|e| (e.y_first, e.x0, e.y0));
         Ok(EdgeTable { edges, rule })
     }
 
     /// The ÉT as a list, bucket by bucket.
     pub fn entries(&self) -> Vec<EtEntry> {
-        self.edges
+        let mut entries: Vec<EtEntry> = self
+            .edges
             .iter()
             .map(|e| EtEntry {
                 y: e.y_first,
@@ -234,7 +253,14 @@ impl EdgeTable {
                 inverse_slope: e.inverse_slope(),
                 dir: e.dir,
             })
-            .collect()
+            .collect();
+        // Each list ordered by x, then by 1/m (slide 101).
+        entries.sort_by(|p, q| {
+            p.y.cmp(&q.y)
+                .then(p.x.total_cmp(&q.x))
+                .then(p.inverse_slope.total_cmp(&q.inverse_slope))
+        });
+        entries
     }
 
     /// All the polygon's spans, bottom row first.
@@ -256,6 +282,13 @@ impl EdgeTable {
             trace: false,
             last: None,
         }
+    }
+
+    /// Hands every span inside `clip` to `sink`, bottom row first: the same spans as
+    /// [`EdgeTable::spans_clipped`], without the iterator's row buffer.
+    pub fn fill_into<S: Sink>(&self, clip: PixelRect, sink: &mut S) {
+        let mut spans = self.spans_clipped(clip);
+        while spans.scan_row(|s| sink.span(s)) {}
     }
 
     /// The fill's trace: every scanline with its AÉT and spans.
@@ -284,17 +317,28 @@ pub struct Spans<'a> {
 impl Spans<'_> {
     /// Fills `row` with the next non-empty scanline's spans; false when the polygon is done.
     fn next_row(&mut self) -> bool {
+        let mut row = std::mem::take(&mut self.row);
+        row.clear();
+        self.row_pos = 0;
+        let more = self.scan_row(|s| row.push(s));
+        self.row = row;
+        more
+    }
+
+    /// Runs the algorithm up to and including the next scanline that has spans (every scanline
+    /// when tracing), handing its spans to `emit`; false when the polygon is done.
+    #[inline]
+    fn scan_row(&mut self, mut emit: impl FnMut(Span)) -> bool {
         let edges = &self.table.edges;
+        let y_max = i64::from(self.clip.y_max);
         loop {
-            if self.y > i64::from(self.clip.y_max)
-                || (self.aet.is_empty() && self.next_edge == edges.len())
-            {
+            if self.y > y_max || (self.aet.is_empty() && self.next_edge == edges.len()) {
                 return false;
             }
             // An empty AÉT: jump to the next ÉT bucket.
             if self.aet.is_empty() {
                 self.y = self.y.max(edges[self.next_edge].y_first);
-                if self.y > i64::from(self.clip.y_max) {
+                if self.y > y_max {
                     return false;
                 }
             }
@@ -318,21 +362,42 @@ impl Spans<'_> {
                 }
             }
             // 3.3: the spans.
-            self.row.clear();
-            self.row_pos = 0;
-            let mut winding = 0i32;
-            let mut start = 0i64;
-            for e in &self.aet {
-                let was_inside = self.table.rule.inside(winding);
-                winding += i32::from(e.dir);
-                let inside = self.table.rule.inside(winding);
-                if !was_inside && inside {
-                    start = e.x;
-                } else if was_inside && !inside && start < e.x {
-                    self.row.extend(clip_span(y, start, e.x, &self.clip));
+            let mut any = false;
+            let (clip, tracing) = (self.clip, self.trace);
+            let mut traced = Vec::new();
+            let mut out = |start: i64, end: i64| {
+                if let Some(s) = clip_span(y, start, end, &clip) {
+                    any = true;
+                    if tracing {
+                        traced.push(s);
+                    }
+                    emit(s);
+                }
+            };
+            match self.table.rule {
+                // Parity: the sorted intersections pair up (a scanline crosses a closed polygon
+                // an even number of times).
+                FillRule::EvenOdd => {
+                    for pair in self.aet.chunks_exact(2) {
+                        if pair[0].x < pair[1].x {
+                            out(pair[0].x, pair[1].x);
+                        }
+                    }
+                }
+                FillRule::NonZero => {
+                    let (mut winding, mut start) = (0i32, 0i64);
+                    for e in &self.aet {
+                        let was_inside = winding != 0;
+                        winding += i32::from(e.dir);
+                        if !was_inside && winding != 0 {
+                            start = e.x;
+                        } else if was_inside && winding == 0 && start < e.x {
+                            out(start, e.x);
+                        }
+                    }
                 }
             }
-            if self.trace {
+            if tracing {
                 self.last = Some(ScanlineStep {
                     y,
                     aet: self
@@ -344,7 +409,7 @@ impl Spans<'_> {
                             dir: e.dir,
                         })
                         .collect(),
-                    spans: self.row.clone(),
+                    spans: traced,
                 });
             }
             // 3.4, 3.5: next scanline, every x advances by 1/m.
@@ -352,7 +417,7 @@ impl Spans<'_> {
             for e in &mut self.aet {
                 e.step();
             }
-            if self.trace || !self.row.is_empty() {
+            if self.trace || any {
                 return true;
             }
         }
