@@ -16,8 +16,11 @@ pub mod canvas;
 pub mod color;
 pub mod error;
 pub mod figure;
+pub mod math;
 pub mod raster;
 pub mod showcase;
+pub mod transform;
+pub mod view;
 
 pub use canvas::{Canvas, Pixel, Span};
 pub use color::Rgba8;
