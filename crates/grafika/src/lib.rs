@@ -13,6 +13,7 @@
 #![warn(missing_docs)]
 
 pub mod canvas;
+pub mod clip;
 pub mod color;
 pub mod error;
 pub mod figure;
