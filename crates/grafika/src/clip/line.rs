@@ -57,6 +57,10 @@ fn fmt(p: Vec2) -> String {
 /// the intersections and the inside endpoints.
 pub fn equations(p0: Vec2, p1: Vec2, w: &Window) -> (Segment, Vec<String>) {
     let mut trace = Vec::new();
+    if !(p0.is_finite() && p1.is_finite()) {
+        trace.push("non-finite endpoint: reject".into());
+        return (None, trace);
+    }
     let (in0, in1) = (super::point(p0, w), super::point(p1, w));
     trace.push(format!(
         "p0 {} is {}, p1 {} is {}",
