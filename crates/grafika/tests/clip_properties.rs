@@ -12,12 +12,18 @@ use grafika::raster::fill::{self, EdgeTable, FillRule};
 use proptest::prelude::*;
 
 fn window() -> impl Strategy<Value = Window> {
-    (-20i32..20, -20i32..20, 1i32..30, 1i32..30).prop_map(|(x, y, w, h)| Window::new(x.into(), y.into(), f64::from(x + w), f64::from(y + h)).unwrap())
+    (-20i32..20, -20i32..20, 1i32..30, 1i32..30).prop_map(|(x, y, w, h)| {
+        Window::new(x.into(), y.into(), f64::from(x + w), f64::from(y + h)).unwrap()
+    })
 }
 
 /// Coordinates that often sit exactly on window edges and corners.
 fn coordinate() -> impl Strategy<Value = f64> {
-    prop_oneof![(-40i32..40).prop_map(f64::from), -40.0f64..40.0, (-80i32..80).prop_map(|v| f64::from(v) / 2.0)]
+    prop_oneof![
+        (-40i32..40).prop_map(f64::from),
+        -40.0f64..40.0,
+        (-80i32..80).prop_map(|v| f64::from(v) / 2.0)
+    ]
 }
 
 fn point() -> impl Strategy<Value = Vec2> {
@@ -27,7 +33,11 @@ fn point() -> impl Strategy<Value = Vec2> {
 /// The parameter of q along p0 → p1.
 fn param(p0: Vec2, p1: Vec2, q: Vec2) -> f64 {
     let d = p1 - p0;
-    if d.dot(d) == 0.0 { 0.0 } else { (q - p0).dot(d) / d.dot(d) }
+    if d.dot(d) == 0.0 {
+        0.0
+    } else {
+        (q - p0).dot(d) / d.dot(d)
+    }
 }
 
 proptest! {
@@ -107,14 +117,23 @@ fn near_boundary(polygon: &[Vec2], p: Pixel) -> bool {
     (0..polygon.len()).any(|i| {
         let (a, b) = (polygon[i], polygon[(i + 1) % polygon.len()]);
         let d = b - a;
-        let t = if d.dot(d) == 0.0 { 0.0 } else { ((q - a).dot(d) / d.dot(d)).clamp(0.0, 1.0) };
+        let t = if d.dot(d) == 0.0 {
+            0.0
+        } else {
+            ((q - a).dot(d) / d.dot(d)).clamp(0.0, 1.0)
+        };
         (a + d * t - q).length() < 1.0 / 128.0
     })
 }
 
 fn fill_pixels(polygon: &[Vec2]) -> HashSet<Pixel> {
     let contour: Vec<(f64, f64)> = polygon.iter().map(|p| (p.x, p.y)).collect();
-    fill::pixels_of(EdgeTable::new(&[contour], FillRule::EvenOdd).unwrap().spans()).collect()
+    fill::pixels_of(
+        EdgeTable::new(&[contour], FillRule::EvenOdd)
+            .unwrap()
+            .spans(),
+    )
+    .collect()
 }
 
 proptest! {
@@ -170,13 +189,33 @@ fn degenerate_and_hostile_segments() {
     let w = Window::new(0.0, 0.0, 10.0, 10.0).unwrap();
     for alg in Algorithm::ALL {
         // A point inside and outside.
-        assert!(line::clip(alg, vec2(3.0, 3.0), vec2(3.0, 3.0), &w).0.is_some(), "{alg:?}");
-        assert!(line::clip(alg, vec2(13.0, 3.0), vec2(13.0, 3.0), &w).0.is_none(), "{alg:?}");
+        assert!(
+            line::clip(alg, vec2(3.0, 3.0), vec2(3.0, 3.0), &w)
+                .0
+                .is_some(),
+            "{alg:?}"
+        );
+        assert!(
+            line::clip(alg, vec2(13.0, 3.0), vec2(13.0, 3.0), &w)
+                .0
+                .is_none(),
+            "{alg:?}"
+        );
         // Along an edge: visible.
         let (seg, _) = line::clip(alg, vec2(-5.0, 10.0), vec2(15.0, 10.0), &w);
         assert_eq!(seg, Some((vec2(0.0, 10.0), vec2(10.0, 10.0))), "{alg:?}");
         // NaN: rejected, no panic.
-        assert!(line::clip(alg, vec2(f64::NAN, 3.0), vec2(3.0, 3.0), &w).0.is_none(), "{alg:?}");
-        let _ = line::clip(alg, vec2(f64::INFINITY, 3.0), vec2(3.0, f64::NEG_INFINITY), &w);
+        assert!(
+            line::clip(alg, vec2(f64::NAN, 3.0), vec2(3.0, 3.0), &w)
+                .0
+                .is_none(),
+            "{alg:?}"
+        );
+        let _ = line::clip(
+            alg,
+            vec2(f64::INFINITY, 3.0),
+            vec2(3.0, f64::NEG_INFINITY),
+            &w,
+        );
     }
 }
