@@ -1,6 +1,7 @@
 //! The `grafika` command. With no subcommand it renders the showcase into `./grafika-out/`.
 
 mod area;
+mod geometry;
 mod raster;
 
 use std::path::PathBuf;
@@ -29,6 +30,16 @@ enum Command {
         #[command(subcommand)]
         primitive: raster::Primitive,
     },
+    /// Clip a segment or a polygon to a window.
+    Clip {
+        #[command(subcommand)]
+        what: geometry::ClipCommand,
+    },
+    /// Print a projection or viewing matrix (4 rows of 4 numbers, mathematical row order).
+    Project {
+        #[command(subcommand)]
+        kind: geometry::ProjectKind,
+    },
 }
 
 fn main() -> ExitCode {
@@ -37,6 +48,8 @@ fn main() -> ExitCode {
         None => showcase(PathBuf::from("grafika-out")),
         Some(Command::Showcase { out }) => showcase(out),
         Some(Command::Raster { primitive }) => raster::run(primitive),
+        Some(Command::Clip { what }) => geometry::run_clip(what),
+        Some(Command::Project { kind }) => geometry::run_project(kind),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -412,3 +412,228 @@ fn area_primitives_refuse_bad_input() {
     assert!(o.status.success());
     assert_eq!(stdout(&o).lines().count(), 256);
 }
+
+#[test]
+fn clip_commands() {
+    let o = grafika(&[
+        "clip", "line", "-5", "4", "15", "6", "--window", "0", "0", "10", "8",
+    ]);
+    assert_eq!(stdout(&o), "0 4.5 10 5.5\n");
+    // Reversed input, reversed output.
+    let o = grafika(&[
+        "clip",
+        "line",
+        "15",
+        "6",
+        "-5",
+        "4",
+        "--window",
+        "0",
+        "0",
+        "10",
+        "8",
+        "--algorithm",
+        "liang-barsky",
+    ]);
+    assert_eq!(stdout(&o), "10 5.5 0 4.5\n");
+    for alg in [
+        "cohen-sutherland",
+        "liang-barsky",
+        "cyrus-beck",
+        "equations",
+    ] {
+        let o = grafika(&[
+            "clip",
+            "line",
+            "-5",
+            "-5",
+            "-1",
+            "20",
+            "--window",
+            "0",
+            "0",
+            "10",
+            "8",
+            "--algorithm",
+            alg,
+        ]);
+        assert_eq!(stdout(&o), "rejected\n", "{alg}");
+    }
+    let o = grafika(&[
+        "clip", "line", "-5", "4", "15", "6", "--window", "0", "0", "10", "8", "--trace",
+    ]);
+    let text = stdout(&o);
+    assert!(
+        text.contains("code 0001")
+            && text.contains("code 0010")
+            && text.ends_with("0 4.5 10 5.5\n"),
+        "{text}"
+    );
+    let o = grafika(&[
+        "clip",
+        "polygon",
+        "5,5 15,5 5,15",
+        "--window",
+        "0",
+        "0",
+        "10",
+        "10",
+    ]);
+    assert_eq!(stdout(&o), "5,10 5,5 10,5 10,10\n");
+    let o = grafika(&[
+        "clip",
+        "polygon",
+        "20,20 30,20 25,30",
+        "--window",
+        "0",
+        "0",
+        "10",
+        "10",
+        "--trace",
+    ]);
+    let text = stdout(&o);
+    assert!(
+        text.starts_with("after left:") && text.ends_with("empty\n"),
+        "{text}"
+    );
+    let o = grafika(&[
+        "clip", "line", "0", "0", "1", "1", "--window", "0", "0", "-1", "5",
+    ]);
+    assert!(!o.status.success());
+    let dir = scratch("clip");
+    let png = dir.join("c.png");
+    let o = grafika(&[
+        "clip",
+        "polygon",
+        "5,5 15,5 5,15",
+        "--window",
+        "0",
+        "0",
+        "10",
+        "10",
+        "--png",
+        png.to_str().unwrap(),
+    ]);
+    assert!(o.status.success());
+    assert_eq!(grafika::Canvas::read_png(&png).unwrap().width(), 512);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn project_commands_print_four_rows() {
+    let rows = |args: &[&str]| -> Vec<Vec<f64>> {
+        let o = grafika(args);
+        assert!(
+            o.status.success(),
+            "{args:?}: {}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+        stdout(&o)
+            .lines()
+            .map(|l| l.split(' ').map(|v| v.parse().unwrap()).collect())
+            .collect()
+    };
+    let m = rows(&[
+        "project",
+        "perspective",
+        "--fovy",
+        "60",
+        "--aspect",
+        "1.5",
+        "--near",
+        "1",
+        "--far",
+        "400",
+    ]);
+    assert_eq!(m.len(), 4);
+    assert!((m[1][1] - 3f64.sqrt()).abs() < 1e-12 && (m[0][0] - 3f64.sqrt() / 1.5).abs() < 1e-12);
+    assert_eq!(m[3], [0.0, 0.0, -1.0, 0.0]);
+    let m = rows(&[
+        "project", "look-at", "--eye", "0", "0", "2", "--center", "0", "0", "0", "--up", "0", "1",
+        "0",
+    ]);
+    assert_eq!(m[2], [0.0, 0.0, 1.0, -2.0]);
+    let m = rows(&["project", "cabinet"]);
+    assert!((m[0][2].hypot(m[1][2]) - 0.5).abs() < 1e-12);
+    let m = rows(&[
+        "project", "general", "--zp", "0", "--q", "inf", "--dop", "0", "0", "-1",
+    ]);
+    assert_eq!(m, rows(&["project", "orthographic"]));
+    let m = rows(&[
+        "project",
+        "phigs",
+        "--vrp",
+        "0",
+        "0",
+        "0",
+        "--vpn",
+        "0",
+        "0",
+        "1",
+        "--vup",
+        "0",
+        "1",
+        "0",
+        "--prp",
+        "0",
+        "0",
+        "10",
+        "--window",
+        "-1",
+        "1",
+        "-1",
+        "1",
+        "--front",
+        "5",
+        "--back",
+        "-5",
+        "--perspective",
+    ]);
+    assert_eq!(m.len(), 4);
+    for bad in [
+        vec![
+            "project", "frustum", "--left", "-1", "--right", "1", "--bottom", "-1", "--top", "1",
+            "--near", "0", "--far", "5",
+        ],
+        vec![
+            "project",
+            "perspective",
+            "--fovy",
+            "60",
+            "--aspect",
+            "1",
+            "--near",
+            "2",
+            "--far",
+            "2",
+        ],
+        vec![
+            "project", "look-at", "--eye", "0", "0", "2", "--center", "0", "0", "2", "--up", "0",
+            "1", "0",
+        ],
+        vec![
+            "project", "phigs", "--vrp", "0", "0", "0", "--vpn", "0", "0", "0", "--vup", "0", "1",
+            "0", "--prp", "0", "0", "10", "--window", "-1", "1", "-1", "1", "--front", "5",
+            "--back", "-5",
+        ],
+        vec![
+            "project",
+            "perspective",
+            "--fovy",
+            "nan",
+            "--aspect",
+            "1",
+            "--near",
+            "1",
+            "--far",
+            "2",
+        ],
+    ] {
+        let o = grafika(&bad);
+        assert!(!o.status.success(), "{bad:?}");
+        assert!(
+            String::from_utf8_lossy(&o.stderr).contains("error"),
+            "{bad:?}"
+        );
+    }
+}

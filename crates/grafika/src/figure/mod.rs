@@ -5,6 +5,12 @@
 //! A [`GridFigure`] covers an inclusive rectangle of grid points at `scale` image pixels per grid
 //! cell; grid point (x, y) sits at the centre of its cell. Lit pixels outside the rectangle are
 //! dropped. The figure is rendered into a [`Canvas`] (origin bottom-left, like the grid).
+//!
+//! [`Plot`] draws in world coordinates instead (clipping and projection pictures).
+
+mod plot;
+
+pub use plot::{bounds, Plot};
 
 use crate::canvas::{Canvas, Pixel, PixelRect};
 use crate::color::Rgba8;
