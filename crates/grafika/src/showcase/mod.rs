@@ -8,6 +8,8 @@ use std::path::{Path, PathBuf};
 
 mod areas;
 mod colour;
+mod geometry;
+mod label;
 mod lines;
 
 use crate::canvas::{Canvas, PixelRect};
@@ -146,6 +148,46 @@ pub const PLATES: &[Plate] = &[
                   the line covers.",
         chapter: "Antialiasing, slide 142",
         render: areas::antialiased_lines,
+    },
+    Plate {
+        name: "cohen-sutherland",
+        title: "Cohen–Sutherland line clipping",
+        caption: "The window (blue) and the nine regions of slide 158; each region shows its code as \
+                  four cells T B R L, filled where the bit is 1. Dashed: the input segments; red: \
+                  what Cohen–Sutherland keeps — inside, cut once, cut twice, through a corner, \
+                  trivially rejected (both codes share a bit) and rejected after a cut.",
+        chapter: "Clipping, slides 158–163",
+        render: geometry::cohen_sutherland_plate,
+    },
+    Plate {
+        name: "cyrus-beck",
+        title: "Cyrus–Beck against a convex window",
+        caption: "The same segments clipped by the parametric algorithm against a hexagon: for each \
+                  edge N·D < 0 marks a potentially entering and N·D > 0 a potentially leaving \
+                  intersection; the segment runs from the last entering to the first leaving one \
+                  (blue dots).",
+        chapter: "Clipping, slides 164–169",
+        render: geometry::cyrus_beck_plate,
+    },
+    Plate {
+        name: "sutherland-hodgman",
+        title: "Sutherland–Hodgman, one edge at a time",
+        caption: "A concave polygon (left) clipped against the left, right, bottom and top edges of \
+                  the window in turn (the thick blue edge); dashed: the polygon before the stage, \
+                  red: after it.",
+        chapter: "Clipping, slide 173",
+        render: geometry::sutherland_hodgman_plate,
+    },
+    Plate {
+        name: "projections",
+        title: "One house, nine projections",
+        caption: "Foley's house as a wireframe, each view labelled. Top row: one-, two- and \
+                  three-point perspective (gluPerspective, the house turned 0°, 30° about y, and \
+                  also 25° about x). Middle: orthographic front, top and side views. Bottom: \
+                  isometric (from (1, 1, 1)), cavalier and cabinet (the z axis at 30°; full and \
+                  half depth).",
+        chapter: "Projections, slides 239–274",
+        render: geometry::projections_plate,
     },
     Plate {
         name: "rgb-cube",
