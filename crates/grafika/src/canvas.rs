@@ -338,6 +338,12 @@ impl Canvas {
         &self.pixels
     }
 
+    /// The pixels, rows bottom first, for writers that address rows themselves (the 3D
+    /// pipeline's fragment stage).
+    pub fn pixels_mut(&mut self) -> &mut [Rgba8] {
+        &mut self.pixels
+    }
+
     /// The pixels as RGBA bytes, rows top first (the order of image files).
     pub fn to_rgba_top_down(&self) -> Vec<u8> {
         let w = self.width as usize;

@@ -1,0 +1,109 @@
+//! Per-fragment operations (OpenGL 1.5 §4.1): pixel ownership and scissor (folded into the
+//! rectangle a primitive may touch), the depth test with its comparison and write mask, and
+//! blending with glBlendFunc's factors; then the colour is stored, rounded to 8 bits.
+
+use super::state::{BlendFactor, Compare, State};
+use crate::color::Rgba8;
+use crate::light::Rgba;
+
+/// Where fragments go: a band of rows of the colour and depth buffers.
+pub(crate) struct Target<'a> {
+    pub(crate) color: &'a mut [Rgba8],
+    pub(crate) depth: &'a mut [f32],
+    /// Pixels per row.
+    pub(crate) width: usize,
+    /// The first row of the band.
+    pub(crate) row0: i32,
+    /// The pixels fragments may touch: [x0, x1) × [y0, y1), inside the band, the framebuffer
+    /// and the scissor box.
+    pub(crate) x0: i32,
+    pub(crate) x1: i32,
+    pub(crate) y0: i32,
+    pub(crate) y1: i32,
+}
+
+/// The fragment operations chosen from the state once per draw call.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Ops {
+    pub(crate) depth: Compare,
+    pub(crate) depth_write: bool,
+    pub(crate) blend: (BlendFactor, BlendFactor),
+}
+
+impl Ops {
+    pub(crate) fn from_state(s: &State) -> (Ops, bool, bool) {
+        let ops = Ops {
+            depth: s.depth_test.unwrap_or(Compare::Always),
+            depth_write: s.depth_write && s.depth_test.is_some(),
+            blend: s.blend.unwrap_or((BlendFactor::One, BlendFactor::Zero)),
+        };
+        (ops, s.depth_test.is_some(), s.blend.is_some())
+    }
+}
+
+#[inline]
+fn to_byte(v: f32) -> u8 {
+    (v.clamp(0.0, 1.0) * 255.0 + 0.5) as u8
+}
+
+fn factor(f: BlendFactor, src: Rgba, dst: Rgba) -> [f32; 4] {
+    match f {
+        BlendFactor::Zero => [0.0; 4],
+        BlendFactor::One => [1.0; 4],
+        BlendFactor::SrcColor => src,
+        BlendFactor::OneMinusSrcColor => src.map(|v| 1.0 - v),
+        BlendFactor::DstColor => dst,
+        BlendFactor::OneMinusDstColor => dst.map(|v| 1.0 - v),
+        BlendFactor::SrcAlpha => [src[3]; 4],
+        BlendFactor::OneMinusSrcAlpha => [1.0 - src[3]; 4],
+        BlendFactor::DstAlpha => [dst[3]; 4],
+        BlendFactor::OneMinusDstAlpha => [1.0 - dst[3]; 4],
+        BlendFactor::SrcAlphaSaturate => {
+            let f = src[3].min(1.0 - dst[3]);
+            [f, f, f, 1.0]
+        }
+    }
+}
+
+/// glBlendFunc: src·S + dst·D, clamped.
+pub(crate) fn blend(ops: &Ops, src: Rgba, dst: Rgba8) -> Rgba {
+    let d = [dst.r, dst.g, dst.b, dst.a].map(|v| f32::from(v) / 255.0);
+    let (fs, fd) = (factor(ops.blend.0, src, d), factor(ops.blend.1, src, d));
+    std::array::from_fn(|i| (src[i] * fs[i] + d[i] * fd[i]).clamp(0.0, 1.0))
+}
+
+impl Target<'_> {
+    /// Runs the fragment operations for the fragment at (x, y) with window depth z; the caller
+    /// guarantees (x, y) is inside the target's rectangle.
+    #[inline(always)]
+    pub(crate) fn fragment<const DEPTH: bool, const BLEND: bool>(
+        &mut self,
+        ops: &Ops,
+        x: i32,
+        y: i32,
+        z: f32,
+        color: Rgba,
+    ) {
+        let i = (y - self.row0) as usize * self.width + x as usize;
+        if DEPTH {
+            if !ops.depth.passes(z, self.depth[i]) {
+                return;
+            }
+            if ops.depth_write {
+                self.depth[i] = z;
+            }
+        }
+        let c = if BLEND {
+            blend(ops, color, self.color[i])
+        } else {
+            color
+        };
+        self.color[i] = Rgba8::new(to_byte(c[0]), to_byte(c[1]), to_byte(c[2]), to_byte(c[3]));
+    }
+
+    /// Whether (x, y) may be written.
+    #[inline]
+    pub(crate) fn owns(&self, x: i32, y: i32) -> bool {
+        x >= self.x0 && x < self.x1 && y >= self.y0 && y < self.y1
+    }
+}

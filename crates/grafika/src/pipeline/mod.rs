@@ -1,0 +1,714 @@
+//! The 3D rendering pipeline (slides 209–238, 320–378; OpenGL 1.5 §2.10–2.14, §3.3–3.5, §4.1).
+//!
+//! [`draw`] takes object-space vertices through the fixed-function stages:
+//!
+//! 1. vertex processing — eye = modelview · object, clip = projection · eye; normals by the
+//!    inverse transpose of the modelview, renormalized as GL_NORMALIZE or GL_RESCALE_NORMAL say;
+//!    lighting per vertex ([`crate::light`]) for flat and Gouraud shading, front and (two-sided)
+//!    back colours;
+//! 2. primitive assembly for the ten modes, with OpenGL's provoking vertices for flat shading
+//!    (the last vertex of a line or triangle, the fourth of a quad, the first of a polygon) and
+//!    edge flags (the diagonals that split quads and polygons are not edges);
+//! 3. homogeneous clipping ([`crate::clip::homogeneous`]) with every attribute interpolated;
+//! 4. perspective divide and the viewport and depth-range transform;
+//! 5. facing from the window-space winding, culling, polygon mode per face;
+//! 6. rasterization — triangles by edge functions ([`triangle`]), lines and points
+//!    ([`line`]) — and the per-fragment operations: scissor, depth test, blending.
+//!
+//! The fragment path (depth test on or off, blending on or off, and the shader: flat, Gouraud or
+//! Phong) is chosen once per call and monomorphized; nothing is allocated per triangle.
+
+mod fragment;
+pub mod framebuffer;
+mod line;
+pub mod state;
+mod triangle;
+
+pub use framebuffer::Framebuffer;
+pub use state::{
+    BlendFactor, ColorMaterial, Compare, Face, LightingState, Mode, NormalFix, PolygonMode, Rect,
+    Shading, State, Winding,
+};
+pub use triangle::SUBPIXEL_BITS;
+
+use crate::clip::homogeneous::{ClipVertex, Volume};
+use crate::light::{Lighting, Material, Rgba};
+use crate::math::{vec3, Mat4, Vec3, Vec4};
+use fragment::{Ops, Target};
+use line::LinePoint;
+use triangle::{Flat, Gouraud, Shade, WindowVertex};
+
+/// A vertex as the application gives it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Vertex {
+    /// Object coordinates (x, y, z, w).
+    pub position: Vec4,
+    /// The current colour.
+    pub color: Rgba,
+    /// The current normal.
+    pub normal: Vec3,
+    /// glEdgeFlag: whether the edge that starts here is a boundary edge.
+    pub edge_flag: bool,
+}
+
+impl Vertex {
+    /// A white vertex at (x, y, z, 1) with normal (0, 0, 1).
+    pub fn at(x: f64, y: f64, z: f64) -> Vertex {
+        Vertex {
+            position: crate::math::vec4(x, y, z, 1.0),
+            color: [1.0; 4],
+            normal: vec3(0.0, 0.0, 1.0),
+            edge_flag: true,
+        }
+    }
+
+    /// The same vertex with another colour.
+    pub fn with_color(mut self, c: Rgba) -> Vertex {
+        self.color = c;
+        self
+    }
+
+    /// The same vertex with another normal.
+    pub fn with_normal(mut self, n: Vec3) -> Vertex {
+        self.normal = n;
+        self
+    }
+}
+
+/// The attributes a clipped vertex carries: front colour (4), back colour (4), eye position (3),
+/// eye normal (3).
+type Attrs = [f64; 14];
+
+fn pack(front: Rgba, back: Rgba, eye: Vec3, normal: Vec3) -> Attrs {
+    [
+        f64::from(front[0]),
+        f64::from(front[1]),
+        f64::from(front[2]),
+        f64::from(front[3]),
+        f64::from(back[0]),
+        f64::from(back[1]),
+        f64::from(back[2]),
+        f64::from(back[3]),
+        eye.x,
+        eye.y,
+        eye.z,
+        normal.x,
+        normal.y,
+        normal.z,
+    ]
+}
+
+fn color_of(a: &Attrs, back: bool) -> Rgba {
+    let o = if back { 4 } else { 0 };
+    [
+        a[o] as f32,
+        a[o + 1] as f32,
+        a[o + 2] as f32,
+        a[o + 3] as f32,
+    ]
+}
+
+/// Phong shading: the normal and eye position interpolated, the lighting equation per pixel.
+struct Phong<'a> {
+    lighting: &'a Lighting,
+    eye: [Vec3; 3],
+    normal: [Vec3; 3],
+    flip: bool,
+}
+
+impl Shade for Phong<'_> {
+    fn color(&self, b: [f32; 3]) -> Rgba {
+        let w = b.map(f64::from);
+        let eye = self.eye[0] * w[0] + self.eye[1] * w[1] + self.eye[2] * w[2];
+        let n = self.normal[0] * w[0] + self.normal[1] * w[1] + self.normal[2] * w[2];
+        let n = n.normalized().unwrap_or(vec3(0.0, 0.0, 1.0));
+        self.lighting.shade(eye, if self.flip { -n } else { n })
+    }
+}
+
+/// The material with glColorMaterial's replacement applied.
+fn material_for(base: &Material, cm: Option<ColorMaterial>, c: Rgba) -> Material {
+    let mut m = *base;
+    match cm {
+        None => {}
+        Some(ColorMaterial::Ambient) => m.ambient = c,
+        Some(ColorMaterial::Diffuse) => m.diffuse = c,
+        Some(ColorMaterial::Specular) => m.specular = c,
+        Some(ColorMaterial::Emission) => m.emission = c,
+        Some(ColorMaterial::AmbientAndDiffuse) => {
+            m.ambient = c;
+            m.diffuse = c;
+        }
+    }
+    m
+}
+
+/// A primitive after assembly: vertex indices, the provoking vertex, and edge flags.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Primitive {
+    Point(usize),
+    /// (a, b, provoking, first segment of a strip/loop)
+    Line(usize, usize, usize, bool),
+    /// (vertices, provoking, boundary flags of the edges v0→v1, v1→v2, v2→v0)
+    Triangle([usize; 3], usize, [bool; 3]),
+}
+
+/// Primitive assembly (OpenGL 1.5 §2.6.1) for `n` vertices with edge flags `flag(i)`.
+fn assemble(mode: Mode, n: usize, flag: impl Fn(usize) -> bool, out: &mut Vec<Primitive>) {
+    use Primitive::*;
+    match mode {
+        Mode::Points => out.extend((0..n).map(Point)),
+        Mode::Lines => out.extend((0..n / 2).map(|i| Line(2 * i, 2 * i + 1, 2 * i + 1, true))),
+        Mode::LineStrip | Mode::LineLoop if n >= 2 => {
+            out.extend((0..n - 1).map(|i| Line(i, i + 1, i + 1, i == 0)));
+            if mode == Mode::LineLoop {
+                out.push(Line(n - 1, 0, 0, false));
+            }
+        }
+        Mode::LineStrip | Mode::LineLoop => {}
+        Mode::Triangles => out.extend((0..n / 3).map(|i| {
+            let v = [3 * i, 3 * i + 1, 3 * i + 2];
+            Triangle(v, v[2], v.map(&flag))
+        })),
+        Mode::TriangleStrip => out.extend((0..n.saturating_sub(2)).map(|i| {
+            let v = if i % 2 == 0 {
+                [i, i + 1, i + 2]
+            } else {
+                [i + 1, i, i + 2]
+            };
+            Triangle(v, i + 2, [true; 3])
+        })),
+        Mode::TriangleFan => out.extend(
+            (0..n.saturating_sub(2)).map(|i| Triangle([0, i + 1, i + 2], i + 2, [true; 3])),
+        ),
+        Mode::Quads => {
+            for q in 0..n / 4 {
+                let v = [4 * q, 4 * q + 1, 4 * q + 2, 4 * q + 3];
+                out.push(Triangle(
+                    [v[0], v[1], v[2]],
+                    v[3],
+                    [flag(v[0]), flag(v[1]), false],
+                ));
+                out.push(Triangle(
+                    [v[0], v[2], v[3]],
+                    v[3],
+                    [false, flag(v[2]), flag(v[3])],
+                ));
+            }
+        }
+        Mode::QuadStrip => {
+            for q in 0..(n / 2).saturating_sub(1) {
+                let v = [2 * q, 2 * q + 1, 2 * q + 3, 2 * q + 2];
+                out.push(Triangle([v[0], v[1], v[2]], v[2], [true, true, false]));
+                out.push(Triangle([v[0], v[2], v[3]], v[2], [false, true, true]));
+            }
+        }
+        Mode::Polygon if n >= 3 => {
+            for i in 1..n - 1 {
+                let flags = [
+                    if i == 1 { flag(0) } else { false },
+                    flag(i),
+                    if i == n - 2 { flag(n - 1) } else { false },
+                ];
+                out.push(Triangle([0, i, i + 1], 0, flags));
+            }
+        }
+        Mode::Polygon => {}
+    }
+}
+
+/// The whole per-call setup: derived state computed once.
+struct Setup<'a> {
+    state: &'a State,
+    window_from_ndc: Mat4,
+    ops: Ops,
+    depth: bool,
+    blend: bool,
+    front_lighting: Option<Lighting>,
+    back_lighting: Option<Lighting>,
+}
+
+/// Draws `vertices` as `mode` into `fb` under `state`.
+pub fn draw(fb: &mut Framebuffer, state: &State, mode: Mode, vertices: &[Vertex]) {
+    let vp = state.viewport;
+    if vp.width <= 0 || vp.height <= 0 || vertices.is_empty() {
+        return;
+    }
+    let (n, f) = (
+        state.depth_range.0.clamp(0.0, 1.0),
+        state.depth_range.1.clamp(0.0, 1.0),
+    );
+    let window_from_ndc = Mat4::from_rows([
+        [
+            f64::from(vp.width) / 2.0,
+            0.0,
+            0.0,
+            f64::from(vp.x) + f64::from(vp.width) / 2.0,
+        ],
+        [
+            0.0,
+            f64::from(vp.height) / 2.0,
+            0.0,
+            f64::from(vp.y) + f64::from(vp.height) / 2.0,
+        ],
+        [0.0, 0.0, (f - n) / 2.0, (n + f) / 2.0],
+        [0.0, 0.0, 0.0, 1.0],
+    ]);
+    let (ops, depth, blend) = Ops::from_state(state);
+    let lit = state.lighting.as_ref();
+    let uses_color_material = lit.is_some_and(|l| l.color_material.is_some());
+    let prepare = |m: &Material| lit.map(|l| Lighting::new(m, &l.lights, &l.model));
+    let setup = Setup {
+        state,
+        window_from_ndc,
+        ops,
+        depth,
+        blend,
+        front_lighting: lit.and_then(|l| prepare(&l.front)),
+        back_lighting: lit.and_then(|l| prepare(&l.back)),
+    };
+    // 1. Vertex processing.
+    let eye_from_object = state.modelview;
+    let normal_matrix = eye_from_object
+        .inverse()
+        .map(|m| m.transpose())
+        .unwrap_or(Mat4::identity());
+    let rescale = match state.normal_fix {
+        NormalFix::Rescale => eye_from_object.inverse().map(|inv| {
+            let r = vec3(inv.get(2, 0), inv.get(2, 1), inv.get(2, 2)).length();
+            if r > 0.0 {
+                1.0 / r
+            } else {
+                1.0
+            }
+        }),
+        _ => None,
+    }
+    .unwrap_or(1.0);
+    let processed: Vec<ClipVertex<Attrs>> = vertices
+        .iter()
+        .map(|v| {
+            let eye4 = eye_from_object * v.position;
+            let clip = state.projection * eye4;
+            let eye = eye4.project().unwrap_or(eye4.xyz());
+            let mut normal = normal_matrix.transform_direction(v.normal);
+            normal = match state.normal_fix {
+                NormalFix::None => normal,
+                NormalFix::Rescale => normal * rescale,
+                NormalFix::Normalize => normal.normalized().unwrap_or(normal),
+            };
+            let (front, back) = match (lit, state.shading) {
+                (Some(l), Shading::Flat | Shading::Gouraud) => {
+                    let (fl, bl) = if uses_color_material {
+                        (
+                            Lighting::new(
+                                &material_for(&l.front, l.color_material, v.color),
+                                &l.lights,
+                                &l.model,
+                            ),
+                            Lighting::new(
+                                &material_for(&l.back, l.color_material, v.color),
+                                &l.lights,
+                                &l.model,
+                            ),
+                        )
+                    } else {
+                        (
+                            setup.front_lighting.clone().unwrap(),
+                            setup.back_lighting.clone().unwrap(),
+                        )
+                    };
+                    let front = fl.shade(eye, normal);
+                    let back = if l.model.two_side {
+                        bl.shade(eye, -normal)
+                    } else {
+                        front
+                    };
+                    (front, back)
+                }
+                _ => (v.color, v.color),
+            };
+            ClipVertex {
+                position: clip,
+                attributes: pack(front, back, eye, normal),
+            }
+        })
+        .collect();
+    // 2. Assembly.
+    let mut primitives = Vec::with_capacity(vertices.len());
+    assemble(
+        mode,
+        vertices.len(),
+        |i| vertices[i].edge_flag,
+        &mut primitives,
+    );
+    // The target: the framebuffer, cut to the scissor box.
+    let (w, h) = (fb.width() as i32, fb.height() as i32);
+    let (mut x0, mut y0, mut x1, mut y1) = (0, 0, w, h);
+    if let Some(s) = state.scissor {
+        x0 = x0.max(s.x);
+        y0 = y0.max(s.y);
+        x1 = x1.min(s.x.saturating_add(s.width.max(0)));
+        y1 = y1.min(s.y.saturating_add(s.height.max(0)));
+    }
+    let Framebuffer {
+        color,
+        depth: depth_buf,
+    } = fb;
+    let mut target = Target {
+        color: color.pixels_mut(),
+        depth: depth_buf,
+        width: w as usize,
+        row0: 0,
+        x0,
+        x1,
+        y0,
+        y1,
+    };
+    if x0 >= x1 || y0 >= y1 {
+        return;
+    }
+    match (setup.depth, setup.blend) {
+        (false, false) => run::<false, false>(&setup, &processed, &primitives, &mut target),
+        (true, false) => run::<true, false>(&setup, &processed, &primitives, &mut target),
+        (false, true) => run::<false, true>(&setup, &processed, &primitives, &mut target),
+        (true, true) => run::<true, true>(&setup, &processed, &primitives, &mut target),
+    }
+}
+
+impl Setup<'_> {
+    fn to_window(&self, c: Vec4) -> Option<WindowVertex> {
+        if c.w <= 0.0 {
+            return None;
+        }
+        let ndc = c.project()?;
+        let win = self.window_from_ndc.transform_point(ndc)?;
+        Some(WindowVertex {
+            x: win.x,
+            y: win.y,
+            z: win.z,
+            inv_w: 1.0 / c.w,
+        })
+    }
+
+    fn line_point(&self, v: &ClipVertex<Attrs>, back: bool) -> Option<LinePoint> {
+        let w = self.to_window(v.position)?;
+        Some(LinePoint {
+            x: w.x,
+            y: w.y,
+            z: w.z,
+            color: color_of(&v.attributes, back),
+        })
+    }
+}
+
+fn run<const DEPTH: bool, const BLEND: bool>(
+    s: &Setup,
+    verts: &[ClipVertex<Attrs>],
+    prims: &[Primitive],
+    target: &mut Target,
+) {
+    let state = s.state;
+    let volume = Volume::gl();
+    let flat = state.shading == Shading::Flat;
+    let mut counter = 0u64;
+    let mut polygon: Vec<ClipVertex<Attrs>> = Vec::with_capacity(12);
+    for &prim in prims {
+        match prim {
+            Primitive::Point(i) => {
+                if volume.contains(verts[i].position) {
+                    if let Some(p) = s.line_point(&verts[i], false) {
+                        line::point::<DEPTH, BLEND>(
+                            p,
+                            state.point_size,
+                            state.point_smooth,
+                            &s.ops,
+                            target,
+                        );
+                    }
+                }
+            }
+            Primitive::Line(a, b, provoking, first) => {
+                if first {
+                    counter = 0;
+                }
+                draw_line::<DEPTH, BLEND>(
+                    s,
+                    &verts[a],
+                    &verts[b],
+                    flat.then(|| color_of(&verts[provoking].attributes, false)),
+                    false,
+                    &mut counter,
+                    target,
+                );
+            }
+            Primitive::Triangle(v, provoking, flags) => {
+                let inside = v.iter().all(|&i| volume.contains(verts[i].position));
+                polygon.clear();
+                polygon.extend(v.iter().map(|&i| verts[i].clone()));
+                if !inside {
+                    polygon = volume.clip_polygon(&polygon);
+                    if polygon.len() < 3 {
+                        continue;
+                    }
+                }
+                let Some(win) = polygon
+                    .iter()
+                    .map(|c| s.to_window(c.position))
+                    .collect::<Option<Vec<_>>>()
+                else {
+                    continue;
+                };
+                // 5. Facing: the winding of the (clipped) polygon in window coordinates.
+                let area: f64 = (1..win.len() - 1)
+                    .map(|k| triangle::signed_area(&[win[0], win[k], win[k + 1]]))
+                    .sum();
+                if area == 0.0 || !area.is_finite() {
+                    continue;
+                }
+                let front = (area > 0.0) == (state.front_face == Winding::CounterClockwise);
+                match state.cull {
+                    Some(Face::FrontAndBack) => continue,
+                    Some(Face::Front) if front => continue,
+                    Some(Face::Back) if !front => continue,
+                    _ => {}
+                }
+                let back = !front && state.lighting.as_ref().is_some_and(|l| l.model.two_side);
+                let provoking_color = color_of(&verts[provoking].attributes, back);
+                match state.polygon_mode[usize::from(!front)] {
+                    PolygonMode::Fill => {
+                        for k in 1..polygon.len() - 1 {
+                            let tri = [win[0], win[k], win[k + 1]];
+                            let at = [
+                                &polygon[0].attributes,
+                                &polygon[k].attributes,
+                                &polygon[k + 1].attributes,
+                            ];
+                            match (
+                                state.shading,
+                                s.front_lighting.as_ref(),
+                                s.back_lighting.as_ref(),
+                            ) {
+                                (Shading::Phong, Some(fl), Some(bl)) => {
+                                    let ph = Phong {
+                                        lighting: if back { bl } else { fl },
+                                        eye: at.map(|a| vec3(a[8], a[9], a[10])),
+                                        normal: at.map(|a| vec3(a[11], a[12], a[13])),
+                                        flip: !front
+                                            && state
+                                                .lighting
+                                                .as_ref()
+                                                .is_some_and(|l| l.model.two_side),
+                                    };
+                                    triangle::rasterize::<_, DEPTH, BLEND>(
+                                        tri, &ph, &s.ops, target,
+                                    );
+                                }
+                                (Shading::Flat, _, _) => triangle::rasterize::<_, DEPTH, BLEND>(
+                                    tri,
+                                    &Flat(provoking_color),
+                                    &s.ops,
+                                    target,
+                                ),
+                                _ => {
+                                    let g = Gouraud(at.map(|a| color_of(a, back)));
+                                    triangle::rasterize::<_, DEPTH, BLEND>(tri, &g, &s.ops, target);
+                                }
+                            }
+                        }
+                    }
+                    PolygonMode::Line => {
+                        // The original triangle's boundary edges, each clipped as a line.
+                        for e in 0..3 {
+                            if flags[e] {
+                                let (a, b) = (&verts[v[e]], &verts[v[(e + 1) % 3]]);
+                                let mut c = 0;
+                                draw_line::<DEPTH, BLEND>(
+                                    s,
+                                    a,
+                                    b,
+                                    flat.then_some(provoking_color),
+                                    back,
+                                    &mut c,
+                                    target,
+                                );
+                            }
+                        }
+                    }
+                    PolygonMode::Point => {
+                        for (e, &i) in v.iter().enumerate() {
+                            if flags[e] && volume.contains(verts[i].position) {
+                                if let Some(p) = s.line_point(&verts[i], back) {
+                                    line::point::<DEPTH, BLEND>(
+                                        p,
+                                        state.point_size,
+                                        state.point_smooth,
+                                        &s.ops,
+                                        target,
+                                    );
+                                }
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+}
+
+fn draw_line<const DEPTH: bool, const BLEND: bool>(
+    s: &Setup,
+    a: &ClipVertex<Attrs>,
+    b: &ClipVertex<Attrs>,
+    flat: Option<Rgba>,
+    back: bool,
+    counter: &mut u64,
+    target: &mut Target,
+) {
+    let Some((p, q)) = Volume::gl().clip_line(a, b) else {
+        return;
+    };
+    let (Some(p), Some(q)) = (s.line_point(&p, back), s.line_point(&q, back)) else {
+        return;
+    };
+    let st = s.state;
+    line::line::<DEPTH, BLEND>(
+        p,
+        q,
+        flat,
+        st.line_width,
+        st.line_smooth,
+        st.line_stipple,
+        counter,
+        &s.ops,
+        target,
+    );
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::color::Rgba8;
+
+    fn count(fb: &Framebuffer, c: Rgba8) -> usize {
+        fb.color.pixels().iter().filter(|&&p| p == c).count()
+    }
+
+    #[test]
+    fn a_quad_covers_its_pixels_once_and_the_depth_test_orders() {
+        let mut fb = Framebuffer::new(16, 16).unwrap();
+        let mut st = State::new(16, 16);
+        st.projection = crate::view::gl::ortho(0.0, 16.0, 0.0, 16.0, -1.0, 1.0).unwrap();
+        let quad = |z: f64, c: Rgba| {
+            [
+                Vertex::at(2.0, 2.0, z),
+                Vertex::at(10.0, 2.0, z),
+                Vertex::at(10.0, 10.0, z),
+                Vertex::at(2.0, 10.0, z),
+            ]
+            .map(|v| v.with_color(c))
+        };
+        draw(&mut fb, &st, Mode::Quads, &quad(0.0, [1.0, 0.0, 0.0, 1.0]));
+        assert_eq!(count(&fb, Rgba8::RED), 64);
+        // Depth test: glOrtho maps eye z = 0.5 to window depth 0.25 (z_ndc = −z_eye), so the
+        // green quad is in front of the blue one drawn after it.
+        st.depth_test = Some(Compare::Less);
+        fb.clear_depth(1.0);
+        draw(&mut fb, &st, Mode::Quads, &quad(0.5, [0.0, 1.0, 0.0, 1.0])); // z_ndc = −0.5: near
+        draw(&mut fb, &st, Mode::Quads, &quad(-0.5, [0.0, 0.0, 1.0, 1.0])); // z_ndc = 0.5: far
+        assert_eq!(count(&fb, Rgba8::GREEN), 64);
+        // Culling back faces drops a clockwise triangle.
+        st.cull = Some(Face::Back);
+        let cw = [
+            Vertex::at(12.0, 12.0, 0.0),
+            Vertex::at(12.0, 15.0, 0.0),
+            Vertex::at(15.0, 12.0, 0.0),
+        ]
+        .map(|v| v.with_color([1.0, 1.0, 1.0, 1.0]));
+        draw(&mut fb, &st, Mode::Triangles, &cw);
+        assert_eq!(count(&fb, Rgba8::WHITE), 0);
+    }
+
+    #[test]
+    fn assembly_follows_the_specification() {
+        let mut out = Vec::new();
+        assemble(Mode::TriangleStrip, 5, |_| true, &mut out);
+        assert_eq!(
+            out,
+            [
+                Primitive::Triangle([0, 1, 2], 2, [true; 3]),
+                Primitive::Triangle([2, 1, 3], 3, [true; 3]),
+                Primitive::Triangle([2, 3, 4], 4, [true; 3])
+            ]
+        );
+        out.clear();
+        assemble(Mode::Polygon, 5, |_| true, &mut out);
+        assert!(out
+            .iter()
+            .all(|p| matches!(p, Primitive::Triangle(_, 0, _))));
+        assert_eq!(out.len(), 3);
+        out.clear();
+        assemble(Mode::LineLoop, 3, |_| true, &mut out);
+        assert_eq!(out.last(), Some(&Primitive::Line(2, 0, 0, false)));
+        out.clear();
+        assemble(Mode::QuadStrip, 6, |_| true, &mut out);
+        assert_eq!(out.len(), 4);
+        out.clear();
+        assemble(Mode::Triangles, 2, |_| true, &mut out);
+        assert!(out.is_empty());
+    }
+
+    #[test]
+    fn degenerate_input_is_harmless() {
+        let mut fb = Framebuffer::new(8, 8).unwrap();
+        let mut st = State::new(8, 8);
+        let bad = [
+            Vertex::at(f64::NAN, 0.0, 0.0),
+            Vertex::at(1e300, -1e300, 0.0),
+            Vertex {
+                position: crate::math::vec4(0.0, 0.0, 0.0, 0.0),
+                ..Vertex::at(0.0, 0.0, 0.0)
+            },
+            Vertex {
+                position: crate::math::vec4(0.5, 0.5, 0.0, -1.0),
+                ..Vertex::at(0.0, 0.0, 0.0)
+            },
+            Vertex::at(0.1, 0.1, 0.0),
+            Vertex::at(0.1, 0.1, 0.0),
+        ];
+        for mode in [
+            Mode::Points,
+            Mode::Lines,
+            Mode::LineLoop,
+            Mode::Triangles,
+            Mode::TriangleFan,
+            Mode::Quads,
+            Mode::Polygon,
+        ] {
+            draw(&mut fb, &st, mode, &bad);
+        }
+        st.viewport = Rect {
+            x: 0,
+            y: 0,
+            width: 0,
+            height: 0,
+        };
+        draw(&mut fb, &st, Mode::Triangles, &bad);
+        st.viewport = Rect {
+            x: -1_000_000_000,
+            y: 0,
+            width: 2_000_000_000,
+            height: 2_000_000_000,
+        };
+        draw(
+            &mut fb,
+            &st,
+            Mode::Triangles,
+            &[
+                Vertex::at(-1.0, -1.0, 0.0),
+                Vertex::at(1.0, -1.0, 0.0),
+                Vertex::at(0.0, 1.0, 0.0),
+            ],
+        );
+    }
+}

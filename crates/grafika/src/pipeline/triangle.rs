@@ -1,0 +1,154 @@
+//! Triangle rasterization by edge functions (OpenGL 1.5 §3.5.1).
+//!
+//! Window x and y are snapped to 1/256 pixel ([`SUBPIXEL`]); each edge a → b has the integer
+//! edge function E(P) = (x_b − x_a)(y_P − y_a) − (y_b − y_a)(x_P − x_a), positive inside a
+//! counter-clockwise triangle, stepped incrementally from pixel centre to pixel centre. A
+//! pixel centre exactly on an edge belongs to the triangle when the edge is a left edge (going
+//! down) or a bottom edge (horizontal, going right) — the course's rule for filled areas
+//! (slide 84), so triangles that share an edge share no pixel and leave no gap.
+//!
+//! The barycentric weights λᵢ = Eᵢ/A (A the doubled area) interpolate window depth linearly and
+//! every other attribute perspective-correctly: bᵢ = λᵢ/wᵢ / Σ λⱼ/wⱼ.
+
+use super::fragment::{Ops, Target};
+use crate::light::Rgba;
+
+/// Sub-pixel bits of window x and y.
+pub const SUBPIXEL_BITS: u32 = 8;
+const SUBPIXEL: i64 = 1 << SUBPIXEL_BITS;
+/// Window coordinates beyond ±2²⁴ pixels are not rasterized (they cannot come out of the clip
+/// volume with a sane viewport, and their products would overflow).
+const LIMIT: f64 = (1u64 << 24) as f64;
+
+/// A vertex in window coordinates with 1/w for perspective correction.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct WindowVertex {
+    pub(crate) x: f64,
+    pub(crate) y: f64,
+    pub(crate) z: f64,
+    pub(crate) inv_w: f64,
+}
+
+/// What colour a fragment gets, from its perspective-correct barycentric weights.
+pub(crate) trait Shade {
+    fn color(&self, b: [f32; 3]) -> Rgba;
+}
+
+/// One colour (flat shading).
+pub(crate) struct Flat(pub(crate) Rgba);
+
+impl Shade for Flat {
+    #[inline(always)]
+    fn color(&self, _: [f32; 3]) -> Rgba {
+        self.0
+    }
+}
+
+/// Interpolated vertex colours (Gouraud).
+pub(crate) struct Gouraud(pub(crate) [Rgba; 3]);
+
+impl Shade for Gouraud {
+    #[inline(always)]
+    fn color(&self, b: [f32; 3]) -> Rgba {
+        let c = &self.0;
+        std::array::from_fn(|i| b[0] * c[0][i] + b[1] * c[1][i] + b[2] * c[2][i])
+    }
+}
+
+/// The signed doubled area of the triangle in window coordinates (positive counter-clockwise).
+pub(crate) fn signed_area(v: &[WindowVertex; 3]) -> f64 {
+    (v[1].x - v[0].x) * (v[2].y - v[0].y) - (v[2].x - v[0].x) * (v[1].y - v[0].y)
+}
+
+/// Rasterizes one triangle into `target` (either winding).
+pub(crate) fn rasterize<S: Shade, const DEPTH: bool, const BLEND: bool>(
+    v: [WindowVertex; 3],
+    shade: &S,
+    ops: &Ops,
+    target: &mut Target,
+) {
+    if !v
+        .iter()
+        .all(|p| p.x.abs() < LIMIT && p.y.abs() < LIMIT && p.z.is_finite() && p.inv_w.is_finite())
+    {
+        return;
+    }
+    let fx = |p: &WindowVertex| {
+        (
+            (p.x * SUBPIXEL as f64).round() as i64,
+            (p.y * SUBPIXEL as f64).round() as i64,
+        )
+    };
+    let mut p = [fx(&v[0]), fx(&v[1]), fx(&v[2])];
+    let mut order = [0usize, 1, 2];
+    let mut area = (p[1].0 - p[0].0) * (p[2].1 - p[0].1) - (p[2].0 - p[0].0) * (p[1].1 - p[0].1);
+    if area == 0 {
+        return;
+    }
+    if area < 0 {
+        p.swap(1, 2);
+        order.swap(1, 2);
+        area = -area;
+    }
+    let (z, iw) = (order.map(|k| v[k].z), order.map(|k| v[k].inv_w));
+    // The pixels whose centres can be inside, cut to the target.
+    let min_x = p.iter().map(|q| q.0).min().unwrap();
+    let max_x = p.iter().map(|q| q.0).max().unwrap();
+    let min_y = p.iter().map(|q| q.1).min().unwrap();
+    let max_y = p.iter().map(|q| q.1).max().unwrap();
+    let half = SUBPIXEL / 2;
+    let x_lo = ((min_x - half).div_euclid(SUBPIXEL) as i32).max(target.x0);
+    let x_hi = ((max_x - half).div_euclid(SUBPIXEL) as i32 + 1).min(target.x1);
+    let y_lo = ((min_y - half).div_euclid(SUBPIXEL) as i32).max(target.y0);
+    let y_hi = ((max_y - half).div_euclid(SUBPIXEL) as i32 + 1).min(target.y1);
+    if x_lo >= x_hi || y_lo >= y_hi {
+        return;
+    }
+    // Edge i is opposite vertex i: from p[i + 1] to p[i + 2].
+    let mut step_x = [0i64; 3];
+    let mut step_y = [0i64; 3];
+    let mut row_start = [0i64; 3];
+    let mut bias = [0i64; 3];
+    let (sx, sy) = (
+        i64::from(x_lo) * SUBPIXEL + half,
+        i64::from(y_lo) * SUBPIXEL + half,
+    );
+    for i in 0..3 {
+        let (a, b) = (p[(i + 1) % 3], p[(i + 2) % 3]);
+        let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+        step_x[i] = -dy * SUBPIXEL;
+        step_y[i] = dx * SUBPIXEL;
+        row_start[i] = dx * (sy - a.1) - dy * (sx - a.0);
+        // Left (going down) and bottom (horizontal, going right) edges keep their pixels.
+        let keeps = dy < 0 || (dy == 0 && dx > 0);
+        bias[i] = if keeps { 0 } else { 1 };
+    }
+    let inv_area = 1.0 / area as f64;
+    for y in y_lo..y_hi {
+        let mut e = row_start;
+        for x in x_lo..x_hi {
+            if e[0] - bias[0] >= 0 && e[1] - bias[1] >= 0 && e[2] - bias[2] >= 0 {
+                let l = [
+                    e[0] as f64 * inv_area,
+                    e[1] as f64 * inv_area,
+                    e[2] as f64 * inv_area,
+                ];
+                let depth = (l[0] * z[0] + l[1] * z[1] + l[2] * z[2]).clamp(0.0, 1.0) as f32;
+                let q = [l[0] * iw[0], l[1] * iw[1], l[2] * iw[2]];
+                let s = 1.0 / (q[0] + q[1] + q[2]);
+                // Weights back in the caller's vertex order.
+                let mut b = [0.0f32; 3];
+                for k in 0..3 {
+                    b[order[k]] = (q[k] * s) as f32;
+                }
+                target.fragment::<DEPTH, BLEND>(ops, x, y, depth, shade.color(b));
+            }
+            for i in 0..3 {
+                e[i] += step_x[i];
+            }
+        }
+        for i in 0..3 {
+            row_start[i] += step_y[i];
+        }
+    }
+}
