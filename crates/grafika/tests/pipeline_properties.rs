@@ -164,7 +164,12 @@ fn reference(m: &Material, lights: &[Light], model: &LightModel, v: Vec3, n: Vec
         let (vp, att) = if p.w != 0.0 {
             let d = vec3(p.x / p.w, p.y / p.w, p.z / p.w) - v;
             let len = d.length();
-            (d * (1.0 / len), 1.0 / (f64::from(l.attenuation[0]) + f64::from(l.attenuation[1]) * len + f64::from(l.attenuation[2]) * len * len))
+            (
+                d * (1.0 / len),
+                1.0 / (f64::from(l.attenuation[0])
+                    + f64::from(l.attenuation[1]) * len
+                    + f64::from(l.attenuation[2]) * len * len),
+            )
         } else {
             let d = vec3(p.x, p.y, p.z);
             (d * (1.0 / d.length()), 1.0)
@@ -174,18 +179,88 @@ fn reference(m: &Material, lights: &[Light], model: &LightModel, v: Vec3, n: Vec
         } else {
             let s = l.spot_direction * (1.0 / l.spot_direction.length());
             let cos = -(vp.dot(s));
-            if cos >= f64::from(l.spot_cutoff).to_radians().cos() { cos.max(0.0).powf(f64::from(l.spot_exponent)) } else { 0.0 }
+            if cos >= f64::from(l.spot_cutoff).to_radians().cos() {
+                cos.max(0.0).powf(f64::from(l.spot_exponent))
+            } else {
+                0.0
+            }
         };
         let ndl = n.dot(vp).max(0.0);
-        let vpe = if model.local_viewer { -v * (1.0 / v.length()) } else { vec3(0.0, 0.0, 1.0) };
+        let vpe = if model.local_viewer {
+            -v * (1.0 / v.length())
+        } else {
+            vec3(0.0, 0.0, 1.0)
+        };
         let h = vp + vpe;
         let h = h * (1.0 / h.length());
         let fi = if n.dot(vp) > 0.0 { 1.0 } else { 0.0 };
         let ndh = n.dot(h).max(0.0);
-        let spec = if ndh > 0.0 { ndh.powf(f64::from(m.shininess)) } else if m.shininess == 0.0 { 1.0 } else { 0.0 };
+        let spec = if ndh > 0.0 {
+            ndh.powf(f64::from(m.shininess))
+        } else if m.shininess == 0.0 {
+            1.0
+        } else {
+            0.0
+        };
         for (i, ci) in c.iter_mut().enumerate() {
-            *ci += att * spot * (f(m.ambient, i) * f(l.ambient, i) + ndl * f(m.diffuse, i) * f(l.diffuse, i) + fi * spec * f(m.specular, i) * f(l.specular, i));
+            *ci += att
+                * spot
+                * (f(m.ambient, i) * f(l.ambient, i)
+                    + ndl * f(m.diffuse, i) * f(l.diffuse, i)
+                    + fi * spec * f(m.specular, i) * f(l.specular, i));
         }
     }
-    [c[0].clamp(0.0, 1.0), c[1].clamp(0.0, 1.0), c[2].clamp(0.0, 1.0), f(m.diffuse, 3).clamp(0.0, 1.0)]
+    [
+        c[0].clamp(0.0, 1.0),
+        c[1].clamp(0.0, 1.0),
+        c[2].clamp(0.0, 1.0),
+        f(m.diffuse, 3).clamp(0.0, 1.0),
+    ]
+}
+
+#[test]
+fn any_thread_count_gives_the_same_bytes() {
+    use grafika::pipeline::{draw_with_threads, Compare, Shading};
+    // Many overlapping, depth-tested, blended, lit triangles.
+    let mut st = State::new(160, 120);
+    st.projection = gl::perspective(60.0, 160.0 / 120.0, 0.5, 50.0).unwrap();
+    st.depth_test = Some(Compare::LessEqual);
+    st.shading = Shading::Gouraud;
+    st.blend = Some((BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha));
+    let mut verts = Vec::new();
+    let mut r = 12345u64;
+    let mut rnd = || {
+        r = r
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (r >> 11) as f64 / (1u64 << 53) as f64
+    };
+    for _ in 0..300 {
+        let (cx, cy, cz) = (rnd() * 8.0 - 4.0, rnd() * 6.0 - 3.0, -2.0 - rnd() * 10.0);
+        for _ in 0..3 {
+            verts.push(
+                Vertex::at(
+                    cx + rnd() * 3.0 - 1.5,
+                    cy + rnd() * 3.0 - 1.5,
+                    cz + rnd() - 0.5,
+                )
+                .with_color([
+                    rnd() as f32,
+                    rnd() as f32,
+                    rnd() as f32,
+                    0.3 + 0.7 * rnd() as f32,
+                ]),
+            );
+        }
+    }
+    let render = |threads| {
+        let mut fb = Framebuffer::new(160, 120).unwrap();
+        draw_with_threads(&mut fb, &st, Mode::Triangles, &verts, threads);
+        (fb.color.pixels().to_vec(), fb.depth.clone())
+    };
+    let one = render(1);
+    assert!(one.0.iter().any(|p| p.r > 0));
+    for threads in [2, 3, 8] {
+        assert!(render(threads) == one, "{threads} threads differ from 1");
+    }
 }

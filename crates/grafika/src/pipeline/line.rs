@@ -30,6 +30,25 @@ fn finite(p: &LinePoint) -> bool {
     p.x.abs() < 1e7 && p.y.abs() < 1e7 && p.z.is_finite()
 }
 
+/// The pixels a non-smooth segment's endpoints fall in.
+fn end_pixels(a: &LinePoint, b: &LinePoint) -> (Pixel, Pixel) {
+    (
+        Pixel::new(a.x.floor() as i32, a.y.floor() as i32),
+        Pixel::new(b.x.floor() as i32, b.y.floor() as i32),
+    )
+}
+
+/// How many fragments the segment has along its major axis (its share of the stipple counter).
+pub(crate) fn fragment_count(a: &LinePoint, b: &LinePoint) -> u64 {
+    if !(finite(a) && finite(b)) {
+        return 0;
+    }
+    let (p0, p1) = end_pixels(a, b);
+    (i64::from(p1.x) - i64::from(p0.x))
+        .abs()
+        .max((i64::from(p1.y) - i64::from(p0.y)).abs()) as u64
+}
+
 /// Draws a line segment; `counter` is the stipple counter, carried across a strip's segments.
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn line<const DEPTH: bool, const BLEND: bool>(

@@ -228,8 +228,20 @@ struct Setup<'a> {
     back_lighting: Option<Lighting>,
 }
 
-/// Draws `vertices` as `mode` into `fb` under `state`.
+/// Draws `vertices` as `mode` into `fb` under `state`, on [`threads`] threads.
 pub fn draw(fb: &mut Framebuffer, state: &State, mode: Mode, vertices: &[Vertex]) {
+    draw_with_threads(fb, state, mode, vertices, threads());
+}
+
+/// [`draw`] split into bands for `threads` threads (1: serial). The result is byte-identical
+/// for every thread count.
+pub fn draw_with_threads(
+    fb: &mut Framebuffer,
+    state: &State,
+    mode: Mode,
+    vertices: &[Vertex],
+    threads: usize,
+) {
     let vp = state.viewport;
     if vp.width <= 0 || vp.height <= 0 || vertices.is_empty() {
         return;
@@ -257,15 +269,15 @@ pub fn draw(fb: &mut Framebuffer, state: &State, mode: Mode, vertices: &[Vertex]
     let (ops, depth, blend) = Ops::from_state(state);
     let lit = state.lighting.as_ref();
     let uses_color_material = lit.is_some_and(|l| l.color_material.is_some());
-    let prepare = |m: &Material| lit.map(|l| Lighting::new(m, &l.lights, &l.model));
+    let light_for = |m: &Material| lit.map(|l| Lighting::new(m, &l.lights, &l.model));
     let setup = Setup {
         state,
         window_from_ndc,
         ops,
         depth,
         blend,
-        front_lighting: lit.and_then(|l| prepare(&l.front)),
-        back_lighting: lit.and_then(|l| prepare(&l.back)),
+        front_lighting: lit.and_then(|l| light_for(&l.front)),
+        back_lighting: lit.and_then(|l| light_for(&l.back)),
     };
     // 1. Vertex processing.
     let eye_from_object = state.modelview;
@@ -342,7 +354,11 @@ pub fn draw(fb: &mut Framebuffer, state: &State, mode: Mode, vertices: &[Vertex]
         |i| vertices[i].edge_flag,
         &mut primitives,
     );
-    // The target: the framebuffer, cut to the scissor box.
+    // 3–5: clipping, window coordinates, facing, culling: everything up to rasterization,
+    // once, in primitive order.
+    let mut items = Vec::with_capacity(primitives.len());
+    prepare(&setup, &processed, &primitives, &mut items);
+    // The rectangle fragments may touch: the framebuffer cut to the scissor box.
     let (w, h) = (fb.width() as i32, fb.height() as i32);
     let (mut x0, mut y0, mut x1, mut y1) = (0, 0, w, h);
     if let Some(s) = state.scissor {
@@ -351,29 +367,108 @@ pub fn draw(fb: &mut Framebuffer, state: &State, mode: Mode, vertices: &[Vertex]
         x1 = x1.min(s.x.saturating_add(s.width.max(0)));
         y1 = y1.min(s.y.saturating_add(s.height.max(0)));
     }
+    if x0 >= x1 || y0 >= y1 || items.is_empty() {
+        return;
+    }
+    // 6. Rasterization, in bands of rows. Each band runs every item in order, so every pixel
+    // sees the same fragments in the same order whatever the number of threads.
     let Framebuffer {
         color,
         depth: depth_buf,
     } = fb;
-    let mut target = Target {
-        color: color.pixels_mut(),
-        depth: depth_buf,
-        width: w as usize,
-        row0: 0,
-        x0,
-        x1,
-        y0,
-        y1,
+    let band_rows = if threads <= 1 {
+        h.max(1) as usize
+    } else {
+        (h as usize / (threads * 8)).clamp(8, 64)
     };
-    if x0 >= x1 || y0 >= y1 {
+    let stride = w as usize;
+    let bands = color
+        .pixels_mut()
+        .chunks_mut(band_rows * stride)
+        .zip(depth_buf.chunks_mut(band_rows * stride))
+        .enumerate();
+    let run_band = |(k, (color, depth)): (usize, (&mut [crate::color::Rgba8], &mut [f32]))| {
+        let row0 = (k * band_rows) as i32;
+        let rows = (color.len() / stride) as i32;
+        let mut target = Target {
+            color,
+            depth,
+            width: stride,
+            row0,
+            x0,
+            x1,
+            y0: y0.max(row0),
+            y1: y1.min(row0 + rows),
+        };
+        if target.y0 < target.y1 {
+            match (setup.depth, setup.blend) {
+                (false, false) => raster::<false, false>(&setup, &items, &mut target),
+                (true, false) => raster::<true, false>(&setup, &items, &mut target),
+                (false, true) => raster::<false, true>(&setup, &items, &mut target),
+                (true, true) => raster::<true, true>(&setup, &items, &mut target),
+            }
+        }
+    };
+    #[cfg(feature = "parallel")]
+    if threads > 1 {
+        use rayon::prelude::*;
+        let bands: Vec<_> = bands.collect();
+        pool().install(|| bands.into_par_iter().for_each(run_band));
         return;
     }
-    match (setup.depth, setup.blend) {
-        (false, false) => run::<false, false>(&setup, &processed, &primitives, &mut target),
-        (true, false) => run::<true, false>(&setup, &processed, &primitives, &mut target),
-        (false, true) => run::<false, true>(&setup, &processed, &primitives, &mut target),
-        (true, true) => run::<true, true>(&setup, &processed, &primitives, &mut target),
-    }
+    bands.for_each(run_band);
+}
+
+/// The number of rendering threads: `GRAFIKA_THREADS` if it is a positive number, otherwise
+/// all cores (1 without the `parallel` feature).
+pub fn threads() -> usize {
+    static THREADS: std::sync::OnceLock<usize> = std::sync::OnceLock::new();
+    *THREADS.get_or_init(|| {
+        if !cfg!(feature = "parallel") {
+            return 1;
+        }
+        std::env::var("GRAFIKA_THREADS")
+            .ok()
+            .and_then(|v| v.trim().parse::<usize>().ok())
+            .filter(|&n| n >= 1)
+            .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
+    })
+}
+
+#[cfg(feature = "parallel")]
+fn pool() -> &'static rayon::ThreadPool {
+    static POOL: std::sync::OnceLock<rayon::ThreadPool> = std::sync::OnceLock::new();
+    POOL.get_or_init(|| {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(threads())
+            .build()
+            .expect("a thread pool")
+    })
+}
+
+/// What a triangle's fragments are coloured by.
+#[derive(Clone, Copy, Debug)]
+enum ShadeKind {
+    Flat(Rgba),
+    Gouraud([Rgba; 3]),
+    Phong {
+        eye: [Vec3; 3],
+        normal: [Vec3; 3],
+        back: bool,
+    },
+}
+
+/// A primitive ready to rasterize: in window coordinates, culled, its shading decided.
+#[derive(Clone, Copy, Debug)]
+enum Item {
+    Triangle([WindowVertex; 3], ShadeKind),
+    Line {
+        a: LinePoint,
+        b: LinePoint,
+        flat: Option<Rgba>,
+        counter: u64,
+    },
+    Point(LinePoint),
 }
 
 impl Setup<'_> {
@@ -400,47 +495,50 @@ impl Setup<'_> {
             color: color_of(&v.attributes, back),
         })
     }
+
+    /// The clipped segment as a line item, its stipple counter advanced past its fragments.
+    fn line_item(
+        &self,
+        a: &ClipVertex<Attrs>,
+        b: &ClipVertex<Attrs>,
+        flat: Option<Rgba>,
+        back: bool,
+        counter: &mut u64,
+    ) -> Option<Item> {
+        let (p, q) = Volume::gl().clip_line(a, b)?;
+        let (p, q) = (self.line_point(&p, back)?, self.line_point(&q, back)?);
+        let start = *counter;
+        *counter += line::fragment_count(&p, &q);
+        Some(Item::Line {
+            a: p,
+            b: q,
+            flat,
+            counter: start,
+        })
+    }
 }
 
-fn run<const DEPTH: bool, const BLEND: bool>(
-    s: &Setup,
-    verts: &[ClipVertex<Attrs>],
-    prims: &[Primitive],
-    target: &mut Target,
-) {
+fn prepare(s: &Setup, verts: &[ClipVertex<Attrs>], prims: &[Primitive], items: &mut Vec<Item>) {
     let state = s.state;
     let volume = Volume::gl();
     let flat = state.shading == Shading::Flat;
+    let two_side = state.lighting.as_ref().is_some_and(|l| l.model.two_side);
     let mut counter = 0u64;
     let mut polygon: Vec<ClipVertex<Attrs>> = Vec::with_capacity(12);
+    let mut win: Vec<WindowVertex> = Vec::with_capacity(12);
     for &prim in prims {
         match prim {
             Primitive::Point(i) => {
                 if volume.contains(verts[i].position) {
-                    if let Some(p) = s.line_point(&verts[i], false) {
-                        line::point::<DEPTH, BLEND>(
-                            p,
-                            state.point_size,
-                            state.point_smooth,
-                            &s.ops,
-                            target,
-                        );
-                    }
+                    items.extend(s.line_point(&verts[i], false).map(Item::Point));
                 }
             }
             Primitive::Line(a, b, provoking, first) => {
                 if first {
                     counter = 0;
                 }
-                draw_line::<DEPTH, BLEND>(
-                    s,
-                    &verts[a],
-                    &verts[b],
-                    flat.then(|| color_of(&verts[provoking].attributes, false)),
-                    false,
-                    &mut counter,
-                    target,
-                );
+                let flat = flat.then(|| color_of(&verts[provoking].attributes, false));
+                items.extend(s.line_item(&verts[a], &verts[b], flat, false, &mut counter));
             }
             Primitive::Triangle(v, provoking, flags) => {
                 let inside = v.iter().all(|&i| volume.contains(verts[i].position));
@@ -452,13 +550,16 @@ fn run<const DEPTH: bool, const BLEND: bool>(
                         continue;
                     }
                 }
-                let Some(win) = polygon
-                    .iter()
-                    .map(|c| s.to_window(c.position))
-                    .collect::<Option<Vec<_>>>()
-                else {
+                win.clear();
+                for c in &polygon {
+                    match s.to_window(c.position) {
+                        Some(w) => win.push(w),
+                        None => break,
+                    }
+                }
+                if win.len() != polygon.len() {
                     continue;
-                };
+                }
                 // 5. Facing: the winding of the (clipped) polygon in window coordinates.
                 let area: f64 = (1..win.len() - 1)
                     .map(|k| triangle::signed_area(&[win[0], win[k], win[k + 1]]))
@@ -473,80 +574,47 @@ fn run<const DEPTH: bool, const BLEND: bool>(
                     Some(Face::Back) if !front => continue,
                     _ => {}
                 }
-                let back = !front && state.lighting.as_ref().is_some_and(|l| l.model.two_side);
+                let back = !front && two_side;
                 let provoking_color = color_of(&verts[provoking].attributes, back);
                 match state.polygon_mode[usize::from(!front)] {
                     PolygonMode::Fill => {
                         for k in 1..polygon.len() - 1 {
-                            let tri = [win[0], win[k], win[k + 1]];
                             let at = [
                                 &polygon[0].attributes,
                                 &polygon[k].attributes,
                                 &polygon[k + 1].attributes,
                             ];
-                            match (
-                                state.shading,
-                                s.front_lighting.as_ref(),
-                                s.back_lighting.as_ref(),
-                            ) {
-                                (Shading::Phong, Some(fl), Some(bl)) => {
-                                    let ph = Phong {
-                                        lighting: if back { bl } else { fl },
-                                        eye: at.map(|a| vec3(a[8], a[9], a[10])),
-                                        normal: at.map(|a| vec3(a[11], a[12], a[13])),
-                                        flip: !front
-                                            && state
-                                                .lighting
-                                                .as_ref()
-                                                .is_some_and(|l| l.model.two_side),
-                                    };
-                                    triangle::rasterize::<_, DEPTH, BLEND>(
-                                        tri, &ph, &s.ops, target,
-                                    );
-                                }
-                                (Shading::Flat, _, _) => triangle::rasterize::<_, DEPTH, BLEND>(
-                                    tri,
-                                    &Flat(provoking_color),
-                                    &s.ops,
-                                    target,
-                                ),
-                                _ => {
-                                    let g = Gouraud(at.map(|a| color_of(a, back)));
-                                    triangle::rasterize::<_, DEPTH, BLEND>(tri, &g, &s.ops, target);
-                                }
-                            }
+                            let shade = match (state.shading, &s.front_lighting) {
+                                (Shading::Phong, Some(_)) => ShadeKind::Phong {
+                                    eye: at.map(|a| vec3(a[8], a[9], a[10])),
+                                    normal: at.map(|a| vec3(a[11], a[12], a[13])),
+                                    back,
+                                },
+                                (Shading::Flat, _) => ShadeKind::Flat(provoking_color),
+                                _ => ShadeKind::Gouraud(at.map(|a| color_of(a, back))),
+                            };
+                            items.push(Item::Triangle([win[0], win[k], win[k + 1]], shade));
                         }
                     }
                     PolygonMode::Line => {
                         // The original triangle's boundary edges, each clipped as a line.
                         for e in 0..3 {
                             if flags[e] {
-                                let (a, b) = (&verts[v[e]], &verts[v[(e + 1) % 3]]);
                                 let mut c = 0;
-                                draw_line::<DEPTH, BLEND>(
-                                    s,
-                                    a,
-                                    b,
+                                items.extend(s.line_item(
+                                    &verts[v[e]],
+                                    &verts[v[(e + 1) % 3]],
                                     flat.then_some(provoking_color),
                                     back,
                                     &mut c,
-                                    target,
-                                );
+                                ));
                             }
                         }
                     }
                     PolygonMode::Point => {
                         for (e, &i) in v.iter().enumerate() {
                             if flags[e] && volume.contains(verts[i].position) {
-                                if let Some(p) = s.line_point(&verts[i], back) {
-                                    line::point::<DEPTH, BLEND>(
-                                        p,
-                                        state.point_size,
-                                        state.point_smooth,
-                                        &s.ops,
-                                        target,
-                                    );
-                                }
+                                items.extend(s.line_point(&verts[i], back).map(Item::Point));
                             }
                         }
                     }
@@ -556,33 +624,56 @@ fn run<const DEPTH: bool, const BLEND: bool>(
     }
 }
 
-fn draw_line<const DEPTH: bool, const BLEND: bool>(
-    s: &Setup,
-    a: &ClipVertex<Attrs>,
-    b: &ClipVertex<Attrs>,
-    flat: Option<Rgba>,
-    back: bool,
-    counter: &mut u64,
-    target: &mut Target,
-) {
-    let Some((p, q)) = Volume::gl().clip_line(a, b) else {
-        return;
-    };
-    let (Some(p), Some(q)) = (s.line_point(&p, back), s.line_point(&q, back)) else {
-        return;
-    };
+fn raster<const DEPTH: bool, const BLEND: bool>(s: &Setup, items: &[Item], target: &mut Target) {
     let st = s.state;
-    line::line::<DEPTH, BLEND>(
-        p,
-        q,
-        flat,
-        st.line_width,
-        st.line_smooth,
-        st.line_stipple,
-        counter,
-        &s.ops,
-        target,
-    );
+    for item in items {
+        match *item {
+            Item::Triangle(v, ShadeKind::Flat(c)) => {
+                triangle::rasterize::<_, DEPTH, BLEND>(v, &Flat(c), &s.ops, target)
+            }
+            Item::Triangle(v, ShadeKind::Gouraud(c)) => {
+                triangle::rasterize::<_, DEPTH, BLEND>(v, &Gouraud(c), &s.ops, target)
+            }
+            Item::Triangle(v, ShadeKind::Phong { eye, normal, back }) => {
+                let lighting = if back {
+                    s.back_lighting.as_ref()
+                } else {
+                    s.front_lighting.as_ref()
+                };
+                if let Some(lighting) = lighting {
+                    let ph = Phong {
+                        lighting,
+                        eye,
+                        normal,
+                        flip: back,
+                    };
+                    triangle::rasterize::<_, DEPTH, BLEND>(v, &ph, &s.ops, target);
+                }
+            }
+            Item::Line {
+                a,
+                b,
+                flat,
+                counter,
+            } => {
+                let mut c = counter;
+                line::line::<DEPTH, BLEND>(
+                    a,
+                    b,
+                    flat,
+                    st.line_width,
+                    st.line_smooth,
+                    st.line_stipple,
+                    &mut c,
+                    &s.ops,
+                    target,
+                );
+            }
+            Item::Point(p) => {
+                line::point::<DEPTH, BLEND>(p, st.point_size, st.point_smooth, &s.ops, target)
+            }
+        }
+    }
 }
 
 #[cfg(test)]
