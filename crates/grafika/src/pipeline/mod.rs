@@ -268,7 +268,6 @@ pub fn draw_with_threads(
     ]);
     let (ops, depth, blend) = Ops::from_state(state);
     let lit = state.lighting.as_ref();
-    let uses_color_material = lit.is_some_and(|l| l.color_material.is_some());
     let light_for = |m: &Material| lit.map(|l| Lighting::new(m, &l.lights, &l.model));
     let setup = Setup {
         state,
@@ -279,6 +278,48 @@ pub fn draw_with_threads(
         front_lighting: lit.and_then(|l| light_for(&l.front)),
         back_lighting: lit.and_then(|l| light_for(&l.back)),
     };
+    SCRATCH.with_borrow_mut(|scratch| {
+        draw_scratch(fb, state, mode, vertices, threads, &setup, scratch)
+    });
+}
+
+/// One band of rows for the rasterizer: its index, its colour and depth rows, its items.
+type Band<'a> = (
+    usize,
+    ((&'a mut [crate::color::Rgba8], &'a mut [f32]), &'a Vec<u32>),
+);
+
+/// Buffers reused from call to call (one set per thread), so a frame allocates nothing once
+/// the buffers have grown to its size.
+#[derive(Default)]
+struct Scratch {
+    processed: Vec<ClipVertex<Attrs>>,
+    primitives: Vec<Primitive>,
+    items: Vec<Item>,
+    bins: Vec<Vec<u32>>,
+}
+
+thread_local! {
+    static SCRATCH: std::cell::RefCell<Scratch> = std::cell::RefCell::new(Scratch::default());
+}
+
+fn draw_scratch(
+    fb: &mut Framebuffer,
+    state: &State,
+    mode: Mode,
+    vertices: &[Vertex],
+    threads: usize,
+    setup: &Setup,
+    scratch: &mut Scratch,
+) {
+    let lit = state.lighting.as_ref();
+    let uses_color_material = lit.is_some_and(|l| l.color_material.is_some());
+    let Scratch {
+        processed,
+        primitives,
+        items,
+        bins,
+    } = scratch;
     // 1. Vertex processing.
     let eye_from_object = state.modelview;
     let normal_matrix = eye_from_object
@@ -297,67 +338,64 @@ pub fn draw_with_threads(
         _ => None,
     }
     .unwrap_or(1.0);
-    let processed: Vec<ClipVertex<Attrs>> = vertices
-        .iter()
-        .map(|v| {
-            let eye4 = eye_from_object * v.position;
-            let clip = state.projection * eye4;
-            let eye = eye4.project().unwrap_or(eye4.xyz());
-            let mut normal = normal_matrix.transform_direction(v.normal);
-            normal = match state.normal_fix {
-                NormalFix::None => normal,
-                NormalFix::Rescale => normal * rescale,
-                NormalFix::Normalize => normal.normalized().unwrap_or(normal),
-            };
-            let (front, back) = match (lit, state.shading) {
-                (Some(l), Shading::Flat | Shading::Gouraud) => {
-                    let (fl, bl) = if uses_color_material {
-                        (
-                            Lighting::new(
-                                &material_for(&l.front, l.color_material, v.color),
-                                &l.lights,
-                                &l.model,
-                            ),
-                            Lighting::new(
-                                &material_for(&l.back, l.color_material, v.color),
-                                &l.lights,
-                                &l.model,
-                            ),
-                        )
-                    } else {
-                        (
-                            setup.front_lighting.clone().unwrap(),
-                            setup.back_lighting.clone().unwrap(),
-                        )
-                    };
-                    let front = fl.shade(eye, normal);
-                    let back = if l.model.two_side {
-                        bl.shade(eye, -normal)
-                    } else {
-                        front
-                    };
-                    (front, back)
-                }
-                _ => (v.color, v.color),
-            };
-            ClipVertex {
-                position: clip,
-                attributes: pack(front, back, eye, normal),
+    processed.clear();
+    processed.extend(vertices.iter().map(|v| {
+        let eye4 = eye_from_object * v.position;
+        let clip = state.projection * eye4;
+        let eye = eye4.project().unwrap_or(eye4.xyz());
+        let mut normal = normal_matrix.transform_direction(v.normal);
+        normal = match state.normal_fix {
+            NormalFix::None => normal,
+            NormalFix::Rescale => normal * rescale,
+            NormalFix::Normalize => normal.normalized().unwrap_or(normal),
+        };
+        let (front, back) = match (lit, state.shading) {
+            (Some(l), Shading::Flat | Shading::Gouraud) => {
+                // With glColorMaterial the material follows the vertex colour; otherwise the
+                // lighting prepared once serves every vertex.
+                let per_vertex;
+                let (fl, bl) = if uses_color_material {
+                    per_vertex = (
+                        Lighting::new(
+                            &material_for(&l.front, l.color_material, v.color),
+                            &l.lights,
+                            &l.model,
+                        ),
+                        Lighting::new(
+                            &material_for(&l.back, l.color_material, v.color),
+                            &l.lights,
+                            &l.model,
+                        ),
+                    );
+                    (&per_vertex.0, &per_vertex.1)
+                } else {
+                    (
+                        setup.front_lighting.as_ref().unwrap(),
+                        setup.back_lighting.as_ref().unwrap(),
+                    )
+                };
+                let front = fl.shade(eye, normal);
+                let back = if l.model.two_side {
+                    bl.shade(eye, -normal)
+                } else {
+                    front
+                };
+                (front, back)
             }
-        })
-        .collect();
+            _ => (v.color, v.color),
+        };
+        ClipVertex {
+            position: clip,
+            attributes: pack(front, back, eye, normal),
+        }
+    }));
     // 2. Assembly.
-    let mut primitives = Vec::with_capacity(vertices.len());
-    assemble(
-        mode,
-        vertices.len(),
-        |i| vertices[i].edge_flag,
-        &mut primitives,
-    );
+    primitives.clear();
+    assemble(mode, vertices.len(), |i| vertices[i].edge_flag, primitives);
     // 3–5: clipping, window coordinates, facing, culling: everything up to rasterization,
     // once, in primitive order.
-    let mut items = Vec::with_capacity(primitives.len());
-    prepare(&setup, &processed, &primitives, &mut items);
+    items.clear();
+    prepare(setup, processed, primitives, items);
     // The rectangle fragments may touch: the framebuffer cut to the scissor box.
     let (w, h) = (fb.width() as i32, fb.height() as i32);
     let (mut x0, mut y0, mut x1, mut y1) = (0, 0, w, h);
@@ -382,12 +420,35 @@ pub fn draw_with_threads(
         (h as usize / (threads * 8)).clamp(8, 64)
     };
     let stride = w as usize;
+    // Bin the items by the bands their rows reach, keeping their order.
+    let band_count = (h as usize).div_ceil(band_rows);
+    bins.resize_with(band_count, Vec::new);
+    bins.truncate(band_count);
+    for bin in bins.iter_mut() {
+        bin.clear();
+    }
+    if band_count == 1 {
+        bins[0].extend(0..items.len() as u32);
+    } else {
+        for (k, item) in items.iter().enumerate() {
+            let (lo, hi) = item.rows(state);
+            if hi < f64::from(y0) || lo >= f64::from(y1) {
+                continue;
+            }
+            let first = (lo.max(0.0) as usize / band_rows).min(band_count - 1);
+            let last = (hi.clamp(0.0, f64::from(h - 1)) as usize / band_rows).min(band_count - 1);
+            for bin in &mut bins[first..=last] {
+                bin.push(k as u32);
+            }
+        }
+    }
     let bands = color
         .pixels_mut()
         .chunks_mut(band_rows * stride)
         .zip(depth_buf.chunks_mut(band_rows * stride))
+        .zip(bins.iter())
         .enumerate();
-    let run_band = |(k, (color, depth)): (usize, (&mut [crate::color::Rgba8], &mut [f32]))| {
+    let run_band = |(k, ((color, depth), bin)): Band| {
         let row0 = (k * band_rows) as i32;
         let rows = (color.len() / stride) as i32;
         let mut target = Target {
@@ -400,12 +461,13 @@ pub fn draw_with_threads(
             y0: y0.max(row0),
             y1: y1.min(row0 + rows),
         };
-        if target.y0 < target.y1 {
+        if target.y0 < target.y1 && !bin.is_empty() {
+            let items = bin.iter().map(|&i| &items[i as usize]);
             match (setup.depth, setup.blend) {
-                (false, false) => raster::<false, false>(&setup, &items, &mut target),
-                (true, false) => raster::<true, false>(&setup, &items, &mut target),
-                (false, true) => raster::<false, true>(&setup, &items, &mut target),
-                (true, true) => raster::<true, true>(&setup, &items, &mut target),
+                (false, false) => raster::<false, false>(setup, items, &mut target),
+                (true, false) => raster::<true, false>(setup, items, &mut target),
+                (false, true) => raster::<false, true>(setup, items, &mut target),
+                (true, true) => raster::<true, true>(setup, items, &mut target),
             }
         }
     };
@@ -469,6 +531,22 @@ enum Item {
         counter: u64,
     },
     Point(LinePoint),
+}
+
+impl Item {
+    /// The window rows (as a y range, inclusive) the item can touch.
+    fn rows(&self, st: &State) -> (f64, f64) {
+        let (lo, hi) = match self {
+            Item::Triangle(v, _) => (
+                v.iter().map(|p| p.y).fold(f64::INFINITY, f64::min),
+                v.iter().map(|p| p.y).fold(f64::NEG_INFINITY, f64::max),
+            ),
+            Item::Line { a, b, .. } => (a.y.min(b.y), a.y.max(b.y)),
+            Item::Point(p) => (p.y, p.y),
+        };
+        let pad = 2.0 + f64::from(st.line_width.max(st.point_size));
+        (lo - pad, hi + pad)
+    }
 }
 
 impl Setup<'_> {
@@ -624,7 +702,11 @@ fn prepare(s: &Setup, verts: &[ClipVertex<Attrs>], prims: &[Primitive], items: &
     }
 }
 
-fn raster<const DEPTH: bool, const BLEND: bool>(s: &Setup, items: &[Item], target: &mut Target) {
+fn raster<'a, const DEPTH: bool, const BLEND: bool>(
+    s: &Setup,
+    items: impl Iterator<Item = &'a Item>,
+    target: &mut Target,
+) {
     let st = s.state;
     for item in items {
         match *item {

@@ -124,27 +124,47 @@ pub(crate) fn rasterize<S: Shade, const DEPTH: bool, const BLEND: bool>(
         bias[i] = if keeps { 0 } else { 1 };
     }
     let inv_area = 1.0 / area as f64;
+    let (zf, iwf) = (z.map(|v| v as f32), iw.map(|v| v as f32));
+    let width = i64::from(x_hi - x_lo);
     for y in y_lo..y_hi {
-        let mut e = row_start;
-        for x in x_lo..x_hi {
-            if e[0] - bias[0] >= 0 && e[1] - bias[1] >= 0 && e[2] - bias[2] >= 0 {
+        // The pixels of this row where every biased edge function is ≥ 0: each edge bounds the
+        // row on one side (or leaves it all in or all out), so only the span is visited.
+        let (mut lo, mut hi) = (0i64, width - 1);
+        for i in 0..3 {
+            let (e, sx) = (row_start[i] - bias[i], step_x[i]);
+            if sx == 0 {
+                if e < 0 {
+                    hi = -1;
+                }
+            } else if sx > 0 {
+                lo = lo.max((-e).div_euclid(sx) + i64::from((-e).rem_euclid(sx) != 0));
+            } else {
+                hi = hi.min(e.div_euclid(-sx));
+            }
+        }
+        if lo <= hi {
+            let mut e = [0i64; 3];
+            for i in 0..3 {
+                e[i] = row_start[i] + lo * step_x[i];
+            }
+            for x in x_lo + lo as i32..=x_lo + hi as i32 {
                 let l = [
-                    e[0] as f64 * inv_area,
-                    e[1] as f64 * inv_area,
-                    e[2] as f64 * inv_area,
+                    (e[0] as f64 * inv_area) as f32,
+                    (e[1] as f64 * inv_area) as f32,
+                    (e[2] as f64 * inv_area) as f32,
                 ];
-                let depth = (l[0] * z[0] + l[1] * z[1] + l[2] * z[2]).clamp(0.0, 1.0) as f32;
-                let q = [l[0] * iw[0], l[1] * iw[1], l[2] * iw[2]];
+                let depth = (l[0] * zf[0] + l[1] * zf[1] + l[2] * zf[2]).clamp(0.0, 1.0);
+                let q = [l[0] * iwf[0], l[1] * iwf[1], l[2] * iwf[2]];
                 let s = 1.0 / (q[0] + q[1] + q[2]);
                 // Weights back in the caller's vertex order.
                 let mut b = [0.0f32; 3];
                 for k in 0..3 {
-                    b[order[k]] = (q[k] * s) as f32;
+                    b[order[k]] = q[k] * s;
                 }
                 target.fragment::<DEPTH, BLEND>(ops, x, y, depth, shade.color(b));
-            }
-            for i in 0..3 {
-                e[i] += step_x[i];
+                for i in 0..3 {
+                    e[i] += step_x[i];
+                }
             }
         }
         for i in 0..3 {
