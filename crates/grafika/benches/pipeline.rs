@@ -51,7 +51,11 @@ fn sphere(n: usize) -> Vec<Vertex> {
     out
 }
 
-fn scenes() -> Vec<(&'static str, &'static str, State, Mode, Vec<Vertex>, f64)> {
+/// A benchmark scene: id, name, state, mode, vertices, and what one frame counts (triangles,
+/// fragments or lines).
+type Scene = (&'static str, &'static str, State, Mode, Vec<Vertex>, f64);
+
+fn scenes() -> Vec<Scene> {
     let mut out = Vec::new();
     // (a) The lit sphere.
     let mut st = State::new(W, H);
