@@ -79,18 +79,16 @@ pub(crate) fn rasterize<S: Shade, const DEPTH: bool, const BLEND: bool>(
             (p.y * SUBPIXEL as f64).round() as i64,
         )
     };
-    let mut p = [fx(&v[0]), fx(&v[1]), fx(&v[2])];
-    let mut order = [0usize, 1, 2];
-    let mut area = (p[1].0 - p[0].0) * (p[2].1 - p[0].1) - (p[2].0 - p[0].0) * (p[1].1 - p[0].1);
-    if area == 0 {
+    let p = [fx(&v[0]), fx(&v[1]), fx(&v[2])];
+    let signed = (p[1].0 - p[0].0) * (p[2].1 - p[0].1) - (p[2].0 - p[0].0) * (p[1].1 - p[0].1);
+    if signed == 0 {
         return;
     }
-    if area < 0 {
-        p.swap(1, 2);
-        order.swap(1, 2);
-        area = -area;
-    }
-    let (z, iw) = (order.map(|k| v[k].z), order.map(|k| v[k].inv_w));
+    // A clockwise triangle is walked with its edge functions negated, which is the same as
+    // walking its edges the other way round: λᵢ = Eᵢ/A stays vertex i's weight.
+    let sign = signed.signum();
+    let area = signed.abs();
+    let (z, iw) = (v.map(|q| q.z), v.map(|q| q.inv_w));
     // The pixels whose centres can be inside, cut to the target.
     let min_x = p.iter().map(|q| q.0).min().unwrap();
     let max_x = p.iter().map(|q| q.0).max().unwrap();
@@ -115,16 +113,19 @@ pub(crate) fn rasterize<S: Shade, const DEPTH: bool, const BLEND: bool>(
     );
     for i in 0..3 {
         let (a, b) = (p[(i + 1) % 3], p[(i + 2) % 3]);
-        let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+        let (dx, dy) = (sign * (b.0 - a.0), sign * (b.1 - a.1));
         step_x[i] = -dy * SUBPIXEL;
         step_y[i] = dx * SUBPIXEL;
         row_start[i] = dx * (sy - a.1) - dy * (sx - a.0);
-        // Left (going down) and bottom (horizontal, going right) edges keep their pixels.
+        // Left (going down) and bottom (horizontal, going right) edges of the counter-clockwise
+        // walk keep their pixels.
         let keeps = dy < 0 || (dy == 0 && dx > 0);
         bias[i] = if keeps { 0 } else { 1 };
     }
     let inv_area = 1.0 / area as f64;
     let (zf, iwf) = (z.map(|v| v as f32), iw.map(|v| v as f32));
+    // Equal 1/w (an orthographic projection): screen-space weights are already correct.
+    let affine = iw[0] == iw[1] && iw[1] == iw[2];
     let width = i64::from(x_hi - x_lo);
     for y in y_lo..y_hi {
         // The pixels of this row where every biased edge function is ≥ 0: each edge bounds the
@@ -154,13 +155,13 @@ pub(crate) fn rasterize<S: Shade, const DEPTH: bool, const BLEND: bool>(
                     (e[2] as f64 * inv_area) as f32,
                 ];
                 let depth = (l[0] * zf[0] + l[1] * zf[1] + l[2] * zf[2]).clamp(0.0, 1.0);
-                let q = [l[0] * iwf[0], l[1] * iwf[1], l[2] * iwf[2]];
-                let s = 1.0 / (q[0] + q[1] + q[2]);
-                // Weights back in the caller's vertex order.
-                let mut b = [0.0f32; 3];
-                for k in 0..3 {
-                    b[order[k]] = q[k] * s;
-                }
+                let b = if affine {
+                    l
+                } else {
+                    let q = [l[0] * iwf[0], l[1] * iwf[1], l[2] * iwf[2]];
+                    let s = 1.0 / (q[0] + q[1] + q[2]);
+                    [q[0] * s, q[1] * s, q[2] * s]
+                };
                 target.fragment::<DEPTH, BLEND>(ops, x, y, depth, shade.color(b));
                 for i in 0..3 {
                     e[i] += step_x[i];

@@ -1,0 +1,127 @@
+/* The issue-5 pipeline benchmark on Mesa, through OSMesa: the same three scenes as
+ * crates/grafika/benches/pipeline.rs (same formulas, same LCG), 1024x768:
+ *   (a) a lit, smooth-shaded, depth-tested sphere of 199,712 triangles (glDrawArrays),
+ *   (b) 200 large overlapping smooth triangles, (c) 100,000 one-pixel lines.
+ * Prints, per scene, the median of FRAMES frames (each ended by glFinish).
+ * Run with GALLIUM_DRIVER=llvmpipe (LP_NUM_THREADS=1 or 2) or GALLIUM_DRIVER=softpipe;
+ * benches/compare-mesa.sh does that next to grafika. */
+#include <GL/osmesa.h>
+#include <GL/gl.h>
+#include <GL/glu.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <time.h>
+
+#define W 1024
+#define H 768
+
+static unsigned long long state = 20261213ULL;
+static double next(void) {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return (double)(state >> 11) / 9007199254740992.0;
+}
+
+static double now(void) {
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return t.tv_sec + t.tv_nsec * 1e-9;
+}
+
+static int cmp(const void *a, const void *b) {
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+int main(int argc, char **argv) {
+    int frames = argc > 1 ? atoi(argv[1]) : 7;
+    if (frames < 1 || frames > 100) frames = 7;
+    GLubyte *buffer = malloc(W * H * 4);
+    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
+    if (!buffer || !ctx || !OSMesaMakeCurrent(ctx, buffer, GL_UNSIGNED_BYTE, W, H)) {
+        fprintf(stderr, "OSMesa context failed\n");
+        return 1;
+    }
+    fprintf(stderr, "renderer: %s\n", (const char *)glGetString(GL_RENDERER));
+    /* (a) the sphere */
+    const int n = 316;
+    int count = 6 * n * n;
+    float *pos = malloc(sizeof(float) * 3 * count), *col = malloc(sizeof(float) * 4 * count);
+    int k = 0;
+    for (int i = 0; i < n; i++)
+        for (int j = 0; j < n; j++) {
+            int ii[6] = {i, i + 1, i + 1, i, i + 1, i}, jj[6] = {j, j, j + 1, j, j + 1, j + 1};
+            for (int v = 0; v < 6; v++) {
+                double t = M_PI * ii[v] / n, f = 2 * M_PI * jj[v] / n;
+                pos[3 * k] = sin(t) * cos(f); pos[3 * k + 1] = cos(t); pos[3 * k + 2] = sin(t) * sin(f);
+                col[4 * k] = col[4 * k + 1] = col[4 * k + 2] = 0.8f; col[4 * k + 3] = 1;
+                k++;
+            }
+        }
+    /* (b) 200 triangles and (c) 100,000 lines, from one LCG as in the Rust benchmark */
+    float big[200 * 3 * 2], bigc[200 * 3 * 3];
+    double area = 0;
+    for (int t = 0; t < 200; t++) {
+        for (int v = 0; v < 3; v++) {
+            big[6 * t + 2 * v] = next() * W; big[6 * t + 2 * v + 1] = next() * H;
+            for (int c = 0; c < 3; c++) bigc[9 * t + 3 * v + c] = next();
+        }
+        float *p = &big[6 * t];
+        area += fabs((p[2] - p[0]) * (p[5] - p[1]) - (p[4] - p[0]) * (p[3] - p[1])) / 2;
+    }
+    float *lines = malloc(sizeof(float) * 100000 * 4), *linec = malloc(sizeof(float) * 100000 * 6);
+    for (int l = 0; l < 100000; l++) {
+        double x = next() * W, y = next() * H, dx = next() * 40 - 20, dy = next() * 40 - 20;
+        double r = next(), g = next(), b = next();
+        lines[4 * l] = x; lines[4 * l + 1] = y; lines[4 * l + 2] = x + dx; lines[4 * l + 3] = y + dy;
+        for (int e = 0; e < 2; e++) { linec[6 * l + 3 * e] = r; linec[6 * l + 3 * e + 1] = g; linec[6 * l + 3 * e + 2] = b; }
+    }
+    printf("scene  median ms  per second\n");
+    for (int scene = 0; scene < 3; scene++) {
+        double times[100];
+        for (int f = 0; f < frames; f++) {
+            glViewport(0, 0, W, H);
+            glClearColor(0, 0, 0, 1);
+            glMatrixMode(GL_PROJECTION); glLoadIdentity();
+            glMatrixMode(GL_MODELVIEW); glLoadIdentity();
+            glDisable(GL_LIGHTING); glDisable(GL_DEPTH_TEST); glDisable(GL_NORMALIZE);
+            glDisableClientState(GL_NORMAL_ARRAY);
+            glFinish();
+            double start = now();
+            glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+            if (scene == 0) {
+                glMatrixMode(GL_PROJECTION); gluPerspective(45, (double)W / H, 1, 10);
+                glMatrixMode(GL_MODELVIEW); glTranslated(0, 0, -3);
+                glEnable(GL_DEPTH_TEST); glDepthFunc(GL_LESS); glShadeModel(GL_SMOOTH);
+                glEnable(GL_LIGHTING); glEnable(GL_LIGHT0); glEnable(GL_NORMALIZE);
+                GLfloat lp[4] = {1, 1, 1, 0}, one[4] = {1, 1, 1, 1}, spec[4] = {0.5, 0.5, 0.5, 1};
+                glLightfv(GL_LIGHT0, GL_POSITION, lp); glLightfv(GL_LIGHT0, GL_SPECULAR, one);
+                glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, spec); glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 30);
+                glEnableClientState(GL_VERTEX_ARRAY); glEnableClientState(GL_NORMAL_ARRAY); glEnableClientState(GL_COLOR_ARRAY);
+                glVertexPointer(3, GL_FLOAT, 0, pos); glNormalPointer(GL_FLOAT, 0, pos); glColorPointer(4, GL_FLOAT, 0, col);
+                glDrawArrays(GL_TRIANGLES, 0, count);
+            } else {
+                glMatrixMode(GL_PROJECTION); glOrtho(0, W, 0, H, -1, 1);
+                glMatrixMode(GL_MODELVIEW);
+                glShadeModel(GL_SMOOTH);
+                glEnableClientState(GL_VERTEX_ARRAY); glEnableClientState(GL_COLOR_ARRAY);
+                if (scene == 1) {
+                    glVertexPointer(2, GL_FLOAT, 0, big); glColorPointer(3, GL_FLOAT, 0, bigc);
+                    glDrawArrays(GL_TRIANGLES, 0, 600);
+                } else {
+                    glVertexPointer(2, GL_FLOAT, 0, lines); glColorPointer(3, GL_FLOAT, 0, linec);
+                    glDrawArrays(GL_LINES, 0, 200000);
+                }
+            }
+            glFinish();
+            times[f] = now() - start;
+        }
+        qsort(times, frames, sizeof(double), cmp);
+        double m = times[frames / 2];
+        if (scene == 0) printf("(a) lit sphere, 199,712 triangles  %9.2f  %.2f M triangles/s\n", m * 1e3, count / 3 / m / 1e6);
+        if (scene == 1) printf("(b) 200 large triangles            %9.2f  %.1f Mpixels/s (%.1f M fragments)\n", m * 1e3, area / m / 1e6, area / 1e6);
+        if (scene == 2) printf("(c) 100,000 lines                  %9.2f  %.2f M lines/s\n", m * 1e3, 100000 / m / 1e6);
+    }
+    OSMesaDestroyContext(ctx);
+    return 0;
+}
