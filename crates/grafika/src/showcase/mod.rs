@@ -11,6 +11,7 @@ mod colour;
 mod geometry;
 mod label;
 mod lines;
+mod shading;
 
 use crate::canvas::{Canvas, PixelRect};
 use crate::color::{Rgb, Rgba8};
@@ -188,6 +189,59 @@ pub const PLATES: &[Plate] = &[
                   half depth).",
         chapter: "Projections, slides 239–274",
         render: geometry::projections_plate,
+    },
+    Plate {
+        name: "shading",
+        title: "Flat, Gouraud and Phong shading",
+        caption: "A sphere and a low-polygon torus lit by one light. Flat: one colour per polygon, \
+                  where the eye sees Mach bands along the edges (slide 357). Gouraud: the lighting \
+                  equation at the vertices, colours interpolated — the highlight smears. Phong: \
+                  normals interpolated, the equation per pixel — the highlight stays round.",
+        chapter: "Shading, slides 353–363",
+        render: shading::shading_plate,
+    },
+    Plate {
+        name: "lighting-components",
+        title: "Ambient, diffuse, specular and their sum",
+        caption: "Slide 353's four spheres: ambient light alone, Lambert's diffuse reflection, the \
+                  specular highlight with shininess 20, and all three together (OpenGL's lighting \
+                  equation, Phong shading).",
+        chapter: "Lighting, slides 344–353",
+        render: shading::components_plate,
+    },
+    Plate {
+        name: "shininess",
+        title: "Shininess 1, 10, 100 and 800",
+        caption: "The specular exponent n from dull to sharp (slide 351: 1 ≤ n ≤ 1000).",
+        chapter: "Lighting, slides 350–351",
+        render: shading::shininess_plate,
+    },
+    Plate {
+        name: "spot-attenuation",
+        title: "A spotlight and an attenuated point light",
+        caption: "Left: a spotlight 1.5 above a floor, cutoff 30°, exponent 8 — the cone's edge and \
+                  its falloff. Right: a point light close to the floor with quadratic attenuation \
+                  1/(0.2 + 2d²).",
+        chapter: "Lighting, slides 347, 366–372",
+        render: shading::spot_and_attenuation_plate,
+    },
+    Plate {
+        name: "two-sided",
+        title: "One- and two-sided lighting",
+        caption: "An open half-cylinder: its inside faces the viewer on the right. One-sided, the \
+                  inside is lit with the outside's normals and material; two-sided, back faces get \
+                  the reversed normal and the back material (blue).",
+        chapter: "Lighting, slides 374–376",
+        render: shading::two_sided_plate,
+    },
+    Plate {
+        name: "depth-buffer",
+        title: "The image and its z-buffer",
+        caption: "Two interlocked tori and a sphere: the depth buffer keeps, per pixel, the nearest \
+                  depth so far (right, near light, far dark), which resolves the intersections \
+                  (slide 323).",
+        chapter: "Visible surfaces, slides 320–323",
+        render: shading::depth_buffer_plate,
     },
     Plate {
         name: "rgb-cube",
