@@ -43,7 +43,8 @@ impl Ops {
 
 #[inline]
 fn to_byte(v: f32) -> u8 {
-    (v.clamp(0.0, 1.0) * 255.0 + 0.5) as u8
+    // Float-to-integer `as` saturates (and sends NaN to 0), which is the clamp to [0, 1].
+    (v * 255.0 + 0.5) as u8
 }
 
 fn factor(f: BlendFactor, src: Rgba, dst: Rgba) -> [f32; 4] {
@@ -85,6 +86,24 @@ impl Target<'_> {
         color: Rgba,
     ) {
         let i = (y - self.row0) as usize * self.width + x as usize;
+        self.fragment_at::<DEPTH, BLEND>(ops, i, z, color);
+    }
+
+    /// The index of pixel (x, y) in the band's buffers.
+    #[inline(always)]
+    pub(crate) fn index(&self, x: i32, y: i32) -> usize {
+        (y - self.row0) as usize * self.width + x as usize
+    }
+
+    /// [`Target::fragment`] at a buffer index.
+    #[inline(always)]
+    pub(crate) fn fragment_at<const DEPTH: bool, const BLEND: bool>(
+        &mut self,
+        ops: &Ops,
+        i: usize,
+        z: f32,
+        color: Rgba,
+    ) {
         if DEPTH {
             if !ops.depth.passes(z, self.depth[i]) {
                 return;

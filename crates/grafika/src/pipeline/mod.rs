@@ -117,6 +117,7 @@ struct Phong<'a> {
 }
 
 impl Shade for Phong<'_> {
+    const LINEAR: bool = false;
     fn color(&self, b: [f32; 3]) -> Rgba {
         let w = b.map(f64::from);
         let eye = self.eye[0] * w[0] + self.eye[1] * w[1] + self.eye[2] * w[2];

@@ -31,13 +31,20 @@ pub(crate) struct WindowVertex {
 
 /// What colour a fragment gets, from its perspective-correct barycentric weights.
 pub(crate) trait Shade {
+    /// Whether the colour is an affine function of the weights (then it can be stepped).
+    const LINEAR: bool;
     fn color(&self, b: [f32; 3]) -> Rgba;
+    /// For a linear shade, the change of colour for a change `db` of the weights.
+    fn delta(&self, _db: [f32; 3]) -> Rgba {
+        [0.0; 4]
+    }
 }
 
 /// One colour (flat shading).
 pub(crate) struct Flat(pub(crate) Rgba);
 
 impl Shade for Flat {
+    const LINEAR: bool = true;
     #[inline(always)]
     fn color(&self, _: [f32; 3]) -> Rgba {
         self.0
@@ -48,10 +55,14 @@ impl Shade for Flat {
 pub(crate) struct Gouraud(pub(crate) [Rgba; 3]);
 
 impl Shade for Gouraud {
+    const LINEAR: bool = true;
     #[inline(always)]
     fn color(&self, b: [f32; 3]) -> Rgba {
         let c = &self.0;
         std::array::from_fn(|i| b[0] * c[0][i] + b[1] * c[1][i] + b[2] * c[2][i])
+    }
+    fn delta(&self, db: [f32; 3]) -> Rgba {
+        self.color(db)
     }
 }
 
@@ -126,6 +137,7 @@ pub(crate) fn rasterize<S: Shade, const DEPTH: bool, const BLEND: bool>(
     let (zf, iwf) = (z.map(|v| v as f32), iw.map(|v| v as f32));
     // Equal 1/w (an orthographic projection): screen-space weights are already correct.
     let affine = iw[0] == iw[1] && iw[1] == iw[2];
+    let dl_dx = step_x.map(|s| (s as f64 * inv_area) as f32);
     let width = i64::from(x_hi - x_lo);
     for y in y_lo..y_hi {
         // The pixels of this row where every biased edge function is ≥ 0: each edge bounds the
@@ -148,23 +160,47 @@ pub(crate) fn rasterize<S: Shade, const DEPTH: bool, const BLEND: bool>(
             for i in 0..3 {
                 e[i] = row_start[i] + lo * step_x[i];
             }
-            for x in x_lo + lo as i32..=x_lo + hi as i32 {
+            let (first, last) = (x_lo + lo as i32, x_lo + hi as i32);
+            if affine && S::LINEAR {
+                // Colour and depth are affine in x along the span: start exactly, then step.
                 let l = [
                     (e[0] as f64 * inv_area) as f32,
                     (e[1] as f64 * inv_area) as f32,
                     (e[2] as f64 * inv_area) as f32,
                 ];
-                let depth = (l[0] * zf[0] + l[1] * zf[1] + l[2] * zf[2]).clamp(0.0, 1.0);
-                let b = if affine {
-                    l
-                } else {
-                    let q = [l[0] * iwf[0], l[1] * iwf[1], l[2] * iwf[2]];
-                    let s = 1.0 / (q[0] + q[1] + q[2]);
-                    [q[0] * s, q[1] * s, q[2] * s]
-                };
-                target.fragment::<DEPTH, BLEND>(ops, x, y, depth, shade.color(b));
-                for i in 0..3 {
-                    e[i] += step_x[i];
+                let mut depth = l[0] * zf[0] + l[1] * zf[1] + l[2] * zf[2];
+                let mut color = shade.color(l);
+                let dl = [dl_dx[0], dl_dx[1], dl_dx[2]];
+                let dz = dl[0] * zf[0] + dl[1] * zf[1] + dl[2] * zf[2];
+                let dc = shade.delta(dl);
+                let mut i = target.index(first, y);
+                for _ in first..=last {
+                    target.fragment_at::<DEPTH, BLEND>(ops, i, depth.clamp(0.0, 1.0), color);
+                    depth += dz;
+                    for (c, d) in color.iter_mut().zip(dc) {
+                        *c += d;
+                    }
+                    i += 1;
+                }
+            } else {
+                for x in first..=last {
+                    let l = [
+                        (e[0] as f64 * inv_area) as f32,
+                        (e[1] as f64 * inv_area) as f32,
+                        (e[2] as f64 * inv_area) as f32,
+                    ];
+                    let depth = (l[0] * zf[0] + l[1] * zf[1] + l[2] * zf[2]).clamp(0.0, 1.0);
+                    let b = if affine {
+                        l
+                    } else {
+                        let q = [l[0] * iwf[0], l[1] * iwf[1], l[2] * iwf[2]];
+                        let s = 1.0 / (q[0] + q[1] + q[2]);
+                        [q[0] * s, q[1] * s, q[2] * s]
+                    };
+                    target.fragment::<DEPTH, BLEND>(ops, x, y, depth, shade.color(b));
+                    for i in 0..3 {
+                        e[i] += step_x[i];
+                    }
                 }
             }
         }
