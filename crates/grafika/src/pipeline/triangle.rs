@@ -173,14 +173,13 @@ pub(crate) fn rasterize<S: Shade, const DEPTH: bool, const BLEND: bool>(
                 let dl = [dl_dx[0], dl_dx[1], dl_dx[2]];
                 let dz = dl[0] * zf[0] + dl[1] * zf[1] + dl[2] * zf[2];
                 let dc = shade.delta(dl);
-                let mut i = target.index(first, y);
-                for _ in first..=last {
+                let start = target.index(first, y);
+                for i in start..start + (last - first + 1) as usize {
                     target.fragment_at::<DEPTH, BLEND>(ops, i, depth.clamp(0.0, 1.0), color);
                     depth += dz;
                     for (c, d) in color.iter_mut().zip(dc) {
                         *c += d;
                     }
-                    i += 1;
                 }
             } else {
                 for x in first..=last {
