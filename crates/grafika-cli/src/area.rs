@@ -3,13 +3,13 @@
 
 use clap::{Subcommand, ValueEnum};
 use grafika::canvas::{Pixel, PixelRect, Span};
-use grafika::figure::{self, GridFigure};
+use grafika::figure::GridFigure;
 use grafika::raster::fill::{self, EdgeTable, FillRule};
 use grafika::raster::style::{self, LineStipple};
 use grafika::raster::thick::{self, Brush};
 use grafika::raster::EVERYWHERE;
 
-use crate::raster::{curve_points, emit, print_trace, Output};
+use crate::raster::{emit, emit_ellipse, print_trace, Output};
 
 #[derive(Subcommand, Debug)]
 pub enum AreaPrimitive {
@@ -117,26 +117,29 @@ fn parse_pattern(s: &str) -> Result<u16, String> {
     parsed.map_err(|_| format!("'{s}' is not a 16-bit pattern (e.g. 0x3F07 or 16135)"))
 }
 
-/// Parses "X,Y X,Y ...; X,Y ..." into contours.
+/// Parses one vertex "X,Y".
+pub(crate) fn parse_vertex(pair: &str) -> Result<(f64, f64), String> {
+    let (x, y) = pair
+        .split_once(',')
+        .ok_or_else(|| format!("'{pair}' is not a vertex like 3,4"))?;
+    let num = |v: &str| {
+        v.trim()
+            .parse::<f64>()
+            .map_err(|_| format!("'{v}' in '{pair}' is not a number"))
+    };
+    Ok((num(x)?, num(y)?))
+}
+
+/// Parses "X,Y X,Y ...; X,Y ..." into contours (empty contours dropped).
 fn parse_contours(s: &str) -> Result<Vec<Vec<(f64, f64)>>, String> {
     s.split(';')
         .map(|contour| {
             contour
                 .split_whitespace()
-                .map(|pair| {
-                    let (x, y) = pair
-                        .split_once(',')
-                        .ok_or_else(|| format!("'{pair}' is not a vertex like 3,4"))?;
-                    let num = |v: &str| {
-                        v.trim()
-                            .parse::<f64>()
-                            .map_err(|_| format!("'{v}' in '{pair}' is not a number"))
-                    };
-                    Ok((num(x)?, num(y)?))
-                })
-                .collect()
+                .map(parse_vertex)
+                .collect::<Result<Vec<_>, _>>()
         })
-        .filter(|c: &Result<Vec<_>, String>| c.as_ref().map_or(true, |c| !c.is_empty()))
+        .filter(|c| c.as_ref().map_or(true, |c| !c.is_empty()))
         .collect()
 }
 
@@ -224,14 +227,7 @@ pub fn run(primitive: AreaPrimitive) -> Result<(), String> {
             let pixels = || {
                 fill::pixels_of(fill::filled_circle((xc, yc), r, clip).expect("validated above"))
             };
-            let (x, y, r) = (f64::from(xc), f64::from(yc), r as f64);
-            let extent = GridFigure::fit([], &[(x - r, y - r), (x + r, y + r)], 1);
-            emit(
-                &output,
-                pixels,
-                extent,
-                vec![figure::circle_points(x, y, r, curve_points(r))],
-            )
+            emit_ellipse(&output, pixels, (xc, yc), r, r)
         }
         AreaPrimitive::FillEllipse {
             xc,
@@ -248,20 +244,7 @@ pub fn run(primitive: AreaPrimitive) -> Result<(), String> {
                     fill::filled_ellipse((xc, yc), a, b, clip).expect("validated above"),
                 )
             };
-            let (x, y, af, bf) = (f64::from(xc), f64::from(yc), a as f64, b as f64);
-            let extent = GridFigure::fit([], &[(x - af, y - bf), (x + af, y + bf)], 1);
-            emit(
-                &output,
-                pixels,
-                extent,
-                vec![figure::ellipse_points(
-                    x,
-                    y,
-                    af,
-                    bf,
-                    curve_points(af.max(bf)),
-                )],
-            )
+            emit_ellipse(&output, pixels, (xc, yc), a, b)
         }
         AreaPrimitive::ThickLine {
             x0,

@@ -71,20 +71,11 @@ fn window(v: &[f64]) -> Result<Window, String> {
 fn parse_points(s: &str) -> Result<Vec<Vec2>, String> {
     s.split_whitespace()
         .map(|pair| {
-            let (x, y) = pair
-                .split_once(',')
-                .ok_or_else(|| format!("'{pair}' is not a vertex like 3,4"))?;
-            let num = |v: &str| {
-                v.trim()
-                    .parse::<f64>()
-                    .map_err(|_| format!("'{v}' in '{pair}' is not a number"))
-            };
-            let p = vec2(num(x)?, num(y)?);
-            if p.is_finite() {
-                Ok(p)
-            } else {
-                Err(format!("'{pair}' is not finite"))
-            }
+            let (x, y) = crate::area::parse_vertex(pair)?;
+            let p = vec2(x, y);
+            p.is_finite()
+                .then_some(p)
+                .ok_or_else(|| format!("'{pair}' is not finite"))
         })
         .collect()
 }

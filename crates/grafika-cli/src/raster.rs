@@ -193,14 +193,7 @@ pub fn run(primitive: Primitive) -> Result<(), String> {
                 None => circle::circle(alg, (xc, yc), r).expect("validated above"),
                 Some(rect) => circle::clipped(alg, (xc, yc), r, rect).expect("validated above"),
             };
-            let (x, y, r) = (f64::from(xc), f64::from(yc), r as f64);
-            let extent = GridFigure::fit([], &[(x - r, y - r), (x + r, y + r)], 1);
-            emit(
-                &output,
-                pixels,
-                extent,
-                vec![figure::circle_points(x, y, r, curve_points(r))],
-            )
+            emit_ellipse(&output, pixels, (xc, yc), r, r)
         }
         Primitive::Ellipse {
             xc,
@@ -219,20 +212,7 @@ pub fn run(primitive: Primitive) -> Result<(), String> {
                 None => ellipse::ellipse((xc, yc), a, b).expect("validated above"),
                 Some(rect) => ellipse::clipped((xc, yc), a, b, rect).expect("validated above"),
             };
-            let (x, y, af, bf) = (f64::from(xc), f64::from(yc), a as f64, b as f64);
-            let extent = GridFigure::fit([], &[(x - af, y - bf), (x + af, y + bf)], 1);
-            emit(
-                &output,
-                pixels,
-                extent,
-                vec![figure::ellipse_points(
-                    x,
-                    y,
-                    af,
-                    bf,
-                    curve_points(af.max(bf)),
-                )],
-            )
+            emit_ellipse(&output, pixels, (xc, yc), a, b)
         }
     }
 }
@@ -245,8 +225,33 @@ pub(crate) fn no_clip_with_trace(output: &Output) -> Result<(), String> {
 }
 
 /// Enough polyline points for a smooth ideal curve of size `r` in the figure.
-pub(crate) fn curve_points(r: f64) -> usize {
+fn curve_points(r: f64) -> usize {
     ((r * 16.0) as usize).clamp(64, 4096)
+}
+
+/// [`emit`] for a circle or ellipse about `centre` with semi-axes `a`, `b`: the figure is fitted
+/// to it and the ideal curve drawn over the pixels.
+pub(crate) fn emit_ellipse<I: Iterator<Item = Pixel>>(
+    output: &Output,
+    pixels: impl Fn() -> I,
+    centre: (i32, i32),
+    a: i64,
+    b: i64,
+) -> Result<(), String> {
+    let (x, y, af, bf) = (f64::from(centre.0), f64::from(centre.1), a as f64, b as f64);
+    let extent = GridFigure::fit([], &[(x - af, y - bf), (x + af, y + bf)], 1);
+    emit(
+        output,
+        pixels,
+        extent,
+        vec![figure::ellipse_points(
+            x,
+            y,
+            af,
+            bf,
+            curve_points(af.max(bf)),
+        )],
+    )
 }
 
 /// Prints the pixels, or writes the figure when --png is given.

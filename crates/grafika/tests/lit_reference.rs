@@ -3,6 +3,8 @@
 //! far softpipe is from llvmpipe on each); grafika draws the same scenes and must agree within
 //! the tolerance in each image's .toml.
 
+mod common;
+
 use std::path::PathBuf;
 
 use grafika::canvas::Canvas;
@@ -16,10 +18,6 @@ use grafika::view::gl;
 use grafika::Rgba8;
 
 const S: i32 = 256;
-
-fn images() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../tests/images/pipeline")
-}
 
 fn sphere(n: usize) -> Vec<Vertex> {
     let mut out = Vec::new();
@@ -95,28 +93,10 @@ fn render(name: &str) -> Canvas {
     fb.color
 }
 
-fn tolerance(name: &str) -> (u8, usize) {
-    let text = std::fs::read_to_string(images().join(format!("{name}.toml"))).expect("sidecar");
-    let value = |key: &str| -> usize {
-        text.lines()
-            .find_map(|l| {
-                l.trim()
-                    .strip_prefix(key)?
-                    .trim()
-                    .strip_prefix('=')?
-                    .trim()
-                    .parse()
-                    .ok()
-            })
-            .unwrap_or_else(|| panic!("{name}.toml: no {key}"))
-    };
-    (value("max_channel_diff") as u8, value("max_bad_pixels"))
-}
-
 fn compare(name: &str) {
-    let mesa = Canvas::read_png(images().join(format!("{name}.png"))).unwrap();
+    let mesa = Canvas::read_png(common::images("pipeline").join(format!("{name}.png"))).unwrap();
     let ours = render(name);
-    let (max_diff, max_bad) = tolerance(name);
+    let (max_diff, max_bad) = common::tolerance("pipeline", name);
     let (mut bad, mut worst) = (0, 0u8);
     let mut diff = Canvas::filled(S as u32, S as u32, Rgba8::BLACK).unwrap();
     for y in 0..S {

@@ -2,6 +2,8 @@
 //! tests/c/stipple.c, rendered by OSMesa into tests/images/raster/stipple.png by
 //! tests/images/raster/make_references.sh (tolerance and reason in stipple.toml).
 
+mod common;
+
 use std::path::PathBuf;
 
 use grafika::canvas::{Canvas, Pixel, Solid};
@@ -9,32 +11,6 @@ use grafika::raster::fill::{self, EdgeTable, FillRule};
 use grafika::raster::pattern::Stipple;
 use grafika::raster::style::{gl_stippled, LineMode, LineStipple};
 use grafika::Rgba8;
-
-fn images() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../tests/images/raster")
-}
-
-fn tolerance(name: &str) -> (u32, usize) {
-    let text =
-        std::fs::read_to_string(images().join(format!("{name}.toml"))).expect("sidecar .toml");
-    let value = |key: &str| -> u64 {
-        text.lines()
-            .find_map(|l| {
-                l.trim()
-                    .strip_prefix(key)?
-                    .trim()
-                    .strip_prefix('=')?
-                    .trim()
-                    .parse()
-                    .ok()
-            })
-            .unwrap_or_else(|| panic!("{name}.toml: no {key}"))
-    };
-    (
-        value("max_channel_diff") as u32,
-        value("max_bad_pixels") as usize,
-    )
-}
 
 /// The same drawing as tests/c/stipple.c.
 fn draw() -> Canvas {
@@ -97,14 +73,15 @@ fn draw() -> Canvas {
 
 #[test]
 fn stipples_match_mesa() {
-    let reference =
-        Canvas::read_png(images().join("stipple.png")).expect("the committed reference");
+    let reference = Canvas::read_png(common::images("raster").join("stipple.png"))
+        .expect("the committed reference");
     let ours = draw();
     assert_eq!(
         (ours.width(), ours.height()),
         (reference.width(), reference.height())
     );
-    let (max_diff, max_bad) = tolerance("stipple");
+    let (max_diff, max_bad) = common::tolerance("raster", "stipple");
+    let max_diff = u32::from(max_diff);
     let mut diff = Canvas::filled(128, 128, Rgba8::WHITE).unwrap();
     let mut bad = 0;
     for y in 0..128 {
