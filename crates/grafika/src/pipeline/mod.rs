@@ -620,23 +620,30 @@ fn prepare(s: &Setup, verts: &[ClipVertex<Attrs>], prims: &[Primitive], items: &
                 items.extend(s.line_item(&verts[a], &verts[b], flat, false, &mut counter));
             }
             Primitive::Triangle(v, provoking, flags) => {
+                // Most triangles need no clipping: use their vertices where they are.
                 let inside = v.iter().all(|&i| volume.contains(verts[i].position));
-                polygon.clear();
-                polygon.extend(v.iter().map(|&i| verts[i].clone()));
-                if !inside {
+                let unclipped = v.map(|i| &verts[i]);
+                let clipped: Vec<&ClipVertex<Attrs>>;
+                let corners: &[&ClipVertex<Attrs>] = if inside {
+                    &unclipped
+                } else {
+                    polygon.clear();
+                    polygon.extend(v.iter().map(|&i| verts[i].clone()));
                     polygon = volume.clip_polygon(&polygon);
                     if polygon.len() < 3 {
                         continue;
                     }
-                }
+                    clipped = polygon.iter().collect();
+                    &clipped
+                };
                 win.clear();
-                for c in &polygon {
+                for c in corners {
                     match s.to_window(c.position) {
                         Some(w) => win.push(w),
                         None => break,
                     }
                 }
-                if win.len() != polygon.len() {
+                if win.len() != corners.len() {
                     continue;
                 }
                 // 5. Facing: the winding of the (clipped) polygon in window coordinates.
@@ -657,11 +664,11 @@ fn prepare(s: &Setup, verts: &[ClipVertex<Attrs>], prims: &[Primitive], items: &
                 let provoking_color = color_of(&verts[provoking].attributes, back);
                 match state.polygon_mode[usize::from(!front)] {
                     PolygonMode::Fill => {
-                        for k in 1..polygon.len() - 1 {
+                        for k in 1..corners.len() - 1 {
                             let at = [
-                                &polygon[0].attributes,
-                                &polygon[k].attributes,
-                                &polygon[k + 1].attributes,
+                                &corners[0].attributes,
+                                &corners[k].attributes,
+                                &corners[k + 1].attributes,
                             ];
                             let shade = match (state.shading, &s.front_lighting) {
                                 (Shading::Phong, Some(_)) => ShadeKind::Phong {

@@ -143,16 +143,27 @@ pub(crate) fn rasterize<S: Shade, const DEPTH: bool, const BLEND: bool>(
         // The pixels of this row where every biased edge function is ≥ 0: each edge bounds the
         // row on one side (or leaves it all in or all out), so only the span is visited.
         let (mut lo, mut hi) = (0i64, width - 1);
-        for i in 0..3 {
-            let (e, sx) = (row_start[i] - bias[i], step_x[i]);
-            if sx == 0 {
-                if e < 0 {
-                    hi = -1;
+        if width <= 8 {
+            // Narrow: trimming the row by tests is cheaper than by divisions.
+            let inside = |k: i64| (0..3).all(|i| row_start[i] - bias[i] + k * step_x[i] >= 0);
+            while lo <= hi && !inside(lo) {
+                lo += 1;
+            }
+            while hi >= lo && !inside(hi) {
+                hi -= 1;
+            }
+        } else {
+            for i in 0..3 {
+                let (e, sx) = (row_start[i] - bias[i], step_x[i]);
+                if sx == 0 {
+                    if e < 0 {
+                        hi = -1;
+                    }
+                } else if sx > 0 {
+                    lo = lo.max((-e).div_euclid(sx) + i64::from((-e).rem_euclid(sx) != 0));
+                } else {
+                    hi = hi.min(e.div_euclid(-sx));
                 }
-            } else if sx > 0 {
-                lo = lo.max((-e).div_euclid(sx) + i64::from((-e).rem_euclid(sx) != 0));
-            } else {
-                hi = hi.min(e.div_euclid(-sx));
             }
         }
         if lo <= hi {
