@@ -89,6 +89,12 @@ pub fn to_byte(v: f64) -> u8 {
     (unit(v) * 255.0 + 0.5) as u8
 }
 
+/// An `f32` component in [0, 1] to a byte, rounding to nearest (NaN becomes 0).
+pub fn to_byte_f32(v: f32) -> u8 {
+    // Float-to-integer `as` saturates and sends NaN to 0.
+    (v * 255.0 + 0.5) as u8
+}
+
 /// Hue normalised into [0°, 360°); NaN and infinities become 0°.
 fn hue_degrees(h: f64) -> f64 {
     if !h.is_finite() {

@@ -17,6 +17,7 @@ pub mod clip;
 pub mod color;
 pub mod error;
 pub mod figure;
+pub mod gl;
 pub mod light;
 pub mod math;
 pub mod pipeline;

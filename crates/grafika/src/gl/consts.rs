@@ -1,0 +1,135 @@
+//! OpenGL 1.x enumerant values, as the standard gl.h defines them.
+#![allow(missing_docs)]
+
+// Primitives.
+pub const POINTS: u32 = 0x0000;
+pub const LINES: u32 = 0x0001;
+pub const LINE_LOOP: u32 = 0x0002;
+pub const LINE_STRIP: u32 = 0x0003;
+pub const TRIANGLES: u32 = 0x0004;
+pub const TRIANGLE_STRIP: u32 = 0x0005;
+pub const TRIANGLE_FAN: u32 = 0x0006;
+pub const QUADS: u32 = 0x0007;
+pub const QUAD_STRIP: u32 = 0x0008;
+pub const POLYGON: u32 = 0x0009;
+
+// Errors.
+pub const NO_ERROR: u32 = 0;
+pub const INVALID_ENUM: u32 = 0x0500;
+pub const INVALID_VALUE: u32 = 0x0501;
+pub const INVALID_OPERATION: u32 = 0x0502;
+pub const STACK_OVERFLOW: u32 = 0x0503;
+pub const STACK_UNDERFLOW: u32 = 0x0504;
+pub const OUT_OF_MEMORY: u32 = 0x0505;
+
+// Matrix modes.
+pub const MODELVIEW: u32 = 0x1700;
+pub const PROJECTION: u32 = 0x1701;
+pub const TEXTURE: u32 = 0x1702;
+
+// Capabilities.
+pub const POINT_SMOOTH: u32 = 0x0B10;
+pub const LINE_SMOOTH: u32 = 0x0B20;
+pub const LINE_STIPPLE: u32 = 0x0B24;
+pub const POLYGON_STIPPLE: u32 = 0x0B42;
+pub const CULL_FACE: u32 = 0x0B44;
+pub const LIGHTING: u32 = 0x0B50;
+pub const COLOR_MATERIAL: u32 = 0x0B57;
+pub const DEPTH_TEST: u32 = 0x0B71;
+pub const NORMALIZE: u32 = 0x0BA1;
+pub const BLEND: u32 = 0x0BE2;
+pub const SCISSOR_TEST: u32 = 0x0C11;
+pub const RESCALE_NORMAL: u32 = 0x803A;
+pub const LIGHT0: u32 = 0x4000;
+
+// glClear bits.
+pub const DEPTH_BUFFER_BIT: u32 = 0x0100;
+pub const ACCUM_BUFFER_BIT: u32 = 0x0200;
+pub const STENCIL_BUFFER_BIT: u32 = 0x0400;
+pub const COLOR_BUFFER_BIT: u32 = 0x4000;
+
+// Shading, comparisons, faces, polygon modes.
+pub const FLAT: u32 = 0x1D00;
+pub const SMOOTH: u32 = 0x1D01;
+pub const NEVER: u32 = 0x0200;
+pub const LESS: u32 = 0x0201;
+pub const EQUAL: u32 = 0x0202;
+pub const LEQUAL: u32 = 0x0203;
+pub const GREATER: u32 = 0x0204;
+pub const NOTEQUAL: u32 = 0x0205;
+pub const GEQUAL: u32 = 0x0206;
+pub const ALWAYS: u32 = 0x0207;
+pub const FRONT: u32 = 0x0404;
+pub const BACK: u32 = 0x0405;
+pub const FRONT_AND_BACK: u32 = 0x0408;
+pub const CW: u32 = 0x0900;
+pub const CCW: u32 = 0x0901;
+pub const POINT: u32 = 0x1B00;
+pub const LINE: u32 = 0x1B01;
+pub const FILL: u32 = 0x1B02;
+
+// Lights and materials.
+pub const AMBIENT: u32 = 0x1200;
+pub const DIFFUSE: u32 = 0x1201;
+pub const SPECULAR: u32 = 0x1202;
+pub const POSITION: u32 = 0x1203;
+pub const SPOT_DIRECTION: u32 = 0x1204;
+pub const SPOT_EXPONENT: u32 = 0x1205;
+pub const SPOT_CUTOFF: u32 = 0x1206;
+pub const CONSTANT_ATTENUATION: u32 = 0x1207;
+pub const LINEAR_ATTENUATION: u32 = 0x1208;
+pub const QUADRATIC_ATTENUATION: u32 = 0x1209;
+pub const EMISSION: u32 = 0x1600;
+pub const SHININESS: u32 = 0x1601;
+pub const AMBIENT_AND_DIFFUSE: u32 = 0x1602;
+pub const LIGHT_MODEL_LOCAL_VIEWER: u32 = 0x0B51;
+pub const LIGHT_MODEL_TWO_SIDE: u32 = 0x0B52;
+pub const LIGHT_MODEL_AMBIENT: u32 = 0x0B53;
+
+// Blend factors.
+pub const ZERO: u32 = 0;
+pub const ONE: u32 = 1;
+pub const SRC_COLOR: u32 = 0x0300;
+pub const ONE_MINUS_SRC_COLOR: u32 = 0x0301;
+pub const SRC_ALPHA: u32 = 0x0302;
+pub const ONE_MINUS_SRC_ALPHA: u32 = 0x0303;
+pub const DST_ALPHA: u32 = 0x0304;
+pub const ONE_MINUS_DST_ALPHA: u32 = 0x0305;
+pub const DST_COLOR: u32 = 0x0306;
+pub const ONE_MINUS_DST_COLOR: u32 = 0x0307;
+pub const SRC_ALPHA_SATURATE: u32 = 0x0308;
+
+// glGet.
+pub const POINT_SIZE: u32 = 0x0B11;
+pub const POINT_SIZE_RANGE: u32 = 0x0B12;
+pub const POINT_SIZE_GRANULARITY: u32 = 0x0B13;
+pub const LINE_WIDTH: u32 = 0x0B21;
+pub const LINE_WIDTH_RANGE: u32 = 0x0B22;
+pub const LINE_WIDTH_GRANULARITY: u32 = 0x0B23;
+pub const MAX_LIGHTS: u32 = 0x0D31;
+pub const MAX_MODELVIEW_STACK_DEPTH: u32 = 0x0D36;
+pub const MAX_PROJECTION_STACK_DEPTH: u32 = 0x0D38;
+pub const MAX_TEXTURE_STACK_DEPTH: u32 = 0x0D39;
+pub const MATRIX_MODE: u32 = 0x0BA0;
+pub const VIEWPORT: u32 = 0x0BA2;
+pub const MODELVIEW_STACK_DEPTH: u32 = 0x0BA3;
+pub const PROJECTION_STACK_DEPTH: u32 = 0x0BA4;
+pub const TEXTURE_STACK_DEPTH: u32 = 0x0BA5;
+pub const MODELVIEW_MATRIX: u32 = 0x0BA6;
+pub const PROJECTION_MATRIX: u32 = 0x0BA7;
+pub const TEXTURE_MATRIX: u32 = 0x0BA8;
+pub const COLOR_CLEAR_VALUE: u32 = 0x0C22;
+pub const CURRENT_COLOR: u32 = 0x0B00;
+pub const CURRENT_NORMAL: u32 = 0x0B02;
+pub const DEPTH_FUNC: u32 = 0x0B74;
+pub const SHADE_MODEL: u32 = 0x0B54;
+
+// glGetString.
+pub const VENDOR: u32 = 0x1F00;
+pub const RENDERER: u32 = 0x1F01;
+pub const VERSION: u32 = 0x1F02;
+pub const EXTENSIONS: u32 = 0x1F03;
+
+// Display lists.
+pub const COMPILE: u32 = 0x1300;
+pub const COMPILE_AND_EXECUTE: u32 = 0x1301;

@@ -1,0 +1,591 @@
+//! An OpenGL 1.x state machine over [`crate::pipeline`], with Rust naming.
+//!
+//! Every GL call is one entry of the op table ([`Op`], built by the `gl_ops!` macro below): its
+//! OpenGL name, its arguments, and the [`Context`] method that issues it. Issuing a call goes
+//! through one place, [`Context::call`], which either records the op into the display list being
+//! compiled or executes it; the C ABI and the support matrix (`docs/gl-support.md`) come from
+//! the same table ([`OPS`], [`MISSING`]).
+//!
+//! Enumerants are the standard `GLenum` values ([`consts`]), so a bad one is caught here and sets
+//! GL_INVALID_ENUM, as the specification says; a rejected call changes no state. The first error
+//! is kept until [`Context::get_error`] returns it.
+
+pub mod consts;
+mod exec;
+
+use std::collections::HashMap;
+
+use crate::light::{Light, LightModel, Material, Rgba};
+use crate::math::{vec3, Mat4, Vec3};
+use crate::pipeline::{Framebuffer, Mode, Vertex};
+
+pub use consts as gl;
+
+/// The deepest stacks: modelview, projection, texture (the minimums the specification asks for
+/// are 32, 2 and 2).
+pub const STACK_DEPTHS: [usize; 3] = [32, 2, 2];
+/// GL_MAX_LIGHTS.
+pub const MAX_LIGHTS: usize = 8;
+
+macro_rules! gl_ops {
+    ($( $(#[doc = $doc:literal])* $name:literal => $variant:ident, $method:ident ( $($arg:ident : $ty:ty),* ); )*) => {
+        /// One OpenGL call with its arguments: an entry of the op table.
+        #[derive(Clone, Debug, PartialEq)]
+        pub enum Op {
+            $( $(#[doc = $doc])* $variant { $(#[allow(missing_docs)] $arg: $ty),* }, )*
+        }
+
+        /// The OpenGL names of every call in the op table, in table order.
+        pub const OPS: &[&str] = &[$($name),*];
+
+        impl Op {
+            /// The call's OpenGL name.
+            pub fn name(&self) -> &'static str {
+                match self { $( Op::$variant { .. } => $name, )* }
+            }
+        }
+
+        impl Context {
+            $( $(#[doc = $doc])* pub fn $method(&mut self, $($arg: $ty),*) { self.call(Op::$variant { $($arg),* }); } )*
+        }
+    };
+}
+
+gl_ops! {
+    /// glBegin(mode).
+    "glBegin" => Begin, begin(mode: u32);
+    /// glEnd().
+    "glEnd" => End, end();
+    /// glVertex4f/d (all glVertex forms come here, z = 0 and w = 1 filled in).
+    "glVertex" => Vertex, vertex4(x: f64, y: f64, z: f64, w: f64);
+    /// glColor4f/d (all glColor forms come here, normalized to [0, 1]).
+    "glColor" => Color, color4(r: f32, g: f32, b: f32, a: f32);
+    /// glNormal3f/d.
+    "glNormal" => Normal, normal3(x: f64, y: f64, z: f64);
+    /// glRect(x1, y1, x2, y2).
+    "glRect" => Rect, rect(x1: f64, y1: f64, x2: f64, y2: f64);
+    /// glClear(mask).
+    "glClear" => Clear, clear(mask: u32);
+    /// glClearColor(r, g, b, a).
+    "glClearColor" => ClearColor, clear_color(r: f32, g: f32, b: f32, a: f32);
+    /// glClearDepth(depth).
+    "glClearDepth" => ClearDepth, clear_depth(depth: f64);
+    /// glMatrixMode(mode).
+    "glMatrixMode" => MatrixMode, matrix_mode(mode: u32);
+    /// glLoadIdentity().
+    "glLoadIdentity" => LoadIdentity, load_identity();
+    /// glLoadMatrixf/d(m), column-major.
+    "glLoadMatrix" => LoadMatrix, load_matrix(m: [f64; 16]);
+    /// glMultMatrixf/d(m), column-major.
+    "glMultMatrix" => MultMatrix, mult_matrix(m: [f64; 16]);
+    /// glRotatef/d(angle in degrees, x, y, z).
+    "glRotate" => Rotate, rotate(angle: f64, x: f64, y: f64, z: f64);
+    /// glTranslatef/d(x, y, z).
+    "glTranslate" => Translate, translate(x: f64, y: f64, z: f64);
+    /// glScalef/d(x, y, z).
+    "glScale" => Scale, scale(x: f64, y: f64, z: f64);
+    /// glPushMatrix().
+    "glPushMatrix" => PushMatrix, push_matrix();
+    /// glPopMatrix().
+    "glPopMatrix" => PopMatrix, pop_matrix();
+    /// glOrtho(l, r, b, t, n, f).
+    "glOrtho" => Ortho, ortho(l: f64, r: f64, b: f64, t: f64, n: f64, f: f64);
+    /// glFrustum(l, r, b, t, n, f).
+    "glFrustum" => Frustum, frustum(l: f64, r: f64, b: f64, t: f64, n: f64, f: f64);
+    /// glViewport(x, y, width, height).
+    "glViewport" => Viewport, viewport(x: i32, y: i32, width: i32, height: i32);
+    /// glDepthRange(near, far).
+    "glDepthRange" => DepthRange, depth_range(near: f64, far: f64);
+    /// glDepthFunc(func).
+    "glDepthFunc" => DepthFunc, depth_func(func: u32);
+    /// glDepthMask(flag).
+    "glDepthMask" => DepthMask, depth_mask(flag: bool);
+    /// glShadeModel(mode).
+    "glShadeModel" => ShadeModel, shade_model(mode: u32);
+    /// glPolygonMode(face, mode).
+    "glPolygonMode" => PolygonMode, polygon_mode(face: u32, mode: u32);
+    /// glFrontFace(mode).
+    "glFrontFace" => FrontFace, front_face(mode: u32);
+    /// glCullFace(mode).
+    "glCullFace" => CullFace, cull_face(mode: u32);
+    /// glEnable(cap).
+    "glEnable" => Enable, enable(cap: u32);
+    /// glDisable(cap).
+    "glDisable" => Disable, disable(cap: u32);
+    /// glLightfv(light, pname, params) (single-valued parameters read params[0]).
+    "glLight" => Light, light(light: u32, pname: u32, params: [f32; 4]);
+    /// glLightModelfv(pname, params).
+    "glLightModel" => LightModel, light_model(pname: u32, params: [f32; 4]);
+    /// glMaterialfv(face, pname, params).
+    "glMaterial" => Material, material(face: u32, pname: u32, params: [f32; 4]);
+    /// glColorMaterial(face, mode).
+    "glColorMaterial" => ColorMaterial, color_material(face: u32, mode: u32);
+    /// glLineWidth(width).
+    "glLineWidth" => LineWidth, line_width(width: f32);
+    /// glPointSize(size).
+    "glPointSize" => PointSize, point_size(size: f32);
+    /// glLineStipple(factor, pattern).
+    "glLineStipple" => LineStipple, line_stipple(factor: i32, pattern: u16);
+    /// glScissor(x, y, width, height).
+    "glScissor" => Scissor, scissor(x: i32, y: i32, width: i32, height: i32);
+    /// glBlendFunc(sfactor, dfactor).
+    "glBlendFunc" => BlendFunc, blend_func(src: u32, dst: u32);
+    /// glCallList(list).
+    "glCallList" => CallList, call_list(list: u32);
+    /// glFlush().
+    "glFlush" => Flush, flush();
+    /// glFinish().
+    "glFinish" => Finish, finish();
+}
+
+/// OpenGL 1.x calls the issues ask for that are not in the op table yet.
+pub const MISSING: &[&str] = &[
+    "glEdgeFlag",
+    "glPolygonStipple",
+    "glRasterPos",
+    "glBitmap",
+    "glReadPixels",
+    "glDrawPixels",
+    "glCopyPixels",
+    "glPixelStore",
+    "glPixelZoom",
+    "glVertexPointer",
+    "glColorPointer",
+    "glNormalPointer",
+    "glEnableClientState",
+    "glDisableClientState",
+    "glDrawArrays",
+    "glDrawElements",
+    "glCallLists",
+    "glAlphaFunc",
+    "glFog",
+    "glClipPlane",
+    "glPolygonOffset",
+    "glStencilFunc",
+    "glStencilOp",
+    "glStencilMask",
+    "glClearStencil",
+];
+
+/// GLU and GLUT calls (issue 6) not written yet.
+pub const MISSING_GLU_GLUT: &[&str] = &[
+    "gluOrtho2D",
+    "gluPerspective",
+    "gluLookAt",
+    "gluProject",
+    "gluUnProject",
+    "gluErrorString",
+    "gluNewQuadric",
+    "gluSphere",
+    "gluCylinder",
+    "gluDisk",
+    "gluPartialDisk",
+    "glutInit",
+    "glutInitDisplayMode",
+    "glutInitWindowSize",
+    "glutInitWindowPosition",
+    "glutCreateWindow",
+    "glutDisplayFunc",
+    "glutReshapeFunc",
+    "glutKeyboardFunc",
+    "glutSpecialFunc",
+    "glutMouseFunc",
+    "glutMotionFunc",
+    "glutPassiveMotionFunc",
+    "glutIdleFunc",
+    "glutTimerFunc",
+    "glutPostRedisplay",
+    "glutSwapBuffers",
+    "glutMainLoop",
+    "glutLeaveMainLoop",
+    "glutGet",
+    "glutSetWindowTitle",
+    "glutReshapeWindow",
+    "glutWireCube",
+    "glutSolidCube",
+    "glutWireSphere",
+    "glutSolidSphere",
+];
+
+/// The support matrix, `docs/gl-support.md`, generated from the op table.
+pub fn support_matrix() -> String {
+    let mut out = String::from(
+        "# OpenGL, GLU and GLUT support\n\n\
+         Generated from the op table in `crates/grafika/src/gl/mod.rs` (`OPS`, `MISSING`); \
+         `crates/grafika/tests/gl_support.rs` checks this file against it \
+         (`GRAFIKA_WRITE_DOCS=1 cargo test --release -p grafika --test gl_support` rewrites it).\n\n\
+         | call | status |\n| --- | --- |\n",
+    );
+    for name in OPS {
+        out.push_str(&format!("| `{name}` | implemented (one Rust form; the C argument variants come with the C ABI) |\n"));
+    }
+    out.push_str("| `glGenLists`, `glNewList`, `glEndList`, `glDeleteLists`, `glIsList`, `glIsEnabled`, `glGet{Booleanv,Integerv,Floatv,Doublev}`, `glGetString`, `glGetError` | implemented (queries, outside the table) |\n");
+    for name in MISSING.iter().chain(MISSING_GLU_GLUT) {
+        out.push_str(&format!("| `{name}` | missing |\n"));
+    }
+    out
+}
+
+/// Flags set by glEnable.
+#[derive(Clone, Debug, Default, PartialEq)]
+struct Caps {
+    depth_test: bool,
+    cull_face: bool,
+    lighting: bool,
+    lights: [bool; MAX_LIGHTS],
+    blend: bool,
+    scissor: bool,
+    line_stipple: bool,
+    line_smooth: bool,
+    point_smooth: bool,
+    normalize: bool,
+    rescale_normal: bool,
+    color_material: bool,
+}
+
+/// A display list being compiled.
+#[derive(Clone, Debug)]
+struct Compiling {
+    list: u32,
+    execute: bool,
+    ops: Vec<Op>,
+}
+
+/// An OpenGL context with its framebuffer.
+#[derive(Clone, Debug)]
+pub struct Context {
+    fb: Framebuffer,
+    width: i32,
+    height: i32,
+    /// The pipeline state other than the matrices and lighting, kept as GL sets it.
+    state: crate::pipeline::State,
+    caps: Caps,
+    stacks: [Vec<Mat4>; 3],
+    matrix_mode: usize,
+    color: Rgba,
+    normal: Vec3,
+    begin: Option<Mode>,
+    vertices: Vec<Vertex>,
+    error: u32,
+    clear_color: Rgba,
+    clear_depth: f64,
+    depth_func: crate::pipeline::Compare,
+    cull_face: crate::pipeline::Face,
+    blend_func: (crate::pipeline::BlendFactor, crate::pipeline::BlendFactor),
+    scissor_box: crate::pipeline::Rect,
+    stipple: crate::raster::style::LineStipple,
+    lights: [Light; MAX_LIGHTS],
+    materials: [Material; 2],
+    light_model: LightModel,
+    color_material_mode: crate::pipeline::ColorMaterial,
+    lists: HashMap<u32, Vec<Op>>,
+    compiling: Option<Compiling>,
+    next_list: u32,
+    list_depth: u32,
+    presented: u64,
+}
+
+impl Context {
+    /// A context with a `width` × `height` framebuffer in OpenGL's initial state. Errors for an
+    /// empty or huge size.
+    pub fn new(width: u32, height: u32) -> crate::Result<Context> {
+        let fb = Framebuffer::new(width, height)?;
+        let (w, h) = (width as i32, height as i32);
+        Ok(Context {
+            fb,
+            width: w,
+            height: h,
+            state: crate::pipeline::State::new(w, h),
+            caps: Caps::default(),
+            stacks: [
+                vec![Mat4::identity()],
+                vec![Mat4::identity()],
+                vec![Mat4::identity()],
+            ],
+            matrix_mode: 0,
+            color: [1.0; 4],
+            normal: vec3(0.0, 0.0, 1.0),
+            begin: None,
+            vertices: Vec::new(),
+            error: consts::NO_ERROR,
+            clear_color: [0.0, 0.0, 0.0, 0.0],
+            clear_depth: 1.0,
+            depth_func: crate::pipeline::Compare::Less,
+            cull_face: crate::pipeline::Face::Back,
+            blend_func: (
+                crate::pipeline::BlendFactor::One,
+                crate::pipeline::BlendFactor::Zero,
+            ),
+            scissor_box: crate::pipeline::Rect {
+                x: 0,
+                y: 0,
+                width: w,
+                height: h,
+            },
+            stipple: crate::raster::style::LineStipple::new(1, 0xFFFF),
+            lights: std::array::from_fn(Light::gl_default),
+            materials: [Material::default(); 2],
+            light_model: LightModel::default(),
+            color_material_mode: crate::pipeline::ColorMaterial::AmbientAndDiffuse,
+            lists: HashMap::new(),
+            compiling: None,
+            next_list: 1,
+            list_depth: 0,
+            presented: 0,
+        })
+    }
+
+    /// The framebuffer.
+    pub fn framebuffer(&self) -> &Framebuffer {
+        &self.fb
+    }
+
+    /// How many frames glFlush and glFinish have presented.
+    pub fn presented(&self) -> u64 {
+        self.presented
+    }
+
+    /// Records `code` unless an error is already pending (the specification keeps the first).
+    fn set_error(&mut self, code: u32) {
+        if self.error == consts::NO_ERROR {
+            self.error = code;
+        }
+    }
+
+    /// glGetError: the pending error, cleared.
+    pub fn get_error(&mut self) -> u32 {
+        std::mem::replace(&mut self.error, consts::NO_ERROR)
+    }
+
+    /// Issues a call: into the display list being compiled, or executed (or both, for
+    /// GL_COMPILE_AND_EXECUTE). Flush and Finish are never compiled (OpenGL 1.5 §5.4).
+    pub fn call(&mut self, op: Op) {
+        let listable = !matches!(op, Op::Flush {} | Op::Finish {});
+        if let (Some(c), true) = (&mut self.compiling, listable) {
+            c.ops.push(op.clone());
+            if !c.execute {
+                return;
+            }
+        }
+        self.execute(op);
+    }
+
+    /// glGenLists(range): the first of `range` fresh list names (0 for range 0 or no space).
+    pub fn gen_lists(&mut self, range: i32) -> u32 {
+        if self.begin.is_some() {
+            self.set_error(consts::INVALID_OPERATION);
+            return 0;
+        }
+        if range < 0 {
+            self.set_error(consts::INVALID_VALUE);
+            return 0;
+        }
+        let Some(end) = self.next_list.checked_add(range as u32) else {
+            self.set_error(consts::OUT_OF_MEMORY);
+            return 0;
+        };
+        if range == 0 {
+            return 0;
+        }
+        let first = self.next_list;
+        for l in first..end {
+            self.lists.insert(l, Vec::new());
+        }
+        self.next_list = end;
+        first
+    }
+
+    /// glNewList(list, mode).
+    pub fn new_list(&mut self, list: u32, mode: u32) {
+        if self.begin.is_some() || self.compiling.is_some() {
+            return self.set_error(consts::INVALID_OPERATION);
+        }
+        if list == 0 {
+            return self.set_error(consts::INVALID_VALUE);
+        }
+        let execute = match mode {
+            consts::COMPILE => false,
+            consts::COMPILE_AND_EXECUTE => true,
+            _ => return self.set_error(consts::INVALID_ENUM),
+        };
+        self.compiling = Some(Compiling {
+            list,
+            execute,
+            ops: Vec::new(),
+        });
+    }
+
+    /// glEndList().
+    pub fn end_list(&mut self) {
+        match (self.begin, self.compiling.take()) {
+            (None, Some(c)) => {
+                self.lists.insert(c.list, c.ops);
+                self.next_list = self.next_list.max(c.list.saturating_add(1));
+            }
+            (_, c) => {
+                self.compiling = c;
+                self.set_error(consts::INVALID_OPERATION);
+            }
+        }
+    }
+
+    /// glDeleteLists(list, range).
+    pub fn delete_lists(&mut self, list: u32, range: i32) {
+        if range < 0 {
+            return self.set_error(consts::INVALID_VALUE);
+        }
+        for l in list..list.saturating_add(range as u32) {
+            self.lists.remove(&l);
+        }
+    }
+
+    /// glIsList(list).
+    pub fn is_list(&self, list: u32) -> bool {
+        self.lists.contains_key(&list)
+    }
+
+    /// glIsEnabled(cap); GL_INVALID_ENUM (and false) for an unknown one.
+    pub fn is_enabled(&mut self, cap: u32) -> bool {
+        if self.begin.is_some() {
+            self.set_error(consts::INVALID_OPERATION);
+            return false;
+        }
+        match self.cap_mut(cap) {
+            Some(flag) => *flag,
+            None => {
+                self.set_error(consts::INVALID_ENUM);
+                false
+            }
+        }
+    }
+
+    /// glGetString(name): vendor "grafika".
+    pub fn get_string(&mut self, name: u32) -> Option<&'static str> {
+        match name {
+            consts::VENDOR => Some("grafika"),
+            consts::RENDERER => Some("grafika software rasterizer"),
+            consts::VERSION => Some("1.5 grafika"),
+            consts::EXTENSIONS => Some(""),
+            _ => {
+                self.set_error(consts::INVALID_ENUM);
+                None
+            }
+        }
+    }
+
+    /// glGetDoublev(pname): the values, or empty with GL_INVALID_ENUM (GL_INVALID_OPERATION
+    /// between glBegin and glEnd).
+    pub fn get_doublev(&mut self, pname: u32) -> Vec<f64> {
+        if self.begin.is_some() {
+            self.set_error(consts::INVALID_OPERATION);
+            return Vec::new();
+        }
+        let flag = |b: bool| vec![f64::from(u8::from(b))];
+        let values = match pname {
+            consts::MODELVIEW_MATRIX => self.top(0).m.to_vec(),
+            consts::PROJECTION_MATRIX => self.top(1).m.to_vec(),
+            consts::TEXTURE_MATRIX => self.top(2).m.to_vec(),
+            consts::VIEWPORT => {
+                let v = self.state.viewport;
+                vec![v.x.into(), v.y.into(), v.width.into(), v.height.into()]
+            }
+            consts::MAX_MODELVIEW_STACK_DEPTH => vec![STACK_DEPTHS[0] as f64],
+            consts::MAX_PROJECTION_STACK_DEPTH => vec![STACK_DEPTHS[1] as f64],
+            consts::MAX_TEXTURE_STACK_DEPTH => vec![STACK_DEPTHS[2] as f64],
+            consts::MODELVIEW_STACK_DEPTH => vec![self.stacks[0].len() as f64],
+            consts::PROJECTION_STACK_DEPTH => vec![self.stacks[1].len() as f64],
+            consts::TEXTURE_STACK_DEPTH => vec![self.stacks[2].len() as f64],
+            consts::MAX_LIGHTS => vec![MAX_LIGHTS as f64],
+            consts::POINT_SIZE_RANGE => vec![1.0, 255.0],
+            consts::POINT_SIZE_GRANULARITY => vec![1.0],
+            consts::LINE_WIDTH_RANGE => vec![1.0, 255.0],
+            consts::LINE_WIDTH_GRANULARITY => vec![1.0],
+            consts::POINT_SIZE => vec![self.state.point_size.into()],
+            consts::LINE_WIDTH => vec![self.state.line_width.into()],
+            consts::MATRIX_MODE => vec![f64::from(
+                [consts::MODELVIEW, consts::PROJECTION, consts::TEXTURE][self.matrix_mode],
+            )],
+            consts::COLOR_CLEAR_VALUE => self.clear_color.iter().map(|&v| f64::from(v)).collect(),
+            consts::CURRENT_COLOR => self.color.iter().map(|&v| f64::from(v)).collect(),
+            consts::CURRENT_NORMAL => vec![self.normal.x, self.normal.y, self.normal.z],
+            consts::DEPTH_FUNC => vec![f64::from(exec::compare_enum(self.depth_func))],
+            consts::SHADE_MODEL => vec![f64::from(
+                if self.state.shading == crate::pipeline::Shading::Flat {
+                    consts::FLAT
+                } else {
+                    consts::SMOOTH
+                },
+            )],
+            other => match self.cap_mut(other) {
+                Some(f) => flag(*f),
+                None => {
+                    self.set_error(consts::INVALID_ENUM);
+                    Vec::new()
+                }
+            },
+        };
+        values
+    }
+
+    /// glGetIntegerv: [`Context::get_doublev`] rounded (colours scaled as the specification says
+    /// are not needed by the state here).
+    pub fn get_integerv(&mut self, pname: u32) -> Vec<i32> {
+        self.get_doublev(pname)
+            .into_iter()
+            .map(|v| v.round().clamp(f64::from(i32::MIN), f64::from(i32::MAX)) as i32)
+            .collect()
+    }
+
+    /// glGetFloatv.
+    pub fn get_floatv(&mut self, pname: u32) -> Vec<f32> {
+        self.get_doublev(pname)
+            .into_iter()
+            .map(|v| v as f32)
+            .collect()
+    }
+
+    /// glGetBooleanv: non-zero is true.
+    pub fn get_booleanv(&mut self, pname: u32) -> Vec<bool> {
+        self.get_doublev(pname)
+            .into_iter()
+            .map(|v| v != 0.0)
+            .collect()
+    }
+
+    /// The top of stack `k` (0 modelview, 1 projection, 2 texture).
+    fn top(&self, k: usize) -> Mat4 {
+        *self.stacks[k]
+            .last()
+            .expect("a matrix stack is never empty")
+    }
+
+    // Convenience forms with Rust types and the glVertex/glColor families' defaults.
+
+    /// glVertex2f/d: z = 0, w = 1.
+    pub fn vertex2(&mut self, x: f64, y: f64) {
+        self.vertex4(x, y, 0.0, 1.0);
+    }
+
+    /// glVertex3f/d: w = 1.
+    pub fn vertex3(&mut self, x: f64, y: f64, z: f64) {
+        self.vertex4(x, y, z, 1.0);
+    }
+
+    /// glColor3f/d: alpha 1.
+    pub fn color3(&mut self, r: f32, g: f32, b: f32) {
+        self.color4(r, g, b, 1.0);
+    }
+
+    /// glColor3ub: bytes mapped to [0, 1].
+    pub fn color3ub(&mut self, r: u8, g: u8, b: u8) {
+        self.color4(
+            f32::from(r) / 255.0,
+            f32::from(g) / 255.0,
+            f32::from(b) / 255.0,
+            1.0,
+        );
+    }
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,286 @@
+use super::consts as gl;
+use super::*;
+
+fn ctx() -> Context {
+    Context::new(32, 32).unwrap()
+}
+
+#[test]
+fn a_triangle_in_immediate_mode() {
+    let mut c = ctx();
+    c.clear_color(0.0, 0.0, 1.0, 1.0);
+    c.clear(gl::COLOR_BUFFER_BIT);
+    c.matrix_mode(gl::PROJECTION);
+    c.load_identity();
+    c.ortho(0.0, 32.0, 0.0, 32.0, -1.0, 1.0);
+    c.matrix_mode(gl::MODELVIEW);
+    c.color3(1.0, 0.0, 0.0);
+    c.begin(gl::TRIANGLES);
+    c.vertex2(2.0, 2.0);
+    c.vertex2(30.0, 2.0);
+    c.vertex2(2.0, 30.0);
+    c.end();
+    c.flush();
+    assert_eq!(c.get_error(), gl::NO_ERROR);
+    let px = c.framebuffer().color.get(5, 5).unwrap();
+    assert_eq!(px, crate::Rgba8::rgb(255, 0, 0));
+    assert_eq!(
+        c.framebuffer().color.get(28, 28).unwrap(),
+        crate::Rgba8::rgb(0, 0, 255)
+    );
+    assert_eq!(c.presented(), 1);
+}
+
+/// Each invalid call sets its error, changes nothing, and glGetError clears it.
+#[test]
+fn errors_follow_the_specification() {
+    type Case = (&'static str, fn(&mut Context), u32);
+    let cases: &[Case] = &[
+        ("bad begin mode", |c| c.begin(42), gl::INVALID_ENUM),
+        (
+            "begin in begin",
+            |c| {
+                c.begin(gl::POINTS);
+                c.begin(gl::LINES);
+            },
+            gl::INVALID_OPERATION,
+        ),
+        ("end without begin", |c| c.end(), gl::INVALID_OPERATION),
+        (
+            "matrix call in begin",
+            |c| {
+                c.begin(gl::TRIANGLES);
+                c.load_identity();
+            },
+            gl::INVALID_OPERATION,
+        ),
+        (
+            "get in begin",
+            |c| {
+                c.begin(gl::TRIANGLES);
+                c.get_doublev(gl::MODELVIEW_MATRIX);
+            },
+            gl::INVALID_OPERATION,
+        ),
+        (
+            "bad matrix mode",
+            |c| c.matrix_mode(0x1234),
+            gl::INVALID_ENUM,
+        ),
+        (
+            "negative viewport",
+            |c| c.viewport(0, 0, -1, 5),
+            gl::INVALID_VALUE,
+        ),
+        (
+            "bad depth func",
+            |c| c.depth_func(gl::FRONT),
+            gl::INVALID_ENUM,
+        ),
+        ("bad enable", |c| c.enable(0x9999), gl::INVALID_ENUM),
+        (
+            "bad light",
+            |c| c.light(gl::LIGHT0 + 8, gl::DIFFUSE, [1.0; 4]),
+            gl::INVALID_ENUM,
+        ),
+        (
+            "spot cutoff 100",
+            |c| c.light(gl::LIGHT0, gl::SPOT_CUTOFF, [100.0, 0.0, 0.0, 0.0]),
+            gl::INVALID_VALUE,
+        ),
+        (
+            "shininess 200",
+            |c| c.material(gl::FRONT, gl::SHININESS, [200.0, 0.0, 0.0, 0.0]),
+            gl::INVALID_VALUE,
+        ),
+        ("zero line width", |c| c.line_width(0.0), gl::INVALID_VALUE),
+        (
+            "NaN point size",
+            |c| c.point_size(f32::NAN),
+            gl::INVALID_VALUE,
+        ),
+        (
+            "frustum near 0",
+            |c| c.frustum(-1.0, 1.0, -1.0, 1.0, 0.0, 1.0),
+            gl::INVALID_VALUE,
+        ),
+        (
+            "ortho l = r",
+            |c| c.ortho(1.0, 1.0, -1.0, 1.0, -1.0, 1.0),
+            gl::INVALID_VALUE,
+        ),
+        ("bad clear bit", |c| c.clear(0x8000_0000), gl::INVALID_VALUE),
+        (
+            "bad blend",
+            |c| c.blend_func(gl::SRC_COLOR, gl::ZERO),
+            gl::INVALID_ENUM,
+        ),
+        (
+            "bad string",
+            |c| {
+                c.get_string(7);
+            },
+            gl::INVALID_ENUM,
+        ),
+        (
+            "new list 0",
+            |c| c.new_list(0, gl::COMPILE),
+            gl::INVALID_VALUE,
+        ),
+        (
+            "end list without new",
+            |c| c.end_list(),
+            gl::INVALID_OPERATION,
+        ),
+    ];
+    for (name, call, want) in cases {
+        let mut c = ctx();
+        let before_mv = c.get_doublev(gl::MODELVIEW_MATRIX);
+        call(&mut c);
+        assert_eq!(c.get_error(), *want, "{name}");
+        assert_eq!(c.get_error(), gl::NO_ERROR, "{name}: the error is cleared");
+        if c.begin.is_none() {
+            assert_eq!(
+                c.get_doublev(gl::MODELVIEW_MATRIX),
+                before_mv,
+                "{name}: the matrix changed"
+            );
+        }
+    }
+}
+
+#[test]
+fn stacks_overflow_and_underflow_without_changing() {
+    let mut c = ctx();
+    c.pop_matrix();
+    assert_eq!(c.get_error(), gl::STACK_UNDERFLOW);
+    for _ in 0..31 {
+        c.push_matrix();
+    }
+    assert_eq!(c.get_error(), gl::NO_ERROR);
+    assert_eq!(c.get_integerv(gl::MODELVIEW_STACK_DEPTH), [32]);
+    c.push_matrix();
+    assert_eq!(c.get_error(), gl::STACK_OVERFLOW);
+    assert_eq!(c.get_integerv(gl::MODELVIEW_STACK_DEPTH), [32]);
+    c.matrix_mode(gl::PROJECTION);
+    c.push_matrix();
+    c.push_matrix();
+    assert_eq!(c.get_error(), gl::STACK_OVERFLOW);
+    assert_eq!(c.get_integerv(gl::MAX_PROJECTION_STACK_DEPTH), [2]);
+    assert_eq!(c.get_integerv(gl::MAX_MODELVIEW_STACK_DEPTH), [32]);
+    assert_eq!(c.get_integerv(gl::MAX_LIGHTS), [8]);
+    assert_eq!(c.get_string(gl::VENDOR), Some("grafika"));
+}
+
+#[test]
+fn matrices_are_gl_s() {
+    let mut c = ctx();
+    c.matrix_mode(gl::PROJECTION);
+    c.frustum(-1.0, 1.0, -1.0, 1.0, 1.0, 10.0);
+    c.matrix_mode(gl::MODELVIEW);
+    c.translate(1.0, 2.0, 3.0);
+    c.rotate(90.0, 0.0, 0.0, 1.0);
+    let want = crate::transform::d3::translate(vec3(1.0, 2.0, 3.0))
+        * crate::transform::d3::rotate_gl(90.0, 0.0, 0.0, 1.0).unwrap();
+    assert!(
+        Mat4::from_gl(c.get_doublev(gl::MODELVIEW_MATRIX).try_into().unwrap())
+            .approx_eq(&want, 1e-12)
+    );
+    let p = crate::view::gl::frustum(-1.0, 1.0, -1.0, 1.0, 1.0, 10.0).unwrap();
+    assert_eq!(c.get_doublev(gl::PROJECTION_MATRIX), p.m.to_vec());
+}
+
+#[test]
+fn display_lists_replay() {
+    let mut c = ctx();
+    let list = c.gen_lists(1);
+    assert_eq!(list, 1);
+    c.new_list(list, gl::COMPILE);
+    c.translate(5.0, 0.0, 0.0);
+    c.end_list();
+    // Compiled, not executed.
+    assert_eq!(c.get_doublev(gl::MODELVIEW_MATRIX)[12], 0.0);
+    c.call_list(list);
+    c.call_list(list);
+    assert_eq!(c.get_doublev(gl::MODELVIEW_MATRIX)[12], 10.0);
+    // A list that calls itself stops at the nesting limit.
+    c.new_list(2, gl::COMPILE_AND_EXECUTE);
+    c.call_list(2);
+    c.end_list();
+    c.call_list(2);
+    assert!(c.is_list(2));
+    c.delete_lists(1, 2);
+    assert!(!c.is_list(1));
+    assert_eq!(c.get_error(), gl::NO_ERROR);
+}
+
+#[test]
+fn random_call_sequences_never_panic() {
+    let mut r = 99u64;
+    let mut next = move || {
+        r = r
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        r >> 33
+    };
+    let values = [
+        0.0,
+        1.0,
+        -1.0,
+        0.5,
+        1e30,
+        -1e30,
+        f64::NAN,
+        f64::INFINITY,
+        3.0,
+        100.0,
+    ];
+    let enums = [
+        0,
+        1,
+        4,
+        7,
+        9,
+        10,
+        gl::MODELVIEW,
+        gl::PROJECTION,
+        gl::TEXTURE,
+        gl::DEPTH_TEST,
+        gl::LIGHTING,
+        gl::LIGHT0,
+        gl::CULL_FACE,
+        gl::BLEND,
+        gl::FRONT,
+        gl::BACK,
+        gl::LINE,
+        gl::FLAT,
+        gl::LESS,
+        0xFFFF_FFFF,
+    ];
+    let mut c = ctx();
+    for _ in 0..20_000 {
+        let v = |k: u64| values[(k % values.len() as u64) as usize];
+        let e = |k: u64| enums[(k % enums.len() as u64) as usize];
+        let (a, b, d) = (next(), next(), next());
+        match next() % 16 {
+            0 => c.begin(e(a)),
+            1 => c.end(),
+            2 => c.vertex4(v(a), v(b), v(d), v(a + b)),
+            3 => c.color4(v(a) as f32, v(b) as f32, v(d) as f32, 1.0),
+            4 => c.enable(e(a)),
+            5 => c.matrix_mode(e(a)),
+            6 => c.push_matrix(),
+            7 => c.pop_matrix(),
+            8 => c.rotate(v(a), v(b), v(d), 1.0),
+            9 => c.ortho(v(a), v(b), v(d), v(a + 1), -1.0, 1.0),
+            10 => c.viewport(a as i32 - 5, b as i32 - 5, (d % 64) as i32 - 2, 16),
+            11 => c.clear(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT),
+            12 => c.light(e(a), e(b), [v(d) as f32; 4]),
+            13 => c.polygon_mode(e(a), e(b)),
+            14 => c.line_width(v(a) as f32),
+            _ => {
+                let _ = c.get_error();
+            }
+        }
+    }
+}
