@@ -27,5 +27,6 @@ pub mod transform;
 pub mod view;
 
 pub use canvas::{Canvas, Pixel, Span};
+pub use gl::glu;
 pub use color::Rgba8;
 pub use error::{Error, Result};

@@ -12,6 +12,7 @@
 
 pub mod consts;
 mod exec;
+pub mod glu;
 
 use std::collections::HashMap;
 
@@ -220,6 +221,7 @@ pub fn support_matrix() -> String {
         out.push_str(&format!("| `{name}` | implemented (one Rust form; the C argument variants come with the C ABI) |\n"));
     }
     out.push_str("| `glGenLists`, `glNewList`, `glEndList`, `glDeleteLists`, `glIsList`, `glIsEnabled`, `glGet{Booleanv,Integerv,Floatv,Doublev}`, `glGetString`, `glGetError` | implemented (queries, outside the table) |\n");
+    out.push_str("| `gluOrtho2D`, `gluPerspective`, `gluLookAt`, `gluProject`, `gluUnProject`, `gluErrorString` | implemented (`gl::glu`) |\n");
     for name in MISSING.iter().chain(MISSING_GLU_GLUT) {
         out.push_str(&format!("| `{name}` | missing |\n"));
     }
