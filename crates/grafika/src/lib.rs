@@ -18,6 +18,7 @@ pub mod color;
 pub mod error;
 pub mod figure;
 pub mod gl;
+pub mod glut;
 pub mod light;
 pub mod math;
 pub mod pipeline;
@@ -27,6 +28,6 @@ pub mod transform;
 pub mod view;
 
 pub use canvas::{Canvas, Pixel, Span};
-pub use gl::glu;
 pub use color::Rgba8;
 pub use error::{Error, Result};
+pub use gl::glu;
