@@ -48,3 +48,87 @@ fn gouraud_triangle_matches_mesa() {
     eprintln!("gouraud_triangle: worst {worst}, {bad} pixels beyond {max_diff}");
     assert!(bad <= max_bad, "{bad} pixels differ by more than {max_diff} from Mesa's (at most {max_bad}); worst {worst}");
 }
+
+/// tests/c/stipple.c, call for call, through grafika::gl: the same picture as Mesa's
+/// (tests/images/raster/stipple.png, tolerance in its .toml).
+#[test]
+fn stipple_program_matches_mesa() {
+    let mut c = Context::new(128, 128).unwrap();
+    c.viewport(0, 0, 128, 128);
+    c.matrix_mode(gl::PROJECTION);
+    c.load_identity();
+    c.ortho(0.0, 128.0, 0.0, 128.0, -1.0, 1.0);
+    c.matrix_mode(gl::MODELVIEW);
+    c.load_identity();
+    c.clear_color(1.0, 1.0, 1.0, 1.0);
+    c.clear(gl::COLOR_BUFFER_BIT);
+    c.color3(0.0, 0.0, 0.0);
+    let strip = |c: &mut Context, mode: u32, xy: &[(f64, f64)]| {
+        c.begin(mode);
+        for &(x, y) in xy {
+            c.vertex2(x + 0.5, y + 0.5);
+        }
+        c.end();
+    };
+    c.enable(gl::LINE_STIPPLE);
+    c.line_stipple(1, 0x3F07);
+    strip(
+        &mut c,
+        gl::LINE_STRIP,
+        &[(4.0, 120.0), (100.0, 120.0), (100.0, 70.0)],
+    );
+    c.line_stipple(3, 0x1C47);
+    strip(
+        &mut c,
+        gl::LINE_STRIP,
+        &[(4.0, 110.0), (60.0, 110.0), (90.0, 80.0)],
+    );
+    c.line_stipple(1, 0x00FF);
+    strip(
+        &mut c,
+        gl::LINES,
+        &[(4.0, 100.0), (40.0, 100.0), (44.0, 100.0), (80.0, 100.0)],
+    );
+    c.line_stipple(2, 0xAAAA);
+    strip(
+        &mut c,
+        gl::LINE_LOOP,
+        &[(110.0, 60.0), (124.0, 60.0), (124.0, 96.0), (110.0, 96.0)],
+    );
+    c.disable(gl::LINE_STIPPLE);
+    let mut mask = [0u8; 128];
+    for j in 0..32usize {
+        mask[4 * j] = 0x80 >> (j % 8);
+        mask[4 * j + 1] = (j * 7 + 1) as u8;
+        mask[4 * j + 2] = if j < 16 { 0xF0 } else { 0x0C };
+        mask[4 * j + 3] = 0x01 << (j % 5);
+    }
+    c.polygon_stipple(mask);
+    c.enable(gl::POLYGON_STIPPLE);
+    c.rect(6.0, 6.0, 70.0, 60.0);
+    c.begin(gl::TRIANGLES);
+    c.vertex2(74.0, 6.0);
+    c.vertex2(122.0, 6.0);
+    c.vertex2(98.0, 54.0);
+    c.end();
+    c.disable(gl::POLYGON_STIPPLE);
+    c.finish();
+    assert_eq!(c.get_error(), gl::NO_ERROR);
+    let mesa = Canvas::read_png(common::images("raster").join("stipple.png")).unwrap();
+    let (max_diff, max_bad) = common::tolerance("raster", "stipple");
+    let ours = &c.framebuffer().color;
+    let bad = (0..128)
+        .flat_map(|y| (0..128).map(move |x| (x, y)))
+        .filter(|&(x, y)| {
+            let (a, b) = (ours.get(x, y).unwrap(), mesa.get(x, y).unwrap());
+            a.r.abs_diff(b.r)
+                .max(a.g.abs_diff(b.g))
+                .max(a.b.abs_diff(b.b))
+                > max_diff
+        })
+        .count();
+    assert!(
+        bad <= max_bad,
+        "{bad} pixels differ from Mesa's (at most {max_bad})"
+    );
+}

@@ -111,6 +111,7 @@ impl Context {
             gl::BLEND => &mut c.blend,
             gl::SCISSOR_TEST => &mut c.scissor,
             gl::LINE_STIPPLE => &mut c.line_stipple,
+            gl::POLYGON_STIPPLE => &mut c.polygon_stipple,
             gl::LINE_SMOOTH => &mut c.line_smooth,
             gl::POINT_SMOOTH => &mut c.point_smooth,
             gl::NORMALIZE => &mut c.normalize,
@@ -169,6 +170,11 @@ impl Context {
                 self.color = [r, g, b, a].map(|c| if c.is_nan() { 0.0 } else { c.clamp(0.0, 1.0) })
             }
             Op::Normal { x, y, z } => self.normal = vec3(x, y, z),
+            Op::EdgeFlag { flag } => self.edge_flag = flag,
+            Op::PolygonStipple { mask } => {
+                self.polygon_stipple =
+                    crate::raster::pattern::Stipple::from_gl_bytes(&mask).expect("128 bytes")
+            }
             Op::Rect { x1, y1, x2, y2 } => {
                 // glRect = a polygon (x1, y1), (x2, y1), (x2, y2), (x1, y2) at z = 0.
                 let corners = [(x1, y1), (x2, y1), (x2, y2), (x1, y2)];
@@ -485,6 +491,7 @@ impl Context {
         st.blend = self.caps.blend.then_some(self.blend_func);
         st.scissor = self.caps.scissor.then_some(self.scissor_box);
         st.line_stipple = self.caps.line_stipple.then_some(self.stipple);
+        st.polygon_stipple = self.caps.polygon_stipple.then_some(self.polygon_stipple);
         st.line_smooth = self.caps.line_smooth;
         st.point_smooth = self.caps.point_smooth;
         st.normal_fix = if self.caps.normalize {

@@ -63,6 +63,10 @@ gl_ops! {
     "glColor" => Color, color4(r: f32, g: f32, b: f32, a: f32);
     /// glNormal3f/d.
     "glNormal" => Normal, normal3(x: f64, y: f64, z: f64);
+    /// glEdgeFlag(flag): whether the edges that start at the next vertices are boundary edges.
+    "glEdgeFlag" => EdgeFlag, edge_flag(flag: bool);
+    /// glPolygonStipple(mask): 128 bytes, bottom row first, most significant bit leftmost.
+    "glPolygonStipple" => PolygonStipple, polygon_stipple(mask: [u8; 128]);
     /// glRect(x1, y1, x2, y2).
     "glRect" => Rect, rect(x1: f64, y1: f64, x2: f64, y2: f64);
     /// glClear(mask).
@@ -141,8 +145,6 @@ gl_ops! {
 
 /// OpenGL 1.x calls the issues ask for that are not in the op table yet.
 pub const MISSING: &[&str] = &[
-    "glEdgeFlag",
-    "glPolygonStipple",
     "glRasterPos",
     "glBitmap",
     "glReadPixels",
@@ -238,6 +240,7 @@ struct Caps {
     blend: bool,
     scissor: bool,
     line_stipple: bool,
+    polygon_stipple: bool,
     line_smooth: bool,
     point_smooth: bool,
     normalize: bool,
@@ -266,6 +269,8 @@ pub struct Context {
     matrix_mode: usize,
     color: Rgba,
     normal: Vec3,
+    edge_flag: bool,
+    polygon_stipple: crate::raster::pattern::Stipple,
     begin: Option<Mode>,
     vertices: Vec<Vertex>,
     error: u32,
@@ -307,6 +312,9 @@ impl Context {
             matrix_mode: 0,
             color: [1.0; 4],
             normal: vec3(0.0, 0.0, 1.0),
+            edge_flag: true,
+            polygon_stipple: crate::raster::pattern::Stipple::from_gl_bytes(&[0xFF; 128])
+                .expect("128 bytes"),
             begin: None,
             vertices: Vec::new(),
             error: consts::NO_ERROR,

@@ -20,6 +20,8 @@ pub(crate) struct Target<'a> {
     pub(crate) x1: i32,
     pub(crate) y0: i32,
     pub(crate) y1: i32,
+    /// The polygon stipple, which filled triangles test before anything else.
+    pub(crate) stipple: Option<crate::raster::pattern::Stipple>,
 }
 
 /// The fragment operations chosen from the state once per draw call.

@@ -461,6 +461,7 @@ fn draw_scratch(
             x1,
             y0: y0.max(row0),
             y1: y1.min(row0 + rows),
+            stipple: state.polygon_stipple,
         };
         if target.y0 < target.y1 && !bin.is_empty() {
             let items = bin.iter().map(|&i| &items[i as usize]);

@@ -238,6 +238,9 @@ pub struct State {
     pub line_smooth: bool,
     /// GL_POINT_SMOOTH.
     pub point_smooth: bool,
+    /// glPolygonStipple, if GL_POLYGON_STIPPLE is enabled: filled polygons keep only the
+    /// fragments whose window position passes the 32 × 32 mask.
+    pub polygon_stipple: Option<crate::raster::pattern::Stipple>,
 }
 
 impl State {
@@ -268,6 +271,7 @@ impl State {
             line_stipple: None,
             line_smooth: false,
             point_smooth: false,
+            polygon_stipple: None,
         }
     }
 }

@@ -185,8 +185,10 @@ pub(crate) fn rasterize<S: Shade, const DEPTH: bool, const BLEND: bool>(
                 let dz = dl[0] * zf[0] + dl[1] * zf[1] + dl[2] * zf[2];
                 let dc = shade.delta(dl);
                 let start = target.index(first, y);
-                for i in start..start + (last - first + 1) as usize {
-                    target.fragment_at::<DEPTH, BLEND>(ops, i, depth.clamp(0.0, 1.0), color);
+                for (i, x) in (start..start + (last - first + 1) as usize).zip(first..) {
+                    if target.stipple.as_ref().is_none_or(|s| s.is_set(x, y)) {
+                        target.fragment_at::<DEPTH, BLEND>(ops, i, depth.clamp(0.0, 1.0), color);
+                    }
                     depth += dz;
                     for (c, d) in color.iter_mut().zip(dc) {
                         *c += d;
@@ -207,7 +209,9 @@ pub(crate) fn rasterize<S: Shade, const DEPTH: bool, const BLEND: bool>(
                         let s = 1.0 / (q[0] + q[1] + q[2]);
                         [q[0] * s, q[1] * s, q[2] * s]
                     };
-                    target.fragment::<DEPTH, BLEND>(ops, x, y, depth, shade.color(b));
+                    if target.stipple.as_ref().is_none_or(|s| s.is_set(x, y)) {
+                        target.fragment::<DEPTH, BLEND>(ops, x, y, depth, shade.color(b));
+                    }
                     for i in 0..3 {
                         e[i] += step_x[i];
                     }
