@@ -9,7 +9,8 @@ trap 'rm -rf "$tmp"' EXIT
 cc -O1 -o "$tmp/ex" "$root/tests/c/gl_exercises.c" $(pkg-config --cflags --libs osmesa glu) -lGL
 GALLIUM_DRIVER=llvmpipe "$tmp/ex" "$tmp/llvmpipe"
 GALLIUM_DRIVER=softpipe "$tmp/ex" "$tmp/softpipe"
-for name in gouraud_triangle; do
+for name in gouraud_triangle three_points polygon line; do
     python3 "$here/../raster/ppm_to_png.py" "$tmp/llvmpipe-$name.ppm" "$here/$name.png"
-    cmp -s "$tmp/llvmpipe-$name.ppm" "$tmp/softpipe-$name.ppm" && echo "$name: softpipe = llvmpipe" || echo "$name: softpipe differs from llvmpipe"
+    python3 "$here/../raster/ppm_to_png.py" "$tmp/softpipe-$name.ppm" "$tmp/softpipe-$name.png"
+    echo "$name: softpipe vs llvmpipe: $(python3 "$here/../compare_png.py" "$here/$name.png" "$tmp/softpipe-$name.png" 1)"
 done

@@ -3,8 +3,8 @@
 //! first), which is what the diamond-exit rule gives for endpoints at pixel centres; wider lines
 //! replicate each fragment across the minor axis (the raster module's pixel replication);
 //! stipples count fragments with [`LineStipple`]; smooth lines take the exact area coverage of
-//! [`crate::raster::smooth`] as alpha. Points are squares of the rounded size, or discs with
-//! coverage when smooth.
+//! [`crate::raster::smooth`] as alpha. Points are squares of the rounded size (centred as §3.3.1 says), or discs
+//! with coverage when smooth.
 
 use super::fragment::{Ops, Target};
 use crate::canvas::Pixel;
@@ -148,17 +148,19 @@ pub(crate) fn point<const DEPTH: bool, const BLEND: bool>(
         }
         return;
     }
-    let s = f64::from(size.round().max(1.0));
-    let (x0, x1) = (
-        (p.x - s / 2.0 - 0.5).ceil() as i32,
-        (p.x + s / 2.0 - 0.5).ceil() as i32,
-    );
-    let (y0, y1) = (
-        (p.y - s / 2.0 - 0.5).ceil() as i32,
-        (p.y + s / 2.0 - 0.5).ceil() as i32,
-    );
-    for y in y0..y1 {
-        for x in x0..x1 {
+    // OpenGL 1.5 §3.3.1: an odd size centres the square on the pixel holding the point, an
+    // even one on the pixel corner nearest to it.
+    let s = size.round().max(1.0) as i32;
+    let first = |c: f64| {
+        if s % 2 == 1 {
+            c.floor() as i32 - (s - 1) / 2
+        } else {
+            (c + 0.5).floor() as i32 - s / 2
+        }
+    };
+    let (x0, y0) = (first(p.x), first(p.y));
+    for y in y0..y0.saturating_add(s) {
+        for x in x0..x0.saturating_add(s) {
             if target.owns(x, y) {
                 target.fragment::<DEPTH, BLEND>(ops, x, y, z, p.color);
             }
