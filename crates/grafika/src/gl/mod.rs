@@ -10,6 +10,7 @@
 //! GL_INVALID_ENUM, as the specification says; a rejected call changes no state. The first error
 //! is kept until [`Context::get_error`] returns it.
 
+pub mod arrays;
 pub mod consts;
 mod exec;
 pub mod glu;
@@ -152,13 +153,6 @@ pub const MISSING: &[&str] = &[
     "glCopyPixels",
     "glPixelStore",
     "glPixelZoom",
-    "glVertexPointer",
-    "glColorPointer",
-    "glNormalPointer",
-    "glEnableClientState",
-    "glDisableClientState",
-    "glDrawArrays",
-    "glDrawElements",
     "glCallLists",
     "glAlphaFunc",
     "glFog",
@@ -223,6 +217,7 @@ pub fn support_matrix() -> String {
         out.push_str(&format!("| `{name}` | implemented (one Rust form; the C argument variants come with the C ABI) |\n"));
     }
     out.push_str("| `glGenLists`, `glNewList`, `glEndList`, `glDeleteLists`, `glIsList`, `glIsEnabled`, `glGet{Booleanv,Integerv,Floatv,Doublev}`, `glGetString`, `glGetError` | implemented (queries, outside the table) |\n");
+    out.push_str("| `glVertexPointer`, `glColorPointer`, `glNormalPointer`, `glEnableClientState`, `glDisableClientState`, `glArrayElement`, `glDrawArrays`, `glDrawElements` | implemented (`gl::arrays`: borrowed client arrays, expanded into immediate mode as the specification defines them) |\n");
     out.push_str("| `gluOrtho2D`, `gluPerspective`, `gluLookAt`, `gluProject`, `gluUnProject`, `gluErrorString` | implemented (`gl::glu`) |\n");
     for name in MISSING.iter().chain(MISSING_GLU_GLUT) {
         out.push_str(&format!("| `{name}` | missing |\n"));
