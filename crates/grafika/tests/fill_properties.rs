@@ -93,11 +93,12 @@ proptest! {
     #[test]
     fn triangulations_tile_their_rectangle(
         cols in 1usize..6, rows in 1usize..6,
-        jitter in prop::collection::vec((-0.3f64..0.3, -0.3f64..0.3), 49),
+        jitter in prop::collection::vec((-0.2f64..0.2, -0.2f64..0.2), 49),
         diagonals in prop::collection::vec(any::<bool>(), 36),
         cell in 2.0f64..9.0,
     ) {
-        // A jittered grid of vertices; boundary vertices stay on the rectangle's sides.
+        // A jittered grid of vertices (±0.2 of a cell keeps every quad convex, so its two
+        // triangles cannot overlap); boundary vertices stay on the rectangle's sides.
         let vertex = |i: usize, j: usize| {
             let (dx, dy) = jitter[i * 7 + j];
             let x = if i == 0 || i == cols { i as f64 * cell } else { (i as f64 + dx) * cell };

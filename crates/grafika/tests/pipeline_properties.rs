@@ -20,10 +20,11 @@ fn ortho_state() -> State {
 proptest! {
     #![proptest_config(ProptestConfig { cases: 200, ..ProptestConfig::default() })]
 
-    /// A jittered grid of vertices at sub-pixel positions, each cell split along a random
-    /// diagonal, drawn additively: every pixel of the covered area is hit exactly once.
+    /// A jittered grid of vertices at sub-pixel positions (±0.2 of a cell keeps every quad
+    /// convex, so its two triangles cannot overlap), each cell split along a random diagonal,
+    /// drawn additively: every pixel of the covered area is hit exactly once.
     #[test]
-    fn meshes_cover_each_pixel_once(jitter in prop::collection::vec((-0.3f64..0.3, -0.3f64..0.3), 49), diag in prop::collection::vec(any::<bool>(), 36), cw in any::<bool>()) {
+    fn meshes_cover_each_pixel_once(jitter in prop::collection::vec((-0.2f64..0.2, -0.2f64..0.2), 49), diag in prop::collection::vec(any::<bool>(), 36), cw in any::<bool>()) {
         let cell = (f64::from(W) / 6.0, f64::from(H) / 6.0);
         let vertex = |i: usize, j: usize| {
             let (dx, dy) = jitter[i * 7 + j];
