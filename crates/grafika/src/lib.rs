@@ -16,6 +16,7 @@ pub mod canvas;
 pub mod clip;
 pub mod color;
 pub mod error;
+pub mod exercises;
 pub mod figure;
 pub mod gl;
 pub mod glut;

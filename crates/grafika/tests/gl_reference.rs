@@ -3,94 +3,16 @@
 
 mod common;
 
+fn exercise(name: &str) -> Canvas {
+    let ex = grafika::exercises::EXERCISES
+        .iter()
+        .find(|e| e.name == name)
+        .unwrap();
+    grafika::exercises::render(ex).unwrap()
+}
+
 use grafika::canvas::Canvas;
 use grafika::gl::{consts as gl, Context};
-
-fn gouraud_triangle() -> Canvas {
-    let mut c = Context::new(200, 200).unwrap();
-    c.viewport(0, 0, 200, 200);
-    c.clear_color(1.0, 1.0, 1.0, 0.0);
-    c.matrix_mode(gl::PROJECTION);
-    c.load_identity();
-    c.glu_ortho_2d(0.0, 200.0, 0.0, 200.0);
-    c.clear(gl::COLOR_BUFFER_BIT);
-    c.shade_model(gl::SMOOTH);
-    c.begin(gl::TRIANGLES);
-    c.color3(1.0, 0.0, 0.0);
-    c.vertex3(5.0, 5.0, 0.0);
-    c.color3(0.0, 0.0, 1.0);
-    c.vertex3(195.0, 5.0, 0.0);
-    c.color3(0.0, 1.0, 0.0);
-    c.vertex3(100.0, 195.0, 0.0);
-    c.end();
-    c.flush();
-    assert_eq!(c.get_error(), gl::NO_ERROR);
-    c.framebuffer().color.clone()
-}
-
-/// Slides 32–37: three points in a 100 × 100 window.
-fn three_points() -> Canvas {
-    let mut c = Context::new(100, 100).unwrap();
-    c.viewport(0, 0, 100, 100);
-    c.clear_color(0.0, 0.0, 0.0, 0.0);
-    c.matrix_mode(gl::PROJECTION);
-    c.load_identity();
-    c.glu_ortho_2d(0.0, 100.0, 0.0, 100.0);
-    c.clear(gl::COLOR_BUFFER_BIT);
-    c.begin(gl::POINTS);
-    c.color3(1.0, 0.0, 0.0);
-    c.vertex2(10.0, 10.0);
-    c.color3(0.0, 1.0, 0.0);
-    c.vertex2(50.0, 10.0);
-    c.color3(0.0, 0.0, 1.0);
-    c.vertex2(30.0, 80.0);
-    c.end();
-    c.flush();
-    c.framebuffer().color.clone()
-}
-
-/// Slide 111: GL_POLYGON.
-fn polygon() -> Canvas {
-    let mut c = Context::new(200, 200).unwrap();
-    c.viewport(0, 0, 200, 200);
-    c.matrix_mode(gl::PROJECTION);
-    c.load_identity();
-    c.glu_ortho_2d(0.0, 200.0, 0.0, 200.0);
-    c.clear(gl::COLOR_BUFFER_BIT);
-    c.begin(gl::POLYGON);
-    for (x, y) in [
-        (0.0, 100.0),
-        (50.0, 100.0),
-        (100.0, 50.0),
-        (100.0, 0.0),
-        (0.0, 0.0),
-    ] {
-        c.vertex3(x, y, 0.0);
-    }
-    c.end();
-    c.flush();
-    c.framebuffer().color.clone()
-}
-
-/// Slides 57–61: the 5-pixel red-to-blue line.
-fn line() -> Canvas {
-    let mut c = Context::new(200, 200).unwrap();
-    c.viewport(0, 0, 200, 200);
-    c.matrix_mode(gl::PROJECTION);
-    c.load_identity();
-    c.glu_ortho_2d(0.0, 200.0, 0.0, 200.0);
-    c.clear(gl::COLOR_BUFFER_BIT);
-    c.line_width(5.0);
-    c.shade_model(gl::SMOOTH);
-    c.begin(gl::LINES);
-    c.color3(1.0, 0.0, 0.0);
-    c.vertex2(0.0, 0.0);
-    c.color3(0.0, 0.0, 1.0);
-    c.vertex2(200.0, 200.0);
-    c.end();
-    c.flush();
-    c.framebuffer().color.clone()
-}
 
 fn compare(name: &str, ours: Canvas) {
     let mesa = Canvas::read_png(common::images("gl").join(format!("{name}.png"))).unwrap();
@@ -114,23 +36,23 @@ fn compare(name: &str, ours: Canvas) {
 
 #[test]
 fn three_points_match_mesa() {
-    compare("three_points", three_points());
+    compare("three_points", exercise("three_points"));
 }
 
 #[test]
 fn polygon_matches_mesa() {
-    compare("polygon", polygon());
+    compare("polygon", exercise("polygon"));
 }
 
 #[test]
 fn line_matches_mesa() {
-    compare("line", line());
+    compare("line", exercise("line"));
 }
 
 #[test]
 fn gouraud_triangle_matches_mesa() {
     let mesa = Canvas::read_png(common::images("gl").join("gouraud_triangle.png")).unwrap();
-    let ours = gouraud_triangle();
+    let ours = exercise("gouraud_triangle");
     let (max_diff, max_bad) = common::tolerance("gl", "gouraud_triangle");
     let (mut bad, mut worst) = (0, 0u8);
     for y in 0..200 {
