@@ -344,6 +344,13 @@ impl Canvas {
         &mut self.pixels
     }
 
+    /// Sets every pixel's alpha to 255 (a window without an alpha channel shows this).
+    pub fn make_opaque(&mut self) {
+        for p in &mut self.pixels {
+            p.a = 255;
+        }
+    }
+
     /// The pixels as RGBA bytes, rows top first (the order of image files).
     pub fn to_rgba_top_down(&self) -> Vec<u8> {
         let w = self.width as usize;

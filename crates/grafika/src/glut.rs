@@ -20,6 +20,9 @@ use crate::gl::Context;
 pub const GLUT_RGB: u32 = 0;
 /// GLUT_RGBA (the same as GLUT_RGB).
 pub const GLUT_RGBA: u32 = 0;
+/// A destination alpha channel: without it the window has none, and the PNG written headless is
+/// opaque whatever alpha the clear colour and fragments had.
+pub const GLUT_ALPHA: u32 = 8;
 /// Single buffering (the default).
 pub const GLUT_SINGLE: u32 = 0;
 /// Double buffering: frames are presented by glutSwapBuffers.
@@ -183,6 +186,15 @@ impl Glut {
         }
     }
 
+    /// The window's picture as a screenshot shows it: alpha only with GLUT_ALPHA.
+    fn frame_image(&self) -> crate::Canvas {
+        let mut image = self.gl.framebuffer().color.clone();
+        if self.mode & GLUT_ALPHA == 0 {
+            image.make_opaque();
+        }
+        image
+    }
+
     /// Writes the frames presented since the last write, per `%d` or only the last.
     fn write_frame(&mut self, h: &Headless, force: bool) -> Result<bool> {
         let presented = self.presented().min(h.frames);
@@ -195,12 +207,12 @@ impl Glut {
                         .to_string_lossy()
                         .replace("%d", &self.written.to_string()),
                 );
-                self.gl.framebuffer().color.write_png(&path)?;
+                self.frame_image().write_png(&path)?;
             }
         }
         let done = presented >= h.frames;
         if (done || force) && !numbered {
-            self.gl.framebuffer().color.write_png(&h.output)?;
+            self.frame_image().write_png(&h.output)?;
         }
         Ok(done)
     }
@@ -296,6 +308,27 @@ mod tests {
         assert_eq!((png.width(), png.height()), (40, 30));
         assert_eq!(png.get(7, 7), Some(crate::Rgba8::rgb(255, 0, 0)));
         assert_eq!(png.get(20, 20), Some(crate::Rgba8::rgb(255, 255, 255)));
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn the_png_has_alpha_only_with_glut_alpha() {
+        let dir = scratch("alpha");
+        for (mode, alpha) in [(GLUT_RGB, 255), (GLUT_RGBA | GLUT_ALPHA, 51)] {
+            let mut g = Glut::create_window("t", mode, 4, 4).unwrap();
+            g.display_func(|g| {
+                g.gl.clear_color(0.0, 1.0, 0.0, 0.2);
+                g.gl.clear(gl::COLOR_BUFFER_BIT);
+                g.gl.flush();
+            });
+            let h = Headless {
+                output: dir.join("out.png"),
+                frames: 1,
+            };
+            g.main_loop_headless(&h).unwrap();
+            let png = crate::Canvas::read_png(dir.join("out.png")).unwrap();
+            assert_eq!(png.get(1, 1), Some(crate::Rgba8::new(0, 255, 0, alpha)));
+        }
         std::fs::remove_dir_all(&dir).unwrap();
     }
 

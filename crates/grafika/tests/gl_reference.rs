@@ -153,3 +153,28 @@ fn stipple_program_matches_mesa() {
         "{bad} pixels differ from Mesa's (at most {max_bad})"
     );
 }
+
+#[test]
+fn midpoint_circle_matches_mesa() {
+    compare("midpoint_circle", exercise("midpoint_circle"));
+}
+
+#[test]
+fn stippled_pentagon_matches_mesa() {
+    compare("stippled_pentagon", exercise("stippled_pentagon"));
+}
+
+#[test]
+fn die_matches_mesa() {
+    compare("die", exercise("die"));
+}
+
+#[test]
+fn lit_die_matches_mesa() {
+    compare("lit_die", exercise("lit_die"));
+}
+
+#[test]
+fn rainbow_matches_mesa() {
+    compare("rainbow", exercise("rainbow"));
+}

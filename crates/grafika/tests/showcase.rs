@@ -31,7 +31,8 @@ fn every_plate_renders_deterministically_and_is_not_blank() {
 fn the_gallery_lists_every_plate() {
     let dir = std::env::temp_dir().join(format!("grafika-showcase-{}", std::process::id()));
     let written = write_showcase(&dir).unwrap();
-    assert_eq!(written.len(), PLATES.len() + 1);
+    let exercises = grafika::exercises::EXERCISES;
+    assert_eq!(written.len(), PLATES.len() + exercises.len() + 1);
     let index = std::fs::read_to_string(dir.join("index.html")).unwrap();
     for plate in PLATES {
         let png = grafika::Canvas::read_png(dir.join(format!("{}.png", plate.name))).unwrap();
@@ -42,6 +43,20 @@ fn the_gallery_lists_every_plate() {
             plate.name
         );
         assert!(index.contains(&format!("id=\"{}\"", plate.name)));
+    }
+    // Each course exercise is a plate too, opaque as its window shows it.
+    for ex in exercises {
+        let name = format!("gl-{}", ex.name.replace('_', "-"));
+        let png = grafika::Canvas::read_png(dir.join(format!("{name}.png"))).unwrap();
+        let mut drawn = grafika::exercises::render(ex).unwrap();
+        drawn.make_opaque();
+        assert_eq!(png, drawn, "{name} PNG round trip");
+        assert!(
+            png.pixels().iter().any(|p| *p != png.pixels()[0]),
+            "{name} is blank"
+        );
+        assert!(index.contains(&format!("id=\"{name}\"")));
+        assert!(!ex.caption.is_empty() && !ex.title.is_empty());
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }

@@ -1,15 +1,13 @@
-//! Lines and points in window coordinates (OpenGL 1.5 §3.3–3.4): width-1 lines between the
-//! pixels that hold their endpoints, half-open (a segment's last pixel is the next one's
-//! first), which is what the diamond-exit rule gives for endpoints at pixel centres; wider lines
-//! replicate each fragment across the minor axis (the raster module's pixel replication);
-//! stipples count fragments with [`LineStipple`]; smooth lines take the exact area coverage of
-//! [`crate::raster::smooth`] as alpha. Points are squares of the rounded size (centred as §3.3.1 says), or discs
-//! with coverage when smooth.
+//! Lines and points in window coordinates (OpenGL 1.5 §3.3–3.4): a width-1 line has one
+//! fragment for each pixel column (row) whose centre its major extent covers, half-open (a
+//! segment's last pixel is the next one's first) — the diamond-exit rule sampled at pixel
+//! centres; wider lines are offset by (w − 1)/2 and replicate each fragment across the minor
+//! axis; stipples count fragments with [`LineStipple`]; smooth lines take the exact area
+//! coverage of [`crate::raster::smooth`] as alpha. Points are squares of the rounded size
+//! (centred as §3.3.1 says), or discs with coverage when smooth.
 
 use super::fragment::{Ops, Target};
-use crate::canvas::Pixel;
 use crate::light::Rgba;
-use crate::raster::line::Midpoint;
 use crate::raster::smooth::smooth_line;
 use crate::raster::style::LineStipple;
 
@@ -30,23 +28,84 @@ fn finite(p: &LinePoint) -> bool {
     p.x.abs() < 1e7 && p.y.abs() < 1e7 && p.z.is_finite()
 }
 
-/// The pixels a non-smooth segment's endpoints fall in.
-fn end_pixels(a: &LinePoint, b: &LinePoint) -> (Pixel, Pixel) {
-    (
-        Pixel::new(a.x.floor() as i32, a.y.floor() as i32),
-        Pixel::new(b.x.floor() as i32, b.y.floor() as i32),
-    )
+/// A non-smooth segment's fragments: along the major axis, one for each pixel column (row)
+/// whose centre lies in [start, end) — the diamond-exit rule of OpenGL 1.5 §3.4.1 sampled at
+/// pixel centres — at the minor position the segment has there. A line of width w is first
+/// offset by (w − 1)/2 in its minor direction, and each fragment becomes a column (row) of w
+/// going back up (right), as §3.4.2 says.
+#[derive(Clone, Copy, Debug)]
+struct Span {
+    x_major: bool,
+    /// First major pixel, and +1 or −1 towards the end.
+    first: i64,
+    step: i64,
+    /// Number of fragments.
+    n: i64,
+    /// The minor coordinate and the parameter t at the first fragment's centre, and their
+    /// changes per fragment.
+    s_first: f64,
+    ds: f64,
+    t_first: f64,
+    dt: f64,
+}
+
+impl Span {
+    fn new(a: &LinePoint, b: &LinePoint, width: i32) -> Span {
+        let x_major = (b.x - a.x).abs() >= (b.y - a.y).abs();
+        let shift = f64::from(width - 1) / 2.0;
+        let ((m0, s0), (m1, s1)) = if x_major {
+            ((a.x, a.y - shift), (b.x, b.y - shift))
+        } else {
+            ((a.y, a.x - shift), (b.y, b.x - shift))
+        };
+        let (first, step, n) = if m1 >= m0 {
+            let first = (m0 - 0.5).ceil() as i64;
+            (first, 1, (m1 - 0.5).ceil() as i64 - first)
+        } else {
+            let first = (m0 - 0.5).floor() as i64;
+            (first, -1, first - (m1 - 0.5).floor() as i64)
+        };
+        let length = m1 - m0;
+        let (slope, per_t) = if length != 0.0 {
+            ((s1 - s0) / length, 1.0 / length)
+        } else {
+            (0.0, 0.0)
+        };
+        let d = first as f64 + 0.5 - m0;
+        let step_f = step as f64;
+        Span {
+            x_major,
+            first,
+            step,
+            n: n.max(0),
+            s_first: s0 + slope * d,
+            ds: slope * step_f,
+            t_first: d * per_t,
+            dt: per_t * step_f,
+        }
+    }
+
+    /// The k-th fragment's pixel (its column's or row's first) and parameter t along the segment.
+    #[inline]
+    fn fragment(&self, k: i64) -> (i32, i32, f32) {
+        let major = (self.first + self.step * k) as i32;
+        let kf = k as f64;
+        let minor = (self.s_first + self.ds * kf).floor() as i32;
+        let t = (self.t_first + self.dt * kf).clamp(0.0, 1.0) as f32;
+        if self.x_major {
+            (major, minor, t)
+        } else {
+            (minor, major, t)
+        }
+    }
 }
 
 /// How many fragments the segment has along its major axis (its share of the stipple counter).
-pub(crate) fn fragment_count(a: &LinePoint, b: &LinePoint) -> u64 {
+pub(crate) fn fragment_count(a: &LinePoint, b: &LinePoint, width: f32) -> u64 {
     if !(finite(a) && finite(b)) {
         return 0;
     }
-    let (p0, p1) = end_pixels(a, b);
-    (i64::from(p1.x) - i64::from(p0.x))
-        .abs()
-        .max((i64::from(p1.y) - i64::from(p0.y)).abs()) as u64
+    Span::new(a, b, width.round().max(1.0) as i32).n as u64
 }
 
 /// Draws a line segment; `counter` is the stipple counter, carried across a strip's segments.
@@ -90,29 +149,21 @@ pub(crate) fn line<const DEPTH: bool, const BLEND: bool>(
         }
         return;
     }
-    let (p0, p1) = (
-        Pixel::new(a.x.floor() as i32, a.y.floor() as i32),
-        Pixel::new(b.x.floor() as i32, b.y.floor() as i32),
-    );
-    let n = (i64::from(p1.x) - i64::from(p0.x))
-        .abs()
-        .max((i64::from(p1.y) - i64::from(p0.y)).abs());
-    let x_major = (p1.x - p0.x).abs() >= (p1.y - p0.y).abs();
     let w = width.round().max(1.0) as i32;
-    let (lo, hi) = (-((w - 1) / 2), w / 2);
-    for (k, p) in Midpoint::new(p0, p1).take(n as usize).enumerate() {
+    let span = Span::new(&a, &b, w);
+    for k in 0..span.n {
         let s = *counter;
         *counter += 1;
         if stipple.is_some_and(|st| !st.is_on(s)) {
             continue;
         }
-        let t = if n > 0 { k as f32 / n as f32 } else { 0.0 };
+        let (px, py, t) = span.fragment(k);
         let (col, z) = (color_at(t), (a.z + (b.z - a.z) * f64::from(t)) as f32);
-        for o in lo..=hi {
-            let (x, y) = if x_major {
-                (p.x, p.y + o)
+        for o in 0..w {
+            let (x, y) = if span.x_major {
+                (px, py.saturating_add(o))
             } else {
-                (p.x + o, p.y)
+                (px.saturating_add(o), py)
             };
             if target.owns(x, y) {
                 target.fragment::<DEPTH, BLEND>(ops, x, y, z, col);
@@ -149,9 +200,13 @@ pub(crate) fn point<const DEPTH: bool, const BLEND: bool>(
         return;
     }
     // OpenGL 1.5 §3.3.1: an odd size centres the square on the pixel holding the point, an
-    // even one on the pixel corner nearest to it.
+    // even one on the pixel corner nearest to it. The position is first snapped to the
+    // triangles' 1/256-pixel grid, so a point at an integer coordinate that the transform left a
+    // rounding error below it still lands on the pixel it names (as llvmpipe's does).
     let s = size.round().max(1.0) as i32;
+    let grid = f64::from(1u32 << super::SUBPIXEL_BITS);
     let first = |c: f64| {
+        let c = (c * grid).round() / grid;
         if s % 2 == 1 {
             c.floor() as i32 - (s - 1) / 2
         } else {

@@ -284,19 +284,43 @@ pub fn write_showcase(dir: &Path) -> Result<Vec<PathBuf>> {
          figure{margin:2em 0}img{max-width:100%;image-rendering:pixelated;border:1px solid #ccd}\
          .chapter{color:#667;font-size:90%}</style>\n</head>\n<body>\n<h1>grafika showcase</h1>\n",
     );
-    for plate in PLATES {
-        let canvas = (plate.render)()?;
-        let file = dir.join(format!("{}.png", plate.name));
+    let exercises = crate::exercises::EXERCISES.iter().map(|ex| {
+        (
+            format!("gl-{}", ex.name.replace('_', "-")),
+            ex.title,
+            ex.caption,
+            format!("OpenGL exercise `{}`, slides {}", ex.name, ex.slides),
+            // A GLUT_RGB window has no alpha: show the picture opaque.
+            crate::exercises::render(ex).map(|mut c| {
+                c.make_opaque();
+                c
+            }),
+        )
+    });
+    let plates = PLATES
+        .iter()
+        .map(|p| {
+            (
+                p.name.to_string(),
+                p.title,
+                p.caption,
+                p.chapter.to_string(),
+                (p.render)(),
+            )
+        })
+        .chain(exercises);
+    for (name, title, caption, chapter, canvas) in plates {
+        let canvas = canvas?;
+        let file = dir.join(format!("{name}.png"));
         canvas.write_png(&file)?;
         written.push(file);
         let _ = write!(
             html,
             "<figure id=\"{name}\">\n<h2>{title}</h2>\n<img src=\"{name}.png\" width=\"{w}\" height=\"{h}\" alt=\"{title}\">\n\
              <figcaption>{caption}<br><span class=\"chapter\">{chapter}</span></figcaption>\n</figure>\n",
-            name = plate.name,
-            title = escape(plate.title),
-            caption = escape(plate.caption),
-            chapter = escape(plate.chapter),
+            title = escape(title),
+            caption = escape(caption),
+            chapter = escape(&chapter),
             w = canvas.width(),
             h = canvas.height(),
         );
