@@ -15,9 +15,14 @@ use grafika::canvas::Canvas;
 use grafika::gl::{consts as gl, Context};
 
 fn compare(name: &str, ours: Canvas) {
-    let mesa = Canvas::read_png(common::images("gl").join(format!("{name}.png"))).unwrap();
+    compare_in("gl", name, &ours);
+}
+
+/// `ours` against Mesa's `tests/images/<area>/<name>.png` within its .toml tolerance.
+fn compare_in(area: &str, name: &str, ours: &Canvas) {
+    let mesa = Canvas::read_png(common::images(area).join(format!("{name}.png"))).unwrap();
     assert_eq!((ours.width(), ours.height()), (mesa.width(), mesa.height()));
-    let (max_diff, max_bad) = common::tolerance("gl", name);
+    let (max_diff, max_bad) = common::tolerance(area, name);
     let (mut bad, mut worst) = (0, 0u8);
     for y in 0..ours.height() as i32 {
         for x in 0..ours.width() as i32 {
@@ -51,23 +56,7 @@ fn line_matches_mesa() {
 
 #[test]
 fn gouraud_triangle_matches_mesa() {
-    let mesa = Canvas::read_png(common::images("gl").join("gouraud_triangle.png")).unwrap();
-    let ours = exercise("gouraud_triangle");
-    let (max_diff, max_bad) = common::tolerance("gl", "gouraud_triangle");
-    let (mut bad, mut worst) = (0, 0u8);
-    for y in 0..200 {
-        for x in 0..200 {
-            let (a, b) = (ours.get(x, y).unwrap(), mesa.get(x, y).unwrap());
-            let d =
-                a.r.abs_diff(b.r)
-                    .max(a.g.abs_diff(b.g))
-                    .max(a.b.abs_diff(b.b));
-            worst = worst.max(d);
-            bad += usize::from(d > max_diff);
-        }
-    }
-    eprintln!("gouraud_triangle: worst {worst}, {bad} pixels beyond {max_diff}");
-    assert!(bad <= max_bad, "{bad} pixels differ by more than {max_diff} from Mesa's (at most {max_bad}); worst {worst}");
+    compare("gouraud_triangle", exercise("gouraud_triangle"));
 }
 
 /// tests/c/stipple.c, call for call, through grafika::gl: the same picture as Mesa's
@@ -135,23 +124,7 @@ fn stipple_program_matches_mesa() {
     c.disable(gl::POLYGON_STIPPLE);
     c.finish();
     assert_eq!(c.get_error(), gl::NO_ERROR);
-    let mesa = Canvas::read_png(common::images("raster").join("stipple.png")).unwrap();
-    let (max_diff, max_bad) = common::tolerance("raster", "stipple");
-    let ours = &c.framebuffer().color;
-    let bad = (0..128)
-        .flat_map(|y| (0..128).map(move |x| (x, y)))
-        .filter(|&(x, y)| {
-            let (a, b) = (ours.get(x, y).unwrap(), mesa.get(x, y).unwrap());
-            a.r.abs_diff(b.r)
-                .max(a.g.abs_diff(b.g))
-                .max(a.b.abs_diff(b.b))
-                > max_diff
-        })
-        .count();
-    assert!(
-        bad <= max_bad,
-        "{bad} pixels differ from Mesa's (at most {max_bad})"
-    );
+    compare_in("raster", "stipple", &c.framebuffer().color);
 }
 
 #[test]
