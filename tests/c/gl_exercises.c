@@ -8,7 +8,7 @@
 #include <math.h>
 
 #define S 200
-static GLubyte buffer[S * S * 4];
+static GLubyte buffer[256 * 256 * 4]; /* the largest window: 256 × 256 */
 
 static int w = S, h = S;
 
@@ -249,6 +249,27 @@ int main(int argc, char **argv) {
     }
     glFlush();
     save(argv[1], "rainbow");
+
+    /* Slides 230-233: the animation's frame 10, i.e. its display after nine 5° timer ticks, in a
+     * 240 × 200 window after reshape (GLUT's loop is not needed to draw one frame). */
+    if (!(ctx = fresh(ctx, 240, 200))) return 1;
+    glViewport(0, 0, 240, 200);
+    glMatrixMode(GL_PROJECTION); glLoadIdentity(); gluOrtho2D(-100.0 * 240 / 200, 100.0 * 240 / 200, -100, 100);
+    glMatrixMode(GL_MODELVIEW); glLoadIdentity();
+    glClearColor(0.1, 0.1, 0.2, 0.0);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glShadeModel(GL_SMOOTH);
+    glPushMatrix();
+    glRotated(45.0, 0, 0, 1);
+    glBegin(GL_QUADS);
+    glColor3f(1.0f, 0.2f, 0.2f); glVertex2d(-60, -60);
+    glColor3f(0.2f, 1.0f, 0.2f); glVertex2d(60, -60);
+    glColor3f(0.2f, 0.3f, 1.0f); glVertex2d(60, 60);
+    glColor3f(1.0f, 1.0f, 0.2f); glVertex2d(-60, 60);
+    glEnd();
+    glPopMatrix();
+    glFlush();
+    save(argv[1], "animation");
     OSMesaDestroyContext(ctx);
     return 0;
 }

@@ -4,6 +4,9 @@
 //! the picture a student sees is the one that is tested.
 
 use crate::gl::{consts as gl, Context};
+use crate::glut::{Glut, GLUT_DEPTH, GLUT_DOUBLE, GLUT_RGB, GLUT_SINGLE};
+use std::cell::Cell;
+use std::rc::Rc;
 
 /// An exercise: its name, window size, slides, and drawing.
 #[derive(Clone, Copy, Debug)]
@@ -18,8 +21,26 @@ pub struct Exercise {
     pub title: &'static str,
     /// What the picture shows.
     pub caption: &'static str,
-    /// init() and display() on a fresh context of `size`.
-    pub draw: fn(&mut Context),
+    /// The program.
+    pub program: Program,
+}
+
+/// How an exercise runs.
+#[derive(Clone, Copy, Debug)]
+pub enum Program {
+    /// A still picture: init() and display() on a fresh single-buffered context of the
+    /// exercise's size, ending in glFlush.
+    Still(fn(&mut Context)),
+    /// A GLUT program: `setup` registers its callbacks on a window of display `mode`; its
+    /// picture is presented frame `frame`.
+    Glut {
+        /// glutInitDisplayMode.
+        mode: u32,
+        /// main()'s work between glutCreateWindow and glutMainLoop.
+        setup: fn(&mut Glut),
+        /// The frame the showcase and the tests look at.
+        frame: u64,
+    },
 }
 
 /// The exercises written so far.
@@ -30,7 +51,7 @@ pub const EXERCISES: &[Exercise] = &[
         slides: "27–43",
         title: "Three points",
         caption: "glBegin(GL_POINTS) with a colour per point in a 100 × 100 window set up by gluOrtho2D: the course's first OpenGL program.",
-        draw: three_points,
+        program: Program::Still(three_points),
     },
     Exercise {
         name: "line",
@@ -38,7 +59,7 @@ pub const EXERCISES: &[Exercise] = &[
         slides: "57–61",
         title: "A 5-pixel smooth-shaded line",
         caption: "glLineWidth(5) and glShadeModel(GL_SMOOTH): the colour runs from the red end to the blue end.",
-        draw: line,
+        program: Program::Still(line),
     },
     Exercise {
         name: "gouraud_triangle",
@@ -46,7 +67,7 @@ pub const EXERCISES: &[Exercise] = &[
         slides: "110",
         title: "The Gouraud-shaded triangle",
         caption: "One GL_TRIANGLES triangle with red, blue and green corners, colours interpolated across it.",
-        draw: gouraud_triangle,
+        program: Program::Still(gouraud_triangle),
     },
     Exercise {
         name: "polygon",
@@ -54,7 +75,7 @@ pub const EXERCISES: &[Exercise] = &[
         slides: "111",
         title: "GL_POLYGON",
         caption: "A five-vertex convex polygon in the default white.",
-        draw: polygon,
+        program: Program::Still(polygon),
     },
     Exercise {
         name: "midpoint_circle",
@@ -62,7 +83,7 @@ pub const EXERCISES: &[Exercise] = &[
         slides: "78",
         title: "The midpoint circle through OpenGL",
         caption: "The pixels the midpoint algorithm chooses for a circle of radius 80, sent to OpenGL as GL_POINTS.",
-        draw: midpoint_circle,
+        program: Program::Still(midpoint_circle),
     },
     Exercise {
         name: "stippled_pentagon",
@@ -70,7 +91,7 @@ pub const EXERCISES: &[Exercise] = &[
         slides: "149",
         title: "The stippled pentagon in OpenGL",
         caption: "A regular pentagon of 2-pixel lines, each side with its own glLineStipple (factor, pattern): (1, 0x0101), (1, 0x00FF), (1, 0x1C47), (2, 0x3F07), (3, 0xAAAA).",
-        draw: stippled_pentagon,
+        program: Program::Still(stippled_pentagon),
     },
     Exercise {
         name: "die",
@@ -78,7 +99,7 @@ pub const EXERCISES: &[Exercise] = &[
         slides: "229",
         title: "A die in perspective",
         caption: "A die of GL_QUADS faces, each in its own colour, with pips as small polygons, seen through gluPerspective and gluLookAt with the depth test on.",
-        draw: die,
+        program: Program::Still(die),
     },
     Exercise {
         name: "lit_die",
@@ -86,7 +107,19 @@ pub const EXERCISES: &[Exercise] = &[
         slides: "378",
         title: "The lit die",
         caption: "The same die lit by one directional light, its faces in their own colours through glColorMaterial(GL_FRONT, GL_AMBIENT_AND_DIFFUSE).",
-        draw: lit_die,
+        program: Program::Still(lit_die),
+    },
+    Exercise {
+        name: "animation",
+        size: (240, 200),
+        slides: "230–233",
+        title: "A double-buffered animation",
+        caption: "A smooth-shaded square turning 5° per 40 ms timer tick, drawn between glPushMatrix and glPopMatrix and presented by glutSwapBuffers; reshape keeps it square. This is frame 10 (45°), in virtual time.",
+        program: Program::Glut {
+            mode: GLUT_DOUBLE | GLUT_RGB,
+            setup: animation,
+            frame: 10,
+        },
     },
     Exercise {
         name: "rainbow",
@@ -94,7 +127,7 @@ pub const EXERCISES: &[Exercise] = &[
         slides: "447",
         title: "A rainbow",
         caption: "Twelve smooth-shaded GL_QUAD_STRIP rings with vertex colours converted from HSV, hue running from red outside to violet inside.",
-        draw: rainbow,
+        program: Program::Still(rainbow),
     },
 ];
 
@@ -390,6 +423,60 @@ pub fn rainbow(c: &mut Context) {
     c.flush();
 }
 
+/// Slides 230–233: a double-buffered animation. A smooth-shaded square turns 5° every 40 ms
+/// (glutTimerFunc re-arming itself and glutPostRedisplay); display pushes the modelview matrix,
+/// rotates by the global angle, draws and pops, then glutSwapBuffers; reshape keeps the square
+/// square in any window shape.
+pub fn animation(g: &mut Glut) {
+    let angle = Rc::new(Cell::new(0.0f64));
+    g.reshape_func(|g, w, h| {
+        let c = &mut g.gl;
+        c.viewport(0, 0, w, h);
+        c.matrix_mode(gl::PROJECTION);
+        c.load_identity();
+        let (w, h) = (f64::from(w.max(1)), f64::from(h.max(1)));
+        if w >= h {
+            c.glu_ortho_2d(-100.0 * w / h, 100.0 * w / h, -100.0, 100.0);
+        } else {
+            c.glu_ortho_2d(-100.0, 100.0, -100.0 * h / w, 100.0 * h / w);
+        }
+        c.matrix_mode(gl::MODELVIEW);
+        c.load_identity();
+    });
+    let shown = angle.clone();
+    g.display_func(move |g| {
+        animation_frame(&mut g.gl, shown.get());
+        g.swap_buffers();
+    });
+    fn tick(g: &mut Glut, angle: Rc<Cell<f64>>) {
+        angle.set((angle.get() + 5.0) % 360.0);
+        g.post_redisplay();
+        g.timer_func(40, move |g, _| tick(g, angle.clone()), 0);
+    }
+    g.timer_func(40, move |g, _| tick(g, angle.clone()), 0);
+}
+
+/// The animation's display at `angle` degrees (without the buffer swap).
+pub fn animation_frame(c: &mut Context, angle: f64) {
+    c.clear_color(0.1, 0.1, 0.2, 0.0);
+    c.clear(gl::COLOR_BUFFER_BIT);
+    c.shade_model(gl::SMOOTH);
+    c.push_matrix();
+    c.rotate(angle, 0.0, 0.0, 1.0);
+    c.begin(gl::QUADS);
+    for (x, y, rgb) in [
+        (-60.0, -60.0, [1.0, 0.2, 0.2]),
+        (60.0, -60.0, [0.2, 1.0, 0.2]),
+        (60.0, 60.0, [0.2, 0.3, 1.0]),
+        (-60.0, 60.0, [1.0, 1.0, 0.2]),
+    ] {
+        c.color3(rgb[0], rgb[1], rgb[2]);
+        c.vertex2(x, y);
+    }
+    c.end();
+    c.pop_matrix();
+}
+
 /// Runs an exercise by name as a GLUT program: headless with `GRAFIKA_OUTPUT`, an error
 /// otherwise (real windows are not written yet).
 pub fn run(name: &str) -> crate::Result<()> {
@@ -400,20 +487,31 @@ pub fn run(name: &str) -> crate::Result<()> {
             what: "exercise",
             detail: format!("no exercise named {name}"),
         })?;
-    let mut glut = crate::glut::Glut::create_window(
-        ex.name,
-        crate::glut::GLUT_SINGLE | crate::glut::GLUT_RGB,
-        ex.size.0,
-        ex.size.1,
-    )?;
-    let draw = ex.draw;
-    glut.display_func(move |g| draw(&mut g.gl));
-    glut.main_loop().map(|_| ())
+    window(ex)?.main_loop().map(|_| ())
 }
 
-/// The exercise's picture, drawn on a fresh context.
+/// The exercise's window with its callbacks registered, ready for glutMainLoop.
+fn window(ex: &Exercise) -> crate::Result<Glut> {
+    let (w, h) = ex.size;
+    Ok(match ex.program {
+        Program::Still(draw) => {
+            let mut g = Glut::create_window(ex.name, GLUT_SINGLE | GLUT_RGB | GLUT_DEPTH, w, h)?;
+            g.display_func(move |g| draw(&mut g.gl));
+            g
+        }
+        Program::Glut { mode, setup, .. } => {
+            let mut g = Glut::create_window(ex.name, mode, w, h)?;
+            setup(&mut g);
+            g
+        }
+    })
+}
+
+/// The exercise's picture as its window shows it (for a GLUT program, its frame `frame`).
 pub fn render(ex: &Exercise) -> crate::Result<crate::Canvas> {
-    let mut c = Context::new(ex.size.0, ex.size.1)?;
-    (ex.draw)(&mut c);
-    Ok(c.framebuffer().color.clone())
+    let frame = match ex.program {
+        Program::Still(_) => 1,
+        Program::Glut { frame, .. } => frame,
+    };
+    Ok(window(ex)?.render_frame(frame))
 }

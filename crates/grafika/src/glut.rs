@@ -217,37 +217,53 @@ impl Glut {
         Ok(done)
     }
 
+    /// What glutMainLoop does first: reshape with the window size (or the default viewport).
+    fn start(&mut self) {
+        let (w, h) = (self.size.0 as i32, self.size.1 as i32);
+        match self.reshape.take() {
+            Some(mut f) => {
+                f(self, w, h);
+                self.reshape.get_or_insert(f);
+            }
+            None => self.gl.viewport(0, 0, w, h),
+        }
+    }
+
+    /// One turn of the main loop: a pending redisplay, else the next timer (advancing virtual
+    /// time to it), else the idle callback (1 ms). False when there is nothing to do.
+    fn step(&mut self) -> bool {
+        if self.leave {
+            return false;
+        }
+        if self.redisplay {
+            self.redisplay = false;
+            if let Some(mut f) = self.display.take() {
+                f(self);
+                self.display.get_or_insert(f);
+            }
+        } else if let Some(key) = self.timers.keys().next().copied() {
+            let (mut f, value) = self.timers.remove(&key).expect("present");
+            self.now_ms = self.now_ms.max(key.0);
+            f(self, value);
+        } else if let Some(mut f) = self.idle.take() {
+            self.now_ms += 1;
+            f(self);
+            self.idle.get_or_insert(f);
+        } else {
+            return false;
+        }
+        true
+    }
+
+    /// A bound on main-loop turns: a program that never presents its frame ends anyway.
+    const MAX_STEPS: u64 = 10_000_000;
+
     /// glutMainLoop, headless: runs until the Nth frame is presented or nothing is left to do,
     /// then writes the frame. Returns the number of frames presented.
     pub fn main_loop_headless(&mut self, h: &Headless) -> Result<u64> {
-        let (w, h_) = (self.size.0 as i32, self.size.1 as i32);
-        match self.reshape.take() {
-            Some(mut f) => {
-                f(self, w, h_);
-                self.reshape.get_or_insert(f);
-            }
-            None => self.gl.viewport(0, 0, w, h_),
-        }
-        // A bound on work between frames: a loop that never presents ends anyway.
-        let mut steps = 0u64;
-        while !self.leave && steps < 10_000_000 {
-            steps += 1;
-            if self.redisplay {
-                self.redisplay = false;
-                if let Some(mut f) = self.display.take() {
-                    f(self);
-                    self.display.get_or_insert(f);
-                }
-            } else if let Some(((due, seq), _)) = self.timers.iter().next().map(|(k, v)| (*k, v.1))
-            {
-                let (mut f, value) = self.timers.remove(&(due, seq)).expect("present");
-                self.now_ms = self.now_ms.max(due);
-                f(self, value);
-            } else if let Some(mut f) = self.idle.take() {
-                self.now_ms += 1;
-                f(self);
-                self.idle.get_or_insert(f);
-            } else {
+        self.start();
+        for _ in 0..Self::MAX_STEPS {
+            if !self.step() {
                 break;
             }
             if self.write_frame(h, false)? {
@@ -256,6 +272,18 @@ impl Glut {
         }
         self.write_frame(h, true)?;
         Ok(self.presented())
+    }
+
+    /// Runs the main loop in memory until frame `n` (at least 1) is presented or nothing is left
+    /// to do, and returns that frame's picture as the window shows it.
+    pub fn render_frame(&mut self, n: u64) -> crate::Canvas {
+        self.start();
+        for _ in 0..Self::MAX_STEPS {
+            if self.presented() >= n.max(1) || !self.step() {
+                break;
+            }
+        }
+        self.frame_image()
     }
 
     /// glutMainLoop: headless with `GRAFIKA_OUTPUT`; without it there is no window system yet,

@@ -151,3 +151,9 @@ fn lit_die_matches_mesa() {
 fn rainbow_matches_mesa() {
     compare("rainbow", exercise("rainbow"));
 }
+
+/// The animation's frame 10, through the GLUT main loop in virtual time: nine 5° timer ticks.
+#[test]
+fn animation_frame_10_matches_mesa() {
+    compare("animation", exercise("animation"));
+}
