@@ -15,28 +15,7 @@ use grafika::canvas::Canvas;
 use grafika::gl::{consts as gl, Context};
 
 fn compare(name: &str, ours: Canvas) {
-    compare_in("gl", name, &ours);
-}
-
-/// `ours` against Mesa's `tests/images/<area>/<name>.png` within its .toml tolerance.
-fn compare_in(area: &str, name: &str, ours: &Canvas) {
-    let mesa = Canvas::read_png(common::images(area).join(format!("{name}.png"))).unwrap();
-    assert_eq!((ours.width(), ours.height()), (mesa.width(), mesa.height()));
-    let (max_diff, max_bad) = common::tolerance(area, name);
-    let (mut bad, mut worst) = (0, 0u8);
-    for y in 0..ours.height() as i32 {
-        for x in 0..ours.width() as i32 {
-            let (a, b) = (ours.get(x, y).unwrap(), mesa.get(x, y).unwrap());
-            let d =
-                a.r.abs_diff(b.r)
-                    .max(a.g.abs_diff(b.g))
-                    .max(a.b.abs_diff(b.b));
-            worst = worst.max(d);
-            bad += usize::from(d > max_diff);
-        }
-    }
-    eprintln!("{name}: worst {worst}, {bad} pixels beyond {max_diff}");
-    assert!(bad <= max_bad, "{name}: {bad} pixels differ by more than {max_diff} from Mesa's (at most {max_bad}); worst {worst}");
+    common::compare("gl", name, &ours);
 }
 
 #[test]
@@ -124,7 +103,7 @@ fn stipple_program_matches_mesa() {
     c.disable(gl::POLYGON_STIPPLE);
     c.finish();
     assert_eq!(c.get_error(), gl::NO_ERROR);
-    compare_in("raster", "stipple", &c.framebuffer().color);
+    common::compare("raster", "stipple", &c.framebuffer().color);
 }
 
 #[test]

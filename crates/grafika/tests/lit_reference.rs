@@ -5,8 +5,6 @@
 
 mod common;
 
-use std::path::PathBuf;
-
 use grafika::canvas::Canvas;
 use grafika::light::{Light, LightModel, Material};
 use grafika::math::{vec3, vec4, Mat4};
@@ -94,34 +92,7 @@ fn render(name: &str) -> Canvas {
 }
 
 fn compare(name: &str) {
-    let mesa = Canvas::read_png(common::images("pipeline").join(format!("{name}.png"))).unwrap();
-    let ours = render(name);
-    let (max_diff, max_bad) = common::tolerance("pipeline", name);
-    let (mut bad, mut worst) = (0, 0u8);
-    let mut diff = Canvas::filled(S as u32, S as u32, Rgba8::BLACK).unwrap();
-    for y in 0..S {
-        for x in 0..S {
-            let (a, b) = (ours.get(x, y).unwrap(), mesa.get(x, y).unwrap());
-            let d =
-                a.r.abs_diff(b.r)
-                    .max(a.g.abs_diff(b.g))
-                    .max(a.b.abs_diff(b.b));
-            worst = worst.max(d);
-            if d > max_diff {
-                bad += 1;
-                diff.set(x, y, Rgba8::RED);
-            }
-        }
-    }
-    if bad > max_bad {
-        let out = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-            .join(format!("../../target/lit-{name}-diff.png"));
-        diff.write_png(&out).unwrap();
-        ours.write_png(out.with_file_name(format!("lit-{name}-grafika.png")))
-            .unwrap();
-        panic!("{name}: {bad} pixels differ by more than {max_diff} (at most {max_bad} allowed; worst {worst}); see {}", out.display());
-    }
-    eprintln!("{name}: worst channel difference {worst}, {bad} pixels beyond {max_diff}");
+    common::compare("pipeline", name, &render(name));
 }
 
 #[test]

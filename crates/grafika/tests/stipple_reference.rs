@@ -4,8 +4,6 @@
 
 mod common;
 
-use std::path::PathBuf;
-
 use grafika::canvas::{Canvas, Pixel, Solid};
 use grafika::raster::fill::{self, EdgeTable, FillRule};
 use grafika::raster::pattern::Stipple;
@@ -73,39 +71,5 @@ fn draw() -> Canvas {
 
 #[test]
 fn stipples_match_mesa() {
-    let reference = Canvas::read_png(common::images("raster").join("stipple.png"))
-        .expect("the committed reference");
-    let ours = draw();
-    assert_eq!(
-        (ours.width(), ours.height()),
-        (reference.width(), reference.height())
-    );
-    let (max_diff, max_bad) = common::tolerance("raster", "stipple");
-    let max_diff = u32::from(max_diff);
-    let mut diff = Canvas::filled(128, 128, Rgba8::WHITE).unwrap();
-    let mut bad = 0;
-    for y in 0..128 {
-        for x in 0..128 {
-            let (a, b) = (ours.get(x, y).unwrap(), reference.get(x, y).unwrap());
-            let d = [a.r.abs_diff(b.r), a.g.abs_diff(b.g), a.b.abs_diff(b.b)]
-                .into_iter()
-                .max()
-                .unwrap();
-            if u32::from(d) > max_diff {
-                bad += 1;
-                // Red: only grafika drew it; blue: only Mesa did.
-                diff.set(x, y, if a.r < b.r { Rgba8::RED } else { Rgba8::BLUE });
-            } else if a.r < 128 {
-                diff.set(x, y, Rgba8::rgb(200, 200, 200));
-            }
-        }
-    }
-    if bad > max_bad {
-        let out = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../target/stipple-diff.png");
-        diff.write_png(&out).unwrap();
-        panic!(
-            "{bad} pixels differ from Mesa's (at most {max_bad} allowed); diff in {}",
-            out.display()
-        );
-    }
+    common::compare("raster", "stipple", &draw());
 }

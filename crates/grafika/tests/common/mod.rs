@@ -28,3 +28,55 @@ pub fn tolerance(area: &str, name: &str) -> (u8, usize) {
     };
     (value("max_channel_diff") as u8, value("max_bad_pixels"))
 }
+
+/// Checks `ours` against Mesa's `tests/images/<area>/<name>.png` within its .toml tolerance:
+/// at most max_bad_pixels pixels may differ by more than max_channel_diff in a channel. On
+/// failure it leaves `target/<area>-<name>-grafika.png` and `-diff.png` (red: darker in
+/// grafika's picture, blue: darker in Mesa's, grey: agreeing ink).
+#[allow(dead_code)] // not every test file compares pictures
+pub fn compare(area: &str, name: &str, ours: &grafika::Canvas) {
+    use grafika::{Canvas, Rgba8};
+    let mesa = Canvas::read_png(images(area).join(format!("{name}.png"))).unwrap();
+    assert_eq!((ours.width(), ours.height()), (mesa.width(), mesa.height()));
+    let (max_diff, max_bad) = tolerance(area, name);
+    let (mut bad, mut worst) = (0, 0u8);
+    let mut diff = Canvas::filled(ours.width(), ours.height(), Rgba8::WHITE).unwrap();
+    for y in 0..ours.height() as i32 {
+        for x in 0..ours.width() as i32 {
+            let (a, b) = (ours.get(x, y).unwrap(), mesa.get(x, y).unwrap());
+            let d =
+                a.r.abs_diff(b.r)
+                    .max(a.g.abs_diff(b.g))
+                    .max(a.b.abs_diff(b.b));
+            worst = worst.max(d);
+            let sum = |c: Rgba8| u32::from(c.r) + u32::from(c.g) + u32::from(c.b);
+            if d > max_diff {
+                bad += 1;
+                diff.set(
+                    x,
+                    y,
+                    if sum(a) < sum(b) {
+                        Rgba8::RED
+                    } else {
+                        Rgba8::BLUE
+                    },
+                );
+            } else if sum(a) < 384 {
+                diff.set(x, y, Rgba8::rgb(200, 200, 200));
+            }
+        }
+    }
+    eprintln!("{area}/{name}: worst {worst}, {bad} pixels beyond {max_diff}");
+    if bad > max_bad {
+        let out = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+            .join(format!("../../target/{area}-{name}-diff.png"));
+        diff.write_png(&out).unwrap();
+        ours.write_png(out.with_file_name(format!("{area}-{name}-grafika.png")))
+            .unwrap();
+        panic!(
+            "{area}/{name}: {bad} pixels differ by more than {max_diff} from Mesa's (at most \
+             {max_bad}); worst {worst}; see {}",
+            out.display()
+        );
+    }
+}
