@@ -51,6 +51,14 @@ struct Span {
 
 impl Span {
     fn new(a: &LinePoint, b: &LinePoint, width: i32) -> Span {
+        // Window positions snap to the triangles' 1/256-pixel grid, so that a segment through
+        // a pixel boundary is exactly on it (and takes the lower pixel, as llvmpipe does)
+        // rather than a rounding error to either side.
+        let grid = f64::from(1u32 << super::SUBPIXEL_BITS);
+        let snap = |v: f64| (v * grid).round() / grid;
+        let (a, b) = ((snap(a.x), snap(a.y)), (snap(b.x), snap(b.y)));
+        let a = &Snapped { x: a.0, y: a.1 };
+        let b = &Snapped { x: b.0, y: b.1 };
         let x_major = (b.x - a.x).abs() >= (b.y - a.y).abs();
         let shift = f64::from(width - 1) / 2.0;
         let ((m0, s0), (m1, s1)) = if x_major {
@@ -58,7 +66,7 @@ impl Span {
         } else {
             ((a.y, a.x - shift), (b.y, b.x - shift))
         };
-        let (first, step, n) = if m1 >= m0 {
+        let (mut first, step, mut n) = if m1 >= m0 {
             let first = (m0 - 0.5).ceil() as i64;
             (first, 1, (m1 - 0.5).ceil() as i64 - first)
         } else {
@@ -71,6 +79,22 @@ impl Span {
         } else {
             (0.0, 0.0)
         };
+        // The diamond-exit corrections at the ends: a start point inside the diamond of its
+        // pixel makes that pixel a fragment (the segment leaves it) even where its centre is
+        // behind the start; an end point inside the last pixel's diamond takes that fragment
+        // away (the segment never leaves it).
+        let in_diamond = |major: i64, minor: f64, m: f64, s: f64| {
+            (major as f64 + 0.5 - m).abs() + ((minor.ceil() - 1.0) + 0.5 - s).abs() < 0.5
+        };
+        if in_diamond(first - step, s0, m0, s0) && m0.floor() as i64 == first - step {
+            first -= step;
+            n += 1;
+        }
+        let minor_at = |major: i64| s0 + slope * (major as f64 + 0.5 - m0);
+        let last = first + step * (n - 1);
+        if n > 0 && in_diamond(last, minor_at(last), m1, s1) {
+            n -= 1;
+        }
         let d = first as f64 + 0.5 - m0;
         let step_f = step as f64;
         Span {
@@ -90,7 +114,7 @@ impl Span {
     fn fragment(&self, k: i64) -> (i32, i32, f32) {
         let major = (self.first + self.step * k) as i32;
         let kf = k as f64;
-        let minor = (self.s_first + self.ds * kf).floor() as i32;
+        let minor = ((self.s_first + self.ds * kf).ceil() - 1.0) as i32;
         let t = (self.t_first + self.dt * kf).clamp(0.0, 1.0) as f32;
         if self.x_major {
             (major, minor, t)
@@ -98,6 +122,12 @@ impl Span {
             (minor, major, t)
         }
     }
+}
+
+/// A window position on the subpixel grid.
+struct Snapped {
+    x: f64,
+    y: f64,
 }
 
 /// How many fragments the segment has along its major axis (its share of the stipple counter).

@@ -588,7 +588,10 @@ impl Setup<'_> {
         let (p, q) = Volume::gl().clip_line(a, b)?;
         let (p, q) = (self.line_point(&p, back)?, self.line_point(&q, back)?);
         let start = *counter;
-        *counter += line::fragment_count(&p, &q, self.state.line_width);
+        if self.state.line_stipple.is_some() {
+            // Only a stipple reads the counter: skip the count otherwise.
+            *counter += line::fragment_count(&p, &q, self.state.line_width);
+        }
         Some(Item::Line {
             a: p,
             b: q,

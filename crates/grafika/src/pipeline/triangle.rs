@@ -134,7 +134,10 @@ pub(crate) fn rasterize<S: Shade, const DEPTH: bool, const BLEND: bool>(
         bias[i] = if keeps { 0 } else { 1 };
     }
     let inv_area = 1.0 / area as f64;
-    let (zf, iwf) = (z.map(|v| v as f32), iw.map(|v| v as f32));
+    let iwf = iw.map(|v| v as f32);
+    // Depth as z₀ + λ₁(z₁ − z₀) + λ₂(z₂ − z₀): exactly z₀ wherever the three are equal, so
+    // coplanar primitives at one depth compare equal (GL_EQUAL, GL_LEQUAL) at every pixel.
+    let (z0, dz1, dz2) = (z[0] as f32, (z[1] - z[0]) as f32, (z[2] - z[0]) as f32);
     // Equal 1/w (an orthographic projection): screen-space weights are already correct.
     let affine = iw[0] == iw[1] && iw[1] == iw[2];
     let dl_dx = step_x.map(|s| (s as f64 * inv_area) as f32);
@@ -179,10 +182,10 @@ pub(crate) fn rasterize<S: Shade, const DEPTH: bool, const BLEND: bool>(
                     (e[1] as f64 * inv_area) as f32,
                     (e[2] as f64 * inv_area) as f32,
                 ];
-                let mut depth = l[0] * zf[0] + l[1] * zf[1] + l[2] * zf[2];
+                let mut depth = z0 + l[1] * dz1 + l[2] * dz2;
                 let mut color = shade.color(l);
                 let dl = [dl_dx[0], dl_dx[1], dl_dx[2]];
-                let dz = dl[0] * zf[0] + dl[1] * zf[1] + dl[2] * zf[2];
+                let dz = dl[1] * dz1 + dl[2] * dz2;
                 let dc = shade.delta(dl);
                 let start = target.index(first, y);
                 for (i, x) in (start..start + (last - first + 1) as usize).zip(first..) {
@@ -201,7 +204,7 @@ pub(crate) fn rasterize<S: Shade, const DEPTH: bool, const BLEND: bool>(
                         (e[1] as f64 * inv_area) as f32,
                         (e[2] as f64 * inv_area) as f32,
                     ];
-                    let depth = (l[0] * zf[0] + l[1] * zf[1] + l[2] * zf[2]).clamp(0.0, 1.0);
+                    let depth = (z0 + l[1] * dz1 + l[2] * dz2).clamp(0.0, 1.0);
                     let b = if affine {
                         l
                     } else {

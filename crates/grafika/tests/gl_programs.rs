@@ -1,0 +1,269 @@
+//! Small OpenGL programs, each covering a part of the GL interface, against Mesa's pictures of
+//! the same programs in C: tests/c/gl_programs.c, call for call (references in
+//! tests/images/gl/, made by tests/images/gl/make_references.sh; tolerances in the .toml files).
+
+mod common;
+
+use grafika::gl::{consts as gl, Context};
+
+/// Eight vertex colours, cycled.
+const COLOURS: [[f32; 3]; 8] = [
+    [1.0, 0.2, 0.2],
+    [0.2, 1.0, 0.2],
+    [0.3, 0.4, 1.0],
+    [1.0, 1.0, 0.2],
+    [0.2, 1.0, 1.0],
+    [1.0, 0.3, 1.0],
+    [1.0, 1.0, 1.0],
+    [1.0, 0.6, 0.1],
+];
+
+fn run(name: &str, width: u32, height: u32, program: impl FnOnce(&mut Context)) {
+    let mut c = Context::new(width, height).unwrap();
+    c.viewport(0, 0, width as i32, height as i32);
+    program(&mut c);
+    c.finish();
+    assert_eq!(c.get_error(), gl::NO_ERROR, "{name}");
+    common::compare("gl", name, &c.framebuffer().color);
+}
+
+/// The ten glBegin modes, one per 50 × 50 viewport (bottom row first): a zigzag of six
+/// vertices for the point, line, triangle and quad-strip modes, eight points of a circle for
+/// the fan, quads and polygon; smooth colours, points of size 3.
+#[test]
+fn all_ten_modes_match_mesa() {
+    run("modes", 250, 100, |c| {
+        c.clear(gl::COLOR_BUFFER_BIT);
+        c.matrix_mode(gl::PROJECTION);
+        c.load_identity();
+        c.glu_ortho_2d(0.0, 10.0, 0.0, 10.0);
+        c.shade_model(gl::SMOOTH);
+        c.point_size(3.0);
+        let zigzag = [
+            (1.0, 1.2),
+            (3.0, 8.7),
+            (5.1, 1.3),
+            (7.0, 8.8),
+            (8.9, 1.1),
+            (9.3, 8.1),
+        ];
+        let circle: Vec<(f64, f64)> = (0..8)
+            .map(|k| {
+                let a = std::f64::consts::TAU * f64::from(k) / 8.0 + 0.3;
+                (5.0 + 4.1 * a.cos(), 5.0 + 4.1 * a.sin())
+            })
+            .collect();
+        let modes = [
+            gl::POINTS,
+            gl::LINES,
+            gl::LINE_STRIP,
+            gl::LINE_LOOP,
+            gl::TRIANGLES,
+            gl::TRIANGLE_STRIP,
+            gl::TRIANGLE_FAN,
+            gl::QUADS,
+            gl::QUAD_STRIP,
+            gl::POLYGON,
+        ];
+        for (i, &mode) in modes.iter().enumerate() {
+            c.viewport(50 * (i as i32 % 5), 50 * (i as i32 / 5), 50, 50);
+            let round = matches!(mode, gl::TRIANGLE_FAN | gl::QUADS | gl::POLYGON);
+            let points: &[(f64, f64)] = if round { &circle } else { &zigzag };
+            c.begin(mode);
+            for (k, &(x, y)) in points.iter().enumerate() {
+                let [r, g, b] = COLOURS[k % 8];
+                c.color3(r, g, b);
+                c.vertex2(x, y);
+            }
+            c.end();
+        }
+    });
+}
+
+/// glPolygonMode and culling on a counter-clockwise and a clockwise triangle, one quadrant
+/// each: front as lines and back filled; both as points of size 3; back faces culled; front
+/// face set to clockwise and front faces culled.
+#[test]
+fn polygon_modes_and_culling_match_mesa() {
+    run("polygon_modes", 200, 200, |c| {
+        c.clear(gl::COLOR_BUFFER_BIT);
+        c.matrix_mode(gl::PROJECTION);
+        c.load_identity();
+        c.glu_ortho_2d(0.0, 10.0, 0.0, 10.0);
+        c.point_size(3.0);
+        let pair = |c: &mut Context| {
+            c.begin(gl::TRIANGLES);
+            c.color3(1.0, 0.8, 0.2);
+            for (x, y) in [(0.7, 1.1), (4.6, 2.2), (2.1, 8.6)] {
+                c.vertex2(x, y); // counter-clockwise
+            }
+            c.color3(0.3, 0.7, 1.0);
+            for (x, y) in [(5.4, 1.2), (7.3, 8.9), (9.4, 3.1)] {
+                c.vertex2(x, y); // clockwise
+            }
+            c.end();
+        };
+        c.viewport(0, 100, 100, 100);
+        c.polygon_mode(gl::FRONT, gl::LINE);
+        c.polygon_mode(gl::BACK, gl::FILL);
+        pair(c);
+        c.viewport(100, 100, 100, 100);
+        c.polygon_mode(gl::FRONT_AND_BACK, gl::POINT);
+        pair(c);
+        c.polygon_mode(gl::FRONT_AND_BACK, gl::FILL);
+        c.viewport(0, 0, 100, 100);
+        c.enable(gl::CULL_FACE);
+        c.cull_face(gl::BACK);
+        pair(c);
+        c.viewport(100, 0, 100, 100);
+        c.front_face(gl::CW);
+        c.cull_face(gl::FRONT);
+        pair(c);
+    });
+}
+
+/// The eight depth functions, one per 50 × 50 viewport: a red square at depth ½ drawn with
+/// GL_LESS, then with the function under test a green square in the same plane over its lower
+/// left and a blue square tilted through it over its upper part.
+#[test]
+fn depth_functions_match_mesa() {
+    run("depth_funcs", 200, 100, |c| {
+        c.enable(gl::DEPTH_TEST);
+        c.clear(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT);
+        c.matrix_mode(gl::PROJECTION);
+        c.load_identity();
+        c.ortho(0.0, 10.0, 0.0, 10.0, -1.0, 1.0);
+        let funcs = [
+            gl::NEVER,
+            gl::LESS,
+            gl::EQUAL,
+            gl::LEQUAL,
+            gl::GREATER,
+            gl::NOTEQUAL,
+            gl::GEQUAL,
+            gl::ALWAYS,
+        ];
+        for (i, &func) in funcs.iter().enumerate() {
+            c.viewport(50 * (i as i32 % 4), 50 * (i as i32 / 4), 50, 50);
+            c.depth_func(gl::LESS);
+            c.color3(0.9, 0.2, 0.2);
+            c.rect(1.0, 1.0, 9.0, 9.0);
+            c.depth_func(func);
+            c.color3(0.2, 0.9, 0.2);
+            c.rect(0.5, 0.5, 5.5, 5.5);
+            c.color3(0.3, 0.4, 1.0);
+            c.begin(gl::QUADS);
+            c.vertex3(0.5, 6.0, -0.9);
+            c.vertex3(9.5, 6.0, 0.9);
+            c.vertex3(9.5, 9.5, 0.9);
+            c.vertex3(0.5, 9.5, -0.9);
+            c.end();
+        }
+    });
+}
+
+/// Points of sizes 1 to 8 in a row, and lines of widths 1 to 8 at three slopes.
+#[test]
+fn point_sizes_and_line_widths_match_mesa() {
+    run("sizes", 200, 120, |c| {
+        c.clear_color(1.0, 1.0, 1.0, 1.0);
+        c.clear(gl::COLOR_BUFFER_BIT);
+        c.matrix_mode(gl::PROJECTION);
+        c.load_identity();
+        c.glu_ortho_2d(0.0, 200.0, 0.0, 120.0);
+        c.color3(0.0, 0.0, 0.0);
+        for i in 0..8 {
+            let x = 12.3 + 24.0 * f64::from(i);
+            c.point_size(1.0 + i as f32);
+            c.begin(gl::POINTS);
+            c.vertex2(x, 108.4);
+            c.end();
+            c.line_width(1.0 + i as f32);
+            c.begin(gl::LINES);
+            c.vertex2(x - 6.0, 70.2);
+            c.vertex2(x + 9.0, 95.6); // y-major
+            c.vertex2(x - 7.0, 40.3);
+            c.vertex2(x + 10.0, 52.7); // x-major
+            c.vertex2(x - 7.2, 10.5);
+            c.vertex2(x + 10.1, 25.9); // near the diagonal
+            c.end();
+        }
+    });
+}
+
+/// The matrix stack: a two-jointed arm of glRect segments under nested glPushMatrix /
+/// glTranslate / glRotate / glScale / glPopMatrix, drawn three times at different angles.
+#[test]
+fn matrix_stack_matches_mesa() {
+    run("matrix_stack", 200, 200, |c| {
+        c.clear(gl::COLOR_BUFFER_BIT);
+        c.matrix_mode(gl::PROJECTION);
+        c.load_identity();
+        c.glu_ortho_2d(-100.0, 100.0, -100.0, 100.0);
+        c.matrix_mode(gl::MODELVIEW);
+        c.load_identity();
+        for (k, (shoulder, elbow)) in [(20.0, 30.0), (70.0, -45.0), (150.0, 60.0)]
+            .into_iter()
+            .enumerate()
+        {
+            let [r, g, b] = COLOURS[k];
+            c.color3(r, g, b);
+            c.push_matrix();
+            c.translate(0.0, -60.0, 0.0);
+            c.rotate(shoulder, 0.0, 0.0, 1.0);
+            c.push_matrix();
+            c.scale(60.0, 8.0, 1.0);
+            c.rect(0.0, -1.0, 1.0, 1.0);
+            c.pop_matrix();
+            c.translate(60.0, 0.0, 0.0);
+            c.rotate(elbow, 0.0, 0.0, 1.0);
+            c.push_matrix();
+            c.scale(45.0, 6.0, 1.0);
+            c.rect(0.0, -1.0, 1.0, 1.0);
+            c.pop_matrix();
+            c.pop_matrix();
+        }
+    });
+}
+
+/// The same rotated wire cube through glFrustum (left) and glOrtho (right).
+#[test]
+fn frustum_and_ortho_match_mesa() {
+    run("projections", 240, 120, |c| {
+        c.clear(gl::COLOR_BUFFER_BIT);
+        for (i, perspective) in [true, false].into_iter().enumerate() {
+            c.viewport(120 * i as i32, 0, 120, 120);
+            c.matrix_mode(gl::PROJECTION);
+            c.load_identity();
+            if perspective {
+                c.frustum(-1.0, 1.0, -1.0, 1.0, 2.0, 10.0);
+            } else {
+                c.ortho(-2.0, 2.0, -2.0, 2.0, 2.0, 10.0);
+            }
+            c.matrix_mode(gl::MODELVIEW);
+            c.load_identity();
+            c.translate(0.0, 0.0, -5.0);
+            c.rotate(30.0, 1.0, 0.0, 0.0);
+            c.rotate(-35.0, 0.0, 1.0, 0.0);
+            let corner = |k: usize| {
+                [
+                    if k & 1 != 0 { 1.0 } else { -1.0 },
+                    if k & 2 != 0 { 1.0 } else { -1.0 },
+                    if k & 4 != 0 { 1.0 } else { -1.0 },
+                ]
+            };
+            c.color3(1.0, 1.0, 1.0);
+            c.begin(gl::LINES);
+            for a in 0..8usize {
+                for bit in [1, 2, 4] {
+                    if a & bit == 0 {
+                        let (p, q) = (corner(a), corner(a | bit));
+                        c.vertex3(p[0], p[1], p[2]);
+                        c.vertex3(q[0], q[1], q[2]);
+                    }
+                }
+            }
+            c.end();
+        }
+    });
+}

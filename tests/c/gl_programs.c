@@ -1,0 +1,200 @@
+/* Small OpenGL programs, each covering a part of the GL interface, drawn offscreen by Mesa
+ * (OSMesa): the references for crates/grafika/tests/gl_programs.rs, which makes the same calls.
+ * tests/images/gl/make_references.sh runs it.
+ * Usage: gl_programs OUT_PREFIX   (writes OUT_PREFIX-NAME.ppm for each program) */
+#include <GL/osmesa.h>
+#include <GL/gl.h>
+#include <GL/glu.h>
+#include <math.h>
+#include <stdio.h>
+
+static GLubyte buffer[256 * 256 * 4];
+static int w, h;
+static OSMesaContext ctx;
+
+static const float colours[8][3] = {
+    {1.0f, 0.2f, 0.2f}, {0.2f, 1.0f, 0.2f}, {0.3f, 0.4f, 1.0f}, {1.0f, 1.0f, 0.2f},
+    {0.2f, 1.0f, 1.0f}, {1.0f, 0.3f, 1.0f}, {1.0f, 1.0f, 1.0f}, {1.0f, 0.6f, 0.1f},
+};
+
+/* A fresh width × height drawable (24-bit depth) in GL's initial state. */
+static int fresh(int width, int height) {
+    if (ctx) OSMesaDestroyContext(ctx);
+    ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
+    w = width; h = height;
+    if (!ctx || !OSMesaMakeCurrent(ctx, buffer, GL_UNSIGNED_BYTE, w, h)) { fprintf(stderr, "OSMesa failed\n"); return 0; }
+    glViewport(0, 0, w, h);
+    return 1;
+}
+
+static int save(const char *prefix, const char *name) {
+    char path[512];
+    glFinish();
+    if (glGetError() != GL_NO_ERROR) { fprintf(stderr, "%s: GL error\n", name); return 0; }
+    snprintf(path, sizeof path, "%s-%s.ppm", prefix, name);
+    FILE *f = fopen(path, "wb");
+    if (!f) return 0;
+    fprintf(f, "P6\n%d %d\n255\n", w, h);
+    for (int y = h - 1; y >= 0; y--)
+        for (int x = 0; x < w; x++) fwrite(&buffer[(y * w + x) * 4], 1, 3, f);
+    fclose(f);
+    return 1;
+}
+
+static void modes(void) {
+    static const double zigzag[6][2] = {{1.0, 1.2}, {3.0, 8.7}, {5.1, 1.3}, {7.0, 8.8}, {8.9, 1.1}, {9.3, 8.1}};
+    static const GLenum list[10] = {GL_POINTS, GL_LINES, GL_LINE_STRIP, GL_LINE_LOOP, GL_TRIANGLES,
+                                    GL_TRIANGLE_STRIP, GL_TRIANGLE_FAN, GL_QUADS, GL_QUAD_STRIP, GL_POLYGON};
+    double circle[8][2];
+    for (int k = 0; k < 8; k++) {
+        double a = 2.0 * M_PI * k / 8.0 + 0.3;
+        circle[k][0] = 5.0 + 4.1 * cos(a);
+        circle[k][1] = 5.0 + 4.1 * sin(a);
+    }
+    glClear(GL_COLOR_BUFFER_BIT);
+    glMatrixMode(GL_PROJECTION); glLoadIdentity(); gluOrtho2D(0, 10, 0, 10);
+    glShadeModel(GL_SMOOTH);
+    glPointSize(3.0);
+    for (int i = 0; i < 10; i++) {
+        GLenum mode = list[i];
+        int round = mode == GL_TRIANGLE_FAN || mode == GL_QUADS || mode == GL_POLYGON;
+        int n = round ? 8 : 6;
+        glViewport(50 * (i % 5), 50 * (i / 5), 50, 50);
+        glBegin(mode);
+        for (int k = 0; k < n; k++) {
+            glColor3f(colours[k % 8][0], colours[k % 8][1], colours[k % 8][2]);
+            if (round) glVertex2d(circle[k][0], circle[k][1]);
+            else glVertex2d(zigzag[k][0], zigzag[k][1]);
+        }
+        glEnd();
+    }
+}
+
+static void triangle_pair(void) {
+    glBegin(GL_TRIANGLES);
+    glColor3f(1.0f, 0.8f, 0.2f);
+    glVertex2d(0.7, 1.1); glVertex2d(4.6, 2.2); glVertex2d(2.1, 8.6);
+    glColor3f(0.3f, 0.7f, 1.0f);
+    glVertex2d(5.4, 1.2); glVertex2d(7.3, 8.9); glVertex2d(9.4, 3.1);
+    glEnd();
+}
+
+static void polygon_modes(void) {
+    glClear(GL_COLOR_BUFFER_BIT);
+    glMatrixMode(GL_PROJECTION); glLoadIdentity(); gluOrtho2D(0, 10, 0, 10);
+    glPointSize(3.0);
+    glViewport(0, 100, 100, 100);
+    glPolygonMode(GL_FRONT, GL_LINE);
+    glPolygonMode(GL_BACK, GL_FILL);
+    triangle_pair();
+    glViewport(100, 100, 100, 100);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_POINT);
+    triangle_pair();
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    glViewport(0, 0, 100, 100);
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
+    triangle_pair();
+    glViewport(100, 0, 100, 100);
+    glFrontFace(GL_CW);
+    glCullFace(GL_FRONT);
+    triangle_pair();
+}
+
+static void depth_funcs(void) {
+    static const GLenum funcs[8] = {GL_NEVER, GL_LESS, GL_EQUAL, GL_LEQUAL, GL_GREATER, GL_NOTEQUAL, GL_GEQUAL, GL_ALWAYS};
+    glEnable(GL_DEPTH_TEST);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glMatrixMode(GL_PROJECTION); glLoadIdentity(); glOrtho(0, 10, 0, 10, -1, 1);
+    for (int i = 0; i < 8; i++) {
+        glViewport(50 * (i % 4), 50 * (i / 4), 50, 50);
+        glDepthFunc(GL_LESS);
+        glColor3f(0.9f, 0.2f, 0.2f);
+        glRectd(1, 1, 9, 9);
+        glDepthFunc(funcs[i]);
+        glColor3f(0.2f, 0.9f, 0.2f);
+        glRectd(0.5, 0.5, 5.5, 5.5);
+        glColor3f(0.3f, 0.4f, 1.0f);
+        glBegin(GL_QUADS);
+        glVertex3d(0.5, 6.0, -0.9); glVertex3d(9.5, 6.0, 0.9); glVertex3d(9.5, 9.5, 0.9); glVertex3d(0.5, 9.5, -0.9);
+        glEnd();
+    }
+}
+
+static void sizes(void) {
+    glClearColor(1, 1, 1, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glMatrixMode(GL_PROJECTION); glLoadIdentity(); gluOrtho2D(0, 200, 0, 120);
+    glColor3f(0, 0, 0);
+    for (int i = 0; i < 8; i++) {
+        double x = 12.3 + 24.0 * i;
+        glPointSize(1.0f + i);
+        glBegin(GL_POINTS); glVertex2d(x, 108.4); glEnd();
+        glLineWidth(1.0f + i);
+        glBegin(GL_LINES);
+        glVertex2d(x - 6.0, 70.2); glVertex2d(x + 9.0, 95.6);
+        glVertex2d(x - 7.0, 40.3); glVertex2d(x + 10.0, 52.7);
+        glVertex2d(x - 7.2, 10.5); glVertex2d(x + 10.1, 25.9);
+        glEnd();
+    }
+}
+
+static void matrix_stack(void) {
+    static const double angles[3][2] = {{20, 30}, {70, -45}, {150, 60}};
+    glClear(GL_COLOR_BUFFER_BIT);
+    glMatrixMode(GL_PROJECTION); glLoadIdentity(); gluOrtho2D(-100, 100, -100, 100);
+    glMatrixMode(GL_MODELVIEW); glLoadIdentity();
+    for (int k = 0; k < 3; k++) {
+        glColor3f(colours[k][0], colours[k][1], colours[k][2]);
+        glPushMatrix();
+        glTranslated(0, -60, 0);
+        glRotated(angles[k][0], 0, 0, 1);
+        glPushMatrix();
+        glScaled(60, 8, 1);
+        glRectd(0, -1, 1, 1);
+        glPopMatrix();
+        glTranslated(60, 0, 0);
+        glRotated(angles[k][1], 0, 0, 1);
+        glPushMatrix();
+        glScaled(45, 6, 1);
+        glRectd(0, -1, 1, 1);
+        glPopMatrix();
+        glPopMatrix();
+    }
+}
+
+static void projections(void) {
+    glClear(GL_COLOR_BUFFER_BIT);
+    for (int i = 0; i < 2; i++) {
+        glViewport(120 * i, 0, 120, 120);
+        glMatrixMode(GL_PROJECTION); glLoadIdentity();
+        if (i == 0) glFrustum(-1, 1, -1, 1, 2, 10);
+        else glOrtho(-2, 2, -2, 2, 2, 10);
+        glMatrixMode(GL_MODELVIEW); glLoadIdentity();
+        glTranslated(0, 0, -5);
+        glRotated(30, 1, 0, 0);
+        glRotated(-35, 0, 1, 0);
+        glColor3f(1, 1, 1);
+        glBegin(GL_LINES);
+        for (int a = 0; a < 8; a++)
+            for (int bit = 1; bit <= 4; bit <<= 1)
+                if (!(a & bit)) {
+                    int b = a | bit;
+                    glVertex3d(a & 1 ? 1 : -1, a & 2 ? 1 : -1, a & 4 ? 1 : -1);
+                    glVertex3d(b & 1 ? 1 : -1, b & 2 ? 1 : -1, b & 4 ? 1 : -1);
+                }
+        glEnd();
+    }
+}
+
+int main(int argc, char **argv) {
+    if (argc != 2) { fprintf(stderr, "usage: %s OUT_PREFIX\n", argv[0]); return 2; }
+    if (!fresh(250, 100)) return 1; modes(); if (!save(argv[1], "modes")) return 1;
+    if (!fresh(200, 200)) return 1; polygon_modes(); if (!save(argv[1], "polygon_modes")) return 1;
+    if (!fresh(200, 100)) return 1; depth_funcs(); if (!save(argv[1], "depth_funcs")) return 1;
+    if (!fresh(200, 120)) return 1; sizes(); if (!save(argv[1], "sizes")) return 1;
+    if (!fresh(200, 200)) return 1; matrix_stack(); if (!save(argv[1], "matrix_stack")) return 1;
+    if (!fresh(240, 120)) return 1; projections(); if (!save(argv[1], "projections")) return 1;
+    OSMesaDestroyContext(ctx);
+    return 0;
+}
