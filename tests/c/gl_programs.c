@@ -187,6 +187,140 @@ static void projections(void) {
     }
 }
 
+static void disc(double cx, double cy, double r, int n) {
+    glBegin(GL_TRIANGLE_FAN);
+    glVertex2d(cx, cy);
+    for (int k = 0; k <= n; k++) {
+        double a = 2.0 * M_PI * k / n;
+        glVertex2d(cx + r * cos(a), cy + r * sin(a));
+    }
+    glEnd();
+}
+
+static void display_lists(void) {
+    glClear(GL_COLOR_BUFFER_BIT);
+    glMatrixMode(GL_PROJECTION); glLoadIdentity(); gluOrtho2D(-100, 100, -100, 100);
+    glMatrixMode(GL_MODELVIEW); glLoadIdentity();
+    glShadeModel(GL_SMOOTH);
+    GLuint base = glGenLists(3);
+    glNewList(base, GL_COMPILE);
+    glBegin(GL_TRIANGLE_FAN);
+    glColor3f(1, 1, 1);
+    glVertex2d(0, 0);
+    for (int k = 0; k <= 6; k++) {
+        double a = 2.0 * M_PI * k / 6.0;
+        glColor3f(colours[k % 6][0], colours[k % 6][1], colours[k % 6][2]);
+        glVertex2d(18.0 * cos(a), 18.0 * sin(a));
+    }
+    glEnd();
+    glEndList();
+    glNewList(base + 1, GL_COMPILE);
+    glPushMatrix();
+    glTranslated(40, 20, 0);
+    glCallList(base);
+    glTranslated(25, 30, 0);
+    glScaled(0.6, 0.6, 1);
+    glCallList(base);
+    glPopMatrix();
+    glEndList();
+    glNewList(base + 2, GL_COMPILE_AND_EXECUTE);
+    glColor3f(0.8f, 0.8f, 0.8f);
+    glRectd(-8, -8, 8, 8);
+    glEndList();
+    for (int k = 0; k < 4; k++) {
+        glPushMatrix();
+        glRotated(90.0 * k + 10.0, 0, 0, 1);
+        glCallList(base + 1);
+        glPopMatrix();
+    }
+    glTranslated(0, -90, 0);
+    glCallList(base + 2);
+}
+
+static void vertex_arrays(void) {
+    GLfloat band[40], hex[14];
+    GLubyte band_rgb[60], hex_rgb[21];
+    static const GLubyte rgb3[3][3] = {{255, 0, 0}, {0, 255, 0}, {0, 0, 255}};
+    static const GLuint indices[18] = {0, 1, 2, 0, 2, 3, 0, 3, 4, 0, 4, 5, 0, 5, 6, 0, 6, 1};
+    glClear(GL_COLOR_BUFFER_BIT);
+    glMatrixMode(GL_PROJECTION); glLoadIdentity(); gluOrtho2D(0, 200, 0, 200);
+    glShadeModel(GL_SMOOTH);
+    for (int k = 0; k < 10; k++) {
+        float x = 10.0f + 20.0f * k;
+        band[4 * k] = x; band[4 * k + 1] = 20.0f + 3.0f * k; band[4 * k + 2] = x + 5.0f; band[4 * k + 3] = 70.0f;
+        GLubyte c[6] = {(GLubyte)(25 * k), (GLubyte)(255 - 25 * k), 128, 255, (GLubyte)(25 * k), 40};
+        for (int j = 0; j < 6; j++) band_rgb[6 * k + j] = c[j];
+    }
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_COLOR_ARRAY);
+    glVertexPointer(2, GL_FLOAT, 0, band);
+    glColorPointer(3, GL_UNSIGNED_BYTE, 0, band_rgb);
+    glDrawArrays(GL_TRIANGLE_STRIP, 0, 20);
+    hex[0] = 130.0f; hex[1] = 140.0f; hex_rgb[0] = hex_rgb[1] = hex_rgb[2] = 255;
+    for (int k = 0; k < 6; k++) {
+        float a = 6.2831853071795864769f * (float)k / 6.0f;
+        hex[2 + 2 * k] = 130.0f + 50.0f * cosf(a);
+        hex[3 + 2 * k] = 140.0f + 50.0f * sinf(a);
+        for (int j = 0; j < 3; j++) hex_rgb[3 + 3 * k + j] = rgb3[k % 3][j];
+    }
+    glVertexPointer(2, GL_FLOAT, 0, hex);
+    glColorPointer(3, GL_UNSIGNED_BYTE, 0, hex_rgb);
+    glDrawElements(GL_TRIANGLES, 18, GL_UNSIGNED_INT, indices);
+    glDisableClientState(GL_COLOR_ARRAY);
+    glDisableClientState(GL_VERTEX_ARRAY);
+}
+
+static void blending(void) {
+    static const double centres[3][2] = {{75, 130}, {125, 130}, {100, 90}};
+    glClear(GL_COLOR_BUFFER_BIT);
+    glMatrixMode(GL_PROJECTION); glLoadIdentity(); gluOrtho2D(0, 200, 0, 200);
+    for (int j = 0; j < 10; j++)
+        for (int i = 0; i < 10; i++) {
+            float v = (i + j) % 2 == 0 ? 0.8f : 0.35f;
+            glColor3f(v, v, v);
+            glRectd(20.0 * i, 20.0 * j, 20.0 * i + 20.0, 20.0 * j + 20.0);
+        }
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    for (int k = 0; k < 3; k++) {
+        glColor4f(colours[k][0], colours[k][1], colours[k][2], 0.5f);
+        disc(centres[k][0], centres[k][1], 40.0, 32);
+    }
+    glBlendFunc(GL_ONE, GL_ONE);
+    for (int k = 0; k < 3; k++) {
+        glColor4f(colours[k][0] * 0.6f, colours[k][1] * 0.6f, colours[k][2] * 0.6f, 1.0f);
+        disc(40.0 + 30.0 * k, 30.0, 22.0, 24);
+    }
+}
+
+static void two_sided(void) {
+    GLfloat position[] = {2, 4, 3, 1}, white[] = {1, 1, 1, 1};
+    GLfloat front[] = {0.9f, 0.25f, 0.2f, 1}, back[] = {0.2f, 0.4f, 0.95f, 1}, spec[] = {0.6f, 0.6f, 0.6f, 1};
+    glClearColor(0.1f, 0.1f, 0.15f, 1);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glMatrixMode(GL_PROJECTION); glLoadIdentity(); gluPerspective(40, 1, 1, 20);
+    glMatrixMode(GL_MODELVIEW); glLoadIdentity(); gluLookAt(0, 4, 5, 0, 0, 0, 0, 1, 0);
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glLightfv(GL_LIGHT0, GL_POSITION, position);
+    glLightfv(GL_LIGHT0, GL_SPECULAR, white);
+    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, 1);
+    glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, front);
+    glMaterialfv(GL_BACK, GL_AMBIENT_AND_DIFFUSE, back);
+    glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, spec);
+    glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 30);
+    glShadeModel(GL_SMOOTH);
+    glBegin(GL_QUAD_STRIP);
+    for (int k = 0; k <= 32; k++) {
+        double a = 2.0 * M_PI * k / 32.0, x = cos(a), z = -sin(a);
+        glNormal3d(x, 0, z);
+        glVertex3d(1.2 * x, 0.6, 1.2 * z);
+        glVertex3d(1.2 * x, -0.6, 1.2 * z);
+    }
+    glEnd();
+}
+
 int main(int argc, char **argv) {
     if (argc != 2) { fprintf(stderr, "usage: %s OUT_PREFIX\n", argv[0]); return 2; }
     if (!fresh(250, 100)) return 1; modes(); if (!save(argv[1], "modes")) return 1;
@@ -195,6 +329,10 @@ int main(int argc, char **argv) {
     if (!fresh(200, 120)) return 1; sizes(); if (!save(argv[1], "sizes")) return 1;
     if (!fresh(200, 200)) return 1; matrix_stack(); if (!save(argv[1], "matrix_stack")) return 1;
     if (!fresh(240, 120)) return 1; projections(); if (!save(argv[1], "projections")) return 1;
+    if (!fresh(200, 200)) return 1; display_lists(); if (!save(argv[1], "display_lists")) return 1;
+    if (!fresh(200, 200)) return 1; vertex_arrays(); if (!save(argv[1], "vertex_arrays")) return 1;
+    if (!fresh(200, 200)) return 1; blending(); if (!save(argv[1], "blending")) return 1;
+    if (!fresh(200, 200)) return 1; two_sided(); if (!save(argv[1], "two_sided")) return 1;
     OSMesaDestroyContext(ctx);
     return 0;
 }

@@ -267,3 +267,194 @@ fn frustum_and_ortho_match_mesa() {
         }
     });
 }
+
+/// A disc of `n` triangles about (cx, cy) as one GL_TRIANGLE_FAN in the current colour.
+fn disc(c: &mut Context, cx: f64, cy: f64, r: f64, n: u32) {
+    c.begin(gl::TRIANGLE_FAN);
+    c.vertex2(cx, cy);
+    for k in 0..=n {
+        let a = std::f64::consts::TAU * f64::from(k) / f64::from(n);
+        c.vertex2(cx + r * a.cos(), cy + r * a.sin());
+    }
+    c.end();
+}
+
+/// Display lists: a list holding a shaded fan, a second list that calls it twice under its own
+/// transforms (nested), one list compiled with GL_COMPILE_AND_EXECUTE, and glCallList under
+/// four modelview rotations.
+#[test]
+fn display_lists_match_mesa() {
+    run("display_lists", 200, 200, |c| {
+        c.clear(gl::COLOR_BUFFER_BIT);
+        c.matrix_mode(gl::PROJECTION);
+        c.load_identity();
+        c.glu_ortho_2d(-100.0, 100.0, -100.0, 100.0);
+        c.matrix_mode(gl::MODELVIEW);
+        c.load_identity();
+        c.shade_model(gl::SMOOTH);
+        let base = c.gen_lists(3);
+        c.new_list(base, gl::COMPILE);
+        c.begin(gl::TRIANGLE_FAN);
+        c.color3(1.0, 1.0, 1.0);
+        c.vertex2(0.0, 0.0);
+        for k in 0..=6 {
+            let a = std::f64::consts::TAU * f64::from(k) / 6.0;
+            let [r, g, b] = COLOURS[k as usize % 6];
+            c.color3(r, g, b);
+            c.vertex2(18.0 * a.cos(), 18.0 * a.sin());
+        }
+        c.end();
+        c.end_list();
+        c.new_list(base + 1, gl::COMPILE);
+        c.push_matrix();
+        c.translate(40.0, 20.0, 0.0);
+        c.call_list(base);
+        c.translate(25.0, 30.0, 0.0);
+        c.scale(0.6, 0.6, 1.0);
+        c.call_list(base);
+        c.pop_matrix();
+        c.end_list();
+        c.new_list(base + 2, gl::COMPILE_AND_EXECUTE);
+        c.color3(0.8, 0.8, 0.8);
+        c.rect(-8.0, -8.0, 8.0, 8.0);
+        c.end_list();
+        for k in 0..4 {
+            c.push_matrix();
+            c.rotate(90.0 * f64::from(k) + 10.0, 0.0, 0.0, 1.0);
+            c.call_list(base + 1);
+            c.pop_matrix();
+        }
+        c.translate(0.0, -90.0, 0.0);
+        c.call_list(base + 2);
+    });
+}
+
+/// Vertex arrays: a smooth GL_TRIANGLE_STRIP band by glDrawArrays from f32 positions and
+/// unsigned-byte colours, and a hexagon by glDrawElements with an index list.
+#[test]
+fn vertex_arrays_match_mesa() {
+    use grafika::gl::arrays::{ArrayData, ClientArray, ClientArrays};
+    run("vertex_arrays", 200, 200, |c| {
+        c.clear(gl::COLOR_BUFFER_BIT);
+        c.matrix_mode(gl::PROJECTION);
+        c.load_identity();
+        c.glu_ortho_2d(0.0, 200.0, 0.0, 200.0);
+        c.shade_model(gl::SMOOTH);
+        let mut band = Vec::new();
+        let mut band_rgb = Vec::new();
+        for k in 0..10u8 {
+            let x = 10.0 + 20.0 * f32::from(k);
+            band.extend_from_slice(&[x, 20.0 + 3.0 * f32::from(k), x + 5.0, 70.0]);
+            band_rgb.extend_from_slice(&[25 * k, 255 - 25 * k, 128, 255, 25 * k, 40]);
+        }
+        let arrays = ClientArrays {
+            vertex: Some(ClientArray {
+                size: 2,
+                stride: 0,
+                data: ArrayData::F32(&band),
+            }),
+            color: Some(ClientArray {
+                size: 3,
+                stride: 0,
+                data: ArrayData::U8(&band_rgb),
+            }),
+            normal: None,
+        };
+        c.draw_arrays(gl::TRIANGLE_STRIP, 0, 20, &arrays);
+        let mut hex = vec![130.0f32, 140.0];
+        let mut hex_rgb = vec![255u8, 255, 255];
+        for k in 0..6 {
+            let a = std::f32::consts::TAU * k as f32 / 6.0;
+            hex.extend_from_slice(&[130.0 + 50.0 * a.cos(), 140.0 + 50.0 * a.sin()]);
+            hex_rgb.extend_from_slice(&[[255, 0, 0], [0, 255, 0], [0, 0, 255]][k % 3]);
+        }
+        let arrays = ClientArrays {
+            vertex: Some(ClientArray {
+                size: 2,
+                stride: 0,
+                data: ArrayData::F32(&hex),
+            }),
+            color: Some(ClientArray {
+                size: 3,
+                stride: 0,
+                data: ArrayData::U8(&hex_rgb),
+            }),
+            normal: None,
+        };
+        let indices = [0, 1, 2, 0, 2, 3, 0, 3, 4, 0, 4, 5, 0, 5, 6, 0, 6, 1];
+        c.draw_elements(gl::TRIANGLES, &indices, &arrays);
+    });
+}
+
+/// Blending: translucent discs (GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA) over a checkerboard of
+/// glRects, and additive discs (GL_ONE, GL_ONE) in the bottom strip.
+#[test]
+fn blending_matches_mesa() {
+    run("blending", 200, 200, |c| {
+        c.clear(gl::COLOR_BUFFER_BIT);
+        c.matrix_mode(gl::PROJECTION);
+        c.load_identity();
+        c.glu_ortho_2d(0.0, 200.0, 0.0, 200.0);
+        for j in 0..10 {
+            for i in 0..10 {
+                let v = if (i + j) % 2 == 0 { 0.8 } else { 0.35 };
+                c.color3(v, v, v);
+                let (x, y) = (20.0 * f64::from(i), 20.0 * f64::from(j));
+                c.rect(x, y, x + 20.0, y + 20.0);
+            }
+        }
+        c.enable(gl::BLEND);
+        c.blend_func(gl::SRC_ALPHA, gl::ONE_MINUS_SRC_ALPHA);
+        for (k, (x, y)) in [(75.0, 130.0), (125.0, 130.0), (100.0, 90.0)]
+            .into_iter()
+            .enumerate()
+        {
+            let [r, g, b] = COLOURS[k];
+            c.color4(r, g, b, 0.5);
+            disc(c, x, y, 40.0, 32);
+        }
+        c.blend_func(gl::ONE, gl::ONE);
+        for (k, x) in [40.0, 70.0, 100.0].into_iter().enumerate() {
+            let [r, g, b] = COLOURS[k];
+            c.color4(r * 0.6, g * 0.6, b * 0.6, 1.0);
+            disc(c, x, 30.0, 22.0, 24);
+        }
+    });
+}
+
+/// Two-sided lighting: an open cylinder of GL_QUAD_STRIP with outward normals, red in front
+/// and blue behind (glMaterial per face, GL_LIGHT_MODEL_TWO_SIDE), a white positional light with
+/// specular highlights, seen from above through gluPerspective so its inside shows.
+#[test]
+fn two_sided_lighting_matches_mesa() {
+    run("two_sided", 200, 200, |c| {
+        c.clear_color(0.1, 0.1, 0.15, 1.0);
+        c.clear(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT);
+        c.enable(gl::DEPTH_TEST);
+        c.matrix_mode(gl::PROJECTION);
+        c.load_identity();
+        c.glu_perspective(40.0, 1.0, 1.0, 20.0);
+        c.matrix_mode(gl::MODELVIEW);
+        c.load_identity();
+        c.glu_look_at(0.0, 4.0, 5.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0);
+        c.enable(gl::LIGHTING);
+        c.enable(gl::LIGHT0);
+        c.light(gl::LIGHT0, gl::POSITION, [2.0, 4.0, 3.0, 1.0]);
+        c.light(gl::LIGHT0, gl::SPECULAR, [1.0, 1.0, 1.0, 1.0]);
+        c.light_model(gl::LIGHT_MODEL_TWO_SIDE, [1.0, 0.0, 0.0, 0.0]);
+        c.material(gl::FRONT, gl::AMBIENT_AND_DIFFUSE, [0.9, 0.25, 0.2, 1.0]);
+        c.material(gl::BACK, gl::AMBIENT_AND_DIFFUSE, [0.2, 0.4, 0.95, 1.0]);
+        c.material(gl::FRONT_AND_BACK, gl::SPECULAR, [0.6, 0.6, 0.6, 1.0]);
+        c.material(gl::FRONT_AND_BACK, gl::SHININESS, [30.0, 0.0, 0.0, 0.0]);
+        c.shade_model(gl::SMOOTH);
+        c.begin(gl::QUAD_STRIP);
+        for k in 0..=32 {
+            let a = std::f64::consts::TAU * f64::from(k) / 32.0;
+            let (x, z) = (a.cos(), -a.sin());
+            c.normal3(x, 0.0, z);
+            c.vertex3(1.2 * x, 0.6, 1.2 * z);
+            c.vertex3(1.2 * x, -0.6, 1.2 * z);
+        }
+        c.end();
+    });
+}
