@@ -321,6 +321,38 @@ static void two_sided(void) {
     glEnd();
 }
 
+static void pixels(void) {
+    static const GLubyte letter_f[24] = {0xc0, 0x00, 0xc0, 0x00, 0xc0, 0x00, 0xc0, 0x00, 0xc0, 0x00, 0xff, 0x00,
+                                         0xff, 0x00, 0xc0, 0x00, 0xc0, 0x00, 0xc0, 0x00, 0xff, 0xc0, 0xff, 0xc0};
+    static GLubyte image[92 * 20];
+    static GLubyte block[40 * 30 * 4];
+    glClear(GL_COLOR_BUFFER_BIT);
+    glMatrixMode(GL_PROJECTION); glLoadIdentity(); gluOrtho2D(0, 200, 0, 200);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glColor3f(1.0f, 1.0f, 0.3f);
+    glRasterPos2d(10, 170);
+    glColor3f(0, 0, 1);
+    for (int k = 0; k < 6; k++) glBitmap(10, 12, 0, 0, 14, 2, letter_f);
+    glColor3f(0.3f, 1.0f, 1.0f);
+    glRasterPos2d(120, 150.5);
+    glBitmap(10, 12, 4, 6, 0, 0, letter_f);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    for (int j = 0; j < 20; j++)
+        for (int i = 0; i < 30; i++) {
+            GLubyte *p = &image[j * 92 + i * 3];
+            p[0] = (GLubyte)(i * 8); p[1] = (GLubyte)(j * 12); p[2] = (GLubyte)(255 - i * 8);
+        }
+    glRasterPos2d(10, 100);
+    glDrawPixels(30, 20, GL_RGB, GL_UNSIGNED_BYTE, image);
+    glPixelZoom(2.0f, 1.5f);
+    glRasterPos2d(60, 90);
+    glDrawPixels(30, 20, GL_RGB, GL_UNSIGNED_BYTE, image);
+    glPixelZoom(1, 1);
+    glReadPixels(60, 90, 40, 30, GL_RGBA, GL_UNSIGNED_BYTE, block);
+    glRasterPos2d(130, 20);
+    glDrawPixels(40, 30, GL_RGBA, GL_UNSIGNED_BYTE, block);
+}
+
 int main(int argc, char **argv) {
     if (argc != 2) { fprintf(stderr, "usage: %s OUT_PREFIX\n", argv[0]); return 2; }
     if (!fresh(250, 100)) return 1; modes(); if (!save(argv[1], "modes")) return 1;
@@ -333,6 +365,7 @@ int main(int argc, char **argv) {
     if (!fresh(200, 200)) return 1; vertex_arrays(); if (!save(argv[1], "vertex_arrays")) return 1;
     if (!fresh(200, 200)) return 1; blending(); if (!save(argv[1], "blending")) return 1;
     if (!fresh(200, 200)) return 1; two_sided(); if (!save(argv[1], "two_sided")) return 1;
+    if (!fresh(200, 200)) return 1; pixels(); if (!save(argv[1], "pixels")) return 1;
     OSMesaDestroyContext(ctx);
     return 0;
 }

@@ -458,3 +458,58 @@ fn two_sided_lighting_matches_mesa() {
         c.end();
     });
 }
+
+/// Pixel rectangles: glRasterPos and glBitmap (a 10 × 12 letter F, stepped along a row, the
+/// raster colour taken at glRasterPos; rows byte-aligned), glDrawPixels of a 30 × 20 RGB gradient with rows padded
+/// to the default 4-byte alignment, at zoom 1 and (2, 1.5), and a region read back with
+/// glReadPixels (GL_RGBA) and drawn again elsewhere.
+#[test]
+fn pixel_rectangles_match_mesa() {
+    run("pixels", 200, 200, |c| {
+        c.clear(gl::COLOR_BUFFER_BIT);
+        c.matrix_mode(gl::PROJECTION);
+        c.load_identity();
+        c.glu_ortho_2d(0.0, 200.0, 0.0, 200.0);
+        let letter_f = vec![
+            0xc0, 0x00, 0xc0, 0x00, 0xc0, 0x00, 0xc0, 0x00, 0xc0, 0x00, 0xff, 0x00, 0xff, 0x00,
+            0xc0, 0x00, 0xc0, 0x00, 0xc0, 0x00, 0xff, 0xc0, 0xff, 0xc0,
+        ];
+        c.pixel_store(gl::UNPACK_ALIGNMENT, 1); // the letter's rows are 2 bytes
+        c.color3(1.0, 1.0, 0.3);
+        c.raster_pos4(10.0, 170.0, 0.0, 1.0);
+        c.color3(0.0, 0.0, 1.0); // not the raster colour: that was taken above
+        for _ in 0..6 {
+            c.bitmap(10, 12, 0.0, 0.0, 14.0, 2.0, letter_f.clone());
+        }
+        c.color3(0.3, 1.0, 1.0);
+        c.raster_pos4(120.0, 150.5, 0.0, 1.0);
+        c.bitmap(10, 12, 4.0, 6.0, 0.0, 0.0, letter_f);
+        c.pixel_store(gl::UNPACK_ALIGNMENT, 4);
+        let (w, h) = (30usize, 20usize);
+        let stride = (w * 3).div_ceil(4) * 4;
+        let mut image = vec![0u8; stride * h];
+        for j in 0..h {
+            for i in 0..w {
+                let p = &mut image[j * stride + i * 3..][..3];
+                p.copy_from_slice(&[(i * 8) as u8, (j * 12) as u8, (255 - i * 8) as u8]);
+            }
+        }
+        c.raster_pos4(10.0, 100.0, 0.0, 1.0);
+        c.draw_pixels(
+            w as i32,
+            h as i32,
+            gl::RGB,
+            gl::UNSIGNED_BYTE,
+            image.clone(),
+        );
+        c.pixel_zoom(2.0, 1.5);
+        c.raster_pos4(60.0, 90.0, 0.0, 1.0);
+        c.draw_pixels(w as i32, h as i32, gl::RGB, gl::UNSIGNED_BYTE, image);
+        c.pixel_zoom(1.0, 1.0);
+        let block = c
+            .read_pixels(60, 90, 40, 30, gl::RGBA, gl::UNSIGNED_BYTE)
+            .unwrap();
+        c.raster_pos4(130.0, 20.0, 0.0, 1.0);
+        c.draw_pixels(40, 30, gl::RGBA, gl::UNSIGNED_BYTE, block);
+    });
+}

@@ -133,3 +133,17 @@ pub const EXTENSIONS: u32 = 0x1F03;
 // Display lists.
 pub const COMPILE: u32 = 0x1300;
 pub const COMPILE_AND_EXECUTE: u32 = 0x1301;
+
+// Pixel rectangles and the raster position.
+pub const UNSIGNED_BYTE: u32 = 0x1401;
+pub const FLOAT: u32 = 0x1406;
+pub const RGB: u32 = 0x1907;
+pub const RGBA: u32 = 0x1908;
+pub const LUMINANCE: u32 = 0x1909;
+pub const UNPACK_ALIGNMENT: u32 = 0x0CF5;
+pub const PACK_ALIGNMENT: u32 = 0x0D05;
+pub const ZOOM_X: u32 = 0x0D16;
+pub const ZOOM_Y: u32 = 0x0D17;
+pub const CURRENT_RASTER_POSITION: u32 = 0x0B07;
+pub const CURRENT_RASTER_POSITION_VALID: u32 = 0x0B08;
+pub const CURRENT_RASTER_COLOR: u32 = 0x0B04;

@@ -426,6 +426,29 @@ impl Context {
                     self.list_depth -= 1;
                 }
             }
+            Op::RasterPos { x, y, z, w } => self.set_raster_pos(x, y, z, w),
+            Op::Bitmap {
+                width,
+                height,
+                xorig,
+                yorig,
+                xmove,
+                ymove,
+                bits,
+            } => self.draw_bitmap(width, height, (xorig, yorig), (xmove, ymove), &bits),
+            Op::DrawPixels {
+                width,
+                height,
+                format,
+                kind,
+                data,
+            } => self.draw_pixel_rect(width, height, format, kind, &data),
+            Op::PixelZoom { x, y } => {
+                if x.is_finite() && y.is_finite() {
+                    self.zoom = (x, y);
+                }
+            }
+            Op::PixelStore { pname, param } => self.set_pixel_store(pname, param),
             Op::Flush {} | Op::Finish {} => self.presented += 1,
         }
     }
@@ -482,7 +505,7 @@ impl Context {
     }
 
     /// The pipeline state for the current GL state (the derived state, computed per draw).
-    fn pipeline_state(&self) -> pipeline::State {
+    pub(super) fn pipeline_state(&self) -> pipeline::State {
         let mut st = self.state.clone();
         st.modelview = self.top(0);
         st.projection = self.top(1);

@@ -14,6 +14,7 @@ pub mod arrays;
 pub mod consts;
 mod exec;
 pub mod glu;
+mod pixels;
 
 use std::collections::HashMap;
 
@@ -48,7 +49,8 @@ macro_rules! gl_ops {
         }
 
         impl Context {
-            $( $(#[doc = $doc])* pub fn $method(&mut self, $($arg: $ty),*) { self.call(Op::$variant { $($arg),* }); } )*
+            // The methods take the C call's arguments, however many (glBitmap has seven).
+            $( $(#[doc = $doc])* #[allow(clippy::too_many_arguments)] pub fn $method(&mut self, $($arg: $ty),*) { self.call(Op::$variant { $($arg),* }); } )*
         }
     };
 }
@@ -136,6 +138,18 @@ gl_ops! {
     "glScissor" => Scissor, scissor(x: i32, y: i32, width: i32, height: i32);
     /// glBlendFunc(sfactor, dfactor).
     "glBlendFunc" => BlendFunc, blend_func(src: u32, dst: u32);
+    /// glRasterPos4f/d (all glRasterPos forms come here, z = 0 and w = 1 filled in).
+    "glRasterPos" => RasterPos, raster_pos4(x: f64, y: f64, z: f64, w: f64);
+    /// glBitmap(width, height, xorig, yorig, xmove, ymove, bitmap): rows bottom first, each
+    /// padded to GL_UNPACK_ALIGNMENT, most significant bit leftmost. The list keeps the bytes.
+    "glBitmap" => Bitmap, bitmap(width: i32, height: i32, xorig: f32, yorig: f32, xmove: f32, ymove: f32, bits: Vec<u8>);
+    /// glDrawPixels(width, height, format, GL_UNSIGNED_BYTE, data): GL_RGB, GL_RGBA or
+    /// GL_LUMINANCE rows bottom first, each padded to GL_UNPACK_ALIGNMENT.
+    "glDrawPixels" => DrawPixels, draw_pixels(width: i32, height: i32, format: u32, kind: u32, data: Vec<u8>);
+    /// glPixelZoom(xfactor, yfactor).
+    "glPixelZoom" => PixelZoom, pixel_zoom(x: f32, y: f32);
+    /// glPixelStorei(pname, param): GL_UNPACK_ALIGNMENT and GL_PACK_ALIGNMENT (1, 2, 4 or 8).
+    "glPixelStore" => PixelStore, pixel_store(pname: u32, param: i32);
     /// glCallList(list).
     "glCallList" => CallList, call_list(list: u32);
     /// glFlush().
@@ -146,13 +160,7 @@ gl_ops! {
 
 /// OpenGL 1.x calls the issues ask for that are not in the op table yet.
 pub const MISSING: &[&str] = &[
-    "glRasterPos",
-    "glBitmap",
-    "glReadPixels",
-    "glDrawPixels",
     "glCopyPixels",
-    "glPixelStore",
-    "glPixelZoom",
     "glCallLists",
     "glAlphaFunc",
     "glFog",
@@ -166,42 +174,35 @@ pub const MISSING: &[&str] = &[
 
 /// GLU and GLUT calls (issue 6) not written yet.
 pub const MISSING_GLU_GLUT: &[&str] = &[
-    "gluOrtho2D",
-    "gluPerspective",
-    "gluLookAt",
-    "gluProject",
-    "gluUnProject",
-    "gluErrorString",
     "gluNewQuadric",
     "gluSphere",
     "gluCylinder",
     "gluDisk",
     "gluPartialDisk",
-    "glutInit",
-    "glutInitDisplayMode",
-    "glutInitWindowSize",
     "glutInitWindowPosition",
-    "glutCreateWindow",
-    "glutDisplayFunc",
-    "glutReshapeFunc",
-    "glutKeyboardFunc",
     "glutSpecialFunc",
     "glutMouseFunc",
     "glutMotionFunc",
     "glutPassiveMotionFunc",
-    "glutIdleFunc",
-    "glutTimerFunc",
-    "glutPostRedisplay",
-    "glutSwapBuffers",
-    "glutMainLoop",
-    "glutLeaveMainLoop",
-    "glutGet",
-    "glutSetWindowTitle",
     "glutReshapeWindow",
     "glutWireCube",
     "glutSolidCube",
     "glutWireSphere",
     "glutSolidSphere",
+    "glutWireCone",
+    "glutSolidCone",
+    "glutWireTorus",
+    "glutSolidTorus",
+    "glutWireTeapot",
+    "glutSolidTeapot",
+    "glutWireTetrahedron",
+    "glutSolidTetrahedron",
+    "glutWireOctahedron",
+    "glutSolidOctahedron",
+    "glutWireDodecahedron",
+    "glutSolidDodecahedron",
+    "glutWireIcosahedron",
+    "glutSolidIcosahedron",
 ];
 
 /// The support matrix, `docs/gl-support.md`, generated from the op table.
@@ -218,7 +219,9 @@ pub fn support_matrix() -> String {
     }
     out.push_str("| `glGenLists`, `glNewList`, `glEndList`, `glDeleteLists`, `glIsList`, `glIsEnabled`, `glGet{Booleanv,Integerv,Floatv,Doublev}`, `glGetString`, `glGetError` | implemented (queries, outside the table) |\n");
     out.push_str("| `glVertexPointer`, `glColorPointer`, `glNormalPointer`, `glEnableClientState`, `glDisableClientState`, `glArrayElement`, `glDrawArrays`, `glDrawElements` | implemented (`gl::arrays`: borrowed client arrays, expanded into immediate mode as the specification defines them) |\n");
+    out.push_str("| `glReadPixels` | implemented (returns the bytes, outside the table) |\n");
     out.push_str("| `gluOrtho2D`, `gluPerspective`, `gluLookAt`, `gluProject`, `gluUnProject`, `gluErrorString` | implemented (`gl::glu`) |\n");
+    out.push_str("| `glutInit`, `glutInitDisplayMode`, `glutInitWindowSize`, `glutCreateWindow`, `glutDisplayFunc`, `glutReshapeFunc`, `glutKeyboardFunc`, `glutIdleFunc`, `glutTimerFunc`, `glutPostRedisplay`, `glutSwapBuffers`, `glutMainLoop`, `glutLeaveMainLoop`, `glutGet` (time, window size), `glutSetWindowTitle` | headless only (`grafika::glut`: `GRAFIKA_OUTPUT`, `GRAFIKA_FRAMES`, virtual time); no real window yet |\n");
     for name in MISSING.iter().chain(MISSING_GLU_GLUT) {
         out.push_str(&format!("| `{name}` | missing |\n"));
     }
@@ -285,6 +288,20 @@ pub struct Context {
     next_list: u32,
     list_depth: u32,
     presented: u64,
+    /// The current raster position (window x, y, depth) and colour; `None` when invalid.
+    raster: Option<RasterPos>,
+    zoom: (f32, f32),
+    unpack_alignment: usize,
+    pack_alignment: usize,
+}
+
+/// A valid raster position.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct RasterPos {
+    x: f64,
+    y: f64,
+    z: f64,
+    color: [f32; 4],
 }
 
 impl Context {
@@ -337,6 +354,15 @@ impl Context {
             next_list: 1,
             list_depth: 0,
             presented: 0,
+            raster: Some(RasterPos {
+                x: 0.0,
+                y: 0.0,
+                z: 0.0,
+                color: [1.0; 4],
+            }),
+            zoom: (1.0, 1.0),
+            unpack_alignment: 4,
+            pack_alignment: 4,
         })
     }
 
@@ -512,6 +538,20 @@ impl Context {
             )],
             consts::COLOR_CLEAR_VALUE => self.clear_color.iter().map(|&v| f64::from(v)).collect(),
             consts::CURRENT_COLOR => self.color.iter().map(|&v| f64::from(v)).collect(),
+            consts::CURRENT_RASTER_POSITION => self
+                .raster
+                .map_or(vec![0.0, 0.0, 0.0, 1.0], |r| vec![r.x, r.y, r.z, 1.0]),
+            consts::CURRENT_RASTER_POSITION_VALID => flag(self.raster.is_some()),
+            consts::CURRENT_RASTER_COLOR => self
+                .raster
+                .map_or([1.0; 4], |r| r.color)
+                .iter()
+                .map(|&v| f64::from(v))
+                .collect(),
+            consts::ZOOM_X => vec![self.zoom.0.into()],
+            consts::ZOOM_Y => vec![self.zoom.1.into()],
+            consts::UNPACK_ALIGNMENT => vec![self.unpack_alignment as f64],
+            consts::PACK_ALIGNMENT => vec![self.pack_alignment as f64],
             consts::CURRENT_NORMAL => vec![self.normal.x, self.normal.y, self.normal.z],
             consts::DEPTH_FUNC => vec![f64::from(exec::compare_enum(self.depth_func))],
             consts::SHADE_MODEL => vec![f64::from(

@@ -128,6 +128,43 @@ fn errors_follow_the_specification() {
             gl::INVALID_VALUE,
         ),
         (
+            "negative bitmap width",
+            |c| c.bitmap(-1, 1, 0.0, 0.0, 0.0, 0.0, vec![0; 4]),
+            gl::INVALID_VALUE,
+        ),
+        (
+            "bitmap data too short",
+            |c| c.bitmap(8, 8, 0.0, 0.0, 0.0, 0.0, vec![0; 4]),
+            gl::INVALID_VALUE,
+        ),
+        (
+            "draw pixels bad format",
+            |c| c.draw_pixels(1, 1, gl::DEPTH_TEST, gl::UNSIGNED_BYTE, vec![0; 4]),
+            gl::INVALID_ENUM,
+        ),
+        (
+            "draw pixels bad type",
+            |c| c.draw_pixels(1, 1, gl::RGB, gl::DEPTH_TEST, vec![0; 4]),
+            gl::INVALID_ENUM,
+        ),
+        (
+            "pixel store alignment 3",
+            |c| c.pixel_store(gl::UNPACK_ALIGNMENT, 3),
+            gl::INVALID_VALUE,
+        ),
+        (
+            "pixel store bad name",
+            |c| c.pixel_store(gl::DEPTH_TEST, 1),
+            gl::INVALID_ENUM,
+        ),
+        (
+            "read pixels negative height",
+            |c| {
+                c.read_pixels(0, 0, 1, -1, gl::RGB, gl::UNSIGNED_BYTE);
+            },
+            gl::INVALID_VALUE,
+        ),
+        (
             "end list without new",
             |c| c.end_list(),
             gl::INVALID_OPERATION,
@@ -262,7 +299,7 @@ fn random_call_sequences_never_panic() {
         let v = |k: u64| values[(k % values.len() as u64) as usize];
         let e = |k: u64| enums[(k % enums.len() as u64) as usize];
         let (a, b, d) = (next(), next(), next());
-        match next() % 16 {
+        match next() % 21 {
             0 => c.begin(e(a)),
             1 => c.end(),
             2 => c.vertex4(v(a), v(b), v(d), v(a + b)),
@@ -278,9 +315,106 @@ fn random_call_sequences_never_panic() {
             12 => c.light(e(a), e(b), [v(d) as f32; 4]),
             13 => c.polygon_mode(e(a), e(b)),
             14 => c.line_width(v(a) as f32),
+            15 => c.raster_pos4(v(a), v(b), v(d), 1.0),
+            16 => c.bitmap(
+                (a % 40) as i32 - 4,
+                (b % 40) as i32 - 4,
+                v(d) as f32,
+                v(a) as f32,
+                v(b) as f32,
+                v(d) as f32,
+                vec![0xA5; (d % 300) as usize],
+            ),
+            17 => c.draw_pixels(
+                (a % 40) as i32 - 4,
+                (b % 40) as i32 - 4,
+                [gl::RGB, gl::RGBA, gl::LUMINANCE, e(d)][(d % 4) as usize],
+                gl::UNSIGNED_BYTE,
+                vec![0x7F; (d % 5000) as usize],
+            ),
+            18 => c.pixel_zoom(v(a) as f32, v(b) as f32),
+            19 => {
+                let _ = c.read_pixels(
+                    a as i32 % 80 - 10,
+                    b as i32 % 80 - 10,
+                    (d % 70) as i32 - 3,
+                    (a % 70) as i32 - 3,
+                    gl::RGBA,
+                    gl::UNSIGNED_BYTE,
+                );
+            }
             _ => {
                 let _ = c.get_error();
             }
         }
     }
+}
+
+#[test]
+fn raster_position_bitmap_draw_and_read_pixels() {
+    let mut c = Context::new(16, 8).unwrap();
+    c.matrix_mode(gl::PROJECTION);
+    c.glu_ortho_2d(0.0, 16.0, 0.0, 8.0);
+    assert_eq!(c.get_booleanv(gl::CURRENT_RASTER_POSITION_VALID), [true]);
+    c.color3(1.0, 0.0, 0.0);
+    c.raster_pos4(2.0, 1.0, 0.0, 1.0);
+    assert_eq!(c.get_doublev(gl::CURRENT_RASTER_POSITION)[..2], [2.0, 1.0]);
+    c.color3(0.0, 1.0, 0.0); // the raster colour was taken at glRasterPos
+                             // A 3 × 2 bitmap, rows bottom first: 101 / 010; then move 4 right.
+    c.bitmap(
+        3,
+        2,
+        0.0,
+        0.0,
+        4.0,
+        0.0,
+        vec![0b1010_0000, 0, 0, 0, 0b0100_0000],
+    );
+    assert_eq!(c.get_doublev(gl::CURRENT_RASTER_POSITION)[..2], [6.0, 1.0]);
+    // A 2 × 1 RGB image zoomed 2 × 3 at the moved position, rows packed (alignment 1).
+    c.pixel_store(gl::UNPACK_ALIGNMENT, 1);
+    c.pixel_zoom(2.0, 3.0);
+    c.draw_pixels(
+        2,
+        1,
+        gl::RGB,
+        gl::UNSIGNED_BYTE,
+        vec![0, 0, 255, 255, 255, 0],
+    );
+    assert_eq!(c.get_error(), gl::NO_ERROR);
+    c.pixel_store(gl::PACK_ALIGNMENT, 1);
+    let rgb = c
+        .read_pixels(0, 0, 16, 8, gl::RGB, gl::UNSIGNED_BYTE)
+        .unwrap();
+    let at = |x: usize, y: usize| &rgb[(y * 16 + x) * 3..][..3];
+    let red: &[u8] = &[255, 0, 0];
+    let black: &[u8] = &[0, 0, 0];
+    assert_eq!((at(2, 1), at(3, 1), at(4, 1)), (red, black, red));
+    assert_eq!((at(2, 2), at(3, 2), at(4, 2)), (black, red, black));
+    for y in 1..4 {
+        assert_eq!(
+            (at(6, y), at(7, y)),
+            (&[0u8, 0, 255][..], &[0u8, 0, 255][..])
+        );
+        assert_eq!(
+            (at(8, y), at(9, y)),
+            (&[255u8, 255, 0][..], &[255u8, 255, 0][..])
+        );
+    }
+    assert_eq!((at(10, 1), at(6, 4), at(6, 0)), (black, black, black));
+    // Outside the clip volume the raster position is invalid and glBitmap draws nothing.
+    c.raster_pos4(-5.0, 1.0, 0.0, 1.0);
+    assert_eq!(c.get_booleanv(gl::CURRENT_RASTER_POSITION_VALID), [false]);
+    c.bitmap(1, 1, 0.0, 0.0, 1.0, 0.0, vec![0x80]);
+    let again = c
+        .read_pixels(0, 0, 16, 8, gl::RGB, gl::UNSIGNED_BYTE)
+        .unwrap();
+    assert_eq!(again, rgb);
+    // glReadPixels pads rows to GL_PACK_ALIGNMENT and reads zero outside the window.
+    c.pixel_store(gl::PACK_ALIGNMENT, 4);
+    let padded = c
+        .read_pixels(15, 0, 2, 1, gl::RGB, gl::UNSIGNED_BYTE)
+        .unwrap();
+    assert_eq!(padded.len(), 8);
+    assert_eq!(&padded[3..6], black);
 }

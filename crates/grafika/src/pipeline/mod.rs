@@ -229,6 +229,93 @@ struct Setup<'a> {
     back_lighting: Option<Lighting>,
 }
 
+/// The viewport and depth-range transform from normalized device to window coordinates.
+pub fn window_from_ndc(state: &State) -> Mat4 {
+    let vp = state.viewport;
+    let (n, f) = (
+        state.depth_range.0.clamp(0.0, 1.0),
+        state.depth_range.1.clamp(0.0, 1.0),
+    );
+    Mat4::from_rows([
+        [
+            f64::from(vp.width) / 2.0,
+            0.0,
+            0.0,
+            f64::from(vp.x) + f64::from(vp.width) / 2.0,
+        ],
+        [
+            0.0,
+            f64::from(vp.height) / 2.0,
+            0.0,
+            f64::from(vp.y) + f64::from(vp.height) / 2.0,
+        ],
+        [0.0, 0.0, (f - n) / 2.0, (n + f) / 2.0],
+        [0.0, 0.0, 0.0, 1.0],
+    ])
+}
+
+/// glRasterPos (OpenGL 1.5 §2.13): `p` in object coordinates through the modelview and
+/// projection matrices; the window position (x, y, depth) when the point is inside the clip
+/// volume, `None` (the raster position invalid) otherwise.
+pub fn raster_position(state: &State, p: Vec4) -> Option<(f64, f64, f64)> {
+    let c = state.projection * (state.modelview * p);
+    let inside = c.w > 0.0 && [c.x, c.y, c.z].iter().all(|v| v.abs() <= c.w);
+    if !inside {
+        return None;
+    }
+    let win = window_from_ndc(state).transform_point(c.project()?)?;
+    [win.x, win.y, win.z]
+        .iter()
+        .all(|v| v.is_finite())
+        .then_some((win.x, win.y, win.z))
+}
+
+/// Fragments made outside primitive assembly (glBitmap, glDrawPixels: window (x, y), depth,
+/// colour) through the per-fragment operations of `state`: the window and scissor box, the
+/// depth test, blending.
+pub fn draw_fragments(
+    fb: &mut Framebuffer,
+    state: &State,
+    fragments: impl IntoIterator<Item = (i32, i32, f32, Rgba)>,
+) {
+    let (w, h) = (fb.width() as i32, fb.height() as i32);
+    let (mut x0, mut y0, mut x1, mut y1) = (0, 0, w, h);
+    if let Some(s) = state.scissor {
+        x0 = x0.max(s.x);
+        y0 = y0.max(s.y);
+        x1 = x1.min(s.x.saturating_add(s.width.max(0)));
+        y1 = y1.min(s.y.saturating_add(s.height.max(0)));
+    }
+    let (ops, depth, blend) = Ops::from_state(state);
+    let Framebuffer {
+        color,
+        depth: depth_buf,
+    } = fb;
+    let mut target = Target {
+        color: color.pixels_mut(),
+        depth: depth_buf,
+        width: w as usize,
+        row0: 0,
+        x0,
+        x1,
+        y0,
+        y1,
+        stipple: None,
+    };
+    for (x, y, z, c) in fragments {
+        if !target.owns(x, y) {
+            continue;
+        }
+        let z = z.clamp(0.0, 1.0);
+        match (depth, blend) {
+            (false, false) => target.fragment::<false, false>(&ops, x, y, z, c),
+            (true, false) => target.fragment::<true, false>(&ops, x, y, z, c),
+            (false, true) => target.fragment::<false, true>(&ops, x, y, z, c),
+            (true, true) => target.fragment::<true, true>(&ops, x, y, z, c),
+        }
+    }
+}
+
 /// Draws `vertices` as `mode` into `fb` under `state`, on [`threads`] threads.
 pub fn draw(fb: &mut Framebuffer, state: &State, mode: Mode, vertices: &[Vertex]) {
     draw_with_threads(fb, state, mode, vertices, threads());
@@ -247,26 +334,7 @@ pub fn draw_with_threads(
     if vp.width <= 0 || vp.height <= 0 || vertices.is_empty() {
         return;
     }
-    let (n, f) = (
-        state.depth_range.0.clamp(0.0, 1.0),
-        state.depth_range.1.clamp(0.0, 1.0),
-    );
-    let window_from_ndc = Mat4::from_rows([
-        [
-            f64::from(vp.width) / 2.0,
-            0.0,
-            0.0,
-            f64::from(vp.x) + f64::from(vp.width) / 2.0,
-        ],
-        [
-            0.0,
-            f64::from(vp.height) / 2.0,
-            0.0,
-            f64::from(vp.y) + f64::from(vp.height) / 2.0,
-        ],
-        [0.0, 0.0, (f - n) / 2.0, (n + f) / 2.0],
-        [0.0, 0.0, 0.0, 1.0],
-    ]);
+    let window_from_ndc = window_from_ndc(state);
     let (ops, depth, blend) = Ops::from_state(state);
     let lit = state.lighting.as_ref();
     let light_for = |m: &Material| lit.map(|l| Lighting::new(m, &l.lights, &l.model));

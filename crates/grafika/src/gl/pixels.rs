@@ -1,0 +1,209 @@
+//! The raster position and pixel rectangles (OpenGL 1.5 §2.13, §3.6–3.7, §4.3): glRasterPos,
+//! glBitmap, glDrawPixels with glPixelZoom, glReadPixels, glPixelStore's row alignment. Their
+//! fragments go through the same per-fragment operations as primitives'
+//! ([`crate::pipeline::draw_fragments`]).
+
+use super::consts as gl;
+use super::{Context, RasterPos};
+use crate::math::vec4;
+
+/// Bytes per row of `width` elements of `bytes_per_element`, padded to `alignment`.
+fn row_bytes(width: usize, bytes_per_element: usize, alignment: usize) -> usize {
+    (width * bytes_per_element).div_ceil(alignment) * alignment
+}
+
+/// Bytes per pixel of a GL_UNSIGNED_BYTE format this implementation reads and writes.
+fn format_bytes(format: u32) -> Option<usize> {
+    match format {
+        gl::RGB => Some(3),
+        gl::RGBA => Some(4),
+        gl::LUMINANCE => Some(1),
+        _ => None,
+    }
+}
+
+/// Mesa's tolerance for a raster position a rounding error below a pixel edge.
+const EDGE_EPSILON: f64 = 1e-4;
+
+/// The pixels in [0, size) whose centres lie in (a, b] (or (b, a] when b < a): the columns
+/// or rows of the window one zoomed pixel covers (so a huge zoom costs only the window). The
+/// specification's half-open [a, b) would give a centre exactly on a boundary to the upper
+/// pixel; llvmpipe gives it to the lower one (rounding boundaries half up), and so does this.
+fn covered(a: f64, b: f64, size: i32) -> std::ops::Range<i32> {
+    let (lo, hi) = if a <= b { (a, b) } else { (b, a) };
+    let clamp = |v: f64| v.clamp(0.0, f64::from(size)) as i32;
+    clamp((lo + 0.5).floor())..clamp((hi + 0.5).floor())
+}
+
+impl Context {
+    /// glRasterPos: transformed as a vertex; outside the clip volume the position is invalid.
+    /// The raster colour is the current colour (lighting of the raster position is not done).
+    pub(super) fn set_raster_pos(&mut self, x: f64, y: f64, z: f64, w: f64) {
+        let st = self.pipeline_state();
+        self.raster =
+            crate::pipeline::raster_position(&st, vec4(x, y, z, w)).map(|(x, y, z)| RasterPos {
+                x,
+                y,
+                z,
+                color: self.color,
+            });
+    }
+
+    /// glBitmap: a fragment in the raster colour for every set bit, the bitmap's lower left at
+    /// the raster position less the origin; then the raster position moves.
+    pub(super) fn draw_bitmap(
+        &mut self,
+        width: i32,
+        height: i32,
+        origin: (f32, f32),
+        moves: (f32, f32),
+        bits: &[u8],
+    ) {
+        if width < 0 || height < 0 {
+            return self.set_error(gl::INVALID_VALUE);
+        }
+        let (w, h) = (width as usize, height as usize);
+        let stride = row_bytes(w.div_ceil(8), 1, self.unpack_alignment);
+        if w > 0 && h > 0 && bits.len() < stride * (h - 1) + w.div_ceil(8) {
+            return self.set_error(gl::INVALID_VALUE);
+        }
+        let Some(rp) = self.raster else {
+            return;
+        };
+        let x0 = (rp.x - f64::from(origin.0) + EDGE_EPSILON).floor() as i32;
+        let y0 = (rp.y - f64::from(origin.1) + EDGE_EPSILON).floor() as i32;
+        let st = self.pipeline_state();
+        let fragments = (0..h).flat_map(|j| {
+            (0..w).filter_map(move |i| {
+                let byte = bits[j * stride + i / 8];
+                (byte & (0x80 >> (i % 8)) != 0).then(|| {
+                    (
+                        x0.saturating_add(i as i32),
+                        y0.saturating_add(j as i32),
+                        rp.z as f32,
+                        rp.color,
+                    )
+                })
+            })
+        });
+        crate::pipeline::draw_fragments(&mut self.fb, &st, fragments);
+        if let Some(r) = self.raster.as_mut() {
+            r.x += f64::from(moves.0);
+            r.y += f64::from(moves.1);
+        }
+    }
+
+    /// glDrawPixels for GL_UNSIGNED_BYTE data: pixel (i, j) becomes the fragments whose centres
+    /// lie in its zoomed rectangle from the raster position, at the raster depth.
+    pub(super) fn draw_pixel_rect(
+        &mut self,
+        width: i32,
+        height: i32,
+        format: u32,
+        kind: u32,
+        data: &[u8],
+    ) {
+        if width < 0 || height < 0 {
+            return self.set_error(gl::INVALID_VALUE);
+        }
+        let Some(bpp) = format_bytes(format) else {
+            return self.set_error(gl::INVALID_ENUM);
+        };
+        if kind != gl::UNSIGNED_BYTE {
+            return self.set_error(gl::INVALID_ENUM);
+        }
+        let (w, h) = (width as usize, height as usize);
+        let stride = row_bytes(w, bpp, self.unpack_alignment);
+        if w > 0 && h > 0 && data.len() < stride * (h - 1) + w * bpp {
+            return self.set_error(gl::INVALID_VALUE);
+        }
+        let Some(rp) = self.raster else {
+            return;
+        };
+        let (zx, zy) = (f64::from(self.zoom.0), f64::from(self.zoom.1));
+        let st = self.pipeline_state();
+        let (fw, fh) = (self.width, self.height);
+        let pixel = move |i: usize, j: usize| {
+            let p = &data[j * stride + i * bpp..][..bpp];
+            let c = |v: u8| f32::from(v) / 255.0;
+            match bpp {
+                1 => [c(p[0]), c(p[0]), c(p[0]), 1.0],
+                3 => [c(p[0]), c(p[1]), c(p[2]), 1.0],
+                _ => [c(p[0]), c(p[1]), c(p[2]), c(p[3])],
+            }
+        };
+        let fragments = (0..h).flat_map(move |j| {
+            let rows = covered(rp.y + zy * j as f64, rp.y + zy * (j + 1) as f64, fh);
+            (0..w).flat_map(move |i| {
+                let color = pixel(i, j);
+                let cols = covered(rp.x + zx * i as f64, rp.x + zx * (i + 1) as f64, fw);
+                rows.clone()
+                    .flat_map(move |y| cols.clone().map(move |x| (x, y, rp.z as f32, color)))
+            })
+        });
+        crate::pipeline::draw_fragments(&mut self.fb, &st, fragments);
+    }
+
+    /// glPixelStorei for the row alignments.
+    pub(super) fn set_pixel_store(&mut self, pname: u32, param: i32) {
+        let slot = match pname {
+            gl::UNPACK_ALIGNMENT => &mut self.unpack_alignment,
+            gl::PACK_ALIGNMENT => &mut self.pack_alignment,
+            _ => return self.set_error(gl::INVALID_ENUM),
+        };
+        match param {
+            1 | 2 | 4 | 8 => *slot = param as usize,
+            _ => self.set_error(gl::INVALID_VALUE),
+        }
+    }
+
+    /// glReadPixels(x, y, width, height, format, GL_UNSIGNED_BYTE): the colour buffer's
+    /// rectangle, rows bottom first, each padded to GL_PACK_ALIGNMENT; pixels outside the
+    /// window read as zero. `None` (and the error flag) for bad arguments or inside
+    /// glBegin/glEnd.
+    pub fn read_pixels(
+        &mut self,
+        x: i32,
+        y: i32,
+        width: i32,
+        height: i32,
+        format: u32,
+        kind: u32,
+    ) -> Option<Vec<u8>> {
+        if self.begin.is_some() {
+            self.set_error(gl::INVALID_OPERATION);
+            return None;
+        }
+        if width < 0 || height < 0 {
+            self.set_error(gl::INVALID_VALUE);
+            return None;
+        }
+        let (Some(bpp), true) = (format_bytes(format), kind == gl::UNSIGNED_BYTE) else {
+            self.set_error(gl::INVALID_ENUM);
+            return None;
+        };
+        let (w, h) = (width as usize, height as usize);
+        let stride = row_bytes(w, bpp, self.pack_alignment);
+        let mut out = vec![0u8; stride.checked_mul(h)?];
+        let color = &self.fb.color;
+        for j in 0..h {
+            for i in 0..w {
+                let Some(p) = color.get(x.saturating_add(i as i32), y.saturating_add(j as i32))
+                else {
+                    continue;
+                };
+                let dst = &mut out[j * stride + i * bpp..][..bpp];
+                match bpp {
+                    1 => {
+                        // Luminance is R + G + B, clamped (§4.3.2).
+                        let l = u32::from(p.r) + u32::from(p.g) + u32::from(p.b);
+                        dst[0] = l.min(255) as u8;
+                    }
+                    3 => dst.copy_from_slice(&[p.r, p.g, p.b]),
+                    _ => dst.copy_from_slice(&[p.r, p.g, p.b, p.a]),
+                }
+            }
+        }
+        Some(out)
+    }
+}
