@@ -353,6 +353,25 @@ static void pixels(void) {
     glDrawPixels(40, 30, GL_RGBA, GL_UNSIGNED_BYTE, block);
 }
 
+static void alpha_test(void) {
+    static const GLenum funcs[8] = {GL_NEVER, GL_LESS, GL_EQUAL, GL_LEQUAL, GL_GREATER, GL_NOTEQUAL, GL_GEQUAL, GL_ALWAYS};
+    glClear(GL_COLOR_BUFFER_BIT);
+    glMatrixMode(GL_PROJECTION); glLoadIdentity(); gluOrtho2D(0, 10, 0, 10);
+    glShadeModel(GL_SMOOTH);
+    glEnable(GL_ALPHA_TEST);
+    for (int i = 0; i < 8; i++) {
+        glViewport(50 * (i % 4), 50 * (i / 4), 50, 50);
+        glAlphaFunc(funcs[i], 0.5f);
+        glBegin(GL_QUADS);
+        glColor4f(1.0f, 0.8f, 0.2f, 0.0f); glVertex2d(0.6, 2.6);
+        glColor4f(0.2f, 0.6f, 1.0f, 1.0f); glVertex2d(9.4, 2.6); glVertex2d(9.4, 9.4);
+        glColor4f(1.0f, 0.8f, 0.2f, 0.0f); glVertex2d(0.6, 9.4);
+        glEnd();
+        glColor4f(1, 1, 1, 0.5f);
+        glRectd(0.6, 0.6, 9.4, 2.0);
+    }
+}
+
 int main(int argc, char **argv) {
     if (argc != 2) { fprintf(stderr, "usage: %s OUT_PREFIX\n", argv[0]); return 2; }
     if (!fresh(250, 100)) return 1; modes(); if (!save(argv[1], "modes")) return 1;
@@ -366,6 +385,7 @@ int main(int argc, char **argv) {
     if (!fresh(200, 200)) return 1; blending(); if (!save(argv[1], "blending")) return 1;
     if (!fresh(200, 200)) return 1; two_sided(); if (!save(argv[1], "two_sided")) return 1;
     if (!fresh(200, 200)) return 1; pixels(); if (!save(argv[1], "pixels")) return 1;
+    if (!fresh(200, 100)) return 1; alpha_test(); if (!save(argv[1], "alpha_test")) return 1;
     OSMesaDestroyContext(ctx);
     return 0;
 }

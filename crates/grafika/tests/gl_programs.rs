@@ -513,3 +513,43 @@ fn pixel_rectangles_match_mesa() {
         c.draw_pixels(40, 30, gl::RGBA, gl::UNSIGNED_BYTE, block);
     });
 }
+
+/// The alpha test: the eight glAlphaFunc comparisons against 0.5, one per 50 × 50 viewport,
+/// on a square whose alpha runs from 0 at the left to 1 at the right (and a flat alpha-0.5
+/// strip along the bottom for the equality cases).
+#[test]
+fn alpha_test_matches_mesa() {
+    run("alpha_test", 200, 100, |c| {
+        c.clear(gl::COLOR_BUFFER_BIT);
+        c.matrix_mode(gl::PROJECTION);
+        c.load_identity();
+        c.glu_ortho_2d(0.0, 10.0, 0.0, 10.0);
+        c.shade_model(gl::SMOOTH);
+        c.enable(gl::ALPHA_TEST);
+        let funcs = [
+            gl::NEVER,
+            gl::LESS,
+            gl::EQUAL,
+            gl::LEQUAL,
+            gl::GREATER,
+            gl::NOTEQUAL,
+            gl::GEQUAL,
+            gl::ALWAYS,
+        ];
+        for (i, &func) in funcs.iter().enumerate() {
+            c.viewport(50 * (i as i32 % 4), 50 * (i as i32 / 4), 50, 50);
+            c.alpha_func(func, 0.5);
+            c.begin(gl::QUADS);
+            c.color4(1.0, 0.8, 0.2, 0.0);
+            c.vertex2(0.6, 2.6);
+            c.color4(0.2, 0.6, 1.0, 1.0);
+            c.vertex2(9.4, 2.6);
+            c.vertex2(9.4, 9.4);
+            c.color4(1.0, 0.8, 0.2, 0.0);
+            c.vertex2(0.6, 9.4);
+            c.end();
+            c.color4(1.0, 1.0, 1.0, 0.5);
+            c.rect(0.6, 0.6, 9.4, 2.0);
+        }
+    });
+}

@@ -147,3 +147,6 @@ pub const ZOOM_Y: u32 = 0x0D17;
 pub const CURRENT_RASTER_POSITION: u32 = 0x0B07;
 pub const CURRENT_RASTER_POSITION_VALID: u32 = 0x0B08;
 pub const CURRENT_RASTER_COLOR: u32 = 0x0B04;
+pub const ALPHA_TEST: u32 = 0x0BC0;
+pub const ALPHA_TEST_FUNC: u32 = 0x0BC1;
+pub const ALPHA_TEST_REF: u32 = 0x0BC2;

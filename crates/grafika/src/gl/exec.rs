@@ -109,6 +109,7 @@ impl Context {
             gl::CULL_FACE => &mut c.cull_face,
             gl::LIGHTING => &mut c.lighting,
             gl::BLEND => &mut c.blend,
+            gl::ALPHA_TEST => &mut c.alpha_test,
             gl::SCISSOR_TEST => &mut c.scissor,
             gl::LINE_STIPPLE => &mut c.line_stipple,
             gl::POLYGON_STIPPLE => &mut c.polygon_stipple,
@@ -289,6 +290,17 @@ impl Context {
                 None => self.set_error(gl::INVALID_ENUM),
             },
             Op::DepthMask { flag } => self.state.depth_write = flag,
+            Op::AlphaFunc { func, reference } => match compare(func) {
+                Some(c) => {
+                    let r = if reference.is_nan() {
+                        0.0
+                    } else {
+                        reference.clamp(0.0, 1.0)
+                    };
+                    self.alpha_func = (c, r);
+                }
+                None => self.set_error(gl::INVALID_ENUM),
+            },
             Op::ShadeModel { mode } => match mode {
                 gl::FLAT => self.state.shading = Shading::Flat,
                 gl::SMOOTH => self.state.shading = Shading::Gouraud,
@@ -510,6 +522,7 @@ impl Context {
         st.modelview = self.top(0);
         st.projection = self.top(1);
         st.depth_test = self.caps.depth_test.then_some(self.depth_func);
+        st.alpha_test = self.caps.alpha_test.then_some(self.alpha_func);
         st.cull = self.caps.cull_face.then_some(self.cull_face);
         st.blend = self.caps.blend.then_some(self.blend_func);
         st.scissor = self.caps.scissor.then_some(self.scissor_box);

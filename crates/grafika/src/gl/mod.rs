@@ -136,6 +136,8 @@ gl_ops! {
     "glLineStipple" => LineStipple, line_stipple(factor: i32, pattern: u16);
     /// glScissor(x, y, width, height).
     "glScissor" => Scissor, scissor(x: i32, y: i32, width: i32, height: i32);
+    /// glAlphaFunc(func, ref): the reference is clamped to [0, 1].
+    "glAlphaFunc" => AlphaFunc, alpha_func(func: u32, reference: f32);
     /// glBlendFunc(sfactor, dfactor).
     "glBlendFunc" => BlendFunc, blend_func(src: u32, dst: u32);
     /// glRasterPos4f/d (all glRasterPos forms come here, z = 0 and w = 1 filled in).
@@ -162,7 +164,6 @@ gl_ops! {
 pub const MISSING: &[&str] = &[
     "glCopyPixels",
     "glCallLists",
-    "glAlphaFunc",
     "glFog",
     "glClipPlane",
     "glPolygonOffset",
@@ -236,6 +237,7 @@ struct Caps {
     lighting: bool,
     lights: [bool; MAX_LIGHTS],
     blend: bool,
+    alpha_test: bool,
     scissor: bool,
     line_stipple: bool,
     polygon_stipple: bool,
@@ -275,6 +277,7 @@ pub struct Context {
     clear_color: Rgba,
     clear_depth: f64,
     depth_func: crate::pipeline::Compare,
+    alpha_func: (crate::pipeline::Compare, f32),
     cull_face: crate::pipeline::Face,
     blend_func: (crate::pipeline::BlendFactor, crate::pipeline::BlendFactor),
     scissor_box: crate::pipeline::Rect,
@@ -333,6 +336,7 @@ impl Context {
             clear_color: [0.0, 0.0, 0.0, 0.0],
             clear_depth: 1.0,
             depth_func: crate::pipeline::Compare::Less,
+            alpha_func: (crate::pipeline::Compare::Always, 0.0),
             cull_face: crate::pipeline::Face::Back,
             blend_func: (
                 crate::pipeline::BlendFactor::One,
@@ -548,6 +552,8 @@ impl Context {
                 .iter()
                 .map(|&v| f64::from(v))
                 .collect(),
+            consts::ALPHA_TEST_FUNC => vec![f64::from(exec::compare_enum(self.alpha_func.0))],
+            consts::ALPHA_TEST_REF => vec![self.alpha_func.1.into()],
             consts::ZOOM_X => vec![self.zoom.0.into()],
             consts::ZOOM_Y => vec![self.zoom.1.into()],
             consts::UNPACK_ALIGNMENT => vec![self.unpack_alignment as f64],

@@ -1,5 +1,5 @@
 //! Per-fragment operations (OpenGL 1.5 §4.1): pixel ownership and scissor (folded into the
-//! rectangle a primitive may touch), the depth test with its comparison and write mask, and
+//! rectangle a primitive may touch), the alpha test, the depth test with its comparison and write mask, and
 //! blending with glBlendFunc's factors; then the colour is stored, rounded to 8 bits.
 
 use super::state::{BlendFactor, Compare, State};
@@ -27,6 +27,8 @@ pub(crate) struct Target<'a> {
 /// The fragment operations chosen from the state once per draw call.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Ops {
+    /// glAlphaFunc; `Always` when the test is off.
+    pub(crate) alpha: (Compare, f32),
     pub(crate) depth: Compare,
     pub(crate) depth_write: bool,
     pub(crate) blend: (BlendFactor, BlendFactor),
@@ -35,6 +37,7 @@ pub(crate) struct Ops {
 impl Ops {
     pub(crate) fn from_state(s: &State) -> (Ops, bool, bool) {
         let ops = Ops {
+            alpha: s.alpha_test.unwrap_or((Compare::Always, 0.0)),
             depth: s.depth_test.unwrap_or(Compare::Always),
             depth_write: s.depth_write && s.depth_test.is_some(),
             blend: s.blend.unwrap_or((BlendFactor::One, BlendFactor::Zero)),
@@ -106,6 +109,9 @@ impl Target<'_> {
         z: f32,
         color: Rgba,
     ) {
+        if !ops.alpha.0.passes(color[3], ops.alpha.1) {
+            return;
+        }
         if DEPTH {
             if !ops.depth.passes(z, self.depth[i]) {
                 return;

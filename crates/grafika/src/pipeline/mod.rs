@@ -794,7 +794,7 @@ fn raster<'a, const DEPTH: bool, const BLEND: bool>(
                 triangle::rasterize::<_, DEPTH, BLEND>(v, &Flat(c), &s.ops, target)
             }
             Item::Triangle(v, ShadeKind::Gouraud(c)) => {
-                triangle::rasterize::<_, DEPTH, BLEND>(v, &Gouraud(c), &s.ops, target)
+                triangle::rasterize::<_, DEPTH, BLEND>(v, &Gouraud::new(c), &s.ops, target)
             }
             Item::Triangle(v, ShadeKind::Phong { eye, normal, back }) => {
                 let lighting = if back {

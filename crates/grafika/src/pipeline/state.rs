@@ -208,6 +208,8 @@ pub struct State {
     pub viewport: Rect,
     /// glDepthRange (n, f), clamped to [0, 1].
     pub depth_range: (f64, f64),
+    /// The alpha test (glAlphaFunc: comparison and reference in [0, 1]), if enabled.
+    pub alpha_test: Option<(Compare, f32)>,
     /// The depth test, if enabled.
     pub depth_test: Option<Compare>,
     /// glDepthMask.
@@ -258,6 +260,7 @@ impl State {
             depth_range: (0.0, 1.0),
             depth_test: None,
             depth_write: true,
+            alpha_test: None,
             cull: None,
             front_face: Winding::CounterClockwise,
             polygon_mode: [PolygonMode::Fill; 2],

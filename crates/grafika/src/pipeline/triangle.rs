@@ -51,18 +51,33 @@ impl Shade for Flat {
     }
 }
 
-/// Interpolated vertex colours (Gouraud).
-pub(crate) struct Gouraud(pub(crate) [Rgba; 3]);
+/// Interpolated vertex colours (Gouraud), as c₀ + λ₁(c₁ − c₀) + λ₂(c₂ − c₀): exactly c₀ where
+/// the corners agree (an alpha of exactly ½ stays ½ for glAlphaFunc).
+pub(crate) struct Gouraud {
+    base: Rgba,
+    d1: Rgba,
+    d2: Rgba,
+}
+
+impl Gouraud {
+    /// The shade of a triangle with corner colours `c`.
+    pub(crate) fn new(c: [Rgba; 3]) -> Gouraud {
+        Gouraud {
+            base: c[0],
+            d1: std::array::from_fn(|i| c[1][i] - c[0][i]),
+            d2: std::array::from_fn(|i| c[2][i] - c[0][i]),
+        }
+    }
+}
 
 impl Shade for Gouraud {
     const LINEAR: bool = true;
     #[inline(always)]
     fn color(&self, b: [f32; 3]) -> Rgba {
-        let c = &self.0;
-        std::array::from_fn(|i| b[0] * c[0][i] + b[1] * c[1][i] + b[2] * c[2][i])
+        std::array::from_fn(|i| self.base[i] + b[1] * self.d1[i] + b[2] * self.d2[i])
     }
     fn delta(&self, db: [f32; 3]) -> Rgba {
-        self.color(db)
+        std::array::from_fn(|i| db[1] * self.d1[i] + db[2] * self.d2[i])
     }
 }
 
