@@ -92,6 +92,7 @@ fn allowed_in_begin(op: &Op) -> bool {
             | Op::Normal { .. }
             | Op::Material { .. }
             | Op::CallList { .. }
+            | Op::CallLists { .. }
             | Op::End {}
     )
 }
@@ -461,6 +462,14 @@ impl Context {
                 }
             }
             Op::PixelStore { pname, param } => self.set_pixel_store(pname, param),
+            Op::CallLists { lists } => {
+                for name in lists {
+                    self.execute(Op::CallList {
+                        list: name.wrapping_add(self.list_base),
+                    });
+                }
+            }
+            Op::ListBase { base } => self.list_base = base,
             Op::Flush {} | Op::Finish {} => self.presented += 1,
         }
     }

@@ -154,6 +154,11 @@ gl_ops! {
     "glPixelStore" => PixelStore, pixel_store(pname: u32, param: i32);
     /// glCallList(list).
     "glCallList" => CallList, call_list(list: u32);
+    /// glCallLists(n, type, lists): each name plus the list base, in order (the C ABI converts
+    /// the typed array to these names).
+    "glCallLists" => CallLists, call_lists(lists: Vec<u32>);
+    /// glListBase(base).
+    "glListBase" => ListBase, list_base(base: u32);
     /// glFlush().
     "glFlush" => Flush, flush();
     /// glFinish().
@@ -163,7 +168,6 @@ gl_ops! {
 /// OpenGL 1.x calls the issues ask for that are not in the op table yet.
 pub const MISSING: &[&str] = &[
     "glCopyPixels",
-    "glCallLists",
     "glFog",
     "glClipPlane",
     "glPolygonOffset",
@@ -293,6 +297,7 @@ pub struct Context {
     presented: u64,
     /// The current raster position (window x, y, depth) and colour; `None` when invalid.
     raster: Option<RasterPos>,
+    list_base: u32,
     zoom: (f32, f32),
     unpack_alignment: usize,
     pack_alignment: usize,
@@ -365,6 +370,7 @@ impl Context {
                 color: [1.0; 4],
             }),
             zoom: (1.0, 1.0),
+            list_base: 0,
             unpack_alignment: 4,
             pack_alignment: 4,
         })
@@ -394,8 +400,12 @@ impl Context {
 
     /// Issues a call: into the display list being compiled, or executed (or both, for
     /// GL_COMPILE_AND_EXECUTE). Flush and Finish are never compiled (OpenGL 1.5 §5.4).
-    pub fn call(&mut self, op: Op) {
-        let listable = !matches!(op, Op::Flush {} | Op::Finish {});
+    pub fn call(&mut self, mut op: Op) {
+        // Pixel data is unpacked when the call is made (§5.4: a list keeps the unpacked
+        // image), so execution always sees tightly packed rows.
+        self.unpack_rows(&mut op);
+        // Not compiled (OpenGL 1.5 §5.4): glFlush, glFinish and the client state glPixelStore.
+        let listable = !matches!(op, Op::Flush {} | Op::Finish {} | Op::PixelStore { .. });
         if let (Some(c), true) = (&mut self.compiling, listable) {
             c.ops.push(op.clone());
             if !c.execute {
@@ -554,6 +564,7 @@ impl Context {
                 .collect(),
             consts::ALPHA_TEST_FUNC => vec![f64::from(exec::compare_enum(self.alpha_func.0))],
             consts::ALPHA_TEST_REF => vec![self.alpha_func.1.into()],
+            consts::LIST_BASE => vec![f64::from(self.list_base)],
             consts::ZOOM_X => vec![self.zoom.0.into()],
             consts::ZOOM_Y => vec![self.zoom.1.into()],
             consts::UNPACK_ALIGNMENT => vec![self.unpack_alignment as f64],

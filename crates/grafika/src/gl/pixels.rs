@@ -35,7 +35,54 @@ fn covered(a: f64, b: f64, size: i32) -> std::ops::Range<i32> {
     clamp((lo + 0.5).floor())..clamp((hi + 0.5).floor())
 }
 
+/// `data` with rows of `row` bytes padded to `alignment` repacked without padding; empty when
+/// it is too short for `rows` rows.
+fn repack(data: &[u8], row: usize, rows: usize, alignment: usize) -> Vec<u8> {
+    let stride = row_bytes(row, 1, alignment);
+    if rows == 0 || row == 0 {
+        return Vec::new();
+    }
+    if data.len() < stride * (rows - 1) + row {
+        return Vec::new();
+    }
+    if stride == row {
+        return data[..row * rows].to_vec();
+    }
+    (0..rows)
+        .flat_map(|j| &data[j * stride..j * stride + row])
+        .copied()
+        .collect()
+}
+
 impl Context {
+    /// Repacks glBitmap's and glDrawPixels' data from GL_UNPACK_ALIGNMENT rows to tight rows.
+    pub(super) fn unpack_rows(&self, op: &mut super::Op) {
+        let a = self.unpack_alignment;
+        match op {
+            super::Op::Bitmap {
+                width,
+                height,
+                bits,
+                ..
+            } if *width > 0 && *height > 0 => {
+                let row = (*width as usize).div_ceil(8);
+                *bits = repack(bits, row, *height as usize, a);
+            }
+            super::Op::DrawPixels {
+                width,
+                height,
+                format,
+                data,
+                ..
+            } if *width > 0 && *height > 0 => {
+                if let Some(bpp) = format_bytes(*format) {
+                    *data = repack(data, *width as usize * bpp, *height as usize, a);
+                }
+            }
+            _ => {}
+        }
+    }
+
     /// glRasterPos: transformed as a vertex; outside the clip volume the position is invalid.
     /// The raster colour is the current colour (lighting of the raster position is not done).
     pub(super) fn set_raster_pos(&mut self, x: f64, y: f64, z: f64, w: f64) {
@@ -63,8 +110,9 @@ impl Context {
             return self.set_error(gl::INVALID_VALUE);
         }
         let (w, h) = (width as usize, height as usize);
-        let stride = row_bytes(w.div_ceil(8), 1, self.unpack_alignment);
-        if w > 0 && h > 0 && bits.len() < stride * (h - 1) + w.div_ceil(8) {
+        // Rows arrive tightly packed (`Context::call` unpacked them).
+        let stride = w.div_ceil(8);
+        if w > 0 && h > 0 && bits.len() < stride * h {
             return self.set_error(gl::INVALID_VALUE);
         }
         let Some(rp) = self.raster else {
@@ -113,8 +161,8 @@ impl Context {
             return self.set_error(gl::INVALID_ENUM);
         }
         let (w, h) = (width as usize, height as usize);
-        let stride = row_bytes(w, bpp, self.unpack_alignment);
-        if w > 0 && h > 0 && data.len() < stride * (h - 1) + w * bpp {
+        let stride = w * bpp; // tightly packed by `Context::call`
+        if w > 0 && h > 0 && data.len() < stride * h {
             return self.set_error(gl::INVALID_VALUE);
         }
         let Some(rp) = self.raster else {

@@ -252,6 +252,56 @@ fn display_lists_replay() {
 }
 
 #[test]
+fn call_lists_add_the_list_base() {
+    let mut c = ctx();
+    let base = c.gen_lists(3);
+    for (k, dx) in [1.0, 10.0, 100.0].into_iter().enumerate() {
+        c.new_list(base + k as u32, gl::COMPILE);
+        c.translate(dx, 0.0, 0.0);
+        c.end_list();
+    }
+    c.list_base(base);
+    assert_eq!(c.get_integerv(gl::LIST_BASE), [base as i32]);
+    // Names 2, 0, 0 and 7 (no such list: ignored) relative to the base.
+    c.call_lists(vec![2, 0, 0, 7]);
+    assert_eq!(c.get_doublev(gl::MODELVIEW_MATRIX)[12], 102.0);
+    // glCallLists is itself compiled into a list, with the base applied when it runs.
+    c.new_list(base + 10, gl::COMPILE);
+    c.call_lists(vec![1]);
+    c.end_list();
+    c.list_base(base + 1);
+    c.call_list(base + 10); // runs list base + 2
+    assert_eq!(c.get_doublev(gl::MODELVIEW_MATRIX)[12], 202.0);
+    assert_eq!(c.get_error(), gl::NO_ERROR);
+    // A compiled glBitmap keeps its image as unpacked at compile time (alignment 4: one row
+    // of 4 bytes), whatever the alignment when the list runs.
+    c.load_identity();
+    c.matrix_mode(gl::PROJECTION);
+    c.load_identity();
+    c.glu_ortho_2d(0.0, 32.0, 0.0, 32.0); // the 32 × 32 window's pixels
+    c.new_list(base + 12, gl::COMPILE);
+    c.raster_pos4(1.0, 1.0, 0.0, 1.0);
+    c.bitmap(8, 2, 0.0, 0.0, 0.0, 0.0, vec![0xFF, 0, 0, 0, 0x81, 0, 0, 0]);
+    c.end_list();
+    c.pixel_store(gl::UNPACK_ALIGNMENT, 1);
+    c.call_list(base + 12);
+    let rgb = c
+        .read_pixels(1, 2, 8, 1, gl::RGB, gl::UNSIGNED_BYTE)
+        .unwrap();
+    let lit: Vec<bool> = rgb.chunks(3).map(|p| p[0] > 0).collect();
+    assert_eq!(lit, [true, false, false, false, false, false, false, true]);
+    c.pixel_store(gl::UNPACK_ALIGNMENT, 4);
+    // glPixelStore is client state: executed at once even under GL_COMPILE, never recorded.
+    c.new_list(base + 11, gl::COMPILE);
+    c.pixel_store(gl::UNPACK_ALIGNMENT, 1);
+    c.end_list();
+    assert_eq!(c.get_integerv(gl::UNPACK_ALIGNMENT), [1]);
+    c.pixel_store(gl::UNPACK_ALIGNMENT, 8);
+    c.call_list(base + 11);
+    assert_eq!(c.get_integerv(gl::UNPACK_ALIGNMENT), [8]);
+}
+
+#[test]
 fn random_call_sequences_never_panic() {
     let mut r = 99u64;
     let mut next = move || {
