@@ -372,6 +372,24 @@ static void alpha_test(void) {
     }
 }
 
+static void copy_pixels(void) {
+    glClear(GL_COLOR_BUFFER_BIT);
+    glMatrixMode(GL_PROJECTION); glLoadIdentity(); gluOrtho2D(0, 200, 0, 200);
+    glShadeModel(GL_SMOOTH);
+    glBegin(GL_TRIANGLES);
+    glColor3f(1.0f, 0.2f, 0.2f); glVertex2d(5, 5);
+    glColor3f(0.2f, 1.0f, 0.2f); glVertex2d(65, 8);
+    glColor3f(0.3f, 0.4f, 1.0f); glVertex2d(30, 60);
+    glEnd();
+    glRasterPos2d(120, 10);
+    glCopyPixels(0, 0, 70, 64, GL_COLOR);
+    glPixelZoom(1.0f, -1.0f);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_ONE, GL_ONE);
+    glRasterPos2d(120, 190);
+    glCopyPixels(0, 0, 70, 64, GL_COLOR);
+}
+
 int main(int argc, char **argv) {
     if (argc != 2) { fprintf(stderr, "usage: %s OUT_PREFIX\n", argv[0]); return 2; }
     if (!fresh(250, 100)) return 1; modes(); if (!save(argv[1], "modes")) return 1;
@@ -386,6 +404,7 @@ int main(int argc, char **argv) {
     if (!fresh(200, 200)) return 1; two_sided(); if (!save(argv[1], "two_sided")) return 1;
     if (!fresh(200, 200)) return 1; pixels(); if (!save(argv[1], "pixels")) return 1;
     if (!fresh(200, 100)) return 1; alpha_test(); if (!save(argv[1], "alpha_test")) return 1;
+    if (!fresh(200, 200)) return 1; copy_pixels(); if (!save(argv[1], "copy_pixels")) return 1;
     OSMesaDestroyContext(ctx);
     return 0;
 }

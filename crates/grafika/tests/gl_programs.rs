@@ -553,3 +553,33 @@ fn alpha_test_matches_mesa() {
         }
     });
 }
+
+/// glCopyPixels: a Gouraud triangle copied at zoom 1 and mirrored upside down by zoom (1, −1)
+/// through additive blending. (A fractional zoom is left out: llvmpipe's glCopyPixels gives a
+/// destination row whose centre lies on a zoomed boundary to the upper source row, its
+/// glDrawPixels to the lower — grafika follows glDrawPixels for both.)
+#[test]
+fn copy_pixels_match_mesa() {
+    run("copy_pixels", 200, 200, |c| {
+        c.clear(gl::COLOR_BUFFER_BIT);
+        c.matrix_mode(gl::PROJECTION);
+        c.load_identity();
+        c.glu_ortho_2d(0.0, 200.0, 0.0, 200.0);
+        c.shade_model(gl::SMOOTH);
+        c.begin(gl::TRIANGLES);
+        c.color3(1.0, 0.2, 0.2);
+        c.vertex2(5.0, 5.0);
+        c.color3(0.2, 1.0, 0.2);
+        c.vertex2(65.0, 8.0);
+        c.color3(0.3, 0.4, 1.0);
+        c.vertex2(30.0, 60.0);
+        c.end();
+        c.raster_pos4(120.0, 10.0, 0.0, 1.0);
+        c.copy_pixels(0, 0, 70, 64, gl::COLOR);
+        c.pixel_zoom(1.0, -1.0);
+        c.enable(gl::BLEND);
+        c.blend_func(gl::ONE, gl::ONE);
+        c.raster_pos4(120.0, 190.0, 0.0, 1.0);
+        c.copy_pixels(0, 0, 70, 64, gl::COLOR);
+    });
+}

@@ -151,3 +151,4 @@ pub const ALPHA_TEST: u32 = 0x0BC0;
 pub const ALPHA_TEST_FUNC: u32 = 0x0BC1;
 pub const ALPHA_TEST_REF: u32 = 0x0BC2;
 pub const LIST_BASE: u32 = 0x0B32;
+pub const COLOR: u32 = 0x1800;

@@ -456,6 +456,13 @@ impl Context {
                 kind,
                 data,
             } => self.draw_pixel_rect(width, height, format, kind, &data),
+            Op::CopyPixels {
+                x,
+                y,
+                width,
+                height,
+                kind,
+            } => self.copy_pixel_rect(x, y, width, height, kind),
             Op::PixelZoom { x, y } => {
                 if x.is_finite() && y.is_finite() {
                     self.zoom = (x, y);

@@ -148,6 +148,10 @@ gl_ops! {
     /// glDrawPixels(width, height, format, GL_UNSIGNED_BYTE, data): GL_RGB, GL_RGBA or
     /// GL_LUMINANCE rows bottom first, each padded to GL_UNPACK_ALIGNMENT.
     "glDrawPixels" => DrawPixels, draw_pixels(width: i32, height: i32, format: u32, kind: u32, data: Vec<u8>);
+    /// glCopyPixels(x, y, width, height, GL_COLOR): the colour rectangle drawn again at the
+    /// raster position, zoomed, through the fragment operations (GL_DEPTH and GL_STENCIL
+    /// copies are not implemented: GL_INVALID_ENUM).
+    "glCopyPixels" => CopyPixels, copy_pixels(x: i32, y: i32, width: i32, height: i32, kind: u32);
     /// glPixelZoom(xfactor, yfactor).
     "glPixelZoom" => PixelZoom, pixel_zoom(x: f32, y: f32);
     /// glPixelStorei(pname, param): GL_UNPACK_ALIGNMENT and GL_PACK_ALIGNMENT (1, 2, 4 or 8).
@@ -167,7 +171,6 @@ gl_ops! {
 
 /// OpenGL 1.x calls the issues ask for that are not in the op table yet.
 pub const MISSING: &[&str] = &[
-    "glCopyPixels",
     "glFog",
     "glClipPlane",
     "glPolygonOffset",

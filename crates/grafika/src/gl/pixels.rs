@@ -192,6 +192,32 @@ impl Context {
         crate::pipeline::draw_fragments(&mut self.fb, &st, fragments);
     }
 
+    /// glCopyPixels for GL_COLOR: the rectangle as it is now, drawn as glDrawPixels would.
+    pub(super) fn copy_pixel_rect(&mut self, x: i32, y: i32, width: i32, height: i32, kind: u32) {
+        if kind != gl::COLOR {
+            return self.set_error(gl::INVALID_ENUM);
+        }
+        if width < 0 || height < 0 {
+            return self.set_error(gl::INVALID_VALUE);
+        }
+        if self.raster.is_none() {
+            return;
+        }
+        let (w, h) = (width as usize, height as usize);
+        let mut data = Vec::with_capacity(w * h * 4);
+        for j in 0..h {
+            for i in 0..w {
+                let p = self
+                    .fb
+                    .color
+                    .get(x.saturating_add(i as i32), y.saturating_add(j as i32))
+                    .unwrap_or(crate::Rgba8::new(0, 0, 0, 0));
+                data.extend_from_slice(&[p.r, p.g, p.b, p.a]);
+            }
+        }
+        self.draw_pixel_rect(width, height, gl::RGBA, gl::UNSIGNED_BYTE, &data);
+    }
+
     /// glPixelStorei for the row alignments.
     pub(super) fn set_pixel_store(&mut self, pname: u32, param: i32) {
         let slot = match pname {

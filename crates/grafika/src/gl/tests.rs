@@ -148,6 +148,16 @@ fn errors_follow_the_specification() {
             gl::INVALID_ENUM,
         ),
         (
+            "copy pixels of depth (not implemented)",
+            |c| c.copy_pixels(0, 0, 1, 1, gl::DEPTH_TEST),
+            gl::INVALID_ENUM,
+        ),
+        (
+            "copy pixels negative width",
+            |c| c.copy_pixels(0, 0, -1, 1, gl::COLOR),
+            gl::INVALID_VALUE,
+        ),
+        (
             "pixel store alignment 3",
             |c| c.pixel_store(gl::UNPACK_ALIGNMENT, 3),
             gl::INVALID_VALUE,
@@ -382,7 +392,10 @@ fn random_call_sequences_never_panic() {
                 gl::UNSIGNED_BYTE,
                 vec![0x7F; (d % 5000) as usize],
             ),
-            18 => c.pixel_zoom(v(a) as f32, v(b) as f32),
+            18 => {
+                c.pixel_zoom(v(a) as f32, v(b) as f32);
+                c.copy_pixels(a as i32 % 50 - 10, b as i32 % 50 - 10, 12, 9, gl::COLOR);
+            }
             19 => {
                 let _ = c.read_pixels(
                     a as i32 % 80 - 10,
