@@ -42,7 +42,13 @@ impl Ops {
             depth_write: s.depth_write && s.depth_test.is_some(),
             blend: s.blend.unwrap_or((BlendFactor::One, BlendFactor::Zero)),
         };
-        (ops, s.depth_test.is_some(), s.blend.is_some())
+        // The second flag selects the path with the alpha test and blending (with blending
+        // off its factors are ONE, ZERO, which leave the colour exactly as it is).
+        (
+            ops,
+            s.depth_test.is_some(),
+            s.blend.is_some() || s.alpha_test.is_some(),
+        )
     }
 }
 
@@ -109,7 +115,7 @@ impl Target<'_> {
         z: f32,
         color: Rgba,
     ) {
-        if !ops.alpha.0.passes(color[3], ops.alpha.1) {
+        if BLEND && !ops.alpha.0.passes(color[3], ops.alpha.1) {
             return;
         }
         if DEPTH {
