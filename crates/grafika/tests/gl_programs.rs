@@ -18,6 +18,25 @@ const COLOURS: [[f32; 3]; 8] = [
     [1.0, 0.6, 0.1],
 ];
 
+/// The eight comparison functions, in their enum order (glDepthFunc, glAlphaFunc).
+const COMPARISONS: [u32; 8] = [
+    gl::NEVER,
+    gl::LESS,
+    gl::EQUAL,
+    gl::LEQUAL,
+    gl::GREATER,
+    gl::NOTEQUAL,
+    gl::GEQUAL,
+    gl::ALWAYS,
+];
+
+/// glMatrixMode(GL_PROJECTION); glLoadIdentity(); gluOrtho2D(l, r, b, t).
+fn project_2d(c: &mut Context, l: f64, r: f64, b: f64, t: f64) {
+    c.matrix_mode(gl::PROJECTION);
+    c.load_identity();
+    c.glu_ortho_2d(l, r, b, t);
+}
+
 fn run(name: &str, width: u32, height: u32, program: impl FnOnce(&mut Context)) {
     let mut c = Context::new(width, height).unwrap();
     c.viewport(0, 0, width as i32, height as i32);
@@ -34,9 +53,7 @@ fn run(name: &str, width: u32, height: u32, program: impl FnOnce(&mut Context)) 
 fn all_ten_modes_match_mesa() {
     run("modes", 250, 100, |c| {
         c.clear(gl::COLOR_BUFFER_BIT);
-        c.matrix_mode(gl::PROJECTION);
-        c.load_identity();
-        c.glu_ortho_2d(0.0, 10.0, 0.0, 10.0);
+        project_2d(c, 0.0, 10.0, 0.0, 10.0);
         c.shade_model(gl::SMOOTH);
         c.point_size(3.0);
         let zigzag = [
@@ -87,9 +104,7 @@ fn all_ten_modes_match_mesa() {
 fn polygon_modes_and_culling_match_mesa() {
     run("polygon_modes", 200, 200, |c| {
         c.clear(gl::COLOR_BUFFER_BIT);
-        c.matrix_mode(gl::PROJECTION);
-        c.load_identity();
-        c.glu_ortho_2d(0.0, 10.0, 0.0, 10.0);
+        project_2d(c, 0.0, 10.0, 0.0, 10.0);
         c.point_size(3.0);
         let pair = |c: &mut Context| {
             c.begin(gl::TRIANGLES);
@@ -133,17 +148,7 @@ fn depth_functions_match_mesa() {
         c.matrix_mode(gl::PROJECTION);
         c.load_identity();
         c.ortho(0.0, 10.0, 0.0, 10.0, -1.0, 1.0);
-        let funcs = [
-            gl::NEVER,
-            gl::LESS,
-            gl::EQUAL,
-            gl::LEQUAL,
-            gl::GREATER,
-            gl::NOTEQUAL,
-            gl::GEQUAL,
-            gl::ALWAYS,
-        ];
-        for (i, &func) in funcs.iter().enumerate() {
+        for (i, &func) in COMPARISONS.iter().enumerate() {
             c.viewport(50 * (i as i32 % 4), 50 * (i as i32 / 4), 50, 50);
             c.depth_func(gl::LESS);
             c.color3(0.9, 0.2, 0.2);
@@ -168,9 +173,7 @@ fn point_sizes_and_line_widths_match_mesa() {
     run("sizes", 200, 120, |c| {
         c.clear_color(1.0, 1.0, 1.0, 1.0);
         c.clear(gl::COLOR_BUFFER_BIT);
-        c.matrix_mode(gl::PROJECTION);
-        c.load_identity();
-        c.glu_ortho_2d(0.0, 200.0, 0.0, 120.0);
+        project_2d(c, 0.0, 200.0, 0.0, 120.0);
         c.color3(0.0, 0.0, 0.0);
         for i in 0..8 {
             let x = 12.3 + 24.0 * f64::from(i);
@@ -197,9 +200,7 @@ fn point_sizes_and_line_widths_match_mesa() {
 fn matrix_stack_matches_mesa() {
     run("matrix_stack", 200, 200, |c| {
         c.clear(gl::COLOR_BUFFER_BIT);
-        c.matrix_mode(gl::PROJECTION);
-        c.load_identity();
-        c.glu_ortho_2d(-100.0, 100.0, -100.0, 100.0);
+        project_2d(c, -100.0, 100.0, -100.0, 100.0);
         c.matrix_mode(gl::MODELVIEW);
         c.load_identity();
         for (k, (shoulder, elbow)) in [(20.0, 30.0), (70.0, -45.0), (150.0, 60.0)]
@@ -286,9 +287,7 @@ fn disc(c: &mut Context, cx: f64, cy: f64, r: f64, n: u32) {
 fn display_lists_match_mesa() {
     run("display_lists", 200, 200, |c| {
         c.clear(gl::COLOR_BUFFER_BIT);
-        c.matrix_mode(gl::PROJECTION);
-        c.load_identity();
-        c.glu_ortho_2d(-100.0, 100.0, -100.0, 100.0);
+        project_2d(c, -100.0, 100.0, -100.0, 100.0);
         c.matrix_mode(gl::MODELVIEW);
         c.load_identity();
         c.shade_model(gl::SMOOTH);
@@ -336,9 +335,7 @@ fn vertex_arrays_match_mesa() {
     use grafika::gl::arrays::{ArrayData, ClientArray, ClientArrays};
     run("vertex_arrays", 200, 200, |c| {
         c.clear(gl::COLOR_BUFFER_BIT);
-        c.matrix_mode(gl::PROJECTION);
-        c.load_identity();
-        c.glu_ortho_2d(0.0, 200.0, 0.0, 200.0);
+        project_2d(c, 0.0, 200.0, 0.0, 200.0);
         c.shade_model(gl::SMOOTH);
         let mut band = Vec::new();
         let mut band_rgb = Vec::new();
@@ -392,9 +389,7 @@ fn vertex_arrays_match_mesa() {
 fn blending_matches_mesa() {
     run("blending", 200, 200, |c| {
         c.clear(gl::COLOR_BUFFER_BIT);
-        c.matrix_mode(gl::PROJECTION);
-        c.load_identity();
-        c.glu_ortho_2d(0.0, 200.0, 0.0, 200.0);
+        project_2d(c, 0.0, 200.0, 0.0, 200.0);
         for j in 0..10 {
             for i in 0..10 {
                 let v = if (i + j) % 2 == 0 { 0.8 } else { 0.35 };
@@ -467,9 +462,7 @@ fn two_sided_lighting_matches_mesa() {
 fn pixel_rectangles_match_mesa() {
     run("pixels", 200, 200, |c| {
         c.clear(gl::COLOR_BUFFER_BIT);
-        c.matrix_mode(gl::PROJECTION);
-        c.load_identity();
-        c.glu_ortho_2d(0.0, 200.0, 0.0, 200.0);
+        project_2d(c, 0.0, 200.0, 0.0, 200.0);
         let letter_f = vec![
             0xc0, 0x00, 0xc0, 0x00, 0xc0, 0x00, 0xc0, 0x00, 0xc0, 0x00, 0xff, 0x00, 0xff, 0x00,
             0xc0, 0x00, 0xc0, 0x00, 0xc0, 0x00, 0xff, 0xc0, 0xff, 0xc0,
@@ -521,22 +514,10 @@ fn pixel_rectangles_match_mesa() {
 fn alpha_test_matches_mesa() {
     run("alpha_test", 200, 100, |c| {
         c.clear(gl::COLOR_BUFFER_BIT);
-        c.matrix_mode(gl::PROJECTION);
-        c.load_identity();
-        c.glu_ortho_2d(0.0, 10.0, 0.0, 10.0);
+        project_2d(c, 0.0, 10.0, 0.0, 10.0);
         c.shade_model(gl::SMOOTH);
         c.enable(gl::ALPHA_TEST);
-        let funcs = [
-            gl::NEVER,
-            gl::LESS,
-            gl::EQUAL,
-            gl::LEQUAL,
-            gl::GREATER,
-            gl::NOTEQUAL,
-            gl::GEQUAL,
-            gl::ALWAYS,
-        ];
-        for (i, &func) in funcs.iter().enumerate() {
+        for (i, &func) in COMPARISONS.iter().enumerate() {
             c.viewport(50 * (i as i32 % 4), 50 * (i as i32 / 4), 50, 50);
             c.alpha_func(func, 0.5);
             c.begin(gl::QUADS);
@@ -562,9 +543,7 @@ fn alpha_test_matches_mesa() {
 fn copy_pixels_match_mesa() {
     run("copy_pixels", 200, 200, |c| {
         c.clear(gl::COLOR_BUFFER_BIT);
-        c.matrix_mode(gl::PROJECTION);
-        c.load_identity();
-        c.glu_ortho_2d(0.0, 200.0, 0.0, 200.0);
+        project_2d(c, 0.0, 200.0, 0.0, 200.0);
         c.shade_model(gl::SMOOTH);
         c.begin(gl::TRIANGLES);
         c.color3(1.0, 0.2, 0.2);

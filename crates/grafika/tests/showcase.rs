@@ -48,9 +48,12 @@ fn the_gallery_lists_every_plate() {
     for ex in exercises {
         let name = format!("gl-{}", ex.name.replace('_', "-"));
         let png = grafika::Canvas::read_png(dir.join(format!("{name}.png"))).unwrap();
-        let mut drawn = grafika::exercises::render(ex).unwrap();
-        drawn.make_opaque();
+        let drawn = grafika::exercises::render(ex).unwrap();
         assert_eq!(png, drawn, "{name} PNG round trip");
+        assert!(
+            png.pixels().iter().all(|p| p.a == 255),
+            "{name} is not opaque"
+        );
         assert!(
             png.pixels().iter().any(|p| *p != png.pixels()[0]),
             "{name} is blank"

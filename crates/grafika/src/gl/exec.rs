@@ -516,15 +516,9 @@ impl Context {
 
     /// Writes every pixel of the framebuffer inside the scissor box (when enabled).
     fn clear_region(&mut self, mut write: impl FnMut(&mut pipeline::Framebuffer, usize)) {
-        let (w, h) = (self.width, self.height);
-        let (mut x0, mut y0, mut x1, mut y1) = (0, 0, w, h);
-        if self.caps.scissor {
-            let s = self.scissor_box;
-            x0 = x0.max(s.x);
-            y0 = y0.max(s.y);
-            x1 = x1.min(s.x.saturating_add(s.width));
-            y1 = y1.min(s.y.saturating_add(s.height));
-        }
+        let w = self.width;
+        let scissor = self.caps.scissor.then_some(self.scissor_box);
+        let (x0, y0, x1, y1) = pipeline::writable_rect(w, self.height, scissor);
         for y in y0..y1 {
             for x in x0..x1 {
                 write(&mut self.fb, (y * w + x) as usize);

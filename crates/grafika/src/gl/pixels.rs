@@ -22,6 +22,10 @@ fn format_bytes(format: u32) -> Option<usize> {
     }
 }
 
+/// The largest rectangle glReadPixels and glCopyPixels will buffer (2²⁶ pixels, 256 MiB of
+/// RGBA); beyond it they set GL_OUT_OF_MEMORY instead of trying.
+const MAX_RECT_PIXELS: usize = 1 << 26;
+
 /// Mesa's tolerance for a raster position a rounding error below a pixel edge.
 const EDGE_EPSILON: f64 = 1e-4;
 
@@ -204,17 +208,10 @@ impl Context {
             return;
         }
         let (w, h) = (width as usize, height as usize);
-        let mut data = Vec::with_capacity(w * h * 4);
-        for j in 0..h {
-            for i in 0..w {
-                let p = self
-                    .fb
-                    .color
-                    .get(x.saturating_add(i as i32), y.saturating_add(j as i32))
-                    .unwrap_or(crate::Rgba8::new(0, 0, 0, 0));
-                data.extend_from_slice(&[p.r, p.g, p.b, p.a]);
-            }
+        if w.saturating_mul(h) > MAX_RECT_PIXELS {
+            return self.set_error(gl::OUT_OF_MEMORY);
         }
+        let data = self.read_rect(x, y, w, h, 4, w * 4);
         self.draw_pixel_rect(width, height, gl::RGBA, gl::UNSIGNED_BYTE, &data);
     }
 
@@ -258,12 +255,22 @@ impl Context {
         };
         let (w, h) = (width as usize, height as usize);
         let stride = row_bytes(w, bpp, self.pack_alignment);
-        let mut out = vec![0u8; stride.checked_mul(h)?];
-        let color = &self.fb.color;
+        if stride.saturating_mul(h) > 4 * MAX_RECT_PIXELS {
+            self.set_error(gl::OUT_OF_MEMORY);
+            return None;
+        }
+        let out = self.read_rect(x, y, w, h, bpp, stride);
+        Some(out)
+    }
+
+    /// The colour buffer's `w` × `h` rectangle at (x, y) as `bpp`-byte pixels (1: luminance,
+    /// 3: RGB, 4: RGBA), rows `stride` bytes apart, bottom first; zeros outside the window.
+    fn read_rect(&self, x: i32, y: i32, w: usize, h: usize, bpp: usize, stride: usize) -> Vec<u8> {
+        let mut out = vec![0u8; stride * h];
         for j in 0..h {
             for i in 0..w {
-                let Some(p) = color.get(x.saturating_add(i as i32), y.saturating_add(j as i32))
-                else {
+                let at = (x.saturating_add(i as i32), y.saturating_add(j as i32));
+                let Some(p) = self.fb.color.get(at.0, at.1) else {
                     continue;
                 };
                 let dst = &mut out[j * stride + i * bpp..][..bpp];
@@ -278,6 +285,6 @@ impl Context {
                 }
             }
         }
-        Some(out)
+        out
     }
 }

@@ -158,6 +158,18 @@ fn errors_follow_the_specification() {
             gl::INVALID_VALUE,
         ),
         (
+            "copy pixels of a huge rectangle",
+            |c| c.copy_pixels(0, 0, 1 << 20, 1 << 20, gl::COLOR),
+            gl::OUT_OF_MEMORY,
+        ),
+        (
+            "read pixels of a huge rectangle",
+            |c| {
+                c.read_pixels(0, 0, i32::MAX, i32::MAX, gl::RGBA, gl::UNSIGNED_BYTE);
+            },
+            gl::OUT_OF_MEMORY,
+        ),
+        (
             "pixel store alignment 3",
             |c| c.pixel_store(gl::UNPACK_ALIGNMENT, 3),
             gl::INVALID_VALUE,

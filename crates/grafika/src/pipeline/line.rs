@@ -56,15 +56,13 @@ impl Span {
         // rather than a rounding error to either side.
         let grid = f64::from(1u32 << super::SUBPIXEL_BITS);
         let snap = |v: f64| (v * grid).round() / grid;
-        let (a, b) = ((snap(a.x), snap(a.y)), (snap(b.x), snap(b.y)));
-        let a = &Snapped { x: a.0, y: a.1 };
-        let b = &Snapped { x: b.0, y: b.1 };
-        let x_major = (b.x - a.x).abs() >= (b.y - a.y).abs();
+        let ((ax, ay), (bx, by)) = ((snap(a.x), snap(a.y)), (snap(b.x), snap(b.y)));
+        let x_major = (bx - ax).abs() >= (by - ay).abs();
         let shift = f64::from(width - 1) / 2.0;
         let ((m0, s0), (m1, s1)) = if x_major {
-            ((a.x, a.y - shift), (b.x, b.y - shift))
+            ((ax, ay - shift), (bx, by - shift))
         } else {
-            ((a.y, a.x - shift), (b.y, b.x - shift))
+            ((ay, ax - shift), (by, bx - shift))
         };
         let (mut first, step, mut n) = if m1 >= m0 {
             let first = (m0 - 0.5).ceil() as i64;
@@ -122,12 +120,6 @@ impl Span {
             (minor, major, t)
         }
     }
-}
-
-/// A window position on the subpixel grid.
-struct Snapped {
-    x: f64,
-    y: f64,
 }
 
 /// How many fragments the segment has along its major axis (its share of the stipple counter).

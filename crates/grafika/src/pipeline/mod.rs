@@ -254,6 +254,19 @@ pub fn window_from_ndc(state: &State) -> Mat4 {
     ])
 }
 
+/// The pixels fragments may touch, [x0, x1) × [y0, y1): a `width` × `height` window cut to
+/// the scissor box when there is one (pixel ownership and the scissor test, §4.1.1–4.1.2).
+pub fn writable_rect(width: i32, height: i32, scissor: Option<Rect>) -> (i32, i32, i32, i32) {
+    let (mut x0, mut y0, mut x1, mut y1) = (0, 0, width, height);
+    if let Some(s) = scissor {
+        x0 = x0.max(s.x);
+        y0 = y0.max(s.y);
+        x1 = x1.min(s.x.saturating_add(s.width.max(0)));
+        y1 = y1.min(s.y.saturating_add(s.height.max(0)));
+    }
+    (x0, y0, x1, y1)
+}
+
 /// glRasterPos (OpenGL 1.5 §2.13): `p` in object coordinates through the modelview and
 /// projection matrices; the window position (x, y, depth) when the point is inside the clip
 /// volume, `None` (the raster position invalid) otherwise.
@@ -279,13 +292,7 @@ pub fn draw_fragments(
     fragments: impl IntoIterator<Item = (i32, i32, f32, Rgba)>,
 ) {
     let (w, h) = (fb.width() as i32, fb.height() as i32);
-    let (mut x0, mut y0, mut x1, mut y1) = (0, 0, w, h);
-    if let Some(s) = state.scissor {
-        x0 = x0.max(s.x);
-        y0 = y0.max(s.y);
-        x1 = x1.min(s.x.saturating_add(s.width.max(0)));
-        y1 = y1.min(s.y.saturating_add(s.height.max(0)));
-    }
+    let (x0, y0, x1, y1) = writable_rect(w, h, state.scissor);
     let (ops, depth, blend) = Ops::from_state(state);
     let Framebuffer {
         color,
@@ -467,13 +474,7 @@ fn draw_scratch(
     prepare(setup, processed, primitives, items);
     // The rectangle fragments may touch: the framebuffer cut to the scissor box.
     let (w, h) = (fb.width() as i32, fb.height() as i32);
-    let (mut x0, mut y0, mut x1, mut y1) = (0, 0, w, h);
-    if let Some(s) = state.scissor {
-        x0 = x0.max(s.x);
-        y0 = y0.max(s.y);
-        x1 = x1.min(s.x.saturating_add(s.width.max(0)));
-        y1 = y1.min(s.y.saturating_add(s.height.max(0)));
-    }
+    let (x0, y0, x1, y1) = writable_rect(w, h, state.scissor);
     if x0 >= x1 || y0 >= y1 || items.is_empty() {
         return;
     }

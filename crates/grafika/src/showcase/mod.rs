@@ -290,11 +290,8 @@ pub fn write_showcase(dir: &Path) -> Result<Vec<PathBuf>> {
             ex.title,
             ex.caption,
             format!("OpenGL exercise `{}`, slides {}", ex.name, ex.slides),
-            // A GLUT_RGB window has no alpha: show the picture opaque.
-            crate::exercises::render(ex).map(|mut c| {
-                c.make_opaque();
-                c
-            }),
+            // As its window shows it (opaque: the exercises' windows have no alpha channel).
+            crate::exercises::render(ex),
         )
     });
     let plates = PLATES
