@@ -260,17 +260,21 @@ proptest! {
         theta in 0.0f64..std::f64::consts::TAU, window in rect()
     ) {
         let (cx, cy) = (f64::from(window.x_min + window.x_max) / 2.0, f64::from(window.y_min + window.y_max) / 2.0);
-        let centre = ((cx - r as f64 * theta.cos()) as i32, (cy - r as f64 * theta.sin()) as i32);
+        // The centre is rounded to a pixel, so the curve passes within about 1.2 pixels of the
+        // window's centre: only a window of at least 3 × 3 is sure to catch a pixel of it (a
+        // 1-pixel window can be missed — CI found r = 58182 at θ = 4.75).
+        let wide = window.x_max - window.x_min >= 2 && window.y_max - window.y_min >= 2;
+        let centre = ((cx - r as f64 * theta.cos()).round() as i32, (cy - r as f64 * theta.sin()).round() as i32);
         for alg in circle::Algorithm::ALL {
             let all: Vec<_> = circle::circle(alg, centre, r).unwrap().filter(|p| window.contains(*p)).collect();
             let clipped: Vec<_> = circle::clipped(alg, centre, r, window).unwrap().collect();
-            prop_assert!(!all.is_empty() || alg == circle::Algorithm::Explicit);
+            prop_assert!(!all.is_empty() || !wide || alg == circle::Algorithm::Explicit);
             prop_assert_eq!(clipped, all, "{:?}", alg);
         }
-        let centre = ((cx - a as f64 * theta.cos()) as i32, (cy - b as f64 * theta.sin()) as i32);
+        let centre = ((cx - a as f64 * theta.cos()).round() as i32, (cy - b as f64 * theta.sin()).round() as i32);
         let all: Vec<_> = ellipse::ellipse(centre, a, b).unwrap().filter(|p| window.contains(*p)).collect();
         let clipped: Vec<_> = ellipse::clipped(centre, a, b, window).unwrap().collect();
-        prop_assert!(!all.is_empty());
+        prop_assert!(!all.is_empty() || !wide);
         prop_assert_eq!(clipped, all);
     }
 }
