@@ -17,10 +17,10 @@ static const float colours[8][3] = {
     {0.2f, 1.0f, 1.0f}, {1.0f, 0.3f, 1.0f}, {1.0f, 1.0f, 1.0f}, {1.0f, 0.6f, 0.1f},
 };
 
-/* A fresh width × height drawable (24-bit depth) in GL's initial state. */
+/* A fresh width × height drawable (24-bit depth, 8-bit stencil) in GL's initial state. */
 static int fresh(int width, int height) {
     if (ctx) OSMesaDestroyContext(ctx);
-    ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
+    ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, NULL);
     w = width; h = height;
     if (!ctx || !OSMesaMakeCurrent(ctx, buffer, GL_UNSIGNED_BYTE, w, h)) { fprintf(stderr, "OSMesa failed\n"); return 0; }
     glViewport(0, 0, w, h);
@@ -390,6 +390,177 @@ static void copy_pixels(void) {
     glCopyPixels(0, 0, 70, 64, GL_COLOR);
 }
 
+/* A floor of 2 × 16 checkered quads receding from z = -1 to z = -17, a line and points above it. */
+static void fog_scene(void) {
+    glBegin(GL_QUADS);
+    for (int i = 0; i < 16; i++)
+        for (int j = 0; j < 2; j++) {
+            const float *c = colours[(i + j) % 2 ? 2 : 7];
+            double x = -2.0 + 2.0 * j, z = -1.0 - i;
+            glColor3f(c[0], c[1], c[2]);
+            glVertex3d(x, -1, z); glVertex3d(x + 2, -1, z); glVertex3d(x + 2, -1, z - 1); glVertex3d(x, -1, z - 1);
+        }
+    glEnd();
+    glLineWidth(3);
+    glColor3f(1, 1, 1);
+    glBegin(GL_LINES); glVertex3d(-1.5, 0.2, -1.5); glVertex3d(-1.5, 0.2, -17); glEnd();
+    glPointSize(4);
+    glColor3f(1.0f, 1.0f, 0.2f);
+    glBegin(GL_POINTS);
+    for (int i = 0; i < 8; i++) glVertex3d(1.2, 0.0, -2.0 - 2.0 * i);
+    glEnd();
+}
+
+static void fog(void) {
+    GLfloat grey[] = {0.6f, 0.65f, 0.7f, 1.0f};
+    glClearColor(grey[0], grey[1], grey[2], 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glMatrixMode(GL_PROJECTION); glLoadIdentity(); gluPerspective(50, 0.8, 0.5, 30);
+    glMatrixMode(GL_MODELVIEW); glLoadIdentity();
+    glEnable(GL_FOG);
+    glFogfv(GL_FOG_COLOR, grey);
+    glViewport(0, 0, 80, 100);
+    glFogi(GL_FOG_MODE, GL_LINEAR); glFogf(GL_FOG_START, 2); glFogf(GL_FOG_END, 14);
+    fog_scene();
+    glViewport(80, 0, 80, 100);
+    glFogi(GL_FOG_MODE, GL_EXP); glFogf(GL_FOG_DENSITY, 0.15f);
+    fog_scene();
+    glViewport(160, 0, 80, 100);
+    glFogi(GL_FOG_MODE, GL_EXP2);
+    fog_scene();
+}
+
+static void clip_planes(void) {
+    GLdouble p0[] = {1, 0, 0, 0}, p1[] = {0, -1, 0, 30}, p2[] = {-1, -1, 0, 60};
+    glClear(GL_COLOR_BUFFER_BIT);
+    glMatrixMode(GL_PROJECTION); glLoadIdentity(); gluOrtho2D(-100, 100, -100, 100);
+    glMatrixMode(GL_MODELVIEW); glLoadIdentity();
+    glPushMatrix();
+    glRotated(30, 0, 0, 1);
+    glClipPlane(GL_CLIP_PLANE0, p0);
+    glPopMatrix();
+    glClipPlane(GL_CLIP_PLANE1, p1);
+    glTranslated(10, 0, 0);
+    glClipPlane(GL_CLIP_PLANE2, p2);
+    glLoadIdentity();
+    glEnable(GL_CLIP_PLANE0);
+    glEnable(GL_CLIP_PLANE1);
+    glShadeModel(GL_SMOOTH);
+    glBegin(GL_TRIANGLE_FAN);
+    glColor3f(1, 1, 1); glVertex2d(0, 0);
+    for (int k = 0; k <= 24; k++) {
+        double a = 2.0 * M_PI * k / 24;
+        const float *c = colours[k % 6];
+        glColor3f(c[0], c[1], c[2]);
+        glVertex2d(80 * cos(a), 80 * sin(a));
+    }
+    glEnd();
+    glDisable(GL_CLIP_PLANE1);
+    glEnable(GL_CLIP_PLANE2);
+    glLineWidth(2);
+    glColor3f(1.0f, 1.0f, 0.2f);
+    glBegin(GL_LINES);
+    for (int k = 0; k < 10; k++) { glVertex2d(-95 + 19 * k, -95); glVertex2d(-95 + 19 * k, 95); }
+    glEnd();
+    glPointSize(5);
+    glColor3f(0.2f, 1.0f, 1.0f);
+    glBegin(GL_POINTS);
+    for (int k = 0; k < 10; k++) glVertex2d(-90 + 20 * k, 90 - 20 * k);
+    glEnd();
+}
+
+static void stencil(void) {
+    glClearStencil(0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glMatrixMode(GL_PROJECTION); glLoadIdentity(); glOrtho(0, 200, 0, 200, -1, 1);
+    glEnable(GL_STENCIL_TEST);
+    /* Three overlapping discs count their overlaps. */
+    glStencilFunc(GL_ALWAYS, 0, 0xFF);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_INCR);
+    glColor3f(0.25f, 0.25f, 0.25f);
+    disc(60, 130, 45, 32); disc(110, 130, 45, 32); disc(85, 90, 45, 32);
+    /* Each count in its colour. */
+    glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+    for (int n = 1; n <= 3; n++) {
+        glStencilFunc(GL_EQUAL, n, 0xFF);
+        glColor3f(colours[n - 1][0], colours[n - 1][1], colours[n - 1][2]);
+        glRectd(0, 40, 200, 200);
+    }
+    /* Depth fail: where the far square is hidden by the near one, the stencil becomes 7. */
+    glEnable(GL_DEPTH_TEST);
+    glStencilFunc(GL_ALWAYS, 7, 0xFF);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+    glColor3f(0.5f, 0.5f, 0.5f);
+    glBegin(GL_QUADS); glVertex3d(150, 5, 0.5); glVertex3d(190, 5, 0.5); glVertex3d(190, 35, 0.5); glVertex3d(150, 35, 0.5); glEnd();
+    glStencilOp(GL_KEEP, GL_REPLACE, GL_ZERO);
+    glColor3f(0.2f, 0.2f, 0.6f);
+    glBegin(GL_QUADS); glVertex3d(130, 15, -0.5); glVertex3d(170, 15, -0.5); glVertex3d(170, 38, -0.5); glVertex3d(130, 38, -0.5); glEnd();
+    glDisable(GL_DEPTH_TEST);
+    glStencilFunc(GL_EQUAL, 7, 0xFF);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+    glColor3f(1.0f, 0.3f, 1.0f);
+    glRectd(0, 0, 200, 40);
+    /* The write mask: INVERT through mask 0x01 makes 0 ↔ 1 only; value mask 0x01 tests bit 0. */
+    glStencilMask(0x01);
+    glStencilFunc(GL_ALWAYS, 0, 0xFF);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_INVERT);
+    glColor3f(0.1f, 0.1f, 0.1f);
+    glRectd(10, 5, 60, 35);
+    glRectd(40, 10, 110, 30);
+    glStencilMask(0xFF);
+    glStencilFunc(GL_EQUAL, 1, 0x01);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+    glColor3f(0.2f, 1.0f, 1.0f);
+    glRectd(0, 0, 120, 40);
+}
+
+/* A box of four sloped faces seen in perspective: filled, then its edges as lines. */
+static void offset_box(void) {
+    static const double v[8][3] = {{-1, -1, 1}, {1, -1, 1}, {1, 1, 1}, {-1, 1, 1}, {-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 1, -1}};
+    static const int f[6][4] = {{0, 1, 2, 3}, {1, 5, 6, 2}, {5, 4, 7, 6}, {4, 0, 3, 7}, {3, 2, 6, 7}, {4, 5, 1, 0}};
+    glBegin(GL_QUADS);
+    for (int i = 0; i < 6; i++) {
+        const float *c = colours[i];
+        glColor3f(c[0] * 0.7f, c[1] * 0.7f, c[2] * 0.7f);
+        for (int k = 0; k < 4; k++) glVertex3dv(v[f[i][k]]);
+    }
+    glEnd();
+}
+
+static void polygon_offset(void) {
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glMatrixMode(GL_PROJECTION); glLoadIdentity(); gluPerspective(40, 1, 1, 20);
+    glMatrixMode(GL_MODELVIEW); glLoadIdentity(); gluLookAt(3, 4, 5, 0, 0, 0, 0, 1, 0);
+    /* Left: filled faces pushed back, their edges drawn on top in white. */
+    glViewport(0, 0, 100, 100);
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(1, 1);
+    offset_box();
+    glDisable(GL_POLYGON_OFFSET_FILL);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+    glColor3f(1, 1, 1);
+    glBegin(GL_QUADS);
+    glVertex3d(-1, -1, 1); glVertex3d(1, -1, 1); glVertex3d(1, 1, 1); glVertex3d(-1, 1, 1);
+    glVertex3d(1, -1, 1); glVertex3d(1, -1, -1); glVertex3d(1, 1, -1); glVertex3d(1, 1, 1);
+    glVertex3d(-1, 1, 1); glVertex3d(1, 1, 1); glVertex3d(1, 1, -1); glVertex3d(-1, 1, -1);
+    glEnd();
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    /* Right: the box, then a decal in the plane of its front face pulled forward. */
+    glViewport(100, 0, 100, 100);
+    offset_box();
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(-1, -2);
+    glColor3f(1.0f, 1.0f, 0.2f);
+    glBegin(GL_QUADS); glVertex3d(-0.6, -0.6, 1); glVertex3d(0.6, -0.6, 1); glVertex3d(0.6, 0.6, 1); glVertex3d(-0.6, 0.6, 1); glEnd();
+    glDisable(GL_POLYGON_OFFSET_FILL);
+    /* The same decal on the top face with GL_POLYGON_OFFSET_LINE: its outline only. */
+    glEnable(GL_POLYGON_OFFSET_LINE);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+    glColor3f(1, 1, 1);
+    glBegin(GL_QUADS); glVertex3d(-0.6, 1, 0.6); glVertex3d(0.6, 1, 0.6); glVertex3d(0.6, 1, -0.6); glVertex3d(-0.6, 1, -0.6); glEnd();
+}
+
 int main(int argc, char **argv) {
     if (argc != 2) { fprintf(stderr, "usage: %s OUT_PREFIX\n", argv[0]); return 2; }
     if (!fresh(250, 100)) return 1; modes(); if (!save(argv[1], "modes")) return 1;
@@ -405,6 +576,10 @@ int main(int argc, char **argv) {
     if (!fresh(200, 200)) return 1; pixels(); if (!save(argv[1], "pixels")) return 1;
     if (!fresh(200, 100)) return 1; alpha_test(); if (!save(argv[1], "alpha_test")) return 1;
     if (!fresh(200, 200)) return 1; copy_pixels(); if (!save(argv[1], "copy_pixels")) return 1;
+    if (!fresh(240, 100)) return 1; fog(); if (!save(argv[1], "fog")) return 1;
+    if (!fresh(200, 200)) return 1; clip_planes(); if (!save(argv[1], "clip_planes")) return 1;
+    if (!fresh(200, 200)) return 1; stencil(); if (!save(argv[1], "stencil")) return 1;
+    if (!fresh(200, 100)) return 1; polygon_offset(); if (!save(argv[1], "polygon_offset")) return 1;
     OSMesaDestroyContext(ctx);
     return 0;
 }

@@ -128,6 +128,12 @@ impl Volume {
         }
     }
 
+    /// The same volume cut by further planes (p · v ≥ 0 keeps v).
+    pub fn with_planes(mut self, planes: impl IntoIterator<Item = Vec4>) -> Volume {
+        self.planes.extend(planes);
+        self
+    }
+
     /// The planes.
     pub fn planes(&self) -> &[Vec4] {
         &self.planes

@@ -152,3 +152,51 @@ pub const ALPHA_TEST_FUNC: u32 = 0x0BC1;
 pub const ALPHA_TEST_REF: u32 = 0x0BC2;
 pub const LIST_BASE: u32 = 0x0B32;
 pub const COLOR: u32 = 0x1800;
+
+// Fog.
+pub const FOG: u32 = 0x0B60;
+pub const FOG_DENSITY: u32 = 0x0B62;
+pub const FOG_START: u32 = 0x0B63;
+pub const FOG_END: u32 = 0x0B64;
+pub const FOG_MODE: u32 = 0x0B65;
+pub const FOG_COLOR: u32 = 0x0B66;
+pub const EXP: u32 = 0x0800;
+pub const EXP2: u32 = 0x0801;
+pub const LINEAR: u32 = 0x2601;
+
+// User clip planes.
+pub const CLIP_PLANE0: u32 = 0x3000;
+pub const MAX_CLIP_PLANES: u32 = 0x0D32;
+
+// Polygon offset.
+pub const POLYGON_OFFSET_UNITS: u32 = 0x2A00;
+pub const POLYGON_OFFSET_POINT: u32 = 0x2A01;
+pub const POLYGON_OFFSET_LINE: u32 = 0x2A02;
+pub const POLYGON_OFFSET_FILL: u32 = 0x8037;
+pub const POLYGON_OFFSET_FACTOR: u32 = 0x8038;
+
+// Stencil.
+pub const STENCIL_TEST: u32 = 0x0B90;
+pub const STENCIL_CLEAR_VALUE: u32 = 0x0B91;
+pub const STENCIL_FUNC: u32 = 0x0B92;
+pub const STENCIL_VALUE_MASK: u32 = 0x0B93;
+pub const STENCIL_FAIL: u32 = 0x0B94;
+pub const STENCIL_PASS_DEPTH_FAIL: u32 = 0x0B95;
+pub const STENCIL_PASS_DEPTH_PASS: u32 = 0x0B96;
+pub const STENCIL_REF: u32 = 0x0B97;
+pub const STENCIL_WRITEMASK: u32 = 0x0B98;
+pub const KEEP: u32 = 0x1E00;
+pub const REPLACE: u32 = 0x1E01;
+pub const INCR: u32 = 0x1E02;
+pub const DECR: u32 = 0x1E03;
+pub const INVERT: u32 = 0x150A;
+pub const INCR_WRAP: u32 = 0x8507;
+pub const DECR_WRAP: u32 = 0x8508;
+
+// Framebuffer depths.
+pub const RED_BITS: u32 = 0x0D52;
+pub const GREEN_BITS: u32 = 0x0D53;
+pub const BLUE_BITS: u32 = 0x0D54;
+pub const ALPHA_BITS: u32 = 0x0D55;
+pub const DEPTH_BITS: u32 = 0x0D56;
+pub const STENCIL_BITS: u32 = 0x0D57;

@@ -2,12 +2,12 @@
 //! drawing through the pipeline at glEnd.
 
 use super::consts as gl;
-use super::{Context, Op, MAX_LIGHTS, STACK_DEPTHS};
+use super::{Context, Op, MAX_CLIP_PLANES, MAX_LIGHTS, STACK_DEPTHS};
 use crate::color::Rgba8;
 use crate::math::{vec3, vec4, Mat4};
 use crate::pipeline::{
-    self, BlendFactor, ColorMaterial, Compare, Face, LightingState, Mode, NormalFix, PolygonMode,
-    Shading, Vertex, Winding,
+    self, BlendFactor, ColorMaterial, Compare, Face, FogMode, LightingState, Mode, NormalFix,
+    PolygonMode, Shading, StencilOp, Vertex, Winding,
 };
 use crate::raster::style::LineStipple;
 use crate::transform::d3;
@@ -55,6 +55,42 @@ pub(super) fn compare_enum(c: Compare) -> u32 {
         Compare::GreaterEqual => gl::GEQUAL,
         Compare::Always => gl::ALWAYS,
     }
+}
+
+fn stencil_op(op: u32) -> Option<StencilOp> {
+    Some(match op {
+        gl::KEEP => StencilOp::Keep,
+        gl::ZERO => StencilOp::Zero,
+        gl::REPLACE => StencilOp::Replace,
+        gl::INCR => StencilOp::Incr,
+        gl::DECR => StencilOp::Decr,
+        gl::INVERT => StencilOp::Invert,
+        gl::INCR_WRAP => StencilOp::IncrWrap,
+        gl::DECR_WRAP => StencilOp::DecrWrap,
+        _ => return None,
+    })
+}
+
+/// The GLenum of a stencil operation.
+pub(super) fn stencil_op_enum(op: StencilOp) -> u32 {
+    match op {
+        StencilOp::Keep => gl::KEEP,
+        StencilOp::Zero => gl::ZERO,
+        StencilOp::Replace => gl::REPLACE,
+        StencilOp::Incr => gl::INCR,
+        StencilOp::Decr => gl::DECR,
+        StencilOp::Invert => gl::INVERT,
+        StencilOp::IncrWrap => gl::INCR_WRAP,
+        StencilOp::DecrWrap => gl::DECR_WRAP,
+    }
+}
+
+/// GL_CLIP_PLANEi → i.
+pub(super) fn clip_plane_index(plane: u32) -> Option<usize> {
+    plane
+        .checked_sub(gl::CLIP_PLANE0)
+        .map(|k| k as usize)
+        .filter(|&k| k < MAX_CLIP_PLANES)
 }
 
 fn face(f: u32) -> Option<Face> {
@@ -119,6 +155,14 @@ impl Context {
             gl::NORMALIZE => &mut c.normalize,
             gl::RESCALE_NORMAL => &mut c.rescale_normal,
             gl::COLOR_MATERIAL => &mut c.color_material,
+            gl::FOG => &mut c.fog,
+            gl::POLYGON_OFFSET_POINT => &mut c.offset_point,
+            gl::POLYGON_OFFSET_LINE => &mut c.offset_line,
+            gl::POLYGON_OFFSET_FILL => &mut c.offset_fill,
+            gl::STENCIL_TEST => &mut c.stencil_test,
+            p if clip_plane_index(p).is_some() => {
+                &mut c.clip_planes[clip_plane_index(p).expect("checked")]
+            }
             l if (gl::LIGHT0..gl::LIGHT0 + MAX_LIGHTS as u32).contains(&l) => {
                 &mut c.lights[(l - gl::LIGHT0) as usize]
             }
@@ -207,6 +251,13 @@ impl Context {
                 if mask & gl::DEPTH_BUFFER_BIT != 0 && self.state.depth_write {
                     let d = self.clear_depth as f32;
                     self.clear_region(|fb, i| fb.depth[i] = d);
+                }
+                if mask & gl::STENCIL_BUFFER_BIT != 0 && !self.fb.stencil.is_empty() {
+                    let (value, keep) = (self.clear_stencil, !self.stencil.write_mask);
+                    self.clear_region(|fb, i| {
+                        let s = &mut fb.stencil[i];
+                        *s = (*s & keep) | (value & !keep);
+                    });
                 }
             }
             Op::ClearColor { r, g, b, a } => {
@@ -477,6 +528,49 @@ impl Context {
                 }
             }
             Op::ListBase { base } => self.list_base = base,
+            Op::Fog { pname, params } => self.set_fog(pname, params),
+            Op::ClipPlane { plane, equation } => {
+                let Some(k) = clip_plane_index(plane) else {
+                    return self.set_error(gl::INVALID_ENUM);
+                };
+                // p_eye = p_obj · M⁻¹ (OpenGL 1.5 §2.11); a singular modelview keeps the plane
+                // as given (the result is undefined).
+                let p = vec4(equation[0], equation[1], equation[2], equation[3]);
+                self.clip_planes[k] = match self.top(0).inverse() {
+                    Some(inv) => inv.transpose() * p,
+                    None => p,
+                };
+            }
+            Op::PolygonOffset { factor, units } => {
+                let f = |v: f32| if v.is_nan() { 0.0 } else { v };
+                self.polygon_offset = (f(factor), f(units));
+            }
+            Op::StencilFunc {
+                func,
+                reference,
+                mask,
+            } => match compare(func) {
+                Some(c) => {
+                    self.stencil.func = c;
+                    self.stencil.reference = reference.clamp(0, 255) as u8;
+                    self.stencil.value_mask = (mask & 0xFF) as u8;
+                }
+                None => self.set_error(gl::INVALID_ENUM),
+            },
+            Op::StencilOp {
+                fail,
+                depth_fail,
+                pass,
+            } => match (stencil_op(fail), stencil_op(depth_fail), stencil_op(pass)) {
+                (Some(f), Some(d), Some(p)) => {
+                    self.stencil.fail = f;
+                    self.stencil.depth_fail = d;
+                    self.stencil.pass = p;
+                }
+                _ => self.set_error(gl::INVALID_ENUM),
+            },
+            Op::StencilMask { mask } => self.stencil.write_mask = (mask & 0xFF) as u8,
+            Op::ClearStencil { s } => self.clear_stencil = (s & 0xFF) as u8,
             Op::Flush {} | Op::Finish {} => self.presented += 1,
         }
     }
@@ -514,6 +608,29 @@ impl Context {
         }
     }
 
+    /// glFog: the specification's errors, then the parameter.
+    fn set_fog(&mut self, pname: u32, p: [f32; 4]) {
+        match pname {
+            gl::FOG_MODE => {
+                self.fog.mode = match p[0] {
+                    m if m == gl::LINEAR as f32 => FogMode::Linear,
+                    m if m == gl::EXP as f32 => FogMode::Exp,
+                    m if m == gl::EXP2 as f32 => FogMode::Exp2,
+                    _ => return self.set_error(gl::INVALID_ENUM),
+                }
+            }
+            gl::FOG_DENSITY if p[0].is_nan() || p[0] < 0.0 => self.set_error(gl::INVALID_VALUE),
+            gl::FOG_DENSITY => self.fog.density = p[0],
+            gl::FOG_START | gl::FOG_END if !p[0].is_finite() => self.set_error(gl::INVALID_VALUE),
+            gl::FOG_START => self.fog.start = p[0],
+            gl::FOG_END => self.fog.end = p[0],
+            gl::FOG_COLOR => {
+                self.fog.color = p.map(|c| if c.is_nan() { 0.0 } else { c.clamp(0.0, 1.0) })
+            }
+            _ => self.set_error(gl::INVALID_ENUM),
+        }
+    }
+
     /// Writes every pixel of the framebuffer inside the scissor box (when enabled).
     fn clear_region(&mut self, mut write: impl FnMut(&mut pipeline::Framebuffer, usize)) {
         let w = self.width;
@@ -540,6 +657,21 @@ impl Context {
         st.polygon_stipple = self.caps.polygon_stipple.then_some(self.polygon_stipple);
         st.line_smooth = self.caps.line_smooth;
         st.point_smooth = self.caps.point_smooth;
+        st.fog = self.caps.fog.then_some(self.fog);
+        st.stencil = self.caps.stencil_test.then_some(self.stencil);
+        let c = &self.caps;
+        st.polygon_offset =
+            (c.offset_point || c.offset_line || c.offset_fill).then_some(pipeline::PolygonOffset {
+                factor: self.polygon_offset.0,
+                units: self.polygon_offset.1,
+                point: c.offset_point,
+                line: c.offset_line,
+                fill: c.offset_fill,
+            });
+        st.clip_planes = (0..MAX_CLIP_PLANES)
+            .filter(|&k| c.clip_planes[k])
+            .map(|k| self.clip_planes[k])
+            .collect();
         st.normal_fix = if self.caps.normalize {
             NormalFix::Normalize
         } else if self.caps.rescale_normal {

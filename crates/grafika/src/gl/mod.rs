@@ -29,6 +29,8 @@ pub use consts as gl;
 pub const STACK_DEPTHS: [usize; 3] = [32, 2, 2];
 /// GL_MAX_LIGHTS.
 pub const MAX_LIGHTS: usize = 8;
+/// GL_MAX_CLIP_PLANES.
+pub const MAX_CLIP_PLANES: usize = 6;
 
 macro_rules! gl_ops {
     ($( $(#[doc = $doc:literal])* $name:literal => $variant:ident, $method:ident ( $($arg:ident : $ty:ty),* ); )*) => {
@@ -156,6 +158,22 @@ gl_ops! {
     "glPixelZoom" => PixelZoom, pixel_zoom(x: f32, y: f32);
     /// glPixelStorei(pname, param): GL_UNPACK_ALIGNMENT and GL_PACK_ALIGNMENT (1, 2, 4 or 8).
     "glPixelStore" => PixelStore, pixel_store(pname: u32, param: i32);
+    /// glFogfv/glFogi(pname, params): GL_FOG_MODE (GL_LINEAR, GL_EXP, GL_EXP2 as a number),
+    /// GL_FOG_DENSITY, GL_FOG_START, GL_FOG_END (params[0]) or GL_FOG_COLOR.
+    "glFog" => Fog, fog(pname: u32, params: [f32; 4]);
+    /// glClipPlane(plane, equation): the plane (a, b, c, d) in object coordinates, stored in eye
+    /// coordinates by the inverse of the current modelview matrix.
+    "glClipPlane" => ClipPlane, clip_plane(plane: u32, equation: [f64; 4]);
+    /// glPolygonOffset(factor, units).
+    "glPolygonOffset" => PolygonOffset, polygon_offset(factor: f32, units: f32);
+    /// glStencilFunc(func, ref, mask).
+    "glStencilFunc" => StencilFunc, stencil_func(func: u32, reference: i32, mask: u32);
+    /// glStencilOp(sfail, dpfail, dppass).
+    "glStencilOp" => StencilOp, stencil_op(fail: u32, depth_fail: u32, pass: u32);
+    /// glStencilMask(mask).
+    "glStencilMask" => StencilMask, stencil_mask(mask: u32);
+    /// glClearStencil(s).
+    "glClearStencil" => ClearStencil, clear_stencil(s: i32);
     /// glCallList(list).
     "glCallList" => CallList, call_list(list: u32);
     /// glCallLists(n, type, lists): each name plus the list base, in order (the C ABI converts
@@ -170,15 +188,7 @@ gl_ops! {
 }
 
 /// OpenGL 1.x calls the issues ask for that are not in the op table yet.
-pub const MISSING: &[&str] = &[
-    "glFog",
-    "glClipPlane",
-    "glPolygonOffset",
-    "glStencilFunc",
-    "glStencilOp",
-    "glStencilMask",
-    "glClearStencil",
-];
+pub const MISSING: &[&str] = &[];
 
 /// GLU and GLUT calls (issue 6) not written yet.
 pub const MISSING_GLU_GLUT: &[&str] = &[
@@ -253,6 +263,12 @@ struct Caps {
     normalize: bool,
     rescale_normal: bool,
     color_material: bool,
+    fog: bool,
+    clip_planes: [bool; MAX_CLIP_PLANES],
+    offset_point: bool,
+    offset_line: bool,
+    offset_fill: bool,
+    stencil_test: bool,
 }
 
 /// A display list being compiled.
@@ -304,6 +320,12 @@ pub struct Context {
     zoom: (f32, f32),
     unpack_alignment: usize,
     pack_alignment: usize,
+    fog: crate::pipeline::Fog,
+    /// The user clip planes in eye coordinates.
+    clip_planes: [crate::math::Vec4; MAX_CLIP_PLANES],
+    polygon_offset: (f32, f32),
+    stencil: crate::pipeline::Stencil,
+    clear_stencil: u8,
 }
 
 /// A valid raster position.
@@ -376,6 +398,25 @@ impl Context {
             list_base: 0,
             unpack_alignment: 4,
             pack_alignment: 4,
+            fog: crate::pipeline::Fog {
+                mode: crate::pipeline::FogMode::Exp,
+                density: 1.0,
+                start: 0.0,
+                end: 1.0,
+                color: [0.0; 4],
+            },
+            clip_planes: [crate::math::vec4(0.0, 0.0, 0.0, 0.0); MAX_CLIP_PLANES],
+            polygon_offset: (0.0, 0.0),
+            stencil: crate::pipeline::Stencil {
+                func: crate::pipeline::Compare::Always,
+                reference: 0,
+                value_mask: 0xFF,
+                fail: crate::pipeline::StencilOp::Keep,
+                depth_fail: crate::pipeline::StencilOp::Keep,
+                pass: crate::pipeline::StencilOp::Keep,
+                write_mask: 0xFF,
+            },
+            clear_stencil: 0,
         })
     }
 
@@ -572,6 +613,35 @@ impl Context {
             consts::ZOOM_Y => vec![self.zoom.1.into()],
             consts::UNPACK_ALIGNMENT => vec![self.unpack_alignment as f64],
             consts::PACK_ALIGNMENT => vec![self.pack_alignment as f64],
+            consts::FOG_MODE => vec![f64::from(match self.fog.mode {
+                crate::pipeline::FogMode::Linear => consts::LINEAR,
+                crate::pipeline::FogMode::Exp => consts::EXP,
+                crate::pipeline::FogMode::Exp2 => consts::EXP2,
+            })],
+            consts::FOG_DENSITY => vec![self.fog.density.into()],
+            consts::FOG_START => vec![self.fog.start.into()],
+            consts::FOG_END => vec![self.fog.end.into()],
+            consts::FOG_COLOR => self.fog.color.iter().map(|&v| f64::from(v)).collect(),
+            consts::MAX_CLIP_PLANES => vec![MAX_CLIP_PLANES as f64],
+            consts::POLYGON_OFFSET_FACTOR => vec![self.polygon_offset.0.into()],
+            consts::POLYGON_OFFSET_UNITS => vec![self.polygon_offset.1.into()],
+            consts::STENCIL_FUNC => vec![f64::from(exec::compare_enum(self.stencil.func))],
+            consts::STENCIL_REF => vec![f64::from(self.stencil.reference)],
+            consts::STENCIL_VALUE_MASK => vec![f64::from(self.stencil.value_mask)],
+            consts::STENCIL_WRITEMASK => vec![f64::from(self.stencil.write_mask)],
+            consts::STENCIL_FAIL => vec![f64::from(exec::stencil_op_enum(self.stencil.fail))],
+            consts::STENCIL_PASS_DEPTH_FAIL => {
+                vec![f64::from(exec::stencil_op_enum(self.stencil.depth_fail))]
+            }
+            consts::STENCIL_PASS_DEPTH_PASS => {
+                vec![f64::from(exec::stencil_op_enum(self.stencil.pass))]
+            }
+            consts::STENCIL_CLEAR_VALUE => vec![f64::from(self.clear_stencil)],
+            consts::RED_BITS | consts::GREEN_BITS | consts::BLUE_BITS | consts::ALPHA_BITS => {
+                vec![8.0]
+            }
+            consts::DEPTH_BITS => vec![24.0],
+            consts::STENCIL_BITS => vec![8.0],
             consts::CURRENT_NORMAL => vec![self.normal.x, self.normal.y, self.normal.z],
             consts::DEPTH_FUNC => vec![f64::from(exec::compare_enum(self.depth_func))],
             consts::SHADE_MODEL => vec![f64::from(
@@ -615,6 +685,25 @@ impl Context {
             .into_iter()
             .map(|v| v != 0.0)
             .collect()
+    }
+
+    /// glGetClipPlane(plane): the plane in eye coordinates; `None` with GL_INVALID_ENUM for a
+    /// bad plane (GL_INVALID_OPERATION between glBegin and glEnd).
+    pub fn get_clip_plane(&mut self, plane: u32) -> Option<[f64; 4]> {
+        if self.begin.is_some() {
+            self.set_error(consts::INVALID_OPERATION);
+            return None;
+        }
+        match exec::clip_plane_index(plane) {
+            Some(k) => {
+                let p = self.clip_planes[k];
+                Some([p.x, p.y, p.z, p.w])
+            }
+            None => {
+                self.set_error(consts::INVALID_ENUM);
+                None
+            }
+        }
     }
 
     /// The top of stack `k` (0 modelview, 1 projection, 2 texture).

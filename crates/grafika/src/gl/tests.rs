@@ -191,6 +191,64 @@ fn errors_follow_the_specification() {
             |c| c.end_list(),
             gl::INVALID_OPERATION,
         ),
+        (
+            "bad fog name",
+            |c| c.fog(gl::FOG, [1.0; 4]),
+            gl::INVALID_ENUM,
+        ),
+        (
+            "bad fog mode",
+            |c| c.fog(gl::FOG_MODE, [gl::LESS as f32; 4]),
+            gl::INVALID_ENUM,
+        ),
+        (
+            "negative fog density",
+            |c| c.fog(gl::FOG_DENSITY, [-1.0; 4]),
+            gl::INVALID_VALUE,
+        ),
+        (
+            "NaN fog start",
+            |c| c.fog(gl::FOG_START, [f32::NAN; 4]),
+            gl::INVALID_VALUE,
+        ),
+        (
+            "clip plane 6",
+            |c| c.clip_plane(gl::CLIP_PLANE0 + 6, [1.0; 4]),
+            gl::INVALID_ENUM,
+        ),
+        (
+            "get clip plane 6",
+            |c| {
+                c.get_clip_plane(gl::CLIP_PLANE0 + 6);
+            },
+            gl::INVALID_ENUM,
+        ),
+        (
+            "bad stencil func",
+            |c| c.stencil_func(gl::DEPTH_TEST, 0, 0xFF),
+            gl::INVALID_ENUM,
+        ),
+        (
+            "bad stencil op",
+            |c| c.stencil_op(gl::KEEP, gl::LESS, gl::KEEP),
+            gl::INVALID_ENUM,
+        ),
+        (
+            "polygon offset in begin",
+            |c| {
+                c.begin(gl::TRIANGLES);
+                c.polygon_offset(1.0, 1.0);
+            },
+            gl::INVALID_OPERATION,
+        ),
+        (
+            "stencil mask in begin",
+            |c| {
+                c.begin(gl::TRIANGLES);
+                c.stencil_mask(1);
+            },
+            gl::INVALID_OPERATION,
+        ),
     ];
     for (name, call, want) in cases {
         let mut c = ctx();
@@ -364,6 +422,17 @@ fn random_call_sequences_never_panic() {
         gl::LINE,
         gl::FLAT,
         gl::LESS,
+        gl::FOG,
+        gl::FOG_MODE,
+        gl::LINEAR,
+        gl::EXP2,
+        gl::STENCIL_TEST,
+        gl::INCR,
+        gl::INVERT,
+        gl::CLIP_PLANE0,
+        gl::CLIP_PLANE0 + 5,
+        gl::POLYGON_OFFSET_FILL,
+        gl::POLYGON_OFFSET_LINE,
         0xFFFF_FFFF,
     ];
     let mut c = ctx();
@@ -371,7 +440,7 @@ fn random_call_sequences_never_panic() {
         let v = |k: u64| values[(k % values.len() as u64) as usize];
         let e = |k: u64| enums[(k % enums.len() as u64) as usize];
         let (a, b, d) = (next(), next(), next());
-        match next() % 21 {
+        match next() % 26 {
             0 => c.begin(e(a)),
             1 => c.end(),
             2 => c.vertex4(v(a), v(b), v(d), v(a + b)),
@@ -418,11 +487,75 @@ fn random_call_sequences_never_panic() {
                     gl::UNSIGNED_BYTE,
                 );
             }
+            20 => c.fog(e(a), [v(b) as f32, e(d) as f32, v(d) as f32, 1.0]),
+            21 => c.clip_plane(e(a), [v(a), v(b), v(d), v(a + d)]),
+            22 => c.polygon_offset(v(a) as f32, v(b) as f32),
+            23 => {
+                c.stencil_func(e(a), v(b) as i32, d as u32);
+                c.stencil_op(e(a), e(b), e(d));
+            }
+            24 => {
+                c.stencil_mask(a as u32);
+                c.clear_stencil(b as i32);
+                c.clear(gl::STENCIL_BUFFER_BIT);
+            }
             _ => {
                 let _ = c.get_error();
             }
         }
     }
+}
+
+#[test]
+fn stencil_fog_clip_planes_and_offset_state() {
+    let mut c = Context::new(8, 8).unwrap();
+    // Stencil: ref is clamped, masks kept to 8 bits, ops and values queried back.
+    c.stencil_func(gl::GEQUAL, 300, 0x1F0F);
+    c.stencil_op(gl::INCR_WRAP, gl::DECR, gl::INVERT);
+    c.stencil_mask(0x3C);
+    assert_eq!(c.get_integerv(gl::STENCIL_REF), [255]);
+    assert_eq!(c.get_integerv(gl::STENCIL_VALUE_MASK), [0x0F]);
+    assert_eq!(c.get_integerv(gl::STENCIL_WRITEMASK), [0x3C]);
+    assert_eq!(c.get_integerv(gl::STENCIL_FUNC), [gl::GEQUAL as i32]);
+    assert_eq!(
+        c.get_integerv(gl::STENCIL_PASS_DEPTH_PASS),
+        [gl::INVERT as i32]
+    );
+    assert_eq!(c.get_integerv(gl::STENCIL_BITS), [8]);
+    // glClear(GL_STENCIL_BUFFER_BIT) writes through the write mask.
+    c.clear_stencil(0xFF);
+    c.clear(gl::STENCIL_BUFFER_BIT);
+    assert!(c.framebuffer().stencil.iter().all(|&s| s == 0x3C));
+    // A triangle with INVERT on pass flips the masked bits under it, nowhere else.
+    c.stencil_mask(0xFF);
+    c.stencil_func(gl::ALWAYS, 0, 0xFF);
+    c.stencil_op(gl::KEEP, gl::KEEP, gl::INVERT);
+    c.enable(gl::STENCIL_TEST);
+    c.rect(-1.0, -1.0, 0.0, 0.0); // the lower left 4 × 4
+    let st = &c.framebuffer().stencil;
+    assert_eq!(st.iter().filter(|&&s| s == !0x3C).count(), 16);
+    assert_eq!(st[0], !0x3C);
+    assert_eq!(st[63], 0x3C);
+    // Fog state.
+    c.fog(gl::FOG_MODE, [gl::EXP2 as f32, 0.0, 0.0, 0.0]);
+    c.fog(gl::FOG_COLOR, [2.0, 0.5, -1.0, 1.0]);
+    assert_eq!(c.get_integerv(gl::FOG_MODE), [gl::EXP2 as i32]);
+    assert_eq!(c.get_floatv(gl::FOG_COLOR), [1.0, 0.5, 0.0, 1.0]);
+    // A clip plane is stored in eye coordinates: under a translation by (2, 0, 0), x ≥ 0 in
+    // object coordinates is x − 2 ≥ 0 in eye coordinates.
+    c.translate(2.0, 0.0, 0.0);
+    c.clip_plane(gl::CLIP_PLANE0, [1.0, 0.0, 0.0, 0.0]);
+    assert_eq!(
+        c.get_clip_plane(gl::CLIP_PLANE0),
+        Some([1.0, 0.0, 0.0, -2.0])
+    );
+    c.enable(gl::CLIP_PLANE0 + 5);
+    assert!(c.is_enabled(gl::CLIP_PLANE0 + 5));
+    assert_eq!(c.get_integerv(gl::MAX_CLIP_PLANES), [6]);
+    c.polygon_offset(1.5, f32::NAN);
+    assert_eq!(c.get_floatv(gl::POLYGON_OFFSET_FACTOR), [1.5]);
+    assert_eq!(c.get_floatv(gl::POLYGON_OFFSET_UNITS), [0.0]);
+    assert_eq!(c.get_error(), gl::NO_ERROR);
 }
 
 #[test]

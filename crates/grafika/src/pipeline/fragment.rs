@@ -1,8 +1,10 @@
 //! Per-fragment operations (OpenGL 1.5 §4.1): pixel ownership and scissor (folded into the
-//! rectangle a primitive may touch), the alpha test, the depth test with its comparison and write mask, and
-//! blending with glBlendFunc's factors; then the colour is stored, rounded to 8 bits.
+//! rectangle a primitive may touch), the alpha test, the stencil test with its updates, the
+//! depth test with its comparison and write mask, and blending with glBlendFunc's factors; then
+//! the colour is stored, rounded to 8 bits. Fog (§3.10) comes before them, where the primitive's
+//! colour is computed.
 
-use super::state::{BlendFactor, Compare, State};
+use super::state::{BlendFactor, Compare, Fog, State, Stencil};
 use crate::color::Rgba8;
 use crate::light::Rgba;
 
@@ -10,6 +12,8 @@ use crate::light::Rgba;
 pub(crate) struct Target<'a> {
     pub(crate) color: &'a mut [Rgba8],
     pub(crate) depth: &'a mut [f32],
+    /// The stencil rows (empty when the framebuffer has none).
+    pub(crate) stencil: &'a mut [u8],
     /// Pixels per row.
     pub(crate) width: usize,
     /// The first row of the band.
@@ -32,23 +36,42 @@ pub(crate) struct Ops {
     pub(crate) depth: Compare,
     pub(crate) depth_write: bool,
     pub(crate) blend: (BlendFactor, BlendFactor),
+    /// The stencil test, when enabled and the framebuffer has a stencil buffer.
+    pub(crate) stencil: Option<Stencil>,
+    /// Fog, applied by the rasterizers to the colours they compute.
+    pub(crate) fog: Option<Fog>,
 }
 
 impl Ops {
-    pub(crate) fn from_state(s: &State) -> (Ops, bool, bool) {
+    /// The operations for `s` on a framebuffer with (`has_stencil`) or without a stencil
+    /// buffer, and the two path flags: depth test on, and the general path (alpha test,
+    /// stencil test, blending).
+    pub(crate) fn from_state(s: &State, has_stencil: bool) -> (Ops, bool, bool) {
+        let stencil = s.stencil.filter(|_| has_stencil);
         let ops = Ops {
             alpha: s.alpha_test.unwrap_or((Compare::Always, 0.0)),
             depth: s.depth_test.unwrap_or(Compare::Always),
             depth_write: s.depth_write && s.depth_test.is_some(),
             blend: s.blend.unwrap_or((BlendFactor::One, BlendFactor::Zero)),
+            stencil,
+            fog: s.fog,
         };
-        // The second flag selects the path with the alpha test and blending (with blending
-        // off its factors are ONE, ZERO, which leave the colour exactly as it is).
+        // The second flag selects the general path (with blending off its factors are ONE,
+        // ZERO, which leave the colour exactly as it is).
         (
             ops,
             s.depth_test.is_some(),
-            s.blend.is_some() || s.alpha_test.is_some(),
+            s.blend.is_some() || s.alpha_test.is_some() || stencil.is_some(),
         )
+    }
+
+    /// The colour `c` fogged at fog coordinate `coord`, when fog is on.
+    #[inline(always)]
+    pub(crate) fn fogged(&self, c: Rgba, coord: f32) -> Rgba {
+        match &self.fog {
+            Some(f) => f.apply(c, coord),
+            None => c,
+        }
     }
 }
 
@@ -118,13 +141,28 @@ impl Target<'_> {
         if BLEND && !ops.alpha.0.passes(color[3], ops.alpha.1) {
             return;
         }
-        if DEPTH {
-            if !ops.depth.passes(z, self.depth[i]) {
-                return;
+        match &ops.stencil {
+            Some(st) if BLEND => {
+                // The stencil test, then the depth test; each outcome updates the stencil.
+                let s = self.stencil[i];
+                if !st.passes(s) {
+                    self.stencil[i] = st.update(st.fail, s);
+                    return;
+                }
+                if DEPTH && !ops.depth.passes(z, self.depth[i]) {
+                    self.stencil[i] = st.update(st.depth_fail, s);
+                    return;
+                }
+                self.stencil[i] = st.update(st.pass, s);
             }
-            if ops.depth_write {
-                self.depth[i] = z;
+            _ => {
+                if DEPTH && !ops.depth.passes(z, self.depth[i]) {
+                    return;
+                }
             }
+        }
+        if DEPTH && ops.depth_write {
+            self.depth[i] = z;
         }
         let c = if BLEND {
             blend(ops, color, self.color[i])

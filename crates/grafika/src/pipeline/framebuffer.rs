@@ -1,5 +1,5 @@
-//! The framebuffer: an RGBA8 colour buffer (a [`Canvas`]) and a depth buffer of f32 in
-//! [0, 1], both with OpenGL's bottom-left origin.
+//! The framebuffer: an RGBA8 colour buffer (a [`Canvas`]), a depth buffer of f32 in [0, 1] and
+//! an 8-bit stencil buffer, all with OpenGL's bottom-left origin.
 
 use crate::canvas::Canvas;
 use crate::color::Rgba8;
@@ -12,14 +12,20 @@ pub struct Framebuffer {
     pub color: Canvas,
     /// Depth per pixel, rows bottom first.
     pub depth: Vec<f32>,
+    /// Stencil per pixel (8 bits), rows bottom first.
+    pub stencil: Vec<u8>,
 }
 
 impl Framebuffer {
-    /// A framebuffer cleared to black and depth 1.
+    /// A framebuffer cleared to black, depth 1 and stencil 0.
     pub fn new(width: u32, height: u32) -> Result<Framebuffer> {
         let color = Canvas::filled(width, height, Rgba8::BLACK)?;
-        let depth = vec![1.0; width as usize * height as usize];
-        Ok(Framebuffer { color, depth })
+        let n = width as usize * height as usize;
+        Ok(Framebuffer {
+            color,
+            depth: vec![1.0; n],
+            stencil: vec![0; n],
+        })
     }
 
     /// Width.

@@ -18,6 +18,10 @@ pub(crate) struct LinePoint {
     pub(crate) y: f64,
     pub(crate) z: f64,
     pub(crate) color: Rgba,
+    /// The fog coordinate |z_eye|.
+    pub(crate) fog: f32,
+    /// 1/w_clip, for perspective-correct colours and fog.
+    pub(crate) inv_w: f64,
 }
 
 fn mix(a: Rgba, b: Rgba, t: f32) -> Rgba {
@@ -81,7 +85,9 @@ impl Span {
         // pixel makes that pixel a fragment (the segment leaves it) even where its centre is
         // behind the start; an end point inside the last pixel's diamond takes that fragment
         // away (the segment never leaves it).
+        // The test is on the segment itself, before the width offset (as llvmpipe does it).
         let in_diamond = |major: i64, minor: f64, m: f64, s: f64| {
+            let (minor, s) = (minor + shift, s + shift);
             (major as f64 + 0.5 - m).abs() + ((minor.ceil() - 1.0) + 0.5 - s).abs() < 0.5
         };
         if in_diamond(first - step, s0, m0, s0) && m0.floor() as i64 == first - step {
@@ -146,7 +152,28 @@ pub(crate) fn line<const DEPTH: bool, const BLEND: bool>(
     if !(finite(&a) && finite(&b)) {
         return;
     }
-    let color_at = |t: f32| flat.unwrap_or_else(|| mix(a.color, b.color, t));
+    // Colour and fog vary perspective-correctly along the segment: the window parameter t
+    // becomes t/w_b / ((1 − t)/w_a + t/w_b). Depth varies linearly in t.
+    let (wa, wb) = (a.inv_w as f32, b.inv_w as f32);
+    let perspective = |t: f32| {
+        if wa == wb {
+            return t;
+        }
+        let (p, q) = ((1.0 - t) * wa, t * wb);
+        if p + q > 0.0 {
+            q / (p + q)
+        } else {
+            t
+        }
+    };
+    // The fragment colour at t, fogged when fog is on.
+    let color_at = |t: f32| {
+        let c = flat.unwrap_or_else(|| mix(a.color, b.color, perspective(t)));
+        match &ops.fog {
+            None => c,
+            Some(f) => f.apply(c, a.fog + (b.fog - a.fog) * perspective(t)),
+        }
+    };
     if smooth {
         // The coverage module's pixel (x, y) is the unit square about the grid point (x, y);
         // window pixel (x, y) is the square about (x + ½, y + ½): shift by half a pixel.
@@ -164,7 +191,7 @@ pub(crate) fn line<const DEPTH: bool, const BLEND: bool>(
             let t = (((cx - a.x) * dx + (cy - a.y) * dy) / len2).clamp(0.0, 1.0);
             let mut col = color_at(t as f32);
             col[3] *= c.coverage as f32;
-            let z = (a.z + (b.z - a.z) * t) as f32;
+            let z = ((a.z + (b.z - a.z) * t) as f32).clamp(0.0, 1.0);
             if target.owns(c.pixel.x, c.pixel.y) {
                 target.fragment::<DEPTH, BLEND>(ops, c.pixel.x, c.pixel.y, z, col);
             }
@@ -173,6 +200,30 @@ pub(crate) fn line<const DEPTH: bool, const BLEND: bool>(
     }
     let w = width.round().max(1.0) as i32;
     let span = Span::new(&a, &b, w);
+    let z = (a.z, b.z);
+    if wa == wb && ops.fog.is_none() {
+        // The common case (no perspective, no fog): colours linear in t.
+        let linear = |t: f32| flat.unwrap_or_else(|| mix(a.color, b.color, t));
+        fragments::<DEPTH, BLEND>(&span, w, z, linear, stipple, counter, ops, target);
+    } else {
+        fragments::<DEPTH, BLEND>(&span, w, z, color_at, stipple, counter, ops, target);
+    }
+}
+
+/// The fragments of a non-smooth segment: `span`'s, each a column (row) of `w`, depth linear
+/// between `z.0` and `z.1`, coloured by `color_at(t)`.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn fragments<const DEPTH: bool, const BLEND: bool>(
+    span: &Span,
+    w: i32,
+    z: (f64, f64),
+    color_at: impl Fn(f32) -> Rgba,
+    stipple: Option<LineStipple>,
+    counter: &mut u64,
+    ops: &Ops,
+    target: &mut Target,
+) {
     for k in 0..span.n {
         let s = *counter;
         *counter += 1;
@@ -180,7 +231,8 @@ pub(crate) fn line<const DEPTH: bool, const BLEND: bool>(
             continue;
         }
         let (px, py, t) = span.fragment(k);
-        let (col, z) = (color_at(t), (a.z + (b.z - a.z) * f64::from(t)) as f32);
+        let col = color_at(t);
+        let depth = ((z.0 + (z.1 - z.0) * f64::from(t)) as f32).clamp(0.0, 1.0);
         for o in 0..w {
             let (x, y) = if span.x_major {
                 (px, py.saturating_add(o))
@@ -188,7 +240,7 @@ pub(crate) fn line<const DEPTH: bool, const BLEND: bool>(
                 (px.saturating_add(o), py)
             };
             if target.owns(x, y) {
-                target.fragment::<DEPTH, BLEND>(ops, x, y, z, col);
+                target.fragment::<DEPTH, BLEND>(ops, x, y, depth, col);
             }
         }
     }
@@ -205,7 +257,8 @@ pub(crate) fn point<const DEPTH: bool, const BLEND: bool>(
     if !finite(&p) {
         return;
     }
-    let z = p.z as f32;
+    let z = (p.z as f32).clamp(0.0, 1.0);
+    let color = ops.fogged(p.color, p.fog);
     if smooth {
         let r = f64::from(size.max(0.01)) / 2.0;
         for y in (p.y - r - 1.0).floor() as i32..=(p.y + r + 1.0).ceil() as i32 {
@@ -213,7 +266,7 @@ pub(crate) fn point<const DEPTH: bool, const BLEND: bool>(
                 let d = (f64::from(x) + 0.5 - p.x).hypot(f64::from(y) + 0.5 - p.y);
                 let cover = (r + 0.5 - d).clamp(0.0, 1.0) as f32;
                 if cover > 0.0 && target.owns(x, y) {
-                    let mut c = p.color;
+                    let mut c = color;
                     c[3] *= cover;
                     target.fragment::<DEPTH, BLEND>(ops, x, y, z, c);
                 }
@@ -239,7 +292,7 @@ pub(crate) fn point<const DEPTH: bool, const BLEND: bool>(
     for y in y0..y0.saturating_add(s) {
         for x in x0..x0.saturating_add(s) {
             if target.owns(x, y) {
-                target.fragment::<DEPTH, BLEND>(ops, x, y, z, p.color);
+                target.fragment::<DEPTH, BLEND>(ops, x, y, z, color);
             }
         }
     }

@@ -26,8 +26,9 @@ mod triangle;
 
 pub use framebuffer::Framebuffer;
 pub use state::{
-    BlendFactor, ColorMaterial, Compare, Face, LightingState, Mode, NormalFix, PolygonMode, Rect,
-    Shading, State, Winding,
+    BlendFactor, ColorMaterial, Compare, Face, Fog, FogMode, LightingState, Mode, NormalFix,
+    PolygonMode, PolygonOffset, Rect, Shading, State, Stencil, StencilOp, Winding,
+    DEPTH_RESOLUTION,
 };
 pub use triangle::SUBPIXEL_BITS;
 
@@ -36,7 +37,7 @@ use crate::light::{Lighting, Material, Rgba};
 use crate::math::{vec3, Mat4, Vec3, Vec4};
 use fragment::{Ops, Target};
 use line::LinePoint;
-use triangle::{Flat, Gouraud, Shade, WindowVertex};
+use triangle::{Flat, Fogged, Gouraud, Shade, WindowVertex};
 
 /// A vertex as the application gives it.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -221,6 +222,8 @@ fn assemble(mode: Mode, n: usize, flag: impl Fn(usize) -> bool, out: &mut Vec<Pr
 /// The whole per-call setup: derived state computed once.
 struct Setup<'a> {
     state: &'a State,
+    /// The clip volume with the user clip planes, in clip coordinates.
+    volume: Volume,
     window_from_ndc: Mat4,
     ops: Ops,
     depth: bool,
@@ -252,6 +255,19 @@ pub fn window_from_ndc(state: &State) -> Mat4 {
         [0.0, 0.0, (f - n) / 2.0, (n + f) / 2.0],
         [0.0, 0.0, 0.0, 1.0],
     ])
+}
+
+/// The clip volume of `state`: OpenGL's view volume and the enabled user clip planes, taken from
+/// eye into clip coordinates (p_clip = P⁻ᵀ p_eye, so p_clip · c = p_eye · e). With a singular
+/// projection the user planes cannot be carried over and only the view volume clips.
+pub fn clip_volume(state: &State) -> Volume {
+    let mut volume = Volume::gl();
+    if !state.clip_planes.is_empty() {
+        if let Some(inv_t) = state.projection.inverse().map(|m| m.transpose()) {
+            volume = volume.with_planes(state.clip_planes.iter().map(|&p| inv_t * p));
+        }
+    }
+    volume
 }
 
 /// The pixels fragments may touch, [x0, x1) × [y0, y1): a `width` × `height` window cut to
@@ -293,14 +309,16 @@ pub fn draw_fragments(
 ) {
     let (w, h) = (fb.width() as i32, fb.height() as i32);
     let (x0, y0, x1, y1) = writable_rect(w, h, state.scissor);
-    let (ops, depth, blend) = Ops::from_state(state);
+    let (ops, depth, blend) = Ops::from_state(state, !fb.stencil.is_empty());
     let Framebuffer {
         color,
         depth: depth_buf,
+        stencil,
     } = fb;
     let mut target = Target {
         color: color.pixels_mut(),
         depth: depth_buf,
+        stencil,
         width: w as usize,
         row0: 0,
         x0,
@@ -342,11 +360,12 @@ pub fn draw_with_threads(
         return;
     }
     let window_from_ndc = window_from_ndc(state);
-    let (ops, depth, blend) = Ops::from_state(state);
+    let (ops, depth, blend) = Ops::from_state(state, !fb.stencil.is_empty());
     let lit = state.lighting.as_ref();
     let light_for = |m: &Material| lit.map(|l| Lighting::new(m, &l.lights, &l.model));
     let setup = Setup {
         state,
+        volume: clip_volume(state),
         window_from_ndc,
         ops,
         depth,
@@ -359,10 +378,14 @@ pub fn draw_with_threads(
     });
 }
 
-/// One band of rows for the rasterizer: its index, its colour and depth rows, its items.
+/// One band of rows for the rasterizer: its index, its colour, depth and stencil rows, its
+/// items.
 type Band<'a> = (
     usize,
-    ((&'a mut [crate::color::Rgba8], &'a mut [f32]), &'a Vec<u32>),
+    (
+        ((&'a mut [crate::color::Rgba8], &'a mut [f32]), &'a mut [u8]),
+        &'a Vec<u32>,
+    ),
 );
 
 /// Buffers reused from call to call (one set per thread), so a frame allocates nothing once
@@ -483,6 +506,7 @@ fn draw_scratch(
     let Framebuffer {
         color,
         depth: depth_buf,
+        stencil,
     } = fb;
     let band_rows = if threads <= 1 {
         h.max(1) as usize
@@ -516,14 +540,16 @@ fn draw_scratch(
         .pixels_mut()
         .chunks_mut(band_rows * stride)
         .zip(depth_buf.chunks_mut(band_rows * stride))
+        .zip(stencil.chunks_mut(band_rows * stride))
         .zip(bins.iter())
         .enumerate();
-    let run_band = |(k, ((color, depth), bin)): Band| {
+    let run_band = |(k, (((color, depth), stencil), bin)): Band| {
         let row0 = (k * band_rows) as i32;
         let rows = (color.len() / stride) as i32;
         let mut target = Target {
             color,
             depth,
+            stencil,
             width: stride,
             row0,
             x0,
@@ -621,7 +647,8 @@ impl Item {
 }
 
 impl Setup<'_> {
-    fn to_window(&self, c: Vec4) -> Option<WindowVertex> {
+    fn to_window(&self, v: &ClipVertex<Attrs>) -> Option<WindowVertex> {
+        let c = v.position;
         if c.w <= 0.0 {
             return None;
         }
@@ -632,30 +659,37 @@ impl Setup<'_> {
             y: win.y,
             z: win.z,
             inv_w: 1.0 / c.w,
+            fog: fog_coordinate(&v.attributes),
         })
     }
 
     fn line_point(&self, v: &ClipVertex<Attrs>, back: bool) -> Option<LinePoint> {
-        let w = self.to_window(v.position)?;
+        let w = self.to_window(v)?;
         Some(LinePoint {
             x: w.x,
             y: w.y,
             z: w.z,
             color: color_of(&v.attributes, back),
+            fog: w.fog,
+            inv_w: w.inv_w,
         })
     }
 
-    /// The clipped segment as a line item, its stipple counter advanced past its fragments.
+    /// The clipped segment as a line item, its depth moved by `z_offset` (a polygon's edge
+    /// under glPolygonOffset), its stipple counter advanced past its fragments.
     fn line_item(
         &self,
         a: &ClipVertex<Attrs>,
         b: &ClipVertex<Attrs>,
         flat: Option<Rgba>,
         back: bool,
+        z_offset: f64,
         counter: &mut u64,
     ) -> Option<Item> {
-        let (p, q) = Volume::gl().clip_line(a, b)?;
-        let (p, q) = (self.line_point(&p, back)?, self.line_point(&q, back)?);
+        let (p, q) = self.volume.clip_line(a, b)?;
+        let (mut p, mut q) = (self.line_point(&p, back)?, self.line_point(&q, back)?);
+        p.z += z_offset;
+        q.z += z_offset;
         let start = *counter;
         if self.state.line_stipple.is_some() {
             // Only a stipple reads the counter: skip the count otherwise.
@@ -670,9 +704,14 @@ impl Setup<'_> {
     }
 }
 
+/// The fog coordinate of a vertex: |z_eye| (Mesa's default, GL_EYE_PLANE_ABSOLUTE_NV).
+fn fog_coordinate(a: &Attrs) -> f32 {
+    a[10].abs() as f32
+}
+
 fn prepare(s: &Setup, verts: &[ClipVertex<Attrs>], prims: &[Primitive], items: &mut Vec<Item>) {
     let state = s.state;
-    let volume = Volume::gl();
+    let volume = &s.volume;
     let flat = state.shading == Shading::Flat;
     let two_side = state.lighting.as_ref().is_some_and(|l| l.model.two_side);
     let mut counter = 0u64;
@@ -690,7 +729,7 @@ fn prepare(s: &Setup, verts: &[ClipVertex<Attrs>], prims: &[Primitive], items: &
                     counter = 0;
                 }
                 let flat = flat.then(|| color_of(&verts[provoking].attributes, false));
-                items.extend(s.line_item(&verts[a], &verts[b], flat, false, &mut counter));
+                items.extend(s.line_item(&verts[a], &verts[b], flat, false, 0.0, &mut counter));
             }
             Primitive::Triangle(v, provoking, flags) => {
                 // Most triangles need no clipping: use their vertices where they are.
@@ -711,7 +750,7 @@ fn prepare(s: &Setup, verts: &[ClipVertex<Attrs>], prims: &[Primitive], items: &
                 };
                 win.clear();
                 for c in corners {
-                    match s.to_window(c.position) {
+                    match s.to_window(c) {
                         Some(w) => win.push(w),
                         None => break,
                     }
@@ -735,7 +774,17 @@ fn prepare(s: &Setup, verts: &[ClipVertex<Attrs>], prims: &[Primitive], items: &
                 }
                 let back = !front && two_side;
                 let provoking_color = color_of(&verts[provoking].attributes, back);
-                match state.polygon_mode[usize::from(!front)] {
+                let polygon_mode = state.polygon_mode[usize::from(!front)];
+                // glPolygonOffset: the polygon's depth slope, from its first corners (the
+                // polygon is planar).
+                let z_offset = |v: &[WindowVertex; 3]| {
+                    state.polygon_offset.map_or(0.0, |o| {
+                        let (dx, dy) = triangle::depth_slopes(v);
+                        o.offset(polygon_mode, dx, dy)
+                    })
+                };
+                let edge_offset = z_offset(&[win[0], win[1], win[2]]);
+                match polygon_mode {
                     PolygonMode::Fill => {
                         for k in 1..corners.len() - 1 {
                             let at = [
@@ -752,7 +801,14 @@ fn prepare(s: &Setup, verts: &[ClipVertex<Attrs>], prims: &[Primitive], items: &
                                 (Shading::Flat, _) => ShadeKind::Flat(provoking_color),
                                 _ => ShadeKind::Gouraud(at.map(|a| color_of(a, back))),
                             };
-                            items.push(Item::Triangle([win[0], win[k], win[k + 1]], shade));
+                            let mut tri = [win[0], win[k], win[k + 1]];
+                            let dz = z_offset(&tri);
+                            if dz != 0.0 {
+                                for p in &mut tri {
+                                    p.z += dz;
+                                }
+                            }
+                            items.push(Item::Triangle(tri, shade));
                         }
                     }
                     PolygonMode::Line => {
@@ -765,6 +821,7 @@ fn prepare(s: &Setup, verts: &[ClipVertex<Attrs>], prims: &[Primitive], items: &
                                     &verts[v[(e + 1) % 3]],
                                     flat.then_some(provoking_color),
                                     back,
+                                    edge_offset,
                                     &mut c,
                                 ));
                             }
@@ -773,7 +830,10 @@ fn prepare(s: &Setup, verts: &[ClipVertex<Attrs>], prims: &[Primitive], items: &
                     PolygonMode::Point => {
                         for (e, &i) in v.iter().enumerate() {
                             if flags[e] && volume.contains(verts[i].position) {
-                                items.extend(s.line_point(&verts[i], back).map(Item::Point));
+                                items.extend(s.line_point(&verts[i], back).map(|mut p| {
+                                    p.z += edge_offset;
+                                    Item::Point(p)
+                                }));
                             }
                         }
                     }
@@ -789,13 +849,32 @@ fn raster<'a, const DEPTH: bool, const BLEND: bool>(
     target: &mut Target,
 ) {
     let st = s.state;
+    // A triangle's shade, with fog when it is on.
+    fn fill<S: Shade, const DEPTH: bool, const BLEND: bool>(
+        v: [WindowVertex; 3],
+        shade: &S,
+        ops: &Ops,
+        target: &mut Target,
+    ) {
+        match &ops.fog {
+            None => triangle::rasterize::<_, DEPTH, BLEND>(v, shade, ops, target),
+            Some(fog) => {
+                let fogged = Fogged {
+                    inner: shade,
+                    coord: v.map(|p| p.fog),
+                    fog,
+                };
+                triangle::rasterize::<_, DEPTH, BLEND>(v, &fogged, ops, target)
+            }
+        }
+    }
     for item in items {
         match *item {
             Item::Triangle(v, ShadeKind::Flat(c)) => {
-                triangle::rasterize::<_, DEPTH, BLEND>(v, &Flat(c), &s.ops, target)
+                fill::<_, DEPTH, BLEND>(v, &Flat(c), &s.ops, target)
             }
             Item::Triangle(v, ShadeKind::Gouraud(c)) => {
-                triangle::rasterize::<_, DEPTH, BLEND>(v, &Gouraud::new(c), &s.ops, target)
+                fill::<_, DEPTH, BLEND>(v, &Gouraud::new(c), &s.ops, target)
             }
             Item::Triangle(v, ShadeKind::Phong { eye, normal, back }) => {
                 let lighting = if back {
@@ -810,7 +889,7 @@ fn raster<'a, const DEPTH: bool, const BLEND: bool>(
                         normal,
                         flip: back,
                     };
-                    triangle::rasterize::<_, DEPTH, BLEND>(v, &ph, &s.ops, target);
+                    fill::<_, DEPTH, BLEND>(v, &ph, &s.ops, target);
                 }
             }
             Item::Line {
@@ -881,6 +960,45 @@ mod tests {
         .map(|v| v.with_color([1.0, 1.0, 1.0, 1.0]));
         draw(&mut fb, &st, Mode::Triangles, &cw);
         assert_eq!(count(&fb, Rgba8::WHITE), 0);
+    }
+
+    #[test]
+    fn fog_factors_and_stencil_updates() {
+        let mut fog = Fog {
+            mode: FogMode::Linear,
+            density: 0.15,
+            start: 2.0,
+            end: 14.0,
+            color: [0.5, 0.5, 0.5, 1.0],
+        };
+        assert_eq!(fog.factor(8.0), 0.5);
+        assert_eq!(fog.factor(1.0), 1.0);
+        assert_eq!(fog.factor(20.0), 0.0);
+        assert_eq!(
+            fog.apply([1.0, 0.0, 1.0, 0.25], 8.0),
+            [0.75, 0.25, 0.75, 0.25]
+        );
+        fog.mode = FogMode::Exp;
+        assert!((fog.factor(10.0) - (-1.5f32).exp()).abs() < 1e-7);
+        fog.mode = FogMode::Exp2;
+        assert!((fog.factor(10.0) - (-2.25f32).exp()).abs() < 1e-7);
+        assert_eq!(fog.factor(f32::NAN), 0.0);
+        let st = Stencil {
+            func: Compare::Less,
+            reference: 0x12,
+            value_mask: 0x0F,
+            fail: StencilOp::Keep,
+            depth_fail: StencilOp::Keep,
+            pass: StencilOp::Keep,
+            write_mask: 0xF0,
+        };
+        // (0x12 & 0x0F) = 2 < (s & 0x0F).
+        assert!(st.passes(0x03) && !st.passes(0xF2) && !st.passes(0x01));
+        assert_eq!(st.update(StencilOp::Incr, 0xFF), 0xFF);
+        assert_eq!(st.update(StencilOp::Decr, 0x00), 0x00);
+        assert_eq!(st.update(StencilOp::IncrWrap, 0xFF), 0x0F); // 0x00 through mask 0xF0
+        assert_eq!(st.update(StencilOp::Replace, 0x0F), 0x1F);
+        assert_eq!(st.update(StencilOp::Invert, 0x5A), 0xAA);
     }
 
     #[test]

@@ -197,6 +197,184 @@ pub enum ColorMaterial {
     AmbientAndDiffuse,
 }
 
+/// glFog's equation for the fog factor f of a fragment at fog coordinate c = |z_eye|.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum FogMode {
+    /// GL_LINEAR: f = (end − c)/(end − start).
+    Linear,
+    /// GL_EXP (the default): f = e^(−density·c).
+    #[default]
+    Exp,
+    /// GL_EXP2: f = e^(−(density·c)²).
+    Exp2,
+}
+
+/// Fog (OpenGL 1.5 §3.10): the fragment's colour becomes f·C + (1 − f)·C_fog, alpha unchanged.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Fog {
+    /// The equation.
+    pub mode: FogMode,
+    /// GL_FOG_DENSITY.
+    pub density: f32,
+    /// GL_FOG_START.
+    pub start: f32,
+    /// GL_FOG_END.
+    pub end: f32,
+    /// GL_FOG_COLOR, clamped to [0, 1].
+    pub color: [f32; 4],
+}
+
+impl Fog {
+    /// The fog factor at fog coordinate `c`, clamped to [0, 1].
+    #[inline]
+    pub fn factor(&self, c: f32) -> f32 {
+        let f = match self.mode {
+            FogMode::Linear => {
+                let span = self.end - self.start;
+                if span == 0.0 {
+                    // Undefined by the specification; Mesa's 1/0 makes the step at start.
+                    if c < self.end {
+                        1.0
+                    } else {
+                        0.0
+                    }
+                } else {
+                    (self.end - c) / span
+                }
+            }
+            FogMode::Exp => (-self.density * c).exp(),
+            FogMode::Exp2 => {
+                let d = self.density * c;
+                (-d * d).exp()
+            }
+        };
+        if f.is_nan() {
+            0.0
+        } else {
+            f.clamp(0.0, 1.0)
+        }
+    }
+
+    /// The colour `c` fogged at fog coordinate `coord`.
+    #[inline]
+    pub fn apply(&self, c: [f32; 4], coord: f32) -> [f32; 4] {
+        let f = self.factor(coord);
+        [
+            f * c[0] + (1.0 - f) * self.color[0],
+            f * c[1] + (1.0 - f) * self.color[1],
+            f * c[2] + (1.0 - f) * self.color[2],
+            c[3],
+        ]
+    }
+}
+
+/// What glStencilOp does to the stored stencil value.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum StencilOp {
+    /// GL_KEEP (the default).
+    #[default]
+    Keep,
+    /// GL_ZERO.
+    Zero,
+    /// GL_REPLACE: the reference value.
+    Replace,
+    /// GL_INCR, saturating at 255.
+    Incr,
+    /// GL_DECR, saturating at 0.
+    Decr,
+    /// GL_INVERT: bitwise.
+    Invert,
+    /// GL_INCR_WRAP.
+    IncrWrap,
+    /// GL_DECR_WRAP.
+    DecrWrap,
+}
+
+/// The stencil test and its updates (OpenGL 1.5 §4.1.5) on an 8-bit stencil buffer.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct Stencil {
+    /// glStencilFunc's comparison of (reference & mask) with (stored & mask).
+    pub func: Compare,
+    /// The reference value, clamped to [0, 255].
+    pub reference: u8,
+    /// glStencilFunc's mask.
+    pub value_mask: u8,
+    /// glStencilOp: when the stencil test fails.
+    pub fail: StencilOp,
+    /// … when the stencil test passes and the depth test fails.
+    pub depth_fail: StencilOp,
+    /// … when both pass (or the depth test is off).
+    pub pass: StencilOp,
+    /// glStencilMask: the bits that may be written.
+    pub write_mask: u8,
+}
+
+impl Stencil {
+    /// Whether the stored value `s` passes.
+    #[inline]
+    pub fn passes(&self, s: u8) -> bool {
+        let (r, s) = (self.reference & self.value_mask, s & self.value_mask);
+        self.func.passes(f32::from(r), f32::from(s))
+    }
+
+    /// The new stored value after `op` on `s`, through the write mask.
+    #[inline]
+    pub fn update(&self, op: StencilOp, s: u8) -> u8 {
+        let v = match op {
+            StencilOp::Keep => return s,
+            StencilOp::Zero => 0,
+            StencilOp::Replace => self.reference,
+            StencilOp::Incr => s.saturating_add(1),
+            StencilOp::Decr => s.saturating_sub(1),
+            StencilOp::Invert => !s,
+            StencilOp::IncrWrap => s.wrapping_add(1),
+            StencilOp::DecrWrap => s.wrapping_sub(1),
+        };
+        (s & !self.write_mask) | (v & self.write_mask)
+    }
+}
+
+/// glPolygonOffset and the modes it is enabled for: a polygon's window depths move by
+/// factor·m + units·r, m its largest depth slope, r the smallest resolvable depth difference.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PolygonOffset {
+    /// The slope factor.
+    pub factor: f32,
+    /// The constant, in units of r.
+    pub units: f32,
+    /// GL_POLYGON_OFFSET_POINT, _LINE, _FILL: for polygons drawn as points, lines, filled.
+    pub point: bool,
+    /// See `point`.
+    pub line: bool,
+    /// See `point`.
+    pub fill: bool,
+}
+
+/// The smallest resolvable difference of window depth: one step of a 24-bit depth buffer (what
+/// Mesa's visuals have; the f32 buffer here resolves at least that much).
+pub const DEPTH_RESOLUTION: f64 = 1.0 / 16_777_215.0;
+
+impl PolygonOffset {
+    /// The offset for a polygon whose depth slopes are `dzdx`, `dzdy`, if it is drawn as `mode`.
+    pub fn offset(&self, mode: PolygonMode, dzdx: f64, dzdy: f64) -> f64 {
+        let on = match mode {
+            PolygonMode::Point => self.point,
+            PolygonMode::Line => self.line,
+            PolygonMode::Fill => self.fill,
+        };
+        if !on {
+            return 0.0;
+        }
+        let m = dzdx.abs().max(dzdy.abs());
+        let o = f64::from(self.factor) * m + f64::from(self.units) * DEPTH_RESOLUTION;
+        if o.is_finite() {
+            o
+        } else {
+            0.0
+        }
+    }
+}
+
 /// Everything that decides what a draw call does.
 #[derive(Clone, Debug, PartialEq)]
 pub struct State {
@@ -243,6 +421,15 @@ pub struct State {
     /// glPolygonStipple, if GL_POLYGON_STIPPLE is enabled: filled polygons keep only the
     /// fragments whose window position passes the 32 × 32 mask.
     pub polygon_stipple: Option<crate::raster::pattern::Stipple>,
+    /// Fog, if GL_FOG is enabled.
+    pub fog: Option<Fog>,
+    /// The stencil test, if GL_STENCIL_TEST is enabled.
+    pub stencil: Option<Stencil>,
+    /// Polygon offset, if any of its three modes is enabled.
+    pub polygon_offset: Option<PolygonOffset>,
+    /// The enabled user clip planes (glClipPlane) in eye coordinates: a point e is kept where
+    /// p · e ≥ 0 for every p.
+    pub clip_planes: Vec<crate::math::Vec4>,
 }
 
 impl State {
@@ -275,6 +462,10 @@ impl State {
             line_smooth: false,
             point_smooth: false,
             polygon_stipple: None,
+            fog: None,
+            stencil: None,
+            polygon_offset: None,
+            clip_planes: Vec::new(),
         }
     }
 }

@@ -27,6 +27,8 @@ pub(crate) struct WindowVertex {
     pub(crate) y: f64,
     pub(crate) z: f64,
     pub(crate) inv_w: f64,
+    /// The fog coordinate |z_eye|.
+    pub(crate) fog: f32,
 }
 
 /// What colour a fragment gets, from its perspective-correct barycentric weights.
@@ -79,6 +81,35 @@ impl Shade for Gouraud {
     fn delta(&self, db: [f32; 3]) -> Rgba {
         std::array::from_fn(|i| db[1] * self.d1[i] + db[2] * self.d2[i])
     }
+}
+
+/// A shade with fog applied to its colours, the fog coordinate interpolated with the other
+/// attributes.
+pub(crate) struct Fogged<'a, S> {
+    pub(crate) inner: &'a S,
+    pub(crate) coord: [f32; 3],
+    pub(crate) fog: &'a crate::pipeline::Fog,
+}
+
+impl<S: Shade> Shade for Fogged<'_, S> {
+    const LINEAR: bool = false;
+    #[inline(always)]
+    fn color(&self, b: [f32; 3]) -> Rgba {
+        let c = b[0] * self.coord[0] + b[1] * self.coord[1] + b[2] * self.coord[2];
+        self.fog.apply(self.inner.color(b), c)
+    }
+}
+
+/// The depth slopes ∂z/∂x and ∂z/∂y of the triangle's plane in window coordinates (zero for a
+/// degenerate triangle).
+pub(crate) fn depth_slopes(v: &[WindowVertex; 3]) -> (f64, f64) {
+    let a = signed_area(v);
+    if a == 0.0 || !a.is_finite() {
+        return (0.0, 0.0);
+    }
+    let (x1, y1, z1) = (v[1].x - v[0].x, v[1].y - v[0].y, v[1].z - v[0].z);
+    let (x2, y2, z2) = (v[2].x - v[0].x, v[2].y - v[0].y, v[2].z - v[0].z);
+    ((z1 * y2 - z2 * y1) / a, (z2 * x1 - z1 * x2) / a)
 }
 
 /// The signed doubled area of the triangle in window coordinates (positive counter-clockwise).
