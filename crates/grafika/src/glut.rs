@@ -16,6 +16,8 @@ use std::path::PathBuf;
 use crate::error::{Error, Result};
 use crate::gl::Context;
 
+mod shapes;
+
 /// glutInitDisplayMode bits.
 pub const GLUT_RGB: u32 = 0;
 /// GLUT_RGBA (the same as GLUT_RGB).

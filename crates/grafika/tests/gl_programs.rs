@@ -828,3 +828,176 @@ fn polygon_offset_matches_mesa() {
         c.end();
     });
 }
+
+/// glMatrixMode(GL_PROJECTION); glLoadIdentity(); gluPerspective(40, 1, 1, 10).
+fn perspective_40(c: &mut Context) {
+    c.matrix_mode(gl::PROJECTION);
+    c.load_identity();
+    c.glu_perspective(40.0, 1.0, 1.0, 10.0);
+}
+
+/// glLightf-style: a one-valued parameter.
+fn one(v: f32) -> [f32; 4] {
+    [v, 0.0, 0.0, 0.0]
+}
+
+/// The objects of tests/c/glut_programs.c's grid, one per 80 × 80 viewport.
+fn glut_grid(c: &mut Context, wire: bool) {
+    for k in 0..9 {
+        c.viewport(80 * (k % 3), 80 * (2 - k / 3), 80, 80);
+        c.matrix_mode(gl::MODELVIEW);
+        c.load_identity();
+        c.translate(0.0, 0.0, -5.0);
+        c.rotate(25.0, 1.0, 0.0, 0.0);
+        c.rotate(-35.0, 0.0, 1.0, 0.0);
+        match (k, wire) {
+            (0, false) => c.glut_solid_cube(1.5),
+            (0, true) => c.glut_wire_cube(1.5),
+            (1, false) => c.glut_solid_sphere(1.1, 16, 12),
+            (1, true) => c.glut_wire_sphere(1.1, 16, 12),
+            (2, _) => {
+                c.rotate(-90.0, 1.0, 0.0, 0.0);
+                c.translate(0.0, 0.0, -0.7);
+                if wire {
+                    c.glut_wire_cone(0.9, 1.6, 12, 4)
+                } else {
+                    c.glut_solid_cone(0.9, 1.6, 12, 4)
+                }
+            }
+            (3, false) => c.glut_solid_torus(0.3, 0.8, 10, 18),
+            (3, true) => c.glut_wire_torus(0.3, 0.8, 10, 18),
+            (4, false) => c.glut_solid_tetrahedron(),
+            (4, true) => c.glut_wire_tetrahedron(),
+            (5, false) => c.glut_solid_octahedron(),
+            (5, true) => c.glut_wire_octahedron(),
+            (6, _) => {
+                c.scale(0.6, 0.6, 0.6);
+                if wire {
+                    c.glut_wire_dodecahedron()
+                } else {
+                    c.glut_solid_dodecahedron()
+                }
+            }
+            (7, false) => c.glut_solid_icosahedron(),
+            (7, true) => c.glut_wire_icosahedron(),
+            (_, _) => {
+                c.translate(0.0, 0.0, -0.7);
+                if wire {
+                    c.glut_wire_cylinder(0.7, 1.4, 14, 3)
+                } else {
+                    c.glut_solid_cylinder(0.7, 1.4, 14, 3)
+                }
+            }
+        }
+    }
+}
+
+/// freeglut's solid objects (cube, sphere, cone, torus, the four Platonic solids, cylinder),
+/// lit by one directional light with specular, back faces culled; the dodecahedron scaled
+/// without GL_NORMALIZE, as freeglut's normals then are (too bright, in both pictures).
+#[test]
+fn glut_solids_match_freeglut() {
+    run("glut_solids", 240, 240, |c| {
+        c.clear_color(0.1, 0.1, 0.15, 1.0);
+        c.clear(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT);
+        c.enable(gl::DEPTH_TEST);
+        c.enable(gl::CULL_FACE);
+        perspective_40(c);
+        c.matrix_mode(gl::MODELVIEW);
+        c.load_identity();
+        let white = [1.0; 4];
+        c.enable(gl::LIGHTING);
+        c.enable(gl::LIGHT0);
+        c.light(gl::LIGHT0, gl::POSITION, [-2.0, 3.0, 4.0, 0.0]);
+        c.light(gl::LIGHT0, gl::SPECULAR, white);
+        c.material(gl::FRONT, gl::DIFFUSE, [0.8, 0.55, 0.3, 1.0]);
+        c.material(gl::FRONT, gl::AMBIENT, [0.25, 0.2, 0.15, 1.0]);
+        c.material(gl::FRONT, gl::SPECULAR, white);
+        c.material(gl::FRONT, gl::SHININESS, one(40.0));
+        glut_grid(c, false);
+    });
+}
+
+/// freeglut's wire objects, unlit.
+#[test]
+fn glut_wires_match_freeglut() {
+    run("glut_wires", 240, 240, |c| {
+        c.clear(gl::COLOR_BUFFER_BIT);
+        perspective_40(c);
+        c.color3(0.9, 0.9, 0.5);
+        glut_grid(c, true);
+    });
+}
+
+/// Lighting variants on freeglut objects: a spotlight (cutoff 12°, exponent 8); a positional
+/// light near the surface with constant, linear and quadratic attenuation; two coloured
+/// directional lights with a local viewer on a torus; glColorMaterial(GL_DIFFUSE) with
+/// GL_NORMALIZE on a scaled dodecahedron.
+#[test]
+fn lighting_variants_match_mesa() {
+    run("lighting", 160, 160, |c| {
+        let (white, grey, none) = ([1.0; 4], [0.6, 0.6, 0.6, 1.0], [0.0, 0.0, 0.0, 1.0]);
+        c.clear(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT);
+        c.enable(gl::DEPTH_TEST);
+        perspective_40(c);
+        c.matrix_mode(gl::MODELVIEW);
+        c.load_identity();
+        c.enable(gl::LIGHTING);
+        c.light_model(gl::LIGHT_MODEL_AMBIENT, none);
+        c.material(gl::FRONT, gl::AMBIENT_AND_DIFFUSE, grey);
+        c.material(gl::FRONT, gl::SPECULAR, white);
+        c.material(gl::FRONT, gl::SHININESS, one(20.0));
+        let l0 = gl::LIGHT0;
+        c.viewport(0, 80, 80, 80);
+        c.enable(l0);
+        c.light(l0, gl::POSITION, [0.0, 0.0, 0.0, 1.0]);
+        c.light(l0, gl::SPOT_DIRECTION, [0.1, -0.15, -1.0, 0.0]);
+        c.light(l0, gl::SPOT_CUTOFF, one(12.0));
+        c.light(l0, gl::SPOT_EXPONENT, one(8.0));
+        c.load_identity();
+        c.translate(0.0, 0.0, -5.0);
+        c.glut_solid_sphere(1.2, 32, 24);
+        c.light(l0, gl::SPOT_CUTOFF, one(180.0));
+        c.light(l0, gl::SPOT_EXPONENT, one(0.0));
+        c.viewport(80, 80, 80, 80);
+        c.load_identity();
+        c.light(l0, gl::POSITION, [0.9, 0.9, -3.2, 1.0]);
+        c.light(l0, gl::CONSTANT_ATTENUATION, one(0.2));
+        c.light(l0, gl::LINEAR_ATTENUATION, one(0.5));
+        c.light(l0, gl::QUADRATIC_ATTENUATION, one(0.8));
+        c.translate(0.0, 0.0, -5.0);
+        c.glut_solid_sphere(1.2, 32, 24);
+        c.light(l0, gl::CONSTANT_ATTENUATION, one(1.0));
+        c.light(l0, gl::LINEAR_ATTENUATION, one(0.0));
+        c.light(l0, gl::QUADRATIC_ATTENUATION, one(0.0));
+        c.viewport(0, 0, 80, 80);
+        let (red, blue) = ([1.0, 0.2, 0.2, 1.0], [0.2, 0.4, 1.0, 1.0]);
+        let l1 = gl::LIGHT0 + 1;
+        c.load_identity();
+        c.light(l0, gl::POSITION, [-1.0, 1.0, 1.0, 0.0]);
+        c.light(l0, gl::DIFFUSE, red);
+        c.light(l0, gl::SPECULAR, red);
+        c.enable(l1);
+        c.light(l1, gl::POSITION, [1.0, -0.5, 1.0, 0.0]);
+        c.light(l1, gl::DIFFUSE, blue);
+        c.light(l1, gl::SPECULAR, blue);
+        c.light_model(gl::LIGHT_MODEL_LOCAL_VIEWER, one(1.0));
+        c.translate(0.0, 0.0, -5.0);
+        c.glut_solid_torus(0.4, 0.8, 16, 24);
+        c.disable(l1);
+        c.light(l0, gl::DIFFUSE, white);
+        c.light(l0, gl::SPECULAR, white);
+        c.light_model(gl::LIGHT_MODEL_LOCAL_VIEWER, one(0.0));
+        c.viewport(80, 0, 80, 80);
+        c.load_identity();
+        c.light(l0, gl::POSITION, [-1.0, 2.0, 2.0, 0.0]);
+        c.enable(gl::COLOR_MATERIAL);
+        c.color_material(gl::FRONT, gl::DIFFUSE);
+        c.color3(0.2, 0.8, 0.3);
+        c.translate(0.0, 0.0, -5.0);
+        c.rotate(30.0, 1.0, 1.0, 0.0);
+        c.scale(0.7, 0.7, 0.7);
+        c.enable(gl::NORMALIZE);
+        c.glut_solid_dodecahedron();
+    });
+}

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Regenerates this folder's references: tests/c/gl_exercises.c (the course's exercises) and
 # tests/c/gl_programs.c (small programs covering the GL interface) on OSMesa llvmpipe
-# (committed) and softpipe (compared, to bound each tolerance). Needs libosmesa6-dev,
-# libglu1-mesa-dev, gcc.
+# (committed) and softpipe (compared, to bound each tolerance), and tests/c/glut_programs.c
+# (freeglut's objects) through freeglut and Mesa's GLX under Xvfb. Needs libosmesa6-dev,
+# libglu1-mesa-dev, freeglut3-dev, xvfb, gcc.
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 root="$(cd "$here/../../.." && pwd)"
@@ -15,7 +16,13 @@ for src in gl_exercises gl_programs; do
     GALLIUM_DRIVER=llvmpipe "$tmp/$src" "$tmp/llvmpipe"
     GALLIUM_DRIVER=softpipe "$tmp/$src" "$tmp/softpipe"
 done
-for name in $exercises $programs; do
+glut="glut_solids glut_wires lighting"
+cc -O1 -o "$tmp/glut_programs" "$root/tests/c/glut_programs.c" -lglut -lGLU -lGL -lm
+for driver in llvmpipe softpipe; do
+    GALLIUM_DRIVER=$driver LIBGL_ALWAYS_SOFTWARE=1 xvfb-run -a -s "-screen 0 640x480x24" \
+        "$tmp/glut_programs" "$tmp/$driver"
+done
+for name in $exercises $programs $glut; do
     python3 "$here/../raster/ppm_to_png.py" "$tmp/llvmpipe-$name.ppm" "$here/$name.png"
     python3 "$here/../raster/ppm_to_png.py" "$tmp/softpipe-$name.ppm" "$tmp/softpipe-$name.png"
     echo "$name: softpipe vs llvmpipe: $(python3 "$here/../compare_png.py" "$here/$name.png" "$tmp/softpipe-$name.png" 1)"

@@ -1,0 +1,734 @@
+//! GLUT's geometric objects with freeglut's geometry: the same vertices, normals, winding and
+//! draw calls (freeglut 3's fg_geometry.c conventions), so lit pictures match a freeglut program's.
+//!
+//! Every shape is an array of positions and normals (single precision, computed the way freeglut
+//! computes them) drawn with glDrawArrays or glDrawElements ([`crate::gl::arrays`]):
+//! - the polyhedra have one normal per face; solids are triangles (quads and pentagons split
+//!   as 0-1-2, 0-2-3 and 0-1-2, 0-2-4, 4-2-3), wires one GL_LINE_LOOP per face;
+//! - the sphere, cone, cylinder and torus are triangle strips, one per stack (side), and their
+//!   wires are line strips or loops along both subdivisions.
+//!
+//! Sizes: the cube has edge `size`; the tetrahedron, octahedron and icosahedron have
+//! circumradius 1, the dodecahedron √3 (its vertices include (±1, ±1, ±1)).
+
+use crate::gl::arrays::{ArrayData, ClientArray, ClientArrays};
+use crate::gl::{consts as gl, Context};
+
+/// The most vertices a round object may have: more is refused (freeglut's 16-bit indices would
+/// wrap long before), so that a huge subdivision count costs no memory or time.
+const MAX_VERTICES: u64 = 1 << 22;
+
+/// Whether `a` × `b` subdivisions stay within [`MAX_VERTICES`].
+fn bounded(a: i32, b: i32) -> bool {
+    (a.max(0) as u64) * (b.max(0) as u64 + 3) <= MAX_VERTICES
+}
+
+/// Positions and normals, three floats per vertex.
+struct Mesh {
+    vertices: Vec<f32>,
+    normals: Vec<f32>,
+}
+
+impl Mesh {
+    fn with_capacity(n: usize) -> Mesh {
+        Mesh {
+            vertices: Vec::with_capacity(3 * n),
+            normals: Vec::with_capacity(3 * n),
+        }
+    }
+
+    fn push(&mut self, v: [f32; 3], n: [f32; 3]) {
+        self.vertices.extend_from_slice(&v);
+        self.normals.extend_from_slice(&n);
+    }
+
+    fn arrays(&self) -> ClientArrays<'_> {
+        fn array(data: &[f32]) -> ClientArray<'_> {
+            ClientArray {
+                size: 3,
+                stride: 0,
+                data: ArrayData::F32(data),
+            }
+        }
+        ClientArrays {
+            vertex: Some(array(&self.vertices)),
+            color: None,
+            normal: Some(array(&self.normals)),
+        }
+    }
+}
+
+/// freeglut's circle table: n + 1 samples (cos, sin) of a full circle — or a half one — in
+/// steps of (2)π/n computed in single precision; a negative n walks it the other way; the last
+/// sample repeats the first (or is exactly (−1, 0) for the half circle).
+fn circle_table(n: i32, half: bool) -> (Vec<f32>, Vec<f32>) {
+    let size = n.unsigned_abs() as usize;
+    let turn = if half { 1.0f32 } else { 2.0f32 };
+    let angle = turn * std::f32::consts::PI / (if n == 0 { 1 } else { n }) as f32;
+    let mut sin = vec![0.0f32; size + 1];
+    let mut cos = vec![1.0f32; size + 1];
+    for i in 1..size {
+        let a = angle * i as f32;
+        sin[i] = f64::from(a).sin() as f32;
+        cos[i] = f64::from(a).cos() as f32;
+    }
+    if half {
+        sin[size] = 0.0;
+        cos[size] = -1.0;
+    } else {
+        sin[size] = sin[0];
+        cos[size] = cos[0];
+    }
+    (cos, sin)
+}
+
+/// A polyhedron: vertices, faces (counter-clockwise seen from outside) and one normal per face.
+struct Polyhedron {
+    vertices: Vec<[f32; 3]>,
+    faces: Vec<Vec<usize>>,
+    normals: Vec<[f32; 3]>,
+}
+
+impl Polyhedron {
+    /// Draws it: solid as triangles, wire as one line loop per face.
+    fn draw(&self, c: &mut Context, wire: bool, scale: f32) {
+        let corners: usize = self.faces.iter().map(Vec::len).sum();
+        let mut mesh = Mesh::with_capacity(corners);
+        for (face, n) in self.faces.iter().zip(&self.normals) {
+            for &k in face {
+                let v = self.vertices[k];
+                let v = if scale != 1.0 {
+                    [scale * v[0], scale * v[1], scale * v[2]]
+                } else {
+                    v
+                };
+                mesh.push(v, *n);
+            }
+        }
+        let arrays = mesh.arrays();
+        let per_face = self.faces[0].len();
+        if wire {
+            for f in 0..self.faces.len() {
+                c.draw_arrays(
+                    gl::LINE_LOOP,
+                    (f * per_face) as i32,
+                    per_face as i32,
+                    &arrays,
+                );
+            }
+            return;
+        }
+        let split: &[u32] = match per_face {
+            3 => return c.draw_arrays(gl::TRIANGLES, 0, corners as i32, &arrays),
+            4 => &[0, 1, 2, 0, 2, 3],
+            _ => &[0, 1, 2, 0, 2, 4, 4, 2, 3],
+        };
+        let indices: Vec<u32> = (0..self.faces.len() as u32)
+            .flat_map(|f| split.iter().map(move |&k| f * per_face as u32 + k))
+            .collect();
+        c.draw_elements(gl::TRIANGLES, &indices, &arrays);
+    }
+}
+
+fn to_f32(v: [f64; 3]) -> [f32; 3] {
+    v.map(|x| x as f32)
+}
+
+/// The unit normal of a face (for the polyhedra whose normals freeglut keeps unit length).
+fn unit_normal(v: &[[f64; 3]], face: &[usize]) -> [f32; 3] {
+    let n = cross(v[face[0]], v[face[1]], v[face[2]]);
+    let len = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
+    to_f32(n.map(|x| x / len))
+}
+
+/// (b − a) × (c − a).
+fn cross(a: [f64; 3], b: [f64; 3], c: [f64; 3]) -> [f64; 3] {
+    let (u, w) = (
+        [b[0] - a[0], b[1] - a[1], b[2] - a[2]],
+        [c[0] - a[0], c[1] - a[1], c[2] - a[2]],
+    );
+    [
+        u[1] * w[2] - u[2] * w[1],
+        u[2] * w[0] - u[0] * w[2],
+        u[0] * w[1] - u[1] * w[0],
+    ]
+}
+
+fn polyhedron(
+    vertices: Vec<[f64; 3]>,
+    faces: &[&[usize]],
+    normal: impl Fn(&[[f64; 3]], &[usize]) -> [f32; 3],
+) -> Polyhedron {
+    Polyhedron {
+        normals: faces.iter().map(|f| normal(&vertices, f)).collect(),
+        faces: faces.iter().map(|f| f.to_vec()).collect(),
+        vertices: vertices.into_iter().map(to_f32).collect(),
+    }
+}
+
+fn cube() -> Polyhedron {
+    let h = 0.5;
+    let v = vec![
+        [h, h, h],
+        [-h, h, h],
+        [-h, -h, h],
+        [h, -h, h],
+        [h, -h, -h],
+        [h, h, -h],
+        [-h, h, -h],
+        [-h, -h, -h],
+    ];
+    let faces: &[&[usize]] = &[
+        &[0, 1, 2, 3],
+        &[0, 3, 4, 5],
+        &[0, 5, 6, 1],
+        &[1, 6, 7, 2],
+        &[7, 4, 3, 2],
+        &[4, 7, 6, 5],
+    ];
+    polyhedron(v, faces, unit_normal)
+}
+
+fn tetrahedron() -> Polyhedron {
+    // Circumradius 1: one vertex on +x, the others below it at x = −1/3.
+    let (a, b, c) = (
+        (8.0f64).sqrt() / 3.0,
+        (2.0f64).sqrt() / 3.0,
+        (6.0f64).sqrt() / 3.0,
+    );
+    let t = -1.0 / 3.0;
+    let v = vec![[1.0, 0.0, 0.0], [t, a, 0.0], [t, -b, c], [t, -b, -c]];
+    let faces: &[&[usize]] = &[&[1, 3, 2], &[0, 2, 3], &[0, 3, 1], &[0, 1, 2]];
+    polyhedron(v, faces, unit_normal)
+}
+
+fn octahedron() -> Polyhedron {
+    let v = vec![
+        [1.0, 0.0, 0.0],
+        [0.0, 1.0, 0.0],
+        [0.0, 0.0, 1.0],
+        [-1.0, 0.0, 0.0],
+        [0.0, -1.0, 0.0],
+        [0.0, 0.0, -1.0],
+    ];
+    let faces: &[&[usize]] = &[
+        &[0, 1, 2],
+        &[0, 5, 1],
+        &[0, 2, 4],
+        &[0, 4, 5],
+        &[3, 2, 1],
+        &[3, 1, 5],
+        &[3, 4, 2],
+        &[3, 5, 4],
+    ];
+    polyhedron(v, faces, unit_normal)
+}
+
+fn dodecahedron() -> Polyhedron {
+    // The cube (±1, ±1, ±1) with two pentagons on each face: (0, ±φ, ±1/φ) and its cyclic
+    // permutations.
+    let phi = (1.0 + 5.0f64.sqrt()) / 2.0;
+    let x = phi - 1.0;
+    let v = vec![
+        [0.0, phi, x],
+        [-1.0, 1.0, 1.0],
+        [-x, 0.0, phi],
+        [x, 0.0, phi],
+        [1.0, 1.0, 1.0],
+        [0.0, phi, -x],
+        [1.0, 1.0, -1.0],
+        [x, 0.0, -phi],
+        [-x, 0.0, -phi],
+        [-1.0, 1.0, -1.0],
+        [0.0, -phi, x],
+        [1.0, -1.0, 1.0],
+        [-1.0, -1.0, 1.0],
+        [0.0, -phi, -x],
+        [-1.0, -1.0, -1.0],
+        [1.0, -1.0, -1.0],
+        [phi, -x, 0.0],
+        [phi, x, 0.0],
+        [-phi, x, 0.0],
+        [-phi, -x, 0.0],
+    ];
+    let faces: &[&[usize]] = &[
+        &[0, 1, 2, 3, 4],
+        &[5, 6, 7, 8, 9],
+        &[10, 11, 3, 2, 12],
+        &[13, 14, 8, 7, 15],
+        &[3, 11, 16, 17, 4],
+        &[2, 1, 18, 19, 12],
+        &[7, 6, 17, 16, 15],
+        &[8, 14, 19, 18, 9],
+        &[17, 6, 5, 0, 4],
+        &[16, 11, 10, 13, 15],
+        &[18, 1, 0, 5, 9],
+        &[19, 14, 13, 10, 12],
+    ];
+    polyhedron(v, faces, unit_normal)
+}
+
+fn icosahedron() -> Polyhedron {
+    // Circumradius 1: vertices on ±x and two pentagons of radius 2/√5 at x = ±1/√5, the upper
+    // one at angles 72°·k from +y towards +z, the lower at 180° − 72°·k.
+    let s = 1.0 / 5.0f64.sqrt();
+    let ring = |x: f64, degrees: f64| {
+        let a = degrees.to_radians();
+        [x, 2.0 * s * a.cos(), 2.0 * s * a.sin()]
+    };
+    let mut v = vec![[1.0, 0.0, 0.0]];
+    v.extend((0..5).map(|k| ring(s, 72.0 * f64::from(k))));
+    v.extend((0..5).map(|k| ring(-s, 180.0 - 72.0 * f64::from(k))));
+    v.push([-1.0, 0.0, 0.0]);
+    let faces: &[&[usize]] = &[
+        &[0, 1, 2],
+        &[0, 2, 3],
+        &[0, 3, 4],
+        &[0, 4, 5],
+        &[0, 5, 1],
+        &[1, 8, 2],
+        &[2, 7, 3],
+        &[3, 6, 4],
+        &[4, 10, 5],
+        &[5, 9, 1],
+        &[1, 9, 8],
+        &[2, 8, 7],
+        &[3, 7, 6],
+        &[4, 6, 10],
+        &[5, 10, 9],
+        &[11, 9, 10],
+        &[11, 8, 9],
+        &[11, 7, 8],
+        &[11, 6, 7],
+        &[11, 10, 6],
+    ];
+    // freeglut's icosahedron normals are the edge cross products, not unit length.
+    polyhedron(v, faces, |v, f| to_f32(cross(v[f[0]], v[f[1]], v[f[2]])))
+}
+
+/// The sphere: the poles and `stacks − 1` rings of `slices` vertices (glutSolidSphere).
+fn sphere(radius: f32, slices: i32, stacks: i32) -> Option<(Mesh, usize)> {
+    if slices < 1 || stacks < 2 || !bounded(slices, stacks) {
+        return None;
+    }
+    let (slices, stacks) = (slices as usize, stacks as usize);
+    let n = slices * (stacks - 1) + 2;
+    let (cos1, sin1) = circle_table(-(slices as i32), false);
+    let (cos2, sin2) = circle_table(stacks as i32, true);
+    let mut m = Mesh::with_capacity(n);
+    m.push([0.0, 0.0, radius], [0.0, 0.0, 1.0]);
+    for i in 1..stacks {
+        for j in 0..slices {
+            let (x, y, z) = (cos1[j] * sin2[i], sin1[j] * sin2[i], cos2[i]);
+            m.push([x * radius, y * radius, z * radius], [x, y, z]);
+        }
+    }
+    m.push([0.0, 0.0, -radius], [0.0, 0.0, -1.0]);
+    Some((m, n))
+}
+
+/// The cone: its base disc (normals −z) and `stacks + 1` rings up to the apex.
+fn cone(base: f32, height: f32, slices: i32, stacks: i32) -> Option<Mesh> {
+    if slices < 1 || stacks < 1 || !bounded(slices, stacks) {
+        return None;
+    }
+    let slices_u = slices as usize;
+    let z_step = height / stacks as f32;
+    let r_step = base / stacks as f32;
+    let hyp = f64::from(height * height + base * base).sqrt();
+    let (cosn, sinn) = (
+        (f64::from(height) / hyp) as f32,
+        (f64::from(base) / hyp) as f32,
+    );
+    let (cos, sin) = circle_table(-slices, false);
+    let mut m = Mesh::with_capacity(slices_u * (stacks as usize + 2) + 1);
+    let (mut z, mut r) = (0.0f32, base);
+    m.push([0.0, 0.0, z], [0.0, 0.0, -1.0]);
+    for j in 0..slices_u {
+        m.push([cos[j] * r, sin[j] * r, z], [0.0, 0.0, -1.0]);
+    }
+    for _ in 0..=stacks {
+        for j in 0..slices_u {
+            m.push(
+                [cos[j] * r, sin[j] * r, z],
+                [cos[j] * cosn, sin[j] * cosn, sinn],
+            );
+        }
+        z += z_step;
+        r -= r_step;
+    }
+    Some(m)
+}
+
+/// The cylinder: its bottom disc, `stacks + 1` rings and its top disc.
+fn cylinder(radius: f32, height: f32, slices: i32, stacks: i32) -> Option<(Mesh, usize)> {
+    if slices < 1 || stacks < 1 || !bounded(slices, stacks) {
+        return None;
+    }
+    let slices_u = slices as usize;
+    let n = slices_u * (stacks as usize + 3) + 2;
+    let z_step = height / stacks as f32;
+    let (cos, sin) = circle_table(-slices, false);
+    let mut m = Mesh::with_capacity(n);
+    let mut z = 0.0f32;
+    m.push([0.0, 0.0, 0.0], [0.0, 0.0, -1.0]);
+    for j in 0..slices_u {
+        m.push([cos[j] * radius, sin[j] * radius, z], [0.0, 0.0, -1.0]);
+    }
+    for _ in 0..=stacks {
+        for j in 0..slices_u {
+            m.push([cos[j] * radius, sin[j] * radius, z], [cos[j], sin[j], 0.0]);
+        }
+        z += z_step;
+    }
+    z -= z_step;
+    for j in 0..slices_u {
+        m.push([cos[j] * radius, sin[j] * radius, z], [0.0, 0.0, 1.0]);
+    }
+    m.push([0.0, 0.0, height], [0.0, 0.0, 1.0]);
+    Some((m, n))
+}
+
+/// The torus: `rings` rings of `sides` vertices.
+fn torus(inner: f32, outer: f32, sides: i32, rings: i32) -> Option<Mesh> {
+    if sides < 2 || rings < 2 || !bounded(sides, rings) {
+        return None;
+    }
+    let (cpsi, spsi) = circle_table(rings, false);
+    let (cphi, sphi) = circle_table(-sides, false);
+    let mut m = Mesh::with_capacity(sides as usize * rings as usize);
+    for j in 0..rings as usize {
+        for i in 0..sides as usize {
+            let d = outer + cphi[i] * inner;
+            m.push(
+                [cpsi[j] * d, spsi[j] * d, sphi[i] * inner],
+                [cpsi[j] * cphi[i], spsi[j] * cphi[i], sphi[i]],
+            );
+        }
+    }
+    Some(m)
+}
+
+/// Draws `parts` index runs of `per_part` indices each as `mode`.
+fn draw_parts(c: &mut Context, mode: u32, indices: &[u32], per_part: usize, arrays: &ClientArrays) {
+    for part in indices.chunks(per_part.max(1)) {
+        c.draw_elements(mode, part, arrays);
+    }
+}
+
+/// A strip closing a ring: (a(j), b(j)) for j in 0..n, then (a(0), b(0)) again.
+fn closed_strip(n: usize, a: impl Fn(usize) -> u32, b: impl Fn(usize) -> u32, out: &mut Vec<u32>) {
+    for j in (0..n).chain(std::iter::once(0)) {
+        out.push(a(j));
+        out.push(b(j));
+    }
+}
+
+/// The GLUT objects (freeglut's geometry), drawn into the current context.
+impl Context {
+    /// glutSolidCube(size).
+    pub fn glut_solid_cube(&mut self, size: f64) {
+        cube().draw(self, false, size as f32);
+    }
+
+    /// glutWireCube(size).
+    pub fn glut_wire_cube(&mut self, size: f64) {
+        cube().draw(self, true, size as f32);
+    }
+
+    /// glutSolidTetrahedron().
+    pub fn glut_solid_tetrahedron(&mut self) {
+        tetrahedron().draw(self, false, 1.0);
+    }
+
+    /// glutWireTetrahedron().
+    pub fn glut_wire_tetrahedron(&mut self) {
+        tetrahedron().draw(self, true, 1.0);
+    }
+
+    /// glutSolidOctahedron().
+    pub fn glut_solid_octahedron(&mut self) {
+        octahedron().draw(self, false, 1.0);
+    }
+
+    /// glutWireOctahedron().
+    pub fn glut_wire_octahedron(&mut self) {
+        octahedron().draw(self, true, 1.0);
+    }
+
+    /// glutSolidDodecahedron().
+    pub fn glut_solid_dodecahedron(&mut self) {
+        dodecahedron().draw(self, false, 1.0);
+    }
+
+    /// glutWireDodecahedron().
+    pub fn glut_wire_dodecahedron(&mut self) {
+        dodecahedron().draw(self, true, 1.0);
+    }
+
+    /// glutSolidIcosahedron().
+    pub fn glut_solid_icosahedron(&mut self) {
+        icosahedron().draw(self, false, 1.0);
+    }
+
+    /// glutWireIcosahedron().
+    pub fn glut_wire_icosahedron(&mut self) {
+        icosahedron().draw(self, true, 1.0);
+    }
+
+    /// glutSolidSphere(radius, slices, stacks): one triangle strip per stack, from +z down.
+    pub fn glut_solid_sphere(&mut self, radius: f64, slices: i32, stacks: i32) {
+        let Some((m, n)) = sphere(radius as f32, slices, stacks) else {
+            return;
+        };
+        let (sl, st, last) = (slices as u32, stacks as usize, n as u32 - 1);
+        let mut idx = Vec::with_capacity((sl as usize + 1) * 2 * st);
+        closed_strip(sl as usize, |j| j as u32 + 1, |_| 0, &mut idx);
+        for i in 0..st as u32 - 2 {
+            let o = 1 + i * sl;
+            closed_strip(
+                sl as usize,
+                |j| o + j as u32 + sl,
+                |j| o + j as u32,
+                &mut idx,
+            );
+        }
+        let o = 1 + (st as u32 - 2) * sl;
+        closed_strip(sl as usize, |_| last, |j| o + j as u32, &mut idx);
+        draw_parts(
+            self,
+            gl::TRIANGLE_STRIP,
+            &idx,
+            (sl as usize + 1) * 2,
+            &m.arrays(),
+        );
+    }
+
+    /// glutWireSphere(radius, slices, stacks): a line strip from pole to pole per slice, a line
+    /// loop per stack.
+    pub fn glut_wire_sphere(&mut self, radius: f64, slices: i32, stacks: i32) {
+        let Some((m, n)) = sphere(radius as f32, slices, stacks) else {
+            return;
+        };
+        let (sl, st) = (slices as u32, stacks as u32);
+        let arrays = m.arrays();
+        let mut slice_idx = Vec::new();
+        for i in 0..sl {
+            slice_idx.push(0);
+            slice_idx.extend((0..st - 1).map(|j| 1 + i + j * sl));
+            slice_idx.push(n as u32 - 1);
+        }
+        draw_parts(self, gl::LINE_STRIP, &slice_idx, st as usize + 1, &arrays);
+        let stack_idx: Vec<u32> = (0..st - 1)
+            .flat_map(|i| (0..sl).map(move |j| 1 + i * sl + j))
+            .collect();
+        draw_parts(self, gl::LINE_LOOP, &stack_idx, sl as usize, &arrays);
+    }
+
+    /// glutSolidCone(base, height, slices, stacks): the base disc, then a strip per stack.
+    pub fn glut_solid_cone(&mut self, base: f64, height: f64, slices: i32, stacks: i32) {
+        let Some(m) = cone(base as f32, height as f32, slices, stacks) else {
+            return;
+        };
+        let sl = slices as u32;
+        let mut idx = Vec::new();
+        closed_strip(sl as usize, |_| 0, |j| j as u32 + 1, &mut idx);
+        for i in 0..stacks as u32 {
+            let o = 1 + (i + 1) * sl;
+            closed_strip(
+                sl as usize,
+                |j| o + j as u32,
+                |j| o + j as u32 + sl,
+                &mut idx,
+            );
+        }
+        draw_parts(
+            self,
+            gl::TRIANGLE_STRIP,
+            &idx,
+            (sl as usize + 1) * 2,
+            &m.arrays(),
+        );
+    }
+
+    /// glutWireCone(base, height, slices, stacks): a line from the base to the apex per slice,
+    /// a loop per stack.
+    pub fn glut_wire_cone(&mut self, base: f64, height: f64, slices: i32, stacks: i32) {
+        let Some(m) = cone(base as f32, height as f32, slices, stacks) else {
+            return;
+        };
+        self.wire_rings(&m, slices as u32, stacks as u32, stacks as u32);
+    }
+
+    /// glutSolidCylinder(radius, height, slices, stacks): bottom disc, a strip per stack, top
+    /// disc.
+    pub fn glut_solid_cylinder(&mut self, radius: f64, height: f64, slices: i32, stacks: i32) {
+        let Some((m, n)) = cylinder(radius as f32, height as f32, slices, stacks) else {
+            return;
+        };
+        let (sl, last) = (slices as u32, n as u32 - 1);
+        let mut idx = Vec::new();
+        closed_strip(sl as usize, |_| 0, |j| j as u32 + 1, &mut idx);
+        for i in 0..stacks as u32 {
+            let o = 1 + (i + 1) * sl;
+            closed_strip(
+                sl as usize,
+                |j| o + j as u32,
+                |j| o + j as u32 + sl,
+                &mut idx,
+            );
+        }
+        let o = 1 + (stacks as u32 + 2) * sl;
+        closed_strip(sl as usize, |j| o + j as u32, |_| last, &mut idx);
+        draw_parts(
+            self,
+            gl::TRIANGLE_STRIP,
+            &idx,
+            (sl as usize + 1) * 2,
+            &m.arrays(),
+        );
+    }
+
+    /// glutWireCylinder(radius, height, slices, stacks).
+    pub fn glut_wire_cylinder(&mut self, radius: f64, height: f64, slices: i32, stacks: i32) {
+        let Some((m, _)) = cylinder(radius as f32, height as f32, slices, stacks) else {
+            return;
+        };
+        self.wire_rings(&m, slices as u32, stacks as u32, stacks as u32 + 1);
+    }
+
+    /// The cone's and cylinder's wire: GL_LINES along each slice from the first ring to ring
+    /// `stacks`, then `loops` ring loops.
+    fn wire_rings(&mut self, m: &Mesh, slices: u32, stacks: u32, loops: u32) {
+        let arrays = m.arrays();
+        let lines: Vec<u32> = (0..slices)
+            .flat_map(|i| [1 + i + slices, 1 + i + (stacks + 1) * slices])
+            .collect();
+        self.draw_elements(gl::LINES, &lines, &arrays);
+        let rings: Vec<u32> = (0..loops)
+            .flat_map(|i| (0..slices).map(move |j| 1 + (i + 1) * slices + j))
+            .collect();
+        draw_parts(self, gl::LINE_LOOP, &rings, slices as usize, &arrays);
+    }
+
+    /// glutSolidTorus(inner, outer, sides, rings): a strip around the ring per side.
+    pub fn glut_solid_torus(&mut self, inner: f64, outer: f64, sides: i32, rings: i32) {
+        let Some(m) = torus(inner as f32, outer as f32, sides, rings) else {
+            return;
+        };
+        let (ns, nr) = (sides as u32, rings as u32);
+        let mut idx = Vec::new();
+        for i in 0..ns {
+            let next = if i == ns - 1 { 0 } else { i + 1 };
+            closed_strip(
+                nr as usize,
+                |j| j as u32 * ns + i,
+                |j| j as u32 * ns + next,
+                &mut idx,
+            );
+        }
+        draw_parts(
+            self,
+            gl::TRIANGLE_STRIP,
+            &idx,
+            (nr as usize + 1) * 2,
+            &m.arrays(),
+        );
+    }
+
+    /// glutWireTorus(inner, outer, sides, rings): a loop per ring, then a loop per side.
+    pub fn glut_wire_torus(&mut self, inner: f64, outer: f64, sides: i32, rings: i32) {
+        let Some(m) = torus(inner as f32, outer as f32, sides, rings) else {
+            return;
+        };
+        let (ns, nr) = (sides as u32, rings as u32);
+        let arrays = m.arrays();
+        let ring_idx: Vec<u32> = (0..nr * ns).collect();
+        draw_parts(self, gl::LINE_LOOP, &ring_idx, ns as usize, &arrays);
+        let side_idx: Vec<u32> = (0..ns)
+            .flat_map(|i| (0..nr).map(move |j| j * ns + i))
+            .collect();
+        draw_parts(self, gl::LINE_LOOP, &side_idx, nr as usize, &arrays);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn polyhedra_are_closed_and_wound_outwards() {
+        for p in [
+            cube(),
+            tetrahedron(),
+            octahedron(),
+            dodecahedron(),
+            icosahedron(),
+        ] {
+            // Every edge is shared by exactly two faces, walked once each way.
+            let mut edges = std::collections::HashMap::new();
+            for f in &p.faces {
+                for k in 0..f.len() {
+                    *edges.entry((f[k], f[(k + 1) % f.len()])).or_insert(0) += 1;
+                }
+            }
+            for (&(a, b), &n) in &edges {
+                assert_eq!(n, 1);
+                assert_eq!(edges.get(&(b, a)), Some(&1));
+            }
+            // Each face normal points away from the centre, along the face's own winding.
+            for (f, n) in p.faces.iter().zip(&p.normals) {
+                let c = f.iter().fold([0.0f32; 3], |s, &k| {
+                    std::array::from_fn(|i| s[i] + p.vertices[k][i])
+                });
+                let dot: f32 = (0..3).map(|i| c[i] * n[i]).sum();
+                assert!(dot > 0.0);
+            }
+        }
+        // The radii freeglut uses.
+        let r = |v: [f32; 3]| (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+        assert!(icosahedron()
+            .vertices
+            .iter()
+            .all(|&v| (r(v) - 1.0).abs() < 1e-6));
+        assert!(tetrahedron()
+            .vertices
+            .iter()
+            .all(|&v| (r(v) - 1.0).abs() < 1e-6));
+        assert!(dodecahedron()
+            .vertices
+            .iter()
+            .all(|&v| (r(v) - 3.0f32.sqrt()).abs() < 1e-6));
+    }
+
+    #[test]
+    fn round_objects_have_freeglut_s_vertex_counts() {
+        assert_eq!(sphere(1.0, 16, 12).unwrap().1, 16 * 11 + 2);
+        assert_eq!(cylinder(1.0, 2.0, 14, 3).unwrap().1, 14 * 6 + 2);
+        assert_eq!(
+            cone(1.0, 2.0, 12, 4).unwrap().vertices.len(),
+            3 * (12 * 6 + 1)
+        );
+        assert_eq!(torus(0.3, 1.0, 10, 18).unwrap().vertices.len(), 3 * 180);
+        let (cos, sin) = circle_table(-4, false);
+        assert_eq!((cos[4], sin[4]), (1.0, 0.0));
+        assert!(sin[1] < 0.0, "a negative count walks clockwise");
+    }
+
+    #[test]
+    fn bad_sizes_draw_nothing_in_bounded_time() {
+        let mut c = Context::new(16, 16).unwrap();
+        c.glut_solid_sphere(1.0, -3, 10);
+        c.glut_wire_sphere(1.0, 0, 0);
+        c.glut_solid_torus(0.2, 1.0, 1, 1);
+        c.glut_solid_cone(1.0, 1.0, i32::MAX, i32::MAX);
+        c.glut_wire_cylinder(f64::NAN, f64::INFINITY, 8, 2);
+        c.glut_solid_cube(f64::NAN);
+        assert!(c.framebuffer().color.pixels().iter().all(|p| p.r == 0));
+        assert_eq!(c.get_error(), gl::NO_ERROR);
+        // Inside glBegin/glEnd a shape's draw calls are errors, as freeglut's would be.
+        c.begin(gl::TRIANGLES);
+        c.glut_solid_octahedron();
+        assert_eq!(c.get_error(), gl::INVALID_OPERATION);
+    }
+}

@@ -1,0 +1,193 @@
+/* Small GLUT programs drawing freeglut's objects, lit and as wires, rendered by Mesa through
+ * freeglut (under Xvfb): the references for crates/grafika/tests/gl_programs.rs, which makes the
+ * same calls. tests/images/gl/make_references.sh runs it.
+ * Usage: glut_programs OUT_PREFIX   (writes OUT_PREFIX-NAME.ppm for each program) */
+#include <GL/freeglut.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+static int w, h;
+
+/* A fresh double-buffered RGB window with depth, drawn into its back buffer. */
+static void fresh(int width, int height) {
+    static int window;
+    if (window) glutDestroyWindow(window);
+    w = width; h = height;
+    glutInitDisplayMode(GLUT_DOUBLE | GLUT_RGB | GLUT_DEPTH);
+    glutInitWindowSize(w, h);
+    window = glutCreateWindow("grafika reference");
+    glViewport(0, 0, w, h);
+    glDrawBuffer(GL_BACK);
+    glReadBuffer(GL_BACK);
+}
+
+static int save(const char *prefix, const char *name) {
+    char path[512];
+    static unsigned char pixels[512 * 512 * 3];
+    glFinish();
+    if (glGetError() != GL_NO_ERROR) { fprintf(stderr, "%s: GL error\n", name); return 0; }
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, w, h, GL_RGB, GL_UNSIGNED_BYTE, pixels);
+    snprintf(path, sizeof path, "%s-%s.ppm", prefix, name);
+    FILE *f = fopen(path, "wb");
+    if (!f) return 0;
+    fprintf(f, "P6\n%d %d\n255\n", w, h);
+    for (int y = h - 1; y >= 0; y--) fwrite(&pixels[y * w * 3], 1, (size_t)w * 3, f);
+    fclose(f);
+    return 1;
+}
+
+/* One light from the upper left front, white specular, a material with shininess 40. */
+static void light_scene(void) {
+    GLfloat position[] = {-2, 3, 4, 0}, white[] = {1, 1, 1, 1};
+    GLfloat diffuse[] = {0.8f, 0.55f, 0.3f, 1}, ambient[] = {0.25f, 0.2f, 0.15f, 1};
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glLightfv(GL_LIGHT0, GL_POSITION, position);
+    glLightfv(GL_LIGHT0, GL_SPECULAR, white);
+    glMaterialfv(GL_FRONT, GL_DIFFUSE, diffuse);
+    glMaterialfv(GL_FRONT, GL_AMBIENT, ambient);
+    glMaterialfv(GL_FRONT, GL_SPECULAR, white);
+    glMaterialf(GL_FRONT, GL_SHININESS, 40);
+}
+
+/* The objects in a 3 × 3 grid of 80 × 80 viewports, each turned to show three sides. */
+static void grid(int wire) {
+    for (int k = 0; k < 9; k++) {
+        glViewport(80 * (k % 3), 80 * (2 - k / 3), 80, 80);
+        glMatrixMode(GL_MODELVIEW);
+        glLoadIdentity();
+        glTranslated(0, 0, -5);
+        glRotated(25, 1, 0, 0);
+        glRotated(-35, 0, 1, 0);
+        switch (k) {
+        case 0: if (wire) glutWireCube(1.5); else glutSolidCube(1.5); break;
+        case 1: if (wire) glutWireSphere(1.1, 16, 12); else glutSolidSphere(1.1, 16, 12); break;
+        case 2: glRotated(-90, 1, 0, 0); glTranslated(0, 0, -0.7);
+                if (wire) glutWireCone(0.9, 1.6, 12, 4); else glutSolidCone(0.9, 1.6, 12, 4); break;
+        case 3: if (wire) glutWireTorus(0.3, 0.8, 10, 18); else glutSolidTorus(0.3, 0.8, 10, 18); break;
+        case 4: if (wire) glutWireTetrahedron(); else glutSolidTetrahedron(); break;
+        case 5: if (wire) glutWireOctahedron(); else glutSolidOctahedron(); break;
+        case 6: glScaled(0.6, 0.6, 0.6); if (wire) glutWireDodecahedron(); else glutSolidDodecahedron(); break;
+        case 7: if (wire) glutWireIcosahedron(); else glutSolidIcosahedron(); break;
+        case 8: glTranslated(0, 0, -0.7);
+                if (wire) glutWireCylinder(0.7, 1.4, 14, 3); else glutSolidCylinder(0.7, 1.4, 14, 3); break;
+        }
+    }
+}
+
+static void projection(void) {
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    gluPerspective(40, 1, 1, 10);
+}
+
+static void glut_solids(void) {
+    glClearColor(0.1f, 0.1f, 0.15f, 1);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glEnable(GL_CULL_FACE);
+    projection();
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    light_scene();
+    grid(0);
+}
+
+static void glut_wires(void) {
+    glClear(GL_COLOR_BUFFER_BIT);
+    projection();
+    glColor3f(0.9f, 0.9f, 0.5f);
+    grid(1);
+}
+
+/* Lighting variants on one sphere each: a spotlight with exponent and cutoff; a positional
+ * light with attenuation; two coloured lights with a local viewer; glColorMaterial. */
+static void lighting(void) {
+    GLfloat white[] = {1, 1, 1, 1}, grey[] = {0.6f, 0.6f, 0.6f, 1}, none[] = {0, 0, 0, 1};
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    projection();
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glEnable(GL_LIGHTING);
+    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, none);
+    glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, grey);
+    glMaterialfv(GL_FRONT, GL_SPECULAR, white);
+    glMaterialf(GL_FRONT, GL_SHININESS, 20);
+    /* Spotlight. */
+    glViewport(0, 80, 80, 80);
+    {
+        GLfloat pos[] = {0, 0, 0, 1}, dir[] = {0.1f, -0.15f, -1};
+        glEnable(GL_LIGHT0);
+        glLightfv(GL_LIGHT0, GL_POSITION, pos);
+        glLightfv(GL_LIGHT0, GL_SPOT_DIRECTION, dir);
+        glLightf(GL_LIGHT0, GL_SPOT_CUTOFF, 12);
+        glLightf(GL_LIGHT0, GL_SPOT_EXPONENT, 8);
+        glLoadIdentity(); glTranslated(0, 0, -5);
+        glutSolidSphere(1.2, 32, 24);
+        glLightf(GL_LIGHT0, GL_SPOT_CUTOFF, 180);
+        glLightf(GL_LIGHT0, GL_SPOT_EXPONENT, 0);
+    }
+    /* Attenuation: a light close to the surface. */
+    glViewport(80, 80, 80, 80);
+    {
+        GLfloat pos[] = {0.9f, 0.9f, -3.2f, 1};
+        glLoadIdentity();
+        glLightfv(GL_LIGHT0, GL_POSITION, pos);
+        glLightf(GL_LIGHT0, GL_CONSTANT_ATTENUATION, 0.2f);
+        glLightf(GL_LIGHT0, GL_LINEAR_ATTENUATION, 0.5f);
+        glLightf(GL_LIGHT0, GL_QUADRATIC_ATTENUATION, 0.8f);
+        glTranslated(0, 0, -5);
+        glutSolidSphere(1.2, 32, 24);
+        glLightf(GL_LIGHT0, GL_CONSTANT_ATTENUATION, 1);
+        glLightf(GL_LIGHT0, GL_LINEAR_ATTENUATION, 0);
+        glLightf(GL_LIGHT0, GL_QUADRATIC_ATTENUATION, 0);
+    }
+    /* Two coloured directional lights, local viewer. */
+    glViewport(0, 0, 80, 80);
+    {
+        GLfloat p0[] = {-1, 1, 1, 0}, p1[] = {1, -0.5f, 1, 0};
+        GLfloat red[] = {1, 0.2f, 0.2f, 1}, blue[] = {0.2f, 0.4f, 1, 1};
+        glLoadIdentity();
+        glLightfv(GL_LIGHT0, GL_POSITION, p0);
+        glLightfv(GL_LIGHT0, GL_DIFFUSE, red);
+        glLightfv(GL_LIGHT0, GL_SPECULAR, red);
+        glEnable(GL_LIGHT1);
+        glLightfv(GL_LIGHT1, GL_POSITION, p1);
+        glLightfv(GL_LIGHT1, GL_DIFFUSE, blue);
+        glLightfv(GL_LIGHT1, GL_SPECULAR, blue);
+        glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, 1);
+        glTranslated(0, 0, -5);
+        glutSolidTorus(0.4, 0.8, 16, 24);
+        glDisable(GL_LIGHT1);
+        glLightfv(GL_LIGHT0, GL_DIFFUSE, white);
+        glLightfv(GL_LIGHT0, GL_SPECULAR, white);
+        glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, 0);
+    }
+    /* glColorMaterial: the diffuse colour follows glColor, face by face. */
+    glViewport(80, 0, 80, 80);
+    {
+        GLfloat p0[] = {-1, 2, 2, 0};
+        glLoadIdentity();
+        glLightfv(GL_LIGHT0, GL_POSITION, p0);
+        glEnable(GL_COLOR_MATERIAL);
+        glColorMaterial(GL_FRONT, GL_DIFFUSE);
+        glColor3f(0.2f, 0.8f, 0.3f);
+        glTranslated(0, 0, -5);
+        glRotated(30, 1, 1, 0);
+        glScaled(0.7, 0.7, 0.7);
+        glEnable(GL_NORMALIZE);
+        glutSolidDodecahedron();
+    }
+}
+
+int main(int argc, char **argv) {
+    if (argc != 2) { fprintf(stderr, "usage: %s OUT_PREFIX\n", argv[0]); return 2; }
+    glutInit(&argc, argv);
+    fresh(240, 240); glut_solids(); if (!save(argv[1], "glut_solids")) return 1;
+    fresh(240, 240); glut_wires(); if (!save(argv[1], "glut_wires")) return 1;
+    fresh(160, 160); lighting(); if (!save(argv[1], "lighting")) return 1;
+    return 0;
+}
