@@ -183,11 +183,32 @@ static void lighting(void) {
     }
 }
 
+/* The teapot: solid and lit on the left, wire on the right. */
+static void glut_teapot(void) {
+    glClearColor(0.1f, 0.1f, 0.15f, 1);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    projection();
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    light_scene();
+    glViewport(0, 0, 120, 120);
+    glTranslated(0, 0, -4);
+    glRotated(20, 1, 0, 0);
+    glRotated(-30, 0, 1, 0);
+    glutSolidTeapot(0.8);
+    glDisable(GL_LIGHTING);
+    glViewport(120, 0, 120, 120);
+    glColor3f(0.9f, 0.9f, 0.5f);
+    glutWireTeapot(0.8);
+}
+
 int main(int argc, char **argv) {
     if (argc != 2) { fprintf(stderr, "usage: %s OUT_PREFIX\n", argv[0]); return 2; }
     glutInit(&argc, argv);
     fresh(240, 240); glut_solids(); if (!save(argv[1], "glut_solids")) return 1;
     fresh(240, 240); glut_wires(); if (!save(argv[1], "glut_wires")) return 1;
     fresh(160, 160); lighting(); if (!save(argv[1], "lighting")) return 1;
+    fresh(240, 120); glut_teapot(); if (!save(argv[1], "glut_teapot")) return 1;
     return 0;
 }

@@ -17,6 +17,7 @@ use crate::error::{Error, Result};
 use crate::gl::Context;
 
 mod shapes;
+mod teapot_data;
 
 /// glutInitDisplayMode bits.
 pub const GLUT_RGB: u32 = 0;

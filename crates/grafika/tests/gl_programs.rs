@@ -1001,3 +1001,34 @@ fn lighting_variants_match_mesa() {
         c.glut_solid_dodecahedron();
     });
 }
+
+/// freeglut's teapot, solid and lit (the grid scene's light and material), then as a wire.
+#[test]
+fn glut_teapot_matches_freeglut() {
+    run("glut_teapot", 240, 120, |c| {
+        c.clear_color(0.1, 0.1, 0.15, 1.0);
+        c.clear(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT);
+        c.enable(gl::DEPTH_TEST);
+        perspective_40(c);
+        c.matrix_mode(gl::MODELVIEW);
+        c.load_identity();
+        let white = [1.0; 4];
+        c.enable(gl::LIGHTING);
+        c.enable(gl::LIGHT0);
+        c.light(gl::LIGHT0, gl::POSITION, [-2.0, 3.0, 4.0, 0.0]);
+        c.light(gl::LIGHT0, gl::SPECULAR, white);
+        c.material(gl::FRONT, gl::DIFFUSE, [0.8, 0.55, 0.3, 1.0]);
+        c.material(gl::FRONT, gl::AMBIENT, [0.25, 0.2, 0.15, 1.0]);
+        c.material(gl::FRONT, gl::SPECULAR, white);
+        c.material(gl::FRONT, gl::SHININESS, one(40.0));
+        c.viewport(0, 0, 120, 120);
+        c.translate(0.0, 0.0, -4.0);
+        c.rotate(20.0, 1.0, 0.0, 0.0);
+        c.rotate(-30.0, 0.0, 1.0, 0.0);
+        c.glut_solid_teapot(0.8);
+        c.disable(gl::LIGHTING);
+        c.viewport(120, 0, 120, 120);
+        c.color3(0.9, 0.9, 0.5);
+        c.glut_wire_teapot(0.8);
+    });
+}
