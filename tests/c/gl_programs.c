@@ -561,6 +561,50 @@ static void polygon_offset(void) {
     glBegin(GL_QUADS); glVertex3d(-0.6, 1, 0.6); glVertex3d(0.6, 1, 0.6); glVertex3d(0.6, 1, -0.6); glVertex3d(-0.6, 1, -0.6); glEnd();
 }
 
+/* GLU quadrics, one per 80 × 80 viewport (top row first): spheres filled smooth, as lines and
+ * as points; a cone (flat normals) and a cylinder's silhouette; a disk with a hole; partial
+ * disks filled and as lines; a sphere seen from inside. */
+static void quadrics(void) {
+    GLfloat position[] = {-2, 3, 4, 0}, white[] = {1, 1, 1, 1}, diffuse[] = {0.3f, 0.6f, 0.9f, 1};
+    GLUquadric *q = gluNewQuadric();
+    glClearColor(0.1f, 0.1f, 0.1f, 1);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glMatrixMode(GL_PROJECTION); glLoadIdentity(); gluPerspective(40, 1, 1, 10);
+    glMatrixMode(GL_MODELVIEW); glLoadIdentity();
+    glLightfv(GL_LIGHT0, GL_POSITION, position);
+    glLightfv(GL_LIGHT0, GL_SPECULAR, white);
+    glEnable(GL_LIGHT0);
+    glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, diffuse);
+    glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, white);
+    glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 30);
+    glColor3f(1.0f, 1.0f, 0.4f);
+    for (int k = 0; k < 9; k++) {
+        int lit = k == 0 || k == 3 || k == 5 || k == 6 || k == 8;
+        glViewport(80 * (k % 3), 80 * (2 - k / 3), 80, 80);
+        glLoadIdentity();
+        glTranslated(0, 0, -5);
+        glRotated(-60, 1, 0, 0);
+        glRotated(20, 0, 0, 1);
+        if (lit) glEnable(GL_LIGHTING); else glDisable(GL_LIGHTING);
+        gluQuadricDrawStyle(q, GLU_FILL);
+        gluQuadricNormals(q, GLU_SMOOTH);
+        gluQuadricOrientation(q, GLU_OUTSIDE);
+        switch (k) {
+        case 0: gluSphere(q, 1.2, 20, 14); break;
+        case 1: gluQuadricDrawStyle(q, GLU_LINE); gluSphere(q, 1.2, 12, 8); break;
+        case 2: glPointSize(2); gluQuadricDrawStyle(q, GLU_POINT); gluSphere(q, 1.2, 12, 8); break;
+        case 3: gluQuadricNormals(q, GLU_FLAT); glTranslated(0, 0, -0.8); gluCylinder(q, 1.0, 0.0, 1.8, 12, 3); break;
+        case 4: gluQuadricDrawStyle(q, GLU_SILHOUETTE); glTranslated(0, 0, -0.8); gluCylinder(q, 0.9, 0.6, 1.6, 16, 4); break;
+        case 5: gluDisk(q, 0.5, 1.3, 24, 3); break;
+        case 6: gluPartialDisk(q, 0.0, 1.3, 16, 2, 30, 250); break;
+        case 7: gluQuadricDrawStyle(q, GLU_LINE); gluPartialDisk(q, 0.4, 1.3, 10, 3, -45, -120); break;
+        case 8: gluQuadricOrientation(q, GLU_INSIDE); glEnable(GL_CULL_FACE); gluSphere(q, 1.2, 16, 10); glDisable(GL_CULL_FACE); break;
+        }
+    }
+    gluDeleteQuadric(q);
+}
+
 int main(int argc, char **argv) {
     if (argc != 2) { fprintf(stderr, "usage: %s OUT_PREFIX\n", argv[0]); return 2; }
     if (!fresh(250, 100)) return 1; modes(); if (!save(argv[1], "modes")) return 1;
@@ -580,6 +624,7 @@ int main(int argc, char **argv) {
     if (!fresh(200, 200)) return 1; clip_planes(); if (!save(argv[1], "clip_planes")) return 1;
     if (!fresh(200, 200)) return 1; stencil(); if (!save(argv[1], "stencil")) return 1;
     if (!fresh(200, 100)) return 1; polygon_offset(); if (!save(argv[1], "polygon_offset")) return 1;
+    if (!fresh(240, 240)) return 1; quadrics(); if (!save(argv[1], "quadrics")) return 1;
     OSMesaDestroyContext(ctx);
     return 0;
 }

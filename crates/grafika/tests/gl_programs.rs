@@ -1032,3 +1032,79 @@ fn glut_teapot_matches_freeglut() {
         c.glut_wire_teapot(0.8);
     });
 }
+
+/// GLU quadrics, one per 80 × 80 viewport: spheres filled smooth, as lines and as points; a
+/// cone with flat normals and a cylinder's silhouette; a disk with a hole; partial disks filled
+/// and as lines (a negative sweep); a sphere seen from inside with back faces culled.
+#[test]
+fn quadrics_match_mesa() {
+    use grafika::gl::quadric::{consts::*, Quadric};
+    run("quadrics", 240, 240, |c| {
+        let white = [1.0; 4];
+        let mut q = Quadric::new();
+        c.clear_color(0.1, 0.1, 0.1, 1.0);
+        c.clear(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT);
+        c.enable(gl::DEPTH_TEST);
+        perspective_40(c);
+        c.matrix_mode(gl::MODELVIEW);
+        c.load_identity();
+        c.light(gl::LIGHT0, gl::POSITION, [-2.0, 3.0, 4.0, 0.0]);
+        c.light(gl::LIGHT0, gl::SPECULAR, white);
+        c.enable(gl::LIGHT0);
+        c.material(gl::FRONT_AND_BACK, gl::DIFFUSE, [0.3, 0.6, 0.9, 1.0]);
+        c.material(gl::FRONT_AND_BACK, gl::SPECULAR, white);
+        c.material(gl::FRONT_AND_BACK, gl::SHININESS, one(30.0));
+        c.color3(1.0, 1.0, 0.4);
+        for k in 0..9 {
+            let lit = [0, 3, 5, 6, 8].contains(&k);
+            c.viewport(80 * (k % 3), 80 * (2 - k / 3), 80, 80);
+            c.load_identity();
+            c.translate(0.0, 0.0, -5.0);
+            c.rotate(-60.0, 1.0, 0.0, 0.0);
+            c.rotate(20.0, 0.0, 0.0, 1.0);
+            if lit {
+                c.enable(gl::LIGHTING);
+            } else {
+                c.disable(gl::LIGHTING);
+            }
+            q.set_draw_style(GLU_FILL);
+            q.set_normals(GLU_SMOOTH);
+            q.set_orientation(GLU_OUTSIDE);
+            match k {
+                0 => c.glu_sphere(&mut q, 1.2, 20, 14),
+                1 => {
+                    q.set_draw_style(GLU_LINE);
+                    c.glu_sphere(&mut q, 1.2, 12, 8);
+                }
+                2 => {
+                    c.point_size(2.0);
+                    q.set_draw_style(GLU_POINT);
+                    c.glu_sphere(&mut q, 1.2, 12, 8);
+                }
+                3 => {
+                    q.set_normals(GLU_FLAT);
+                    c.translate(0.0, 0.0, -0.8);
+                    c.glu_cylinder(&mut q, 1.0, 0.0, 1.8, 12, 3);
+                }
+                4 => {
+                    q.set_draw_style(GLU_SILHOUETTE);
+                    c.translate(0.0, 0.0, -0.8);
+                    c.glu_cylinder(&mut q, 0.9, 0.6, 1.6, 16, 4);
+                }
+                5 => c.glu_disk(&mut q, 0.5, 1.3, 24, 3),
+                6 => c.glu_partial_disk(&mut q, 0.0, 1.3, 16, 2, 30.0, 250.0),
+                7 => {
+                    q.set_draw_style(GLU_LINE);
+                    c.glu_partial_disk(&mut q, 0.4, 1.3, 10, 3, -45.0, -120.0);
+                }
+                _ => {
+                    q.set_orientation(GLU_INSIDE);
+                    c.enable(gl::CULL_FACE);
+                    c.glu_sphere(&mut q, 1.2, 16, 10);
+                    c.disable(gl::CULL_FACE);
+                }
+            }
+        }
+        assert_eq!(q.take_error(), None);
+    });
+}

@@ -15,6 +15,7 @@ pub mod consts;
 mod exec;
 pub mod glu;
 mod pixels;
+pub mod quadric;
 
 use std::collections::HashMap;
 
@@ -192,11 +193,6 @@ pub const MISSING: &[&str] = &[];
 
 /// GLU and GLUT calls (issue 6) not written yet.
 pub const MISSING_GLU_GLUT: &[&str] = &[
-    "gluNewQuadric",
-    "gluSphere",
-    "gluCylinder",
-    "gluDisk",
-    "gluPartialDisk",
     "glutInitWindowPosition",
     "glutSpecialFunc",
     "glutMouseFunc",
@@ -221,6 +217,7 @@ pub fn support_matrix() -> String {
     out.push_str("| `glVertexPointer`, `glColorPointer`, `glNormalPointer`, `glEnableClientState`, `glDisableClientState`, `glArrayElement`, `glDrawArrays`, `glDrawElements` | implemented (`gl::arrays`: borrowed client arrays, expanded into immediate mode as the specification defines them) |\n");
     out.push_str("| `glReadPixels` | implemented (returns the bytes, outside the table) |\n");
     out.push_str("| `gluOrtho2D`, `gluPerspective`, `gluLookAt`, `gluProject`, `gluUnProject`, `gluErrorString` | implemented (`gl::glu`) |\n");
+    out.push_str("| `gluNewQuadric`, `gluDeleteQuadric`, `gluQuadricDrawStyle`, `gluQuadricNormals`, `gluQuadricOrientation`, `gluQuadricTexture`, `gluSphere`, `gluCylinder`, `gluDisk`, `gluPartialDisk` | implemented (`gl::quadric`: SGI GLU's primitives, vertices and normals; texture coordinates are not generated, as there is no texturing) |\n");
     out.push_str("| `glutWire`/`glutSolid` `Cube`, `Sphere`, `Cone`, `Cylinder`, `Torus`, `Tetrahedron`, `Octahedron`, `Dodecahedron`, `Icosahedron`, `Teapot` | implemented (`Context::glut_solid_sphere` …: freeglut 3's geometry, normals and draw calls) |\n");
     out.push_str("| `glutInit`, `glutInitDisplayMode`, `glutInitWindowSize`, `glutCreateWindow`, `glutDisplayFunc`, `glutReshapeFunc`, `glutKeyboardFunc`, `glutIdleFunc`, `glutTimerFunc`, `glutPostRedisplay`, `glutSwapBuffers`, `glutMainLoop`, `glutLeaveMainLoop`, `glutGet` (time, window size), `glutSetWindowTitle` | headless only (`grafika::glut`: `GRAFIKA_OUTPUT`, `GRAFIKA_FRAMES`, virtual time); no real window yet |\n");
     for name in MISSING.iter().chain(MISSING_GLU_GLUT) {
