@@ -477,8 +477,8 @@ pub fn animation_frame(c: &mut Context, angle: f64) {
     c.pop_matrix();
 }
 
-/// Runs an exercise by name as a GLUT program: headless with `GRAFIKA_OUTPUT`, an error
-/// otherwise (real windows are not written yet).
+/// Runs an exercise by name as a GLUT program: headless with `GRAFIKA_OUTPUT`, in a real window
+/// otherwise (ESC leaves it), an error naming `GRAFIKA_OUTPUT` with neither.
 pub fn run(name: &str) -> crate::Result<()> {
     let ex = EXERCISES
         .iter()
@@ -487,24 +487,31 @@ pub fn run(name: &str) -> crate::Result<()> {
             what: "exercise",
             detail: format!("no exercise named {name}"),
         })?;
-    window(ex)?.main_loop().map(|_| ())
+    window(ex, Glut::create_window)?.main_loop().map(|_| ())
 }
 
-/// The exercise's window with its callbacks registered, ready for glutMainLoop.
-fn window(ex: &Exercise) -> crate::Result<Glut> {
+/// The exercise's window (made by `open`: a real one or offscreen) with its callbacks
+/// registered, ready for glutMainLoop; ESC leaves the main loop, as the course's programs do.
+fn window(
+    ex: &Exercise,
+    open: fn(&str, u32, u32, u32) -> crate::Result<Glut>,
+) -> crate::Result<Glut> {
     let (w, h) = ex.size;
-    Ok(match ex.program {
-        Program::Still(draw) => {
-            let mut g = Glut::create_window(ex.name, GLUT_SINGLE | GLUT_RGB | GLUT_DEPTH, w, h)?;
-            g.display_func(move |g| draw(&mut g.gl));
-            g
+    let mode = match ex.program {
+        Program::Still(_) => GLUT_SINGLE | GLUT_RGB | GLUT_DEPTH,
+        Program::Glut { mode, .. } => mode,
+    };
+    let mut g = open(ex.name, mode, w, h)?;
+    g.keyboard_func(|g, key, _, _| {
+        if key == 27 {
+            g.leave_main_loop();
         }
-        Program::Glut { mode, setup, .. } => {
-            let mut g = Glut::create_window(ex.name, mode, w, h)?;
-            setup(&mut g);
-            g
-        }
-    })
+    });
+    match ex.program {
+        Program::Still(draw) => g.display_func(move |g| draw(&mut g.gl)),
+        Program::Glut { setup, .. } => setup(&mut g),
+    }
+    Ok(g)
 }
 
 /// The exercise's picture as its window shows it (for a GLUT program, its frame `frame`).
@@ -513,5 +520,5 @@ pub fn render(ex: &Exercise) -> crate::Result<crate::Canvas> {
         Program::Still(_) => 1,
         Program::Glut { frame, .. } => frame,
     };
-    Ok(window(ex)?.render_frame(frame))
+    Ok(window(ex, Glut::offscreen)?.render_frame(frame))
 }

@@ -1,7 +1,12 @@
-//! GLUT emulation, headless (the first part of issue 6; real windows come later).
+//! GLUT emulation: headless, or in a real window.
 //!
-//! [`Glut`] owns the GL [`Context`] of its one window and runs GLUT's event loop. When the
-//! environment variable `GRAFIKA_OUTPUT` names a PNG path, no window opens: after the Nth
+//! [`Glut`] owns the GL [`Context`] of its one window and runs GLUT's event loop. Without
+//! `GRAFIKA_OUTPUT` a real window opens (the `window` feature: X11 or Wayland through winit,
+//! pixels through softbuffer) with keyboard, special-key, mouse and motion callbacks (positions
+//! in window pixels from the top left, as GLUT gives them), resize → reshape, redisplay on
+//! expose, and timers in real time; with neither a display nor `GRAFIKA_OUTPUT`,
+//! [`Glut::create_window`] fails with a message naming `GRAFIKA_OUTPUT`. When the environment
+//! variable `GRAFIKA_OUTPUT` names a PNG path, no window opens: after the Nth
 //! presented frame (glFlush or glFinish for a GLUT_SINGLE window, glutSwapBuffers for a
 //! GLUT_DOUBLE one; N from `GRAFIKA_FRAMES`, default 1) that frame is written and the loop ends
 //! (a path with `%d` gets every frame up to N, numbered from 1). If nothing is left to do before
@@ -18,6 +23,8 @@ use crate::gl::Context;
 
 mod shapes;
 mod teapot_data;
+#[cfg(feature = "window")]
+mod window;
 
 /// glutInitDisplayMode bits.
 pub const GLUT_RGB: u32 = 0;
@@ -32,6 +39,78 @@ pub const GLUT_SINGLE: u32 = 0;
 pub const GLUT_DOUBLE: u32 = 2;
 /// A depth buffer.
 pub const GLUT_DEPTH: u32 = 16;
+/// A stencil buffer (8 bits).
+pub const GLUT_STENCIL: u32 = 32;
+/// glutGet: the window's position.
+pub const GLUT_WINDOW_X: u32 = 100;
+/// glutGet: the window's position.
+pub const GLUT_WINDOW_Y: u32 = 101;
+/// glutGet: bits per pixel of the colour buffer.
+pub const GLUT_WINDOW_BUFFER_SIZE: u32 = 104;
+/// glutGet: stencil bits.
+pub const GLUT_WINDOW_STENCIL_SIZE: u32 = 105;
+/// glutGet: depth bits.
+pub const GLUT_WINDOW_DEPTH_SIZE: u32 = 106;
+/// glutGet: red bits.
+pub const GLUT_WINDOW_RED_SIZE: u32 = 107;
+/// glutGet: green bits.
+pub const GLUT_WINDOW_GREEN_SIZE: u32 = 108;
+/// glutGet: blue bits.
+pub const GLUT_WINDOW_BLUE_SIZE: u32 = 109;
+/// glutGet: alpha bits.
+pub const GLUT_WINDOW_ALPHA_SIZE: u32 = 110;
+/// glutGet: whether the window is double-buffered.
+pub const GLUT_WINDOW_DOUBLEBUFFER: u32 = 115;
+/// glutGet: whether the window is RGBA.
+pub const GLUT_WINDOW_RGBA: u32 = 116;
+/// glutGet: the screen's size.
+pub const GLUT_SCREEN_WIDTH: u32 = 200;
+/// glutGet: the screen's size.
+pub const GLUT_SCREEN_HEIGHT: u32 = 201;
+/// glutGet: glutInitWindowPosition's x.
+pub const GLUT_INIT_WINDOW_X: u32 = 500;
+/// glutGet: glutInitWindowPosition's y.
+pub const GLUT_INIT_WINDOW_Y: u32 = 501;
+/// glutGet: glutInitWindowSize's width.
+pub const GLUT_INIT_WINDOW_WIDTH: u32 = 502;
+/// glutGet: glutInitWindowSize's height.
+pub const GLUT_INIT_WINDOW_HEIGHT: u32 = 503;
+/// glutGet: glutInitDisplayMode's mode.
+pub const GLUT_INIT_DISPLAY_MODE: u32 = 504;
+/// glutGet: whether the display mode can be had (always, here).
+pub const GLUT_DISPLAY_MODE_POSSIBLE: u32 = 400;
+/// Special keys (glutSpecialFunc).
+pub const GLUT_KEY_F1: i32 = 1;
+/// F12; F2–F11 are 2–11.
+pub const GLUT_KEY_F12: i32 = 12;
+/// Arrow left.
+pub const GLUT_KEY_LEFT: i32 = 100;
+/// Arrow up.
+pub const GLUT_KEY_UP: i32 = 101;
+/// Arrow right.
+pub const GLUT_KEY_RIGHT: i32 = 102;
+/// Arrow down.
+pub const GLUT_KEY_DOWN: i32 = 103;
+/// Page up.
+pub const GLUT_KEY_PAGE_UP: i32 = 104;
+/// Page down.
+pub const GLUT_KEY_PAGE_DOWN: i32 = 105;
+/// Home.
+pub const GLUT_KEY_HOME: i32 = 106;
+/// End.
+pub const GLUT_KEY_END: i32 = 107;
+/// Insert.
+pub const GLUT_KEY_INSERT: i32 = 108;
+/// Mouse buttons (glutMouseFunc); the wheel is buttons 3 (up) and 4 (down), as in freeglut.
+pub const GLUT_LEFT_BUTTON: i32 = 0;
+/// The middle button.
+pub const GLUT_MIDDLE_BUTTON: i32 = 1;
+/// The right button.
+pub const GLUT_RIGHT_BUTTON: i32 = 2;
+/// A button went down.
+pub const GLUT_DOWN: i32 = 0;
+/// A button went up.
+pub const GLUT_UP: i32 = 1;
 /// glutGet: milliseconds since glutInit (virtual time when headless).
 pub const GLUT_ELAPSED_TIME: u32 = 700;
 /// glutGet: the window's width.
@@ -42,6 +121,9 @@ pub const GLUT_WINDOW_HEIGHT: u32 = 103;
 type Callback = Box<dyn FnMut(&mut Glut)>;
 type ReshapeCallback = Box<dyn FnMut(&mut Glut, i32, i32)>;
 type KeyboardCallback = Box<dyn FnMut(&mut Glut, u8, i32, i32)>;
+type SpecialCallback = Box<dyn FnMut(&mut Glut, i32, i32, i32)>;
+type MouseCallback = Box<dyn FnMut(&mut Glut, i32, i32, i32, i32)>;
+type MotionCallback = Box<dyn FnMut(&mut Glut, i32, i32)>;
 type TimerCallback = Box<dyn FnMut(&mut Glut, i32)>;
 
 /// Where frames go when running headless.
@@ -79,7 +161,18 @@ pub struct Glut {
     display: Option<Callback>,
     reshape: Option<ReshapeCallback>,
     keyboard: Option<KeyboardCallback>,
+    special: Option<SpecialCallback>,
+    mouse: Option<MouseCallback>,
+    motion: Option<MotionCallback>,
+    passive_motion: Option<MotionCallback>,
     idle: Option<Callback>,
+    /// glutInitWindowPosition, and the initial size.
+    init_position: Option<(i32, i32)>,
+    init_size: (u32, u32),
+    /// Where the window is (as far as the window system says).
+    position: (i32, i32),
+    /// glutReshapeWindow's request, carried out before the next callback.
+    pending_size: Option<(u32, u32)>,
     /// Pending timers by (due time, sequence): the callback and its value.
     timers: BTreeMap<(u64, u64), (TimerCallback, i32)>,
     timer_seq: u64,
@@ -92,8 +185,20 @@ pub struct Glut {
 
 impl Glut {
     /// glutInit + glutInitDisplayMode + glutInitWindowSize + glutCreateWindow: a window of
-    /// `width` × `height` with display `mode` (GLUT_SINGLE or GLUT_DOUBLE, GLUT_DEPTH, …).
+    /// `width` × `height` with display `mode` (GLUT_SINGLE or GLUT_DOUBLE, GLUT_DEPTH,
+    /// GLUT_STENCIL, …). It renders headless when `GRAFIKA_OUTPUT` is set and opens a real window
+    /// in [`Glut::main_loop`] otherwise; with neither `GRAFIKA_OUTPUT` nor a display
+    /// (`DISPLAY` or `WAYLAND_DISPLAY`) it is an error that says to set `GRAFIKA_OUTPUT`.
     pub fn create_window(title: &str, mode: u32, width: u32, height: u32) -> Result<Glut> {
+        if Headless::from_env().is_none() && !display_available() {
+            return Err(no_display());
+        }
+        Glut::offscreen(title, mode, width, height)
+    }
+
+    /// The same window state without a window system: for rendering in memory
+    /// ([`Glut::render_frame`], [`Glut::main_loop_headless`]), whatever the environment says.
+    pub fn offscreen(title: &str, mode: u32, width: u32, height: u32) -> Result<Glut> {
         let gl = Context::new(width.max(1), height.max(1))?;
         Ok(Glut {
             gl,
@@ -103,7 +208,15 @@ impl Glut {
             display: None,
             reshape: None,
             keyboard: None,
+            special: None,
+            mouse: None,
+            motion: None,
+            passive_motion: None,
             idle: None,
+            init_position: None,
+            init_size: (width.max(1), height.max(1)),
+            position: (0, 0),
+            pending_size: None,
             timers: BTreeMap::new(),
             timer_seq: 0,
             now_ms: 0,
@@ -124,9 +237,117 @@ impl Glut {
         self.reshape = Some(Box::new(f));
     }
 
-    /// glutKeyboardFunc (no key events arrive when headless).
+    /// glutKeyboardFunc(f(key, x, y)): an ASCII key went down (no key events arrive when
+    /// headless).
     pub fn keyboard_func(&mut self, f: impl FnMut(&mut Glut, u8, i32, i32) + 'static) {
         self.keyboard = Some(Box::new(f));
+    }
+
+    /// glutSpecialFunc(f(key, x, y)): a function, arrow or editing key (GLUT_KEY_*) went down.
+    pub fn special_func(&mut self, f: impl FnMut(&mut Glut, i32, i32, i32) + 'static) {
+        self.special = Some(Box::new(f));
+    }
+
+    /// glutMouseFunc(f(button, state, x, y)).
+    pub fn mouse_func(&mut self, f: impl FnMut(&mut Glut, i32, i32, i32, i32) + 'static) {
+        self.mouse = Some(Box::new(f));
+    }
+
+    /// glutMotionFunc(f(x, y)): the mouse moved with a button down.
+    pub fn motion_func(&mut self, f: impl FnMut(&mut Glut, i32, i32) + 'static) {
+        self.motion = Some(Box::new(f));
+    }
+
+    /// glutPassiveMotionFunc(f(x, y)): the mouse moved with no button down.
+    pub fn passive_motion_func(&mut self, f: impl FnMut(&mut Glut, i32, i32) + 'static) {
+        self.passive_motion = Some(Box::new(f));
+    }
+
+    /// glutInitWindowPosition(x, y): where the window opens (before glutMainLoop; the window
+    /// manager may place it elsewhere).
+    pub fn init_window_position(&mut self, x: i32, y: i32) {
+        self.init_position = Some((x, y));
+        self.position = (x, y);
+    }
+
+    /// glutReshapeWindow(width, height): the window (and its framebuffer) changes size before
+    /// the next callback, which is then the reshape callback, followed by a redisplay.
+    pub fn reshape_window(&mut self, width: i32, height: i32) {
+        if width > 0 && height > 0 {
+            self.pending_size = Some((width as u32, height as u32));
+        }
+    }
+
+    /// Carries out a pending glutReshapeWindow: resizes and reshapes.
+    fn apply_pending_size(&mut self) {
+        if let Some((w, h)) = self.pending_size.take() {
+            self.resized(w, h);
+        }
+    }
+
+    /// The window now has `w` × `h` pixels: a framebuffer of that size, the reshape callback
+    /// (or the default viewport), a redisplay.
+    pub(crate) fn resized(&mut self, w: u32, h: u32) {
+        let (w, h) = (w.max(1), h.max(1));
+        if (w, h) != self.size && self.gl.resize(w, h).is_ok() {
+            self.size = (w, h);
+        }
+        self.reshape_now();
+        self.redisplay = true;
+    }
+
+    /// Calls the reshape callback with the window size (GLUT's default sets the viewport).
+    fn reshape_now(&mut self) {
+        let (w, h) = (self.size.0 as i32, self.size.1 as i32);
+        match self.reshape.take() {
+            Some(mut f) => {
+                f(self, w, h);
+                self.reshape.get_or_insert(f);
+            }
+            None => self.gl.viewport(0, 0, w, h),
+        }
+    }
+
+    /// An ASCII key went down at (x, y).
+    pub(crate) fn key_down(&mut self, key: u8, x: i32, y: i32) {
+        if let Some(mut f) = self.keyboard.take() {
+            f(self, key, x, y);
+            self.keyboard.get_or_insert(f);
+        }
+    }
+
+    /// A special key went down at (x, y).
+    pub(crate) fn special_down(&mut self, key: i32, x: i32, y: i32) {
+        if let Some(mut f) = self.special.take() {
+            f(self, key, x, y);
+            self.special.get_or_insert(f);
+        }
+    }
+
+    /// A mouse button changed at (x, y).
+    pub(crate) fn mouse_button(&mut self, button: i32, state: i32, x: i32, y: i32) {
+        if let Some(mut f) = self.mouse.take() {
+            f(self, button, state, x, y);
+            self.mouse.get_or_insert(f);
+        }
+    }
+
+    /// The mouse moved to (x, y), with a button down or not.
+    pub(crate) fn mouse_moved(&mut self, dragging: bool, x: i32, y: i32) {
+        let slot = if dragging {
+            &mut self.motion
+        } else {
+            &mut self.passive_motion
+        };
+        if let Some(mut f) = slot.take() {
+            f(self, x, y);
+            let slot = if dragging {
+                &mut self.motion
+            } else {
+                &mut self.passive_motion
+            };
+            slot.get_or_insert(f);
+        }
     }
 
     /// glutIdleFunc.
@@ -170,12 +391,29 @@ impl Glut {
         &self.title
     }
 
-    /// glutGet.
+    /// glutGet (0 for what it does not know, as freeglut does for unknown states).
     pub fn get(&self, what: u32) -> i32 {
+        let bit = |b: u32| i32::from(self.mode & b != 0);
         match what {
             GLUT_ELAPSED_TIME => self.now_ms.min(i32::MAX as u64) as i32,
             GLUT_WINDOW_WIDTH => self.size.0 as i32,
             GLUT_WINDOW_HEIGHT => self.size.1 as i32,
+            GLUT_WINDOW_X => self.position.0,
+            GLUT_WINDOW_Y => self.position.1,
+            GLUT_WINDOW_BUFFER_SIZE => 24 + 8 * bit(GLUT_ALPHA),
+            GLUT_WINDOW_RED_SIZE | GLUT_WINDOW_GREEN_SIZE | GLUT_WINDOW_BLUE_SIZE => 8,
+            GLUT_WINDOW_ALPHA_SIZE => 8 * bit(GLUT_ALPHA),
+            GLUT_WINDOW_DEPTH_SIZE => 24 * bit(GLUT_DEPTH),
+            GLUT_WINDOW_STENCIL_SIZE => 8 * bit(GLUT_STENCIL),
+            GLUT_WINDOW_DOUBLEBUFFER => bit(GLUT_DOUBLE),
+            GLUT_WINDOW_RGBA | GLUT_DISPLAY_MODE_POSSIBLE => 1,
+            GLUT_SCREEN_WIDTH => self.size.0 as i32,
+            GLUT_SCREEN_HEIGHT => self.size.1 as i32,
+            GLUT_INIT_WINDOW_X => self.init_position.map_or(-1, |p| p.0),
+            GLUT_INIT_WINDOW_Y => self.init_position.map_or(-1, |p| p.1),
+            GLUT_INIT_WINDOW_WIDTH => self.init_size.0 as i32,
+            GLUT_INIT_WINDOW_HEIGHT => self.init_size.1 as i32,
+            GLUT_INIT_DISPLAY_MODE => self.mode as i32,
             _ => 0,
         }
     }
@@ -222,14 +460,8 @@ impl Glut {
 
     /// What glutMainLoop does first: reshape with the window size (or the default viewport).
     fn start(&mut self) {
-        let (w, h) = (self.size.0 as i32, self.size.1 as i32);
-        match self.reshape.take() {
-            Some(mut f) => {
-                f(self, w, h);
-                self.reshape.get_or_insert(f);
-            }
-            None => self.gl.viewport(0, 0, w, h),
-        }
+        self.apply_pending_size();
+        self.reshape_now();
     }
 
     /// One turn of the main loop: a pending redisplay, else the next timer (advancing virtual
@@ -238,6 +470,7 @@ impl Glut {
         if self.leave {
             return false;
         }
+        self.apply_pending_size();
         if self.redisplay {
             self.redisplay = false;
             if let Some(mut f) = self.display.take() {
@@ -289,16 +522,45 @@ impl Glut {
         self.frame_image()
     }
 
-    /// glutMainLoop: headless with `GRAFIKA_OUTPUT`; without it there is no window system yet,
-    /// which is an error naming `GRAFIKA_OUTPUT`.
+    /// glutMainLoop: headless with `GRAFIKA_OUTPUT`, in a real window otherwise (until the
+    /// window closes or glutLeaveMainLoop). Returns the number of frames presented.
     pub fn main_loop(&mut self) -> Result<u64> {
         match Headless::from_env() {
             Some(h) => self.main_loop_headless(&h),
-            None => Err(Error::Invalid {
-                what: "display",
-                detail: "real windows are not implemented yet: set GRAFIKA_OUTPUT=frame.png to render headless".into(),
-            }),
+            None => self.main_loop_window(),
         }
+    }
+
+    #[cfg(feature = "window")]
+    fn main_loop_window(&mut self) -> Result<u64> {
+        window::run(self)
+    }
+
+    #[cfg(not(feature = "window"))]
+    fn main_loop_window(&mut self) -> Result<u64> {
+        Err(no_display())
+    }
+}
+
+/// Whether a window system can be reached: the `window` feature and `DISPLAY` (X11) or
+/// `WAYLAND_DISPLAY`.
+fn display_available() -> bool {
+    cfg!(feature = "window")
+        && ["DISPLAY", "WAYLAND_DISPLAY"]
+            .iter()
+            .any(|v| std::env::var_os(v).is_some_and(|d| !d.is_empty()))
+}
+
+/// The error for a window with nowhere to go.
+fn no_display() -> Error {
+    Error::Invalid {
+        what: "display",
+        detail: if cfg!(feature = "window") {
+            "no display to open a window on (neither DISPLAY nor WAYLAND_DISPLAY is set): set GRAFIKA_OUTPUT=frame.png to render headless".into()
+        } else {
+            "built without the `window` feature: set GRAFIKA_OUTPUT=frame.png to render headless"
+                .into()
+        },
     }
 }
 
@@ -316,7 +578,7 @@ mod tests {
     #[test]
     fn a_single_buffered_program_writes_its_first_flush() {
         let dir = scratch("single");
-        let mut g = Glut::create_window("t", GLUT_SINGLE | GLUT_RGB, 40, 30).unwrap();
+        let mut g = Glut::offscreen("t", GLUT_SINGLE | GLUT_RGB, 40, 30).unwrap();
         g.reshape_func(|g, w, h| {
             g.gl.viewport(0, 0, w, h);
             g.gl.matrix_mode(gl::PROJECTION);
@@ -346,7 +608,7 @@ mod tests {
     fn the_png_has_alpha_only_with_glut_alpha() {
         let dir = scratch("alpha");
         for (mode, alpha) in [(GLUT_RGB, 255), (GLUT_RGBA | GLUT_ALPHA, 51)] {
-            let mut g = Glut::create_window("t", mode, 4, 4).unwrap();
+            let mut g = Glut::offscreen("t", mode, 4, 4).unwrap();
             g.display_func(|g| {
                 g.gl.clear_color(0.0, 1.0, 0.0, 0.2);
                 g.gl.clear(gl::COLOR_BUFFER_BIT);
@@ -366,7 +628,7 @@ mod tests {
     #[test]
     fn timers_run_in_virtual_time_and_frames_are_numbered() {
         let dir = scratch("timer");
-        let mut g = Glut::create_window("t", GLUT_DOUBLE | GLUT_RGB, 8, 8).unwrap();
+        let mut g = Glut::offscreen("t", GLUT_DOUBLE | GLUT_RGB, 8, 8).unwrap();
         fn tick(g: &mut Glut, v: i32) {
             g.post_redisplay();
             g.timer_func(40, tick, v + 1);
@@ -403,7 +665,7 @@ mod tests {
     #[test]
     fn a_program_with_nothing_left_to_do_ends() {
         let dir = scratch("idle");
-        let mut g = Glut::create_window("t", GLUT_DOUBLE, 4, 4).unwrap();
+        let mut g = Glut::offscreen("t", GLUT_DOUBLE, 4, 4).unwrap();
         g.display_func(|g| g.swap_buffers());
         let h = Headless {
             output: dir.join("o.png"),
@@ -412,5 +674,69 @@ mod tests {
         assert_eq!(g.main_loop_headless(&h).unwrap(), 1);
         assert!(dir.join("o.png").exists());
         std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn reshape_window_resizes_and_reshapes_before_the_next_display() {
+        use std::cell::RefCell;
+        use std::rc::Rc;
+        let seen = Rc::new(RefCell::new(Vec::new()));
+        let mut g = Glut::offscreen("t", GLUT_DOUBLE | GLUT_DEPTH | GLUT_STENCIL, 8, 6).unwrap();
+        let s = seen.clone();
+        g.reshape_func(move |g, w, h| {
+            s.borrow_mut().push((w, h));
+            g.gl.viewport(0, 0, w, h);
+        });
+        g.display_func(|g| {
+            if g.get(GLUT_WINDOW_WIDTH) == 8 {
+                g.reshape_window(20, 10);
+                g.post_redisplay();
+            }
+            g.swap_buffers();
+        });
+        let frame = g.render_frame(2);
+        assert_eq!((frame.width(), frame.height()), (20, 10));
+        assert_eq!(*seen.borrow(), [(8, 6), (20, 10)]);
+        assert_eq!(g.get(GLUT_INIT_WINDOW_WIDTH), 8);
+        assert_eq!(g.get(GLUT_WINDOW_DOUBLEBUFFER), 1);
+        assert_eq!(g.get(GLUT_WINDOW_DEPTH_SIZE), 24);
+        assert_eq!(g.get(GLUT_WINDOW_STENCIL_SIZE), 8);
+        assert_eq!(g.get(GLUT_WINDOW_ALPHA_SIZE), 0);
+        assert_eq!(g.gl.get_integerv(gl::VIEWPORT), [0, 0, 20, 10]);
+    }
+
+    #[test]
+    fn input_callbacks_receive_glut_s_arguments() {
+        use std::cell::RefCell;
+        use std::rc::Rc;
+        let log = Rc::new(RefCell::new(Vec::<String>::new()));
+        let mut g = Glut::offscreen("t", GLUT_SINGLE, 4, 4).unwrap();
+        let l = log.clone();
+        g.keyboard_func(move |_, k, x, y| l.borrow_mut().push(format!("key {k} {x} {y}")));
+        let l = log.clone();
+        g.special_func(move |_, k, x, y| l.borrow_mut().push(format!("special {k} {x} {y}")));
+        let l = log.clone();
+        g.mouse_func(move |_, b, s, x, y| l.borrow_mut().push(format!("mouse {b} {s} {x} {y}")));
+        let l = log.clone();
+        g.motion_func(move |_, x, y| l.borrow_mut().push(format!("motion {x} {y}")));
+        let l = log.clone();
+        g.passive_motion_func(move |_, x, y| l.borrow_mut().push(format!("passive {x} {y}")));
+        g.key_down(27, 1, 2);
+        g.special_down(GLUT_KEY_UP, 3, 4);
+        g.mouse_button(GLUT_LEFT_BUTTON, GLUT_DOWN, 5, 6);
+        g.mouse_moved(true, 7, 8);
+        g.mouse_moved(false, 9, 10);
+        assert_eq!(
+            *log.borrow(),
+            [
+                "key 27 1 2",
+                "special 101 3 4",
+                "mouse 0 0 5 6",
+                "motion 7 8",
+                "passive 9 10"
+            ]
+        );
+        g.init_window_position(30, 40);
+        assert_eq!((g.get(GLUT_INIT_WINDOW_X), g.get(GLUT_WINDOW_Y)), (30, 40));
     }
 }

@@ -13,6 +13,7 @@
 pub mod arrays;
 pub mod consts;
 mod exec;
+pub mod forms;
 pub mod glu;
 mod pixels;
 pub mod quadric;
@@ -192,14 +193,7 @@ gl_ops! {
 pub const MISSING: &[&str] = &[];
 
 /// GLU and GLUT calls (issue 6) not written yet.
-pub const MISSING_GLU_GLUT: &[&str] = &[
-    "glutInitWindowPosition",
-    "glutSpecialFunc",
-    "glutMouseFunc",
-    "glutMotionFunc",
-    "glutPassiveMotionFunc",
-    "glutReshapeWindow",
-];
+pub const MISSING_GLU_GLUT: &[&str] = &[];
 
 /// The support matrix, `docs/gl-support.md`, generated from the op table.
 pub fn support_matrix() -> String {
@@ -211,7 +205,7 @@ pub fn support_matrix() -> String {
          | call | status |\n| --- | --- |\n",
     );
     for name in OPS {
-        out.push_str(&format!("| `{name}` | implemented (one Rust form; the C argument variants come with the C ABI) |\n"));
+        out.push_str(&format!("| `{name}` | implemented |\n"));
     }
     out.push_str("| `glGenLists`, `glNewList`, `glEndList`, `glDeleteLists`, `glIsList`, `glIsEnabled`, `glGet{Booleanv,Integerv,Floatv,Doublev}`, `glGetString`, `glGetError` | implemented (queries, outside the table) |\n");
     out.push_str("| `glVertexPointer`, `glColorPointer`, `glNormalPointer`, `glEnableClientState`, `glDisableClientState`, `glArrayElement`, `glDrawArrays`, `glDrawElements` | implemented (`gl::arrays`: borrowed client arrays, expanded into immediate mode as the specification defines them) |\n");
@@ -219,7 +213,9 @@ pub fn support_matrix() -> String {
     out.push_str("| `gluOrtho2D`, `gluPerspective`, `gluLookAt`, `gluProject`, `gluUnProject`, `gluErrorString` | implemented (`gl::glu`) |\n");
     out.push_str("| `gluNewQuadric`, `gluDeleteQuadric`, `gluQuadricDrawStyle`, `gluQuadricNormals`, `gluQuadricOrientation`, `gluQuadricTexture`, `gluSphere`, `gluCylinder`, `gluDisk`, `gluPartialDisk` | implemented (`gl::quadric`: SGI GLU's primitives, vertices and normals; texture coordinates are not generated, as there is no texturing) |\n");
     out.push_str("| `glutWire`/`glutSolid` `Cube`, `Sphere`, `Cone`, `Cylinder`, `Torus`, `Tetrahedron`, `Octahedron`, `Dodecahedron`, `Icosahedron`, `Teapot` | implemented (`Context::glut_solid_sphere` …: freeglut 3's geometry, normals and draw calls) |\n");
-    out.push_str("| `glutInit`, `glutInitDisplayMode`, `glutInitWindowSize`, `glutCreateWindow`, `glutDisplayFunc`, `glutReshapeFunc`, `glutKeyboardFunc`, `glutIdleFunc`, `glutTimerFunc`, `glutPostRedisplay`, `glutSwapBuffers`, `glutMainLoop`, `glutLeaveMainLoop`, `glutGet` (time, window size), `glutSetWindowTitle` | headless only (`grafika::glut`: `GRAFIKA_OUTPUT`, `GRAFIKA_FRAMES`, virtual time); no real window yet |\n");
+    out.push_str("| `glVertex{2,3,4}{s,i,f,d}[v]`, `glColor{3,4}{b,s,i,f,d,ub,us,ui}[v]`, `glNormal3{b,s,i,f,d}[v]`, `glRasterPos{2,3,4}{s,i,f,d}[v]`, `glRect{s,i,f,d}[v]` | implemented (`gl::forms`: `vertex3f`, `color4ub`, …, converted as §2.7 says, onto the table's one entry) |\n");
+    out.push_str("| `glGetClipPlane` | implemented (outside the table) |\n");
+    out.push_str("| `glutInit`, `glutInitDisplayMode` (GLUT_SINGLE/DOUBLE, RGB/RGBA, ALPHA, DEPTH, STENCIL), `glutInitWindowSize`, `glutInitWindowPosition`, `glutCreateWindow`, `glutDisplayFunc`, `glutReshapeFunc`, `glutKeyboardFunc`, `glutSpecialFunc`, `glutMouseFunc`, `glutMotionFunc`, `glutPassiveMotionFunc`, `glutIdleFunc`, `glutTimerFunc`, `glutPostRedisplay`, `glutSwapBuffers`, `glutMainLoop`, `glutLeaveMainLoop`, `glutGet`, `glutSetWindowTitle`, `glutReshapeWindow` | implemented (`grafika::glut`: a real window through winit + softbuffer, or headless with `GRAFIKA_OUTPUT`, `GRAFIKA_FRAMES` and virtual time) |\n");
     for name in MISSING.iter().chain(MISSING_GLU_GLUT) {
         out.push_str(&format!("| `{name}` | missing |\n"));
     }
@@ -398,6 +394,15 @@ impl Context {
             },
             clear_stencil: 0,
         })
+    }
+
+    /// The window changed size: a fresh framebuffer of `width` × `height` (its contents
+    /// undefined by GL, cleared here), every other state kept — the viewport too, which the
+    /// reshape callback usually sets. Errors for an empty or huge size, leaving all as it was.
+    pub fn resize(&mut self, width: u32, height: u32) -> crate::Result<()> {
+        self.fb = Framebuffer::new(width, height)?;
+        (self.width, self.height) = (width as i32, height as i32);
+        Ok(())
     }
 
     /// The framebuffer.
@@ -708,16 +713,6 @@ impl Context {
     /// glColor3f/d: alpha 1.
     pub fn color3(&mut self, r: f32, g: f32, b: f32) {
         self.color4(r, g, b, 1.0);
-    }
-
-    /// glColor3ub: bytes mapped to [0, 1].
-    pub fn color3ub(&mut self, r: u8, g: u8, b: u8) {
-        self.color4(
-            f32::from(r) / 255.0,
-            f32::from(g) / 255.0,
-            f32::from(b) / 255.0,
-            1.0,
-        );
     }
 }
 

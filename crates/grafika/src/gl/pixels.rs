@@ -91,13 +91,10 @@ impl Context {
     /// The raster colour is the current colour (lighting of the raster position is not done).
     pub(super) fn set_raster_pos(&mut self, x: f64, y: f64, z: f64, w: f64) {
         let st = self.pipeline_state();
+        let p = vec4(x, y, z, w);
+        let color = crate::pipeline::raster_color(&st, p, self.normal, self.color);
         self.raster =
-            crate::pipeline::raster_position(&st, vec4(x, y, z, w)).map(|(x, y, z)| RasterPos {
-                x,
-                y,
-                z,
-                color: self.color,
-            });
+            crate::pipeline::raster_position(&st, p).map(|(x, y, z)| RasterPos { x, y, z, color });
     }
 
     /// glBitmap: a fragment in the raster colour for every set bit, the bitmap's lower left at

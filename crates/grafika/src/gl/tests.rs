@@ -626,3 +626,25 @@ fn raster_position_bitmap_draw_and_read_pixels() {
     assert_eq!(padded.len(), 8);
     assert_eq!(&padded[3..6], black);
 }
+
+#[test]
+fn the_raster_position_is_lit_when_lighting_is_on() {
+    let mut c = Context::new(8, 8).unwrap();
+    c.color3(0.1, 0.2, 0.3);
+    c.raster_pos4(0.0, 0.0, 0.0, 1.0);
+    assert_eq!(c.get_floatv(gl::CURRENT_RASTER_COLOR), [0.1, 0.2, 0.3, 1.0]);
+    // GL's defaults: light 0 white from +z, material diffuse 0.8, ambient 0.2 under the light
+    // model's 0.2: 0.2·0.2 + 0.8·(N·L = 1) = 0.84.
+    c.enable(gl::LIGHTING);
+    c.enable(gl::LIGHT0);
+    c.raster_pos4(0.0, 0.0, 0.0, 1.0);
+    let lit = c.get_floatv(gl::CURRENT_RASTER_COLOR);
+    for v in &lit[..3] {
+        assert!((v - 0.84).abs() < 1e-6, "{lit:?}");
+    }
+    // With glColorMaterial the current colour is the diffuse (and ambient) material.
+    c.enable(gl::COLOR_MATERIAL);
+    c.raster_pos4(0.0, 0.0, 0.0, 1.0);
+    let cm = c.get_floatv(gl::CURRENT_RASTER_COLOR);
+    assert!((cm[0] - (0.2 * 0.1 + 0.1)).abs() < 1e-6, "{cm:?}");
+}

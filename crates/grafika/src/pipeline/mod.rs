@@ -283,6 +283,64 @@ pub fn writable_rect(width: i32, height: i32, scissor: Option<Rect>) -> (i32, i3
     (x0, y0, x1, y1)
 }
 
+/// Normals from object to eye coordinates: the inverse transpose of the modelview, then
+/// GL_RESCALE_NORMAL's factor or GL_NORMALIZE.
+struct NormalTransform {
+    matrix: Mat4,
+    rescale: f64,
+    fix: NormalFix,
+}
+
+impl NormalTransform {
+    fn new(state: &State) -> NormalTransform {
+        let m = state.modelview;
+        let matrix = m
+            .inverse()
+            .map(|i| i.transpose())
+            .unwrap_or(Mat4::identity());
+        let rescale = match state.normal_fix {
+            NormalFix::Rescale => m.inverse().map(|inv| {
+                let r = vec3(inv.get(2, 0), inv.get(2, 1), inv.get(2, 2)).length();
+                if r > 0.0 {
+                    1.0 / r
+                } else {
+                    1.0
+                }
+            }),
+            _ => None,
+        }
+        .unwrap_or(1.0);
+        NormalTransform {
+            matrix,
+            rescale,
+            fix: state.normal_fix,
+        }
+    }
+
+    fn apply(&self, n: Vec3) -> Vec3 {
+        let n = self.matrix.transform_direction(n);
+        match self.fix {
+            NormalFix::None => n,
+            NormalFix::Rescale => n * self.rescale,
+            NormalFix::Normalize => n.normalized().unwrap_or(n),
+        }
+    }
+}
+
+/// The colour glRasterPos gives the raster position (OpenGL 1.5 §2.13): the current colour,
+/// or with lighting on, the front colour the lighting equation gives a vertex at `p` with
+/// `normal` and `color` (glColorMaterial included).
+pub fn raster_color(state: &State, p: Vec4, normal: Vec3, color: Rgba) -> Rgba {
+    let Some(l) = state.lighting.as_ref() else {
+        return color;
+    };
+    let eye4 = state.modelview * p;
+    let eye = eye4.project().unwrap_or(eye4.xyz());
+    let material = material_for(&l.front, l.color_material, color);
+    Lighting::new(&material, &l.lights, &l.model)
+        .shade(eye, NormalTransform::new(state).apply(normal))
+}
+
 /// glRasterPos (OpenGL 1.5 §2.13): `p` in object coordinates through the modelview and
 /// projection matrices; the window position (x, y, depth) when the point is inside the clip
 /// volume, `None` (the raster position invalid) otherwise.
@@ -421,33 +479,13 @@ fn draw_scratch(
     } = scratch;
     // 1. Vertex processing.
     let eye_from_object = state.modelview;
-    let normal_matrix = eye_from_object
-        .inverse()
-        .map(|m| m.transpose())
-        .unwrap_or(Mat4::identity());
-    let rescale = match state.normal_fix {
-        NormalFix::Rescale => eye_from_object.inverse().map(|inv| {
-            let r = vec3(inv.get(2, 0), inv.get(2, 1), inv.get(2, 2)).length();
-            if r > 0.0 {
-                1.0 / r
-            } else {
-                1.0
-            }
-        }),
-        _ => None,
-    }
-    .unwrap_or(1.0);
+    let normals = NormalTransform::new(state);
     processed.clear();
     processed.extend(vertices.iter().map(|v| {
         let eye4 = eye_from_object * v.position;
         let clip = state.projection * eye4;
         let eye = eye4.project().unwrap_or(eye4.xyz());
-        let mut normal = normal_matrix.transform_direction(v.normal);
-        normal = match state.normal_fix {
-            NormalFix::None => normal,
-            NormalFix::Rescale => normal * rescale,
-            NormalFix::Normalize => normal.normalized().unwrap_or(normal),
-        };
+        let normal = normals.apply(v.normal);
         let (front, back) = match (lit, state.shading) {
             (Some(l), Shading::Flat | Shading::Gouraud) => {
                 // With glColorMaterial the material follows the vertex colour; otherwise the
