@@ -311,6 +311,8 @@ struct RasterPos {
     y: f64,
     z: f64,
     color: [f32; 4],
+    /// GL_CURRENT_RASTER_DISTANCE: the fog coordinate of the fragments drawn from here.
+    distance: f64,
 }
 
 impl Context {
@@ -369,6 +371,7 @@ impl Context {
                 y: 0.0,
                 z: 0.0,
                 color: [1.0; 4],
+                distance: 0.0,
             }),
             zoom: (1.0, 1.0),
             list_base: 0,
@@ -585,6 +588,7 @@ impl Context {
                 .raster
                 .map_or(vec![0.0, 0.0, 0.0, 1.0], |r| vec![r.x, r.y, r.z, 1.0]),
             consts::CURRENT_RASTER_POSITION_VALID => flag(self.raster.is_some()),
+            consts::CURRENT_RASTER_DISTANCE => vec![self.raster.map_or(0.0, |r| r.distance)],
             consts::CURRENT_RASTER_COLOR => self
                 .raster
                 .map_or([1.0; 4], |r| r.color)

@@ -88,13 +88,19 @@ impl Context {
     }
 
     /// glRasterPos: transformed as a vertex; outside the clip volume the position is invalid.
-    /// The raster colour is the current colour (lighting of the raster position is not done).
+    /// The raster colour is the current colour, lit when lighting is on.
     pub(super) fn set_raster_pos(&mut self, x: f64, y: f64, z: f64, w: f64) {
         let st = self.pipeline_state();
         let p = vec4(x, y, z, w);
         let color = crate::pipeline::raster_color(&st, p, self.normal, self.color);
         self.raster =
-            crate::pipeline::raster_position(&st, p).map(|(x, y, z)| RasterPos { x, y, z, color });
+            crate::pipeline::raster_position(&st, p).map(|(x, y, z, distance)| RasterPos {
+                x,
+                y,
+                z,
+                color,
+                distance,
+            });
     }
 
     /// glBitmap: a fragment in the raster colour for every set bit, the bitmap's lower left at
@@ -122,6 +128,7 @@ impl Context {
         let x0 = (rp.x - f64::from(origin.0) + EDGE_EPSILON).floor() as i32;
         let y0 = (rp.y - f64::from(origin.1) + EDGE_EPSILON).floor() as i32;
         let st = self.pipeline_state();
+        let color = fogged(st.fog, rp.color, rp.distance);
         let fragments = (0..h).flat_map(|j| {
             (0..w).filter_map(move |i| {
                 let byte = bits[j * stride + i / 8];
@@ -130,7 +137,7 @@ impl Context {
                         x0.saturating_add(i as i32),
                         y0.saturating_add(j as i32),
                         rp.z as f32,
-                        rp.color,
+                        color,
                     )
                 })
             })
@@ -175,11 +182,12 @@ impl Context {
         let pixel = move |i: usize, j: usize| {
             let p = &data[j * stride + i * bpp..][..bpp];
             let c = |v: u8| f32::from(v) / 255.0;
-            match bpp {
+            let color = match bpp {
                 1 => [c(p[0]), c(p[0]), c(p[0]), 1.0],
                 3 => [c(p[0]), c(p[1]), c(p[2]), 1.0],
                 _ => [c(p[0]), c(p[1]), c(p[2]), c(p[3])],
-            }
+            };
+            fogged(st.fog, color, rp.distance)
         };
         let fragments = (0..h).flat_map(move |j| {
             let rows = covered(rp.y + zy * j as f64, rp.y + zy * (j + 1) as f64, fh);
@@ -284,4 +292,10 @@ impl Context {
         }
         out
     }
+}
+
+/// `color` fogged at the raster distance when fog is on (OpenGL 1.5 §3.10: the fragments of
+/// glBitmap and glDrawPixels take the raster position's fog coordinate).
+fn fogged(fog: Option<crate::pipeline::Fog>, color: [f32; 4], distance: f64) -> [f32; 4] {
+    fog.map_or(color, |f| f.apply(color, distance as f32))
 }

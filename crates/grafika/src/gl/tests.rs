@@ -648,3 +648,35 @@ fn the_raster_position_is_lit_when_lighting_is_on() {
     let cm = c.get_floatv(gl::CURRENT_RASTER_COLOR);
     assert!((cm[0] - (0.2 * 0.1 + 0.1)).abs() < 1e-6, "{cm:?}");
 }
+
+#[test]
+fn bitmaps_and_draw_pixels_are_fogged_at_the_raster_distance() {
+    let mut c = Context::new(8, 8).unwrap();
+    c.matrix_mode(gl::PROJECTION);
+    c.ortho(0.0, 8.0, 0.0, 8.0, 0.0, 20.0);
+    c.matrix_mode(gl::MODELVIEW);
+    c.enable(gl::FOG);
+    c.fog(gl::FOG_MODE, [gl::LINEAR as f32; 4]);
+    c.fog(gl::FOG_START, [0.0; 4]);
+    c.fog(gl::FOG_END, [10.0; 4]);
+    c.fog(gl::FOG_COLOR, [0.0, 0.0, 1.0, 1.0]);
+    c.color3(1.0, 0.0, 0.0);
+    // Eye z = −6: f = (10 − 6) / 10 = 0.4 of the colour, 0.6 of the fog colour.
+    c.raster_pos4(1.0, 1.0, -6.0, 1.0);
+    assert_eq!(c.get_doublev(gl::CURRENT_RASTER_DISTANCE), [6.0]);
+    c.bitmap(1, 1, 0.0, 0.0, 2.0, 0.0, vec![0x80]);
+    c.pixel_store(gl::UNPACK_ALIGNMENT, 1);
+    c.draw_pixels(1, 1, gl::RGB, gl::UNSIGNED_BYTE, vec![0, 255, 0]);
+    assert_eq!(c.get_error(), gl::NO_ERROR);
+    let rgb = c
+        .read_pixels(0, 0, 8, 8, gl::RGB, gl::UNSIGNED_BYTE)
+        .unwrap();
+    let at = |x: usize, y: usize| rgb[(y * 8 + x) * 3..][..3].to_vec();
+    assert_eq!(at(1, 1), [102, 0, 153]);
+    assert_eq!(at(3, 1), [0, 102, 153]);
+    // A user clip plane keeping x ≤ 0 makes the raster position invalid.
+    c.clip_plane(gl::CLIP_PLANE0, [-1.0, 0.0, 0.0, 0.0]);
+    c.enable(gl::CLIP_PLANE0);
+    c.raster_pos4(1.0, 1.0, -6.0, 1.0);
+    assert_eq!(c.get_booleanv(gl::CURRENT_RASTER_POSITION_VALID), [false]);
+}

@@ -343,10 +343,15 @@ pub fn raster_color(state: &State, p: Vec4, normal: Vec3, color: Rgba) -> Rgba {
 
 /// glRasterPos (OpenGL 1.5 §2.13): `p` in object coordinates through the modelview and
 /// projection matrices; the window position (x, y, depth) when the point is inside the clip
-/// volume, `None` (the raster position invalid) otherwise.
-pub fn raster_position(state: &State, p: Vec4) -> Option<(f64, f64, f64)> {
-    let c = state.projection * (state.modelview * p);
-    let inside = c.w > 0.0 && [c.x, c.y, c.z].iter().all(|v| v.abs() <= c.w);
+/// volume and on the kept side of every enabled user clip plane, `None` (the raster position invalid) otherwise. The fourth value is the raster
+/// distance, |z_eye| as for vertices, the fog coordinate of glBitmap's and glDrawPixels' fragments.
+pub fn raster_position(state: &State, p: Vec4) -> Option<(f64, f64, f64, f64)> {
+    let eye4 = state.modelview * p;
+    let distance = eye4.project().unwrap_or(eye4.xyz()).z.abs();
+    let c = state.projection * eye4;
+    let inside = c.w > 0.0
+        && [c.x, c.y, c.z].iter().all(|v| v.abs() <= c.w)
+        && state.clip_planes.iter().all(|p| p.dot(eye4) >= 0.0);
     if !inside {
         return None;
     }
@@ -354,7 +359,7 @@ pub fn raster_position(state: &State, p: Vec4) -> Option<(f64, f64, f64)> {
     [win.x, win.y, win.z]
         .iter()
         .all(|v| v.is_finite())
-        .then_some((win.x, win.y, win.z))
+        .then_some((win.x, win.y, win.z, distance))
 }
 
 /// Fragments made outside primitive assembly (glBitmap, glDrawPixels: window (x, y), depth,
