@@ -1,9 +1,14 @@
 //! `cargo xtask test [ARGS]`: installs the system packages the tests need when they are
-//! missing (Xvfb, xdotool and xwd for the real-window test, and the X client libraries a winit
-//! window loads at run time, through apt-get), then runs `cargo test --workspace --release
-//! [ARGS]`.
+//! missing (Xvfb, xdotool and xwd for the real-window test, the X client libraries a winit
+//! window loads at run time, and gcc with Debian's Mesa, GLU, freeglut and OSMesa development
+//! packages for the C programs built the drop-in way, through apt-get), lays out `target/gl`,
+//! then runs `cargo test --workspace --release [ARGS]`.
+//!
+//! `cargo xtask gl`: builds grafika-capi in release mode and lays out `target/gl/` —
+//! `libGL.so.1`, `libGLU.so.1`, `libglut.so.3` (and `.3.12`), `libOSMesa.so.8`, the unversioned
+//! `.so` names, `include/GL/{gl,glu,glut,freeglut,osmesa}.h` and `grafika-gl.pc`.
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
 
 /// The programs the tests run, with the Debian packages that have them.
@@ -11,6 +16,8 @@ const PROGRAMS: &[(&str, &str)] = &[
     ("Xvfb", "xvfb"),
     ("xdotool", "xdotool"),
     ("xwd", "x11-apps"),
+    ("cc", "gcc"),
+    ("pkg-config", "pkg-config"),
 ];
 
 /// The libraries winit and softbuffer open at run time for an X11 window (libX11, libX11-xcb,
@@ -23,6 +30,12 @@ const LIBRARIES: &[&str] = &[
     "libxkbcommon0",
     "libxkbcommon-x11-0",
     "libxcb1",
+    // Debian's OpenGL, GLU, freeglut and OSMesa headers and libraries: the C tests build
+    // programs against them and run the binaries on grafika unmodified.
+    "libgl-dev",
+    "libglu1-mesa-dev",
+    "freeglut3-dev",
+    "libosmesa6-dev",
 ];
 
 /// Whether dpkg knows the package as installed.
@@ -93,29 +106,48 @@ fn install_missing() -> Result<(), String> {
     run(&mut install)
 }
 
+fn cargo() -> Command {
+    Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()))
+}
+
+/// The workspace's target directory.
+fn target_dir() -> PathBuf {
+    match std::env::var_os("CARGO_TARGET_DIR") {
+        Some(d) => PathBuf::from(d),
+        None => Path::new(env!("CARGO_MANIFEST_DIR")).join("../target"),
+    }
+}
+
+/// `cargo xtask gl`: builds the C ABI library and lays out target/gl.
+fn gl() -> Result<PathBuf, String> {
+    run(cargo().args(["build", "--release", "--package", "grafika-capi"]))?;
+    let target = target_dir();
+    let library = target.join("release/libgrafika_capi.so");
+    let dir = target.join("gl");
+    grafika_capi::layout::lay_out(&library, &dir)
+        .map_err(|e| format!("laying out {}: {e}", dir.display()))?;
+    Ok(dir.canonicalize().unwrap_or(dir))
+}
+
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    match args.first().map(String::as_str) {
-        Some("test") => {
-            if let Err(e) = install_missing() {
-                eprintln!("xtask: {e}");
-                return ExitCode::FAILURE;
-            }
-            let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-            let mut test = Command::new(cargo);
-            test.args(["test", "--workspace", "--release"])
-                .args(&args[1..]);
-            match run(&mut test) {
-                Ok(()) => ExitCode::SUCCESS,
-                Err(e) => {
-                    eprintln!("xtask: {e}");
-                    ExitCode::FAILURE
-                }
-            }
-        }
+    let result = match args.first().map(String::as_str) {
+        Some("test") => install_missing().and_then(|()| gl()).and_then(|_| {
+            run(cargo()
+                .args(["test", "--workspace", "--release"])
+                .args(&args[1..]))
+        }),
+        Some("gl") => gl().map(|dir| eprintln!("xtask: grafika's GL is in {}", dir.display())),
         _ => {
-            eprintln!("usage: cargo xtask test [ARGS for cargo test]");
-            ExitCode::from(2)
+            eprintln!("usage: cargo xtask test [ARGS for cargo test] | cargo xtask gl");
+            return ExitCode::from(2);
+        }
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("xtask: {e}");
+            ExitCode::FAILURE
         }
     }
 }

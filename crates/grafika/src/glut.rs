@@ -81,7 +81,27 @@ pub const GLUT_INIT_DISPLAY_MODE: u32 = 504;
 pub const GLUT_DISPLAY_MODE_POSSIBLE: u32 = 400;
 /// Special keys (glutSpecialFunc).
 pub const GLUT_KEY_F1: i32 = 1;
-/// F12; F2–F11 are 2–11.
+/// F2.
+pub const GLUT_KEY_F2: i32 = 2;
+/// F3.
+pub const GLUT_KEY_F3: i32 = 3;
+/// F4.
+pub const GLUT_KEY_F4: i32 = 4;
+/// F5.
+pub const GLUT_KEY_F5: i32 = 5;
+/// F6.
+pub const GLUT_KEY_F6: i32 = 6;
+/// F7.
+pub const GLUT_KEY_F7: i32 = 7;
+/// F8.
+pub const GLUT_KEY_F8: i32 = 8;
+/// F9.
+pub const GLUT_KEY_F9: i32 = 9;
+/// F10.
+pub const GLUT_KEY_F10: i32 = 10;
+/// F11.
+pub const GLUT_KEY_F11: i32 = 11;
+/// F12.
 pub const GLUT_KEY_F12: i32 = 12;
 /// Arrow left.
 pub const GLUT_KEY_LEFT: i32 = 100;
@@ -117,6 +137,35 @@ pub const GLUT_ELAPSED_TIME: u32 = 700;
 pub const GLUT_WINDOW_WIDTH: u32 = 102;
 /// glutGet: the window's height.
 pub const GLUT_WINDOW_HEIGHT: u32 = 103;
+/// freeglut's glutSetOption/glutGet: what closing the window (or glutLeaveMainLoop) does.
+pub const GLUT_ACTION_ON_WINDOW_CLOSE: u32 = 0x01F9;
+/// GLUT_ACTION_ON_WINDOW_CLOSE: the program exits with status 0 (the default).
+pub const GLUT_ACTION_EXIT: i32 = 0;
+/// GLUT_ACTION_ON_WINDOW_CLOSE: glutMainLoop returns.
+pub const GLUT_ACTION_GLUTMAINLOOP_RETURNS: i32 = 1;
+/// GLUT_ACTION_ON_WINDOW_CLOSE: glutMainLoop returns (one window, so the same here).
+pub const GLUT_ACTION_CONTINUE_EXECUTION: i32 = 2;
+
+/// The callbacks a program can unregister by passing NULL (glutIdleFunc(NULL) …).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CallbackKind {
+    /// glutDisplayFunc.
+    Display,
+    /// glutReshapeFunc (without one, the viewport follows the window).
+    Reshape,
+    /// glutKeyboardFunc.
+    Keyboard,
+    /// glutSpecialFunc.
+    Special,
+    /// glutMouseFunc.
+    Mouse,
+    /// glutMotionFunc.
+    Motion,
+    /// glutPassiveMotionFunc.
+    PassiveMotion,
+    /// glutIdleFunc.
+    Idle,
+}
 
 type Callback = Box<dyn FnMut(&mut Glut)>;
 type ReshapeCallback = Box<dyn FnMut(&mut Glut, i32, i32)>;
@@ -347,6 +396,20 @@ impl Glut {
                 &mut self.passive_motion
             };
             slot.get_or_insert(f);
+        }
+    }
+
+    /// Unregisters a callback (what passing NULL to its glut*Func does).
+    pub fn unset(&mut self, kind: CallbackKind) {
+        match kind {
+            CallbackKind::Display => self.display = None,
+            CallbackKind::Reshape => self.reshape = None,
+            CallbackKind::Keyboard => self.keyboard = None,
+            CallbackKind::Special => self.special = None,
+            CallbackKind::Mouse => self.mouse = None,
+            CallbackKind::Motion => self.motion = None,
+            CallbackKind::PassiveMotion => self.passive_motion = None,
+            CallbackKind::Idle => self.idle = None,
         }
     }
 

@@ -201,3 +201,56 @@ pub const BLUE_BITS: u32 = 0x0D54;
 pub const ALPHA_BITS: u32 = 0x0D55;
 pub const DEPTH_BITS: u32 = 0x0D56;
 pub const STENCIL_BITS: u32 = 0x0D57;
+
+// Booleans.
+pub const FALSE: u32 = 0;
+pub const TRUE: u32 = 1;
+
+// The lights and clip planes after the first.
+pub const LIGHT1: u32 = 0x4001;
+pub const LIGHT2: u32 = 0x4002;
+pub const LIGHT3: u32 = 0x4003;
+pub const LIGHT4: u32 = 0x4004;
+pub const LIGHT5: u32 = 0x4005;
+pub const LIGHT6: u32 = 0x4006;
+pub const LIGHT7: u32 = 0x4007;
+pub const CLIP_PLANE1: u32 = 0x3001;
+pub const CLIP_PLANE2: u32 = 0x3002;
+pub const CLIP_PLANE3: u32 = 0x3003;
+pub const CLIP_PLANE4: u32 = 0x3004;
+pub const CLIP_PLANE5: u32 = 0x3005;
+
+// Data types (vertex arrays, glCallLists, pixels).
+pub const BYTE: u32 = 0x1400;
+pub const SHORT: u32 = 0x1402;
+pub const UNSIGNED_SHORT: u32 = 0x1403;
+pub const INT: u32 = 0x1404;
+pub const UNSIGNED_INT: u32 = 0x1405;
+pub const BYTES_2: u32 = 0x1407;
+pub const BYTES_3: u32 = 0x1408;
+pub const BYTES_4: u32 = 0x1409;
+pub const DOUBLE: u32 = 0x140A;
+
+// Client arrays.
+pub const VERTEX_ARRAY: u32 = 0x8074;
+pub const NORMAL_ARRAY: u32 = 0x8075;
+pub const COLOR_ARRAY: u32 = 0x8076;
+
+// Colour buffers and copy types.
+pub const NONE: u32 = 0;
+pub const FRONT_LEFT: u32 = 0x0400;
+pub const BACK_LEFT: u32 = 0x0402;
+pub const LEFT: u32 = 0x0406;
+pub const DEPTH: u32 = 0x1801;
+pub const STENCIL: u32 = 0x1802;
+
+// Hints and dithering.
+pub const DITHER: u32 = 0x0BD0;
+pub const PERSPECTIVE_CORRECTION_HINT: u32 = 0x0C50;
+pub const POINT_SMOOTH_HINT: u32 = 0x0C51;
+pub const LINE_SMOOTH_HINT: u32 = 0x0C52;
+pub const POLYGON_SMOOTH_HINT: u32 = 0x0C53;
+pub const FOG_HINT: u32 = 0x0C54;
+pub const DONT_CARE: u32 = 0x1100;
+pub const FASTEST: u32 = 0x1101;
+pub const NICEST: u32 = 0x1102;

@@ -160,6 +160,7 @@ impl Context {
             gl::POLYGON_OFFSET_LINE => &mut c.offset_line,
             gl::POLYGON_OFFSET_FILL => &mut c.offset_fill,
             gl::STENCIL_TEST => &mut c.stencil_test,
+            gl::DITHER => &mut c.dither,
             p if clip_plane_index(p).is_some() => {
                 &mut c.clip_planes[clip_plane_index(p).expect("checked")]
             }
@@ -572,6 +573,42 @@ impl Context {
             Op::StencilMask { mask } => self.stencil.write_mask = (mask & 0xFF) as u8,
             Op::ClearStencil { s } => self.clear_stencil = (s & 0xFF) as u8,
             Op::Flush {} | Op::Finish {} => self.presented += 1,
+            Op::DrawBuffer { mode } => {
+                if !matches!(
+                    mode,
+                    gl::NONE
+                        | gl::FRONT
+                        | gl::BACK
+                        | gl::LEFT
+                        | gl::FRONT_LEFT
+                        | gl::BACK_LEFT
+                        | gl::FRONT_AND_BACK
+                ) {
+                    self.set_error(gl::INVALID_ENUM);
+                }
+            }
+            Op::ReadBuffer { mode } => {
+                if !matches!(
+                    mode,
+                    gl::FRONT | gl::BACK | gl::LEFT | gl::FRONT_LEFT | gl::BACK_LEFT
+                ) {
+                    self.set_error(gl::INVALID_ENUM);
+                }
+            }
+            Op::Hint { target, mode } => {
+                let targets = [
+                    gl::PERSPECTIVE_CORRECTION_HINT,
+                    gl::POINT_SMOOTH_HINT,
+                    gl::LINE_SMOOTH_HINT,
+                    gl::POLYGON_SMOOTH_HINT,
+                    gl::FOG_HINT,
+                ];
+                if !targets.contains(&target)
+                    || !matches!(mode, gl::DONT_CARE | gl::FASTEST | gl::NICEST)
+                {
+                    self.set_error(gl::INVALID_ENUM);
+                }
+            }
         }
     }
 

@@ -183,6 +183,15 @@ gl_ops! {
     "glCallLists" => CallLists, call_lists(lists: Vec<u32>);
     /// glListBase(base).
     "glListBase" => ListBase, list_base(base: u32);
+    /// glDrawBuffer(mode): GL_FRONT, GL_BACK, GL_LEFT, GL_FRONT_LEFT, GL_BACK_LEFT,
+    /// GL_FRONT_AND_BACK or GL_NONE. There is one colour buffer (a double-buffered GLUT window
+    /// presents it at glutSwapBuffers), so every mode draws into it.
+    "glDrawBuffer" => DrawBuffer, draw_buffer(mode: u32);
+    /// glReadBuffer(mode): GL_FRONT, GL_BACK, GL_LEFT, GL_FRONT_LEFT or GL_BACK_LEFT, all the one
+    /// colour buffer.
+    "glReadBuffer" => ReadBuffer, read_buffer(mode: u32);
+    /// glHint(target, mode): checked and recorded; grafika always renders its nicest.
+    "glHint" => Hint, hint(target: u32, mode: u32);
     /// glFlush().
     "glFlush" => Flush, flush();
     /// glFinish().
@@ -245,6 +254,8 @@ struct Caps {
     offset_line: bool,
     offset_fill: bool,
     stencil_test: bool,
+    /// GL_DITHER (on initially): accepted, and without effect on 8-bit channels.
+    dither: bool,
 }
 
 /// A display list being compiled.
@@ -326,7 +337,10 @@ impl Context {
             width: w,
             height: h,
             state: crate::pipeline::State::new(w, h),
-            caps: Caps::default(),
+            caps: Caps {
+                dither: true,
+                ..Caps::default()
+            },
             stacks: [
                 vec![Mat4::identity()],
                 vec![Mat4::identity()],
@@ -419,7 +433,8 @@ impl Context {
     }
 
     /// Records `code` unless an error is already pending (the specification keeps the first).
-    fn set_error(&mut self, code: u32) {
+    /// Public for the C ABI, which sets GL_INVALID_VALUE for null pointers.
+    pub fn set_error(&mut self, code: u32) {
         if self.error == consts::NO_ERROR {
             self.error = code;
         }

@@ -87,6 +87,35 @@ impl Context {
         }
     }
 
+    /// How many bytes a client image of `width` × `height` pixels in `format` and `kind`
+    /// occupies under the current GL_UNPACK_ALIGNMENT (`pack`: GL_PACK_ALIGNMENT), as glDrawPixels
+    /// reads it and glReadPixels writes it; `None` for a format, type or size the calls reject.
+    /// The C ABI uses it to know how far a pointer may be read.
+    pub fn image_bytes(
+        &self,
+        width: i32,
+        height: i32,
+        format: u32,
+        kind: u32,
+        pack: bool,
+    ) -> Option<usize> {
+        let bpp = format_bytes(format).filter(|_| kind == gl::UNSIGNED_BYTE)?;
+        let (w, h) = (usize::try_from(width).ok()?, usize::try_from(height).ok()?);
+        let a = if pack {
+            self.pack_alignment
+        } else {
+            self.unpack_alignment
+        };
+        row_bytes(w, bpp, a).checked_mul(h)
+    }
+
+    /// How many bytes glBitmap reads for a `width` × `height` bitmap under the current
+    /// GL_UNPACK_ALIGNMENT; `None` for a negative size.
+    pub fn bitmap_bytes(&self, width: i32, height: i32) -> Option<usize> {
+        let (w, h) = (usize::try_from(width).ok()?, usize::try_from(height).ok()?);
+        row_bytes(w.div_ceil(8), 1, self.unpack_alignment).checked_mul(h)
+    }
+
     /// glRasterPos: transformed as a vertex; outside the clip volume the position is invalid.
     /// The raster colour is the current colour, lit when lighting is on.
     pub(super) fn set_raster_pos(&mut self, x: f64, y: f64, z: f64, w: f64) {

@@ -25,6 +25,10 @@ pub mod consts {
     pub const GLU_INSIDE: u32 = 100021;
     pub const GLU_INVALID_ENUM: u32 = 100900;
     pub const GLU_INVALID_VALUE: u32 = 100901;
+    pub const GLU_OUT_OF_MEMORY: u32 = 100902;
+    pub const GLU_ERROR: u32 = 100103;
+    pub const GLU_VERSION: u32 = 100800;
+    pub const GLU_EXTENSIONS: u32 = 100801;
 }
 use consts::*;
 

@@ -1,0 +1,346 @@
+//! The GLUT entry points (glut.h, freeglut.h) over `grafika::glut::Glut`: one window at a time
+//! (glutDestroyWindow, then glutCreateWindow again, gives a fresh one), headless with
+//! `GRAFIKA_OUTPUT` or in a real window, and freeglut's glutLeaveMainLoop and glutSetOption
+//! (GLUT_ACTION_ON_WINDOW_CLOSE).
+//!
+//! Misuse ends the program as freeglut does: a message on stderr and exit status 1 — glutInit
+//! not called first, a callback or glutMainLoop with no window, a NULL display callback, a
+//! window with nowhere to open.
+
+use std::cell::{Cell, RefCell};
+use std::ffi::CStr;
+
+use grafika::glut::{self as g, CallbackKind, Glut};
+
+use crate::c_api;
+use crate::current::{self, Current};
+use crate::types::*;
+
+/// glutDisplayFunc's and glutIdleFunc's callback: `void (*)(void)`.
+pub type GlutVoidFunc = Option<unsafe extern "C" fn()>;
+/// glutReshapeFunc's callback: `void (*)(int width, int height)`.
+pub type GlutReshapeFunc = Option<unsafe extern "C" fn(c_int, c_int)>;
+/// glutKeyboardFunc's callback: `void (*)(unsigned char key, int x, int y)`.
+pub type GlutKeyboardFunc = Option<unsafe extern "C" fn(u8, c_int, c_int)>;
+/// glutSpecialFunc's callback: `void (*)(int key, int x, int y)`.
+pub type GlutSpecialFunc = Option<unsafe extern "C" fn(c_int, c_int, c_int)>;
+/// glutMouseFunc's callback: `void (*)(int button, int state, int x, int y)`.
+pub type GlutMouseFunc = Option<unsafe extern "C" fn(c_int, c_int, c_int, c_int)>;
+/// glutMotionFunc's and glutPassiveMotionFunc's callback: `void (*)(int x, int y)`.
+pub type GlutMotionFunc = Option<unsafe extern "C" fn(c_int, c_int)>;
+/// glutTimerFunc's callback: `void (*)(int value)`.
+pub type GlutTimerFunc = Option<unsafe extern "C" fn(c_int)>;
+
+/// GLUT's state outside the window: what glutInit* set, the window, the close action.
+struct State {
+    initialized: Cell<bool>,
+    program: RefCell<String>,
+    mode: Cell<u32>,
+    size: Cell<(i32, i32)>,
+    position: Cell<Option<(i32, i32)>>,
+    action: Cell<i32>,
+    window: Cell<*mut Glut>,
+    window_id: Cell<c_int>,
+    looping: Cell<bool>,
+    destroy_after_loop: Cell<bool>,
+    /// Timers and the idle callback set before the window exists (they are global in GLUT).
+    pending_timers: RefCell<Vec<(u32, unsafe extern "C" fn(c_int), c_int)>>,
+    pending_idle: Cell<GlutVoidFunc>,
+}
+
+thread_local! {
+    static STATE: State = State {
+        initialized: Cell::new(false),
+        program: RefCell::new(String::from("grafika")),
+        mode: Cell::new(0),
+        size: Cell::new((300, 300)),
+        position: Cell::new(None),
+        action: Cell::new(g::GLUT_ACTION_EXIT),
+        window: Cell::new(std::ptr::null_mut()),
+        window_id: Cell::new(0),
+        looping: Cell::new(false),
+        destroy_after_loop: Cell::new(false),
+        pending_timers: RefCell::new(Vec::new()),
+        pending_idle: Cell::new(None),
+    };
+}
+
+fn state<R>(f: impl FnOnce(&State) -> R) -> R {
+    STATE.with(f)
+}
+
+/// freeglut's fatal error: the message, then exit status 1.
+fn fatal(message: &str) -> ! {
+    let program = state(|s| s.program.borrow().clone());
+    eprintln!("grafika GLUT ({program}): {message}");
+    std::process::exit(1)
+}
+
+fn require_init(function: &str) {
+    if !state(|s| s.initialized.get()) {
+        fatal(&format!(
+            "Function <{function}> called without first calling 'glutInit'."
+        ));
+    }
+}
+
+/// Runs `f` on the window GLUT calls go to: the one of the running callback, else the created
+/// one; `None` without a window.
+fn with_window<R>(f: impl FnOnce(&mut Glut) -> R) -> Option<R> {
+    if let Current::Glut(p) = current::get() {
+        // SAFETY: see `current`.
+        return Some(f(unsafe { &mut *p }));
+    }
+    let p = state(|s| s.window.get());
+    // SAFETY: the window pointer is live until glutDestroyWindow clears it.
+    unsafe { p.as_mut() }.map(f)
+}
+
+/// Like [`with_window`], but a missing window is freeglut's fatal error.
+fn window_or_exit(function: &str, f: impl FnOnce(&mut Glut)) {
+    require_init(function);
+    if with_window(f).is_none() {
+        fatal(&format!(
+            "Function <{function}> called with no current window defined."
+        ));
+    }
+}
+
+/// Runs C callback code with the callback's window as the current context.
+fn in_callback(w: &mut Glut, f: impl FnOnce()) {
+    let previous = current::set(Current::Glut(w));
+    f();
+    current::set(previous);
+}
+
+fn add_timer(w: &mut Glut, ms: u32, f: unsafe extern "C" fn(c_int), value: c_int) {
+    w.timer_func(ms, move |w, v| in_callback(w, || unsafe { f(v) }), value);
+}
+
+fn set_idle(w: &mut Glut, f: GlutVoidFunc) {
+    match f {
+        Some(f) => w.idle_func(move |w| in_callback(w, || unsafe { f() })),
+        None => w.unset(CallbackKind::Idle),
+    }
+}
+
+/// Frees the window (after the main loop, or at once outside it).
+fn destroy_window() {
+    let p = state(|s| s.window.replace(std::ptr::null_mut()));
+    if p.is_null() {
+        return;
+    }
+    if current::get() == Current::Glut(p) {
+        current::set(Current::None);
+    }
+    // SAFETY: the pointer came from Box::into_raw in glutCreateWindow and is no longer shared.
+    let w = unsafe { Box::from_raw(p) };
+    crate::gl::forget_client_state(&w.gl);
+}
+
+/// A C string as text ("" for null).
+///
+/// # Safety
+/// A non-null `s` must be NUL-terminated.
+unsafe fn text(s: *const c_char) -> String {
+    if s.is_null() {
+        String::new()
+    } else {
+        unsafe { CStr::from_ptr(s) }.to_string_lossy().into_owned()
+    }
+}
+
+/// Registers a callback of the window, or unregisters it for NULL.
+macro_rules! register {
+    ($name:literal, $func:expr, $kind:expr, |$w:ident, $f:ident| $set:expr) => {
+        window_or_exit($name, |$w| match $func {
+            Some($f) => $set,
+            None => $w.unset($kind),
+        })
+    };
+}
+
+c_api! {
+    GLUT;
+    fn glutInit(argcp: *mut c_int, argv: *mut *mut c_char) {
+        let _ = argcp;
+        if !argv.is_null() {
+            let name = unsafe { text(*argv) };
+            if !name.is_empty() {
+                state(|s| *s.program.borrow_mut() = name);
+            }
+        }
+        state(|s| s.initialized.set(true));
+    }
+    fn glutInitDisplayMode(mode: c_uint) { state(|s| s.mode.set(mode)) }
+    fn glutInitWindowSize(width: c_int, height: c_int) {
+        if width > 0 && height > 0 {
+            state(|s| s.size.set((width, height)));
+        }
+    }
+    fn glutInitWindowPosition(x: c_int, y: c_int) { state(|s| s.position.set(Some((x, y)))) }
+    fn glutCreateWindow(title: *const c_char) -> c_int {
+        require_init("glutCreateWindow");
+        if state(|s| s.looping.get()) {
+            fatal("grafika's GLUT has one window: glutCreateWindow inside glutMainLoop is not supported.");
+        }
+        destroy_window();
+        let (mode, (w, h), position) = state(|s| (s.mode.get(), s.size.get(), s.position.get()));
+        let title = unsafe { text(title) };
+        let mut window = match Glut::create_window(&title, mode, w as u32, h as u32) {
+            Ok(window) => Box::new(window),
+            Err(e) => fatal(&e.to_string()),
+        };
+        if let Some((x, y)) = position {
+            window.init_window_position(x, y);
+        }
+        for (ms, f, value) in state(|s| std::mem::take(&mut *s.pending_timers.borrow_mut())) {
+            add_timer(&mut window, ms, f, value);
+        }
+        if let Some(f) = state(|s| s.pending_idle.take()) {
+            set_idle(&mut window, Some(f));
+        }
+        let p = Box::into_raw(window);
+        current::set(Current::Glut(p));
+        state(|s| {
+            s.window.set(p);
+            s.window_id.set(s.window_id.get() + 1);
+            s.window_id.get()
+        })
+    }
+    fn glutDestroyWindow(window: c_int) {
+        let (id, looping) = state(|s| (s.window_id.get(), s.looping.get()));
+        if window != id {
+            return;
+        }
+        if looping {
+            state(|s| s.destroy_after_loop.set(true));
+            with_window(|w| w.leave_main_loop());
+        } else {
+            destroy_window();
+        }
+    }
+    fn glutGetWindow() -> c_int {
+        state(|s| if s.window.get().is_null() { 0 } else { s.window_id.get() })
+    }
+    fn glutSetWindow(window: c_int) { let _ = window; }
+    fn glutDisplayFunc(callback: GlutVoidFunc) {
+        if callback.is_none() {
+            fatal("Fatal error in program.  NULL display callback not permitted in GLUT 3.0+ or freeglut 2.0.1+");
+        }
+        register!("glutDisplayFunc", callback, CallbackKind::Display, |w, f| w.display_func(move |w| in_callback(w, || unsafe { f() })))
+    }
+    fn glutReshapeFunc(callback: GlutReshapeFunc) {
+        register!("glutReshapeFunc", callback, CallbackKind::Reshape, |w, f| w.reshape_func(move |w, x, y| in_callback(w, || unsafe { f(x, y) })))
+    }
+    fn glutKeyboardFunc(callback: GlutKeyboardFunc) {
+        register!("glutKeyboardFunc", callback, CallbackKind::Keyboard, |w, f| w.keyboard_func(move |w, k, x, y| in_callback(w, || unsafe { f(k, x, y) })))
+    }
+    fn glutSpecialFunc(callback: GlutSpecialFunc) {
+        register!("glutSpecialFunc", callback, CallbackKind::Special, |w, f| w.special_func(move |w, k, x, y| in_callback(w, || unsafe { f(k, x, y) })))
+    }
+    fn glutMouseFunc(callback: GlutMouseFunc) {
+        register!("glutMouseFunc", callback, CallbackKind::Mouse, |w, f| w.mouse_func(move |w, b, st, x, y| in_callback(w, || unsafe { f(b, st, x, y) })))
+    }
+    fn glutMotionFunc(callback: GlutMotionFunc) {
+        register!("glutMotionFunc", callback, CallbackKind::Motion, |w, f| w.motion_func(move |w, x, y| in_callback(w, || unsafe { f(x, y) })))
+    }
+    fn glutPassiveMotionFunc(callback: GlutMotionFunc) {
+        register!("glutPassiveMotionFunc", callback, CallbackKind::PassiveMotion, |w, f| w.passive_motion_func(move |w, x, y| in_callback(w, || unsafe { f(x, y) })))
+    }
+    fn glutIdleFunc(callback: GlutVoidFunc) {
+        require_init("glutIdleFunc");
+        if with_window(|w| set_idle(w, callback)).is_none() {
+            state(|s| s.pending_idle.set(callback));
+        }
+    }
+    fn glutTimerFunc(ms: c_uint, callback: GlutTimerFunc, value: c_int) {
+        require_init("glutTimerFunc");
+        let Some(f) = callback else {
+            return;
+        };
+        if with_window(|w| add_timer(w, ms, f, value)).is_none() {
+            state(|s| s.pending_timers.borrow_mut().push((ms, f, value)));
+        }
+    }
+    fn glutPostRedisplay() { window_or_exit("glutPostRedisplay", |w| w.post_redisplay()) }
+    fn glutSwapBuffers() { window_or_exit("glutSwapBuffers", |w| w.swap_buffers()) }
+    fn glutSetWindowTitle(title: *const c_char) {
+        let title = unsafe { text(title) };
+        window_or_exit("glutSetWindowTitle", |w| w.set_window_title(&title))
+    }
+    fn glutReshapeWindow(width: c_int, height: c_int) {
+        window_or_exit("glutReshapeWindow", |w| w.reshape_window(width, height))
+    }
+    fn glutMainLoop() {
+        require_init("glutMainLoop");
+        let p = state(|s| s.window.get());
+        if p.is_null() {
+            fatal("Function <glutMainLoop> called with no current window defined.");
+        }
+        state(|s| s.looping.set(true));
+        // SAFETY: the window lives until destroy_window below; callbacks reach it through the
+        // reference the loop hands them.
+        let result = unsafe { &mut *p }.main_loop();
+        state(|s| s.looping.set(false));
+        if state(|s| s.destroy_after_loop.replace(false)) {
+            destroy_window();
+        }
+        if let Err(e) = result {
+            fatal(&e.to_string());
+        }
+        if g::Headless::from_env().is_some() || state(|s| s.action.get()) == g::GLUT_ACTION_EXIT {
+            std::process::exit(0);
+        }
+    }
+    fn glutLeaveMainLoop() { with_window(|w| w.leave_main_loop()); }
+    fn glutSetOption(what: GLenum, value: c_int) {
+        if what == g::GLUT_ACTION_ON_WINDOW_CLOSE {
+            state(|s| s.action.set(value));
+        }
+    }
+    fn glutGet(what: GLenum) -> c_int {
+        if what == g::GLUT_ACTION_ON_WINDOW_CLOSE {
+            return state(|s| s.action.get());
+        }
+        match with_window(|w| w.get(what)) {
+            Some(v) => v,
+            None => {
+                let (mode, (w, h), position) = state(|s| (s.mode.get(), s.size.get(), s.position.get()));
+                match what {
+                    g::GLUT_INIT_WINDOW_WIDTH => w,
+                    g::GLUT_INIT_WINDOW_HEIGHT => h,
+                    g::GLUT_INIT_WINDOW_X => position.map_or(-1, |p| p.0),
+                    g::GLUT_INIT_WINDOW_Y => position.map_or(-1, |p| p.1),
+                    g::GLUT_INIT_DISPLAY_MODE => mode as c_int,
+                    _ => 0,
+                }
+            }
+        }
+    }
+    fn glutSolidCube(size: GLdouble) { shape(|c| c.glut_solid_cube(size)) }
+    fn glutWireCube(size: GLdouble) { shape(|c| c.glut_wire_cube(size)) }
+    fn glutSolidSphere(radius: GLdouble, slices: GLint, stacks: GLint) { shape(|c| c.glut_solid_sphere(radius, slices, stacks)) }
+    fn glutWireSphere(radius: GLdouble, slices: GLint, stacks: GLint) { shape(|c| c.glut_wire_sphere(radius, slices, stacks)) }
+    fn glutSolidCone(base: GLdouble, height: GLdouble, slices: GLint, stacks: GLint) { shape(|c| c.glut_solid_cone(base, height, slices, stacks)) }
+    fn glutWireCone(base: GLdouble, height: GLdouble, slices: GLint, stacks: GLint) { shape(|c| c.glut_wire_cone(base, height, slices, stacks)) }
+    fn glutSolidCylinder(radius: GLdouble, height: GLdouble, slices: GLint, stacks: GLint) { shape(|c| c.glut_solid_cylinder(radius, height, slices, stacks)) }
+    fn glutWireCylinder(radius: GLdouble, height: GLdouble, slices: GLint, stacks: GLint) { shape(|c| c.glut_wire_cylinder(radius, height, slices, stacks)) }
+    fn glutSolidTorus(inner_radius: GLdouble, outer_radius: GLdouble, sides: GLint, rings: GLint) { shape(|c| c.glut_solid_torus(inner_radius, outer_radius, sides, rings)) }
+    fn glutWireTorus(inner_radius: GLdouble, outer_radius: GLdouble, sides: GLint, rings: GLint) { shape(|c| c.glut_wire_torus(inner_radius, outer_radius, sides, rings)) }
+    fn glutSolidTetrahedron() { shape(|c| c.glut_solid_tetrahedron()) }
+    fn glutWireTetrahedron() { shape(|c| c.glut_wire_tetrahedron()) }
+    fn glutSolidOctahedron() { shape(|c| c.glut_solid_octahedron()) }
+    fn glutWireOctahedron() { shape(|c| c.glut_wire_octahedron()) }
+    fn glutSolidDodecahedron() { shape(|c| c.glut_solid_dodecahedron()) }
+    fn glutWireDodecahedron() { shape(|c| c.glut_wire_dodecahedron()) }
+    fn glutSolidIcosahedron() { shape(|c| c.glut_solid_icosahedron()) }
+    fn glutWireIcosahedron() { shape(|c| c.glut_wire_icosahedron()) }
+    fn glutSolidTeapot(size: GLdouble) { shape(|c| c.glut_solid_teapot(size)) }
+    fn glutWireTeapot(size: GLdouble) { shape(|c| c.glut_wire_teapot(size)) }
+}
+
+/// GLUT's objects draw with the current context (nothing without one).
+fn shape(f: impl FnOnce(&mut grafika::gl::Context)) {
+    current::with_gl((), f)
+}
