@@ -1,8 +1,8 @@
 //! `cargo xtask test [ARGS]`: installs the system packages the tests need when they are
 //! missing (Xvfb, xdotool and xwd for the real-window test, the X client libraries a winit
 //! window loads at run time, and gcc with Debian's Mesa, GLU, freeglut and OSMesa development
-//! packages for the C programs built the drop-in way, through apt-get), lays out `target/gl`,
-//! then runs `cargo test --workspace --release [ARGS]`.
+//! packages for the C programs built the drop-in way, through apt-get), then runs `cargo test
+//! --workspace --release [ARGS]` (the C tests lay out their own copy of target/gl).
 //!
 //! `cargo xtask gl`: builds grafika-capi in release mode and lays out `target/gl/` —
 //! `libGL.so.1`, `libGLU.so.1`, `libglut.so.3` (and `.3.12`), `libOSMesa.so.8`, the unversioned

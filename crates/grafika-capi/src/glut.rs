@@ -278,6 +278,11 @@ c_api! {
         if p.is_null() {
             fatal("Function <glutMainLoop> called with no current window defined.");
         }
+        // SAFETY: as below.
+        if !unsafe { &*p }.has_display_func() {
+            let id = state(|s| s.window_id.get());
+            fatal(&format!("ERROR:  No display callback registered for window {id}"));
+        }
         state(|s| s.looping.set(true));
         // SAFETY: the window lives until destroy_window below; callbacks reach it through the
         // reference the loop hands them.

@@ -399,6 +399,11 @@ impl Glut {
         }
     }
 
+    /// Whether a display callback is registered (glutMainLoop needs one).
+    pub fn has_display_func(&self) -> bool {
+        self.display.is_some()
+    }
+
     /// Unregisters a callback (what passing NULL to its glut*Func does).
     pub fn unset(&mut self, kind: CallbackKind) {
         match kind {

@@ -27,3 +27,17 @@ for name in $exercises $programs $glut; do
     python3 "$here/../raster/ppm_to_png.py" "$tmp/softpipe-$name.ppm" "$tmp/softpipe-$name.png"
     echo "$name: softpipe vs llvmpipe: $(python3 "$here/../compare_png.py" "$here/$name.png" "$tmp/softpipe-$name.png" 1)"
 done
+# The course's exercises as GLUT programs (tests/c/exercises/, the C conformance suite's) on Mesa
+# and freeglut under Xvfb, captured at their frame by the preloaded tests/c/exercises/
+# mesa_capture.c: each must equal the OSMesa picture of gl_exercises.c committed above, which
+# is the reference both are compared with.
+cc -shared -fPIC -o "$tmp/mesa_capture.so" "$root/tests/c/exercises/mesa_capture.c" -ldl -lGL -lglut
+for name in $exercises; do
+    frame=1; [ "$name" = animation ] && frame=10
+    cc -O1 -o "$tmp/ex_$name" "$root/tests/c/exercises/$name.c" -lglut -lGLU -lGL -lm
+    LD_PRELOAD="$tmp/mesa_capture.so" CAPTURE_OUTPUT="$tmp/glut-$name.ppm" CAPTURE_FRAME=$frame \
+        GALLIUM_DRIVER=llvmpipe LIBGL_ALWAYS_SOFTWARE=1 xvfb-run -a -s "-screen 0 640x480x24" \
+        "$tmp/ex_$name"
+    python3 "$here/../raster/ppm_to_png.py" "$tmp/glut-$name.ppm" "$tmp/glut-$name.png"
+    echo "$name: GLUT program on Mesa vs the committed reference: $(python3 "$here/../compare_png.py" "$here/$name.png" "$tmp/glut-$name.png" 0)"
+done

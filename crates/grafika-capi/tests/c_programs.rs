@@ -1,0 +1,344 @@
+//! The C conformance suite: every program in `tests/c/` built both ways — against grafika's
+//! headers and `-lGL -lGLU -lglut -lOSMesa` from a laid-out `target/gl`, and against Debian's
+//! Mesa, GLU, freeglut and OSMesa (the drop-in way: the binary is not rebuilt, only
+//! `LD_LIBRARY_PATH` points at grafika) — run on grafika, and each picture compared with Mesa's
+//! reference under `tests/images/` within its sidecar tolerance. Then invalid use through the C
+//! ABI: GL errors for null pointers and bad enums, no-ops without a context, and GLUT misuse
+//! ending as freeglut ends it.
+//!
+//! Needs gcc, pkg-config and Debian's libgl-dev, libglu1-mesa-dev, freeglut3-dev and
+//! libosmesa6-dev (`cargo xtask test` installs them); a missing one fails the test by name.
+
+#[path = "../../grafika/tests/common/mod.rs"]
+mod common;
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+use std::sync::OnceLock;
+
+use grafika::{Canvas, Rgba8};
+
+/// The repository root.
+fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+/// `target/release` (or whichever profile directory this test binary was built into).
+fn profile_dir() -> PathBuf {
+    let exe = std::env::current_exe().expect("the test's path");
+    exe.parent()
+        .and_then(Path::parent)
+        .expect("target/<profile>/deps/<test>")
+        .to_path_buf()
+}
+
+/// Fails, naming the Debian package, when something the suite needs is missing.
+fn require(path: &str, package: &str) {
+    assert!(
+        Path::new(path).exists(),
+        "{path} is missing: install the Debian package {package} (cargo xtask test does)"
+    );
+}
+
+/// The laid-out library directory (like `cargo xtask gl`'s target/gl), made once.
+fn gl_dir() -> &'static Path {
+    static DIR: OnceLock<PathBuf> = OnceLock::new();
+    DIR.get_or_init(|| {
+        require("/usr/bin/cc", "gcc");
+        require("/usr/bin/pkg-config", "pkg-config");
+        require("/usr/include/GL/gl.h", "libgl-dev");
+        require("/usr/include/GL/glu.h", "libglu1-mesa-dev");
+        require("/usr/include/GL/freeglut.h", "freeglut3-dev");
+        require("/usr/include/GL/osmesa.h", "libosmesa6-dev");
+        // cargo test builds the shared library beside the rlib this test links (in deps/; only
+        // `cargo build` copies it up), from the same code.
+        let library = profile_dir().join("deps/libgrafika_capi.so");
+        assert!(library.exists(), "{} was not built", library.display());
+        let dir = profile_dir().join("capi-tests/gl");
+        grafika_capi::layout::lay_out(&library, &dir).expect("laying out the libraries");
+        dir
+    })
+}
+
+/// How a program is built.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Way {
+    /// Against grafika's headers and libraries.
+    Grafika,
+    /// Against Debian's, then run on grafika through LD_LIBRARY_PATH.
+    DropIn,
+}
+
+impl Way {
+    fn dir(self) -> PathBuf {
+        let d = profile_dir().join(match self {
+            Way::Grafika => "capi-tests/grafika",
+            Way::DropIn => "capi-tests/drop-in",
+        });
+        std::fs::create_dir_all(&d).unwrap();
+        d
+    }
+}
+
+/// Compiles `sources` (under tests/c/) into `name` the given way, linking `libs`.
+fn build(way: Way, name: &str, sources: &[&str], libs: &[&str]) -> PathBuf {
+    let out = way.dir().join(name);
+    let mut cc = Command::new("cc");
+    cc.args(["-O1", "-o"]).arg(&out);
+    for s in sources {
+        cc.arg(root().join("tests/c").join(s));
+    }
+    match way {
+        Way::Grafika => {
+            let gl = gl_dir();
+            cc.arg("-I").arg(gl.join("include")).arg("-L").arg(gl);
+        }
+        Way::DropIn => {
+            // Debian's headers and libraries only: nothing of grafika's.
+        }
+    }
+    cc.args(libs).arg("-lm");
+    let status = cc.status().expect("running cc");
+    assert!(status.success(), "cc failed for {name} ({way:?})");
+    out
+}
+
+/// Runs `exe` on grafika: LD_LIBRARY_PATH at the laid-out libraries, no display (so GLUT
+/// windows render headless), `env` added.
+fn run(exe: &Path, args: &[&str], env: &[(&str, &str)]) -> Output {
+    let mut cmd = Command::new(exe);
+    cmd.args(args)
+        .env("LD_LIBRARY_PATH", gl_dir())
+        .env_remove("DISPLAY")
+        .env_remove("WAYLAND_DISPLAY")
+        .env_remove("GRAFIKA_OUTPUT")
+        .env_remove("GRAFIKA_FRAMES");
+    for (k, v) in env {
+        cmd.env(k, v);
+    }
+    cmd.output().expect("running the program")
+}
+
+fn check_ok(what: &str, out: &Output) {
+    assert!(
+        out.status.success(),
+        "{what}: {:?}\nstdout: {}\nstderr: {}",
+        out.status,
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
+
+/// A binary PPM (P6) as a canvas.
+fn read_ppm(path: &Path) -> Canvas {
+    let data = std::fs::read(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let mut fields = Vec::new();
+    let mut pos = 0;
+    while fields.len() < 4 {
+        while data[pos].is_ascii_whitespace() {
+            pos += 1;
+        }
+        let start = pos;
+        while !data[pos].is_ascii_whitespace() {
+            pos += 1;
+        }
+        fields.push(String::from_utf8_lossy(&data[start..pos]).into_owned());
+    }
+    pos += 1;
+    assert_eq!(fields[0], "P6", "{}", path.display());
+    let (w, h): (u32, u32) = (fields[1].parse().unwrap(), fields[2].parse().unwrap());
+    let mut c = Canvas::new(w, h).unwrap();
+    for y in 0..h {
+        for x in 0..w {
+            let i = pos + ((y * w + x) * 3) as usize;
+            // PPM rows run top first; the canvas's from the bottom.
+            c.set(
+                x as i32,
+                (h - 1 - y) as i32,
+                Rgba8::rgb(data[i], data[i + 1], data[i + 2]),
+            );
+        }
+    }
+    c
+}
+
+/// The pictures each OSMesa program writes as PREFIX-NAME.ppm, with their reference area.
+const OSMESA_PROGRAMS: &[(&str, &str, &[&str])] = &[
+    (
+        "gl_exercises",
+        "gl",
+        &[
+            "gouraud_triangle",
+            "three_points",
+            "polygon",
+            "line",
+            "midpoint_circle",
+            "stippled_pentagon",
+            "die",
+            "lit_die",
+            "rainbow",
+            "animation",
+        ],
+    ),
+    (
+        "gl_programs",
+        "gl",
+        &[
+            "modes",
+            "polygon_modes",
+            "depth_funcs",
+            "sizes",
+            "matrix_stack",
+            "projections",
+            "display_lists",
+            "vertex_arrays",
+            "blending",
+            "two_sided",
+            "pixels",
+            "alpha_test",
+            "copy_pixels",
+            "fog",
+            "clip_planes",
+            "stencil",
+            "polygon_offset",
+            "quadrics",
+        ],
+    ),
+    ("lit_scenes", "pipeline", &["gouraud", "flat", "spot"]),
+];
+
+/// The GLUT programs of tests/c/glut_programs.c (they read back and save their own pictures).
+const GLUT_PROGRAMS: &[&str] = &["glut_solids", "glut_wires", "lighting", "glut_teapot"];
+
+/// The course's exercises as GLUT programs (tests/c/exercises/NAME.c) with the frame their
+/// picture is, compared with the same references as the Rust examples: Mesa + freeglut draws
+/// each exactly as OSMesa draws gl_exercises.c (make_references.sh checks that).
+const EXERCISES: &[(&str, u32)] = &[
+    ("three_points", 1),
+    ("line", 1),
+    ("gouraud_triangle", 1),
+    ("polygon", 1),
+    ("midpoint_circle", 1),
+    ("stippled_pentagon", 1),
+    ("die", 1),
+    ("lit_die", 1),
+    ("rainbow", 1),
+    ("animation", 10),
+];
+
+const OSMESA_LIBS: &[&str] = &["-lOSMesa", "-lGLU", "-lGL"];
+const GLUT_LIBS: &[&str] = &["-lglut", "-lGLU", "-lGL"];
+
+/// Builds and runs every program `way`, comparing each picture with Mesa's.
+fn suite(way: Way) {
+    let dir = way.dir();
+    for (program, area, names) in OSMESA_PROGRAMS {
+        let exe = build(way, program, &[&format!("{program}.c")], OSMESA_LIBS);
+        let prefix = dir.join(program);
+        check_ok(program, &run(&exe, &[prefix.to_str().unwrap()], &[]));
+        for name in *names {
+            let ppm = PathBuf::from(format!("{}-{name}.ppm", prefix.display()));
+            common::compare(area, name, &read_ppm(&ppm));
+        }
+    }
+    let exe = build(way, "glut_programs", &["glut_programs.c"], GLUT_LIBS);
+    let prefix = dir.join("glut_programs");
+    let unused = dir.join("glut_programs-unused.png");
+    check_ok(
+        "glut_programs",
+        &run(
+            &exe,
+            &[prefix.to_str().unwrap()],
+            &[("GRAFIKA_OUTPUT", unused.to_str().unwrap())],
+        ),
+    );
+    for name in GLUT_PROGRAMS {
+        let ppm = PathBuf::from(format!("{}-{name}.ppm", prefix.display()));
+        common::compare("gl", name, &read_ppm(&ppm));
+    }
+    for (name, frame) in EXERCISES {
+        let exe = build(way, name, &[&format!("exercises/{name}.c")], GLUT_LIBS);
+        let png = dir.join(format!("{name}.png"));
+        let out = run(
+            &exe,
+            &[],
+            &[
+                ("GRAFIKA_OUTPUT", png.to_str().unwrap()),
+                ("GRAFIKA_FRAMES", &frame.to_string()),
+            ],
+        );
+        check_ok(name, &out);
+        common::compare("gl", name, &Canvas::read_png(&png).unwrap());
+    }
+}
+
+#[test]
+fn programs_compiled_against_grafika_match_mesa() {
+    suite(Way::Grafika);
+}
+
+#[test]
+fn binaries_built_against_debians_mesa_and_freeglut_run_on_grafika_unmodified() {
+    suite(Way::DropIn);
+    // The binary really ran on grafika: its vendor string says so.
+    let exe = build(
+        Way::DropIn,
+        "capi_errors",
+        &["capi_errors.c"],
+        &["-lOSMesa", "-lglut", "-lGLU", "-lGL"],
+    );
+    let out = run(&exe, &["gl"], &[]);
+    check_ok("capi_errors gl (drop-in)", &out);
+    assert_eq!(String::from_utf8_lossy(&out.stdout), "ok\n");
+}
+
+#[test]
+fn invalid_use_sets_gl_errors_or_ends_as_freeglut_does() {
+    let exe = build(
+        Way::Grafika,
+        "capi_errors",
+        &["capi_errors.c"],
+        &["-lOSMesa", "-lglut", "-lGLU", "-lGL"],
+    );
+    let out = run(&exe, &["gl"], &[]);
+    check_ok("capi_errors gl", &out);
+    assert_eq!(String::from_utf8_lossy(&out.stdout), "ok\n");
+    let frame = Way::Grafika.dir().join("capi_errors.png");
+    let headless = [("GRAFIKA_OUTPUT", frame.to_str().unwrap())];
+    // (case, environment, the message freeglut's would have).
+    type Case<'a> = (&'a str, &'a [(&'a str, &'a str)], &'a str);
+    let fatal: &[Case] = &[
+        ("no-init", &headless, "without first calling 'glutInit'"),
+        (
+            "no-window",
+            &headless,
+            "<glutMainLoop> called with no current window",
+        ),
+        (
+            "callback-without-window",
+            &headless,
+            "<glutDisplayFunc> called with no current window",
+        ),
+        (
+            "null-display",
+            &headless,
+            "NULL display callback not permitted",
+        ),
+        (
+            "no-display-callback",
+            &headless,
+            "No display callback registered",
+        ),
+        ("returns", &[], "GRAFIKA_OUTPUT"),
+    ];
+    for (case, env, message) in fatal {
+        let out = run(&exe, &[case], env);
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(1), "{case}: {stderr}");
+        assert!(stderr.contains(message), "{case}: {stderr}");
+    }
+    // Headless, a program whose main loop has nothing left to do ends with status 0.
+    let out = run(&exe, &["returns"], &headless);
+    assert_eq!(out.status.code(), Some(0), "{:?}", out);
+    assert!(frame.exists());
+}
