@@ -1,17 +1,45 @@
 #!/usr/bin/env bash
-# The issue-5 pipeline benchmark on grafika and on Mesa (OSMesa: llvmpipe with 1 and 2 threads,
-# softpipe), one after the other in one run. Needs libosmesa6-dev, libglu1-mesa-dev and gcc.
+# The pipeline benchmark (benches/c/pipeline.c: (a) a lit 199,712-triangle sphere, (b) 200 large
+# smooth triangles, (c) 100,000 one-pixel lines, 1024x768) as one C program built once against
+# Debian's OSMesa, run unmodified on Mesa llvmpipe (LP_NUM_THREADS=1, 2), Mesa softpipe, and
+# grafika through its C ABI (LD_LIBRARY_PATH=target/gl, GRAFIKA_THREADS=1, 2). The
+# configurations alternate within each of REPS rounds (default 5); each run reports the median
+# of FRAMES frames (default 5) per scene, and the table gives the median over rounds and the
+# ratios grafika/llvmpipe and grafika/softpipe as speed (above 1: grafika is faster).
+# Needs gcc, libosmesa6-dev, libglu1-mesa-dev and python3; builds target/gl with cargo xtask gl.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
-frames="${FRAMES:-7}"
+reps="${REPS:-5}"
+frames="${FRAMES:-5}"
+(cd "$root" && cargo xtask gl >/dev/null)
 cc -O2 -o "$tmp/pipeline" "$root/benches/c/pipeline.c" $(pkg-config --cflags --libs osmesa glu) -lGL -lm
-echo "== grafika (GRAFIKA_BENCH_THREADS=1,2)"
-(cd "$root" && GRAFIKA_BENCH_FRAMES="$frames" cargo bench -q -p grafika --bench pipeline 2>/dev/null)
-for t in 1 2; do
-    echo "== Mesa llvmpipe, LP_NUM_THREADS=$t"
-    GALLIUM_DRIVER=llvmpipe LP_NUM_THREADS=$t "$tmp/pipeline" "$frames" 2>/dev/null
+configs="llvmpipe-1 llvmpipe-2 grafika-1 grafika-2 softpipe"
+for r in $(seq "$reps"); do
+    for c in $configs; do
+        case $c in
+            llvmpipe-*) env GALLIUM_DRIVER=llvmpipe LP_NUM_THREADS="${c#llvmpipe-}" "$tmp/pipeline" "$frames" ;;
+            grafika-*) env LD_LIBRARY_PATH="$root/target/gl" GRAFIKA_THREADS="${c#grafika-}" "$tmp/pipeline" "$frames" ;;
+            softpipe) env GALLIUM_DRIVER=softpipe "$tmp/pipeline" 1 ;;
+        esac 2>/dev/null | sed -n "s/^(\([abc]\))[^0-9]*[0-9,]*[^0-9]*\([0-9][0-9]*\.[0-9]*\) .*/$c \1 \2/p" >> "$tmp/times"
+    done
+    echo "round $r of $reps done" >&2
 done
-echo "== Mesa softpipe"
-GALLIUM_DRIVER=softpipe "$tmp/pipeline" 3 2>/dev/null
+python3 - "$tmp/times" "$reps" "$frames" <<'PY'
+import statistics, sys
+times = {}
+for line in open(sys.argv[1]):
+    config, scene, ms = line.split()
+    times.setdefault((config, scene), []).append(float(ms))
+med = {k: statistics.median(v) for k, v in times.items()}
+names = {"a": "(a) lit sphere, 199,712 triangles", "b": "(b) 200 large triangles", "c": "(c) 100,000 lines"}
+print(f"medians over {sys.argv[2]} rounds of {sys.argv[3]} frames (softpipe: 1 frame), ms")
+print("| scene | llvmpipe 1 | grafika 1 | grafika/llvmpipe 1 | llvmpipe 2 | grafika 2 | grafika/llvmpipe 2 | softpipe | grafika 1/softpipe |")
+print("| --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+for s in "abc":
+    m = lambda c: med[(c, s)]
+    print(f"| {names[s]} | {m('llvmpipe-1'):.1f} | {m('grafika-1'):.1f} | {m('llvmpipe-1') / m('grafika-1'):.2f}× "
+          f"| {m('llvmpipe-2'):.1f} | {m('grafika-2'):.1f} | {m('llvmpipe-2') / m('grafika-2'):.2f}× "
+          f"| {m('softpipe'):.0f} | {m('softpipe') / m('grafika-1'):.1f}× |")
+PY

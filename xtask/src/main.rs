@@ -18,6 +18,7 @@ const PROGRAMS: &[(&str, &str)] = &[
     ("xwd", "x11-apps"),
     ("cc", "gcc"),
     ("pkg-config", "pkg-config"),
+    ("valgrind", "valgrind"),
 ];
 
 /// The libraries winit and softbuffer open at run time for an X11 window (libX11, libX11-xcb,

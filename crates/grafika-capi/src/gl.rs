@@ -340,8 +340,8 @@ c_api! {
     fn glArrayElement(i: GLint) {
         on(|c| {
             if let Ok(i) = usize::try_from(i) {
-                let arrays = gather(c, i, 1);
-                c.array_element(0, &arrays.borrowed());
+                let arrays = gather(c, i + 1);
+                c.array_element(i, &arrays.borrowed());
             }
         })
     }
@@ -350,8 +350,8 @@ c_api! {
             if first < 0 || count < 0 {
                 return c.draw_arrays(mode, first, count, &ClientArrays::default());
             }
-            let arrays = gather(c, first as usize, count as usize);
-            c.draw_arrays(mode, 0, count, &arrays.borrowed())
+            let arrays = gather(c, first as usize + count as usize);
+            c.draw_arrays(mode, first, count, &arrays.borrowed())
         })
     }
     fn glDrawElements(mode: GLenum, count: GLsizei, kind: GLenum, indices: *const GLvoid) {
@@ -377,11 +377,9 @@ c_api! {
                     _ => u32::from_ne_bytes([b[0], b[1], b[2], b[3]]),
                 })
                 .collect();
-            let lo = index.iter().copied().min().unwrap_or(0);
-            let hi = index.iter().copied().max().unwrap_or(0);
-            let rebased: Vec<u32> = index.iter().map(|&i| i - lo).collect();
-            let arrays = gather(c, lo as usize, if n == 0 { 0 } else { (hi - lo) as usize + 1 });
-            c.draw_elements(mode, &rebased, &arrays.borrowed())
+            let end = index.iter().max().map_or(0, |&i| i as usize + 1);
+            let arrays = gather(c, end);
+            c.draw_elements(mode, &index, &arrays.borrowed())
         })
     }
 }
@@ -556,7 +554,7 @@ fn client_state(array: GLenum, on_off: bool) {
 ///
 /// # Safety
 /// The array must hold element `i`.
-unsafe fn component(p: &Pointer, i: usize, k: usize, normalize: bool) -> f64 {
+unsafe fn component_at(p: &Pointer, i: usize, k: usize, normalize: bool) -> f64 {
     let size = type_size(p.kind).unwrap_or(1);
     let at = unsafe { p.data.cast::<u8>().add(i * p.stride + k * size) };
     unsafe {
@@ -593,18 +591,43 @@ unsafe fn component(p: &Pointer, i: usize, k: usize, normalize: bool) -> f64 {
     }
 }
 
-/// The enabled arrays' elements `first..first + count`, converted to f64.
+/// The enabled arrays as grafika reads them: float, double and int arrays (and unsigned-byte
+/// colours) borrowed where the program put them, other types converted to f64 (normalized for
+/// colours and normals).
 struct Gathered {
-    data: [Option<(usize, Vec<f64>)>; 3],
+    data: [Option<(usize, usize, Held)>; 3],
+}
+
+/// An array's elements, borrowed or converted.
+enum Held {
+    F32(*const f32, usize),
+    F64(*const f64, usize),
+    I32(*const i32, usize),
+    U8(*const u8, usize),
+    Owned(Vec<f64>),
 }
 
 impl Gathered {
+    /// The arrays for grafika (valid while the program's arrays are, i.e. during the draw).
     fn borrowed(&self) -> ClientArrays<'_> {
         let array = |k: usize| {
-            self.data[k].as_ref().map(|(size, v)| ClientArray {
-                size: *size,
-                stride: 0,
-                data: ArrayData::F64(v),
+            self.data[k].as_ref().map(|(size, stride, held)| {
+                // SAFETY: `gather` sized each slice to the elements the draw reads, which the
+                // program promised exist.
+                let data = unsafe {
+                    match held {
+                        Held::F32(p, n) => ArrayData::F32(std::slice::from_raw_parts(*p, *n)),
+                        Held::F64(p, n) => ArrayData::F64(std::slice::from_raw_parts(*p, *n)),
+                        Held::I32(p, n) => ArrayData::I32(std::slice::from_raw_parts(*p, *n)),
+                        Held::U8(p, n) => ArrayData::U8(std::slice::from_raw_parts(*p, *n)),
+                        Held::Owned(v) => ArrayData::F64(v),
+                    }
+                };
+                ClientArray {
+                    size: *size,
+                    stride: *stride,
+                    data,
+                }
             })
         };
         ClientArrays {
@@ -615,20 +638,39 @@ impl Gathered {
     }
 }
 
-/// Reads the enabled arrays' elements `first..first + count` (the program promises they exist,
-/// as it does to every OpenGL).
-fn gather(c: &Context, first: usize, count: usize) -> Gathered {
+/// The enabled arrays' elements `0..end` (the program promises they exist, as it does to
+/// every OpenGL).
+fn gather(c: &Context, end: usize) -> Gathered {
     let state = client(c, |s| *s);
     let data = std::array::from_fn(|k| {
         let p = state.pointers[k].filter(|p| state.enabled[k] && !p.data.is_null())?;
+        let component = type_size(p.kind).unwrap_or(1);
+        let direct = p.stride % component == 0 && (p.data as usize) % component == 0;
+        let stride = p.stride / component;
+        // Components the draw reads: up to the last element's last one.
+        let len = if end == 0 {
+            0
+        } else {
+            (end - 1) * stride + p.size
+        };
+        let held = match p.kind {
+            gl::FLOAT if direct => Some(Held::F32(p.data.cast(), len)),
+            gl::DOUBLE if direct => Some(Held::F64(p.data.cast(), len)),
+            gl::INT if direct && k == Array::Vertex as usize => Some(Held::I32(p.data.cast(), len)),
+            gl::UNSIGNED_BYTE if k == Array::Color as usize => Some(Held::U8(p.data.cast(), len)),
+            _ => None,
+        };
+        if let Some(h) = held {
+            return Some((p.size, stride, h));
+        }
         let normalize = k != Array::Vertex as usize;
-        let mut v = Vec::with_capacity(count * p.size);
-        for i in first..first + count {
+        let mut v = Vec::with_capacity(end * p.size);
+        for i in 0..end {
             for j in 0..p.size {
-                v.push(unsafe { component(&p, i, j, normalize) });
+                v.push(unsafe { component_at(&p, i, j, normalize) });
             }
         }
-        Some((p.size, v))
+        Some((p.size, 0, Held::Owned(v)))
     });
     Gathered { data }
 }

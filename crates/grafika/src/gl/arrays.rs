@@ -41,16 +41,24 @@ impl ClientArray<'_> {
         } else {
             self.stride
         };
+        let n = self.size.min(4);
         let start = i.checked_mul(step)?;
+        let end = start.checked_add(n)?;
         let mut out = [0.0, 0.0, 0.0, 1.0];
-        for (k, o) in out.iter_mut().enumerate().take(self.size.min(4)) {
-            let j = start.checked_add(k)?;
-            *o = match self.data {
-                ArrayData::F32(d) => f64::from(*d.get(j)?),
-                ArrayData::F64(d) => *d.get(j)?,
-                ArrayData::I32(d) => f64::from(*d.get(j)?),
-                ArrayData::U8(d) => f64::from(*d.get(j)?) / if normalize { 255.0 } else { 1.0 },
-            };
+        // One match per element, then a plain loop over its components.
+        fn fill<T: Copy>(out: &mut [f64; 4], d: &[T], f: impl Fn(T) -> f64) {
+            for (o, &x) in out.iter_mut().zip(d) {
+                *o = f(x);
+            }
+        }
+        match self.data {
+            ArrayData::F32(d) => fill(&mut out, d.get(start..end)?, f64::from),
+            ArrayData::F64(d) => fill(&mut out, d.get(start..end)?, |x| x),
+            ArrayData::I32(d) => fill(&mut out, d.get(start..end)?, f64::from),
+            ArrayData::U8(d) => {
+                let divisor = if normalize { 255.0 } else { 1.0 };
+                fill(&mut out, d.get(start..end)?, |x| f64::from(x) / divisor)
+            }
         }
         Some(out)
     }
@@ -71,20 +79,47 @@ impl Context {
     /// glArrayElement(i): the element's colour, normal and vertex; elements beyond an array's
     /// data are skipped.
     pub fn array_element(&mut self, i: usize, arrays: &ClientArrays) {
-        if let Some(c) = arrays.color.and_then(|a| a.element(i, true)) {
+        let (c, n, v) = element(i, arrays);
+        if let Some(c) = c {
             self.color4(c[0] as f32, c[1] as f32, c[2] as f32, c[3] as f32);
         }
-        if let Some(n) = arrays.normal.and_then(|a| a.element(i, false)) {
+        if let Some(n) = n {
             self.normal3(n[0], n[1], n[2]);
         }
-        if let Some(v) = arrays.vertex.and_then(|a| a.element(i, false)) {
-            let v = if arrays.vertex.is_some_and(|a| a.size < 3) {
-                [v[0], v[1], 0.0, 1.0]
-            } else {
-                v
-            };
+        if let Some(v) = v {
             self.vertex4(v[0], v[1], v[2], v[3]);
         }
+    }
+
+    /// The elements `indices` between glBegin(mode) and glEnd. While a list is being compiled
+    /// each goes through [`Context::array_element`] (so the list records the calls); otherwise
+    /// the colour, normal and vertex take effect directly, as those calls would.
+    fn draw_indices(
+        &mut self,
+        mode: u32,
+        indices: impl Iterator<Item = usize>,
+        arrays: &ClientArrays,
+    ) {
+        self.begin(mode);
+        if self.compiling.is_some() || self.begin.is_none() {
+            for i in indices {
+                self.array_element(i, arrays);
+            }
+        } else {
+            for i in indices {
+                let (c, n, v) = element(i, arrays);
+                if let Some(c) = c {
+                    self.set_color(c.map(|x| x as f32));
+                }
+                if let Some(n) = n {
+                    self.normal = crate::math::vec3(n[0], n[1], n[2]);
+                }
+                if let Some(v) = v {
+                    self.push_vertex(v[0], v[1], v[2], v[3]);
+                }
+            }
+        }
+        self.end();
     }
 
     fn check_draw(&mut self, mode: u32, count: i64) -> bool {
@@ -111,11 +146,8 @@ impl Context {
         if !self.check_draw(mode, count.into()) {
             return;
         }
-        self.begin(mode);
-        for i in first as usize..first as usize + count as usize {
-            self.array_element(i, arrays);
-        }
-        self.end();
+        let first = first as usize;
+        self.draw_indices(mode, first..first + count as usize, arrays);
     }
 
     /// glDrawElements(mode, indices).
@@ -123,13 +155,20 @@ impl Context {
         if !self.check_draw(mode, indices.len() as i64) {
             return;
         }
-        self.begin(mode);
-        for &i in indices {
-            self.array_element(i as usize, arrays);
-        }
-        self.end();
+        self.draw_indices(mode, indices.iter().map(|&i| i as usize), arrays);
     }
 }
+
+/// Element `i`'s colour (normalized), normal and vertex (z = 0, w = 1 filled in), each `None`
+/// when its array is off or too short.
+fn element(i: usize, arrays: &ClientArrays) -> ColorNormalVertex {
+    let c = arrays.color.and_then(|a| a.element(i, true));
+    let n = arrays.normal.and_then(|a| a.element(i, false));
+    let v = arrays.vertex.and_then(|a| a.element(i, false));
+    (c, n, v)
+}
+
+type ColorNormalVertex = (Option<[f64; 4]>, Option<[f64; 4]>, Option<[f64; 4]>);
 
 #[cfg(test)]
 mod tests {

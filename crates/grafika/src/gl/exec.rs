@@ -204,18 +204,10 @@ impl Context {
             Op::Vertex { x, y, z, w } => {
                 // Outside glBegin/glEnd a vertex does nothing (it is undefined; ignoring is safe).
                 if self.begin.is_some() {
-                    let v = Vertex {
-                        position: vec4(x, y, z, w),
-                        color: self.color,
-                        normal: self.normal,
-                        edge_flag: true,
-                    };
-                    self.vertices.push(v);
+                    self.push_vertex(x, y, z, w);
                 }
             }
-            Op::Color { r, g, b, a } => {
-                self.color = [r, g, b, a].map(|c| if c.is_nan() { 0.0 } else { c.clamp(0.0, 1.0) })
-            }
+            Op::Color { r, g, b, a } => self.set_color([r, g, b, a]),
             Op::Normal { x, y, z } => self.normal = vec3(x, y, z),
             Op::EdgeFlag { flag } => self.edge_flag = flag,
             Op::PolygonStipple { mask } => {
@@ -727,6 +719,22 @@ impl Context {
             color_material: self.caps.color_material.then_some(self.color_material_mode),
         });
         st
+    }
+
+    /// glColor's effect: the current colour, clamped (NaN as 0).
+    pub(super) fn set_color(&mut self, c: [f32; 4]) {
+        self.color = c.map(|c| if c.is_nan() { 0.0 } else { c.clamp(0.0, 1.0) });
+    }
+
+    /// glVertex's effect inside glBegin/glEnd: a vertex with the current colour and normal.
+    pub(super) fn push_vertex(&mut self, x: f64, y: f64, z: f64, w: f64) {
+        let v = Vertex {
+            position: vec4(x, y, z, w),
+            color: self.color,
+            normal: self.normal,
+            edge_flag: true,
+        };
+        self.vertices.push(v);
     }
 
     fn draw(&mut self, m: Mode, vertices: &[Vertex]) {

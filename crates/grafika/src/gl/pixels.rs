@@ -157,7 +157,8 @@ impl Context {
         let x0 = (rp.x - f64::from(origin.0) + EDGE_EPSILON).floor() as i32;
         let y0 = (rp.y - f64::from(origin.1) + EDGE_EPSILON).floor() as i32;
         let st = self.pipeline_state();
-        let color = fogged(st.fog, rp.color, rp.distance);
+        let fog = self.caps.fog.then_some(self.fog.factor(rp.distance as f32));
+        let color = fogged(fog, self.fog.color, rp.color);
         let fragments = (0..h).flat_map(|j| {
             (0..w).filter_map(move |i| {
                 let byte = bits[j * stride + i / 8];
@@ -208,6 +209,8 @@ impl Context {
         let (zx, zy) = (f64::from(self.zoom.0), f64::from(self.zoom.1));
         let st = self.pipeline_state();
         let (fw, fh) = (self.width, self.height);
+        let fog = self.caps.fog.then_some(self.fog.factor(rp.distance as f32));
+        let fog_color = self.fog.color;
         let pixel = move |i: usize, j: usize| {
             let p = &data[j * stride + i * bpp..][..bpp];
             let c = |v: u8| f32::from(v) / 255.0;
@@ -216,7 +219,7 @@ impl Context {
                 3 => [c(p[0]), c(p[1]), c(p[2]), 1.0],
                 _ => [c(p[0]), c(p[1]), c(p[2]), c(p[3])],
             };
-            fogged(st.fog, color, rp.distance)
+            fogged(fog, fog_color, color)
         };
         let fragments = (0..h).flat_map(move |j| {
             let rows = covered(rp.y + zy * j as f64, rp.y + zy * (j + 1) as f64, fh);
@@ -323,8 +326,12 @@ impl Context {
     }
 }
 
-/// `color` fogged at the raster distance when fog is on (OpenGL 1.5 §3.10: the fragments of
-/// glBitmap and glDrawPixels take the raster position's fog coordinate).
-fn fogged(fog: Option<crate::pipeline::Fog>, color: [f32; 4], distance: f64) -> [f32; 4] {
-    fog.map_or(color, |f| f.apply(color, distance as f32))
+/// `color` mixed with `fog_color` by the fog factor when fog is on (OpenGL 1.5 §3.10: the
+/// fragments of glBitmap and glDrawPixels take the raster position's fog coordinate, so the
+/// factor is computed once per call).
+fn fogged(factor: Option<f32>, fog_color: [f32; 4], color: [f32; 4]) -> [f32; 4] {
+    match factor {
+        Some(f) => crate::pipeline::Fog::mix(color, fog_color, f),
+        None => color,
+    }
 }

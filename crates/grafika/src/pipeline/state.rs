@@ -258,11 +258,16 @@ impl Fog {
     /// The colour `c` fogged at fog coordinate `coord`.
     #[inline]
     pub fn apply(&self, c: [f32; 4], coord: f32) -> [f32; 4] {
-        let f = self.factor(coord);
+        Fog::mix(c, self.color, self.factor(coord))
+    }
+
+    /// f·C + (1 − f)·C_fog for the colour channels; alpha unchanged.
+    #[inline]
+    pub fn mix(c: [f32; 4], fog: [f32; 4], f: f32) -> [f32; 4] {
         [
-            f * c[0] + (1.0 - f) * self.color[0],
-            f * c[1] + (1.0 - f) * self.color[1],
-            f * c[2] + (1.0 - f) * self.color[2],
+            f * c[0] + (1.0 - f) * fog[0],
+            f * c[1] + (1.0 - f) * fog[1],
+            f * c[2] + (1.0 - f) * fog[2],
             c[3],
         ]
     }
