@@ -127,3 +127,33 @@ pub(crate) unsafe fn write<T: Copy>(p: *mut T, values: &[T]) {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every entry of grafika's op table is reachable from C: a C function of that name, or of
+    /// that name plus a type suffix (glVertex → glVertex3f, glLight → glLightfv).
+    #[test]
+    fn every_op_table_call_has_c_entry_points() {
+        let c: Vec<&str> = all_prototypes().iter().map(|(_, p)| p.name).collect();
+        for op in grafika::gl::OPS {
+            let reached = c.iter().any(|n| {
+                n.strip_prefix(op).is_some_and(|rest| {
+                    rest.chars()
+                        .all(|ch| ch.is_ascii_digit() || "bsifdvu".contains(ch))
+                })
+            });
+            assert!(reached, "{op} has no C entry point");
+        }
+    }
+
+    #[test]
+    fn entry_point_names_are_unique() {
+        let mut names: Vec<&str> = all_prototypes().iter().map(|(_, p)| p.name).collect();
+        let n = names.len();
+        names.sort_unstable();
+        names.dedup();
+        assert_eq!(names.len(), n);
+    }
+}
