@@ -55,6 +55,17 @@ impl<const N: usize> Interpolate for [f64; N] {
     }
 }
 
+/// Single-precision attributes (the 3D pipeline's colours, eye positions and normals) are
+/// interpolated in double precision and rounded once.
+impl<const N: usize> Interpolate for [f32; N] {
+    fn lerp(&self, o: &[f32; N], t: f64) -> [f32; N] {
+        std::array::from_fn(|i| {
+            let (a, b) = (f64::from(self[i]), f64::from(o[i]));
+            (a + (b - a) * t) as f32
+        })
+    }
+}
+
 impl<A: Interpolate, B: Interpolate> Interpolate for (A, B) {
     fn lerp(&self, o: &(A, B), t: f64) -> (A, B) {
         (self.0.lerp(&o.0, t), self.1.lerp(&o.1, t))

@@ -129,6 +129,10 @@ struct Prepared {
     spot_cos: f32,
     spot: bool,
     attenuation: [f32; 3],
+    /// For a directional light: the unit direction to it, and (with an infinite viewer) the
+    /// unit halfway vector, the same for every vertex — computed here once.
+    direction: Option<Vec3>,
+    halfway: Option<Vec3>,
 }
 
 /// Lighting state for one material and set of lights, prepared once per state change.
@@ -160,19 +164,28 @@ impl Lighting {
             local_viewer: model.local_viewer,
             lights: lights
                 .iter()
-                .map(|l| Prepared {
-                    ambient: mul3(material.ambient, l.ambient),
-                    diffuse: mul3(material.diffuse, l.diffuse),
-                    specular: mul3(material.specular, l.specular),
-                    position: l.position,
-                    spot_direction: l
-                        .spot_direction
-                        .normalized()
-                        .unwrap_or(vec3(0.0, 0.0, -1.0)),
-                    spot_exponent: l.spot_exponent,
-                    spot_cos: l.spot_cutoff.to_radians().cos(),
-                    spot: l.spot_cutoff != 180.0,
-                    attenuation: l.attenuation,
+                .map(|l| {
+                    let direction = (l.position.w == 0.0)
+                        .then(|| l.position.xyz().normalized().unwrap_or(vec3(0.0, 0.0, 1.0)));
+                    let halfway = direction
+                        .filter(|_| !model.local_viewer)
+                        .and_then(|vp| (vp + vec3(0.0, 0.0, 1.0)).normalized());
+                    Prepared {
+                        ambient: mul3(material.ambient, l.ambient),
+                        diffuse: mul3(material.diffuse, l.diffuse),
+                        specular: mul3(material.specular, l.specular),
+                        position: l.position,
+                        spot_direction: l
+                            .spot_direction
+                            .normalized()
+                            .unwrap_or(vec3(0.0, 0.0, -1.0)),
+                        spot_exponent: l.spot_exponent,
+                        spot_cos: l.spot_cutoff.to_radians().cos(),
+                        spot: l.spot_cutoff != 180.0,
+                        attenuation: l.attenuation,
+                        direction,
+                        halfway,
+                    }
                 })
                 .collect(),
         }
@@ -187,17 +200,15 @@ impl Lighting {
             vec3(0.0, 0.0, 1.0)
         };
         for l in &self.lights {
-            let (vp, att) = if l.position.w != 0.0 {
-                let to_light = l.position.xyz() * (1.0 / l.position.w) - v;
-                let d = to_light.length();
-                let [kc, kl, kq] = l.attenuation;
-                let att = 1.0 / (f64::from(kc) + f64::from(kl) * d + f64::from(kq) * d * d);
-                (to_light.normalized().unwrap_or(vec3(0.0, 0.0, 1.0)), att)
-            } else {
-                (
-                    l.position.xyz().normalized().unwrap_or(vec3(0.0, 0.0, 1.0)),
-                    1.0,
-                )
+            let (vp, att) = match l.direction {
+                Some(d) => (d, 1.0),
+                None => {
+                    let to_light = l.position.xyz() * (1.0 / l.position.w) - v;
+                    let d = to_light.length();
+                    let [kc, kl, kq] = l.attenuation;
+                    let att = 1.0 / (f64::from(kc) + f64::from(kl) * d + f64::from(kq) * d * d);
+                    (to_light.normalized().unwrap_or(vec3(0.0, 0.0, 1.0)), att)
+                }
             };
             let spot = if l.spot {
                 let cos = (-vp).dot(l.spot_direction);
@@ -218,10 +229,13 @@ impl Lighting {
             let n_dot_l = n.dot(vp);
             let diffuse = n_dot_l.max(0.0);
             let specular = if n_dot_l > 0.0 {
-                let h = (vp + eye_dir).normalized().unwrap_or(n);
+                let h = l
+                    .halfway
+                    .unwrap_or_else(|| (vp + eye_dir).normalized().unwrap_or(n));
                 let n_dot_h = n.dot(h);
                 if n_dot_h > 0.0 {
-                    n_dot_h.powf(f64::from(self.shininess))
+                    // In single precision, as GL implementations compute it.
+                    f64::from((n_dot_h as f32).powf(self.shininess))
                 } else if self.shininess == 0.0 {
                     // 0⁰ = 1: the specular term is on wherever the light is.
                     1.0

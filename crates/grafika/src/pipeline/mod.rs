@@ -78,35 +78,30 @@ impl Vertex {
 
 /// The attributes a clipped vertex carries: front colour (4), back colour (4), eye position (3),
 /// eye normal (3).
-type Attrs = [f64; 14];
+type Attrs = [f32; 14];
 
 fn pack(front: Rgba, back: Rgba, eye: Vec3, normal: Vec3) -> Attrs {
     [
-        f64::from(front[0]),
-        f64::from(front[1]),
-        f64::from(front[2]),
-        f64::from(front[3]),
-        f64::from(back[0]),
-        f64::from(back[1]),
-        f64::from(back[2]),
-        f64::from(back[3]),
-        eye.x,
-        eye.y,
-        eye.z,
-        normal.x,
-        normal.y,
-        normal.z,
+        front[0],
+        front[1],
+        front[2],
+        front[3],
+        back[0],
+        back[1],
+        back[2],
+        back[3],
+        eye.x as f32,
+        eye.y as f32,
+        eye.z as f32,
+        normal.x as f32,
+        normal.y as f32,
+        normal.z as f32,
     ]
 }
 
 fn color_of(a: &Attrs, back: bool) -> Rgba {
     let o = if back { 4 } else { 0 };
-    [
-        a[o] as f32,
-        a[o + 1] as f32,
-        a[o + 2] as f32,
-        a[o + 3] as f32,
-    ]
+    [a[o], a[o + 1], a[o + 2], a[o + 3]]
 }
 
 /// Phong shading: the normal and eye position interpolated, the lighting equation per pixel.
@@ -441,15 +436,15 @@ pub fn draw_with_threads(
     });
 }
 
-/// One band of rows for the rasterizer: its index, its colour, depth and stencil rows, its
-/// items.
+/// One band of rows for the rasterizer: its index and its colour, depth and stencil rows.
 type Band<'a> = (
     usize,
-    (
-        ((&'a mut [crate::color::Rgba8], &'a mut [f32]), &'a mut [u8]),
-        &'a Vec<u32>,
-    ),
+    ((&'a mut [crate::color::Rgba8], &'a mut [f32]), &'a mut [u8]),
 );
+
+/// From how many vertices vertex processing is split across threads.
+#[cfg(feature = "parallel")]
+const PARALLEL_VERTICES: usize = 4096;
 
 /// Buffers reused from call to call (one set per thread), so a frame allocates nothing once
 /// the buffers have grown to its size.
@@ -457,8 +452,50 @@ type Band<'a> = (
 struct Scratch {
     processed: Vec<ClipVertex<Attrs>>,
     primitives: Vec<Primitive>,
+    /// The prepared items, in primitive order, in one or more consecutive chunks (one per
+    /// thread that prepared them).
+    chunks: Vec<Chunk>,
+}
+
+/// A run of prepared items and, per band of rows, which of them reach it (in order).
+#[derive(Default)]
+struct Chunk {
     items: Vec<Item>,
     bins: Vec<Vec<u32>>,
+}
+
+/// How the framebuffer's rows are cut into bands.
+struct Banding {
+    rows: usize,
+    count: usize,
+    y0: i32,
+    y1: i32,
+    h: i32,
+}
+
+impl Chunk {
+    /// Bins the items by the bands their rows reach (nothing to do for one band).
+    fn bin(&mut self, state: &State, b: &Banding) {
+        self.bins.resize_with(b.count, Vec::new);
+        self.bins.truncate(b.count);
+        for bin in self.bins.iter_mut() {
+            bin.clear();
+        }
+        if b.count == 1 {
+            return;
+        }
+        for (k, item) in self.items.iter().enumerate() {
+            let (lo, hi) = item.rows(state);
+            if hi < f64::from(b.y0) || lo >= f64::from(b.y1) {
+                continue;
+            }
+            let first = (lo.max(0.0) as usize / b.rows).min(b.count - 1);
+            let last = (hi.clamp(0.0, f64::from(b.h - 1)) as usize / b.rows).min(b.count - 1);
+            for bin in &mut self.bins[first..=last] {
+                bin.push(k as u32);
+            }
+        }
+    }
 }
 
 thread_local! {
@@ -479,14 +516,12 @@ fn draw_scratch(
     let Scratch {
         processed,
         primitives,
-        items,
-        bins,
+        chunks,
     } = scratch;
     // 1. Vertex processing.
     let eye_from_object = state.modelview;
     let normals = NormalTransform::new(state);
-    processed.clear();
-    processed.extend(vertices.iter().map(|v| {
+    let process = |v: &Vertex| {
         let eye4 = eye_from_object * v.position;
         let clip = state.projection * eye4;
         let eye = eye4.project().unwrap_or(eye4.xyz());
@@ -530,63 +565,82 @@ fn draw_scratch(
             position: clip,
             attributes: pack(front, back, eye, normal),
         }
-    }));
+    };
+    // Vertices are independent: with more than one thread, chunks of them are processed in
+    // parallel straight into place (the buffer keeps its length from frame to frame, so it is
+    // only filled once).
+    #[cfg(feature = "parallel")]
+    if threads > 1 && vertices.len() >= PARALLEL_VERTICES {
+        use rayon::prelude::*;
+        if processed.len() != vertices.len() {
+            processed.resize(vertices.len(), process(&vertices[0]));
+        }
+        let chunk = vertices.len().div_ceil(threads * 4);
+        pool().install(|| {
+            processed
+                .par_chunks_mut(chunk)
+                .zip(vertices.par_chunks(chunk))
+                .for_each(|(out, vs)| {
+                    for (o, v) in out.iter_mut().zip(vs) {
+                        *o = process(v);
+                    }
+                })
+        });
+    } else {
+        processed.clear();
+        processed.extend(vertices.iter().map(process));
+    }
+    #[cfg(not(feature = "parallel"))]
+    {
+        processed.clear();
+        processed.extend(vertices.iter().map(process));
+    }
     // 2. Assembly.
     primitives.clear();
     assemble(mode, vertices.len(), |i| vertices[i].edge_flag, primitives);
     // 3–5: clipping, window coordinates, facing, culling: everything up to rasterization,
     // once, in primitive order.
-    items.clear();
-    prepare(setup, processed, primitives, items);
     // The rectangle fragments may touch: the framebuffer cut to the scissor box.
     let (w, h) = (fb.width() as i32, fb.height() as i32);
     let (x0, y0, x1, y1) = writable_rect(w, h, state.scissor);
-    if x0 >= x1 || y0 >= y1 || items.is_empty() {
+    if x0 >= x1 || y0 >= y1 {
         return;
     }
     // 6. Rasterization, in bands of rows. Each band runs every item in order, so every pixel
-    // sees the same fragments in the same order whatever the number of threads.
-    let Framebuffer {
-        color,
-        depth: depth_buf,
-        stencil,
-    } = fb;
+    // sees the same fragments in the same order whatever the number of threads. Each chunk of
+    // prepared items is binned by the bands its items' rows reach as it is prepared.
     let band_rows = if threads <= 1 {
         h.max(1) as usize
     } else {
         (h as usize / (threads * 8)).clamp(8, 64)
     };
+    let banding = Banding {
+        rows: band_rows,
+        count: (h as usize).div_ceil(band_rows),
+        y0,
+        y1,
+        h,
+    };
+    prepare_all(
+        setup, processed, primitives, mode, threads, &banding, chunks,
+    );
+    if chunks.iter().all(|c| c.items.is_empty()) {
+        return;
+    }
+    let Framebuffer {
+        color,
+        depth: depth_buf,
+        stencil,
+    } = fb;
     let stride = w as usize;
-    // Bin the items by the bands their rows reach, keeping their order.
-    let band_count = (h as usize).div_ceil(band_rows);
-    bins.resize_with(band_count, Vec::new);
-    bins.truncate(band_count);
-    for bin in bins.iter_mut() {
-        bin.clear();
-    }
-    if band_count == 1 {
-        bins[0].extend(0..items.len() as u32);
-    } else {
-        for (k, item) in items.iter().enumerate() {
-            let (lo, hi) = item.rows(state);
-            if hi < f64::from(y0) || lo >= f64::from(y1) {
-                continue;
-            }
-            let first = (lo.max(0.0) as usize / band_rows).min(band_count - 1);
-            let last = (hi.clamp(0.0, f64::from(h - 1)) as usize / band_rows).min(band_count - 1);
-            for bin in &mut bins[first..=last] {
-                bin.push(k as u32);
-            }
-        }
-    }
+    let chunks = &*chunks;
     let bands = color
         .pixels_mut()
         .chunks_mut(band_rows * stride)
         .zip(depth_buf.chunks_mut(band_rows * stride))
         .zip(stencil.chunks_mut(band_rows * stride))
-        .zip(bins.iter())
         .enumerate();
-    let run_band = |(k, (((color, depth), stencil), bin)): Band| {
+    let run_band = |(k, ((color, depth), stencil)): Band| {
         let row0 = (k * band_rows) as i32;
         let rows = (color.len() / stride) as i32;
         let mut target = Target {
@@ -601,8 +655,15 @@ fn draw_scratch(
             y1: y1.min(row0 + rows),
             stipple: state.polygon_stipple,
         };
-        if target.y0 < target.y1 && !bin.is_empty() {
-            let items = bin.iter().map(|&i| &items[i as usize]);
+        if target.y0 < target.y1 {
+            // The band's items, chunk by chunk (all of them when there is one band).
+            let items = chunks.iter().flat_map(|c| {
+                let bin: &[u32] = if banding.count == 1 { &[] } else { &c.bins[k] };
+                let all = (banding.count == 1).then_some(c.items.iter());
+                all.into_iter()
+                    .flatten()
+                    .chain(bin.iter().map(|&i| &c.items[i as usize]))
+            });
             match (setup.depth, setup.blend) {
                 (false, false) => raster::<false, false>(setup, items, &mut target),
                 (true, false) => raster::<true, false>(setup, items, &mut target),
@@ -653,9 +714,11 @@ fn pool() -> &'static rayon::ThreadPool {
 enum ShadeKind {
     Flat(Rgba),
     Gouraud([Rgba; 3]),
+    /// The corners' eye positions and normals, kept in single precision (as the attributes
+    /// are) so that an item stays small.
     Phong {
-        eye: [Vec3; 3],
-        normal: [Vec3; 3],
+        eye: [[f32; 3]; 3],
+        normal: [[f32; 3]; 3],
         back: bool,
     },
 }
@@ -749,8 +812,58 @@ impl Setup<'_> {
 
 /// The fog coordinate of a vertex: |z_eye| (Mesa's default, GL_EYE_PLANE_ABSOLUTE_NV).
 fn fog_coordinate(a: &Attrs) -> f32 {
-    a[10].abs() as f32
+    a[10].abs()
 }
+
+/// The most chunks [`prepare_all`] splits the primitives into.
+const MAX_CHUNKS: usize = 16;
+
+/// Prepares every primitive into `items`: one chunk, or with several threads and many
+/// primitives of a mode without lines (whose stipple counter runs from primitive to
+/// primitive), consecutive chunks prepared in parallel.
+fn prepare_all(
+    s: &Setup,
+    verts: &[ClipVertex<Attrs>],
+    prims: &[Primitive],
+    mode: Mode,
+    threads: usize,
+    banding: &Banding,
+    chunks: &mut Vec<Chunk>,
+) {
+    let lines = matches!(mode, Mode::Lines | Mode::LineStrip | Mode::LineLoop);
+    let parallel =
+        cfg!(feature = "parallel") && threads > 1 && !lines && prims.len() >= PARALLEL_PRIMITIVES;
+    let wanted = if parallel {
+        (threads * 2).min(MAX_CHUNKS)
+    } else {
+        1
+    };
+    let per_chunk = prims.len().div_ceil(wanted).max(1);
+    let n = prims.len().div_ceil(per_chunk).max(1);
+    chunks.resize_with(n, Chunk::default);
+    chunks.truncate(n);
+    let state = s.state;
+    let run = |chunk: &mut Chunk, p: &[Primitive]| {
+        chunk.items.clear();
+        prepare(s, verts, p, &mut chunk.items);
+        chunk.bin(state, banding);
+    };
+    #[cfg(feature = "parallel")]
+    if n > 1 {
+        use rayon::prelude::*;
+        pool().install(|| {
+            chunks
+                .par_iter_mut()
+                .zip(prims.par_chunks(per_chunk))
+                .for_each(|(c, p)| run(c, p))
+        });
+        return;
+    }
+    run(&mut chunks[0], prims);
+}
+
+/// From how many primitives preparation is split across threads.
+const PARALLEL_PRIMITIVES: usize = 2048;
 
 fn prepare(s: &Setup, verts: &[ClipVertex<Attrs>], prims: &[Primitive], items: &mut Vec<Item>) {
     let state = s.state;
@@ -837,8 +950,8 @@ fn prepare(s: &Setup, verts: &[ClipVertex<Attrs>], prims: &[Primitive], items: &
                             ];
                             let shade = match (state.shading, &s.front_lighting) {
                                 (Shading::Phong, Some(_)) => ShadeKind::Phong {
-                                    eye: at.map(|a| vec3(a[8], a[9], a[10])),
-                                    normal: at.map(|a| vec3(a[11], a[12], a[13])),
+                                    eye: at.map(|a| [a[8], a[9], a[10]]),
+                                    normal: at.map(|a| [a[11], a[12], a[13]]),
                                     back,
                                 },
                                 (Shading::Flat, _) => ShadeKind::Flat(provoking_color),
@@ -926,10 +1039,11 @@ fn raster<'a, const DEPTH: bool, const BLEND: bool>(
                     s.front_lighting.as_ref()
                 };
                 if let Some(lighting) = lighting {
+                    let v3 = |p: [f32; 3]| vec3(p[0].into(), p[1].into(), p[2].into());
                     let ph = Phong {
                         lighting,
-                        eye,
-                        normal,
+                        eye: eye.map(v3),
+                        normal: normal.map(v3),
                         flip: back,
                     };
                     fill::<_, DEPTH, BLEND>(v, &ph, &s.ops, target);
