@@ -222,7 +222,9 @@ fn reference(m: &Material, lights: &[Light], model: &LightModel, v: Vec3, n: Vec
 #[test]
 fn any_thread_count_gives_the_same_bytes() {
     use grafika::pipeline::{draw_with_threads, Compare, Shading};
-    // Many overlapping, depth-tested, blended, lit triangles.
+    // Many overlapping, depth-tested, blended triangles, some clipped: enough of them (9,000
+    // vertices, 3,000 primitives) that vertex processing and preparation run in parallel
+    // chunks too.
     let mut st = State::new(160, 120);
     st.projection = gl::perspective(60.0, 160.0 / 120.0, 0.5, 50.0).unwrap();
     st.depth_test = Some(Compare::LessEqual);
@@ -236,8 +238,8 @@ fn any_thread_count_gives_the_same_bytes() {
             .wrapping_add(1442695040888963407);
         (r >> 11) as f64 / (1u64 << 53) as f64
     };
-    for _ in 0..300 {
-        let (cx, cy, cz) = (rnd() * 8.0 - 4.0, rnd() * 6.0 - 3.0, -2.0 - rnd() * 10.0);
+    for _ in 0..3000 {
+        let (cx, cy, cz) = (rnd() * 10.0 - 5.0, rnd() * 8.0 - 4.0, -2.0 - rnd() * 10.0);
         for _ in 0..3 {
             verts.push(
                 Vertex::at(
