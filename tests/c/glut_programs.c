@@ -203,6 +203,35 @@ static void glut_teapot(void) {
     glutWireTeapot(0.8);
 }
 
+/* The seven GLUT bitmap fonts: a line each by glutBitmapString, one two-line string, and a
+ * coloured run of glutBitmapCharacter calls, in a 320 x 200 window. */
+static void bitmap_text(void) {
+    void *fonts[7] = {GLUT_BITMAP_8_BY_13, GLUT_BITMAP_9_BY_15, GLUT_BITMAP_TIMES_ROMAN_10,
+                      GLUT_BITMAP_TIMES_ROMAN_24, GLUT_BITMAP_HELVETICA_10,
+                      GLUT_BITMAP_HELVETICA_12, GLUT_BITMAP_HELVETICA_18};
+    glClearColor(0.1f, 0.1f, 0.15f, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    gluOrtho2D(0, 320, 0, 200);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    for (int k = 0; k < 7; k++) {
+        glColor3f(1.0f, 1.0f - 0.1f * k, 0.6f + 0.05f * k);
+        glRasterPos2i(4, 186 - 22 * k);
+        glutBitmapString(fonts[k], (const unsigned char *)"Grafika: AVWijg 0123 {[(&)]}");
+    }
+    glColor3f(0.4f, 1.0f, 0.4f);
+    glRasterPos2f(180.5f, 40.25f);
+    glutBitmapString(GLUT_BITMAP_HELVETICA_12, (const unsigned char *)"two\nlines");
+    glRasterPos2i(230, 10);
+    for (int c = 'a'; c <= 'h'; c++) {
+        glColor3f((c - 'a') / 7.0f, 0.5f, 1.0f - (c - 'a') / 7.0f);
+        glRasterPos2i(230 + 10 * (c - 'a'), 10);
+        glutBitmapCharacter(GLUT_BITMAP_9_BY_15, c);
+    }
+}
+
 int main(int argc, char **argv) {
     if (argc != 2) { fprintf(stderr, "usage: %s OUT_PREFIX\n", argv[0]); return 2; }
     glutInit(&argc, argv);
@@ -210,5 +239,6 @@ int main(int argc, char **argv) {
     fresh(240, 240); glut_wires(); if (!save(argv[1], "glut_wires")) return 1;
     fresh(160, 160); lighting(); if (!save(argv[1], "lighting")) return 1;
     fresh(240, 120); glut_teapot(); if (!save(argv[1], "glut_teapot")) return 1;
+    fresh(320, 200); bitmap_text(); if (!save(argv[1], "bitmap_text")) return 1;
     return 0;
 }

@@ -11,6 +11,7 @@ use std::cell::{Cell, RefCell};
 use std::ffi::CStr;
 
 use grafika::glut::{self as g, CallbackKind, Glut};
+use grafika::text::GlutBitmapFont;
 
 use crate::c_api;
 use crate::current::{self, Current};
@@ -30,6 +31,83 @@ pub type GlutMouseFunc = Option<unsafe extern "C" fn(c_int, c_int, c_int, c_int)
 pub type GlutMotionFunc = Option<unsafe extern "C" fn(c_int, c_int)>;
 /// glutTimerFunc's callback: `void (*)(int value)`.
 pub type GlutTimerFunc = Option<unsafe extern "C" fn(c_int)>;
+
+/// What each GLUT font variable holds: a tag and the font's number, so a font is recognized by
+/// its address or, should the program hold a copy of the variable (a copy relocation), by
+/// its contents.
+const FONT_TAG: usize = 0x6772_6166_0000;
+
+/// The font variables, as freeglut defines them (`GLUT_BITMAP_9_BY_15` is
+/// `((void *)&glutBitmap9By15)`).
+#[no_mangle]
+#[allow(non_upper_case_globals)]
+pub static glutBitmap8By13: usize = FONT_TAG;
+/// GLUT_BITMAP_9_BY_15.
+#[no_mangle]
+#[allow(non_upper_case_globals)]
+pub static glutBitmap9By15: usize = FONT_TAG + 1;
+/// GLUT_BITMAP_TIMES_ROMAN_10.
+#[no_mangle]
+#[allow(non_upper_case_globals)]
+pub static glutBitmapTimesRoman10: usize = FONT_TAG + 2;
+/// GLUT_BITMAP_TIMES_ROMAN_24.
+#[no_mangle]
+#[allow(non_upper_case_globals)]
+pub static glutBitmapTimesRoman24: usize = FONT_TAG + 3;
+/// GLUT_BITMAP_HELVETICA_10.
+#[no_mangle]
+#[allow(non_upper_case_globals)]
+pub static glutBitmapHelvetica10: usize = FONT_TAG + 4;
+/// GLUT_BITMAP_HELVETICA_12.
+#[no_mangle]
+#[allow(non_upper_case_globals)]
+pub static glutBitmapHelvetica12: usize = FONT_TAG + 5;
+/// GLUT_BITMAP_HELVETICA_18.
+#[no_mangle]
+#[allow(non_upper_case_globals)]
+pub static glutBitmapHelvetica18: usize = FONT_TAG + 6;
+
+/// The font variables with their GLUT constants, in `GlutBitmapFont::ALL`'s order (the
+/// headers are written from it).
+pub const BITMAP_FONTS: [(&str, &str); 7] = [
+    ("glutBitmap8By13", "GLUT_BITMAP_8_BY_13"),
+    ("glutBitmap9By15", "GLUT_BITMAP_9_BY_15"),
+    ("glutBitmapTimesRoman10", "GLUT_BITMAP_TIMES_ROMAN_10"),
+    ("glutBitmapTimesRoman24", "GLUT_BITMAP_TIMES_ROMAN_24"),
+    ("glutBitmapHelvetica10", "GLUT_BITMAP_HELVETICA_10"),
+    ("glutBitmapHelvetica12", "GLUT_BITMAP_HELVETICA_12"),
+    ("glutBitmapHelvetica18", "GLUT_BITMAP_HELVETICA_18"),
+];
+
+/// The bitmap font a GLUT font handle names; `None` (with freeglut's warning) otherwise.
+fn bitmap_font(handle: *const c_void, function: &str) -> Option<GlutBitmapFont> {
+    let vars: [&usize; 7] = [
+        &glutBitmap8By13,
+        &glutBitmap9By15,
+        &glutBitmapTimesRoman10,
+        &glutBitmapTimesRoman24,
+        &glutBitmapHelvetica10,
+        &glutBitmapHelvetica12,
+        &glutBitmapHelvetica18,
+    ];
+    let by_address = vars.iter().position(|v| std::ptr::eq(*v, handle.cast()));
+    // A copy of the variable: read it only where a variable could be (aligned, not in the
+    // first page).
+    let by_value = || {
+        let p = handle.cast::<usize>();
+        (p as usize >= 4096 && p.is_aligned())
+            .then(|| unsafe { p.read() })
+            .and_then(|v| v.checked_sub(FONT_TAG))
+            .filter(|&k| k < 7)
+    };
+    match by_address.or_else(by_value) {
+        Some(k) => Some(GlutBitmapFont::ALL[k]),
+        None => {
+            eprintln!("grafika GLUT: {function}: bitmap font {handle:p} not found. Make sure you're not passing a stroke font.");
+            None
+        }
+    }
+}
 
 /// GLUT's state outside the window: what glutInit* set, the window, the close action.
 struct State {
@@ -322,6 +400,37 @@ c_api! {
                 }
             }
         }
+    }
+    fn glutBitmapCharacter(font: *mut c_void, character: c_int) {
+        require_init("glutBitmapCharacter");
+        if let Some(f) = bitmap_font(font, "glutBitmapCharacter") {
+            shape(|c| c.glut_bitmap_character(f, character));
+        }
+    }
+    fn glutBitmapString(font: *mut c_void, string: *const u8) {
+        require_init("glutBitmapString");
+        if let (Some(f), false) = (bitmap_font(font, "glutBitmapString"), string.is_null()) {
+            let text = unsafe { CStr::from_ptr(string.cast()) }.to_bytes();
+            shape(|c| c.glut_bitmap_string(f, text));
+        }
+    }
+    fn glutBitmapWidth(font: *mut c_void, character: c_int) -> c_int {
+        require_init("glutBitmapWidth");
+        bitmap_font(font, "glutBitmapWidth").map_or(0, |f| f.font().width_of(character))
+    }
+    fn glutBitmapLength(font: *mut c_void, string: *const u8) -> c_int {
+        require_init("glutBitmapLength");
+        match (bitmap_font(font, "glutBitmapLength"), string.is_null()) {
+            (Some(f), false) => {
+                let text = unsafe { CStr::from_ptr(string.cast()) }.to_bytes();
+                f.font().length(text) as c_int
+            }
+            _ => 0,
+        }
+    }
+    fn glutBitmapHeight(font: *mut c_void) -> c_int {
+        require_init("glutBitmapHeight");
+        bitmap_font(font, "glutBitmapHeight").map_or(0, |f| f.font().height as c_int)
     }
     fn glutSolidCube(size: GLdouble) { shape(|c| c.glut_solid_cube(size)) }
     fn glutWireCube(size: GLdouble) { shape(|c| c.glut_wire_cube(size)) }

@@ -181,6 +181,13 @@ pub fn glut_h() -> String {
          typedef void (*GlutTimerFunc)(int);\n\n",
     );
     s.push_str(BEGIN_C);
+    // The bitmap fonts are addresses of variables, as in freeglut.
+    for (var, constant) in crate::glut::BITMAP_FONTS {
+        s.push_str(&format!(
+            "extern void *{var};\n#define {constant} ((void *)&{var})\n"
+        ));
+    }
+    s.push('\n');
     s.push_str(&declarations("glut"));
     s.push_str(END_C);
     s.push_str("\n#endif\n");
@@ -264,6 +271,10 @@ mod tests {
         assert!(glut.contains("#define GLUT_DOUBLE 2\n"));
         assert!(glut.contains("#define GLUT_ACTION_ON_WINDOW_CLOSE 0x01F9\n"));
         assert!(glut.contains("GLAPI void APIENTRY glutInit(int *argcp, char **argv);"));
+        assert!(glut.contains("#define GLUT_BITMAP_9_BY_15 ((void *)&glutBitmap9By15)\n"));
+        assert!(glut.contains(
+            "GLAPI void APIENTRY glutBitmapString(void *font, const unsigned char *string);"
+        ));
         assert!(osmesa_h().contains("#define OSMESA_BGRA 0x1\n"));
     }
 }

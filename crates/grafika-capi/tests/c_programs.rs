@@ -208,7 +208,13 @@ const OSMESA_PROGRAMS: &[(&str, &str, &[&str])] = &[
 ];
 
 /// The GLUT programs of tests/c/glut_programs.c (they read back and save their own pictures).
-const GLUT_PROGRAMS: &[&str] = &["glut_solids", "glut_wires", "lighting", "glut_teapot"];
+const GLUT_PROGRAMS: &[&str] = &[
+    "glut_solids",
+    "glut_wires",
+    "lighting",
+    "glut_teapot",
+    "bitmap_text",
+];
 
 /// The course's exercises as GLUT programs (tests/c/exercises/NAME.c) with the frame their
 /// picture is, compared with the same references as the Rust examples: Mesa + freeglut draws
@@ -256,6 +262,16 @@ fn suite(way: Way) {
         let ppm = PathBuf::from(format!("{}-{name}.ppm", prefix.display()));
         common::compare("gl", name, &read_ppm(&ppm));
     }
+    // freeglut's bitmap font metrics, as tests/c/glut_metrics.c prints them.
+    let expected =
+        std::fs::read_to_string(root().join("tests/data/glut_bitmap_metrics.txt")).unwrap();
+    let exe = build(way, "glut_metrics", &["glut_metrics.c"], GLUT_LIBS);
+    let out = run(&exe, &[], &[]);
+    check_ok("glut_metrics", &out);
+    assert!(
+        String::from_utf8_lossy(&out.stdout) == expected,
+        "glut_metrics ({way:?}) differs"
+    );
     for (name, frame) in EXERCISES {
         let exe = build(way, name, &[&format!("exercises/{name}.c")], GLUT_LIBS);
         let png = dir.join(format!("{name}.png"));
@@ -280,6 +296,13 @@ fn programs_compiled_against_grafika_match_mesa() {
 #[test]
 fn binaries_built_against_debians_mesa_and_freeglut_run_on_grafika_unmodified() {
     suite(Way::DropIn);
+    // A binary linked without PIE holds copies of the font variables (copy relocations): the
+    // fonts are still recognized.
+    let out = way_no_pie_metrics();
+    assert!(
+        String::from_utf8_lossy(&out.stdout)
+            == std::fs::read_to_string(root().join("tests/data/glut_bitmap_metrics.txt")).unwrap()
+    );
     // The binary really ran on grafika: its vendor string says so.
     let exe = build(
         Way::DropIn,
@@ -290,6 +313,22 @@ fn binaries_built_against_debians_mesa_and_freeglut_run_on_grafika_unmodified() 
     let out = run(&exe, &["gl"], &[]);
     check_ok("capi_errors gl (drop-in)", &out);
     assert_eq!(String::from_utf8_lossy(&out.stdout), "ok\n");
+}
+
+/// tests/c/glut_metrics.c built the drop-in way without PIE, run on grafika.
+fn way_no_pie_metrics() -> Output {
+    let out = Way::DropIn.dir().join("glut_metrics_no_pie");
+    let status = Command::new("cc")
+        .args(["-O1", "-no-pie", "-o"])
+        .arg(&out)
+        .arg(root().join("tests/c/glut_metrics.c"))
+        .args(["-lglut", "-lGL"])
+        .status()
+        .expect("running cc");
+    assert!(status.success());
+    let r = run(&out, &[], &[]);
+    check_ok("glut_metrics (no PIE)", &r);
+    r
 }
 
 #[test]

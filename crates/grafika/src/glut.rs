@@ -21,6 +21,7 @@ use std::path::PathBuf;
 use crate::error::{Error, Result};
 use crate::gl::Context;
 
+mod bitmap_text;
 mod shapes;
 mod teapot_data;
 #[cfg(feature = "window")]

@@ -25,6 +25,7 @@ pub mod math;
 pub mod pipeline;
 pub mod raster;
 pub mod showcase;
+pub mod text;
 pub mod transform;
 pub mod view;
 

@@ -1108,3 +1108,35 @@ fn quadrics_match_mesa() {
         assert_eq!(q.take_error(), None);
     });
 }
+
+/// tests/c/glut_programs.c's bitmap_text: the seven GLUT bitmap fonts by glutBitmapString, a
+/// two-line string, and glutBitmapCharacter runs; freeglut's pixels exactly.
+#[test]
+fn glut_bitmap_text_matches_freeglut() {
+    use grafika::text::GlutBitmapFont;
+    run("bitmap_text", 320, 200, |c| {
+        c.clear_color(0.1, 0.1, 0.15, 1.0);
+        c.clear(gl::COLOR_BUFFER_BIT);
+        c.matrix_mode(gl::PROJECTION);
+        c.load_identity();
+        c.glu_ortho_2d(0.0, 320.0, 0.0, 200.0);
+        c.matrix_mode(gl::MODELVIEW);
+        c.load_identity();
+        for (k, font) in GlutBitmapFont::ALL.into_iter().enumerate() {
+            let k = k as f32;
+            c.color3(1.0, 1.0 - 0.1 * k, 0.6 + 0.05 * k);
+            c.raster_pos2i(4, 186 - 22 * k as i32);
+            c.glut_bitmap_string(font, b"Grafika: AVWijg 0123 {[(&)]}");
+        }
+        c.color3(0.4, 1.0, 0.4);
+        c.raster_pos2f(180.5, 40.25);
+        c.glut_bitmap_string(GlutBitmapFont::Helvetica12, b"two\nlines");
+        c.raster_pos2i(230, 10);
+        for ch in b'a'..=b'h' {
+            let t = f32::from(ch - b'a') / 7.0;
+            c.color3(t, 0.5, 1.0 - t);
+            c.raster_pos2i(230 + 10 * i32::from(ch - b'a'), 10);
+            c.glut_bitmap_character(GlutBitmapFont::Fixed9By15, i32::from(ch));
+        }
+    });
+}

@@ -1,0 +1,54 @@
+//! The GLUT bitmap fonts answer what freeglut answers: glutBitmapHeight, glutBitmapWidth for
+//! every code 1–255 and glutBitmapLength for strings with and without newlines, against
+//! `tests/data/glut_bitmap_metrics.txt` (printed by freeglut: tests/data/make_glut_metrics.sh).
+
+use grafika::gl::Context;
+use grafika::text::GlutBitmapFont;
+
+#[test]
+fn bitmap_metrics_equal_freeglut_s() {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../tests/data/glut_bitmap_metrics.txt"
+    );
+    let text = std::fs::read_to_string(path).unwrap();
+    let c = Context::new(4, 4).unwrap();
+    let mut font = None;
+    let (mut widths, mut lengths) = (0, 0);
+    for line in text.lines() {
+        let mut f = line.splitn(3, ' ');
+        match (f.next(), f.next(), f.next()) {
+            (Some("font"), Some(name), Some(rest)) => {
+                let found = GlutBitmapFont::ALL
+                    .into_iter()
+                    .find(|g| g.glut_name() == name)
+                    .unwrap_or_else(|| panic!("no font {name}"));
+                let height: i32 = rest.strip_prefix("height ").unwrap().parse().unwrap();
+                assert_eq!(c.glut_bitmap_height(found), height, "{name}");
+                font = Some(found);
+            }
+            (Some("width"), Some(code), Some(w)) => {
+                let font = font.unwrap();
+                let (code, w): (i32, i32) = (code.parse().unwrap(), w.parse().unwrap());
+                assert_eq!(c.glut_bitmap_width(font, code), w, "{font:?} {code}");
+                widths += 1;
+            }
+            (Some("length"), Some(n), rest) => {
+                let s = rest.unwrap_or("").replace("\\n", "\n");
+                let n: i32 = n.parse().unwrap();
+                assert_eq!(
+                    c.glut_bitmap_length(font.unwrap(), s.as_bytes()),
+                    n,
+                    "{s:?}"
+                );
+                lengths += 1;
+            }
+            _ => panic!("unexpected line {line:?}"),
+        }
+    }
+    assert_eq!((widths, lengths), (7 * 255, 7 * 5));
+    // Outside 1–255 freeglut answers 0.
+    assert_eq!(c.glut_bitmap_width(GlutBitmapFont::Fixed9By15, 0), 0);
+    assert_eq!(c.glut_bitmap_width(GlutBitmapFont::Fixed9By15, 256), 0);
+    assert_eq!(c.glut_bitmap_width(GlutBitmapFont::Fixed9By15, -3), 0);
+}
