@@ -232,6 +232,41 @@ static void bitmap_text(void) {
     }
 }
 
+/* GLUT's stroke fonts through the modelview matrix: scaled, rotated, two lines, a
+ * glutStrokeCharacter run, at line widths 1 and 2, in a 320 x 200 window. */
+static void stroke_text(void) {
+    glClearColor(0.1f, 0.1f, 0.15f, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    gluOrtho2D(0, 320, 0, 200);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glColor3f(1.0f, 0.9f, 0.6f);
+    glPushMatrix();
+    glTranslatef(8, 168, 0);
+    glScalef(0.16f, 0.16f, 1);
+    glutStrokeString(GLUT_STROKE_ROMAN, (const unsigned char *)"Grafika AVW {&}");
+    glPopMatrix();
+    glColor3f(0.6f, 0.9f, 1.0f);
+    glLineWidth(2);
+    glPushMatrix();
+    glTranslatef(20, 70, 0);
+    glRotatef(15, 0, 0, 1);
+    glScalef(0.12f, 0.12f, 1);
+    glutStrokeString(GLUT_STROKE_MONO_ROMAN, (const unsigned char *)"mono 0123\nsecond line");
+    glPopMatrix();
+    glLineWidth(1);
+    glPushMatrix();
+    glTranslatef(200, 12, 0);
+    glScalef(0.2f, 0.3f, 1);
+    for (int c = 'a'; c <= 'e'; c++) {
+        glColor3f((c - 'a') / 4.0f, 1.0f, 0.5f);
+        glutStrokeCharacter(GLUT_STROKE_ROMAN, c);
+    }
+    glPopMatrix();
+}
+
 int main(int argc, char **argv) {
     if (argc != 2) { fprintf(stderr, "usage: %s OUT_PREFIX\n", argv[0]); return 2; }
     glutInit(&argc, argv);
@@ -240,5 +275,6 @@ int main(int argc, char **argv) {
     fresh(160, 160); lighting(); if (!save(argv[1], "lighting")) return 1;
     fresh(240, 120); glut_teapot(); if (!save(argv[1], "glut_teapot")) return 1;
     fresh(320, 200); bitmap_text(); if (!save(argv[1], "bitmap_text")) return 1;
+    fresh(320, 200); stroke_text(); if (!save(argv[1], "stroke_text")) return 1;
     return 0;
 }

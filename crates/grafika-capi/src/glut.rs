@@ -11,7 +11,7 @@ use std::cell::{Cell, RefCell};
 use std::ffi::CStr;
 
 use grafika::glut::{self as g, CallbackKind, Glut};
-use grafika::text::GlutBitmapFont;
+use grafika::text::{GlutBitmapFont, GlutStrokeFont};
 
 use crate::c_api;
 use crate::current::{self, Current};
@@ -67,6 +67,21 @@ pub static glutBitmapHelvetica12: usize = FONT_TAG + 5;
 #[allow(non_upper_case_globals)]
 pub static glutBitmapHelvetica18: usize = FONT_TAG + 6;
 
+/// GLUT_STROKE_ROMAN.
+#[no_mangle]
+#[allow(non_upper_case_globals)]
+pub static glutStrokeRoman: usize = FONT_TAG + 7;
+/// GLUT_STROKE_MONO_ROMAN.
+#[no_mangle]
+#[allow(non_upper_case_globals)]
+pub static glutStrokeMonoRoman: usize = FONT_TAG + 8;
+
+/// The stroke font variables with their GLUT constants, in `GlutStrokeFont::ALL`'s order.
+pub const STROKE_FONTS: [(&str, &str); 2] = [
+    ("glutStrokeRoman", "GLUT_STROKE_ROMAN"),
+    ("glutStrokeMonoRoman", "GLUT_STROKE_MONO_ROMAN"),
+];
+
 /// The font variables with their GLUT constants, in `GlutBitmapFont::ALL`'s order (the
 /// headers are written from it).
 pub const BITMAP_FONTS: [(&str, &str); 7] = [
@@ -79,9 +94,11 @@ pub const BITMAP_FONTS: [(&str, &str); 7] = [
     ("glutBitmapHelvetica18", "GLUT_BITMAP_HELVETICA_18"),
 ];
 
-/// The bitmap font a GLUT font handle names; `None` (with freeglut's warning) otherwise.
-fn bitmap_font(handle: *const c_void, function: &str) -> Option<GlutBitmapFont> {
-    let vars: [&usize; 7] = [
+/// Which font variable (0–6 bitmap, 7–8 stroke) a GLUT font handle points at: by address, or
+/// by the contents of a copy of the variable (read only where a variable could be: aligned,
+/// not in the first page).
+fn font_number(handle: *const c_void) -> Option<usize> {
+    let vars: [&usize; 9] = [
         &glutBitmap8By13,
         &glutBitmap9By15,
         &glutBitmapTimesRoman10,
@@ -89,23 +106,49 @@ fn bitmap_font(handle: *const c_void, function: &str) -> Option<GlutBitmapFont> 
         &glutBitmapHelvetica10,
         &glutBitmapHelvetica12,
         &glutBitmapHelvetica18,
+        &glutStrokeRoman,
+        &glutStrokeMonoRoman,
     ];
-    let by_address = vars.iter().position(|v| std::ptr::eq(*v, handle.cast()));
-    // A copy of the variable: read it only where a variable could be (aligned, not in the
-    // first page).
-    let by_value = || {
-        let p = handle.cast::<usize>();
-        (p as usize >= 4096 && p.is_aligned())
-            .then(|| unsafe { p.read() })
-            .and_then(|v| v.checked_sub(FONT_TAG))
-            .filter(|&k| k < 7)
-    };
-    match by_address.or_else(by_value) {
-        Some(k) => Some(GlutBitmapFont::ALL[k]),
-        None => {
-            eprintln!("grafika GLUT: {function}: bitmap font {handle:p} not found. Make sure you're not passing a stroke font.");
-            None
-        }
+    vars.iter()
+        .position(|v| std::ptr::eq(*v, handle.cast()))
+        .or_else(|| {
+            let p = handle.cast::<usize>();
+            (p as usize >= 4096 && p.is_aligned())
+                .then(|| unsafe { p.read() })
+                .and_then(|v| v.checked_sub(FONT_TAG))
+                .filter(|&k| k < vars.len())
+        })
+}
+
+/// The bitmap font a GLUT font handle names; `None` (with freeglut's warning) otherwise.
+fn bitmap_font(handle: *const c_void, function: &str) -> Option<GlutBitmapFont> {
+    let font = font_number(handle).and_then(|k| GlutBitmapFont::ALL.get(k).copied());
+    if font.is_none() {
+        eprintln!("grafika GLUT: {function}: bitmap font {handle:p} not found. Make sure you're not passing a stroke font.");
+    }
+    font
+}
+
+/// The stroke font a GLUT font handle names; `None` (with freeglut's warning) otherwise.
+fn stroke_font(handle: *const c_void, function: &str) -> Option<GlutStrokeFont> {
+    let font = font_number(handle)
+        .and_then(|k| k.checked_sub(GlutBitmapFont::ALL.len()))
+        .and_then(|k| GlutStrokeFont::ALL.get(k).copied());
+    if font.is_none() {
+        eprintln!("grafika GLUT: {function}: stroke font {handle:p} not found. Make sure you're not passing a bitmap font.");
+    }
+    font
+}
+
+/// A C string's bytes (empty for null).
+///
+/// # Safety
+/// A non-null `s` must be NUL-terminated.
+unsafe fn c_bytes<'a>(s: *const u8) -> &'a [u8] {
+    if s.is_null() {
+        &[]
+    } else {
+        unsafe { CStr::from_ptr(s.cast()) }.to_bytes()
     }
 }
 
@@ -409,8 +452,8 @@ c_api! {
     }
     fn glutBitmapString(font: *mut c_void, string: *const u8) {
         require_init("glutBitmapString");
-        if let (Some(f), false) = (bitmap_font(font, "glutBitmapString"), string.is_null()) {
-            let text = unsafe { CStr::from_ptr(string.cast()) }.to_bytes();
+        if let Some(f) = bitmap_font(font, "glutBitmapString") {
+            let text = unsafe { c_bytes(string) };
             shape(|c| c.glut_bitmap_string(f, text));
         }
     }
@@ -420,17 +463,42 @@ c_api! {
     }
     fn glutBitmapLength(font: *mut c_void, string: *const u8) -> c_int {
         require_init("glutBitmapLength");
-        match (bitmap_font(font, "glutBitmapLength"), string.is_null()) {
-            (Some(f), false) => {
-                let text = unsafe { CStr::from_ptr(string.cast()) }.to_bytes();
-                f.font().length(text) as c_int
-            }
-            _ => 0,
-        }
+        bitmap_font(font, "glutBitmapLength").map_or(0, |f| f.font().length(unsafe { c_bytes(string) }) as c_int)
     }
     fn glutBitmapHeight(font: *mut c_void) -> c_int {
         require_init("glutBitmapHeight");
         bitmap_font(font, "glutBitmapHeight").map_or(0, |f| f.font().height as c_int)
+    }
+    fn glutStrokeCharacter(font: *mut c_void, character: c_int) {
+        require_init("glutStrokeCharacter");
+        if let Some(f) = stroke_font(font, "glutStrokeCharacter") {
+            shape(|c| c.glut_stroke_character(f, character));
+        }
+    }
+    fn glutStrokeString(font: *mut c_void, string: *const u8) {
+        require_init("glutStrokeString");
+        if let Some(f) = stroke_font(font, "glutStrokeString") {
+            let text = unsafe { c_bytes(string) };
+            shape(|c| c.glut_stroke_string(f, text));
+        }
+    }
+    fn glutStrokeWidthf(font: *mut c_void, character: c_int) -> GLfloat {
+        require_init("glutStrokeWidth");
+        stroke_font(font, "glutStrokeWidth").map_or(0.0, |f| f.font().width(character))
+    }
+    fn glutStrokeWidth(font: *mut c_void, character: c_int) -> c_int {
+        (unsafe { glutStrokeWidthf(font, character) } + 0.5) as c_int
+    }
+    fn glutStrokeLengthf(font: *mut c_void, string: *const u8) -> GLfloat {
+        require_init("glutStrokeLength");
+        stroke_font(font, "glutStrokeLength").map_or(0.0, |f| f.font().length(unsafe { c_bytes(string) }))
+    }
+    fn glutStrokeLength(font: *mut c_void, string: *const u8) -> c_int {
+        (unsafe { glutStrokeLengthf(font, string) } + 0.5) as c_int
+    }
+    fn glutStrokeHeight(font: *mut c_void) -> GLfloat {
+        require_init("glutStrokeHeight");
+        stroke_font(font, "glutStrokeHeight").map_or(0.0, |f| f.font().height)
     }
     fn glutSolidCube(size: GLdouble) { shape(|c| c.glut_solid_cube(size)) }
     fn glutWireCube(size: GLdouble) { shape(|c| c.glut_wire_cube(size)) }

@@ -214,6 +214,7 @@ const GLUT_PROGRAMS: &[&str] = &[
     "lighting",
     "glut_teapot",
     "bitmap_text",
+    "stroke_text",
 ];
 
 /// The course's exercises as GLUT programs (tests/c/exercises/NAME.c) with the frame their
@@ -262,9 +263,9 @@ fn suite(way: Way) {
         let ppm = PathBuf::from(format!("{}-{name}.ppm", prefix.display()));
         common::compare("gl", name, &read_ppm(&ppm));
     }
-    // freeglut's bitmap font metrics, as tests/c/glut_metrics.c prints them.
+    // freeglut's font metrics, as tests/c/glut_metrics.c prints them.
     let expected =
-        std::fs::read_to_string(root().join("tests/data/glut_bitmap_metrics.txt")).unwrap();
+        std::fs::read_to_string(root().join("tests/data/glut_font_metrics.txt")).unwrap();
     let exe = build(way, "glut_metrics", &["glut_metrics.c"], GLUT_LIBS);
     let out = run(&exe, &[], &[]);
     check_ok("glut_metrics", &out);
@@ -301,7 +302,7 @@ fn binaries_built_against_debians_mesa_and_freeglut_run_on_grafika_unmodified() 
     let out = way_no_pie_metrics();
     assert!(
         String::from_utf8_lossy(&out.stdout)
-            == std::fs::read_to_string(root().join("tests/data/glut_bitmap_metrics.txt")).unwrap()
+            == std::fs::read_to_string(root().join("tests/data/glut_font_metrics.txt")).unwrap()
     );
     // The binary really ran on grafika: its vendor string says so.
     let exe = build(

@@ -21,9 +21,9 @@ use std::path::PathBuf;
 use crate::error::{Error, Result};
 use crate::gl::Context;
 
-mod bitmap_text;
 mod shapes;
 mod teapot_data;
+mod text;
 #[cfg(feature = "window")]
 mod window;
 

@@ -1140,3 +1140,42 @@ fn glut_bitmap_text_matches_freeglut() {
         }
     });
 }
+
+/// tests/c/glut_programs.c's stroke_text: GLUT's stroke fonts scaled, rotated, over two lines
+/// and as a glutStrokeCharacter run, at line widths 1 and 2.
+#[test]
+fn glut_stroke_text_matches_freeglut() {
+    use grafika::text::GlutStrokeFont;
+    run("stroke_text", 320, 200, |c| {
+        c.clear_color(0.1, 0.1, 0.15, 1.0);
+        c.clear(gl::COLOR_BUFFER_BIT);
+        c.matrix_mode(gl::PROJECTION);
+        c.load_identity();
+        c.glu_ortho_2d(0.0, 320.0, 0.0, 200.0);
+        c.matrix_mode(gl::MODELVIEW);
+        c.load_identity();
+        c.color3(1.0, 0.9, 0.6);
+        c.push_matrix();
+        c.translate(8.0, 168.0, 0.0);
+        c.scale(f64::from(0.16f32), f64::from(0.16f32), 1.0);
+        c.glut_stroke_string(GlutStrokeFont::Roman, b"Grafika AVW {&}");
+        c.pop_matrix();
+        c.color3(0.6, 0.9, 1.0);
+        c.line_width(2.0);
+        c.push_matrix();
+        c.translate(20.0, 70.0, 0.0);
+        c.rotate(15.0, 0.0, 0.0, 1.0);
+        c.scale(f64::from(0.12f32), f64::from(0.12f32), 1.0);
+        c.glut_stroke_string(GlutStrokeFont::MonoRoman, b"mono 0123\nsecond line");
+        c.pop_matrix();
+        c.line_width(1.0);
+        c.push_matrix();
+        c.translate(200.0, 12.0, 0.0);
+        c.scale(f64::from(0.2f32), f64::from(0.3f32), 1.0);
+        for ch in b'a'..=b'e' {
+            c.color3(f32::from(ch - b'a') / 4.0, 1.0, 0.5);
+            c.glut_stroke_character(GlutStrokeFont::Roman, i32::from(ch));
+        }
+        c.pop_matrix();
+    });
+}

@@ -16,7 +16,7 @@ for src in gl_exercises gl_programs; do
     GALLIUM_DRIVER=llvmpipe "$tmp/$src" "$tmp/llvmpipe"
     GALLIUM_DRIVER=softpipe "$tmp/$src" "$tmp/softpipe"
 done
-glut="glut_solids glut_wires lighting glut_teapot bitmap_text"
+glut="glut_solids glut_wires lighting glut_teapot bitmap_text stroke_text"
 cc -O1 -o "$tmp/glut_programs" "$root/tests/c/glut_programs.c" -lglut -lGLU -lGL -lm
 for driver in llvmpipe softpipe; do
     GALLIUM_DRIVER=$driver LIBGL_ALWAYS_SOFTWARE=1 xvfb-run -a -s "-screen 0 640x480x24" \
