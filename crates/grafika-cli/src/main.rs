@@ -40,6 +40,31 @@ enum Command {
         #[command(subcommand)]
         kind: geometry::ProjectKind,
     },
+    /// Set a string in a font and write it as PNG.
+    Text {
+        /// The text ("\n" in it breaks the line).
+        text: String,
+        /// `default` (the embedded Go Regular), a .ttf/.otf path, a GLUT font (8x13, 9x15,
+        /// times-10, times-24, helvetica-10, helvetica-12, helvetica-18, roman, mono-roman, or
+        /// its GLUT_... name), or an XLFD pattern matching a GLUT bitmap font.
+        #[arg(long, default_value = "default")]
+        font: String,
+        /// The size in points (bitmap fonts have one size).
+        #[arg(long, default_value_t = 24.0)]
+        size: f64,
+        /// Dots per inch.
+        #[arg(long, default_value_t = 96.0)]
+        dpi: f64,
+        /// Synthetic bold.
+        #[arg(long)]
+        bold: bool,
+        /// Synthetic italic (a 12° slant).
+        #[arg(long)]
+        italic: bool,
+        /// The PNG to write.
+        #[arg(long)]
+        png: PathBuf,
+    },
 }
 
 fn main() -> ExitCode {
@@ -50,6 +75,15 @@ fn main() -> ExitCode {
         Some(Command::Raster { primitive }) => raster::run(primitive),
         Some(Command::Clip { what }) => geometry::run_clip(what),
         Some(Command::Project { kind }) => geometry::run_project(kind),
+        Some(Command::Text {
+            text,
+            font,
+            size,
+            dpi,
+            bold,
+            italic,
+            png,
+        }) => set_text(&text, &font, size, dpi, bold, italic, &png),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -58,6 +92,36 @@ fn main() -> ExitCode {
             ExitCode::FAILURE
         }
     }
+}
+
+fn set_text(
+    text: &str,
+    font: &str,
+    points: f64,
+    dpi: f64,
+    bold: bool,
+    italic: bool,
+    png: &std::path::Path,
+) -> Result<(), String> {
+    use grafika::text::render::{render, Font, Style};
+    let font = Font::by_name(font).map_err(|e| e.to_string())?;
+    let style = Style {
+        points,
+        dpi,
+        bold,
+        italic,
+        ..Style::default()
+    };
+    let text = text.replace("\\n", "\n");
+    let picture = render(&text, &font, &style).map_err(|e| e.to_string())?;
+    picture.write_png(png).map_err(|e| e.to_string())?;
+    println!(
+        "wrote {} ({} x {})",
+        png.display(),
+        picture.width(),
+        picture.height()
+    );
+    Ok(())
 }
 
 fn showcase(out: PathBuf) -> Result<(), String> {

@@ -637,3 +637,63 @@ fn project_commands_print_four_rows() {
         );
     }
 }
+
+#[test]
+fn text_sets_a_string_in_every_kind_of_font() {
+    let dir = scratch("text");
+    for (font, extra) in [
+        ("default", &["--bold", "--italic"][..]),
+        ("9x15", &[][..]),
+        ("GLUT_BITMAP_TIMES_ROMAN_24", &["--bold"][..]),
+        ("roman", &["--italic"][..]),
+        ("--font=-*-helvetica-*-12-*", &[][..]),
+    ] {
+        let png = dir.join("t.png");
+        let font_arg = if font.starts_with("--") {
+            font.to_string()
+        } else {
+            format!("--font={font}")
+        };
+        let mut args = vec!["text", "Grafika jg\\nTwo", &font_arg, "--size", "20"];
+        args.extend_from_slice(extra);
+        let png_s = png.to_string_lossy().into_owned();
+        args.extend(["--png", &png_s]);
+        let out = grafika(&args);
+        assert!(
+            out.status.success(),
+            "{font}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let picture = grafika::Canvas::read_png(&png).unwrap();
+        let ink = picture.pixels().iter().filter(|p| p.r < 128).count();
+        assert!(ink > 50, "{font}: only {ink} dark pixels");
+        // Two lines: taller than wide per line would be odd; the picture is wider than tall.
+        assert!(picture.width() > picture.height(), "{font}");
+    }
+    for bad in [
+        &[
+            "text",
+            "x",
+            "--font",
+            "/no/such/font.ttf",
+            "--png",
+            "/tmp/x.png",
+        ][..],
+        &[
+            "text",
+            "x",
+            "--font=-*-nosuchfamily-*",
+            "--png",
+            "/tmp/x.png",
+        ][..],
+        &["text", "x", "--size", "-3", "--png", "/tmp/x.png"][..],
+        &["text", "x", "--size", "NaN", "--png", "/tmp/x.png"][..],
+    ] {
+        let out = grafika(bad);
+        assert!(!out.status.success(), "{bad:?}");
+        assert!(
+            String::from_utf8_lossy(&out.stderr).contains("error"),
+            "{bad:?}"
+        );
+    }
+}

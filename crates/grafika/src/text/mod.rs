@@ -1,13 +1,17 @@
 //! Characters (slides 421–437): bitmap fonts — the GLUT fonts, as freeglut draws them with
-//! glBitmap — stroke fonts — GLUT's, as line strips through the transform pipeline — and X
-//! logical font names; to come: outline fonts and font attributes.
+//! glBitmap — stroke fonts — GLUT's, as line strips through the transform pipeline — outline
+//! fonts filled by grafika's scanline fill, and X logical font names; to come: font attributes
+//! (emboldening, slant, spacing, kerning).
 
 pub mod bitmap;
 mod glut_bitmap_fonts;
 mod glut_stroke_fonts;
+pub mod outline;
+pub mod render;
 pub mod stroke;
 pub mod xlfd;
 
 pub use bitmap::{BitmapFont, GlutBitmapFont, Glyph};
+pub use outline::OutlineFont;
 pub use stroke::{GlutStrokeFont, StrokeChar, StrokeFont};
 pub use xlfd::Xlfd;
