@@ -12,6 +12,7 @@ mod geometry;
 mod label;
 mod lines;
 mod shading;
+mod text;
 
 use crate::canvas::{Canvas, PixelRect};
 use crate::color::{Rgb, Rgba8};
@@ -242,6 +243,49 @@ pub const PLATES: &[Plate] = &[
                   (slide 323).",
         chapter: "Visible surfaces, slides 320–323",
         render: shading::depth_buffer_plate,
+    },
+    Plate {
+        name: "text-bitmap-fonts",
+        title: "The GLUT bitmap fonts",
+        caption: "GLUT_BITMAP_8_BY_13 and _9_BY_15 (misc-fixed), TIMES_ROMAN_10 and _24, HELVETICA_10, \
+                  _12 and _18 (Adobe, 75 dpi): freeglut's glyph bit matrices, each drawn as glBitmap \
+                  draws it, with the X logical font name each comes from.",
+        chapter: "Characters, slides 425–427",
+        render: text::bitmap_fonts,
+    },
+    Plate {
+        name: "text-stroke-fonts",
+        title: "Stroke fonts turned and scaled",
+        caption: "GLUT_STROKE_ROMAN turned in 15° steps and GLUT_STROKE_MONO_ROMAN at four scales: \
+                  the glyphs are line strips in font units, so the modelview matrix moves them like \
+                  any geometry (antialiased lines).",
+        chapter: "Characters, slide 436",
+        render: text::stroke_fonts,
+    },
+    Plate {
+        name: "text-outline-glyph",
+        title: "An outline glyph, filled",
+        caption: "'g' and '&' of the embedded Go Regular at 22 pixels, magnified: the flattened \
+                  outline (black) over the pixels whose centres the non-zero winding rule puts \
+                  inside, as grafika's edge-table fill lights them.",
+        chapter: "Characters, slides 428–429",
+        render: text::outline_glyph,
+    },
+    Plate {
+        name: "text-attributes",
+        title: "Font attributes",
+        caption: "Size in points at 96 dpi (1 pt = 1/72 inch), then synthetic bold (the glyph struck \
+                  again one stroke-weight to the right), italic (x sheared by y · tan 12°) and both.",
+        chapter: "Characters, slides 423–424",
+        render: text::attributes,
+    },
+    Plate {
+        name: "text-xlfd",
+        title: "An X logical font name, decoded",
+        caption: "The fourteen fields of an XLFD name, as xfontsel shows them, the attributes they \
+                  ask for, and the font itself.",
+        chapter: "Characters, slides 430–433",
+        render: text::xlfd,
     },
     Plate {
         name: "rgb-cube",
