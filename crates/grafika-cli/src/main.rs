@@ -61,6 +61,15 @@ enum Command {
         /// Synthetic italic (a 12° slant).
         #[arg(long)]
         italic: bool,
+        /// Underline each line.
+        #[arg(long)]
+        underline: bool,
+        /// Extra space after every character, in points.
+        #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+        letter_spacing: f64,
+        /// Distance between baselines as a multiple of the font's line height.
+        #[arg(long, default_value_t = 1.0)]
+        line_spacing: f64,
         /// The PNG to write.
         #[arg(long)]
         png: PathBuf,
@@ -82,8 +91,23 @@ fn main() -> ExitCode {
             dpi,
             bold,
             italic,
+            underline,
+            letter_spacing,
+            line_spacing,
             png,
-        }) => set_text(&text, &font, size, dpi, bold, italic, &png),
+        }) => {
+            let style = grafika::text::render::Style {
+                points: size,
+                dpi,
+                bold,
+                italic,
+                underline,
+                letter_spacing,
+                line_spacing,
+                ..Default::default()
+            };
+            set_text(&text, &font, &style, &png)
+        }
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -97,23 +121,13 @@ fn main() -> ExitCode {
 fn set_text(
     text: &str,
     font: &str,
-    points: f64,
-    dpi: f64,
-    bold: bool,
-    italic: bool,
+    style: &grafika::text::render::Style,
     png: &std::path::Path,
 ) -> Result<(), String> {
-    use grafika::text::render::{render, Font, Style};
+    use grafika::text::render::{render, Font};
     let font = Font::by_name(font).map_err(|e| e.to_string())?;
-    let style = Style {
-        points,
-        dpi,
-        bold,
-        italic,
-        ..Style::default()
-    };
     let text = text.replace("\\n", "\n");
-    let picture = render(&text, &font, &style).map_err(|e| e.to_string())?;
+    let picture = render(&text, &font, style).map_err(|e| e.to_string())?;
     picture.write_png(png).map_err(|e| e.to_string())?;
     println!(
         "wrote {} ({} x {})",

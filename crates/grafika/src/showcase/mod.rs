@@ -275,7 +275,8 @@ pub const PLATES: &[Plate] = &[
         name: "text-attributes",
         title: "Font attributes",
         caption: "Size in points at 96 dpi (1 pt = 1/72 inch), then synthetic bold (the glyph struck \
-                  again one stroke-weight to the right), italic (x sheared by y · tan 12°) and both.",
+                  again one stroke-weight to the right), italic (x sheared by y · tan 12°) and both, \
+                  underline, letter spacing and line spacing.",
         chapter: "Characters, slides 423–424",
         render: text::attributes,
     },

@@ -160,6 +160,38 @@ pub(super) fn attributes() -> Result<Canvas> {
         };
         pictures.push(render(&format!("Grafika, {name}"), &font, &style)?);
     }
+    let style = |underline, letter_spacing, line_spacing| Style {
+        points: 16.0,
+        underline,
+        letter_spacing,
+        line_spacing,
+        ..Style::default()
+    };
+    pictures.push(render(
+        "underlined, descenders: gjpqy",
+        &font,
+        &style(true, 0.0, 1.0),
+    )?);
+    pictures.push(render(
+        "letter spacing +3 pt",
+        &font,
+        &style(false, 3.0, 1.0),
+    )?);
+    pictures.push(render(
+        "letter spacing −1 pt",
+        &font,
+        &style(false, -1.0, 1.0),
+    )?);
+    pictures.push(render(
+        "line spacing 0.8\nline spacing 0.8",
+        &font,
+        &style(false, 0.0, 0.8),
+    )?);
+    pictures.push(render(
+        "line spacing 1.6\nline spacing 1.6",
+        &font,
+        &style(false, 0.0, 1.6),
+    )?);
     stack(&pictures, 2)
 }
 

@@ -5,7 +5,9 @@
 //!
 //! Bold and italic are the classic synthetic attributes (slides 423–424): bold strikes the
 //! glyph again one stroke-weight to the right (outline and bitmap) or thickens the strokes;
-//! italic shears x by y · tan 12°.
+//! italic shears x by y · tan 12°. Underline, letter spacing (extra points after every
+//! character) and line spacing (a factor on the font's line height) complete them. Kerning is
+//! not applied yet (the embedded font has no kerning table).
 
 use super::outline::{fill_outline, OutlineFont};
 use super::{GlutBitmapFont, GlutStrokeFont};
@@ -83,6 +85,12 @@ pub struct Style {
     pub bold: bool,
     /// Synthetic italic (a 12° shear).
     pub italic: bool,
+    /// A line under each line of text.
+    pub underline: bool,
+    /// Extra space after every character, in points (may be negative).
+    pub letter_spacing: f64,
+    /// The distance between baselines as a multiple of the font's line height.
+    pub line_spacing: f64,
     /// The ink.
     pub color: Rgba8,
     /// The paper.
@@ -96,6 +104,9 @@ impl Default for Style {
             dpi: 96.0,
             bold: false,
             italic: false,
+            underline: false,
+            letter_spacing: 0.0,
+            line_spacing: 1.0,
             color: Rgba8::BLACK,
             background: Rgba8::WHITE,
         }
@@ -130,7 +141,21 @@ pub fn render(text: &str, font: &Font, style: &Style) -> Result<Canvas> {
         Font::Stroke(_) => (px * 119.05 / 152.381, px * 33.33 / 152.381),
     };
     let lines: Vec<&str> = text.split('\n').collect();
-    let line_height = (ascent + descent).ceil();
+    let spacing_ok = style.letter_spacing.is_finite()
+        && style.letter_spacing.abs() <= 1000.0
+        && style.line_spacing.is_finite()
+        && (0.1..=10.0).contains(&style.line_spacing);
+    if !spacing_ok {
+        return Err(Error::Invalid {
+            what: "text spacing",
+            detail: format!(
+                "letter spacing {} pt (|…| ≤ 1000) and line spacing {} (0.1 to 10)",
+                style.letter_spacing, style.line_spacing
+            ),
+        });
+    }
+    let tracking = style.letter_spacing * style.dpi / 72.0;
+    let line_height = ((ascent + descent) * style.line_spacing).ceil();
     let bold_shift = if style.bold {
         (px / 24.0).max(1.0)
     } else {
@@ -139,10 +164,10 @@ pub fn render(text: &str, font: &Font, style: &Style) -> Result<Canvas> {
     let slant = if style.italic { SLANT * ascent } else { 0.0 };
     let widths: Vec<f64> = lines
         .iter()
-        .map(|l| line_width(l, font, px))
+        .map(|l| Ok(line_width(l, font, px)? + tracking * l.chars().count() as f64))
         .collect::<Result<_>>()?;
-    let width = widths.iter().copied().fold(0.0, f64::max) + bold_shift + slant + 8.0;
-    let height = line_height * lines.len() as f64 + 8.0;
+    let width = widths.iter().copied().fold(0.0, f64::max).max(0.0) + bold_shift + slant + 8.0;
+    let height = line_height * (lines.len() - 1) as f64 + (ascent + descent).ceil() + 8.0;
     if width * height > 64e6 {
         return Err(Error::Invalid {
             what: "text",
@@ -151,8 +176,27 @@ pub fn render(text: &str, font: &Font, style: &Style) -> Result<Canvas> {
     }
     let mut canvas = Canvas::filled(width.ceil() as u32, height.ceil() as u32, style.background)?;
     for (k, line) in lines.iter().enumerate() {
-        let baseline = height - 4.0 - ascent - line_height * k as f64;
-        draw_line(&mut canvas, line, font, style, px, (4.0, baseline.round()))?;
+        let baseline = (height - 4.0 - ascent - line_height * k as f64).round();
+        draw_line(
+            &mut canvas,
+            line,
+            font,
+            style,
+            px,
+            tracking,
+            (4.0, baseline),
+        )?;
+        if style.underline {
+            // A rule of a twelfth of the size, a fifth of the descent below the baseline.
+            let thickness = (px / 12.0).max(1.0).round() as i32;
+            let top = (baseline - (descent * 0.2).max(1.0)).round() as i32;
+            let (x0, x1) = (4, (4.0 + widths[k] + bold_shift).round() as i32);
+            for y in top - thickness..top {
+                for x in x0..x1 {
+                    canvas.set(x, y, style.color);
+                }
+            }
+        }
     }
     Ok(canvas)
 }
@@ -178,6 +222,7 @@ fn draw_line(
     font: &Font,
     style: &Style,
     px: f64,
+    tracking: f64,
     (x0, baseline): (f64, f64),
 ) -> Result<()> {
     let shear = if style.italic { SLANT } else { 0.0 };
@@ -200,7 +245,7 @@ fn draw_line(
                         .collect();
                     fill_outline(canvas, &contours, style.color, true)?;
                 }
-                x += g.advance;
+                x += g.advance + tracking;
             }
         }
         Font::Bitmap(b) => {
@@ -223,7 +268,7 @@ fn draw_line(
                         }
                     }
                 }
-                x += f64::from(g.width);
+                x += f64::from(g.width) + tracking;
             }
         }
         Font::Stroke(s) => {
@@ -253,9 +298,93 @@ fn draw_line(
                         }
                     }
                 }
-                x += f64::from(g.right) * scale;
+                x += f64::from(g.right) * scale + tracking;
             }
         }
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn ink_rows(c: &Canvas) -> Vec<i32> {
+        (0..c.height() as i32)
+            .filter(|&y| (0..c.width() as i32).any(|x| c.get(x, y).is_some_and(|p| p.r < 128)))
+            .collect()
+    }
+
+    #[test]
+    fn attributes_change_the_picture_as_they_say() {
+        let font = Font::Outline(OutlineFont::default_font());
+        let plain = render("ace", &font, &Style::default()).unwrap();
+        // Underline: ink below the lowest ink of "ace" (no descenders).
+        let under = render(
+            "ace",
+            &font,
+            &Style {
+                underline: true,
+                ..Style::default()
+            },
+        )
+        .unwrap();
+        assert!(ink_rows(&under)[0] < ink_rows(&plain)[0]);
+        // Letter spacing: 3 characters × 6 pt at 96 dpi = 24 pixels wider.
+        let spaced = render(
+            "ace",
+            &font,
+            &Style {
+                letter_spacing: 6.0,
+                ..Style::default()
+            },
+        )
+        .unwrap();
+        assert_eq!(spaced.width(), plain.width() + 24);
+        // Line spacing: a second line 1.5 line heights down instead of 1.
+        let (a, d) = OutlineFont::default_font().vertical_metrics(32.0).unwrap();
+        let lh = a - d;
+        let two = |f: f64| {
+            render(
+                "a\na",
+                &font,
+                &Style {
+                    line_spacing: f,
+                    ..Style::default()
+                },
+            )
+            .unwrap()
+            .height() as f64
+        };
+        assert!(((two(1.5) - two(1.0)) - 0.5 * lh).abs() <= 1.5);
+        // Bad sizes and spacings are errors.
+        for bad in [
+            Style {
+                points: f64::NAN,
+                ..Style::default()
+            },
+            Style {
+                line_spacing: 0.0,
+                ..Style::default()
+            },
+            Style {
+                letter_spacing: f64::INFINITY,
+                ..Style::default()
+            },
+        ] {
+            assert!(render("x", &font, &bad).is_err());
+        }
+        // Fonts by name.
+        assert!(matches!(Font::by_name("9x15"), Ok(Font::Bitmap(_))));
+        assert!(matches!(
+            Font::by_name("GLUT_STROKE_ROMAN"),
+            Ok(Font::Stroke(_))
+        ));
+        assert!(matches!(
+            Font::by_name("-*-times-*-24-*"),
+            Ok(Font::Bitmap(GlutBitmapFont::TimesRoman24))
+        ));
+        assert!(Font::by_name("-*-comic-*").is_err());
+        assert!(Font::by_name("/no/such.ttf").is_err());
+    }
 }
