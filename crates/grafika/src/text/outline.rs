@@ -9,6 +9,8 @@
 
 use skrifa::instance::{LocationRef, Size};
 use skrifa::outline::{DrawSettings, OutlinePen};
+use skrifa::raw::tables::kern::SubtableKind;
+use skrifa::raw::TableProvider;
 use skrifa::{FontRef, MetadataProvider};
 
 use crate::canvas::Canvas;
@@ -176,6 +178,34 @@ impl OutlineFont {
         Ok((m.ascent.into(), m.descent.into()))
     }
 
+    /// The kerning between `left` and `right` at `size` pixels per em, from the font's `kern`
+    /// table (its horizontal pair subtables, formats 0, 2 and 3); 0 without one. (Kerning in
+    /// GPOS is not read yet.)
+    pub fn kerning(&self, left: char, right: char, size: f64) -> f64 {
+        let Ok(f) = self.font_ref() else {
+            return 0.0;
+        };
+        let (Some(a), Some(b)) = (f.charmap().map(left), f.charmap().map(right)) else {
+            return 0.0;
+        };
+        let Ok(kern) = f.kern() else {
+            return 0.0;
+        };
+        let units: i32 = kern
+            .subtables()
+            .filter_map(Result::ok)
+            .filter(|t| t.is_horizontal() && !t.is_cross_stream() && !t.is_variable())
+            .filter_map(|t| match t.kind().ok()? {
+                SubtableKind::Format0(t) => t.kerning(a, b),
+                SubtableKind::Format2(t) => t.kerning(a, b),
+                SubtableKind::Format3(t) => t.kerning(a, b),
+                SubtableKind::Format1(_) => None,
+            })
+            .sum();
+        let per_em = f.head().map_or(1000, |h| h.units_per_em()).max(1);
+        f64::from(units) * size / f64::from(per_em)
+    }
+
     /// Character `c` flattened at `size` pixels per em with chord error at most `tolerance`
     /// pixels. A character the font lacks gives its .notdef glyph (glyph 0), as renderers do.
     pub fn glyph(&self, c: char, size: f64, tolerance: f64) -> Result<FlatGlyph> {
@@ -283,8 +313,8 @@ pub fn fill_outline(
     Ok(())
 }
 
-/// Lays `text` out on one baseline from (x, y) with the font's advances and fills each glyph;
-/// returns the pen's final x.
+/// Lays `text` out on one baseline from (x, y) with the font's advances and kerning and fills
+/// each glyph; returns the pen's final x.
 #[allow(clippy::too_many_arguments)]
 pub fn draw_text(
     canvas: &mut Canvas,
@@ -296,7 +326,12 @@ pub fn draw_text(
     antialias: bool,
 ) -> Result<f64> {
     let mut x = origin.0;
+    let mut previous = None;
     for c in text.chars() {
+        if let Some(p) = previous {
+            x += font.kerning(p, c, size);
+        }
+        previous = Some(c);
         let g = font.glyph(c, size, 0.1)?;
         fill_outline(canvas, &g.translated(x, origin.1), color, antialias)?;
         x += g.advance;

@@ -6,8 +6,8 @@
 //! Bold and italic are the classic synthetic attributes (slides 423–424): bold strikes the
 //! glyph again one stroke-weight to the right (outline and bitmap) or thickens the strokes;
 //! italic shears x by y · tan 12°. Underline, letter spacing (extra points after every
-//! character) and line spacing (a factor on the font's line height) complete them. Kerning is
-//! not applied yet (the embedded font has no kerning table).
+//! character) and line spacing (a factor on the font's line height) complete them; outline
+//! fonts are kerned by their `kern` table where they have one (the embedded font has none).
 
 use super::outline::{fill_outline, OutlineFont};
 use super::{GlutBitmapFont, GlutStrokeFont};
@@ -206,8 +206,13 @@ fn line_width(line: &str, font: &Font, px: f64) -> Result<f64> {
     Ok(match font {
         Font::Outline(f) => {
             let mut w = 0.0;
+            let mut previous = None;
             for c in line.chars() {
                 w += f.glyph(c, px, 0.5)?.advance;
+                if let Some(p) = previous {
+                    w += f.kerning(p, c, px);
+                }
+                previous = Some(c);
             }
             w
         }
@@ -231,7 +236,12 @@ fn draw_line(
     match font {
         Font::Outline(f) => {
             let mut x = x0;
+            let mut previous = None;
             for c in line.chars() {
+                if let Some(p) = previous {
+                    x += f.kerning(p, c, px);
+                }
+                previous = Some(c);
                 let g = f.glyph(c, px, 0.1)?;
                 for &s in strikes {
                     let contours: Vec<Vec<(f64, f64)>> = g
