@@ -77,8 +77,12 @@ impl Ops {
 
 #[inline]
 fn to_byte(v: f32) -> u8 {
-    // Float-to-integer `as` saturates (and sends NaN to 0), which is the clamp to [0, 1].
-    (v * 255.0 + 0.5) as u8
+    // v · 255 rounded to nearest, ties to even, as llvmpipe rounds: adding and taking away 2²³
+    // leaves a float below 2²³ in magnitude rounded to an integer in the default rounding mode
+    // (larger ones are integers already). The float-to-integer `as` then saturates and sends
+    // NaN to 0, which is the clamp to [0, 1].
+    const MAGIC: f32 = 8_388_608.0;
+    ((v * 255.0 + MAGIC) - MAGIC) as u8
 }
 
 fn factor(f: BlendFactor, src: Rgba, dst: Rgba) -> [f32; 4] {
