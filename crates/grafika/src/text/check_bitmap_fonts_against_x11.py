@@ -8,9 +8,11 @@ with the PCF glyph's bitmap at its bearings, and prints the number of difference
 Result (2026-12-15, Debian 12's xfonts-base 1.0.5+nmu1 and xfonts-75dpi 1.0.5): 191 printable
 characters per font, differing — 8x13: 35, 9x15: 10, Times 10: 5, Times 24: 5, Helvetica 10: 6,
 12: 4, 18: 6. In every font the apostrophe, hyphen and grave (39, 45, 96) differ: freeglut's
-tables come from XFree86 4.3.0's fonts, and X.org has since redrawn those glyphs (and more of
-misc-fixed). Everything else is identical, so the tables are the X fonts as freeglut saw them;
-grafika keeps freeglut's version, which is what GLUT programs draw.
+tables come from XFree86 4.3.0's fonts, and X.org has since redrawn those glyphs, a few more
+in the 75 dpi fonts (Times 10 'y', Helvetica 12 'f', Helvetica 18 'j', some accented letters)
+and more of misc-fixed 8x13. All other glyphs are identical in bits and advance, so the tables
+are the X fonts as freeglut took them; grafika keeps freeglut's version, which is what GLUT
+programs draw.
 
 Usage: python3 check_bitmap_fonts_against_x11.py   (needs network access to deb.debian.org)
 """
