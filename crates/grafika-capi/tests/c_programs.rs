@@ -11,6 +11,8 @@
 
 #[path = "../../grafika/tests/common/mod.rs"]
 mod common;
+#[path = "../../grafika/tests/common/window.rs"]
+mod window;
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
@@ -482,4 +484,22 @@ fn memcheck_finds_no_errors_and_no_leak_that_grows_with_frames() {
     };
     let (few, many) = (at("3"), at("30"));
     assert_eq!(few, many, "memory in use at exit grows with the frames");
+}
+
+#[test]
+fn a_c_program_opens_a_real_window_both_ways() {
+    for way in [Way::Grafika, Way::DropIn] {
+        let exe = build(way, "win_rainbow", &["exercises/rainbow.c"], GLUT_LIBS);
+        // Its headless picture first, then the same binary in a window on Xvfb.
+        let png = way.dir().join("win_rainbow.png");
+        check_ok(
+            "rainbow (headless)",
+            &run(&exe, &[], &[("GRAFIKA_OUTPUT", png.to_str().unwrap())]),
+        );
+        let want = Canvas::read_png(&png).unwrap();
+        let mut cmd = Command::new(&exe);
+        cmd.env("LD_LIBRARY_PATH", gl_dir())
+            .env_remove("GRAFIKA_FRAMES");
+        window::check_window(cmd, "rainbow", &want);
+    }
 }
