@@ -8,6 +8,7 @@ use std::sync::Mutex;
 
 use grafika::gl::arrays::{ArrayData, ClientArray, ClientArrays};
 use grafika::gl::consts as gl;
+use grafika::gl::forms::Component;
 use grafika::gl::Context;
 
 use crate::current::with_gl;
@@ -96,9 +97,9 @@ unsafe fn params_i(pname: GLenum, p: *const GLint) -> Option<[f32; 4]> {
     for (i, o) in out.iter_mut().enumerate().take(param_count(pname)) {
         let v = unsafe { p.add(i).read_unaligned() };
         *o = if is_color(pname) {
-            (2.0 * f64::from(v) + 1.0) as f32 / u32::MAX as f32
+            v.normalized() as f32
         } else {
-            v as f32
+            v.coordinate() as f32
         };
     }
     Some(out)
@@ -555,38 +556,27 @@ fn client_state(array: GLenum, on_off: bool) {
 /// # Safety
 /// The array must hold element `i`.
 unsafe fn component_at(p: &Pointer, i: usize, k: usize, normalize: bool) -> f64 {
+    /// The component at `at` as grafika's typed GL calls convert it.
+    unsafe fn value<T: Component>(at: *const u8, normalize: bool) -> f64 {
+        let v = unsafe { at.cast::<T>().read_unaligned() };
+        if normalize {
+            v.normalized()
+        } else {
+            v.coordinate()
+        }
+    }
     let size = type_size(p.kind).unwrap_or(1);
     let at = unsafe { p.data.cast::<u8>().add(i * p.stride + k * size) };
     unsafe {
-        let (v, max) = match p.kind {
-            gl::BYTE => (
-                f64::from(at.cast::<i8>().read_unaligned()),
-                Some((255.0, true)),
-            ),
-            gl::UNSIGNED_BYTE => (f64::from(at.read_unaligned()), Some((255.0, false))),
-            gl::SHORT => (
-                f64::from(at.cast::<i16>().read_unaligned()),
-                Some((65535.0, true)),
-            ),
-            gl::UNSIGNED_SHORT => (
-                f64::from(at.cast::<u16>().read_unaligned()),
-                Some((65535.0, false)),
-            ),
-            gl::INT => (
-                f64::from(at.cast::<i32>().read_unaligned()),
-                Some((4294967295.0, true)),
-            ),
-            gl::UNSIGNED_INT => (
-                f64::from(at.cast::<u32>().read_unaligned()),
-                Some((4294967295.0, false)),
-            ),
-            gl::FLOAT => (f64::from(at.cast::<f32>().read_unaligned()), None),
-            _ => (at.cast::<f64>().read_unaligned(), None),
-        };
-        match (normalize, max) {
-            (true, Some((m, true))) => (2.0 * v + 1.0) / m,
-            (true, Some((m, false))) => v / m,
-            _ => v,
+        match p.kind {
+            gl::BYTE => value::<i8>(at, normalize),
+            gl::UNSIGNED_BYTE => value::<u8>(at, normalize),
+            gl::SHORT => value::<i16>(at, normalize),
+            gl::UNSIGNED_SHORT => value::<u16>(at, normalize),
+            gl::INT => value::<i32>(at, normalize),
+            gl::UNSIGNED_INT => value::<u32>(at, normalize),
+            gl::FLOAT => value::<f32>(at, normalize),
+            _ => value::<f64>(at, normalize),
         }
     }
 }

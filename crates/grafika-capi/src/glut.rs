@@ -37,78 +37,55 @@ pub type GlutTimerFunc = Option<unsafe extern "C" fn(c_int)>;
 /// its contents.
 const FONT_TAG: usize = 0x6772_6166_0000;
 
-/// The font variables, as freeglut defines them (`GLUT_BITMAP_9_BY_15` is
-/// `((void *)&glutBitmap9By15)`).
-#[no_mangle]
-#[allow(non_upper_case_globals)]
-pub static glutBitmap8By13: usize = FONT_TAG;
-/// GLUT_BITMAP_9_BY_15.
-#[no_mangle]
-#[allow(non_upper_case_globals)]
-pub static glutBitmap9By15: usize = FONT_TAG + 1;
-/// GLUT_BITMAP_TIMES_ROMAN_10.
-#[no_mangle]
-#[allow(non_upper_case_globals)]
-pub static glutBitmapTimesRoman10: usize = FONT_TAG + 2;
-/// GLUT_BITMAP_TIMES_ROMAN_24.
-#[no_mangle]
-#[allow(non_upper_case_globals)]
-pub static glutBitmapTimesRoman24: usize = FONT_TAG + 3;
-/// GLUT_BITMAP_HELVETICA_10.
-#[no_mangle]
-#[allow(non_upper_case_globals)]
-pub static glutBitmapHelvetica10: usize = FONT_TAG + 4;
-/// GLUT_BITMAP_HELVETICA_12.
-#[no_mangle]
-#[allow(non_upper_case_globals)]
-pub static glutBitmapHelvetica12: usize = FONT_TAG + 5;
-/// GLUT_BITMAP_HELVETICA_18.
-#[no_mangle]
-#[allow(non_upper_case_globals)]
-pub static glutBitmapHelvetica18: usize = FONT_TAG + 6;
+/// Defines the font variables, as freeglut does (`GLUT_BITMAP_9_BY_15` is
+/// `((void *)&glutBitmap9By15)`), each holding FONT_TAG plus its number, and lists them.
+macro_rules! font_variables {
+    ($($var:ident),* $(,)?) => {
+        font_variables!(@each 0usize; $($var),*);
 
-/// GLUT_STROKE_ROMAN.
-#[no_mangle]
-#[allow(non_upper_case_globals)]
-pub static glutStrokeRoman: usize = FONT_TAG + 7;
-/// GLUT_STROKE_MONO_ROMAN.
-#[no_mangle]
-#[allow(non_upper_case_globals)]
-pub static glutStrokeMonoRoman: usize = FONT_TAG + 8;
+        /// The font variables' names: the bitmap fonts in `GlutBitmapFont::ALL`'s order, then
+        /// the stroke fonts in `GlutStrokeFont::ALL`'s.
+        const FONT_VARIABLES: &[&str] = &[$(stringify!($var)),*];
 
-/// The stroke font variables with their GLUT constants, in `GlutStrokeFont::ALL`'s order.
-pub const STROKE_FONTS: [(&str, &str); 2] = [
-    ("glutStrokeRoman", "GLUT_STROKE_ROMAN"),
-    ("glutStrokeMonoRoman", "GLUT_STROKE_MONO_ROMAN"),
-];
+        /// The font variables, in [`FONT_VARIABLES`]' order.
+        static FONT_VARIABLE_ADDRESSES: &[&usize] = &[$(&$var),*];
+    };
+    (@each $n:expr; $var:ident $(, $rest:ident)*) => {
+        #[doc = concat!("A GLUT font handle's target: `&", stringify!($var), "`.")]
+        #[no_mangle]
+        #[allow(non_upper_case_globals)]
+        pub static $var: usize = FONT_TAG + $n;
+        font_variables!(@each $n + 1; $($rest),*);
+    };
+    (@each $n:expr;) => {};
+}
 
-/// The font variables with their GLUT constants, in `GlutBitmapFont::ALL`'s order (the
-/// headers are written from it).
-pub const BITMAP_FONTS: [(&str, &str); 7] = [
-    ("glutBitmap8By13", "GLUT_BITMAP_8_BY_13"),
-    ("glutBitmap9By15", "GLUT_BITMAP_9_BY_15"),
-    ("glutBitmapTimesRoman10", "GLUT_BITMAP_TIMES_ROMAN_10"),
-    ("glutBitmapTimesRoman24", "GLUT_BITMAP_TIMES_ROMAN_24"),
-    ("glutBitmapHelvetica10", "GLUT_BITMAP_HELVETICA_10"),
-    ("glutBitmapHelvetica12", "GLUT_BITMAP_HELVETICA_12"),
-    ("glutBitmapHelvetica18", "GLUT_BITMAP_HELVETICA_18"),
-];
+font_variables!(
+    glutBitmap8By13,
+    glutBitmap9By15,
+    glutBitmapTimesRoman10,
+    glutBitmapTimesRoman24,
+    glutBitmapHelvetica10,
+    glutBitmapHelvetica12,
+    glutBitmapHelvetica18,
+    glutStrokeRoman,
+    glutStrokeMonoRoman,
+);
+
+/// (variable, GLUT constant) for every font, as the headers declare them.
+pub fn font_constants() -> impl Iterator<Item = (&'static str, &'static str)> {
+    let constants = GlutBitmapFont::ALL
+        .iter()
+        .map(|f| f.glut_name())
+        .chain(GlutStrokeFont::ALL.iter().map(|f| f.glut_name()));
+    FONT_VARIABLES.iter().copied().zip(constants)
+}
 
 /// Which font variable (0–6 bitmap, 7–8 stroke) a GLUT font handle points at: by address, or
 /// by the contents of a copy of the variable (read only where a variable could be: aligned,
 /// not in the first page).
 fn font_number(handle: *const c_void) -> Option<usize> {
-    let vars: [&usize; 9] = [
-        &glutBitmap8By13,
-        &glutBitmap9By15,
-        &glutBitmapTimesRoman10,
-        &glutBitmapTimesRoman24,
-        &glutBitmapHelvetica10,
-        &glutBitmapHelvetica12,
-        &glutBitmapHelvetica18,
-        &glutStrokeRoman,
-        &glutStrokeMonoRoman,
-    ];
+    let vars = FONT_VARIABLE_ADDRESSES;
     vars.iter()
         .position(|v| std::ptr::eq(*v, handle.cast()))
         .or_else(|| {
@@ -487,14 +464,17 @@ c_api! {
         stroke_font(font, "glutStrokeWidth").map_or(0.0, |f| f.font().width(character))
     }
     fn glutStrokeWidth(font: *mut c_void, character: c_int) -> c_int {
-        (unsafe { glutStrokeWidthf(font, character) } + 0.5) as c_int
+        require_init("glutStrokeWidth");
+        stroke_font(font, "glutStrokeWidth").map_or(0, |f| f.font().width_rounded(character))
     }
     fn glutStrokeLengthf(font: *mut c_void, string: *const u8) -> GLfloat {
         require_init("glutStrokeLength");
         stroke_font(font, "glutStrokeLength").map_or(0.0, |f| f.font().length(unsafe { c_bytes(string) }))
     }
     fn glutStrokeLength(font: *mut c_void, string: *const u8) -> c_int {
-        (unsafe { glutStrokeLengthf(font, string) } + 0.5) as c_int
+        require_init("glutStrokeLength");
+        stroke_font(font, "glutStrokeLength")
+            .map_or(0, |f| f.font().length_rounded(unsafe { c_bytes(string) }))
     }
     fn glutStrokeHeight(font: *mut c_void) -> GLfloat {
         require_init("glutStrokeHeight");

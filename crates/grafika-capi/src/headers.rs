@@ -182,10 +182,7 @@ pub fn glut_h() -> String {
     );
     s.push_str(BEGIN_C);
     // The bitmap fonts are addresses of variables, as in freeglut.
-    for (var, constant) in crate::glut::BITMAP_FONTS
-        .iter()
-        .chain(crate::glut::STROKE_FONTS.iter())
-    {
+    for (var, constant) in crate::glut::font_constants() {
         s.push_str(&format!(
             "extern void *{var};\n#define {constant} ((void *)&{var})\n"
         ));

@@ -236,6 +236,8 @@ const EXERCISES: &[(&str, u32)] = &[
 ];
 
 const OSMESA_LIBS: &[&str] = &["-lOSMesa", "-lGLU", "-lGL"];
+/// What tests/c/capi_errors.c needs: OSMesa and GLUT.
+const ALL_LIBS: &[&str] = &["-lOSMesa", "-lglut", "-lGLU", "-lGL"];
 const GLUT_LIBS: &[&str] = &["-lglut", "-lGLU", "-lGL"];
 
 /// Builds and runs every program `way`, comparing each picture with Mesa's.
@@ -307,12 +309,7 @@ fn binaries_built_against_debians_mesa_and_freeglut_run_on_grafika_unmodified() 
             == std::fs::read_to_string(root().join("tests/data/glut_font_metrics.txt")).unwrap()
     );
     // The binary really ran on grafika: its vendor string says so.
-    let exe = build(
-        Way::DropIn,
-        "capi_errors",
-        &["capi_errors.c"],
-        &["-lOSMesa", "-lglut", "-lGLU", "-lGL"],
-    );
+    let exe = build(Way::DropIn, "capi_errors", &["capi_errors.c"], ALL_LIBS);
     let out = run(&exe, &["gl"], &[]);
     check_ok("capi_errors gl (drop-in)", &out);
     assert_eq!(String::from_utf8_lossy(&out.stdout), "ok\n");
@@ -336,12 +333,7 @@ fn way_no_pie_metrics() -> Output {
 
 #[test]
 fn invalid_use_sets_gl_errors_or_ends_as_freeglut_does() {
-    let exe = build(
-        Way::Grafika,
-        "capi_errors",
-        &["capi_errors.c"],
-        &["-lOSMesa", "-lglut", "-lGLU", "-lGL"],
-    );
+    let exe = build(Way::Grafika, "capi_errors", &["capi_errors.c"], ALL_LIBS);
     let out = run(&exe, &["gl"], &[]);
     check_ok("capi_errors gl", &out);
     assert_eq!(String::from_utf8_lossy(&out.stdout), "ok\n");
@@ -443,12 +435,7 @@ fn memcheck_finds_no_errors_and_no_leak_that_grows_with_frames() {
         let prefix = dir.join(format!("vg_{program}"));
         memcheck(&exe, &[prefix.to_str().unwrap()], &[]);
     }
-    let exe = build(
-        Way::Grafika,
-        "vg_capi_errors",
-        &["capi_errors.c"],
-        &["-lOSMesa", "-lglut", "-lGLU", "-lGL"],
-    );
+    let exe = build(Way::Grafika, "vg_capi_errors", &["capi_errors.c"], ALL_LIBS);
     memcheck(&exe, &["gl"], &[]);
     let exe = build(
         Way::Grafika,

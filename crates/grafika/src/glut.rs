@@ -359,6 +359,7 @@ impl Glut {
     }
 
     /// An ASCII key went down at (x, y).
+    #[cfg_attr(not(feature = "window"), allow(dead_code))] // events come from a window
     pub(crate) fn key_down(&mut self, key: u8, x: i32, y: i32) {
         if let Some(mut f) = self.keyboard.take() {
             f(self, key, x, y);
@@ -367,6 +368,7 @@ impl Glut {
     }
 
     /// A special key went down at (x, y).
+    #[cfg_attr(not(feature = "window"), allow(dead_code))] // events come from a window
     pub(crate) fn special_down(&mut self, key: i32, x: i32, y: i32) {
         if let Some(mut f) = self.special.take() {
             f(self, key, x, y);
@@ -375,6 +377,7 @@ impl Glut {
     }
 
     /// A mouse button changed at (x, y).
+    #[cfg_attr(not(feature = "window"), allow(dead_code))] // events come from a window
     pub(crate) fn mouse_button(&mut self, button: i32, state: i32, x: i32, y: i32) {
         if let Some(mut f) = self.mouse.take() {
             f(self, button, state, x, y);
@@ -383,6 +386,7 @@ impl Glut {
     }
 
     /// The mouse moved to (x, y), with a button down or not.
+    #[cfg_attr(not(feature = "window"), allow(dead_code))] // events come from a window
     pub(crate) fn mouse_moved(&mut self, dragging: bool, x: i32, y: i32) {
         let slot = if dragging {
             &mut self.motion

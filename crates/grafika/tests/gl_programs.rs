@@ -1109,19 +1109,22 @@ fn quadrics_match_mesa() {
     });
 }
 
+/// The text programs' page: a dark 320 × 200 window in window coordinates.
+fn text_page(c: &mut Context) {
+    c.clear_color(0.1, 0.1, 0.15, 1.0);
+    c.clear(gl::COLOR_BUFFER_BIT);
+    project_2d(c, 0.0, 320.0, 0.0, 200.0);
+    c.matrix_mode(gl::MODELVIEW);
+    c.load_identity();
+}
+
 /// tests/c/glut_programs.c's bitmap_text: the seven GLUT bitmap fonts by glutBitmapString, a
 /// two-line string, and glutBitmapCharacter runs; freeglut's pixels exactly.
 #[test]
 fn glut_bitmap_text_matches_freeglut() {
     use grafika::text::GlutBitmapFont;
     run("bitmap_text", 320, 200, |c| {
-        c.clear_color(0.1, 0.1, 0.15, 1.0);
-        c.clear(gl::COLOR_BUFFER_BIT);
-        c.matrix_mode(gl::PROJECTION);
-        c.load_identity();
-        c.glu_ortho_2d(0.0, 320.0, 0.0, 200.0);
-        c.matrix_mode(gl::MODELVIEW);
-        c.load_identity();
+        text_page(c);
         for (k, font) in GlutBitmapFont::ALL.into_iter().enumerate() {
             let k = k as f32;
             c.color3(1.0, 1.0 - 0.1 * k, 0.6 + 0.05 * k);
@@ -1147,13 +1150,7 @@ fn glut_bitmap_text_matches_freeglut() {
 fn glut_stroke_text_matches_freeglut() {
     use grafika::text::GlutStrokeFont;
     run("stroke_text", 320, 200, |c| {
-        c.clear_color(0.1, 0.1, 0.15, 1.0);
-        c.clear(gl::COLOR_BUFFER_BIT);
-        c.matrix_mode(gl::PROJECTION);
-        c.load_identity();
-        c.glu_ortho_2d(0.0, 320.0, 0.0, 200.0);
-        c.matrix_mode(gl::MODELVIEW);
-        c.load_identity();
+        text_page(c);
         c.color3(1.0, 0.9, 0.6);
         c.push_matrix();
         c.translate(8.0, 168.0, 0.0);

@@ -101,7 +101,7 @@ impl Context {
         arrays: &ClientArrays,
     ) {
         self.begin(mode);
-        if self.compiling.is_some() || self.begin.is_none() {
+        if self.compiling.is_some() {
             for i in indices {
                 self.array_element(i, arrays);
             }

@@ -116,6 +116,13 @@ impl Context {
         row_bytes(w.div_ceil(8), 1, self.unpack_alignment).checked_mul(h)
     }
 
+    /// The fog factor at the raster distance and the fog colour, when fog is on.
+    fn raster_fog(&self, rp: &RasterPos) -> Option<(f32, [f32; 4])> {
+        self.caps
+            .fog
+            .then(|| (self.fog.factor(rp.distance as f32), self.fog.color))
+    }
+
     /// glRasterPos: transformed as a vertex; outside the clip volume the position is invalid.
     /// The raster colour is the current colour, lit when lighting is on.
     pub(super) fn set_raster_pos(&mut self, x: f64, y: f64, z: f64, w: f64) {
@@ -157,8 +164,8 @@ impl Context {
         let x0 = (rp.x - f64::from(origin.0) + EDGE_EPSILON).floor() as i32;
         let y0 = (rp.y - f64::from(origin.1) + EDGE_EPSILON).floor() as i32;
         let st = self.pipeline_state();
-        let fog = self.caps.fog.then_some(self.fog.factor(rp.distance as f32));
-        let color = fogged(fog, self.fog.color, rp.color);
+        let fog = self.raster_fog(&rp);
+        let color = fogged(fog, rp.color);
         let fragments = (0..h).flat_map(|j| {
             (0..w).filter_map(move |i| {
                 let byte = bits[j * stride + i / 8];
@@ -209,8 +216,7 @@ impl Context {
         let (zx, zy) = (f64::from(self.zoom.0), f64::from(self.zoom.1));
         let st = self.pipeline_state();
         let (fw, fh) = (self.width, self.height);
-        let fog = self.caps.fog.then_some(self.fog.factor(rp.distance as f32));
-        let fog_color = self.fog.color;
+        let fog = self.raster_fog(&rp);
         let pixel = move |i: usize, j: usize| {
             let p = &data[j * stride + i * bpp..][..bpp];
             let c = |v: u8| f32::from(v) / 255.0;
@@ -219,7 +225,7 @@ impl Context {
                 3 => [c(p[0]), c(p[1]), c(p[2]), 1.0],
                 _ => [c(p[0]), c(p[1]), c(p[2]), c(p[3])],
             };
-            fogged(fog, fog_color, color)
+            fogged(fog, color)
         };
         let fragments = (0..h).flat_map(move |j| {
             let rows = covered(rp.y + zy * j as f64, rp.y + zy * (j + 1) as f64, fh);
@@ -326,12 +332,12 @@ impl Context {
     }
 }
 
-/// `color` mixed with `fog_color` by the fog factor when fog is on (OpenGL 1.5 §3.10: the
+/// `color` mixed with the fog colour by the fog factor when fog is on (OpenGL 1.5 §3.10: the
 /// fragments of glBitmap and glDrawPixels take the raster position's fog coordinate, so the
-/// factor is computed once per call).
-fn fogged(factor: Option<f32>, fog_color: [f32; 4], color: [f32; 4]) -> [f32; 4] {
-    match factor {
-        Some(f) => crate::pipeline::Fog::mix(color, fog_color, f),
+/// factor is computed once per call, by [`Context::raster_fog`]).
+fn fogged(fog: Option<(f32, [f32; 4])>, color: [f32; 4]) -> [f32; 4] {
+    match fog {
+        Some((f, fog_color)) => crate::pipeline::Fog::mix(color, fog_color, f),
         None => color,
     }
 }

@@ -120,7 +120,7 @@ impl Context {
 
     /// glutStrokeWidth(font, character): the advance rounded, as freeglut rounds it.
     pub fn glut_stroke_width(&self, font: GlutStrokeFont, character: i32) -> i32 {
-        (self.glut_stroke_widthf(font, character) + 0.5) as i32
+        font.font().width_rounded(character)
     }
 
     /// glutStrokeLengthf(font, string): the longest line's width in font units.
@@ -130,7 +130,7 @@ impl Context {
 
     /// glutStrokeLength(font, string): rounded, as freeglut rounds it.
     pub fn glut_stroke_length(&self, font: GlutStrokeFont, text: &[u8]) -> i32 {
-        (self.glut_stroke_lengthf(font, text) + 0.5) as i32
+        font.font().length_rounded(text)
     }
 
     /// glutStrokeHeight(font): the line height in font units.

@@ -338,8 +338,9 @@ pub fn raster_color(state: &State, p: Vec4, normal: Vec3, color: Rgba) -> Rgba {
 
 /// glRasterPos (OpenGL 1.5 §2.13): `p` in object coordinates through the modelview and
 /// projection matrices; the window position (x, y, depth) when the point is inside the clip
-/// volume and on the kept side of every enabled user clip plane, `None` (the raster position invalid) otherwise. The fourth value is the raster
-/// distance, |z_eye| as for vertices, the fog coordinate of glBitmap's and glDrawPixels' fragments.
+/// volume and on the kept side of every enabled user clip plane, `None` (the raster position
+/// invalid) otherwise. The fourth value is the raster distance, |z_eye| as for vertices: the
+/// fog coordinate of glBitmap's and glDrawPixels' fragments.
 pub fn raster_position(state: &State, p: Vec4) -> Option<(f64, f64, f64, f64)> {
     let eye4 = state.modelview * p;
     let distance = eye4.project().unwrap_or(eye4.xyz()).z.abs();
@@ -443,7 +444,6 @@ type Band<'a> = (
 );
 
 /// From how many vertices vertex processing is split across threads.
-#[cfg(feature = "parallel")]
 const PARALLEL_VERTICES: usize = 4096;
 
 /// Buffers reused from call to call (one set per thread), so a frame allocates nothing once
@@ -474,7 +474,7 @@ struct Banding {
 }
 
 impl Chunk {
-    /// Bins the items by the bands their rows reach (nothing to do for one band).
+    /// Bins the items by the bands their rows reach (one band holds them all).
     fn bin(&mut self, state: &State, b: &Banding) {
         self.bins.resize_with(b.count, Vec::new);
         self.bins.truncate(b.count);
@@ -482,6 +482,7 @@ impl Chunk {
             bin.clear();
         }
         if b.count == 1 {
+            self.bins[0].extend(0..self.items.len() as u32);
             return;
         }
         for (k, item) in self.items.iter().enumerate() {
@@ -569,8 +570,9 @@ fn draw_scratch(
     // Vertices are independent: with more than one thread, chunks of them are processed in
     // parallel straight into place (the buffer keeps its length from frame to frame, so it is
     // only filled once).
+    let parallel = cfg!(feature = "parallel") && threads > 1 && vertices.len() >= PARALLEL_VERTICES;
     #[cfg(feature = "parallel")]
-    if threads > 1 && vertices.len() >= PARALLEL_VERTICES {
+    if parallel {
         use rayon::prelude::*;
         if processed.len() != vertices.len() {
             processed.resize(vertices.len(), process(&vertices[0]));
@@ -586,12 +588,8 @@ fn draw_scratch(
                     }
                 })
         });
-    } else {
-        processed.clear();
-        processed.extend(vertices.iter().map(process));
     }
-    #[cfg(not(feature = "parallel"))]
-    {
+    if !parallel {
         processed.clear();
         processed.extend(vertices.iter().map(process));
     }
@@ -656,14 +654,10 @@ fn draw_scratch(
             stipple: state.polygon_stipple,
         };
         if target.y0 < target.y1 {
-            // The band's items, chunk by chunk (all of them when there is one band).
-            let items = chunks.iter().flat_map(|c| {
-                let bin: &[u32] = if banding.count == 1 { &[] } else { &c.bins[k] };
-                let all = (banding.count == 1).then_some(c.items.iter());
-                all.into_iter()
-                    .flatten()
-                    .chain(bin.iter().map(|&i| &c.items[i as usize]))
-            });
+            // The band's items, chunk by chunk.
+            let items = chunks
+                .iter()
+                .flat_map(|c| c.bins[k].iter().map(|&i| &c.items[i as usize]));
             match (setup.depth, setup.blend) {
                 (false, false) => raster::<false, false>(setup, items, &mut target),
                 (true, false) => raster::<true, false>(setup, items, &mut target),

@@ -206,6 +206,18 @@ impl OutlineFont {
         f64::from(units) * size / f64::from(per_em)
     }
 
+    /// The pen's advance after character `c` at `size` pixels per em (without flattening it).
+    pub fn advance(&self, c: char, size: f64) -> Result<f64> {
+        let f = self.font_ref()?;
+        let gid = f.charmap().map(c).unwrap_or_default();
+        Ok(
+            f.glyph_metrics(Size::new(size as f32), LocationRef::default())
+                .advance_width(gid)
+                .unwrap_or(0.0)
+                .into(),
+        )
+    }
+
     /// Character `c` flattened at `size` pixels per em with chord error at most `tolerance`
     /// pixels. A character the font lacks gives its .notdef glyph (glyph 0), as renderers do.
     pub fn glyph(&self, c: char, size: f64, tolerance: f64) -> Result<FlatGlyph> {
@@ -234,13 +246,9 @@ impl OutlineFont {
                 .map_err(|e| bad_font(format!("glyph {c:?}: {e}")))?;
         }
         pen.finish();
-        let advance = f
-            .glyph_metrics(Size::new(size as f32), LocationRef::default())
-            .advance_width(gid)
-            .unwrap_or(0.0);
         Ok(FlatGlyph {
             contours: pen.contours,
-            advance: advance.into(),
+            advance: self.advance(c, size)?,
         })
     }
 }
@@ -311,32 +319,6 @@ pub fn fill_outline(
         }
     }
     Ok(())
-}
-
-/// Lays `text` out on one baseline from (x, y) with the font's advances and kerning and fills
-/// each glyph; returns the pen's final x.
-#[allow(clippy::too_many_arguments)]
-pub fn draw_text(
-    canvas: &mut Canvas,
-    font: &OutlineFont,
-    text: &str,
-    size: f64,
-    origin: (f64, f64),
-    color: Rgba8,
-    antialias: bool,
-) -> Result<f64> {
-    let mut x = origin.0;
-    let mut previous = None;
-    for c in text.chars() {
-        if let Some(p) = previous {
-            x += font.kerning(p, c, size);
-        }
-        previous = Some(c);
-        let g = font.glyph(c, size, 0.1)?;
-        fill_outline(canvas, &g.translated(x, origin.1), color, antialias)?;
-        x += g.advance;
-    }
-    Ok(x)
 }
 
 #[cfg(test)]

@@ -208,7 +208,7 @@ fn line_width(line: &str, font: &Font, px: f64) -> Result<f64> {
             let mut w = 0.0;
             let mut previous = None;
             for c in line.chars() {
-                w += f.glyph(c, px, 0.5)?.advance;
+                w += f.advance(c, px)?;
                 if let Some(p) = previous {
                     w += f.kerning(p, c, px);
                 }

@@ -39,6 +39,16 @@ impl StrokeFont {
         self.glyph(character).map_or(0.0, |g| g.right)
     }
 
+    /// glutStrokeWidth: the advance rounded as freeglut rounds it, ⌊w + ½⌋.
+    pub fn width_rounded(&self, character: i32) -> i32 {
+        (self.width(character) + 0.5) as i32
+    }
+
+    /// glutStrokeLength: the length rounded as freeglut rounds it.
+    pub fn length_rounded(&self, text: &[u8]) -> i32 {
+        (self.length(text) + 0.5) as i32
+    }
+
     /// glutStrokeLengthf: the width of the longest line of `text` (lines end at '\n').
     pub fn length(&self, text: &[u8]) -> f32 {
         let (mut longest, mut line) = (0.0f32, 0.0f32);
