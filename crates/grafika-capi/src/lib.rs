@@ -137,7 +137,7 @@ mod tests {
     #[test]
     fn every_op_table_call_has_c_entry_points() {
         let c: Vec<&str> = all_prototypes().iter().map(|(_, p)| p.name).collect();
-        for op in grafika::gl::OPS {
+        for op in grafika::gl::TABLE.iter().map(|o| o.name) {
             let reached = c.iter().any(|n| {
                 n.strip_prefix(op).is_some_and(|rest| {
                     rest.chars()

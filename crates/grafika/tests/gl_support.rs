@@ -12,7 +12,7 @@ fn the_support_matrix_is_the_op_tables() {
     let on_disk = std::fs::read_to_string(&path).unwrap_or_default();
     assert!(on_disk == generated, "docs/gl-support.md is out of date: run GRAFIKA_WRITE_DOCS=1 cargo test --release -p grafika --test gl_support");
     // Every table entry is there, and nothing is both implemented and missing.
-    for name in grafika::gl::OPS {
+    for name in grafika::gl::TABLE.iter().map(|o| &o.name) {
         assert!(!grafika::gl::MISSING.contains(name), "{name}");
     }
 }

@@ -1,10 +1,10 @@
 //! An OpenGL 1.x state machine over [`crate::pipeline`], with Rust naming.
 //!
-//! Every GL call is one entry of the op table ([`Op`], built by the `gl_ops!` macro below): its
-//! OpenGL name, its arguments, and the [`Context`] method that issues it. Issuing a call goes
-//! through one place, [`Context::call`], which either records the op into the display list being
-//! compiled or executes it; the C ABI and the support matrix (`docs/gl-support.md`) come from
-//! the same table ([`OPS`], [`MISSING`]).
+//! Every GL call is one entry of the op table ([`ops`]: the [`Op`] enum and [`TABLE`]): its
+//! OpenGL name, its arguments, the [`Context`] method that issues it, its handler and its flags.
+//! Issuing a call goes through one place, [`Context::call`], which records the op into the
+//! display list being compiled or executes it, as the entry's flags say; the C ABI and the
+//! support matrix (`docs/gl-support.md`) come from the same table.
 //!
 //! Enumerants are the standard `GLenum` values ([`consts`]), so a bad one is caught here and sets
 //! GL_INVALID_ENUM, as the specification says; a rejected call changes no state. The first error
@@ -12,17 +12,18 @@
 
 pub mod arrays;
 pub mod consts;
-mod exec;
 pub mod forms;
 pub mod glu;
-mod pixels;
+pub mod ops;
 pub mod quadric;
 
 use std::collections::HashMap;
 
+pub use ops::{Op, OpInfo, TABLE};
+
 use crate::light::{Light, LightModel, Material, Rgba};
 use crate::math::{vec3, Mat4, Vec3};
-use crate::pipeline::{Framebuffer, Mode, Vertex};
+use crate::pipeline::{self, Framebuffer, LightingState, Mode, NormalFix, Vertex};
 
 pub use consts as gl;
 
@@ -34,170 +35,6 @@ pub const MAX_LIGHTS: usize = 8;
 /// GL_MAX_CLIP_PLANES.
 pub const MAX_CLIP_PLANES: usize = 6;
 
-macro_rules! gl_ops {
-    ($( $(#[doc = $doc:literal])* $name:literal => $variant:ident, $method:ident ( $($arg:ident : $ty:ty),* ); )*) => {
-        /// One OpenGL call with its arguments: an entry of the op table.
-        #[derive(Clone, Debug, PartialEq)]
-        pub enum Op {
-            $( $(#[doc = $doc])* $variant { $(#[allow(missing_docs)] $arg: $ty),* }, )*
-        }
-
-        /// The OpenGL names of every call in the op table, in table order.
-        pub const OPS: &[&str] = &[$($name),*];
-
-        impl Op {
-            /// The call's OpenGL name.
-            pub fn name(&self) -> &'static str {
-                match self { $( Op::$variant { .. } => $name, )* }
-            }
-        }
-
-        impl Context {
-            // The methods take the C call's arguments, however many (glBitmap has seven).
-            $( $(#[doc = $doc])* #[allow(clippy::too_many_arguments)] pub fn $method(&mut self, $($arg: $ty),*) { self.call(Op::$variant { $($arg),* }); } )*
-        }
-    };
-}
-
-gl_ops! {
-    /// glBegin(mode).
-    "glBegin" => Begin, begin(mode: u32);
-    /// glEnd().
-    "glEnd" => End, end();
-    /// glVertex4f/d (all glVertex forms come here, z = 0 and w = 1 filled in).
-    "glVertex" => Vertex, vertex4(x: f64, y: f64, z: f64, w: f64);
-    /// glColor4f/d (all glColor forms come here, normalized to [0, 1]).
-    "glColor" => Color, color4(r: f32, g: f32, b: f32, a: f32);
-    /// glNormal3f/d.
-    "glNormal" => Normal, normal3(x: f64, y: f64, z: f64);
-    /// glEdgeFlag(flag): whether the edges that start at the next vertices are boundary edges.
-    "glEdgeFlag" => EdgeFlag, edge_flag(flag: bool);
-    /// glPolygonStipple(mask): 128 bytes, bottom row first, most significant bit leftmost.
-    "glPolygonStipple" => PolygonStipple, polygon_stipple(mask: [u8; 128]);
-    /// glRect(x1, y1, x2, y2).
-    "glRect" => Rect, rect(x1: f64, y1: f64, x2: f64, y2: f64);
-    /// glClear(mask).
-    "glClear" => Clear, clear(mask: u32);
-    /// glClearColor(r, g, b, a).
-    "glClearColor" => ClearColor, clear_color(r: f32, g: f32, b: f32, a: f32);
-    /// glClearDepth(depth).
-    "glClearDepth" => ClearDepth, clear_depth(depth: f64);
-    /// glMatrixMode(mode).
-    "glMatrixMode" => MatrixMode, matrix_mode(mode: u32);
-    /// glLoadIdentity().
-    "glLoadIdentity" => LoadIdentity, load_identity();
-    /// glLoadMatrixf/d(m), column-major.
-    "glLoadMatrix" => LoadMatrix, load_matrix(m: [f64; 16]);
-    /// glMultMatrixf/d(m), column-major.
-    "glMultMatrix" => MultMatrix, mult_matrix(m: [f64; 16]);
-    /// glRotatef/d(angle in degrees, x, y, z).
-    "glRotate" => Rotate, rotate(angle: f64, x: f64, y: f64, z: f64);
-    /// glTranslatef/d(x, y, z).
-    "glTranslate" => Translate, translate(x: f64, y: f64, z: f64);
-    /// glScalef/d(x, y, z).
-    "glScale" => Scale, scale(x: f64, y: f64, z: f64);
-    /// glPushMatrix().
-    "glPushMatrix" => PushMatrix, push_matrix();
-    /// glPopMatrix().
-    "glPopMatrix" => PopMatrix, pop_matrix();
-    /// glOrtho(l, r, b, t, n, f).
-    "glOrtho" => Ortho, ortho(l: f64, r: f64, b: f64, t: f64, n: f64, f: f64);
-    /// glFrustum(l, r, b, t, n, f).
-    "glFrustum" => Frustum, frustum(l: f64, r: f64, b: f64, t: f64, n: f64, f: f64);
-    /// glViewport(x, y, width, height).
-    "glViewport" => Viewport, viewport(x: i32, y: i32, width: i32, height: i32);
-    /// glDepthRange(near, far).
-    "glDepthRange" => DepthRange, depth_range(near: f64, far: f64);
-    /// glDepthFunc(func).
-    "glDepthFunc" => DepthFunc, depth_func(func: u32);
-    /// glDepthMask(flag).
-    "glDepthMask" => DepthMask, depth_mask(flag: bool);
-    /// glShadeModel(mode).
-    "glShadeModel" => ShadeModel, shade_model(mode: u32);
-    /// glPolygonMode(face, mode).
-    "glPolygonMode" => PolygonMode, polygon_mode(face: u32, mode: u32);
-    /// glFrontFace(mode).
-    "glFrontFace" => FrontFace, front_face(mode: u32);
-    /// glCullFace(mode).
-    "glCullFace" => CullFace, cull_face(mode: u32);
-    /// glEnable(cap).
-    "glEnable" => Enable, enable(cap: u32);
-    /// glDisable(cap).
-    "glDisable" => Disable, disable(cap: u32);
-    /// glLightfv(light, pname, params) (single-valued parameters read params[0]).
-    "glLight" => Light, light(light: u32, pname: u32, params: [f32; 4]);
-    /// glLightModelfv(pname, params).
-    "glLightModel" => LightModel, light_model(pname: u32, params: [f32; 4]);
-    /// glMaterialfv(face, pname, params).
-    "glMaterial" => Material, material(face: u32, pname: u32, params: [f32; 4]);
-    /// glColorMaterial(face, mode).
-    "glColorMaterial" => ColorMaterial, color_material(face: u32, mode: u32);
-    /// glLineWidth(width).
-    "glLineWidth" => LineWidth, line_width(width: f32);
-    /// glPointSize(size).
-    "glPointSize" => PointSize, point_size(size: f32);
-    /// glLineStipple(factor, pattern).
-    "glLineStipple" => LineStipple, line_stipple(factor: i32, pattern: u16);
-    /// glScissor(x, y, width, height).
-    "glScissor" => Scissor, scissor(x: i32, y: i32, width: i32, height: i32);
-    /// glAlphaFunc(func, ref): the reference is clamped to [0, 1].
-    "glAlphaFunc" => AlphaFunc, alpha_func(func: u32, reference: f32);
-    /// glBlendFunc(sfactor, dfactor).
-    "glBlendFunc" => BlendFunc, blend_func(src: u32, dst: u32);
-    /// glRasterPos4f/d (all glRasterPos forms come here, z = 0 and w = 1 filled in).
-    "glRasterPos" => RasterPos, raster_pos4(x: f64, y: f64, z: f64, w: f64);
-    /// glBitmap(width, height, xorig, yorig, xmove, ymove, bitmap): rows bottom first, each
-    /// padded to GL_UNPACK_ALIGNMENT, most significant bit leftmost. The list keeps the bytes.
-    "glBitmap" => Bitmap, bitmap(width: i32, height: i32, xorig: f32, yorig: f32, xmove: f32, ymove: f32, bits: Vec<u8>);
-    /// glDrawPixels(width, height, format, GL_UNSIGNED_BYTE, data): GL_RGB, GL_RGBA or
-    /// GL_LUMINANCE rows bottom first, each padded to GL_UNPACK_ALIGNMENT.
-    "glDrawPixels" => DrawPixels, draw_pixels(width: i32, height: i32, format: u32, kind: u32, data: Vec<u8>);
-    /// glCopyPixels(x, y, width, height, GL_COLOR): the colour rectangle drawn again at the
-    /// raster position, zoomed, through the fragment operations (GL_DEPTH and GL_STENCIL
-    /// copies are not implemented: GL_INVALID_ENUM).
-    "glCopyPixels" => CopyPixels, copy_pixels(x: i32, y: i32, width: i32, height: i32, kind: u32);
-    /// glPixelZoom(xfactor, yfactor).
-    "glPixelZoom" => PixelZoom, pixel_zoom(x: f32, y: f32);
-    /// glPixelStorei(pname, param): GL_UNPACK_ALIGNMENT and GL_PACK_ALIGNMENT (1, 2, 4 or 8).
-    "glPixelStore" => PixelStore, pixel_store(pname: u32, param: i32);
-    /// glFogfv/glFogi(pname, params): GL_FOG_MODE (GL_LINEAR, GL_EXP, GL_EXP2 as a number),
-    /// GL_FOG_DENSITY, GL_FOG_START, GL_FOG_END (params[0]) or GL_FOG_COLOR.
-    "glFog" => Fog, fog(pname: u32, params: [f32; 4]);
-    /// glClipPlane(plane, equation): the plane (a, b, c, d) in object coordinates, stored in eye
-    /// coordinates by the inverse of the current modelview matrix.
-    "glClipPlane" => ClipPlane, clip_plane(plane: u32, equation: [f64; 4]);
-    /// glPolygonOffset(factor, units).
-    "glPolygonOffset" => PolygonOffset, polygon_offset(factor: f32, units: f32);
-    /// glStencilFunc(func, ref, mask).
-    "glStencilFunc" => StencilFunc, stencil_func(func: u32, reference: i32, mask: u32);
-    /// glStencilOp(sfail, dpfail, dppass).
-    "glStencilOp" => StencilOp, stencil_op(fail: u32, depth_fail: u32, pass: u32);
-    /// glStencilMask(mask).
-    "glStencilMask" => StencilMask, stencil_mask(mask: u32);
-    /// glClearStencil(s).
-    "glClearStencil" => ClearStencil, clear_stencil(s: i32);
-    /// glCallList(list).
-    "glCallList" => CallList, call_list(list: u32);
-    /// glCallLists(n, type, lists): each name plus the list base, in order (the C ABI converts
-    /// the typed array to these names).
-    "glCallLists" => CallLists, call_lists(lists: Vec<u32>);
-    /// glListBase(base).
-    "glListBase" => ListBase, list_base(base: u32);
-    /// glDrawBuffer(mode): GL_FRONT, GL_BACK, GL_LEFT, GL_FRONT_LEFT, GL_BACK_LEFT,
-    /// GL_FRONT_AND_BACK or GL_NONE. There is one colour buffer (a double-buffered GLUT window
-    /// presents it at glutSwapBuffers), so every mode draws into it.
-    "glDrawBuffer" => DrawBuffer, draw_buffer(mode: u32);
-    /// glReadBuffer(mode): GL_FRONT, GL_BACK, GL_LEFT, GL_FRONT_LEFT or GL_BACK_LEFT, all the one
-    /// colour buffer.
-    "glReadBuffer" => ReadBuffer, read_buffer(mode: u32);
-    /// glHint(target, mode): checked and recorded; grafika always renders its nicest.
-    "glHint" => Hint, hint(target: u32, mode: u32);
-    /// glFlush().
-    "glFlush" => Flush, flush();
-    /// glFinish().
-    "glFinish" => Finish, finish();
-}
-
 /// OpenGL 1.x calls the issues ask for that are not in the op table yet.
 pub const MISSING: &[&str] = &[];
 
@@ -208,12 +45,13 @@ pub const MISSING_GLU_GLUT: &[&str] = &[];
 pub fn support_matrix() -> String {
     let mut out = String::from(
         "# OpenGL, GLU and GLUT support\n\n\
-         Generated from the op table in `crates/grafika/src/gl/mod.rs` (`OPS`, `MISSING`); \
+         Generated from the op table in `crates/grafika/src/gl/ops/mod.rs` (`TABLE`, `MISSING`); \
          `crates/grafika/tests/gl_support.rs` checks this file against it \
          (`GRAFIKA_WRITE_DOCS=1 cargo test --release -p grafika --test gl_support` rewrites it).\n\n\
          | call | status |\n| --- | --- |\n",
     );
-    for name in OPS {
+    for op in TABLE {
+        let name = op.name;
         out.push_str(&format!("| `{name}` | implemented |\n"));
     }
     out.push_str("| `glGenLists`, `glNewList`, `glEndList`, `glDeleteLists`, `glIsList`, `glIsEnabled`, `glGet{Booleanv,Integerv,Floatv,Doublev}`, `glGetString`, `glGetError` | implemented (queries, outside the table) |\n");
@@ -447,97 +285,6 @@ impl Context {
         std::mem::replace(&mut self.error, consts::NO_ERROR)
     }
 
-    /// Issues a call: into the display list being compiled, or executed (or both, for
-    /// GL_COMPILE_AND_EXECUTE). Flush and Finish are never compiled (OpenGL 1.5 §5.4).
-    pub fn call(&mut self, mut op: Op) {
-        // Pixel data is unpacked when the call is made (§5.4: a list keeps the unpacked
-        // image), so execution always sees tightly packed rows.
-        self.unpack_rows(&mut op);
-        // Not compiled (OpenGL 1.5 §5.4): glFlush, glFinish and the client state glPixelStore.
-        let listable = !matches!(op, Op::Flush {} | Op::Finish {} | Op::PixelStore { .. });
-        if let (Some(c), true) = (&mut self.compiling, listable) {
-            c.ops.push(op.clone());
-            if !c.execute {
-                return;
-            }
-        }
-        self.execute(op);
-    }
-
-    /// glGenLists(range): the first of `range` fresh list names (0 for range 0 or no space).
-    pub fn gen_lists(&mut self, range: i32) -> u32 {
-        if self.begin.is_some() {
-            self.set_error(consts::INVALID_OPERATION);
-            return 0;
-        }
-        if range < 0 {
-            self.set_error(consts::INVALID_VALUE);
-            return 0;
-        }
-        let Some(end) = self.next_list.checked_add(range as u32) else {
-            self.set_error(consts::OUT_OF_MEMORY);
-            return 0;
-        };
-        if range == 0 {
-            return 0;
-        }
-        let first = self.next_list;
-        for l in first..end {
-            self.lists.insert(l, Vec::new());
-        }
-        self.next_list = end;
-        first
-    }
-
-    /// glNewList(list, mode).
-    pub fn new_list(&mut self, list: u32, mode: u32) {
-        if self.begin.is_some() || self.compiling.is_some() {
-            return self.set_error(consts::INVALID_OPERATION);
-        }
-        if list == 0 {
-            return self.set_error(consts::INVALID_VALUE);
-        }
-        let execute = match mode {
-            consts::COMPILE => false,
-            consts::COMPILE_AND_EXECUTE => true,
-            _ => return self.set_error(consts::INVALID_ENUM),
-        };
-        self.compiling = Some(Compiling {
-            list,
-            execute,
-            ops: Vec::new(),
-        });
-    }
-
-    /// glEndList().
-    pub fn end_list(&mut self) {
-        match (self.begin, self.compiling.take()) {
-            (None, Some(c)) => {
-                self.lists.insert(c.list, c.ops);
-                self.next_list = self.next_list.max(c.list.saturating_add(1));
-            }
-            (_, c) => {
-                self.compiling = c;
-                self.set_error(consts::INVALID_OPERATION);
-            }
-        }
-    }
-
-    /// glDeleteLists(list, range).
-    pub fn delete_lists(&mut self, list: u32, range: i32) {
-        if range < 0 {
-            return self.set_error(consts::INVALID_VALUE);
-        }
-        for l in list..list.saturating_add(range as u32) {
-            self.lists.remove(&l);
-        }
-    }
-
-    /// glIsList(list).
-    pub fn is_list(&self, list: u32) -> bool {
-        self.lists.contains_key(&list)
-    }
-
     /// glIsEnabled(cap); GL_INVALID_ENUM (and false) for an unknown one.
     pub fn is_enabled(&mut self, cap: u32) -> bool {
         if self.begin.is_some() {
@@ -612,7 +359,7 @@ impl Context {
                 .iter()
                 .map(|&v| f64::from(v))
                 .collect(),
-            consts::ALPHA_TEST_FUNC => vec![f64::from(exec::compare_enum(self.alpha_func.0))],
+            consts::ALPHA_TEST_FUNC => vec![f64::from(ops::enums::compare_enum(self.alpha_func.0))],
             consts::ALPHA_TEST_REF => vec![self.alpha_func.1.into()],
             consts::LIST_BASE => vec![f64::from(self.list_base)],
             consts::ZOOM_X => vec![self.zoom.0.into()],
@@ -631,16 +378,18 @@ impl Context {
             consts::MAX_CLIP_PLANES => vec![MAX_CLIP_PLANES as f64],
             consts::POLYGON_OFFSET_FACTOR => vec![self.polygon_offset.0.into()],
             consts::POLYGON_OFFSET_UNITS => vec![self.polygon_offset.1.into()],
-            consts::STENCIL_FUNC => vec![f64::from(exec::compare_enum(self.stencil.func))],
+            consts::STENCIL_FUNC => vec![f64::from(ops::enums::compare_enum(self.stencil.func))],
             consts::STENCIL_REF => vec![f64::from(self.stencil.reference)],
             consts::STENCIL_VALUE_MASK => vec![f64::from(self.stencil.value_mask)],
             consts::STENCIL_WRITEMASK => vec![f64::from(self.stencil.write_mask)],
-            consts::STENCIL_FAIL => vec![f64::from(exec::stencil_op_enum(self.stencil.fail))],
+            consts::STENCIL_FAIL => vec![f64::from(ops::enums::stencil_op_enum(self.stencil.fail))],
             consts::STENCIL_PASS_DEPTH_FAIL => {
-                vec![f64::from(exec::stencil_op_enum(self.stencil.depth_fail))]
+                vec![f64::from(ops::enums::stencil_op_enum(
+                    self.stencil.depth_fail,
+                ))]
             }
             consts::STENCIL_PASS_DEPTH_PASS => {
-                vec![f64::from(exec::stencil_op_enum(self.stencil.pass))]
+                vec![f64::from(ops::enums::stencil_op_enum(self.stencil.pass))]
             }
             consts::STENCIL_CLEAR_VALUE => vec![f64::from(self.clear_stencil)],
             consts::RED_BITS | consts::GREEN_BITS | consts::BLUE_BITS | consts::ALPHA_BITS => {
@@ -649,7 +398,7 @@ impl Context {
             consts::DEPTH_BITS => vec![24.0],
             consts::STENCIL_BITS => vec![8.0],
             consts::CURRENT_NORMAL => vec![self.normal.x, self.normal.y, self.normal.z],
-            consts::DEPTH_FUNC => vec![f64::from(exec::compare_enum(self.depth_func))],
+            consts::DEPTH_FUNC => vec![f64::from(ops::enums::compare_enum(self.depth_func))],
             consts::SHADE_MODEL => vec![f64::from(
                 if self.state.shading == crate::pipeline::Shading::Flat {
                     consts::FLAT
@@ -700,7 +449,7 @@ impl Context {
             self.set_error(consts::INVALID_OPERATION);
             return None;
         }
-        match exec::clip_plane_index(plane) {
+        match ops::enums::clip_plane_index(plane) {
             Some(k) => {
                 let p = self.clip_planes[k];
                 Some([p.x, p.y, p.z, p.w])
@@ -717,6 +466,55 @@ impl Context {
         *self.stacks[k]
             .last()
             .expect("a matrix stack is never empty")
+    }
+
+    /// The pipeline state for the current GL state (the derived state, computed per draw).
+    pub(crate) fn pipeline_state(&self) -> pipeline::State {
+        let mut st = self.state.clone();
+        st.modelview = self.top(0);
+        st.projection = self.top(1);
+        st.depth_test = self.caps.depth_test.then_some(self.depth_func);
+        st.alpha_test = self.caps.alpha_test.then_some(self.alpha_func);
+        st.cull = self.caps.cull_face.then_some(self.cull_face);
+        st.blend = self.caps.blend.then_some(self.blend_func);
+        st.scissor = self.caps.scissor.then_some(self.scissor_box);
+        st.line_stipple = self.caps.line_stipple.then_some(self.stipple);
+        st.polygon_stipple = self.caps.polygon_stipple.then_some(self.polygon_stipple);
+        st.line_smooth = self.caps.line_smooth;
+        st.point_smooth = self.caps.point_smooth;
+        st.fog = self.caps.fog.then_some(self.fog);
+        st.stencil = self.caps.stencil_test.then_some(self.stencil);
+        let c = &self.caps;
+        st.polygon_offset =
+            (c.offset_point || c.offset_line || c.offset_fill).then_some(pipeline::PolygonOffset {
+                factor: self.polygon_offset.0,
+                units: self.polygon_offset.1,
+                point: c.offset_point,
+                line: c.offset_line,
+                fill: c.offset_fill,
+            });
+        st.clip_planes = (0..MAX_CLIP_PLANES)
+            .filter(|&k| c.clip_planes[k])
+            .map(|k| self.clip_planes[k])
+            .collect();
+        st.normal_fix = if self.caps.normalize {
+            NormalFix::Normalize
+        } else if self.caps.rescale_normal {
+            NormalFix::Rescale
+        } else {
+            NormalFix::None
+        };
+        st.lighting = self.caps.lighting.then(|| LightingState {
+            lights: (0..MAX_LIGHTS)
+                .filter(|&i| self.caps.lights[i])
+                .map(|i| self.lights[i])
+                .collect(),
+            front: self.materials[0],
+            back: self.materials[1],
+            model: self.light_model,
+            color_material: self.caps.color_material.then_some(self.color_material_mode),
+        });
+        st
     }
 
     // Convenience forms with Rust types and the glVertex/glColor families' defaults.

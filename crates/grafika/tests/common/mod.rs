@@ -36,6 +36,14 @@ pub fn tolerance(area: &str, name: &str) -> (u8, usize) {
 #[allow(dead_code)] // not every test file compares pictures
 pub fn compare(area: &str, name: &str, ours: &grafika::Canvas) {
     use grafika::{Canvas, Rgba8};
+    // GRAFIKA_TEST_DUMP=DIR keeps every picture compared, to check a change leaves them
+    // byte-identical (compare two runs' folders with `cmp`).
+    if let Some(dir) = std::env::var_os("GRAFIKA_TEST_DUMP") {
+        let dir = PathBuf::from(dir);
+        std::fs::create_dir_all(&dir).unwrap();
+        ours.write_png(dir.join(format!("{area}-{name}.png")))
+            .unwrap();
+    }
     let mesa = Canvas::read_png(images(area).join(format!("{name}.png"))).unwrap();
     assert_eq!((ours.width(), ours.height()), (mesa.width(), mesa.height()));
     let (max_diff, max_bad) = tolerance(area, name);

@@ -3,9 +3,86 @@
 //! fragments go through the same per-fragment operations as primitives'
 //! ([`crate::pipeline::draw_fragments`]).
 
-use super::consts as gl;
-use super::{Context, RasterPos};
+use crate::gl::consts as gl;
+use crate::gl::{Context, Op, RasterPos};
 use crate::math::vec4;
+
+/// glRasterPos.
+pub(super) fn raster_pos(c: &mut Context, x: f64, y: f64, z: f64, w: f64) {
+    c.set_raster_pos(x, y, z, w);
+}
+
+/// glBitmap.
+#[allow(clippy::too_many_arguments)]
+pub(super) fn bitmap(
+    c: &mut Context,
+    width: i32,
+    height: i32,
+    xorig: f32,
+    yorig: f32,
+    xmove: f32,
+    ymove: f32,
+    bits: Vec<u8>,
+) {
+    c.draw_bitmap(width, height, (xorig, yorig), (xmove, ymove), &bits);
+}
+
+/// glDrawPixels.
+pub(super) fn draw_pixels(
+    c: &mut Context,
+    width: i32,
+    height: i32,
+    format: u32,
+    kind: u32,
+    data: Vec<u8>,
+) {
+    c.draw_pixel_rect(width, height, format, kind, &data);
+}
+
+/// glCopyPixels.
+pub(super) fn copy_pixels(c: &mut Context, x: i32, y: i32, width: i32, height: i32, kind: u32) {
+    c.copy_pixel_rect(x, y, width, height, kind);
+}
+
+/// glPixelZoom: non-finite factors are ignored.
+pub(super) fn pixel_zoom(c: &mut Context, x: f32, y: f32) {
+    if x.is_finite() && y.is_finite() {
+        c.zoom = (x, y);
+    }
+}
+
+/// glPixelStore.
+pub(super) fn pixel_store(c: &mut Context, pname: u32, param: i32) {
+    c.set_pixel_store(pname, param);
+}
+
+/// Repacks glBitmap's and glDrawPixels' data from GL_UNPACK_ALIGNMENT rows to tight rows.
+pub(super) fn unpack_rows(c: &Context, op: &mut Op) {
+    let a = c.unpack_alignment;
+    match op {
+        Op::Bitmap {
+            width,
+            height,
+            bits,
+            ..
+        } if *width > 0 && *height > 0 => {
+            let row = (*width as usize).div_ceil(8);
+            *bits = repack(bits, row, *height as usize, a);
+        }
+        Op::DrawPixels {
+            width,
+            height,
+            format,
+            data,
+            ..
+        } if *width > 0 && *height > 0 => {
+            if let Some(bpp) = format_bytes(*format) {
+                *data = repack(data, *width as usize * bpp, *height as usize, a);
+            }
+        }
+        _ => {}
+    }
+}
 
 /// Bytes per row of `width` elements of `bytes_per_element`, padded to `alignment`.
 fn row_bytes(width: usize, bytes_per_element: usize, alignment: usize) -> usize {
@@ -59,34 +136,6 @@ fn repack(data: &[u8], row: usize, rows: usize, alignment: usize) -> Vec<u8> {
 }
 
 impl Context {
-    /// Repacks glBitmap's and glDrawPixels' data from GL_UNPACK_ALIGNMENT rows to tight rows.
-    pub(super) fn unpack_rows(&self, op: &mut super::Op) {
-        let a = self.unpack_alignment;
-        match op {
-            super::Op::Bitmap {
-                width,
-                height,
-                bits,
-                ..
-            } if *width > 0 && *height > 0 => {
-                let row = (*width as usize).div_ceil(8);
-                *bits = repack(bits, row, *height as usize, a);
-            }
-            super::Op::DrawPixels {
-                width,
-                height,
-                format,
-                data,
-                ..
-            } if *width > 0 && *height > 0 => {
-                if let Some(bpp) = format_bytes(*format) {
-                    *data = repack(data, *width as usize * bpp, *height as usize, a);
-                }
-            }
-            _ => {}
-        }
-    }
-
     /// How many bytes a client image of `width` × `height` pixels in `format` and `kind`
     /// occupies under the current GL_UNPACK_ALIGNMENT (`pack`: GL_PACK_ALIGNMENT), as glDrawPixels
     /// reads it and glReadPixels writes it; `None` for a format, type or size the calls reject.
@@ -125,7 +174,7 @@ impl Context {
 
     /// glRasterPos: transformed as a vertex; outside the clip volume the position is invalid.
     /// The raster colour is the current colour, lit when lighting is on.
-    pub(super) fn set_raster_pos(&mut self, x: f64, y: f64, z: f64, w: f64) {
+    fn set_raster_pos(&mut self, x: f64, y: f64, z: f64, w: f64) {
         let st = self.pipeline_state();
         let p = vec4(x, y, z, w);
         let color = crate::pipeline::raster_color(&st, p, self.normal, self.color);
@@ -141,7 +190,7 @@ impl Context {
 
     /// glBitmap: a fragment in the raster colour for every set bit, the bitmap's lower left at
     /// the raster position less the origin; then the raster position moves.
-    pub(super) fn draw_bitmap(
+    fn draw_bitmap(
         &mut self,
         width: i32,
         height: i32,
@@ -188,14 +237,7 @@ impl Context {
 
     /// glDrawPixels for GL_UNSIGNED_BYTE data: pixel (i, j) becomes the fragments whose centres
     /// lie in its zoomed rectangle from the raster position, at the raster depth.
-    pub(super) fn draw_pixel_rect(
-        &mut self,
-        width: i32,
-        height: i32,
-        format: u32,
-        kind: u32,
-        data: &[u8],
-    ) {
+    fn draw_pixel_rect(&mut self, width: i32, height: i32, format: u32, kind: u32, data: &[u8]) {
         if width < 0 || height < 0 {
             return self.set_error(gl::INVALID_VALUE);
         }
@@ -240,7 +282,7 @@ impl Context {
     }
 
     /// glCopyPixels for GL_COLOR: the rectangle as it is now, drawn as glDrawPixels would.
-    pub(super) fn copy_pixel_rect(&mut self, x: i32, y: i32, width: i32, height: i32, kind: u32) {
+    fn copy_pixel_rect(&mut self, x: i32, y: i32, width: i32, height: i32, kind: u32) {
         if kind != gl::COLOR {
             return self.set_error(gl::INVALID_ENUM);
         }
@@ -259,7 +301,7 @@ impl Context {
     }
 
     /// glPixelStorei for the row alignments.
-    pub(super) fn set_pixel_store(&mut self, pname: u32, param: i32) {
+    fn set_pixel_store(&mut self, pname: u32, param: i32) {
         let slot = match pname {
             gl::UNPACK_ALIGNMENT => &mut self.unpack_alignment,
             gl::PACK_ALIGNMENT => &mut self.pack_alignment,

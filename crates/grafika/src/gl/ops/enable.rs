@@ -1,0 +1,57 @@
+//! glEnable and glDisable: the capabilities and their flags.
+
+use super::enums;
+use crate::gl::consts as gl;
+use crate::gl::{Context, MAX_LIGHTS};
+
+/// glEnable(cap).
+pub(super) fn enable(c: &mut Context, cap: u32) {
+    set(c, cap, true);
+}
+
+/// glDisable(cap).
+pub(super) fn disable(c: &mut Context, cap: u32) {
+    set(c, cap, false);
+}
+
+fn set(c: &mut Context, cap: u32, on: bool) {
+    match c.cap_mut(cap) {
+        Some(flag) => *flag = on,
+        None => c.set_error(gl::INVALID_ENUM),
+    }
+}
+
+impl Context {
+    /// The flag of an enable-able capability.
+    pub(in crate::gl) fn cap_mut(&mut self, cap: u32) -> Option<&mut bool> {
+        let c = &mut self.caps;
+        Some(match cap {
+            gl::DEPTH_TEST => &mut c.depth_test,
+            gl::CULL_FACE => &mut c.cull_face,
+            gl::LIGHTING => &mut c.lighting,
+            gl::BLEND => &mut c.blend,
+            gl::ALPHA_TEST => &mut c.alpha_test,
+            gl::SCISSOR_TEST => &mut c.scissor,
+            gl::LINE_STIPPLE => &mut c.line_stipple,
+            gl::POLYGON_STIPPLE => &mut c.polygon_stipple,
+            gl::LINE_SMOOTH => &mut c.line_smooth,
+            gl::POINT_SMOOTH => &mut c.point_smooth,
+            gl::NORMALIZE => &mut c.normalize,
+            gl::RESCALE_NORMAL => &mut c.rescale_normal,
+            gl::COLOR_MATERIAL => &mut c.color_material,
+            gl::FOG => &mut c.fog,
+            gl::POLYGON_OFFSET_POINT => &mut c.offset_point,
+            gl::POLYGON_OFFSET_LINE => &mut c.offset_line,
+            gl::POLYGON_OFFSET_FILL => &mut c.offset_fill,
+            gl::STENCIL_TEST => &mut c.stencil_test,
+            gl::DITHER => &mut c.dither,
+            p if enums::clip_plane_index(p).is_some() => {
+                &mut c.clip_planes[enums::clip_plane_index(p).expect("checked")]
+            }
+            l if (gl::LIGHT0..gl::LIGHT0 + MAX_LIGHTS as u32).contains(&l) => {
+                &mut c.lights[(l - gl::LIGHT0) as usize]
+            }
+            _ => return None,
+        })
+    }
+}

@@ -1,0 +1,113 @@
+//! The framebuffer as a whole (OpenGL 1.5 §4.2, §5.5): clearing and its values, the write
+//! masks, the draw and read buffers, glFlush and glFinish.
+
+use crate::color::Rgba8;
+use crate::gl::consts as gl;
+use crate::gl::Context;
+use crate::pipeline;
+
+/// glClear(mask): every buffer named, inside the scissor box when it is on; depth only
+/// where glDepthMask allows, stencil through glStencilMask.
+pub(super) fn clear(c: &mut Context, mask: u32) {
+    let known =
+        gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT | gl::STENCIL_BUFFER_BIT | gl::ACCUM_BUFFER_BIT;
+    if mask & !known != 0 {
+        return c.set_error(gl::INVALID_VALUE);
+    }
+    if mask & gl::COLOR_BUFFER_BIT != 0 {
+        let v = c.clear_color.map(crate::color::to_byte_f32);
+        let color = Rgba8::new(v[0], v[1], v[2], v[3]);
+        c.clear_region(|fb, i| fb.color.pixels_mut()[i] = color);
+    }
+    if mask & gl::DEPTH_BUFFER_BIT != 0 && c.state.depth_write {
+        let d = c.clear_depth as f32;
+        c.clear_region(|fb, i| fb.depth[i] = d);
+    }
+    if mask & gl::STENCIL_BUFFER_BIT != 0 && !c.fb.stencil.is_empty() {
+        let (value, keep) = (c.clear_stencil, !c.stencil.write_mask);
+        c.clear_region(|fb, i| {
+            let s = &mut fb.stencil[i];
+            *s = (*s & keep) | (value & !keep);
+        });
+    }
+}
+
+/// glClearColor: clamped to [0, 1], NaN as 0.
+pub(super) fn clear_color(c: &mut Context, r: f32, g: f32, b: f32, a: f32) {
+    c.clear_color = [r, g, b, a].map(|v| if v.is_nan() { 0.0 } else { v.clamp(0.0, 1.0) });
+}
+
+/// glClearDepth: clamped to [0, 1], NaN as 0.
+pub(super) fn clear_depth(c: &mut Context, depth: f64) {
+    c.clear_depth = if depth.is_nan() {
+        0.0
+    } else {
+        depth.clamp(0.0, 1.0)
+    };
+}
+
+/// glClearStencil: the low 8 bits.
+pub(super) fn clear_stencil(c: &mut Context, s: i32) {
+    c.clear_stencil = (s & 0xFF) as u8;
+}
+
+/// glDepthMask(flag).
+pub(super) fn depth_mask(c: &mut Context, flag: bool) {
+    c.state.depth_write = flag;
+}
+
+/// glStencilMask: the low 8 bits.
+pub(super) fn stencil_mask(c: &mut Context, mask: u32) {
+    c.stencil.write_mask = (mask & 0xFF) as u8;
+}
+
+/// glDrawBuffer: there is one colour buffer (a double-buffered GLUT window presents it at
+/// glutSwapBuffers), so every valid mode draws into it.
+pub(super) fn draw_buffer(c: &mut Context, mode: u32) {
+    if !matches!(
+        mode,
+        gl::NONE
+            | gl::FRONT
+            | gl::BACK
+            | gl::LEFT
+            | gl::FRONT_LEFT
+            | gl::BACK_LEFT
+            | gl::FRONT_AND_BACK
+    ) {
+        c.set_error(gl::INVALID_ENUM);
+    }
+}
+
+/// glReadBuffer: every valid mode reads the one colour buffer.
+pub(super) fn read_buffer(c: &mut Context, mode: u32) {
+    if !matches!(
+        mode,
+        gl::FRONT | gl::BACK | gl::LEFT | gl::FRONT_LEFT | gl::BACK_LEFT
+    ) {
+        c.set_error(gl::INVALID_ENUM);
+    }
+}
+
+/// glFlush: the frame is presented (OSMesa copies it out, a single-buffered window shows it).
+pub(super) fn flush(c: &mut Context) {
+    c.presented += 1;
+}
+
+/// glFinish: as glFlush.
+pub(super) fn finish(c: &mut Context) {
+    c.presented += 1;
+}
+
+impl Context {
+    /// Writes every pixel of the framebuffer inside the scissor box (when enabled).
+    fn clear_region(&mut self, mut write: impl FnMut(&mut pipeline::Framebuffer, usize)) {
+        let w = self.width;
+        let scissor = self.caps.scissor.then_some(self.scissor_box);
+        let (x0, y0, x1, y1) = pipeline::writable_rect(w, self.height, scissor);
+        for y in y0..y1 {
+            for x in x0..x1 {
+                write(&mut self.fb, (y * w + x) as usize);
+            }
+        }
+    }
+}

@@ -1,0 +1,300 @@
+//! The op table: every OpenGL call of grafika's context, one entry each.
+//!
+//! An entry is one line of the `gl_ops!` table below:
+//!
+//! ```text
+//! /// glDepthFunc(func).
+//! "glDepthFunc" => DepthFunc, depth_func(func: u32) => fragment::depth_func [];
+//! ```
+//!
+//! — the call's OpenGL name, its [`Op`] variant, the [`Context`] method that issues it with its
+//! arguments, its handler (a function `fn(&mut Context, args…)` in the file of its topic beside
+//! this one: `fragment.rs` here) and its [flags]. From the table come the [`Op`] enum, the
+//! issuing methods, the dispatch from an op to its handler, [`TABLE`] (what the support matrix
+//! `docs/gl-support.md` and the C ABI's checks read) and the rules of [`Context::call`]: which
+//! calls may stand between glBegin and glEnd, which are compiled into display lists, whose pixel
+//! data is unpacked when the call is made. Adding a GL call is one table line and one handler.
+//!
+//! A handler validates its arguments (a bad enum sets GL_INVALID_ENUM and changes nothing, as
+//! the specification says) and then changes the state or draws.
+
+pub(super) mod enable;
+pub(super) mod enums;
+pub(super) mod fragment;
+pub(super) mod frame;
+pub(super) mod lighting;
+pub(super) mod lists;
+pub(super) mod matrix;
+pub(super) mod pixels;
+pub(super) mod raster;
+pub(super) mod vertex;
+
+use super::consts as gl;
+use super::Context;
+
+/// The flags of a table entry.
+pub mod flags {
+    /// Allowed between glBegin and glEnd (OpenGL 1.5 §2.6.3); any other call there sets
+    /// GL_INVALID_OPERATION.
+    pub const IN_BEGIN: u8 = 1;
+    /// Executed immediately, never compiled into a display list (§5.4: glFlush, glFinish).
+    pub const IMMEDIATE: u8 = 2;
+    /// Client state (§5.4, glPushClientAttrib): executed immediately, never compiled.
+    pub const CLIENT: u8 = 4;
+    /// Takes pixel data that is unpacked under glPixelStore when the call is made, so a display
+    /// list keeps the image as it was unpacked then.
+    pub const UNPACK: u8 = 8;
+}
+
+/// What the op table says of one call.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct OpInfo {
+    /// The OpenGL name (of the call family: "glVertex" for every glVertex form).
+    pub name: &'static str,
+    /// The handler's topic: the file `crates/grafika/src/gl/ops/<topic>.rs`.
+    pub topic: &'static str,
+    /// The handler's function name in that file.
+    pub handler: &'static str,
+    /// [`flags`], or-ed.
+    pub flags: u8,
+}
+
+impl OpInfo {
+    /// Allowed between glBegin and glEnd.
+    pub fn in_begin(&self) -> bool {
+        self.flags & flags::IN_BEGIN != 0
+    }
+
+    /// Compiled into a display list being defined (else executed immediately).
+    pub fn listable(&self) -> bool {
+        self.flags & (flags::IMMEDIATE | flags::CLIENT) == 0
+    }
+
+    /// Client state.
+    pub fn client(&self) -> bool {
+        self.flags & flags::CLIENT != 0
+    }
+
+    /// Unpacks pixel data when called.
+    pub fn unpacks(&self) -> bool {
+        self.flags & flags::UNPACK != 0
+    }
+}
+
+macro_rules! gl_ops {
+    ($( $(#[doc = $doc:literal])* $name:literal => $variant:ident, $method:ident ( $($arg:ident : $ty:ty),* ) => $topic:ident :: $handler:ident [$($flag:ident)*]; )*) => {
+        /// One OpenGL call with its arguments: an entry of the op table.
+        #[derive(Clone, Debug, PartialEq)]
+        pub enum Op {
+            $( $(#[doc = $doc])* $variant { $(#[allow(missing_docs)] $arg: $ty),* }, )*
+        }
+
+        /// The op table, in table order.
+        pub const TABLE: &[OpInfo] = &[$(OpInfo {
+            name: $name,
+            topic: stringify!($topic),
+            handler: stringify!($handler),
+            flags: 0 $(| flags::$flag)*,
+        }),*];
+
+        impl Op {
+            /// The call's table entry.
+            pub fn info(&self) -> &'static OpInfo {
+                match self {
+                    $( Op::$variant { .. } => &OpInfo {
+                        name: $name,
+                        topic: stringify!($topic),
+                        handler: stringify!($handler),
+                        flags: 0 $(| flags::$flag)*,
+                    }, )*
+                }
+            }
+        }
+
+        impl Context {
+            // The methods take the C call's arguments, however many (glBitmap has seven).
+            $( $(#[doc = $doc])* #[allow(clippy::too_many_arguments)] pub fn $method(&mut self, $($arg: $ty),*) { self.call(Op::$variant { $($arg),* }); } )*
+
+            /// Runs the op's handler.
+            fn dispatch(&mut self, op: Op) {
+                match op {
+                    $( Op::$variant { $($arg),* } => $topic::$handler(self, $($arg),*), )*
+                }
+            }
+        }
+    };
+}
+
+gl_ops! {
+    /// glBegin(mode).
+    "glBegin" => Begin, begin(mode: u32) => vertex::begin [];
+    /// glEnd().
+    "glEnd" => End, end() => vertex::end [IN_BEGIN];
+    /// glVertex4f/d (all glVertex forms come here, z = 0 and w = 1 filled in).
+    "glVertex" => Vertex, vertex4(x: f64, y: f64, z: f64, w: f64) => vertex::vertex [IN_BEGIN];
+    /// glColor4f/d (all glColor forms come here, normalized to [0, 1]).
+    "glColor" => Color, color4(r: f32, g: f32, b: f32, a: f32) => vertex::color [IN_BEGIN];
+    /// glNormal3f/d.
+    "glNormal" => Normal, normal3(x: f64, y: f64, z: f64) => vertex::normal [IN_BEGIN];
+    /// glEdgeFlag(flag): whether the edges that start at the next vertices are boundary edges.
+    "glEdgeFlag" => EdgeFlag, edge_flag(flag: bool) => vertex::edge_flag [];
+    /// glPolygonStipple(mask): 128 bytes, bottom row first, most significant bit leftmost.
+    "glPolygonStipple" => PolygonStipple, polygon_stipple(mask: [u8; 128]) => raster::polygon_stipple [];
+    /// glRect(x1, y1, x2, y2).
+    "glRect" => Rect, rect(x1: f64, y1: f64, x2: f64, y2: f64) => vertex::rect [];
+    /// glClear(mask).
+    "glClear" => Clear, clear(mask: u32) => frame::clear [];
+    /// glClearColor(r, g, b, a).
+    "glClearColor" => ClearColor, clear_color(r: f32, g: f32, b: f32, a: f32) => frame::clear_color [];
+    /// glClearDepth(depth).
+    "glClearDepth" => ClearDepth, clear_depth(depth: f64) => frame::clear_depth [];
+    /// glMatrixMode(mode).
+    "glMatrixMode" => MatrixMode, matrix_mode(mode: u32) => matrix::matrix_mode [];
+    /// glLoadIdentity().
+    "glLoadIdentity" => LoadIdentity, load_identity() => matrix::load_identity [];
+    /// glLoadMatrixf/d(m), column-major.
+    "glLoadMatrix" => LoadMatrix, load_matrix(m: [f64; 16]) => matrix::load_matrix [];
+    /// glMultMatrixf/d(m), column-major.
+    "glMultMatrix" => MultMatrix, mult_matrix(m: [f64; 16]) => matrix::mult_matrix [];
+    /// glRotatef/d(angle in degrees, x, y, z).
+    "glRotate" => Rotate, rotate(angle: f64, x: f64, y: f64, z: f64) => matrix::rotate [];
+    /// glTranslatef/d(x, y, z).
+    "glTranslate" => Translate, translate(x: f64, y: f64, z: f64) => matrix::translate [];
+    /// glScalef/d(x, y, z).
+    "glScale" => Scale, scale(x: f64, y: f64, z: f64) => matrix::scale [];
+    /// glPushMatrix().
+    "glPushMatrix" => PushMatrix, push_matrix() => matrix::push_matrix [];
+    /// glPopMatrix().
+    "glPopMatrix" => PopMatrix, pop_matrix() => matrix::pop_matrix [];
+    /// glOrtho(l, r, b, t, n, f).
+    "glOrtho" => Ortho, ortho(l: f64, r: f64, b: f64, t: f64, n: f64, f: f64) => matrix::ortho [];
+    /// glFrustum(l, r, b, t, n, f).
+    "glFrustum" => Frustum, frustum(l: f64, r: f64, b: f64, t: f64, n: f64, f: f64) => matrix::frustum [];
+    /// glViewport(x, y, width, height).
+    "glViewport" => Viewport, viewport(x: i32, y: i32, width: i32, height: i32) => matrix::viewport [];
+    /// glDepthRange(near, far).
+    "glDepthRange" => DepthRange, depth_range(near: f64, far: f64) => matrix::depth_range [];
+    /// glDepthFunc(func).
+    "glDepthFunc" => DepthFunc, depth_func(func: u32) => fragment::depth_func [];
+    /// glDepthMask(flag).
+    "glDepthMask" => DepthMask, depth_mask(flag: bool) => frame::depth_mask [];
+    /// glShadeModel(mode).
+    "glShadeModel" => ShadeModel, shade_model(mode: u32) => lighting::shade_model [];
+    /// glPolygonMode(face, mode).
+    "glPolygonMode" => PolygonMode, polygon_mode(face: u32, mode: u32) => raster::polygon_mode [];
+    /// glFrontFace(mode).
+    "glFrontFace" => FrontFace, front_face(mode: u32) => raster::front_face [];
+    /// glCullFace(mode).
+    "glCullFace" => CullFace, cull_face(mode: u32) => raster::cull_face [];
+    /// glEnable(cap).
+    "glEnable" => Enable, enable(cap: u32) => enable::enable [];
+    /// glDisable(cap).
+    "glDisable" => Disable, disable(cap: u32) => enable::disable [];
+    /// glLightfv(light, pname, params) (single-valued parameters read params[0]).
+    "glLight" => Light, light(light: u32, pname: u32, params: [f32; 4]) => lighting::light [];
+    /// glLightModelfv(pname, params).
+    "glLightModel" => LightModel, light_model(pname: u32, params: [f32; 4]) => lighting::light_model [];
+    /// glMaterialfv(face, pname, params).
+    "glMaterial" => Material, material(face: u32, pname: u32, params: [f32; 4]) => lighting::material [IN_BEGIN];
+    /// glColorMaterial(face, mode).
+    "glColorMaterial" => ColorMaterial, color_material(face: u32, mode: u32) => lighting::color_material [];
+    /// glLineWidth(width).
+    "glLineWidth" => LineWidth, line_width(width: f32) => raster::line_width [];
+    /// glPointSize(size).
+    "glPointSize" => PointSize, point_size(size: f32) => raster::point_size [];
+    /// glLineStipple(factor, pattern).
+    "glLineStipple" => LineStipple, line_stipple(factor: i32, pattern: u16) => raster::line_stipple [];
+    /// glScissor(x, y, width, height).
+    "glScissor" => Scissor, scissor(x: i32, y: i32, width: i32, height: i32) => fragment::scissor [];
+    /// glAlphaFunc(func, ref): the reference is clamped to [0, 1].
+    "glAlphaFunc" => AlphaFunc, alpha_func(func: u32, reference: f32) => fragment::alpha_func [];
+    /// glBlendFunc(sfactor, dfactor).
+    "glBlendFunc" => BlendFunc, blend_func(src: u32, dst: u32) => fragment::blend_func [];
+    /// glRasterPos4f/d (all glRasterPos forms come here, z = 0 and w = 1 filled in).
+    "glRasterPos" => RasterPos, raster_pos4(x: f64, y: f64, z: f64, w: f64) => pixels::raster_pos [];
+    /// glBitmap(width, height, xorig, yorig, xmove, ymove, bitmap): rows bottom first, each
+    /// padded to GL_UNPACK_ALIGNMENT, most significant bit leftmost. The list keeps the bytes.
+    "glBitmap" => Bitmap, bitmap(width: i32, height: i32, xorig: f32, yorig: f32, xmove: f32, ymove: f32, bits: Vec<u8>) => pixels::bitmap [UNPACK];
+    /// glDrawPixels(width, height, format, GL_UNSIGNED_BYTE, data): GL_RGB, GL_RGBA or
+    /// GL_LUMINANCE rows bottom first, each padded to GL_UNPACK_ALIGNMENT.
+    "glDrawPixels" => DrawPixels, draw_pixels(width: i32, height: i32, format: u32, kind: u32, data: Vec<u8>) => pixels::draw_pixels [UNPACK];
+    /// glCopyPixels(x, y, width, height, GL_COLOR): the colour rectangle drawn again at the
+    /// raster position, zoomed, through the fragment operations (GL_DEPTH and GL_STENCIL
+    /// copies are not implemented: GL_INVALID_ENUM).
+    "glCopyPixels" => CopyPixels, copy_pixels(x: i32, y: i32, width: i32, height: i32, kind: u32) => pixels::copy_pixels [];
+    /// glPixelZoom(xfactor, yfactor).
+    "glPixelZoom" => PixelZoom, pixel_zoom(x: f32, y: f32) => pixels::pixel_zoom [];
+    /// glPixelStorei(pname, param): GL_UNPACK_ALIGNMENT and GL_PACK_ALIGNMENT (1, 2, 4 or 8).
+    "glPixelStore" => PixelStore, pixel_store(pname: u32, param: i32) => pixels::pixel_store [CLIENT];
+    /// glFogfv/glFogi(pname, params): GL_FOG_MODE (GL_LINEAR, GL_EXP, GL_EXP2 as a number),
+    /// GL_FOG_DENSITY, GL_FOG_START, GL_FOG_END (params[0]) or GL_FOG_COLOR.
+    "glFog" => Fog, fog(pname: u32, params: [f32; 4]) => fragment::fog [];
+    /// glClipPlane(plane, equation): the plane (a, b, c, d) in object coordinates, stored in eye
+    /// coordinates by the inverse of the current modelview matrix.
+    "glClipPlane" => ClipPlane, clip_plane(plane: u32, equation: [f64; 4]) => matrix::clip_plane [];
+    /// glPolygonOffset(factor, units).
+    "glPolygonOffset" => PolygonOffset, polygon_offset(factor: f32, units: f32) => raster::polygon_offset [];
+    /// glStencilFunc(func, ref, mask).
+    "glStencilFunc" => StencilFunc, stencil_func(func: u32, reference: i32, mask: u32) => fragment::stencil_func [];
+    /// glStencilOp(sfail, dpfail, dppass).
+    "glStencilOp" => StencilOp, stencil_op(fail: u32, depth_fail: u32, pass: u32) => fragment::stencil_op [];
+    /// glStencilMask(mask).
+    "glStencilMask" => StencilMask, stencil_mask(mask: u32) => frame::stencil_mask [];
+    /// glClearStencil(s).
+    "glClearStencil" => ClearStencil, clear_stencil(s: i32) => frame::clear_stencil [];
+    /// glCallList(list).
+    "glCallList" => CallList, call_list(list: u32) => lists::call_list [IN_BEGIN];
+    /// glCallLists(n, type, lists): each name plus the list base, in order (the C ABI converts
+    /// the typed array to these names).
+    "glCallLists" => CallLists, call_lists(lists: Vec<u32>) => lists::call_lists [IN_BEGIN];
+    /// glListBase(base).
+    "glListBase" => ListBase, list_base(base: u32) => lists::list_base [];
+    /// glDrawBuffer(mode): GL_FRONT, GL_BACK, GL_LEFT, GL_FRONT_LEFT, GL_BACK_LEFT,
+    /// GL_FRONT_AND_BACK or GL_NONE. There is one colour buffer (a double-buffered GLUT window
+    /// presents it at glutSwapBuffers), so every mode draws into it.
+    "glDrawBuffer" => DrawBuffer, draw_buffer(mode: u32) => frame::draw_buffer [];
+    /// glReadBuffer(mode): GL_FRONT, GL_BACK, GL_LEFT, GL_FRONT_LEFT or GL_BACK_LEFT, all the one
+    /// colour buffer.
+    "glReadBuffer" => ReadBuffer, read_buffer(mode: u32) => frame::read_buffer [];
+    /// glHint(target, mode): checked and recorded; grafika always renders its nicest.
+    "glHint" => Hint, hint(target: u32, mode: u32) => raster::hint [];
+    /// glFlush().
+    "glFlush" => Flush, flush() => frame::flush [IMMEDIATE];
+    /// glFinish().
+    "glFinish" => Finish, finish() => frame::finish [IMMEDIATE];
+}
+
+impl Op {
+    /// The call's OpenGL name.
+    pub fn name(&self) -> &'static str {
+        self.info().name
+    }
+}
+
+impl Context {
+    /// Issues a call: into the display list being compiled, or executed (or both, for
+    /// GL_COMPILE_AND_EXECUTE), as its table entry says.
+    pub fn call(&mut self, mut op: Op) {
+        let info = op.info();
+        // Pixel data is unpacked when the call is made (§5.4: a list keeps the unpacked
+        // image), so execution always sees tightly packed rows.
+        if info.unpacks() {
+            pixels::unpack_rows(self, &mut op);
+        }
+        if let (Some(c), true) = (&mut self.compiling, info.listable()) {
+            c.ops.push(op.clone());
+            if !c.execute {
+                return;
+            }
+        }
+        self.execute(op);
+    }
+
+    /// Executes a call (also a display list's ops as glCallList replays them).
+    pub(super) fn execute(&mut self, op: Op) {
+        if self.begin.is_some() && !op.info().in_begin() {
+            return self.set_error(gl::INVALID_OPERATION);
+        }
+        self.dispatch(op);
+    }
+}

@@ -1,0 +1,92 @@
+//! Vertices and primitives (OpenGL 1.5 §2.6–2.7, §2.10): glBegin/glEnd, the current colour,
+//! normal and edge flag, glVertex, glRect. glEnd hands the vertices to [`crate::pipeline::draw`].
+
+use super::enums;
+use crate::gl::consts as gl;
+use crate::gl::Context;
+use crate::math::{vec3, vec4};
+use crate::pipeline::{self, Mode, Vertex};
+
+/// glBegin(mode).
+pub(super) fn begin(c: &mut Context, mode: u32) {
+    match enums::mode(mode) {
+        None => c.set_error(gl::INVALID_ENUM),
+        Some(m) => {
+            c.vertices.clear();
+            c.begin = Some(m);
+        }
+    }
+}
+
+/// glEnd(): the primitive is drawn.
+pub(super) fn end(c: &mut Context) {
+    match c.begin.take() {
+        None => c.set_error(gl::INVALID_OPERATION),
+        Some(m) => {
+            let vertices = std::mem::take(&mut c.vertices);
+            c.draw(m, &vertices);
+            c.vertices = vertices;
+        }
+    }
+}
+
+/// glVertex: outside glBegin/glEnd a vertex does nothing (it is undefined; ignoring is safe).
+pub(super) fn vertex(c: &mut Context, x: f64, y: f64, z: f64, w: f64) {
+    if c.begin.is_some() {
+        c.push_vertex(x, y, z, w);
+    }
+}
+
+/// glColor.
+pub(super) fn color(c: &mut Context, r: f32, g: f32, b: f32, a: f32) {
+    c.set_color([r, g, b, a]);
+}
+
+/// glNormal.
+pub(super) fn normal(c: &mut Context, x: f64, y: f64, z: f64) {
+    c.normal = vec3(x, y, z);
+}
+
+/// glEdgeFlag.
+pub(super) fn edge_flag(c: &mut Context, flag: bool) {
+    c.edge_flag = flag;
+}
+
+/// glRect = a polygon (x1, y1), (x2, y1), (x2, y2), (x1, y2) at z = 0.
+pub(super) fn rect(c: &mut Context, x1: f64, y1: f64, x2: f64, y2: f64) {
+    let corners = [(x1, y1), (x2, y1), (x2, y2), (x1, y2)];
+    let vertices: Vec<Vertex> = corners
+        .iter()
+        .map(|&(x, y)| Vertex {
+            position: vec4(x, y, 0.0, 1.0),
+            color: c.color,
+            normal: c.normal,
+            edge_flag: true,
+        })
+        .collect();
+    c.draw(Mode::Polygon, &vertices);
+}
+
+impl Context {
+    /// glColor's effect: the current colour, clamped (NaN as 0).
+    pub(in crate::gl) fn set_color(&mut self, c: [f32; 4]) {
+        self.color = c.map(|c| if c.is_nan() { 0.0 } else { c.clamp(0.0, 1.0) });
+    }
+
+    /// glVertex's effect inside glBegin/glEnd: a vertex with the current colour and normal.
+    pub(in crate::gl) fn push_vertex(&mut self, x: f64, y: f64, z: f64, w: f64) {
+        let v = Vertex {
+            position: vec4(x, y, z, w),
+            color: self.color,
+            normal: self.normal,
+            edge_flag: true,
+        };
+        self.vertices.push(v);
+    }
+
+    /// Draws `vertices` as `m` under the current state.
+    pub(in crate::gl) fn draw(&mut self, m: Mode, vertices: &[Vertex]) {
+        let st = self.pipeline_state();
+        pipeline::draw(&mut self.fb, &st, m, vertices);
+    }
+}
