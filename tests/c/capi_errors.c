@@ -62,6 +62,11 @@ static int gl_errors(void) {
     glDrawElements(GL_TRIANGLES, 3, GL_UNSIGNED_INT, NULL); expect("glDrawElements(NULL)", GL_INVALID_VALUE);
     glClipPlane(GL_CLIP_PLANE0, NULL); expect("glClipPlane(NULL)", GL_INVALID_VALUE);
     glRectfv(NULL, NULL); expect("glRectfv(NULL)", GL_INVALID_VALUE);
+    glGetMaterialfv(GL_FRONT, GL_DIFFUSE, NULL); expect("glGetMaterialfv(NULL)", GL_INVALID_VALUE);
+    glGetLightiv(GL_LIGHT0, GL_POSITION, NULL); expect("glGetLightiv(NULL)", GL_INVALID_VALUE);
+    glGetPolygonStipple(NULL); expect("glGetPolygonStipple(NULL)", GL_INVALID_VALUE);
+    glLoadTransposeMatrixf(NULL); expect("glLoadTransposeMatrixf(NULL)", GL_INVALID_VALUE);
+    glDrawRangeElements(GL_TRIANGLES, 0, 2, 3, GL_UNSIGNED_INT, NULL); expect("glDrawRangeElements(NULL)", GL_INVALID_VALUE);
     /* glBitmap(0, 0, ..., NULL) only moves the raster position: no error. */
     glBitmap(0, 0, 0, 0, 1, 0, NULL); expect("glBitmap(0, 0, NULL)", GL_NO_ERROR);
     /* Bad enums and values. */
@@ -74,6 +79,11 @@ static int gl_errors(void) {
     glEnableClientState(GL_LIGHTING); expect("glEnableClientState(bad)", GL_INVALID_ENUM);
     glLineWidth(-1.0f); expect("glLineWidth(-1)", GL_INVALID_VALUE);
     glHint(GL_FOG_HINT, GL_LESS); expect("glHint(bad mode)", GL_INVALID_ENUM);
+    glLogicOp(GL_LESS); expect("glLogicOp(bad)", GL_INVALID_ENUM);
+    glBlendEquation(GL_ONE); expect("glBlendEquation(bad)", GL_INVALID_ENUM);
+    glGetMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, f); expect("glGetMaterialfv(FRONT_AND_BACK)", GL_INVALID_ENUM);
+    glGetLightfv(GL_LIGHT0 + 8, GL_DIFFUSE, f); expect("glGetLightfv(LIGHT8)", GL_INVALID_ENUM);
+    glDrawRangeElements(GL_TRIANGLES, 5, 2, 0, GL_UNSIGNED_INT, f); expect("glDrawRangeElements(end < start)", GL_INVALID_VALUE);
     /* glBegin/glEnd rules. */
     glEnd(); expect("glEnd without glBegin", GL_INVALID_OPERATION);
     glBegin(GL_POINTS); glBegin(GL_POINTS); expect("glBegin in glBegin", GL_INVALID_OPERATION);

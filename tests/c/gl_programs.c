@@ -605,6 +605,169 @@ static void quadrics(void) {
     gluDeleteQuadric(q);
 }
 
+/* Edge flags: in GL_LINE and GL_POINT polygon modes only boundary edges (and their first
+ * vertices) are drawn; glEdgeFlag between glBegin and glEnd marks the edge each vertex starts. */
+static void edge_flags(void) {
+    glClear(GL_COLOR_BUFFER_BIT);
+    glMatrixMode(GL_PROJECTION); glLoadIdentity(); gluOrtho2D(0, 10, 0, 10);
+    glPointSize(3.0);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+    glViewport(0, 0, 100, 100);
+    glColor3f(1.0f, 0.8f, 0.2f);
+    glBegin(GL_TRIANGLES);
+    glEdgeFlag(GL_TRUE); glVertex2d(1.2, 1.3); glVertex2d(8.7, 1.1);
+    glEdgeFlag(GL_FALSE); glVertex2d(8.9, 8.8);
+    glVertex2d(1.2, 1.3);
+    glEdgeFlag(GL_TRUE); glVertex2d(8.9, 8.8); glVertex2d(1.1, 8.6);
+    glEnd();
+    glViewport(100, 0, 100, 100);
+    glColor3f(0.3f, 0.7f, 1.0f);
+    glBegin(GL_POLYGON);
+    glEdgeFlag(GL_TRUE); glVertex2d(5.0, 0.8);
+    glEdgeFlag(GL_FALSE); glVertex2d(9.1, 4.0);
+    glEdgeFlag(GL_TRUE); glVertex2d(7.6, 9.0); glVertex2d(2.4, 9.1);
+    glEdgeFlag(GL_FALSE); glVertex2d(0.9, 4.2);
+    glEnd();
+    glPolygonMode(GL_FRONT_AND_BACK, GL_POINT);
+    glColor3f(1.0f, 0.3f, 1.0f);
+    glBegin(GL_QUADS);
+    glEdgeFlag(GL_TRUE); glVertex2d(3.5, 3.4);
+    glEdgeFlag(GL_FALSE); glVertex2d(6.5, 3.6);
+    glEdgeFlag(GL_TRUE); glVertex2d(6.4, 6.5);
+    glEdgeFlag(GL_FALSE); glVertex2d(3.6, 6.4);
+    glEnd();
+    glEdgeFlag(GL_TRUE);
+}
+
+static void lit_square(int cell) {
+    glViewport(50 * (cell % 4), 50 * (1 - cell / 4), 50, 50);
+    glNormal3f(0.0f, 0.0f, 1.0f);
+    glRectd(-0.8, -0.8, 0.8, 0.8);
+}
+
+/* glColorMaterial as Mesa applies it: when the current colour is copied into which material
+ * colour, and what glMaterial may change meanwhile. Each cell's square shows the state after
+ * the calls before it. */
+static void color_material(void) {
+    static const GLfloat half[4] = {0.5f, 0.5f, 0.5f, 1.0f};
+    static const GLfloat grey[4] = {0.25f, 0.25f, 0.25f, 1.0f};
+    static const float quad[4][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 1, 0}};
+    glClear(GL_COLOR_BUFFER_BIT);
+    glMatrixMode(GL_PROJECTION); glLoadIdentity();
+    glEnable(GL_LIGHTING); glEnable(GL_LIGHT0);
+    /* 0: a diffuse set by glMaterial before enabling survives the enable. */
+    glMaterialfv(GL_FRONT, GL_DIFFUSE, half);
+    glColorMaterial(GL_FRONT, GL_DIFFUSE);
+    glEnable(GL_COLOR_MATERIAL);
+    lit_square(0);
+    /* 1: glColor while enabled sets it. */
+    glColor3f(0.3f, 0.6f, 0.9f);
+    lit_square(1);
+    /* 2: disabled, the material keeps the last colour; glMaterial works again. */
+    glDisable(GL_COLOR_MATERIAL);
+    glColor3f(1.0f, 1.0f, 1.0f);
+    glMaterialfv(GL_FRONT, GL_AMBIENT, grey);
+    lit_square(2);
+    /* 3: enabling copies the current colour; changing the mode copies it again. */
+    glEnable(GL_COLOR_MATERIAL);
+    glColorMaterial(GL_FRONT, GL_EMISSION);
+    glColor3f(0.3f, 0.1f, 0.1f);
+    lit_square(3);
+    /* 4: glMaterial of the tracked colour is ignored while enabled. */
+    glMaterialfv(GL_FRONT, GL_EMISSION, grey);
+    lit_square(4);
+    /* 5: per-vertex colours, emission following them. */
+    glViewport(50, 0, 50, 50);
+    glBegin(GL_QUADS);
+    for (int k = 0; k < 4; k++) {
+        glColor3fv(quad[k]);
+        glVertex2d(k == 0 || k == 3 ? -0.8 : 0.8, k < 2 ? -0.8 : 0.8);
+    }
+    glEnd();
+    /* 6: the material keeps the last vertex's colour. */
+    glDisable(GL_COLOR_MATERIAL);
+    glColor3f(0.0f, 0.0f, 0.0f);
+    lit_square(6);
+    /* 7: the default mode, AMBIENT_AND_DIFFUSE, for both faces, two-sided, seen from the back. */
+    glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
+    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
+    glEnable(GL_COLOR_MATERIAL);
+    glColor3f(0.9f, 0.5f, 0.2f);
+    glViewport(150, 0, 50, 50);
+    glNormal3f(0.0f, 0.0f, -1.0f);
+    glRectd(0.8, -0.8, -0.8, 0.8);
+}
+
+/* The fragment operations OpenGL 1.1-1.4 added: glColorMask (also on glClear), glLogicOp,
+ * glBlendEquation, glBlendColor; the projection given as a transposed matrix. */
+static void fragment_ops(void) {
+    static const GLdouble ortho_rows[16] = {0.2, 0, 0, -1, 0, 0.2, 0, -1, 0, 0, -1, 0, 0, 0, 0, 1};
+    static const GLfloat shift_rows[16] = {1, 0, 0, 0.5f, 0, 1, 0, 0.5f, 0, 0, 1, 0, 0, 0, 0, 1};
+    glClearColor(0.1f, 0.1f, 0.1f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glMatrixMode(GL_PROJECTION); glLoadTransposeMatrixd(ortho_rows);
+    glMatrixMode(GL_MODELVIEW); glLoadIdentity(); glMultTransposeMatrixf(shift_rows);
+    glEnable(GL_SCISSOR_TEST);
+    for (int i = 0; i < 10; i++) {
+        int x = 50 * (i % 5), y = 50 * (1 - i / 5);
+        glViewport(x, y, 50, 50);
+        glScissor(x, y, 50, 50);
+        glBegin(GL_POLYGON);
+        glColor4f(1.0f, 0.2f, 0.2f, 0.3f); glVertex2d(0.0, 0.0);
+        glColor4f(0.2f, 1.0f, 0.2f, 0.9f); glVertex2d(9.0, 0.0);
+        glColor4f(0.3f, 0.4f, 1.0f, 0.6f); glVertex2d(9.0, 9.0);
+        glColor4f(1.0f, 1.0f, 0.2f, 0.1f); glVertex2d(0.0, 9.0);
+        glEnd();
+        switch (i) {
+        case 0: glColorMask(GL_FALSE, GL_TRUE, GL_TRUE, GL_TRUE); break;
+        case 1: glEnable(GL_COLOR_LOGIC_OP); glLogicOp(GL_XOR); break;
+        case 2: glEnable(GL_COLOR_LOGIC_OP); glLogicOp(GL_AND_REVERSE); break;
+        case 3: glEnable(GL_COLOR_LOGIC_OP); glLogicOp(GL_INVERT); break;
+        case 4: glEnable(GL_BLEND); glBlendFunc(GL_ONE, GL_ONE); glBlendEquation(GL_FUNC_SUBTRACT); break;
+        case 5: glEnable(GL_BLEND); glBlendFunc(GL_SRC_ALPHA, GL_ONE); glBlendEquation(GL_FUNC_REVERSE_SUBTRACT); break;
+        case 6: glEnable(GL_BLEND); glBlendEquation(GL_MIN); break;
+        case 7: glEnable(GL_BLEND); glBlendEquation(GL_MAX); break;
+        case 8: glEnable(GL_BLEND); glBlendColor(0.2f, 0.5f, 0.8f, 0.25f); glBlendFunc(GL_CONSTANT_COLOR, GL_ONE_MINUS_CONSTANT_COLOR); break;
+        case 9: glEnable(GL_BLEND); glBlendColor(0.2f, 0.5f, 0.8f, 0.25f); glBlendFunc(GL_CONSTANT_ALPHA, GL_ONE_MINUS_CONSTANT_ALPHA); break;
+        }
+        glColor4f(0.8f, 0.4f, 0.2f, 0.6f);
+        glRectd(2.0, 2.0, 7.0, 5.0);
+        if (i == 0) {
+            glClearColor(1.0f, 1.0f, 1.0f, 1.0f);
+            glScissor(x + 5, y + 35, 40, 10);
+            glClear(GL_COLOR_BUFFER_BIT);
+        }
+        glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+        glDisable(GL_COLOR_LOGIC_OP);
+        glDisable(GL_BLEND);
+        glBlendEquation(GL_FUNC_ADD);
+        glBlendFunc(GL_ONE, GL_ZERO);
+    }
+    glDisable(GL_SCISSOR_TEST);
+}
+
+/* A smooth quad split as Mesa splits it: immediate mode along v0-v2, compiled into a display
+ * list along v1-v3 (llvmpipe). */
+static void quad_lists(void) {
+    static const float colour[4][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 1, 0}};
+    static const double corner[4][2] = {{0.5, 0.5}, {9.5, 0.5}, {9.5, 9.5}, {0.5, 9.5}};
+    GLuint list = glGenLists(1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glMatrixMode(GL_PROJECTION); glLoadIdentity(); gluOrtho2D(0, 10, 0, 10);
+    glNewList(list, GL_COMPILE);
+    glBegin(GL_QUADS);
+    for (int k = 0; k < 4; k++) { glColor3fv(colour[k]); glVertex2dv(corner[k]); }
+    glEnd();
+    glEndList();
+    glViewport(0, 0, 50, 50);
+    glBegin(GL_QUADS);
+    for (int k = 0; k < 4; k++) { glColor3fv(colour[k]); glVertex2dv(corner[k]); }
+    glEnd();
+    glViewport(50, 0, 50, 50);
+    glCallList(list);
+    glDeleteLists(list, 1);
+}
+
 int main(int argc, char **argv) {
     if (argc != 2) { fprintf(stderr, "usage: %s OUT_PREFIX\n", argv[0]); return 2; }
     if (!fresh(250, 100)) return 1; modes(); if (!save(argv[1], "modes")) return 1;
@@ -625,6 +788,10 @@ int main(int argc, char **argv) {
     if (!fresh(200, 200)) return 1; stencil(); if (!save(argv[1], "stencil")) return 1;
     if (!fresh(200, 100)) return 1; polygon_offset(); if (!save(argv[1], "polygon_offset")) return 1;
     if (!fresh(240, 240)) return 1; quadrics(); if (!save(argv[1], "quadrics")) return 1;
+    if (!fresh(200, 100)) return 1; edge_flags(); if (!save(argv[1], "edge_flags")) return 1;
+    if (!fresh(200, 100)) return 1; color_material(); if (!save(argv[1], "color_material")) return 1;
+    if (!fresh(250, 100)) return 1; fragment_ops(); if (!save(argv[1], "fragment_ops")) return 1;
+    if (!fresh(100, 50)) return 1; quad_lists(); if (!save(argv[1], "quad_lists")) return 1;
     OSMesaDestroyContext(ctx);
     return 0;
 }

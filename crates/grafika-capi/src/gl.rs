@@ -356,33 +356,119 @@ c_api! {
         })
     }
     fn glDrawElements(mode: GLenum, count: GLsizei, kind: GLenum, indices: *const GLvoid) {
+        on(|c| unsafe { draw_elements(c, mode, None, count, kind, indices) })
+    }
+    fn glDrawRangeElements(mode: GLenum, start: GLuint, end: GLuint, count: GLsizei, kind: GLenum, indices: *const GLvoid) {
+        on(|c| unsafe { draw_elements(c, mode, Some((start, end)), count, kind, indices) })
+    }
+    fn glColorMask(red: GLboolean, green: GLboolean, blue: GLboolean, alpha: GLboolean) {
+        on(|c| c.color_mask(red != 0, green != 0, blue != 0, alpha != 0))
+    }
+    fn glIndexMask(mask: GLuint) { on(|c| c.index_mask(mask)) }
+    fn glLogicOp(opcode: GLenum) { on(|c| c.logic_op(opcode)) }
+    fn glBlendColor(red: GLclampf, green: GLclampf, blue: GLclampf, alpha: GLclampf) {
+        on(|c| c.blend_color(red, green, blue, alpha))
+    }
+    fn glBlendEquation(mode: GLenum) { on(|c| c.blend_equation(mode)) }
+    fn glLoadTransposeMatrixf(m: *const GLfloat) { with_matrix(unsafe { matrix(m) }, |c, m| c.load_transpose_matrix(m)) }
+    fn glLoadTransposeMatrixd(m: *const GLdouble) { with_matrix(unsafe { matrix(m) }, |c, m| c.load_transpose_matrix(m)) }
+    fn glMultTransposeMatrixf(m: *const GLfloat) { with_matrix(unsafe { matrix(m) }, |c, m| c.mult_transpose_matrix(m)) }
+    fn glMultTransposeMatrixd(m: *const GLdouble) { with_matrix(unsafe { matrix(m) }, |c, m| c.mult_transpose_matrix(m)) }
+    fn glGetMaterialfv(face: GLenum, pname: GLenum, params: *mut GLfloat) {
+        get_into(params, |c| c.get_material(face, pname), |v| v)
+    }
+    fn glGetMaterialiv(face: GLenum, pname: GLenum, params: *mut GLint) {
+        get_into(params, |c| c.get_material(face, pname), |v| float_to_int(pname, v))
+    }
+    fn glGetLightfv(light: GLenum, pname: GLenum, params: *mut GLfloat) {
+        get_into(params, |c| c.get_light(light, pname), |v| v)
+    }
+    fn glGetLightiv(light: GLenum, pname: GLenum, params: *mut GLint) {
+        get_into(params, |c| c.get_light(light, pname), |v| float_to_int(pname, v))
+    }
+    fn glGetPolygonStipple(mask: *mut GLubyte) {
         on(|c| {
-            let Ok(n) = usize::try_from(count) else {
-                return c.set_error(gl::INVALID_VALUE);
-            };
-            let size = match kind {
-                gl::UNSIGNED_BYTE => 1,
-                gl::UNSIGNED_SHORT => 2,
-                gl::UNSIGNED_INT => 4,
-                _ => return c.set_error(gl::INVALID_ENUM),
-            };
-            if n > 0 && indices.is_null() {
+            if mask.is_null() {
                 return c.set_error(gl::INVALID_VALUE);
             }
-            let raw = unsafe { bytes(indices, n * size) };
-            let index: Vec<u32> = raw
-                .chunks_exact(size)
-                .map(|b| match size {
-                    1 => u32::from(b[0]),
-                    2 => u32::from(u16::from_ne_bytes([b[0], b[1]])),
-                    _ => u32::from_ne_bytes([b[0], b[1], b[2], b[3]]),
-                })
-                .collect();
-            let end = index.iter().max().map_or(0, |&i| i as usize + 1);
-            let arrays = gather(c, end);
-            c.draw_elements(mode, &index, &arrays.borrowed())
+            if let Some(m) = c.get_polygon_stipple() {
+                unsafe { write(mask, &m) };
+            }
         })
     }
+}
+
+/// glDrawElements and glDrawRangeElements (with `range`): the indices read as their type,
+/// the arrays gathered as far as the largest index.
+///
+/// # Safety
+/// A non-null `indices` must point to `count` indices of type `kind`.
+unsafe fn draw_elements(
+    c: &mut Context,
+    mode: GLenum,
+    range: Option<(GLuint, GLuint)>,
+    count: GLsizei,
+    kind: GLenum,
+    indices: *const GLvoid,
+) {
+    let Ok(n) = usize::try_from(count) else {
+        return c.set_error(gl::INVALID_VALUE);
+    };
+    let size = match kind {
+        gl::UNSIGNED_BYTE => 1,
+        gl::UNSIGNED_SHORT => 2,
+        gl::UNSIGNED_INT => 4,
+        _ => return c.set_error(gl::INVALID_ENUM),
+    };
+    if n > 0 && indices.is_null() {
+        return c.set_error(gl::INVALID_VALUE);
+    }
+    let raw = unsafe { bytes(indices, n * size) };
+    let index: Vec<u32> = raw
+        .chunks_exact(size)
+        .map(|b| match size {
+            1 => u32::from(b[0]),
+            2 => u32::from(u16::from_ne_bytes([b[0], b[1]])),
+            _ => u32::from_ne_bytes([b[0], b[1], b[2], b[3]]),
+        })
+        .collect();
+    let end = index.iter().max().map_or(0, |&i| i as usize + 1);
+    let arrays = gather(c, end);
+    match range {
+        None => c.draw_elements(mode, &index, &arrays.borrowed()),
+        Some((start, last)) => c.draw_range_elements(mode, start, last, &index, &arrays.borrowed()),
+    }
+}
+
+/// glGetMaterialiv and glGetLightiv: colours map [-1, 1] to the integer range (§6.1.2), the
+/// rest round to the nearest integer.
+fn float_to_int(pname: GLenum, v: f32) -> GLint {
+    if is_color(pname) {
+        let x = f64::from(v.clamp(-1.0, 1.0)) * f64::from(i32::MAX);
+        x.round() as GLint
+    } else {
+        f64::from(v)
+            .round()
+            .clamp(f64::from(i32::MIN), f64::from(i32::MAX)) as GLint
+    }
+}
+
+/// glGet{Material,Light}{f,i}v: the query's values converted and written to `params`
+/// (GL_INVALID_VALUE for null; nothing written when the query fails).
+fn get_into<T: Copy>(
+    params: *mut T,
+    query: impl FnOnce(&mut Context) -> Option<Vec<f32>>,
+    convert: impl Fn(f32) -> T,
+) {
+    on(|c| {
+        if params.is_null() {
+            return c.set_error(gl::INVALID_VALUE);
+        }
+        if let Some(v) = query(c) {
+            let out: Vec<T> = v.into_iter().map(convert).collect();
+            unsafe { write(params, &out) };
+        }
+    })
 }
 
 /// Calls `f` with a matrix, or sets GL_INVALID_VALUE for a null pointer.

@@ -9,7 +9,8 @@ use std::time::Instant;
 use grafika::light::{Light, LightModel, Material};
 use grafika::math::{vec3, vec4};
 use grafika::pipeline::{
-    draw_with_threads, Compare, Framebuffer, LightingState, Mode, NormalFix, Shading, State, Vertex,
+    draw_with_threads, Compare, Face, Framebuffer, LightingState, Mode, NormalFix, Shading, State,
+    Vertex,
 };
 use grafika::view::gl;
 
@@ -78,6 +79,7 @@ fn scenes() -> Vec<Scene> {
         back: material,
         model: LightModel::default(),
         color_material: None,
+        color_material_face: Face::FrontAndBack,
     });
     let mesh = sphere(316);
     let tris = (mesh.len() / 3) as f64;

@@ -1176,3 +1176,241 @@ fn glut_stroke_text_matches_freeglut() {
         c.pop_matrix();
     });
 }
+
+/// Edge flags (tests/c/gl_programs.c "edge_flags"): in GL_LINE mode a square of two triangles
+/// without its diagonal and a pentagon with two hidden edges; in GL_POINT mode only the
+/// vertices that start a boundary edge.
+#[test]
+fn edge_flags_match_mesa() {
+    run("edge_flags", 200, 100, |c| {
+        c.clear(gl::COLOR_BUFFER_BIT);
+        project_2d(c, 0.0, 10.0, 0.0, 10.0);
+        c.point_size(3.0);
+        c.polygon_mode(gl::FRONT_AND_BACK, gl::LINE);
+        c.viewport(0, 0, 100, 100);
+        c.color3(1.0, 0.8, 0.2);
+        c.begin(gl::TRIANGLES);
+        c.edge_flag(true);
+        c.vertex2(1.2, 1.3);
+        c.vertex2(8.7, 1.1);
+        c.edge_flag(false);
+        c.vertex2(8.9, 8.8);
+        c.vertex2(1.2, 1.3);
+        c.edge_flag(true);
+        c.vertex2(8.9, 8.8);
+        c.vertex2(1.1, 8.6);
+        c.end();
+        c.viewport(100, 0, 100, 100);
+        c.color3(0.3, 0.7, 1.0);
+        c.begin(gl::POLYGON);
+        for (flag, x, y) in [
+            (true, 5.0, 0.8),
+            (false, 9.1, 4.0),
+            (true, 7.6, 9.0),
+            (true, 2.4, 9.1),
+            (false, 0.9, 4.2),
+        ] {
+            c.edge_flag(flag);
+            c.vertex2(x, y);
+        }
+        c.end();
+        c.polygon_mode(gl::FRONT_AND_BACK, gl::POINT);
+        c.color3(1.0, 0.3, 1.0);
+        c.begin(gl::QUADS);
+        for (flag, x, y) in [
+            (true, 3.5, 3.4),
+            (false, 6.5, 3.6),
+            (true, 6.4, 6.5),
+            (false, 3.6, 6.4),
+        ] {
+            c.edge_flag(flag);
+            c.vertex2(x, y);
+        }
+        c.end();
+        c.edge_flag(true);
+    });
+}
+
+/// A lit unit square in cell `cell` of a 4 × 2 grid of 50 × 50 viewports (top row first).
+fn lit_square(c: &mut Context, cell: i32) {
+    c.viewport(50 * (cell % 4), 50 * (1 - cell / 4), 50, 50);
+    c.normal3(0.0, 0.0, 1.0);
+    c.rect(-0.8, -0.8, 0.8, 0.8);
+}
+
+/// glColorMaterial as Mesa applies it (tests/c/gl_programs.c "color_material"): a diffuse set
+/// before enabling survives the enable; glColor while enabled sets the tracked colour; the
+/// material keeps it when disabled; enabling and changing the mode copy the current colour;
+/// glMaterial of a tracked colour is ignored; per-vertex colours; two-sided from the back.
+#[test]
+fn color_material_matches_mesa() {
+    run("color_material", 200, 100, |c| {
+        let half = [0.5, 0.5, 0.5, 1.0];
+        let grey = [0.25, 0.25, 0.25, 1.0];
+        c.clear(gl::COLOR_BUFFER_BIT);
+        c.matrix_mode(gl::PROJECTION);
+        c.load_identity();
+        c.enable(gl::LIGHTING);
+        c.enable(gl::LIGHT0);
+        c.material(gl::FRONT, gl::DIFFUSE, half);
+        c.color_material(gl::FRONT, gl::DIFFUSE);
+        c.enable(gl::COLOR_MATERIAL);
+        lit_square(c, 0);
+        c.color3(0.3, 0.6, 0.9);
+        lit_square(c, 1);
+        c.disable(gl::COLOR_MATERIAL);
+        c.color3(1.0, 1.0, 1.0);
+        c.material(gl::FRONT, gl::AMBIENT, grey);
+        lit_square(c, 2);
+        c.enable(gl::COLOR_MATERIAL);
+        c.color_material(gl::FRONT, gl::EMISSION);
+        c.color3(0.3, 0.1, 0.1);
+        lit_square(c, 3);
+        c.material(gl::FRONT, gl::EMISSION, grey);
+        lit_square(c, 4);
+        c.viewport(50, 0, 50, 50);
+        c.begin(gl::QUADS);
+        let quad = [
+            [1.0, 0.0, 0.0],
+            [0.0, 1.0, 0.0],
+            [0.0, 0.0, 1.0],
+            [1.0, 1.0, 0.0],
+        ];
+        for (k, q) in quad.iter().enumerate() {
+            c.color3(q[0], q[1], q[2]);
+            let x = if k == 0 || k == 3 { -0.8 } else { 0.8 };
+            c.vertex2(x, if k < 2 { -0.8 } else { 0.8 });
+        }
+        c.end();
+        c.disable(gl::COLOR_MATERIAL);
+        c.color3(0.0, 0.0, 0.0);
+        lit_square(c, 6);
+        c.color_material(gl::FRONT_AND_BACK, gl::AMBIENT_AND_DIFFUSE);
+        c.light_model(gl::LIGHT_MODEL_TWO_SIDE, [1.0; 4]);
+        c.enable(gl::COLOR_MATERIAL);
+        c.color3(0.9, 0.5, 0.2);
+        c.viewport(150, 0, 50, 50);
+        c.normal3(0.0, 0.0, -1.0);
+        c.rect(0.8, -0.8, -0.8, 0.8);
+    });
+}
+
+/// glColorMask (also on a scissored glClear), glLogicOp (XOR, AND_REVERSE, INVERT),
+/// glBlendEquation (SUBTRACT, REVERSE_SUBTRACT, MIN, MAX), glBlendColor with the CONSTANT
+/// factors, and the projection as a transposed matrix (tests/c/gl_programs.c "fragment_ops").
+#[test]
+fn fragment_operations_match_mesa() {
+    run("fragment_ops", 250, 100, |c| {
+        let ortho_rows = [
+            0.2, 0.0, 0.0, -1.0, 0.0, 0.2, 0.0, -1.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 0.0, 1.0,
+        ];
+        let shift_rows = [
+            1.0, 0.0, 0.0, 0.5, 0.0, 1.0, 0.0, 0.5, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0,
+        ];
+        c.clear_color(0.1, 0.1, 0.1, 1.0);
+        c.clear(gl::COLOR_BUFFER_BIT);
+        c.matrix_mode(gl::PROJECTION);
+        c.load_transpose_matrix(ortho_rows);
+        c.matrix_mode(gl::MODELVIEW);
+        c.load_identity();
+        c.mult_transpose_matrix(shift_rows);
+        c.enable(gl::SCISSOR_TEST);
+        for i in 0..10 {
+            let (x, y) = (50 * (i % 5), 50 * (1 - i / 5));
+            c.viewport(x, y, 50, 50);
+            c.scissor(x, y, 50, 50);
+            c.begin(gl::POLYGON);
+            c.color4(1.0, 0.2, 0.2, 0.3);
+            c.vertex2(0.0, 0.0);
+            c.color4(0.2, 1.0, 0.2, 0.9);
+            c.vertex2(9.0, 0.0);
+            c.color4(0.3, 0.4, 1.0, 0.6);
+            c.vertex2(9.0, 9.0);
+            c.color4(1.0, 1.0, 0.2, 0.1);
+            c.vertex2(0.0, 9.0);
+            c.end();
+            let blend = |c: &mut Context, s, d, e| {
+                c.enable(gl::BLEND);
+                c.blend_func(s, d);
+                c.blend_equation(e);
+            };
+            match i {
+                0 => c.color_mask(false, true, true, true),
+                1..=3 => {
+                    c.enable(gl::COLOR_LOGIC_OP);
+                    c.logic_op([gl::XOR, gl::AND_REVERSE, gl::INVERT][i as usize - 1]);
+                }
+                4 => blend(c, gl::ONE, gl::ONE, gl::FUNC_SUBTRACT),
+                5 => blend(c, gl::SRC_ALPHA, gl::ONE, gl::FUNC_REVERSE_SUBTRACT),
+                6 => blend(c, gl::ONE, gl::ZERO, gl::MIN),
+                7 => blend(c, gl::ONE, gl::ZERO, gl::MAX),
+                8 => {
+                    c.blend_color(0.2, 0.5, 0.8, 0.25);
+                    blend(
+                        c,
+                        gl::CONSTANT_COLOR,
+                        gl::ONE_MINUS_CONSTANT_COLOR,
+                        gl::FUNC_ADD,
+                    );
+                }
+                _ => {
+                    c.blend_color(0.2, 0.5, 0.8, 0.25);
+                    blend(
+                        c,
+                        gl::CONSTANT_ALPHA,
+                        gl::ONE_MINUS_CONSTANT_ALPHA,
+                        gl::FUNC_ADD,
+                    );
+                }
+            }
+            c.color4(0.8, 0.4, 0.2, 0.6);
+            c.rect(2.0, 2.0, 7.0, 5.0);
+            if i == 0 {
+                c.clear_color(1.0, 1.0, 1.0, 1.0);
+                c.scissor(x + 5, y + 35, 40, 10);
+                c.clear(gl::COLOR_BUFFER_BIT);
+            }
+            c.color_mask(true, true, true, true);
+            c.disable(gl::COLOR_LOGIC_OP);
+            c.disable(gl::BLEND);
+            c.blend_equation(gl::FUNC_ADD);
+            c.blend_func(gl::ONE, gl::ZERO);
+        }
+        c.disable(gl::SCISSOR_TEST);
+    });
+}
+
+/// A smooth quad red, green, blue, yellow split as Mesa's llvmpipe splits it: along v0–v2 in
+/// immediate mode (left), along v1–v3 from a display list (right) (tests/c/gl_programs.c
+/// "quad_lists").
+#[test]
+fn quads_split_as_mesa_splits_them() {
+    run("quad_lists", 100, 50, |c| {
+        let colour = [
+            [1.0, 0.0, 0.0],
+            [0.0, 1.0, 0.0],
+            [0.0, 0.0, 1.0],
+            [1.0, 1.0, 0.0],
+        ];
+        let corner = [(0.5, 0.5), (9.5, 0.5), (9.5, 9.5), (0.5, 9.5)];
+        let quad = |c: &mut Context| {
+            c.begin(gl::QUADS);
+            for (k, &(x, y)) in corner.iter().enumerate() {
+                c.color3(colour[k][0], colour[k][1], colour[k][2]);
+                c.vertex2(x, y);
+            }
+            c.end();
+        };
+        let list = c.gen_lists(1);
+        c.clear(gl::COLOR_BUFFER_BIT);
+        project_2d(c, 0.0, 10.0, 0.0, 10.0);
+        c.new_list(list, gl::COMPILE);
+        quad(c);
+        c.end_list();
+        c.viewport(0, 0, 50, 50);
+        quad(c);
+        c.viewport(50, 0, 50, 50);
+        c.call_list(list);
+        c.delete_lists(list, 1);
+    });
+}

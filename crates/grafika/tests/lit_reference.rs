@@ -9,7 +9,7 @@ use grafika::canvas::Canvas;
 use grafika::light::{Light, LightModel, Material};
 use grafika::math::{vec3, vec4, Mat4};
 use grafika::pipeline::{
-    draw, Compare, Framebuffer, LightingState, Mode, NormalFix, Shading, State, Vertex,
+    draw, Compare, Face, Framebuffer, LightingState, Mode, NormalFix, Shading, State, Vertex,
 };
 use grafika::transform::d3;
 use grafika::view::gl;
@@ -64,6 +64,7 @@ fn scene(shading: Shading, light: Light, local_viewer: bool) -> State {
             ..LightModel::default()
         },
         color_material: None,
+        color_material_face: Face::FrontAndBack,
     });
     st
 }

@@ -157,6 +157,24 @@ impl Context {
         }
         self.draw_indices(mode, indices.iter().map(|&i| i as usize), arrays);
     }
+
+    /// glDrawRangeElements(mode, start, end, indices) (OpenGL 1.2): glDrawElements with the
+    /// promise that every index lies in [start, end]; GL_INVALID_VALUE when end < start.
+    /// Indices outside the range are drawn all the same (the result is undefined; this is
+    /// what Mesa does).
+    pub fn draw_range_elements(
+        &mut self,
+        mode: u32,
+        start: u32,
+        end: u32,
+        indices: &[u32],
+        arrays: &ClientArrays,
+    ) {
+        if end < start {
+            return self.set_error(gl::INVALID_VALUE);
+        }
+        self.draw_elements(mode, indices, arrays);
+    }
 }
 
 /// Element `i`'s colour (normalized), normal and vertex (z = 0, w = 1 filled in), each `None`

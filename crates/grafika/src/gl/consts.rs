@@ -254,3 +254,47 @@ pub const FOG_HINT: u32 = 0x0C54;
 pub const DONT_CARE: u32 = 0x1100;
 pub const FASTEST: u32 = 0x1101;
 pub const NICEST: u32 = 0x1102;
+
+// Colour write masks, logic ops, the blend equation and constant colour (OpenGL 1.1, 1.2's
+// imaging subset as OpenGL 1.4 took it into the core).
+pub const COLOR_WRITEMASK: u32 = 0x0C23;
+pub const INDEX_WRITEMASK: u32 = 0x0C21;
+pub const COLOR_LOGIC_OP: u32 = 0x0BF2;
+pub const INDEX_LOGIC_OP: u32 = 0x0BF1;
+pub const LOGIC_OP_MODE: u32 = 0x0BF0;
+pub const CLEAR: u32 = 0x1500;
+pub const AND: u32 = 0x1501;
+pub const AND_REVERSE: u32 = 0x1502;
+pub const COPY: u32 = 0x1503;
+pub const AND_INVERTED: u32 = 0x1504;
+pub const NOOP: u32 = 0x1505;
+pub const XOR: u32 = 0x1506;
+pub const OR: u32 = 0x1507;
+pub const NOR: u32 = 0x1508;
+pub const EQUIV: u32 = 0x1509;
+pub const OR_REVERSE: u32 = 0x150B;
+pub const COPY_INVERTED: u32 = 0x150C;
+pub const OR_INVERTED: u32 = 0x150D;
+pub const NAND: u32 = 0x150E;
+pub const SET: u32 = 0x150F;
+pub const BLEND_DST: u32 = 0x0BE0;
+pub const BLEND_SRC: u32 = 0x0BE1;
+pub const CONSTANT_COLOR: u32 = 0x8001;
+pub const ONE_MINUS_CONSTANT_COLOR: u32 = 0x8002;
+pub const CONSTANT_ALPHA: u32 = 0x8003;
+pub const ONE_MINUS_CONSTANT_ALPHA: u32 = 0x8004;
+pub const BLEND_COLOR: u32 = 0x8005;
+pub const FUNC_ADD: u32 = 0x8006;
+pub const MIN: u32 = 0x8007;
+pub const MAX: u32 = 0x8008;
+pub const BLEND_EQUATION: u32 = 0x8009;
+pub const FUNC_SUBTRACT: u32 = 0x800A;
+pub const FUNC_REVERSE_SUBTRACT: u32 = 0x800B;
+
+// Transposed matrices (OpenGL 1.3).
+pub const TRANSPOSE_MODELVIEW_MATRIX: u32 = 0x84E3;
+pub const TRANSPOSE_PROJECTION_MATRIX: u32 = 0x84E4;
+pub const TRANSPOSE_TEXTURE_MATRIX: u32 = 0x84E5;
+
+// The current edge flag.
+pub const EDGE_FLAG: u32 = 0x0B43;

@@ -96,6 +96,10 @@ struct Caps {
     stencil_test: bool,
     /// GL_DITHER (on initially): accepted, and without effect on 8-bit channels.
     dither: bool,
+    /// GL_COLOR_LOGIC_OP.
+    color_logic_op: bool,
+    /// GL_INDEX_LOGIC_OP: accepted, and without effect in RGBA mode.
+    index_logic_op: bool,
 }
 
 /// A display list being compiled.
@@ -136,6 +140,20 @@ pub struct Context {
     materials: [Material; 2],
     light_model: LightModel,
     color_material_mode: crate::pipeline::ColorMaterial,
+    color_material_face: crate::pipeline::Face,
+    /// glLogicOp's operation.
+    logic_op: crate::pipeline::LogicOp,
+    /// glIndexMask (no effect in RGBA mode; kept for glGet).
+    index_mask: u32,
+    /// Whether glColor was called since glBegin: only then does colour material follow the
+    /// vertices' colours; otherwise the material, which tracks the current colour, serves.
+    color_in_begin: bool,
+    /// Per face, the material colours glMaterial set since the last draw or colour-material
+    /// copy ([`lighting::MaterialBits`]): a colour-material copy skips them, as Mesa does.
+    material_pending: [u8; 2],
+    /// Whether the primitive being specified was begun by a display list (its quads are then
+    /// split as Mesa splits the quads it compiled).
+    begun_in_list: bool,
     lists: HashMap<u32, Vec<Op>>,
     compiling: Option<Compiling>,
     next_list: u32,
@@ -215,6 +233,12 @@ impl Context {
             materials: [Material::default(); 2],
             light_model: LightModel::default(),
             color_material_mode: crate::pipeline::ColorMaterial::AmbientAndDiffuse,
+            color_material_face: crate::pipeline::Face::FrontAndBack,
+            logic_op: crate::pipeline::LogicOp::Copy,
+            index_mask: u32::MAX,
+            color_in_begin: false,
+            material_pending: [0; 2],
+            begun_in_list: false,
             lists: HashMap::new(),
             compiling: None,
             next_list: 1,
@@ -324,6 +348,30 @@ impl Context {
         let flag = |b: bool| vec![f64::from(u8::from(b))];
         let values = match pname {
             consts::MODELVIEW_MATRIX => self.top(0).m.to_vec(),
+            consts::TRANSPOSE_MODELVIEW_MATRIX => self.top(0).transpose().m.to_vec(),
+            consts::TRANSPOSE_PROJECTION_MATRIX => self.top(1).transpose().m.to_vec(),
+            consts::TRANSPOSE_TEXTURE_MATRIX => self.top(2).transpose().m.to_vec(),
+            consts::COLOR_WRITEMASK => self
+                .state
+                .color_mask
+                .map(|b| f64::from(u8::from(b)))
+                .to_vec(),
+            consts::INDEX_WRITEMASK => vec![f64::from(self.index_mask)],
+            consts::LOGIC_OP_MODE => vec![f64::from(ops::enums::logic_op_enum(self.logic_op))],
+            consts::BLEND_COLOR => self
+                .state
+                .blend_color
+                .iter()
+                .map(|&v| f64::from(v))
+                .collect(),
+            consts::BLEND_EQUATION => {
+                vec![f64::from(ops::enums::blend_equation_enum(
+                    self.state.blend_equation,
+                ))]
+            }
+            consts::BLEND_SRC => vec![f64::from(ops::enums::blend_factor_enum(self.blend_func.0))],
+            consts::BLEND_DST => vec![f64::from(ops::enums::blend_factor_enum(self.blend_func.1))],
+            consts::EDGE_FLAG => flag(self.edge_flag),
             consts::PROJECTION_MATRIX => self.top(1).m.to_vec(),
             consts::TEXTURE_MATRIX => self.top(2).m.to_vec(),
             consts::VIEWPORT => {
@@ -461,6 +509,78 @@ impl Context {
         }
     }
 
+    /// glGetMaterialfv(face, pname): GL_FRONT or GL_BACK; four values for colours, one for
+    /// GL_SHININESS; `None` with GL_INVALID_ENUM for anything else.
+    pub fn get_material(&mut self, face: u32, pname: u32) -> Option<Vec<f32>> {
+        let k = match face {
+            consts::FRONT if self.begin.is_none() => 0,
+            consts::BACK if self.begin.is_none() => 1,
+            _ if self.begin.is_some() => {
+                self.set_error(consts::INVALID_OPERATION);
+                return None;
+            }
+            _ => {
+                self.set_error(consts::INVALID_ENUM);
+                return None;
+            }
+        };
+        let m = &self.materials[k];
+        Some(match pname {
+            consts::AMBIENT => m.ambient.to_vec(),
+            consts::DIFFUSE => m.diffuse.to_vec(),
+            consts::SPECULAR => m.specular.to_vec(),
+            consts::EMISSION => m.emission.to_vec(),
+            consts::SHININESS => vec![m.shininess],
+            _ => {
+                self.set_error(consts::INVALID_ENUM);
+                return None;
+            }
+        })
+    }
+
+    /// glGetLightfv(light, pname): the values as glLight set them, positions and directions
+    /// in eye coordinates; `None` with GL_INVALID_ENUM for a bad light or name.
+    pub fn get_light(&mut self, light: u32, pname: u32) -> Option<Vec<f32>> {
+        if self.begin.is_some() {
+            self.set_error(consts::INVALID_OPERATION);
+            return None;
+        }
+        let Some(l) = light
+            .checked_sub(consts::LIGHT0)
+            .and_then(|k| self.lights.get(k as usize))
+        else {
+            self.set_error(consts::INVALID_ENUM);
+            return None;
+        };
+        let p = l.position;
+        let d = l.spot_direction;
+        Some(match pname {
+            consts::AMBIENT => l.ambient.to_vec(),
+            consts::DIFFUSE => l.diffuse.to_vec(),
+            consts::SPECULAR => l.specular.to_vec(),
+            consts::POSITION => [p.x, p.y, p.z, p.w].map(|v| v as f32).to_vec(),
+            consts::SPOT_DIRECTION => [d.x, d.y, d.z].map(|v| v as f32).to_vec(),
+            consts::SPOT_EXPONENT => vec![l.spot_exponent],
+            consts::SPOT_CUTOFF => vec![l.spot_cutoff],
+            consts::CONSTANT_ATTENUATION => vec![l.attenuation[0]],
+            consts::LINEAR_ATTENUATION => vec![l.attenuation[1]],
+            consts::QUADRATIC_ATTENUATION => vec![l.attenuation[2]],
+            _ => {
+                self.set_error(consts::INVALID_ENUM);
+                return None;
+            }
+        })
+    }
+
+    /// glGetPolygonStipple: the 128 bytes, bottom row first, most significant bit leftmost.
+    pub fn get_polygon_stipple(&mut self) -> Option<[u8; 128]> {
+        if self.begin.is_some() {
+            self.set_error(consts::INVALID_OPERATION);
+            return None;
+        }
+        Some(self.polygon_stipple.to_gl_bytes())
+    }
+
     /// The top of stack `k` (0 modelview, 1 projection, 2 texture).
     fn top(&self, k: usize) -> Mat4 {
         *self.stacks[k]
@@ -484,6 +604,12 @@ impl Context {
         st.point_smooth = self.caps.point_smooth;
         st.fog = self.caps.fog.then_some(self.fog);
         st.stencil = self.caps.stencil_test.then_some(self.stencil);
+        st.logic_op = self.caps.color_logic_op.then_some(self.logic_op);
+        st.quad_split = if self.begun_in_list {
+            pipeline::QuadSplit::V1V3
+        } else {
+            pipeline::QuadSplit::V0V2
+        };
         let c = &self.caps;
         st.polygon_offset =
             (c.offset_point || c.offset_line || c.offset_fill).then_some(pipeline::PolygonOffset {
@@ -512,7 +638,9 @@ impl Context {
             front: self.materials[0],
             back: self.materials[1],
             model: self.light_model,
-            color_material: self.caps.color_material.then_some(self.color_material_mode),
+            color_material: (self.caps.color_material && self.color_in_begin)
+                .then_some(self.color_material_mode),
+            color_material_face: self.color_material_face,
         });
         st
     }

@@ -433,6 +433,14 @@ fn random_call_sequences_never_panic() {
         gl::CLIP_PLANE0 + 5,
         gl::POLYGON_OFFSET_FILL,
         gl::POLYGON_OFFSET_LINE,
+        gl::COLOR_MATERIAL,
+        gl::COLOR_LOGIC_OP,
+        gl::XOR,
+        gl::FUNC_SUBTRACT,
+        gl::MAX,
+        gl::EMISSION,
+        gl::DIFFUSE,
+        gl::QUADS,
         0xFFFF_FFFF,
     ];
     let mut c = ctx();
@@ -440,7 +448,7 @@ fn random_call_sequences_never_panic() {
         let v = |k: u64| values[(k % values.len() as u64) as usize];
         let e = |k: u64| enums[(k % enums.len() as u64) as usize];
         let (a, b, d) = (next(), next(), next());
-        match next() % 26 {
+        match next() % 33 {
             0 => c.begin(e(a)),
             1 => c.end(),
             2 => c.vertex4(v(a), v(b), v(d), v(a + b)),
@@ -499,11 +507,114 @@ fn random_call_sequences_never_panic() {
                 c.clear_stencil(b as i32);
                 c.clear(gl::STENCIL_BUFFER_BIT);
             }
+            25 => c.color_mask(a % 2 == 0, b % 2 == 0, d % 2 == 0, a % 3 == 0),
+            26 => c.logic_op(e(a)),
+            27 => c.blend_equation(e(a)),
+            28 => c.blend_color(v(a) as f32, v(b) as f32, v(d) as f32, 0.5),
+            29 => c.color_material(e(a), e(b)),
+            30 => c.material(e(a), e(b), [v(d) as f32; 4]),
+            31 => {
+                let _ = c.get_material(e(a), e(b));
+                let _ = c.get_light(e(a), e(b));
+                c.edge_flag(a % 2 == 0);
+            }
             _ => {
                 let _ = c.get_error();
             }
         }
     }
+}
+
+#[test]
+fn material_light_stipple_and_fragment_state_read_back() {
+    let mut c = ctx();
+    c.material(gl::FRONT, gl::SPECULAR, [0.1, 0.2, 0.3, 0.4]);
+    c.material(gl::BACK, gl::SHININESS, [17.0; 4]);
+    assert_eq!(
+        c.get_material(gl::FRONT, gl::SPECULAR),
+        Some(vec![0.1, 0.2, 0.3, 0.4])
+    );
+    assert_eq!(c.get_material(gl::BACK, gl::SHININESS), Some(vec![17.0]));
+    assert_eq!(
+        c.get_material(gl::FRONT, gl::DIFFUSE),
+        Some(vec![0.8, 0.8, 0.8, 1.0])
+    );
+    assert_eq!(c.get_material(gl::FRONT_AND_BACK, gl::DIFFUSE), None);
+    assert_eq!(c.get_error(), gl::INVALID_ENUM);
+    // Light positions come back in eye coordinates.
+    c.translate(1.0, 2.0, 3.0);
+    c.light(gl::LIGHT1, gl::POSITION, [0.0, 0.0, 0.0, 1.0]);
+    assert_eq!(
+        c.get_light(gl::LIGHT1, gl::POSITION),
+        Some(vec![1.0, 2.0, 3.0, 1.0])
+    );
+    assert_eq!(c.get_light(gl::LIGHT0, gl::SPOT_CUTOFF), Some(vec![180.0]));
+    assert_eq!(c.get_light(gl::LIGHT0 + 8, gl::DIFFUSE), None);
+    assert_eq!(c.get_error(), gl::INVALID_ENUM);
+    // The stipple round-trips.
+    let mask: [u8; 128] = std::array::from_fn(|i| (i * 37 % 256) as u8);
+    c.polygon_stipple(mask);
+    assert_eq!(c.get_polygon_stipple(), Some(mask));
+    // Fragment state.
+    c.color_mask(true, false, true, false);
+    assert_eq!(c.get_integerv(gl::COLOR_WRITEMASK), vec![1, 0, 1, 0]);
+    c.logic_op(gl::NAND);
+    assert_eq!(c.get_integerv(gl::LOGIC_OP_MODE), vec![gl::NAND as i32]);
+    c.logic_op(gl::LESS);
+    assert_eq!(c.get_error(), gl::INVALID_ENUM);
+    c.blend_equation(gl::FUNC_REVERSE_SUBTRACT);
+    assert_eq!(
+        c.get_integerv(gl::BLEND_EQUATION),
+        vec![gl::FUNC_REVERSE_SUBTRACT as i32]
+    );
+    c.blend_func(gl::CONSTANT_ALPHA, gl::ONE_MINUS_CONSTANT_COLOR);
+    assert_eq!(
+        c.get_integerv(gl::BLEND_SRC),
+        vec![gl::CONSTANT_ALPHA as i32]
+    );
+    assert_eq!(
+        c.get_integerv(gl::BLEND_DST),
+        vec![gl::ONE_MINUS_CONSTANT_COLOR as i32]
+    );
+    c.blend_color(2.0, f32::NAN, 0.5, -1.0);
+    assert_eq!(c.get_floatv(gl::BLEND_COLOR), vec![1.0, 0.0, 0.5, 0.0]);
+    c.enable(gl::COLOR_LOGIC_OP);
+    assert!(c.is_enabled(gl::COLOR_LOGIC_OP));
+    // Transposed matrices.
+    let rows: [f64; 16] = std::array::from_fn(|i| i as f64);
+    c.matrix_mode(gl::PROJECTION);
+    c.load_transpose_matrix(rows);
+    assert_eq!(
+        c.get_doublev(gl::TRANSPOSE_PROJECTION_MATRIX),
+        rows.to_vec()
+    );
+    assert_eq!(c.get_doublev(gl::PROJECTION_MATRIX)[1], 4.0);
+    // The edge flag is allowed between glBegin and glEnd and reads back.
+    c.begin(gl::TRIANGLES);
+    c.edge_flag(false);
+    c.end();
+    assert_eq!(c.get_error(), gl::NO_ERROR);
+    assert_eq!(c.get_booleanv(gl::EDGE_FLAG), vec![false]);
+}
+
+#[test]
+fn color_mask_and_logic_op_write_what_they_say() {
+    let mut c = ctx();
+    c.clear_color(0.2, 0.4, 0.6, 1.0);
+    c.clear(gl::COLOR_BUFFER_BIT);
+    let before = c.framebuffer().color.get(5, 5).unwrap();
+    c.color_mask(false, true, false, true);
+    c.clear_color(1.0, 1.0, 1.0, 1.0);
+    c.clear(gl::COLOR_BUFFER_BIT);
+    let p = c.framebuffer().color.get(5, 5).unwrap();
+    assert_eq!((p.r, p.g, p.b), (before.r, 255, before.b));
+    c.color_mask(true, true, true, true);
+    c.enable(gl::COLOR_LOGIC_OP);
+    c.logic_op(gl::XOR);
+    c.color3(1.0, 1.0, 1.0);
+    c.rect(-1.0, -1.0, 1.0, 1.0);
+    let q = c.framebuffer().color.get(5, 5).unwrap();
+    assert_eq!((q.r, q.g, q.b), (!p.r, !p.g, !p.b));
 }
 
 #[test]

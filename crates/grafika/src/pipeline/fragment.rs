@@ -4,7 +4,7 @@
 //! the colour is stored, rounded to 8 bits. Fog (§3.10) comes before them, where the primitive's
 //! colour is computed.
 
-use super::state::{BlendFactor, Compare, Fog, State, Stencil};
+use super::state::{BlendEquation, BlendFactor, Compare, Fog, LogicOp, State, Stencil};
 use crate::color::Rgba8;
 use crate::light::Rgba;
 
@@ -36,6 +36,14 @@ pub(crate) struct Ops {
     pub(crate) depth: Compare,
     pub(crate) depth_write: bool,
     pub(crate) blend: (BlendFactor, BlendFactor),
+    /// glBlendEquation; `Add` when blending is off.
+    pub(crate) equation: BlendEquation,
+    /// glBlendColor.
+    pub(crate) constant: [f32; 4],
+    /// glLogicOp when GL_COLOR_LOGIC_OP is on (blending is then skipped).
+    pub(crate) logic_op: Option<LogicOp>,
+    /// glColorMask.
+    pub(crate) color_mask: [bool; 4],
     /// The stencil test, when enabled and the framebuffer has a stencil buffer.
     pub(crate) stencil: Option<Stencil>,
     /// Fog, applied by the rasterizers to the colours they compute.
@@ -53,6 +61,14 @@ impl Ops {
             depth: s.depth_test.unwrap_or(Compare::Always),
             depth_write: s.depth_write && s.depth_test.is_some(),
             blend: s.blend.unwrap_or((BlendFactor::One, BlendFactor::Zero)),
+            equation: if s.blend.is_some() {
+                s.blend_equation
+            } else {
+                BlendEquation::Add
+            },
+            constant: s.blend_color,
+            logic_op: s.logic_op,
+            color_mask: s.color_mask,
             stencil,
             fog: s.fog,
         };
@@ -61,7 +77,11 @@ impl Ops {
         (
             ops,
             s.depth_test.is_some(),
-            s.blend.is_some() || s.alpha_test.is_some() || stencil.is_some(),
+            s.blend.is_some()
+                || s.alpha_test.is_some()
+                || stencil.is_some()
+                || s.logic_op.is_some()
+                || s.color_mask != [true; 4],
         )
     }
 
@@ -85,8 +105,12 @@ fn to_byte(v: f32) -> u8 {
     ((v * 255.0 + MAGIC) - MAGIC) as u8
 }
 
-fn factor(f: BlendFactor, src: Rgba, dst: Rgba) -> [f32; 4] {
+fn factor(f: BlendFactor, src: Rgba, dst: Rgba, k: [f32; 4]) -> [f32; 4] {
     match f {
+        BlendFactor::ConstantColor => k,
+        BlendFactor::OneMinusConstantColor => k.map(|v| 1.0 - v),
+        BlendFactor::ConstantAlpha => [k[3]; 4],
+        BlendFactor::OneMinusConstantAlpha => [1.0 - k[3]; 4],
         BlendFactor::Zero => [0.0; 4],
         BlendFactor::One => [1.0; 4],
         BlendFactor::SrcColor => src,
@@ -104,11 +128,23 @@ fn factor(f: BlendFactor, src: Rgba, dst: Rgba) -> [f32; 4] {
     }
 }
 
-/// glBlendFunc: src·S + dst·D, clamped.
+/// glBlendFunc and glBlendEquation: src·S + dst·D (or their difference, minimum, maximum),
+/// clamped.
 pub(crate) fn blend(ops: &Ops, src: Rgba, dst: Rgba8) -> Rgba {
     let d = [dst.r, dst.g, dst.b, dst.a].map(|v| f32::from(v) / 255.0);
-    let (fs, fd) = (factor(ops.blend.0, src, d), factor(ops.blend.1, src, d));
-    std::array::from_fn(|i| (src[i] * fs[i] + d[i] * fd[i]).clamp(0.0, 1.0))
+    let s = src;
+    let k = ops.constant;
+    let (fs, fd) = (factor(ops.blend.0, s, d, k), factor(ops.blend.1, s, d, k));
+    std::array::from_fn(|i| {
+        let v = match ops.equation {
+            BlendEquation::Add => s[i] * fs[i] + d[i] * fd[i],
+            BlendEquation::Subtract => s[i] * fs[i] - d[i] * fd[i],
+            BlendEquation::ReverseSubtract => d[i] * fd[i] - s[i] * fs[i],
+            BlendEquation::Min => s[i].min(d[i]),
+            BlendEquation::Max => s[i].max(d[i]),
+        };
+        v.clamp(0.0, 1.0)
+    })
 }
 
 impl Target<'_> {
@@ -168,12 +204,35 @@ impl Target<'_> {
         if DEPTH && ops.depth_write {
             self.depth[i] = z;
         }
-        let c = if BLEND {
-            blend(ops, color, self.color[i])
-        } else {
-            color
+        if !BLEND {
+            let c = color;
+            self.color[i] = Rgba8::new(to_byte(c[0]), to_byte(c[1]), to_byte(c[2]), to_byte(c[3]));
+            return;
+        }
+        let dst = self.color[i];
+        let out = match ops.logic_op {
+            // The logic op works on the stored bits, and replaces blending (§4.1.10).
+            Some(op) => {
+                let s = color.map(to_byte);
+                Rgba8::new(
+                    op.apply(s[0], dst.r),
+                    op.apply(s[1], dst.g),
+                    op.apply(s[2], dst.b),
+                    op.apply(s[3], dst.a),
+                )
+            }
+            None => {
+                let c = blend(ops, color, dst);
+                Rgba8::new(to_byte(c[0]), to_byte(c[1]), to_byte(c[2]), to_byte(c[3]))
+            }
         };
-        self.color[i] = Rgba8::new(to_byte(c[0]), to_byte(c[1]), to_byte(c[2]), to_byte(c[3]));
+        let m = ops.color_mask;
+        self.color[i] = Rgba8::new(
+            if m[0] { out.r } else { dst.r },
+            if m[1] { out.g } else { dst.g },
+            if m[2] { out.b } else { dst.b },
+            if m[3] { out.a } else { dst.a },
+        );
     }
 
     /// Whether (x, y) may be written.

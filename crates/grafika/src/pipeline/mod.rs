@@ -26,9 +26,9 @@ mod triangle;
 
 pub use framebuffer::Framebuffer;
 pub use state::{
-    BlendFactor, ColorMaterial, Compare, Face, Fog, FogMode, LightingState, Mode, NormalFix,
-    PolygonMode, PolygonOffset, Rect, Shading, State, Stencil, StencilOp, Winding,
-    DEPTH_RESOLUTION,
+    BlendEquation, BlendFactor, ColorMaterial, Compare, Face, Fog, FogMode, LightingState, LogicOp,
+    Mode, NormalFix, PolygonMode, PolygonOffset, QuadSplit, Rect, Shading, State, Stencil,
+    StencilOp, Winding, DEPTH_RESOLUTION,
 };
 pub use triangle::SUBPIXEL_BITS;
 
@@ -151,7 +151,13 @@ enum Primitive {
 }
 
 /// Primitive assembly (OpenGL 1.5 §2.6.1) for `n` vertices with edge flags `flag(i)`.
-fn assemble(mode: Mode, n: usize, flag: impl Fn(usize) -> bool, out: &mut Vec<Primitive>) {
+fn assemble(
+    mode: Mode,
+    split: QuadSplit,
+    n: usize,
+    flag: impl Fn(usize) -> bool,
+    out: &mut Vec<Primitive>,
+) {
     use Primitive::*;
     match mode {
         Mode::Points => out.extend((0..n).map(Point)),
@@ -181,16 +187,18 @@ fn assemble(mode: Mode, n: usize, flag: impl Fn(usize) -> bool, out: &mut Vec<Pr
         Mode::Quads => {
             for q in 0..n / 4 {
                 let v = [4 * q, 4 * q + 1, 4 * q + 2, 4 * q + 3];
-                out.push(Triangle(
-                    [v[0], v[1], v[2]],
-                    v[3],
-                    [flag(v[0]), flag(v[1]), false],
-                ));
-                out.push(Triangle(
-                    [v[0], v[2], v[3]],
-                    v[3],
-                    [false, flag(v[2]), flag(v[3])],
-                ));
+                let [a, b] = match split {
+                    QuadSplit::V0V2 => [
+                        Triangle([v[0], v[1], v[2]], v[3], [flag(v[0]), flag(v[1]), false]),
+                        Triangle([v[0], v[2], v[3]], v[3], [false, flag(v[2]), flag(v[3])]),
+                    ],
+                    QuadSplit::V1V3 => [
+                        Triangle([v[0], v[1], v[3]], v[3], [flag(v[0]), false, flag(v[3])]),
+                        Triangle([v[1], v[2], v[3]], v[3], [flag(v[1]), flag(v[2]), false]),
+                    ],
+                };
+                out.push(a);
+                out.push(b);
             }
         }
         Mode::QuadStrip => {
@@ -331,7 +339,7 @@ pub fn raster_color(state: &State, p: Vec4, normal: Vec3, color: Rgba) -> Rgba {
     };
     let eye4 = state.modelview * p;
     let eye = eye4.project().unwrap_or(eye4.xyz());
-    let material = material_for(&l.front, l.color_material, color);
+    let material = material_for(&l.front, l.color_material_for(false), color);
     Lighting::new(&material, &l.lights, &l.model)
         .shade(eye, NormalTransform::new(state).apply(normal))
 }
@@ -535,12 +543,12 @@ fn draw_scratch(
                 let (fl, bl) = if uses_color_material {
                     per_vertex = (
                         Lighting::new(
-                            &material_for(&l.front, l.color_material, v.color),
+                            &material_for(&l.front, l.color_material_for(false), v.color),
                             &l.lights,
                             &l.model,
                         ),
                         Lighting::new(
-                            &material_for(&l.back, l.color_material, v.color),
+                            &material_for(&l.back, l.color_material_for(true), v.color),
                             &l.lights,
                             &l.model,
                         ),
@@ -595,7 +603,13 @@ fn draw_scratch(
     }
     // 2. Assembly.
     primitives.clear();
-    assemble(mode, vertices.len(), |i| vertices[i].edge_flag, primitives);
+    assemble(
+        mode,
+        state.quad_split,
+        vertices.len(),
+        |i| vertices[i].edge_flag,
+        primitives,
+    );
     // 3–5: clipping, window coordinates, facing, culling: everything up to rasterization,
     // once, in primitive order.
     // The rectangle fragments may touch: the framebuffer cut to the scissor box.
@@ -1155,7 +1169,7 @@ mod tests {
     #[test]
     fn assembly_follows_the_specification() {
         let mut out = Vec::new();
-        assemble(Mode::TriangleStrip, 5, |_| true, &mut out);
+        assemble(Mode::TriangleStrip, QuadSplit::V0V2, 5, |_| true, &mut out);
         assert_eq!(
             out,
             [
@@ -1165,19 +1179,19 @@ mod tests {
             ]
         );
         out.clear();
-        assemble(Mode::Polygon, 5, |_| true, &mut out);
+        assemble(Mode::Polygon, QuadSplit::V0V2, 5, |_| true, &mut out);
         assert!(out
             .iter()
             .all(|p| matches!(p, Primitive::Triangle(_, 0, _))));
         assert_eq!(out.len(), 3);
         out.clear();
-        assemble(Mode::LineLoop, 3, |_| true, &mut out);
+        assemble(Mode::LineLoop, QuadSplit::V0V2, 3, |_| true, &mut out);
         assert_eq!(out.last(), Some(&Primitive::Line(2, 0, 0, false)));
         out.clear();
-        assemble(Mode::QuadStrip, 6, |_| true, &mut out);
+        assemble(Mode::QuadStrip, QuadSplit::V0V2, 6, |_| true, &mut out);
         assert_eq!(out.len(), 4);
         out.clear();
-        assemble(Mode::Triangles, 2, |_| true, &mut out);
+        assemble(Mode::Triangles, QuadSplit::V0V2, 2, |_| true, &mut out);
         assert!(out.is_empty());
     }
 

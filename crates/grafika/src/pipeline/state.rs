@@ -31,6 +31,18 @@ pub enum Mode {
     Polygon,
 }
 
+/// Which diagonal splits a GL_QUADS quad v0 v1 v2 v3 into two triangles. The specification
+/// leaves it open; Mesa's llvmpipe splits immediate-mode and vertex-array quads along v0–v2,
+/// and quads it compiled into a display list (as softpipe splits every quad) along v1–v3.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum QuadSplit {
+    /// Triangles v0 v1 v2 and v0 v2 v3 (the default).
+    #[default]
+    V0V2,
+    /// Triangles v0 v1 v3 and v1 v2 v3.
+    V1V3,
+}
+
 /// The eight depth (and alpha/stencil) comparison functions.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum Compare {
@@ -140,6 +152,93 @@ pub enum BlendFactor {
     OneMinusDstAlpha,
     /// GL_SRC_ALPHA_SATURATE
     SrcAlphaSaturate,
+    /// GL_CONSTANT_COLOR: glBlendColor's colour.
+    ConstantColor,
+    /// GL_ONE_MINUS_CONSTANT_COLOR
+    OneMinusConstantColor,
+    /// GL_CONSTANT_ALPHA
+    ConstantAlpha,
+    /// GL_ONE_MINUS_CONSTANT_ALPHA
+    OneMinusConstantAlpha,
+}
+
+/// glBlendEquation: how the weighted source S·s and destination D·d combine.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum BlendEquation {
+    /// GL_FUNC_ADD (the default): S·s + D·d.
+    #[default]
+    Add,
+    /// GL_FUNC_SUBTRACT: S·s − D·d.
+    Subtract,
+    /// GL_FUNC_REVERSE_SUBTRACT: D·d − S·s.
+    ReverseSubtract,
+    /// GL_MIN: min(s, d), the factors unused.
+    Min,
+    /// GL_MAX: max(s, d), the factors unused.
+    Max,
+}
+
+/// glLogicOp's sixteen operations on the source s and destination d bits (OpenGL 1.5 §4.1.10).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum LogicOp {
+    /// GL_CLEAR: 0.
+    Clear,
+    /// GL_AND: s ∧ d.
+    And,
+    /// GL_AND_REVERSE: s ∧ ¬d.
+    AndReverse,
+    /// GL_COPY (the default): s.
+    #[default]
+    Copy,
+    /// GL_AND_INVERTED: ¬s ∧ d.
+    AndInverted,
+    /// GL_NOOP: d.
+    Noop,
+    /// GL_XOR: s xor d.
+    Xor,
+    /// GL_OR: s ∨ d.
+    Or,
+    /// GL_NOR: ¬(s ∨ d).
+    Nor,
+    /// GL_EQUIV: ¬(s xor d).
+    Equiv,
+    /// GL_INVERT: ¬d.
+    Invert,
+    /// GL_OR_REVERSE: s ∨ ¬d.
+    OrReverse,
+    /// GL_COPY_INVERTED: ¬s.
+    CopyInverted,
+    /// GL_OR_INVERTED: ¬s ∨ d.
+    OrInverted,
+    /// GL_NAND: ¬(s ∧ d).
+    Nand,
+    /// GL_SET: all ones.
+    Set,
+}
+
+impl LogicOp {
+    /// The operation on one byte of source and destination.
+    #[inline]
+    pub fn apply(self, s: u8, d: u8) -> u8 {
+        match self {
+            LogicOp::Clear => 0,
+            LogicOp::And => s & d,
+            LogicOp::AndReverse => s & !d,
+            LogicOp::Copy => s,
+            LogicOp::AndInverted => !s & d,
+            LogicOp::Noop => d,
+            LogicOp::Xor => s ^ d,
+            LogicOp::Or => s | d,
+            LogicOp::Nor => !(s | d),
+            LogicOp::Equiv => !(s ^ d),
+            LogicOp::Invert => !d,
+            LogicOp::OrReverse => s | !d,
+            LogicOp::CopyInverted => !s,
+            LogicOp::OrInverted => !s | d,
+            LogicOp::Nand => !(s & d),
+            LogicOp::Set => 0xFF,
+        }
+    }
 }
 
 /// How normals are renormalized after the modelview (GL_NORMALIZE, GL_RESCALE_NORMAL).
@@ -180,6 +279,20 @@ pub struct LightingState {
     pub model: LightModel,
     /// glColorMaterial: the vertex colour replaces these material colours, or `None`.
     pub color_material: Option<ColorMaterial>,
+    /// glColorMaterial's face: whose material the vertex colour replaces.
+    pub color_material_face: Face,
+}
+
+impl LightingState {
+    /// The colour-material replacement for the front (`back` false) or back material.
+    pub fn color_material_for(&self, back: bool) -> Option<ColorMaterial> {
+        self.color_material
+            .filter(|_| match self.color_material_face {
+                Face::Front => !back,
+                Face::Back => back,
+                Face::FrontAndBack => true,
+            })
+    }
 }
 
 /// Which material colours glColorMaterial replaces.
@@ -413,6 +526,14 @@ pub struct State {
     pub scissor: Option<Rect>,
     /// glBlendFunc (source, destination), if blending is enabled.
     pub blend: Option<(BlendFactor, BlendFactor)>,
+    /// glBlendEquation (used when blending is enabled).
+    pub blend_equation: BlendEquation,
+    /// glBlendColor, clamped to [0, 1]: the constant colour of the CONSTANT factors.
+    pub blend_color: [f32; 4],
+    /// glLogicOp, if GL_COLOR_LOGIC_OP is enabled (it then replaces blending).
+    pub logic_op: Option<LogicOp>,
+    /// glColorMask: which of red, green, blue, alpha are written.
+    pub color_mask: [bool; 4],
     /// glLineWidth.
     pub line_width: f32,
     /// glPointSize.
@@ -435,6 +556,8 @@ pub struct State {
     /// The enabled user clip planes (glClipPlane) in eye coordinates: a point e is kept where
     /// p · e ≥ 0 for every p.
     pub clip_planes: Vec<crate::math::Vec4>,
+    /// How GL_QUADS are split.
+    pub quad_split: QuadSplit,
 }
 
 impl State {
@@ -461,6 +584,10 @@ impl State {
             normal_fix: NormalFix::None,
             scissor: None,
             blend: None,
+            blend_equation: BlendEquation::Add,
+            blend_color: [0.0; 4],
+            logic_op: None,
+            color_mask: [true; 4],
             line_width: 1.0,
             point_size: 1.0,
             line_stipple: None,
@@ -471,6 +598,7 @@ impl State {
             stencil: None,
             polygon_offset: None,
             clip_planes: Vec::new(),
+            quad_split: QuadSplit::V0V2,
         }
     }
 }

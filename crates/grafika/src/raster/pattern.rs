@@ -240,6 +240,15 @@ impl Stipple {
         Ok(Stipple { rows })
     }
 
+    /// The 128 bytes glGetPolygonStipple returns (the form [`Stipple::from_gl_bytes`] reads).
+    pub fn to_gl_bytes(&self) -> [u8; 128] {
+        let mut out = [0u8; 128];
+        for (j, row) in self.rows.iter().enumerate() {
+            out[4 * j..4 * j + 4].copy_from_slice(&row.to_be_bytes());
+        }
+        out
+    }
+
     /// Whether window pixel (x, y) passes the stipple.
     #[inline]
     pub fn is_set(&self, x: i32, y: i32) -> bool {

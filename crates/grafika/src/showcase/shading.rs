@@ -92,6 +92,7 @@ fn scene(shading: Shading, m: Material, lights: Vec<Light>) -> State {
         back: m,
         model: LightModel::default(),
         color_material: None,
+        color_material_face: Face::FrontAndBack,
     });
     st
 }

@@ -16,7 +16,14 @@ pub(super) fn disable(c: &mut Context, cap: u32) {
 
 fn set(c: &mut Context, cap: u32, on: bool) {
     match c.cap_mut(cap) {
-        Some(flag) => *flag = on,
+        Some(flag) => {
+            let was = std::mem::replace(flag, on);
+            // Enabling colour material copies the current colour into the material at once
+            // (OpenGL 1.5 §2.14.3; Mesa does the same).
+            if cap == gl::COLOR_MATERIAL && on && !was {
+                c.track_color_material();
+            }
+        }
         None => c.set_error(gl::INVALID_ENUM),
     }
 }
@@ -45,6 +52,8 @@ impl Context {
             gl::POLYGON_OFFSET_FILL => &mut c.offset_fill,
             gl::STENCIL_TEST => &mut c.stencil_test,
             gl::DITHER => &mut c.dither,
+            gl::COLOR_LOGIC_OP => &mut c.color_logic_op,
+            gl::INDEX_LOGIC_OP => &mut c.index_logic_op,
             p if enums::clip_plane_index(p).is_some() => {
                 &mut c.clip_planes[enums::clip_plane_index(p).expect("checked")]
             }

@@ -2,7 +2,7 @@
 
 use crate::gl::consts as gl;
 use crate::gl::MAX_CLIP_PLANES;
-use crate::pipeline::{BlendFactor, Compare, Face, Mode, StencilOp};
+use crate::pipeline::{BlendEquation, BlendFactor, Compare, Face, LogicOp, Mode, StencilOp};
 
 pub(crate) fn mode(m: u32) -> Option<Mode> {
     Some(match m {
@@ -106,10 +106,88 @@ pub(crate) fn blend_factor(f: u32, source: bool) -> Option<BlendFactor> {
         gl::DST_ALPHA => BlendFactor::DstAlpha,
         gl::ONE_MINUS_DST_ALPHA => BlendFactor::OneMinusDstAlpha,
         gl::SRC_ALPHA_SATURATE if source => BlendFactor::SrcAlphaSaturate,
+        gl::CONSTANT_COLOR => BlendFactor::ConstantColor,
+        gl::ONE_MINUS_CONSTANT_COLOR => BlendFactor::OneMinusConstantColor,
+        gl::CONSTANT_ALPHA => BlendFactor::ConstantAlpha,
+        gl::ONE_MINUS_CONSTANT_ALPHA => BlendFactor::OneMinusConstantAlpha,
         _ => return None,
     })
 }
 
 pub(crate) fn finite(v: &[f64]) -> bool {
     v.iter().all(|x| x.is_finite())
+}
+
+/// The GLenum of a blend factor.
+pub(crate) fn blend_factor_enum(f: BlendFactor) -> u32 {
+    match f {
+        BlendFactor::Zero => gl::ZERO,
+        BlendFactor::One => gl::ONE,
+        BlendFactor::SrcColor => gl::SRC_COLOR,
+        BlendFactor::OneMinusSrcColor => gl::ONE_MINUS_SRC_COLOR,
+        BlendFactor::DstColor => gl::DST_COLOR,
+        BlendFactor::OneMinusDstColor => gl::ONE_MINUS_DST_COLOR,
+        BlendFactor::SrcAlpha => gl::SRC_ALPHA,
+        BlendFactor::OneMinusSrcAlpha => gl::ONE_MINUS_SRC_ALPHA,
+        BlendFactor::DstAlpha => gl::DST_ALPHA,
+        BlendFactor::OneMinusDstAlpha => gl::ONE_MINUS_DST_ALPHA,
+        BlendFactor::SrcAlphaSaturate => gl::SRC_ALPHA_SATURATE,
+        BlendFactor::ConstantColor => gl::CONSTANT_COLOR,
+        BlendFactor::OneMinusConstantColor => gl::ONE_MINUS_CONSTANT_COLOR,
+        BlendFactor::ConstantAlpha => gl::CONSTANT_ALPHA,
+        BlendFactor::OneMinusConstantAlpha => gl::ONE_MINUS_CONSTANT_ALPHA,
+    }
+}
+
+/// The five blend equations, with their GLenums.
+const BLEND_EQUATIONS: [(u32, BlendEquation); 5] = [
+    (gl::FUNC_ADD, BlendEquation::Add),
+    (gl::FUNC_SUBTRACT, BlendEquation::Subtract),
+    (gl::FUNC_REVERSE_SUBTRACT, BlendEquation::ReverseSubtract),
+    (gl::MIN, BlendEquation::Min),
+    (gl::MAX, BlendEquation::Max),
+];
+
+/// glBlendEquation's mode.
+pub(crate) fn blend_equation(mode: u32) -> Option<BlendEquation> {
+    BLEND_EQUATIONS.iter().find(|e| e.0 == mode).map(|e| e.1)
+}
+
+/// The GLenum of a blend equation.
+pub(crate) fn blend_equation_enum(e: BlendEquation) -> u32 {
+    BLEND_EQUATIONS
+        .iter()
+        .find(|x| x.1 == e)
+        .map_or(gl::FUNC_ADD, |x| x.0)
+}
+
+/// The sixteen logic ops in GLenum order, GL_CLEAR (0x1500) to GL_SET (0x150F).
+const LOGIC_OPS: [LogicOp; 16] = [
+    LogicOp::Clear,
+    LogicOp::And,
+    LogicOp::AndReverse,
+    LogicOp::Copy,
+    LogicOp::AndInverted,
+    LogicOp::Noop,
+    LogicOp::Xor,
+    LogicOp::Or,
+    LogicOp::Nor,
+    LogicOp::Equiv,
+    LogicOp::Invert,
+    LogicOp::OrReverse,
+    LogicOp::CopyInverted,
+    LogicOp::OrInverted,
+    LogicOp::Nand,
+    LogicOp::Set,
+];
+
+/// glLogicOp's opcode.
+pub(crate) fn logic_op(opcode: u32) -> Option<LogicOp> {
+    let k = opcode.checked_sub(gl::CLEAR)? as usize;
+    LOGIC_OPS.get(k).copied()
+}
+
+/// The GLenum of a logic op.
+pub(crate) fn logic_op_enum(op: LogicOp) -> u32 {
+    gl::CLEAR + LOGIC_OPS.iter().position(|&o| o == op).unwrap_or(3) as u32
 }

@@ -101,3 +101,24 @@ pub(super) fn fog(c: &mut Context, pname: u32, p: [f32; 4]) {
         _ => c.set_error(gl::INVALID_ENUM),
     }
 }
+
+/// glLogicOp(opcode): used while GL_COLOR_LOGIC_OP is on.
+pub(super) fn logic_op(c: &mut Context, opcode: u32) {
+    match enums::logic_op(opcode) {
+        Some(op) => c.logic_op = op,
+        None => c.set_error(gl::INVALID_ENUM),
+    }
+}
+
+/// glBlendColor: clamped to [0, 1], NaN as 0.
+pub(super) fn blend_color(c: &mut Context, r: f32, g: f32, b: f32, a: f32) {
+    c.state.blend_color = [r, g, b, a].map(|v| if v.is_nan() { 0.0 } else { v.clamp(0.0, 1.0) });
+}
+
+/// glBlendEquation(mode).
+pub(super) fn blend_equation(c: &mut Context, mode: u32) {
+    match enums::blend_equation(mode) {
+        Some(e) => c.state.blend_equation = e,
+        None => c.set_error(gl::INVALID_ENUM),
+    }
+}

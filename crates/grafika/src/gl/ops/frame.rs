@@ -17,7 +17,21 @@ pub(super) fn clear(c: &mut Context, mask: u32) {
     if mask & gl::COLOR_BUFFER_BIT != 0 {
         let v = c.clear_color.map(crate::color::to_byte_f32);
         let color = Rgba8::new(v[0], v[1], v[2], v[3]);
-        c.clear_region(|fb, i| fb.color.pixels_mut()[i] = color);
+        let m = c.state.color_mask;
+        if m == [true; 4] {
+            c.clear_region(|fb, i| fb.color.pixels_mut()[i] = color);
+        } else {
+            // glColorMask applies to glClear too (§4.2.3).
+            c.clear_region(|fb, i| {
+                let p = &mut fb.color.pixels_mut()[i];
+                *p = Rgba8::new(
+                    if m[0] { color.r } else { p.r },
+                    if m[1] { color.g } else { p.g },
+                    if m[2] { color.b } else { p.b },
+                    if m[3] { color.a } else { p.a },
+                );
+            });
+        }
     }
     if mask & gl::DEPTH_BUFFER_BIT != 0 && c.state.depth_write {
         let d = c.clear_depth as f32;
@@ -54,6 +68,16 @@ pub(super) fn clear_stencil(c: &mut Context, s: i32) {
 /// glDepthMask(flag).
 pub(super) fn depth_mask(c: &mut Context, flag: bool) {
     c.state.depth_write = flag;
+}
+
+/// glColorMask(red, green, blue, alpha): which channels fragments and glClear write.
+pub(super) fn color_mask(c: &mut Context, red: bool, green: bool, blue: bool, alpha: bool) {
+    c.state.color_mask = [red, green, blue, alpha];
+}
+
+/// glIndexMask: colour-index mode only; recorded for glGet, without effect in RGBA.
+pub(super) fn index_mask(c: &mut Context, mask: u32) {
+    c.index_mask = mask;
 }
 
 /// glStencilMask: the low 8 bits.

@@ -48,31 +48,74 @@ pub(super) fn light_model(c: &mut Context, pname: u32, params: [f32; 4]) {
     }
 }
 
-/// glMaterial(face, pname, params): the shininess must lie in [0, 128].
+/// Bits naming material colours, for colour material's bookkeeping.
+pub(in crate::gl) struct MaterialBits;
+
+impl MaterialBits {
+    const AMBIENT: u8 = 1;
+    const DIFFUSE: u8 = 2;
+    const SPECULAR: u8 = 4;
+    const EMISSION: u8 = 8;
+
+    /// The colours glColorMaterial's `mode` names.
+    fn of(mode: ColorMaterial) -> u8 {
+        match mode {
+            ColorMaterial::Ambient => Self::AMBIENT,
+            ColorMaterial::Diffuse => Self::DIFFUSE,
+            ColorMaterial::Specular => Self::SPECULAR,
+            ColorMaterial::Emission => Self::EMISSION,
+            ColorMaterial::AmbientAndDiffuse => Self::AMBIENT | Self::DIFFUSE,
+        }
+    }
+}
+
+/// The faces (0 front, 1 back) `face` names.
+fn faces(face: Face) -> &'static [usize] {
+    match face {
+        Face::Front => &[0],
+        Face::Back => &[1],
+        Face::FrontAndBack => &[0, 1],
+    }
+}
+
+/// glMaterial(face, pname, params): the shininess must lie in [0, 128]. While colour material
+/// is on, the colours it tracks are not set (Mesa ignores them; the current colour rules).
 pub(super) fn material(c: &mut Context, face: u32, pname: u32, params: [f32; 4]) {
-    let faces: &[usize] = match enums::face(face) {
-        Some(Face::Front) => &[0],
-        Some(Face::Back) => &[1],
-        Some(Face::FrontAndBack) => &[0, 1],
-        None => return c.set_error(gl::INVALID_ENUM),
+    let Some(face) = enums::face(face) else {
+        return c.set_error(gl::INVALID_ENUM);
     };
     if pname == gl::SHININESS && !(0.0..=128.0).contains(&params[0]) {
         return c.set_error(gl::INVALID_VALUE);
     }
-    for &k in faces {
+    let bits = match pname {
+        gl::AMBIENT => MaterialBits::AMBIENT,
+        gl::DIFFUSE => MaterialBits::DIFFUSE,
+        gl::SPECULAR => MaterialBits::SPECULAR,
+        gl::EMISSION => MaterialBits::EMISSION,
+        gl::AMBIENT_AND_DIFFUSE => MaterialBits::AMBIENT | MaterialBits::DIFFUSE,
+        gl::SHININESS => 0,
+        _ => return c.set_error(gl::INVALID_ENUM),
+    };
+    let tracked = c.tracked_material_bits();
+    for &k in faces(face) {
+        let bits = bits & !tracked[k];
         let m = &mut c.materials[k];
-        match pname {
-            gl::AMBIENT => m.ambient = params,
-            gl::DIFFUSE => m.diffuse = params,
-            gl::SPECULAR => m.specular = params,
-            gl::EMISSION => m.emission = params,
-            gl::SHININESS => m.shininess = params[0],
-            gl::AMBIENT_AND_DIFFUSE => {
-                m.ambient = params;
-                m.diffuse = params;
-            }
-            _ => return c.set_error(gl::INVALID_ENUM),
+        if pname == gl::SHININESS {
+            m.shininess = params[0];
         }
+        if bits & MaterialBits::AMBIENT != 0 {
+            m.ambient = params;
+        }
+        if bits & MaterialBits::DIFFUSE != 0 {
+            m.diffuse = params;
+        }
+        if bits & MaterialBits::SPECULAR != 0 {
+            m.specular = params;
+        }
+        if bits & MaterialBits::EMISSION != 0 {
+            m.emission = params;
+        }
+        c.material_pending[k] |= bits;
     }
 }
 
@@ -86,10 +129,53 @@ pub(super) fn color_material(c: &mut Context, face: u32, mode: u32) {
         gl::AMBIENT_AND_DIFFUSE => ColorMaterial::AmbientAndDiffuse,
         _ => return c.set_error(gl::INVALID_ENUM),
     };
-    if enums::face(face).is_none() {
+    let Some(face) = enums::face(face) else {
         return c.set_error(gl::INVALID_ENUM);
+    };
+    if (c.color_material_mode, c.color_material_face) == (m, face) {
+        return;
     }
     c.color_material_mode = m;
+    c.color_material_face = face;
+    if c.caps.color_material {
+        c.track_color_material();
+    }
+}
+
+impl Context {
+    /// Per face, the material colours colour material replaces now (none while it is off).
+    fn tracked_material_bits(&self) -> [u8; 2] {
+        let mut out = [0; 2];
+        if self.caps.color_material {
+            for &k in faces(self.color_material_face) {
+                out[k] = MaterialBits::of(self.color_material_mode);
+            }
+        }
+        out
+    }
+
+    /// Colour material's copy of the current colour into the material colours it tracks, as
+    /// Mesa makes it when colour material is enabled, its mode changes or glColor is called:
+    /// colours glMaterial set since the last draw keep their value, this once.
+    pub(in crate::gl) fn track_color_material(&mut self) {
+        let tracked = self.tracked_material_bits();
+        for (k, m) in self.materials.iter_mut().enumerate() {
+            let bits = tracked[k] & !self.material_pending[k];
+            if bits & MaterialBits::AMBIENT != 0 {
+                m.ambient = self.color;
+            }
+            if bits & MaterialBits::DIFFUSE != 0 {
+                m.diffuse = self.color;
+            }
+            if bits & MaterialBits::SPECULAR != 0 {
+                m.specular = self.color;
+            }
+            if bits & MaterialBits::EMISSION != 0 {
+                m.emission = self.color;
+            }
+        }
+        self.material_pending = [0; 2];
+    }
 }
 
 /// glShadeModel(mode).

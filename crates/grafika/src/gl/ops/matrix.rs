@@ -35,6 +35,16 @@ pub(super) fn mult_matrix(c: &mut Context, m: [f64; 16]) {
     c.multiply(Mat4::from_gl(m));
 }
 
+/// glLoadTransposeMatrix(m): m in row-major order (OpenGL 1.3).
+pub(super) fn load_transpose_matrix(c: &mut Context, m: [f64; 16]) {
+    *c.current_top() = Mat4::from_gl(m).transpose();
+}
+
+/// glMultTransposeMatrix(m): m in row-major order (OpenGL 1.3).
+pub(super) fn mult_transpose_matrix(c: &mut Context, m: [f64; 16]) {
+    c.multiply(Mat4::from_gl(m).transpose());
+}
+
 /// glRotate: a zero axis leaves the matrix as it is (Mesa's behaviour; the result is undefined).
 pub(super) fn rotate(c: &mut Context, angle: f64, x: f64, y: f64, z: f64) {
     if let Ok(r) = d3::rotate_gl(angle, x, y, z) {

@@ -136,8 +136,9 @@ gl_ops! {
     "glColor" => Color, color4(r: f32, g: f32, b: f32, a: f32) => vertex::color [IN_BEGIN];
     /// glNormal3f/d.
     "glNormal" => Normal, normal3(x: f64, y: f64, z: f64) => vertex::normal [IN_BEGIN];
-    /// glEdgeFlag(flag): whether the edges that start at the next vertices are boundary edges.
-    "glEdgeFlag" => EdgeFlag, edge_flag(flag: bool) => vertex::edge_flag [];
+    /// glEdgeFlag(flag): whether the edges that start at the next vertices are boundary edges
+    /// (drawn in GL_LINE and GL_POINT polygon modes).
+    "glEdgeFlag" => EdgeFlag, edge_flag(flag: bool) => vertex::edge_flag [IN_BEGIN];
     /// glPolygonStipple(mask): 128 bytes, bottom row first, most significant bit leftmost.
     "glPolygonStipple" => PolygonStipple, polygon_stipple(mask: [u8; 128]) => raster::polygon_stipple [];
     /// glRect(x1, y1, x2, y2).
@@ -258,6 +259,20 @@ gl_ops! {
     "glReadBuffer" => ReadBuffer, read_buffer(mode: u32) => frame::read_buffer [];
     /// glHint(target, mode): checked and recorded; grafika always renders its nicest.
     "glHint" => Hint, hint(target: u32, mode: u32) => raster::hint [];
+    /// glColorMask(red, green, blue, alpha).
+    "glColorMask" => ColorMask, color_mask(red: bool, green: bool, blue: bool, alpha: bool) => frame::color_mask [];
+    /// glIndexMask(mask): colour-index mode only; without effect here.
+    "glIndexMask" => IndexMask, index_mask(mask: u32) => frame::index_mask [];
+    /// glLogicOp(opcode).
+    "glLogicOp" => LogicOp, logic_op(opcode: u32) => fragment::logic_op [];
+    /// glBlendColor(r, g, b, a).
+    "glBlendColor" => BlendColor, blend_color(r: f32, g: f32, b: f32, a: f32) => fragment::blend_color [];
+    /// glBlendEquation(mode).
+    "glBlendEquation" => BlendEquation, blend_equation(mode: u32) => fragment::blend_equation [];
+    /// glLoadTransposeMatrixf/d(m), row-major.
+    "glLoadTransposeMatrix" => LoadTransposeMatrix, load_transpose_matrix(m: [f64; 16]) => matrix::load_transpose_matrix [];
+    /// glMultTransposeMatrixf/d(m), row-major.
+    "glMultTransposeMatrix" => MultTransposeMatrix, mult_transpose_matrix(m: [f64; 16]) => matrix::mult_transpose_matrix [];
     /// glFlush().
     "glFlush" => Flush, flush() => frame::flush [IMMEDIATE];
     /// glFinish().

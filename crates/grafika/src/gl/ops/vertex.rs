@@ -14,6 +14,8 @@ pub(super) fn begin(c: &mut Context, mode: u32) {
         Some(m) => {
             c.vertices.clear();
             c.begin = Some(m);
+            c.color_in_begin = false;
+            c.begun_in_list = c.list_depth > 0;
         }
     }
 }
@@ -26,6 +28,11 @@ pub(super) fn end(c: &mut Context) {
             let vertices = std::mem::take(&mut c.vertices);
             c.draw(m, &vertices);
             c.vertices = vertices;
+            // The material keeps the last colour the vertices gave it.
+            if c.color_in_begin {
+                c.color_in_begin = false;
+                c.track_color_material();
+            }
         }
     }
 }
@@ -68,18 +75,27 @@ pub(super) fn rect(c: &mut Context, x1: f64, y1: f64, x2: f64, y2: f64) {
 }
 
 impl Context {
-    /// glColor's effect: the current colour, clamped (NaN as 0).
+    /// glColor's effect: the current colour, clamped (NaN as 0). With colour material on it
+    /// is copied into the material: at once outside glBegin/glEnd, per vertex inside.
     pub(in crate::gl) fn set_color(&mut self, c: [f32; 4]) {
         self.color = c.map(|c| if c.is_nan() { 0.0 } else { c.clamp(0.0, 1.0) });
+        if self.caps.color_material {
+            if self.begin.is_some() {
+                self.color_in_begin = true;
+            } else {
+                self.track_color_material();
+            }
+        }
     }
 
-    /// glVertex's effect inside glBegin/glEnd: a vertex with the current colour and normal.
+    /// glVertex's effect inside glBegin/glEnd: a vertex with the current colour, normal and
+    /// edge flag.
     pub(in crate::gl) fn push_vertex(&mut self, x: f64, y: f64, z: f64, w: f64) {
         let v = Vertex {
             position: vec4(x, y, z, w),
             color: self.color,
             normal: self.normal,
-            edge_flag: true,
+            edge_flag: self.edge_flag,
         };
         self.vertices.push(v);
     }
@@ -88,5 +104,6 @@ impl Context {
     pub(in crate::gl) fn draw(&mut self, m: Mode, vertices: &[Vertex]) {
         let st = self.pipeline_state();
         pipeline::draw(&mut self.fb, &st, m, vertices);
+        self.material_pending = [0; 2];
     }
 }
