@@ -76,8 +76,15 @@ int main(int argc, char **argv) {
         lines[4 * l] = x; lines[4 * l + 1] = y; lines[4 * l + 2] = x + dx; lines[4 * l + 3] = y + dy;
         for (int e = 0; e < 2; e++) { linec[6 * l + 3 * e] = r; linec[6 * l + 3 * e + 1] = g; linec[6 * l + 3 * e + 2] = b; }
     }
+    /* (e) the sphere of (a) as a display list, compiled once */
+    GLuint list = glGenLists(1);
+    glNewList(list, GL_COMPILE);
+    glBegin(GL_TRIANGLES);
+    for (int v = 0; v < count; v++) { glColor4fv(&col[4 * v]); glNormal3fv(&pos[3 * v]); glVertex3fv(&pos[3 * v]); }
+    glEnd();
+    glEndList();
     printf("scene  median ms  per second\n");
-    for (int scene = 0; scene < 3; scene++) {
+    for (int scene = 0; scene < 5; scene++) {
         double times[100];
         for (int f = 0; f < frames; f++) {
             glViewport(0, 0, W, H);
@@ -89,7 +96,7 @@ int main(int argc, char **argv) {
             glFinish();
             double start = now();
             glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-            if (scene == 0) {
+            if (scene == 0 || scene == 3 || scene == 4) {
                 glMatrixMode(GL_PROJECTION); gluPerspective(45, (double)W / H, 1, 10);
                 glMatrixMode(GL_MODELVIEW); glTranslated(0, 0, -3);
                 glEnable(GL_DEPTH_TEST); glDepthFunc(GL_LESS); glShadeModel(GL_SMOOTH);
@@ -97,9 +104,19 @@ int main(int argc, char **argv) {
                 GLfloat lp[4] = {1, 1, 1, 0}, one[4] = {1, 1, 1, 1}, spec[4] = {0.5, 0.5, 0.5, 1};
                 glLightfv(GL_LIGHT0, GL_POSITION, lp); glLightfv(GL_LIGHT0, GL_SPECULAR, one);
                 glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, spec); glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 30);
-                glEnableClientState(GL_VERTEX_ARRAY); glEnableClientState(GL_NORMAL_ARRAY); glEnableClientState(GL_COLOR_ARRAY);
-                glVertexPointer(3, GL_FLOAT, 0, pos); glNormalPointer(GL_FLOAT, 0, pos); glColorPointer(4, GL_FLOAT, 0, col);
-                glDrawArrays(GL_TRIANGLES, 0, count);
+                if (scene == 0) {
+                    glEnableClientState(GL_VERTEX_ARRAY); glEnableClientState(GL_NORMAL_ARRAY); glEnableClientState(GL_COLOR_ARRAY);
+                    glVertexPointer(3, GL_FLOAT, 0, pos); glNormalPointer(GL_FLOAT, 0, pos); glColorPointer(4, GL_FLOAT, 0, col);
+                    glDrawArrays(GL_TRIANGLES, 0, count);
+                } else if (scene == 3) {
+                    glDisableClientState(GL_VERTEX_ARRAY); glDisableClientState(GL_COLOR_ARRAY);
+                    glBegin(GL_TRIANGLES);
+                    for (int v = 0; v < count; v++) { glColor4fv(&col[4 * v]); glNormal3fv(&pos[3 * v]); glVertex3fv(&pos[3 * v]); }
+                    glEnd();
+                } else {
+                    glDisableClientState(GL_VERTEX_ARRAY); glDisableClientState(GL_COLOR_ARRAY);
+                    glCallList(list);
+                }
             } else {
                 glMatrixMode(GL_PROJECTION); glOrtho(0, W, 0, H, -1, 1);
                 glMatrixMode(GL_MODELVIEW);
@@ -121,6 +138,8 @@ int main(int argc, char **argv) {
         if (scene == 0) printf("(a) lit sphere, 199,712 triangles  %9.2f  %.2f M triangles/s\n", m * 1e3, count / 3 / m / 1e6);
         if (scene == 1) printf("(b) 200 large triangles            %9.2f  %.1f Mpixels/s (%.1f M fragments)\n", m * 1e3, area / m / 1e6, area / 1e6);
         if (scene == 2) printf("(c) 100,000 lines                  %9.2f  %.2f M lines/s\n", m * 1e3, 100000 / m / 1e6);
+        if (scene == 3) printf("(d) (a) in immediate mode          %9.2f  %.2f M triangles/s\n", m * 1e3, count / 3 / m / 1e6);
+        if (scene == 4) printf("(e) (a) from a display list        %9.2f  %.2f M triangles/s\n", m * 1e3, count / 3 / m / 1e6);
     }
     OSMesaDestroyContext(ctx);
     return 0;

@@ -154,7 +154,7 @@ pub struct Context {
     /// Whether the primitive being specified was begun by a display list (its quads are then
     /// split as Mesa splits the quads it compiled).
     begun_in_list: bool,
-    lists: HashMap<u32, Vec<Op>>,
+    lists: HashMap<u32, std::sync::Arc<ops::lists::List>>,
     compiling: Option<Compiling>,
     next_list: u32,
     list_depth: u32,

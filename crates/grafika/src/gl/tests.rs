@@ -791,3 +791,99 @@ fn bitmaps_and_draw_pixels_are_fogged_at_the_raster_distance() {
     c.raster_pos4(1.0, 1.0, -6.0, 1.0);
     assert_eq!(c.get_booleanv(gl::CURRENT_RASTER_POSITION_VALID), [false]);
 }
+
+/// A list's primitives draw as the same calls made directly would: with the colour, normal
+/// and edge flag current at glCallList where the list had not set them yet, leaving the
+/// attributes the list set current, and inside another glBegin as the calls would there.
+#[test]
+fn compiled_primitives_draw_as_their_calls() {
+    // Each body: (set colour first?, set normal?, edge flags?) over a lit fan and a line loop.
+    type Body = fn(&mut Context);
+    let bodies: [Body; 4] = [
+        |c| {
+            c.begin(gl::TRIANGLE_FAN);
+            for k in 0..6 {
+                let a = f64::from(k) * 1.1;
+                c.vertex2(0.2 + 0.7 * a.cos(), 0.1 + 0.7 * a.sin());
+            }
+            c.end();
+        },
+        |c| {
+            c.begin(gl::TRIANGLES);
+            c.vertex2(-0.9, -0.9);
+            c.color3(0.2, 0.9, 0.4);
+            c.vertex2(0.9, -0.8);
+            c.normal3(0.0, 0.6, 0.8);
+            c.vertex2(0.0, 0.9);
+            c.end();
+        },
+        |c| {
+            c.begin(gl::POLYGON);
+            c.edge_flag(true);
+            c.vertex2(-0.8, -0.8);
+            c.edge_flag(false);
+            c.vertex2(0.8, -0.7);
+            c.vertex2(0.7, 0.8);
+            c.edge_flag(true);
+            c.vertex2(-0.7, 0.6);
+            c.end();
+        },
+        |c| {
+            c.begin(gl::LINE_LOOP);
+            c.color4(f32::NAN, 2.0, 0.5, 1.0);
+            c.vertex2(-0.5, -0.5);
+            c.vertex2(0.5, -0.5);
+            c.vertex2(0.0, 0.5);
+            c.end();
+        },
+    ];
+    let setup = |c: &mut Context, lit: bool| {
+        c.color3(0.9, 0.3, 0.1);
+        c.normal3(0.6, 0.0, 0.8);
+        c.edge_flag(true);
+        c.polygon_mode(gl::FRONT_AND_BACK, gl::LINE);
+        if lit {
+            c.enable(gl::LIGHTING);
+            c.enable(gl::LIGHT0);
+            c.enable(gl::COLOR_MATERIAL);
+            c.polygon_mode(gl::FRONT_AND_BACK, gl::FILL);
+        }
+    };
+    for (k, body) in bodies.iter().enumerate() {
+        for lit in [false, true] {
+            let mut direct = ctx();
+            setup(&mut direct, lit);
+            body(&mut direct);
+            body(&mut direct);
+            let mut listed = ctx();
+            setup(&mut listed, lit);
+            listed.new_list(1, gl::COMPILE);
+            body(&mut listed);
+            listed.end_list();
+            listed.call_list(1);
+            listed.call_list(1);
+            assert_eq!(
+                direct.framebuffer().color,
+                listed.framebuffer().color,
+                "body {k}, lit {lit}"
+            );
+            for q in [gl::CURRENT_COLOR, gl::CURRENT_NORMAL, gl::EDGE_FLAG] {
+                assert_eq!(direct.get_doublev(q), listed.get_doublev(q), "body {k}");
+            }
+            assert_eq!(
+                direct.get_material(gl::FRONT, gl::DIFFUSE),
+                listed.get_material(gl::FRONT, gl::DIFFUSE)
+            );
+        }
+    }
+    // Called inside glBegin/glEnd: glBegin is an error, the vertices join the open primitive.
+    let mut c = ctx();
+    c.new_list(1, gl::COMPILE);
+    bodies[1](&mut c);
+    c.end_list();
+    c.begin(gl::POINTS);
+    c.call_list(1);
+    assert_eq!(c.get_error(), gl::INVALID_OPERATION);
+    c.end();
+    assert_eq!(c.get_error(), gl::INVALID_OPERATION); // the list's glEnd closed it
+}

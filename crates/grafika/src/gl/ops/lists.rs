@@ -1,8 +1,150 @@
-//! Display lists (OpenGL 1.5 §5.4): names, compiling, calling. A list is the ops recorded while
-//! it was compiled ([`Context::call`] records every listable op), replayed by glCallList.
+//! Display lists (OpenGL 1.5 §5.4): names, compiling, calling. [`Context::call`] records every
+//! listable op while a list is compiled; glEndList then turns each complete glBegin … glEnd
+//! whose body is only glVertex, glColor, glNormal and glEdgeFlag into a ready primitive — its
+//! vertices as the pipeline takes them — so calling the list draws them without replaying a
+//! call per vertex. A list is immutable once compiled and shared, so glCallList copies nothing.
 
+use super::enums;
 use crate::gl::consts as gl;
 use crate::gl::{Compiling, Context, Op};
+use crate::light::Rgba;
+use crate::math::{vec3, vec4, Vec3};
+use crate::pipeline::{Mode, Vertex};
+
+/// What a compiled vertex holds of an attribute the list had not set yet: GL's initial values.
+const PLACEHOLDER: Vertex = Vertex {
+    position: crate::math::Vec4 {
+        x: 0.0,
+        y: 0.0,
+        z: 0.0,
+        w: 1.0,
+    },
+    color: [1.0; 4],
+    normal: Vec3 {
+        x: 0.0,
+        y: 0.0,
+        z: 1.0,
+    },
+    edge_flag: true,
+};
+
+/// A compiled display list.
+#[derive(Debug, Default)]
+pub struct List {
+    items: Vec<Item>,
+}
+
+/// One element of a compiled list.
+#[derive(Debug)]
+enum Item {
+    /// A call, replayed as it was recorded.
+    Op(Op),
+    /// A glBegin … glEnd folded into its vertices.
+    Primitive(Primitive),
+}
+
+/// A primitive compiled from glBegin(mode), its vertices and glEnd. Attributes the list set
+/// are in the vertices; the vertices before the list first set one take that attribute from
+/// the context when the list is called.
+#[derive(Debug)]
+struct Primitive {
+    mode: Mode,
+    /// The vertices with the attributes the list gave them.
+    vertices: Vec<Vertex>,
+    /// How many leading vertices take the current colour, normal, edge flag at call time.
+    inherit: [usize; 3],
+    /// The colour, normal and edge flag the list leaves current, if it set them.
+    last_color: Option<Rgba>,
+    last_normal: Option<Vec3>,
+    last_edge_flag: Option<bool>,
+}
+
+impl Primitive {
+    /// The primitive of `ops` = glBegin, a body of vertex calls, glEnd; `None` for anything
+    /// else (which stays a list of calls).
+    fn fold(ops: &[Op]) -> Option<Primitive> {
+        let (Op::Begin { mode }, Op::End {}) = (ops.first()?, ops.last()?) else {
+            return None;
+        };
+        let mode = enums::mode(*mode)?;
+        let body = &ops[1..ops.len() - 1];
+        let mut p = Primitive {
+            mode,
+            vertices: Vec::new(),
+            inherit: [0; 3],
+            last_color: None,
+            last_normal: None,
+            last_edge_flag: None,
+        };
+        let mut current = PLACEHOLDER;
+        for op in body {
+            let n = p.vertices.len();
+            match *op {
+                Op::Vertex { x, y, z, w } => p.vertices.push(Vertex {
+                    position: vec4(x, y, z, w),
+                    ..current
+                }),
+                Op::Color { r, g, b, a } => {
+                    current.color = Context::clamped_color([r, g, b, a]);
+                    if p.last_color.is_none() {
+                        p.inherit[0] = n;
+                    }
+                    p.last_color = Some(current.color);
+                }
+                Op::Normal { x, y, z } => {
+                    current.normal = vec3(x, y, z);
+                    if p.last_normal.is_none() {
+                        p.inherit[1] = n;
+                    }
+                    p.last_normal = Some(current.normal);
+                }
+                Op::EdgeFlag { flag } => {
+                    current.edge_flag = flag;
+                    if p.last_edge_flag.is_none() {
+                        p.inherit[2] = n;
+                    }
+                    p.last_edge_flag = Some(flag);
+                }
+                _ => return None,
+            }
+        }
+        let n = p.vertices.len();
+        for (k, set) in [
+            p.last_color.is_some(),
+            p.last_normal.is_some(),
+            p.last_edge_flag.is_some(),
+        ]
+        .into_iter()
+        .enumerate()
+        {
+            if !set {
+                p.inherit[k] = n;
+            }
+        }
+        Some(p)
+    }
+}
+
+impl List {
+    /// The list of the recorded `ops`, each complete glBegin … glEnd of vertex calls folded.
+    fn compile(ops: Vec<Op>) -> List {
+        let mut items = Vec::new();
+        let mut i = 0;
+        while i < ops.len() {
+            if let Op::Begin { .. } = ops[i] {
+                let end = ops[i..].iter().position(|op| matches!(op, Op::End {}));
+                if let Some(p) = end.and_then(|e| Primitive::fold(&ops[i..=i + e])) {
+                    items.push(Item::Primitive(p));
+                    i += end.expect("found") + 1;
+                    continue;
+                }
+            }
+            items.push(Item::Op(ops[i].clone()));
+            i += 1;
+        }
+        List { items }
+    }
+}
 
 /// glCallList(list): nesting is bounded (GL_MAX_LIST_NESTING is at least 64); an unknown list
 /// does nothing.
@@ -10,10 +152,13 @@ pub(super) fn call_list(c: &mut Context, list: u32) {
     if c.list_depth >= 64 {
         return;
     }
-    if let Some(ops) = c.lists.get(&list).cloned() {
+    if let Some(l) = c.lists.get(&list).cloned() {
         c.list_depth += 1;
-        for op in ops {
-            c.execute(op);
+        for item in &l.items {
+            match item {
+                Item::Op(op) => c.execute(op.clone()),
+                Item::Primitive(p) => c.replay(p),
+            }
         }
         c.list_depth -= 1;
     }
@@ -53,7 +198,7 @@ impl Context {
         }
         let first = self.next_list;
         for l in first..end {
-            self.lists.insert(l, Vec::new());
+            self.lists.insert(l, Default::default());
         }
         self.next_list = end;
         first
@@ -83,7 +228,8 @@ impl Context {
     pub fn end_list(&mut self) {
         match (self.begin, self.compiling.take()) {
             (None, Some(c)) => {
-                self.lists.insert(c.list, c.ops);
+                self.lists
+                    .insert(c.list, std::sync::Arc::new(List::compile(c.ops)));
                 self.next_list = self.next_list.max(c.list.saturating_add(1));
             }
             (_, c) => {
@@ -106,5 +252,78 @@ impl Context {
     /// glIsList(list).
     pub fn is_list(&self, list: u32) -> bool {
         self.lists.contains_key(&list)
+    }
+
+    /// Calls a compiled primitive: what its glBegin, vertex calls and glEnd would do.
+    fn replay(&mut self, p: &Primitive) {
+        // Leading vertices hold the initial colour, normal and edge flag where the list had
+        // not set them yet: right as they are when the context's are those.
+        let inherits = (p.inherit[0] > 0 && self.color != PLACEHOLDER.color)
+            || (p.inherit[1] > 0 && self.normal != PLACEHOLDER.normal)
+            || (p.inherit[2] > 0 && self.edge_flag != PLACEHOLDER.edge_flag);
+        if self.begin.is_none() && !inherits {
+            // The common case: the vertices are drawn where they are.
+            super::vertex::begin(self, gl_mode(p.mode));
+            self.begin = None;
+            self.end_state(p);
+            self.draw(p.mode, &p.vertices);
+            self.color_in_begin = false;
+            if p.last_color.is_some() && self.caps.color_material {
+                self.track_color_material();
+            }
+            return;
+        }
+        // glBegin (an error inside another glBegin, which then goes on), the vertices with
+        // the inherited attributes filled in, glEnd.
+        self.execute(Op::Begin {
+            mode: gl_mode(p.mode),
+        });
+        let (color, normal, edge_flag) = (self.color, self.normal, self.edge_flag);
+        self.vertices
+            .extend(p.vertices.iter().enumerate().map(|(k, v)| Vertex {
+                color: if k < p.inherit[0] { color } else { v.color },
+                normal: if k < p.inherit[1] { normal } else { v.normal },
+                edge_flag: if k < p.inherit[2] {
+                    edge_flag
+                } else {
+                    v.edge_flag
+                },
+                ..*v
+            }));
+        self.end_state(p);
+        self.execute(Op::End {});
+    }
+
+    /// The current attributes as the primitive's calls leave them (glColor inside
+    /// glBegin/glEnd marks the primitive as coloured per vertex for colour material).
+    fn end_state(&mut self, p: &Primitive) {
+        if let Some(c) = p.last_color {
+            self.color = c;
+            if self.caps.color_material {
+                self.color_in_begin = true;
+            }
+        }
+        if let Some(n) = p.last_normal {
+            self.normal = n;
+        }
+        if let Some(f) = p.last_edge_flag {
+            self.edge_flag = f;
+        }
+    }
+}
+
+/// The glBegin enum of a mode.
+fn gl_mode(m: Mode) -> u32 {
+    match m {
+        Mode::Points => gl::POINTS,
+        Mode::Lines => gl::LINES,
+        Mode::LineLoop => gl::LINE_LOOP,
+        Mode::LineStrip => gl::LINE_STRIP,
+        Mode::Triangles => gl::TRIANGLES,
+        Mode::TriangleStrip => gl::TRIANGLE_STRIP,
+        Mode::TriangleFan => gl::TRIANGLE_FAN,
+        Mode::Quads => gl::QUADS,
+        Mode::QuadStrip => gl::QUAD_STRIP,
+        Mode::Polygon => gl::POLYGON,
     }
 }

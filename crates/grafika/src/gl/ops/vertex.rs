@@ -78,7 +78,7 @@ impl Context {
     /// glColor's effect: the current colour, clamped (NaN as 0). With colour material on it
     /// is copied into the material: at once outside glBegin/glEnd, per vertex inside.
     pub(in crate::gl) fn set_color(&mut self, c: [f32; 4]) {
-        self.color = c.map(|c| if c.is_nan() { 0.0 } else { c.clamp(0.0, 1.0) });
+        self.color = Context::clamped_color(c);
         if self.caps.color_material {
             if self.begin.is_some() {
                 self.color_in_begin = true;
@@ -86,6 +86,11 @@ impl Context {
                 self.track_color_material();
             }
         }
+    }
+
+    /// A colour as glColor stores it: clamped to [0, 1], NaN as 0.
+    pub(in crate::gl) fn clamped_color(c: [f32; 4]) -> [f32; 4] {
+        c.map(|c| if c.is_nan() { 0.0 } else { c.clamp(0.0, 1.0) })
     }
 
     /// glVertex's effect inside glBegin/glEnd: a vertex with the current colour, normal and
