@@ -28,6 +28,7 @@ pub mod glut;
 pub mod headers;
 pub mod layout;
 pub mod osmesa;
+pub mod support;
 
 /// The C types of the OpenGL, GLU and GLUT headers.
 pub mod types {

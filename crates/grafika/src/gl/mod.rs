@@ -35,42 +35,6 @@ pub const MAX_LIGHTS: usize = 8;
 /// GL_MAX_CLIP_PLANES.
 pub const MAX_CLIP_PLANES: usize = 6;
 
-/// OpenGL 1.x calls the issues ask for that are not in the op table yet.
-pub const MISSING: &[&str] = &[];
-
-/// GLU and GLUT calls (issue 6) not written yet.
-pub const MISSING_GLU_GLUT: &[&str] = &[];
-
-/// The support matrix, `docs/gl-support.md`, generated from the op table.
-pub fn support_matrix() -> String {
-    let mut out = String::from(
-        "# OpenGL, GLU and GLUT support\n\n\
-         Generated from the op table in `crates/grafika/src/gl/ops/mod.rs` (`TABLE`, `MISSING`); \
-         `crates/grafika/tests/gl_support.rs` checks this file against it \
-         (`GRAFIKA_WRITE_DOCS=1 cargo test --release -p grafika --test gl_support` rewrites it).\n\n\
-         | call | status |\n| --- | --- |\n",
-    );
-    for op in TABLE {
-        let name = op.name;
-        out.push_str(&format!("| `{name}` | implemented |\n"));
-    }
-    out.push_str("| `glGenLists`, `glNewList`, `glEndList`, `glDeleteLists`, `glIsList`, `glIsEnabled`, `glGet{Booleanv,Integerv,Floatv,Doublev}`, `glGetString`, `glGetError` | implemented (queries, outside the table) |\n");
-    out.push_str("| `glVertexPointer`, `glColorPointer`, `glNormalPointer`, `glEnableClientState`, `glDisableClientState`, `glArrayElement`, `glDrawArrays`, `glDrawElements` | implemented (`gl::arrays`: borrowed client arrays, expanded into immediate mode as the specification defines them) |\n");
-    out.push_str("| `glReadPixels` | implemented (returns the bytes, outside the table) |\n");
-    out.push_str("| `gluOrtho2D`, `gluPerspective`, `gluLookAt`, `gluProject`, `gluUnProject`, `gluErrorString` | implemented (`gl::glu`) |\n");
-    out.push_str("| `gluNewQuadric`, `gluDeleteQuadric`, `gluQuadricDrawStyle`, `gluQuadricNormals`, `gluQuadricOrientation`, `gluQuadricTexture`, `gluSphere`, `gluCylinder`, `gluDisk`, `gluPartialDisk` | implemented (`gl::quadric`: SGI GLU's primitives, vertices and normals; texture coordinates are not generated, as there is no texturing) |\n");
-    out.push_str("| `glutWire`/`glutSolid` `Cube`, `Sphere`, `Cone`, `Cylinder`, `Torus`, `Tetrahedron`, `Octahedron`, `Dodecahedron`, `Icosahedron`, `Teapot` | implemented (`Context::glut_solid_sphere` …: freeglut 3's geometry, normals and draw calls) |\n");
-    out.push_str("| `glVertex{2,3,4}{s,i,f,d}[v]`, `glColor{3,4}{b,s,i,f,d,ub,us,ui}[v]`, `glNormal3{b,s,i,f,d}[v]`, `glRasterPos{2,3,4}{s,i,f,d}[v]`, `glRect{s,i,f,d}[v]` | implemented (`gl::forms`: `vertex3f`, `color4ub`, …, converted as §2.7 says, onto the table's one entry) |\n");
-    out.push_str("| `glGetClipPlane` | implemented (outside the table) |\n");
-    out.push_str("| `glutBitmapCharacter`, `glutBitmapString`, `glutBitmapWidth`, `glutBitmapLength`, `glutBitmapHeight` with the seven GLUT bitmap fonts | implemented (`Context::glut_bitmap_character` …: freeglut 3.4's glyphs, `grafika::text`) |\n");
-    out.push_str("| `glutStrokeCharacter`, `glutStrokeString`, `glutStrokeWidth[f]`, `glutStrokeLength[f]`, `glutStrokeHeight` with GLUT_STROKE_ROMAN and GLUT_STROKE_MONO_ROMAN | implemented (`Context::glut_stroke_character` …: freeglut 3.4's strokes, `grafika::text::stroke`) |\n");
-    out.push_str("| `glutInit`, `glutInitDisplayMode` (GLUT_SINGLE/DOUBLE, RGB/RGBA, ALPHA, DEPTH, STENCIL), `glutInitWindowSize`, `glutInitWindowPosition`, `glutCreateWindow`, `glutDisplayFunc`, `glutReshapeFunc`, `glutKeyboardFunc`, `glutSpecialFunc`, `glutMouseFunc`, `glutMotionFunc`, `glutPassiveMotionFunc`, `glutIdleFunc`, `glutTimerFunc`, `glutPostRedisplay`, `glutSwapBuffers`, `glutMainLoop`, `glutLeaveMainLoop`, `glutGet`, `glutSetWindowTitle`, `glutReshapeWindow` | implemented (`grafika::glut`: a real window through winit + softbuffer, or headless with `GRAFIKA_OUTPUT`, `GRAFIKA_FRAMES` and virtual time) |\n");
-    for name in MISSING.iter().chain(MISSING_GLU_GLUT) {
-        out.push_str(&format!("| `{name}` | missing |\n"));
-    }
-    out
-}
-
 /// Flags set by glEnable.
 #[derive(Clone, Debug, Default, PartialEq)]
 struct Caps {

@@ -51,6 +51,8 @@ pub mod flags {
 pub struct OpInfo {
     /// The OpenGL name (of the call family: "glVertex" for every glVertex form).
     pub name: &'static str,
+    /// The [`Context`] method that issues it.
+    pub method: &'static str,
     /// The handler's topic: the file `crates/grafika/src/gl/ops/<topic>.rs`.
     pub topic: &'static str,
     /// The handler's function name in that file.
@@ -92,6 +94,7 @@ macro_rules! gl_ops {
         /// The op table, in table order.
         pub const TABLE: &[OpInfo] = &[$(OpInfo {
             name: $name,
+            method: stringify!($method),
             topic: stringify!($topic),
             handler: stringify!($handler),
             flags: 0 $(| flags::$flag)*,
@@ -103,6 +106,7 @@ macro_rules! gl_ops {
                 match self {
                     $( Op::$variant { .. } => &OpInfo {
                         name: $name,
+                        method: stringify!($method),
                         topic: stringify!($topic),
                         handler: stringify!($handler),
                         flags: 0 $(| flags::$flag)*,
