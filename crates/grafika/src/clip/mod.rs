@@ -1,7 +1,7 @@
 //! Clipping (slides 150–173) and homogeneous 3D clipping.
 //!
 //! - [`point`]: the point test of slide 153.
-//! - [`line`]: four line clippers that must agree — by solving the line–edge equations (the slow
+//! - [`line`](mod@line): four line clippers that must agree — by solving the line–edge equations (the slow
 //!   reference, slides 154–157), Cohen–Sutherland with region codes (slides 158–163),
 //!   Liang–Barsky for the rectangle and Cyrus–Beck for any convex window (slides 164–169).
 //! - [`polygon`]: Sutherland–Hodgman, one window edge at a time (slide 173).

@@ -1,6 +1,6 @@
-//! The typed forms of the vertex-attribute calls, as OpenGL names them: glVertex{2,3,4}{s,i,f,d}[v],
-//! glColor{3,4}{b,s,i,f,d,ub,us,ui}[v], glNormal3{b,s,i,f,d}[v], glRasterPos{2,3,4}{s,i,f,d}[v]
-//! and glRect{s,i,f,d}[v]. Each converts its arguments as OpenGL 1.5 §2.7 says and issues the
+//! The typed forms of the vertex-attribute calls, as OpenGL names them: glVertex{2,3,4}{s,i,f,d}\[v\],
+//! glColor{3,4}{b,s,i,f,d,ub,us,ui}\[v\], glNormal3{b,s,i,f,d}\[v\], glRasterPos{2,3,4}{s,i,f,d}\[v\]
+//! and glRect{s,i,f,d}\[v\]. Each converts its arguments as OpenGL 1.5 §2.7 says and issues the
 //! one op-table entry of its call (z = 0 and w = 1 filled in; colour alpha 1): integer colour
 //! and normal components are normalized — unsigned c/(2ᵇ − 1), signed (2c + 1)/(2ᵇ − 1) (table
 //! 2.9) — while integer vertices and raster positions are taken as they are.

@@ -12,7 +12,7 @@
 //! 3. homogeneous clipping ([`crate::clip::homogeneous`]) with every attribute interpolated;
 //! 4. perspective divide and the viewport and depth-range transform;
 //! 5. facing from the window-space winding, culling, polygon mode per face;
-//! 6. rasterization — triangles by edge functions ([`triangle`]), lines and points
+//! 6. rasterization — triangles by edge functions (`triangle.rs`), lines and points
 //!    ([`line`]) — and the per-fragment operations: scissor, depth test, blending.
 //!
 //! The fragment path (depth test on or off, blending on or off, and the shader: flat, Gouraud or

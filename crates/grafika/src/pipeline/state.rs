@@ -1,6 +1,6 @@
 //! The pipeline's state: everything that decides what drawing means, as the OpenGL layer sets
 //! it. The per-fragment work is chosen from it once per draw call (the fragment path is a
-//! monomorphized function picked by [`crate::pipeline::fragment`]), never tested per pixel.
+//! monomorphized function picked by the `fragment` module), never tested per pixel.
 
 use crate::light::{Light, LightModel, Material};
 use crate::math::Mat4;

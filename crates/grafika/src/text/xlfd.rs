@@ -2,7 +2,7 @@
 //! XLFD name — foundry, family, weight, slant, set width, additional style, pixel size, point
 //! size (decipoints), resolution x and y (dpi), spacing, average width (decipixels), registry,
 //! encoding — parsed into typed fields and formatted back, with X's wildcards: a field `*` is
-//! unspecified, and [`matches`] compares a pattern with a name as the X server does (`*` any run
+//! unspecified, and [`matches`](fn@matches) compares a pattern with a name as the X server does (`*` any run
 //! of characters, hyphens included; `?` one character; case ignored).
 //!
 //! `-adobe-helvetica-bold-o-normal--12-120-75-75-p-69-iso8859-1`: Adobe's Helvetica, bold,

@@ -195,7 +195,7 @@ gl_ops! {
     "glEnable" => Enable, enable(cap: u32) => enable::enable [];
     /// glDisable(cap).
     "glDisable" => Disable, disable(cap: u32) => enable::disable [];
-    /// glLightfv(light, pname, params) (single-valued parameters read params[0]).
+    /// glLightfv(light, pname, params) (single-valued parameters read `params[0]`).
     "glLight" => Light, light(light: u32, pname: u32, params: [f32; 4]) => lighting::light [];
     /// glLightModelfv(pname, params).
     "glLightModel" => LightModel, light_model(pname: u32, params: [f32; 4]) => lighting::light_model [];
@@ -232,7 +232,7 @@ gl_ops! {
     /// glPixelStorei(pname, param): GL_UNPACK_ALIGNMENT and GL_PACK_ALIGNMENT (1, 2, 4 or 8).
     "glPixelStore" => PixelStore, pixel_store(pname: u32, param: i32) => pixels::pixel_store [CLIENT];
     /// glFogfv/glFogi(pname, params): GL_FOG_MODE (GL_LINEAR, GL_EXP, GL_EXP2 as a number),
-    /// GL_FOG_DENSITY, GL_FOG_START, GL_FOG_END (params[0]) or GL_FOG_COLOR.
+    /// GL_FOG_DENSITY, GL_FOG_START, GL_FOG_END (`params[0]`) or GL_FOG_COLOR.
     "glFog" => Fog, fog(pname: u32, params: [f32; 4]) => fragment::fog [];
     /// glClipPlane(plane, equation): the plane (a, b, c, d) in object coordinates, stored in eye
     /// coordinates by the inverse of the current modelview matrix.
