@@ -1,10 +1,30 @@
 //! # grafika
 //!
-//! A complete software computer-graphics system: the algorithms of a classic computer-graphics
-//! course (scan conversion, filling, clipping, transforms, projections, visible surfaces,
-//! lighting, shadows, ray tracing, fonts, colour models) as real, tested, fast code.
+//! A software computer-graphics system: the algorithms of a classic computer-graphics course
+//! (scan conversion, filling, thick and styled lines, clipping, transforms, projections, the
+//! z-buffer pipeline with lighting and shading, fonts, colour models) as real, tested, fast
+//! code, and an OpenGL 1.x + GLU + GLUT interface over them ([`gl`], [`glut`]). Hidden lines
+//! and surfaces beyond the z-buffer, shadows and ray tracing are the course's chapters still
+//! to be built.
 //!
-//! The modules mirror the course's chapters. Scan-conversion algorithms never write pixels
+//! ```
+//! use grafika::gl::{self, Context};
+//!
+//! let mut c = Context::new(64, 64)?;
+//! c.clear_color(1.0, 1.0, 1.0, 1.0);
+//! c.clear(gl::COLOR_BUFFER_BIT);
+//! c.begin(gl::TRIANGLES);
+//! c.color3(1.0, 0.0, 0.0);
+//! c.vertex2(-0.5, -0.5);
+//! c.vertex2(0.5, -0.5);
+//! c.vertex2(0.0, 0.5);
+//! c.end();
+//! assert_eq!(c.picture().get(32, 32), Some(grafika::Rgba8::RED));
+//! # Ok::<(), grafika::Error>(())
+//! ```
+//!
+//! The modules mirror the course's chapters (`docs/ARCHITECTURE.md` in the repository maps
+//! them). Scan-conversion algorithms never write pixels
 //! themselves: they are iterators of [`Pixel`]s (or spans) that a [`canvas::Sink`] consumes, so
 //! the same algorithm serves a canvas, a test, a trace and a magnified figure.
 //!
@@ -33,3 +53,8 @@ pub use canvas::{Canvas, Pixel, Span};
 pub use color::Rgba8;
 pub use error::{Error, Result};
 pub use gl::glu;
+
+/// The README's Rust examples, compiled and run as doc tests.
+#[cfg(doctest)]
+#[doc = include_str!("../../../README.md")]
+pub struct ReadmeDoctests;

@@ -26,14 +26,16 @@ use crate::math::{vec3, Mat4, Vec3};
 use crate::pipeline::{self, Framebuffer, LightingState, Mode, NormalFix, Vertex};
 
 pub use consts as gl;
+/// The enumerants are also reachable as `grafika::gl::COLOR_BUFFER_BIT` and the like.
+pub use consts::*;
 
 /// The deepest stacks: modelview, projection, texture (the minimums the specification asks for
 /// are 32, 2 and 2).
 pub const STACK_DEPTHS: [usize; 3] = [32, 2, 2];
-/// GL_MAX_LIGHTS.
-pub const MAX_LIGHTS: usize = 8;
-/// GL_MAX_CLIP_PLANES.
-pub const MAX_CLIP_PLANES: usize = 6;
+/// How many lights there are (GL_MAX_LIGHTS).
+pub const LIGHTS: usize = 8;
+/// How many user clip planes there are (GL_MAX_CLIP_PLANES).
+pub const CLIP_PLANES: usize = 6;
 
 /// Flags set by glEnable.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -41,7 +43,7 @@ struct Caps {
     depth_test: bool,
     cull_face: bool,
     lighting: bool,
-    lights: [bool; MAX_LIGHTS],
+    lights: [bool; LIGHTS],
     blend: bool,
     alpha_test: bool,
     scissor: bool,
@@ -53,7 +55,7 @@ struct Caps {
     rescale_normal: bool,
     color_material: bool,
     fog: bool,
-    clip_planes: [bool; MAX_CLIP_PLANES],
+    clip_planes: [bool; CLIP_PLANES],
     offset_point: bool,
     offset_line: bool,
     offset_fill: bool,
@@ -100,7 +102,7 @@ pub struct Context {
     blend_func: (crate::pipeline::BlendFactor, crate::pipeline::BlendFactor),
     scissor_box: crate::pipeline::Rect,
     stipple: crate::raster::style::LineStipple,
-    lights: [Light; MAX_LIGHTS],
+    lights: [Light; LIGHTS],
     materials: [Material; 2],
     light_model: LightModel,
     color_material_mode: crate::pipeline::ColorMaterial,
@@ -131,7 +133,7 @@ pub struct Context {
     pack_alignment: usize,
     fog: crate::pipeline::Fog,
     /// The user clip planes in eye coordinates.
-    clip_planes: [crate::math::Vec4; MAX_CLIP_PLANES],
+    clip_planes: [crate::math::Vec4; CLIP_PLANES],
     polygon_offset: (f32, f32),
     stencil: crate::pipeline::Stencil,
     clear_stencil: u8,
@@ -226,7 +228,7 @@ impl Context {
                 end: 1.0,
                 color: [0.0; 4],
             },
-            clip_planes: [crate::math::vec4(0.0, 0.0, 0.0, 0.0); MAX_CLIP_PLANES],
+            clip_planes: [crate::math::vec4(0.0, 0.0, 0.0, 0.0); CLIP_PLANES],
             polygon_offset: (0.0, 0.0),
             stencil: crate::pipeline::Stencil {
                 func: crate::pipeline::Compare::Always,
@@ -250,9 +252,14 @@ impl Context {
         Ok(())
     }
 
-    /// The framebuffer.
+    /// The framebuffer: colour, depth and stencil buffers.
     pub fn framebuffer(&self) -> &Framebuffer {
         &self.fb
+    }
+
+    /// The picture drawn so far: the colour buffer (`picture().write_png(path)` saves it).
+    pub fn picture(&self) -> &crate::Canvas {
+        &self.fb.color
     }
 
     /// How many frames glFlush and glFinish have presented.
@@ -348,7 +355,7 @@ impl Context {
             consts::MODELVIEW_STACK_DEPTH => vec![self.stacks[0].len() as f64],
             consts::PROJECTION_STACK_DEPTH => vec![self.stacks[1].len() as f64],
             consts::TEXTURE_STACK_DEPTH => vec![self.stacks[2].len() as f64],
-            consts::MAX_LIGHTS => vec![MAX_LIGHTS as f64],
+            consts::MAX_LIGHTS => vec![LIGHTS as f64],
             consts::POINT_SIZE_RANGE => vec![1.0, 255.0],
             consts::POINT_SIZE_GRANULARITY => vec![1.0],
             consts::LINE_WIDTH_RANGE => vec![1.0, 255.0],
@@ -387,7 +394,7 @@ impl Context {
             consts::FOG_START => vec![self.fog.start.into()],
             consts::FOG_END => vec![self.fog.end.into()],
             consts::FOG_COLOR => self.fog.color.iter().map(|&v| f64::from(v)).collect(),
-            consts::MAX_CLIP_PLANES => vec![MAX_CLIP_PLANES as f64],
+            consts::MAX_CLIP_PLANES => vec![CLIP_PLANES as f64],
             consts::POLYGON_OFFSET_FACTOR => vec![self.polygon_offset.0.into()],
             consts::POLYGON_OFFSET_UNITS => vec![self.polygon_offset.1.into()],
             consts::STENCIL_FUNC => vec![f64::from(ops::enums::compare_enum(self.stencil.func))],
@@ -583,7 +590,7 @@ impl Context {
                 line: c.offset_line,
                 fill: c.offset_fill,
             });
-        st.clip_planes = (0..MAX_CLIP_PLANES)
+        st.clip_planes = (0..CLIP_PLANES)
             .filter(|&k| c.clip_planes[k])
             .map(|k| self.clip_planes[k])
             .collect();
@@ -595,7 +602,7 @@ impl Context {
             NormalFix::None
         };
         st.lighting = self.caps.lighting.then(|| LightingState {
-            lights: (0..MAX_LIGHTS)
+            lights: (0..LIGHTS)
                 .filter(|&i| self.caps.lights[i])
                 .map(|i| self.lights[i])
                 .collect(),

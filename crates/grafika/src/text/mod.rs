@@ -1,7 +1,7 @@
 //! Characters (slides 421–437): bitmap fonts — the GLUT fonts, as freeglut draws them with
 //! glBitmap — stroke fonts — GLUT's, as line strips through the transform pipeline — outline
-//! fonts filled by grafika's scanline fill, and X logical font names; to come: font attributes
-//! (emboldening, slant, spacing, kerning).
+//! fonts filled by grafika's scanline fill with kerning, font attributes (synthetic bold and
+//! italic, underline, letter and line spacing, in [`render`]), and X logical font names.
 
 pub mod bitmap;
 mod glut_bitmap_fonts;

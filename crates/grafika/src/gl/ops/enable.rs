@@ -2,7 +2,7 @@
 
 use super::enums;
 use crate::gl::consts as gl;
-use crate::gl::{Context, MAX_LIGHTS};
+use crate::gl::{Context, LIGHTS};
 
 /// glEnable(cap).
 pub(super) fn enable(c: &mut Context, cap: u32) {
@@ -57,7 +57,7 @@ impl Context {
             p if enums::clip_plane_index(p).is_some() => {
                 &mut c.clip_planes[enums::clip_plane_index(p).expect("checked")]
             }
-            l if (gl::LIGHT0..gl::LIGHT0 + MAX_LIGHTS as u32).contains(&l) => {
+            l if (gl::LIGHT0..gl::LIGHT0 + LIGHTS as u32).contains(&l) => {
                 &mut c.lights[(l - gl::LIGHT0) as usize]
             }
             _ => return None,

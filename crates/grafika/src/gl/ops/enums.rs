@@ -1,7 +1,7 @@
 //! GLenum values to and from the pipeline's enums, each with the set the specification allows.
 
 use crate::gl::consts as gl;
-use crate::gl::MAX_CLIP_PLANES;
+use crate::gl::CLIP_PLANES;
 use crate::pipeline::{BlendEquation, BlendFactor, Compare, Face, LogicOp, Mode, StencilOp};
 
 pub(crate) fn mode(m: u32) -> Option<Mode> {
@@ -81,7 +81,7 @@ pub(crate) fn clip_plane_index(plane: u32) -> Option<usize> {
     plane
         .checked_sub(gl::CLIP_PLANE0)
         .map(|k| k as usize)
-        .filter(|&k| k < MAX_CLIP_PLANES)
+        .filter(|&k| k < CLIP_PLANES)
 }
 
 pub(crate) fn face(f: u32) -> Option<Face> {

@@ -3,14 +3,14 @@
 
 use super::enums;
 use crate::gl::consts as gl;
-use crate::gl::{Context, MAX_LIGHTS};
+use crate::gl::{Context, LIGHTS};
 use crate::math::{vec3, vec4};
 use crate::pipeline::{ColorMaterial, Face, Shading};
 
 /// glLight: position and spot direction are taken into eye coordinates by the current
 /// modelview matrix, as the specification says.
 pub(super) fn light(c: &mut Context, light: u32, pname: u32, p: [f32; 4]) {
-    if !(gl::LIGHT0..gl::LIGHT0 + MAX_LIGHTS as u32).contains(&light) {
+    if !(gl::LIGHT0..gl::LIGHT0 + LIGHTS as u32).contains(&light) {
         return c.set_error(gl::INVALID_ENUM);
     }
     let modelview = c.top(0);
