@@ -29,9 +29,39 @@ pub use consts as gl;
 /// The enumerants are also reachable as `grafika::gl::COLOR_BUFFER_BIT` and the like.
 pub use consts::*;
 
-/// The deepest stacks: modelview, projection, texture (the minimums the specification asks for
-/// are 32, 2 and 2).
-pub const STACK_DEPTHS: [usize; 3] = [32, 2, 2];
+/// The three matrix stacks glMatrixMode chooses between.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum MatrixStack {
+    /// GL_MODELVIEW: eye from object.
+    Modelview,
+    /// GL_PROJECTION: clip from eye.
+    Projection,
+    /// GL_TEXTURE.
+    Texture,
+}
+
+impl MatrixStack {
+    /// The three, in glMatrixMode's enum order.
+    pub const ALL: [MatrixStack; 3] = [
+        MatrixStack::Modelview,
+        MatrixStack::Projection,
+        MatrixStack::Texture,
+    ];
+
+    /// The stack's glMatrixMode enum.
+    pub fn gl_enum(self) -> u32 {
+        [consts::MODELVIEW, consts::PROJECTION, consts::TEXTURE][self as usize]
+    }
+
+    /// How deep the stack goes (the specification's minimums are 32, 2 and 2).
+    pub fn max_depth(self) -> usize {
+        [32, 2, 2][self as usize]
+    }
+}
+
+/// A matrix stack: never empty, at most its maximum depth.
+#[derive(Clone, Debug, PartialEq)]
+struct Stack(Vec<Mat4>);
 /// How many lights there are (GL_MAX_LIGHTS).
 pub const LIGHTS: usize = 8;
 /// How many user clip planes there are (GL_MAX_CLIP_PLANES).
@@ -85,8 +115,8 @@ pub struct Context {
     /// The pipeline state other than the matrices and lighting, kept as GL sets it.
     state: crate::pipeline::State,
     caps: Caps,
-    stacks: [Vec<Mat4>; 3],
-    matrix_mode: usize,
+    stacks: [Stack; 3],
+    matrix_mode: MatrixStack,
     color: Rgba,
     normal: Vec3,
     edge_flag: bool,
@@ -120,6 +150,12 @@ pub struct Context {
     /// Whether the primitive being specified was begun by a display list (its quads are then
     /// split as Mesa splits the quads it compiled).
     begun_in_list: bool,
+    /// The pipeline's derived state for the current GL state and the (colour in glBegin, begun
+    /// in a list) flags it was made with; discarded by every call that changes the state.
+    derived: Option<((bool, bool), std::sync::Arc<pipeline::Derived>)>,
+    /// Tests: derive the state at every draw, to check the kept one is always right.
+    #[cfg(test)]
+    derive_every_draw: bool,
     lists: HashMap<u32, std::sync::Arc<ops::lists::List>>,
     compiling: Option<Compiling>,
     next_list: u32,
@@ -165,12 +201,8 @@ impl Context {
                 dither: true,
                 ..Caps::default()
             },
-            stacks: [
-                vec![Mat4::identity()],
-                vec![Mat4::identity()],
-                vec![Mat4::identity()],
-            ],
-            matrix_mode: 0,
+            stacks: std::array::from_fn(|_| Stack(vec![Mat4::identity()])),
+            matrix_mode: MatrixStack::Modelview,
             color: [1.0; 4],
             normal: vec3(0.0, 0.0, 1.0),
             edge_flag: true,
@@ -205,6 +237,9 @@ impl Context {
             color_in_begin: false,
             material_pending: [0; 2],
             begun_in_list: false,
+            derived: None,
+            #[cfg(test)]
+            derive_every_draw: false,
             lists: HashMap::new(),
             compiling: None,
             next_list: 1,
@@ -248,6 +283,7 @@ impl Context {
     /// reshape callback usually sets. Errors for an empty or huge size, leaving all as it was.
     pub fn resize(&mut self, width: u32, height: u32) -> crate::Result<()> {
         self.fb = Framebuffer::new(width, height)?;
+        self.derived = None;
         (self.width, self.height) = (width as i32, height as i32);
         Ok(())
     }
@@ -318,10 +354,16 @@ impl Context {
         }
         let flag = |b: bool| vec![f64::from(u8::from(b))];
         let values = match pname {
-            consts::MODELVIEW_MATRIX => self.top(0).m.to_vec(),
-            consts::TRANSPOSE_MODELVIEW_MATRIX => self.top(0).transpose().m.to_vec(),
-            consts::TRANSPOSE_PROJECTION_MATRIX => self.top(1).transpose().m.to_vec(),
-            consts::TRANSPOSE_TEXTURE_MATRIX => self.top(2).transpose().m.to_vec(),
+            consts::MODELVIEW_MATRIX => self.top(MatrixStack::Modelview).m.to_vec(),
+            consts::TRANSPOSE_MODELVIEW_MATRIX => {
+                self.top(MatrixStack::Modelview).transpose().m.to_vec()
+            }
+            consts::TRANSPOSE_PROJECTION_MATRIX => {
+                self.top(MatrixStack::Projection).transpose().m.to_vec()
+            }
+            consts::TRANSPOSE_TEXTURE_MATRIX => {
+                self.top(MatrixStack::Texture).transpose().m.to_vec()
+            }
             consts::COLOR_WRITEMASK => self
                 .state
                 .color_mask
@@ -343,18 +385,22 @@ impl Context {
             consts::BLEND_SRC => vec![f64::from(ops::enums::blend_factor_enum(self.blend_func.0))],
             consts::BLEND_DST => vec![f64::from(ops::enums::blend_factor_enum(self.blend_func.1))],
             consts::EDGE_FLAG => flag(self.edge_flag),
-            consts::PROJECTION_MATRIX => self.top(1).m.to_vec(),
-            consts::TEXTURE_MATRIX => self.top(2).m.to_vec(),
+            consts::PROJECTION_MATRIX => self.top(MatrixStack::Projection).m.to_vec(),
+            consts::TEXTURE_MATRIX => self.top(MatrixStack::Texture).m.to_vec(),
             consts::VIEWPORT => {
                 let v = self.state.viewport;
                 vec![v.x.into(), v.y.into(), v.width.into(), v.height.into()]
             }
-            consts::MAX_MODELVIEW_STACK_DEPTH => vec![STACK_DEPTHS[0] as f64],
-            consts::MAX_PROJECTION_STACK_DEPTH => vec![STACK_DEPTHS[1] as f64],
-            consts::MAX_TEXTURE_STACK_DEPTH => vec![STACK_DEPTHS[2] as f64],
-            consts::MODELVIEW_STACK_DEPTH => vec![self.stacks[0].len() as f64],
-            consts::PROJECTION_STACK_DEPTH => vec![self.stacks[1].len() as f64],
-            consts::TEXTURE_STACK_DEPTH => vec![self.stacks[2].len() as f64],
+            consts::MAX_MODELVIEW_STACK_DEPTH => vec![MatrixStack::Modelview.max_depth() as f64],
+            consts::MAX_PROJECTION_STACK_DEPTH => {
+                vec![MatrixStack::Projection.max_depth() as f64]
+            }
+            consts::MAX_TEXTURE_STACK_DEPTH => vec![MatrixStack::Texture.max_depth() as f64],
+            consts::MODELVIEW_STACK_DEPTH => vec![self.stack(MatrixStack::Modelview).len() as f64],
+            consts::PROJECTION_STACK_DEPTH => {
+                vec![self.stack(MatrixStack::Projection).len() as f64]
+            }
+            consts::TEXTURE_STACK_DEPTH => vec![self.stack(MatrixStack::Texture).len() as f64],
             consts::MAX_LIGHTS => vec![LIGHTS as f64],
             consts::POINT_SIZE_RANGE => vec![1.0, 255.0],
             consts::POINT_SIZE_GRANULARITY => vec![1.0],
@@ -362,9 +408,7 @@ impl Context {
             consts::LINE_WIDTH_GRANULARITY => vec![1.0],
             consts::POINT_SIZE => vec![self.state.point_size.into()],
             consts::LINE_WIDTH => vec![self.state.line_width.into()],
-            consts::MATRIX_MODE => vec![f64::from(
-                [consts::MODELVIEW, consts::PROJECTION, consts::TEXTURE][self.matrix_mode],
-            )],
+            consts::MATRIX_MODE => vec![f64::from(self.matrix_mode.gl_enum())],
             consts::COLOR_CLEAR_VALUE => self.clear_color.iter().map(|&v| f64::from(v)).collect(),
             consts::CURRENT_COLOR => self.color.iter().map(|&v| f64::from(v)).collect(),
             consts::CURRENT_RASTER_POSITION => self
@@ -553,17 +597,45 @@ impl Context {
     }
 
     /// The top of stack `k` (0 modelview, 1 projection, 2 texture).
-    fn top(&self, k: usize) -> Mat4 {
-        *self.stacks[k]
-            .last()
-            .expect("a matrix stack is never empty")
+    fn top(&self, k: MatrixStack) -> Mat4 {
+        *self.stack(k).last().expect("a matrix stack is never empty")
     }
 
-    /// The pipeline state for the current GL state (the derived state, computed per draw).
+    /// Matrix stack `k`.
+    fn stack(&self, k: MatrixStack) -> &Vec<Mat4> {
+        &self.stacks[k as usize].0
+    }
+
+    /// Matrix stack `k`, to change.
+    fn stack_mut(&mut self, k: MatrixStack) -> &mut Vec<Mat4> {
+        &mut self.stacks[k as usize].0
+    }
+
+    /// The derived state for the current GL state: the one kept since the last change, or
+    /// made now.
+    pub(crate) fn derived(&mut self) -> std::sync::Arc<pipeline::Derived> {
+        let key = (self.color_in_begin, self.begun_in_list);
+        let has_stencil = !self.fb.stencil.is_empty();
+        #[cfg(test)]
+        if self.derive_every_draw {
+            self.derived = None;
+        }
+        match &self.derived {
+            Some((k, d)) if *k == key && d.has_stencil() == has_stencil => d.clone(),
+            _ => {
+                let d =
+                    std::sync::Arc::new(pipeline::Derived::new(self.pipeline_state(), has_stencil));
+                self.derived = Some((key, d.clone()));
+                d
+            }
+        }
+    }
+
+    /// The pipeline state for the current GL state.
     pub(crate) fn pipeline_state(&self) -> pipeline::State {
         let mut st = self.state.clone();
-        st.modelview = self.top(0);
-        st.projection = self.top(1);
+        st.modelview = self.top(MatrixStack::Modelview);
+        st.projection = self.top(MatrixStack::Projection);
         st.depth_test = self.caps.depth_test.then_some(self.depth_func);
         st.alpha_test = self.caps.alpha_test.then_some(self.alpha_func);
         st.cull = self.caps.cull_face.then_some(self.cull_face);

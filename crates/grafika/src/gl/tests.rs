@@ -383,7 +383,100 @@ fn call_lists_add_the_list_base() {
 
 #[test]
 fn random_call_sequences_never_panic() {
-    let mut r = 99u64;
+    random_calls(&mut ctx(), 99, 20_000);
+}
+
+/// The derived state kept between draws is always the one the state gives: random sequences
+/// of state changes and draws give the same bytes with it as when it is made at every draw.
+#[test]
+fn the_kept_derived_state_is_always_current() {
+    fn run(c: &mut Context, seed: u64) {
+        let mut r = seed;
+        let mut next = move || {
+            r = r
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (r >> 33) as u32
+        };
+        let caps = [
+            gl::DEPTH_TEST,
+            gl::BLEND,
+            gl::LIGHTING,
+            gl::LIGHT0,
+            gl::LIGHT1,
+            gl::CULL_FACE,
+            gl::COLOR_MATERIAL,
+            gl::FOG,
+            gl::COLOR_LOGIC_OP,
+            gl::NORMALIZE,
+        ];
+        c.clear(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT);
+        for _ in 0..400 {
+            let k = next();
+            let f = f64::from(next() % 100) / 50.0 - 1.0;
+            match k % 14 {
+                0 => c.enable(caps[next() as usize % caps.len()]),
+                1 => c.disable(caps[next() as usize % caps.len()]),
+                2 => c.shade_model([gl::FLAT, gl::SMOOTH][next() as usize % 2]),
+                3 => c.rotate(f * 90.0, 0.3, 1.0, 0.2),
+                4 => c.load_identity(),
+                5 => c.light(gl::LIGHT0, gl::POSITION, [f as f32, 1.0, 1.0, 0.0]),
+                6 => c.material(gl::FRONT, gl::DIFFUSE, [f.abs() as f32, 0.5, 0.2, 1.0]),
+                7 => c.blend_func(gl::SRC_ALPHA, gl::ONE_MINUS_SRC_ALPHA),
+                8 => c.polygon_mode(
+                    gl::FRONT_AND_BACK,
+                    [gl::FILL, gl::LINE][next() as usize % 2],
+                ),
+                9 => c.color4(f.abs() as f32, 0.3, 0.9, 0.5),
+                10 => c.depth_func([gl::LESS, gl::GREATER, gl::ALWAYS][next() as usize % 3]),
+                11 => c.logic_op([gl::XOR, gl::COPY][next() as usize % 2]),
+                _ => {
+                    c.begin(gl::TRIANGLES);
+                    for (x, y, z) in [(-0.9, -0.8, f), (0.8, -0.6, -f), (0.1, 0.9, 0.0)] {
+                        c.normal3(x, y, 1.0);
+                        c.vertex3(x, y, z);
+                    }
+                    c.end();
+                }
+            }
+        }
+    }
+    // Colour material changes the material at glColor, with nothing else changing between.
+    let tracked = |c: &mut Context| {
+        c.enable(gl::LIGHTING);
+        c.enable(gl::LIGHT0);
+        c.enable(gl::COLOR_MATERIAL);
+        for (k, colour) in [[1.0, 0.2, 0.2], [0.2, 0.2, 1.0]].iter().enumerate() {
+            c.color3(colour[0], colour[1], colour[2]);
+            let x = k as f64 - 1.0;
+            c.rect(x, -1.0, x + 1.0, 1.0);
+        }
+    };
+    let (mut kept, mut fresh) = (ctx(), ctx());
+    fresh.derive_every_draw = true;
+    tracked(&mut kept);
+    tracked(&mut fresh);
+    assert!(kept.framebuffer().color == fresh.framebuffer().color);
+    for seed in [1, 7, 2024, 99] {
+        let mut kept = ctx();
+        let mut fresh = ctx();
+        fresh.derive_every_draw = true;
+        run(&mut kept, seed);
+        run(&mut fresh, seed);
+        assert!(
+            kept.framebuffer().color == fresh.framebuffer().color,
+            "seed {seed}"
+        );
+        assert!(
+            kept.framebuffer().depth == fresh.framebuffer().depth,
+            "seed {seed}"
+        );
+    }
+}
+
+/// `n` pseudo-random calls from `seed`: valid and invalid enums, NaN, huge values, draws.
+fn random_calls(c: &mut Context, seed: u64, n: usize) {
+    let mut r = seed;
     let mut next = move || {
         r = r
             .wrapping_mul(6364136223846793005)
@@ -443,8 +536,7 @@ fn random_call_sequences_never_panic() {
         gl::QUADS,
         0xFFFF_FFFF,
     ];
-    let mut c = ctx();
-    for _ in 0..20_000 {
+    for _ in 0..n {
         let v = |k: u64| values[(k % values.len() as u64) as usize];
         let e = |k: u64| enums[(k % enums.len() as u64) as usize];
         let (a, b, d) = (next(), next(), next());

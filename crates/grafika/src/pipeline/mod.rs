@@ -1,43 +1,50 @@
 //! The 3D rendering pipeline (slides 209–238, 320–378; OpenGL 1.5 §2.10–2.14, §3.3–3.5, §4.1).
 //!
-//! [`draw`] takes object-space vertices through the fixed-function stages:
+//! [`draw`] takes object-space vertices through the fixed-function stages, one file each:
 //!
-//! 1. vertex processing — eye = modelview · object, clip = projection · eye; normals by the
-//!    inverse transpose of the modelview, renormalized as GL_NORMALIZE or GL_RESCALE_NORMAL say;
-//!    lighting per vertex ([`crate::light`]) for flat and Gouraud shading, front and (two-sided)
-//!    back colours;
-//! 2. primitive assembly for the ten modes, with OpenGL's provoking vertices for flat shading
-//!    (the last vertex of a line or triangle, the fourth of a quad, the first of a polygon) and
-//!    edge flags (the diagonals that split quads and polygons are not edges);
-//! 3. homogeneous clipping ([`crate::clip::homogeneous`]) with every attribute interpolated;
-//! 4. perspective divide and the viewport and depth-range transform;
-//! 5. facing from the window-space winding, culling, polygon mode per face;
-//! 6. rasterization — triangles by edge functions (`triangle.rs`), lines and points
-//!    ([`line`]) — and the per-fragment operations: scissor, depth test, blending.
+//! 1. vertex processing (`vertex.rs`) — eye and clip coordinates, normals, lighting per vertex;
+//! 2. primitive assembly (`assembly.rs`) — the ten modes into points, lines and triangles with
+//!    provoking vertices and edge flags;
+//! 3. clipping, 4. the perspective divide and viewport, 5. facing, culling and polygon mode
+//!    (`setup.rs`), each chunk of prepared items binned into bands of rows (`bins.rs`);
+//! 6. rasterization (`rasterize.rs`: triangles by edge functions in `triangle.rs`, lines and
+//!    points in `line.rs`) and the per-fragment operations (`fragment.rs`).
 //!
-//! The fragment path (depth test on or off, blending on or off, and the shader: flat, Gouraud or
-//! Phong) is chosen once per call and monomorphized; nothing is allocated per triangle.
+//! What follows from the [`State`] alone is computed once, as its [`Derived`] state; the GL
+//! layer keeps that until the state changes, and [`draw`] makes one per call. The fragment path
+//! (depth test on or off, the general path or not, and the shader: flat, Gouraud or Phong) is
+//! monomorphized; nothing is allocated per triangle, and the buffers of a draw are reused from
+//! call to call. With several threads, vertex processing and set-up run in chunks and the
+//! bands in parallel; the output is byte-identical for every thread count.
 
+mod assembly;
+mod attributes;
+mod bins;
 mod fragment;
 pub mod framebuffer;
 mod line;
+mod rasterize;
+mod setup;
 pub mod state;
 mod triangle;
+mod vertex;
 
 pub use framebuffer::Framebuffer;
+pub use setup::{clip_volume, window_from_ndc, writable_rect, Derived};
 pub use state::{
     BlendEquation, BlendFactor, ColorMaterial, Compare, Face, Fog, FogMode, LightingState, LogicOp,
     Mode, NormalFix, PolygonMode, PolygonOffset, QuadSplit, Rect, Shading, State, Stencil,
     StencilOp, Winding, DEPTH_RESOLUTION,
 };
 pub use triangle::SUBPIXEL_BITS;
+pub use vertex::{raster_color, raster_position};
 
-use crate::clip::homogeneous::{ClipVertex, Volume};
-use crate::light::{Lighting, Material, Rgba};
-use crate::math::{vec3, Mat4, Vec3, Vec4};
+use crate::clip::homogeneous::ClipVertex;
+use crate::light::Rgba;
+use crate::math::{vec3, Vec3, Vec4};
+use attributes::Attrs;
+use bins::{Banding, Chunk};
 use fragment::{Ops, Target};
-use line::LinePoint;
-use triangle::{Flat, Fogged, Gouraud, Shade, WindowVertex};
 
 /// A vertex as the application gives it.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -74,296 +81,6 @@ impl Vertex {
         self.normal = n;
         self
     }
-}
-
-/// The attributes a clipped vertex carries: front colour (4), back colour (4), eye position (3),
-/// eye normal (3).
-type Attrs = [f32; 14];
-
-fn pack(front: Rgba, back: Rgba, eye: Vec3, normal: Vec3) -> Attrs {
-    [
-        front[0],
-        front[1],
-        front[2],
-        front[3],
-        back[0],
-        back[1],
-        back[2],
-        back[3],
-        eye.x as f32,
-        eye.y as f32,
-        eye.z as f32,
-        normal.x as f32,
-        normal.y as f32,
-        normal.z as f32,
-    ]
-}
-
-fn color_of(a: &Attrs, back: bool) -> Rgba {
-    let o = if back { 4 } else { 0 };
-    [a[o], a[o + 1], a[o + 2], a[o + 3]]
-}
-
-/// Phong shading: the normal and eye position interpolated, the lighting equation per pixel.
-struct Phong<'a> {
-    lighting: &'a Lighting,
-    eye: [Vec3; 3],
-    normal: [Vec3; 3],
-    flip: bool,
-}
-
-impl Shade for Phong<'_> {
-    const LINEAR: bool = false;
-    fn color(&self, b: [f32; 3]) -> Rgba {
-        let w = b.map(f64::from);
-        let eye = self.eye[0] * w[0] + self.eye[1] * w[1] + self.eye[2] * w[2];
-        let n = self.normal[0] * w[0] + self.normal[1] * w[1] + self.normal[2] * w[2];
-        let n = n.normalized().unwrap_or(vec3(0.0, 0.0, 1.0));
-        self.lighting.shade(eye, if self.flip { -n } else { n })
-    }
-}
-
-/// The material with glColorMaterial's replacement applied.
-fn material_for(base: &Material, cm: Option<ColorMaterial>, c: Rgba) -> Material {
-    let mut m = *base;
-    match cm {
-        None => {}
-        Some(ColorMaterial::Ambient) => m.ambient = c,
-        Some(ColorMaterial::Diffuse) => m.diffuse = c,
-        Some(ColorMaterial::Specular) => m.specular = c,
-        Some(ColorMaterial::Emission) => m.emission = c,
-        Some(ColorMaterial::AmbientAndDiffuse) => {
-            m.ambient = c;
-            m.diffuse = c;
-        }
-    }
-    m
-}
-
-/// A primitive after assembly: vertex indices, the provoking vertex, and edge flags.
-#[derive(Clone, Copy, Debug, PartialEq)]
-enum Primitive {
-    Point(usize),
-    /// (a, b, provoking, first segment of a strip/loop)
-    Line(usize, usize, usize, bool),
-    /// (vertices, provoking, boundary flags of the edges v0→v1, v1→v2, v2→v0)
-    Triangle([usize; 3], usize, [bool; 3]),
-}
-
-/// Primitive assembly (OpenGL 1.5 §2.6.1) for `n` vertices with edge flags `flag(i)`.
-fn assemble(
-    mode: Mode,
-    split: QuadSplit,
-    n: usize,
-    flag: impl Fn(usize) -> bool,
-    out: &mut Vec<Primitive>,
-) {
-    use Primitive::*;
-    match mode {
-        Mode::Points => out.extend((0..n).map(Point)),
-        Mode::Lines => out.extend((0..n / 2).map(|i| Line(2 * i, 2 * i + 1, 2 * i + 1, true))),
-        Mode::LineStrip | Mode::LineLoop if n >= 2 => {
-            out.extend((0..n - 1).map(|i| Line(i, i + 1, i + 1, i == 0)));
-            if mode == Mode::LineLoop {
-                out.push(Line(n - 1, 0, 0, false));
-            }
-        }
-        Mode::LineStrip | Mode::LineLoop => {}
-        Mode::Triangles => out.extend((0..n / 3).map(|i| {
-            let v = [3 * i, 3 * i + 1, 3 * i + 2];
-            Triangle(v, v[2], v.map(&flag))
-        })),
-        Mode::TriangleStrip => out.extend((0..n.saturating_sub(2)).map(|i| {
-            let v = if i % 2 == 0 {
-                [i, i + 1, i + 2]
-            } else {
-                [i + 1, i, i + 2]
-            };
-            Triangle(v, i + 2, [true; 3])
-        })),
-        Mode::TriangleFan => out.extend(
-            (0..n.saturating_sub(2)).map(|i| Triangle([0, i + 1, i + 2], i + 2, [true; 3])),
-        ),
-        Mode::Quads => {
-            for q in 0..n / 4 {
-                let v = [4 * q, 4 * q + 1, 4 * q + 2, 4 * q + 3];
-                let [a, b] = match split {
-                    QuadSplit::V0V2 => [
-                        Triangle([v[0], v[1], v[2]], v[3], [flag(v[0]), flag(v[1]), false]),
-                        Triangle([v[0], v[2], v[3]], v[3], [false, flag(v[2]), flag(v[3])]),
-                    ],
-                    QuadSplit::V1V3 => [
-                        Triangle([v[0], v[1], v[3]], v[3], [flag(v[0]), false, flag(v[3])]),
-                        Triangle([v[1], v[2], v[3]], v[3], [flag(v[1]), flag(v[2]), false]),
-                    ],
-                };
-                out.push(a);
-                out.push(b);
-            }
-        }
-        Mode::QuadStrip => {
-            for q in 0..(n / 2).saturating_sub(1) {
-                let v = [2 * q, 2 * q + 1, 2 * q + 3, 2 * q + 2];
-                out.push(Triangle([v[0], v[1], v[2]], v[2], [true, true, false]));
-                out.push(Triangle([v[0], v[2], v[3]], v[2], [false, true, true]));
-            }
-        }
-        Mode::Polygon if n >= 3 => {
-            for i in 1..n - 1 {
-                let flags = [
-                    if i == 1 { flag(0) } else { false },
-                    flag(i),
-                    if i == n - 2 { flag(n - 1) } else { false },
-                ];
-                out.push(Triangle([0, i, i + 1], 0, flags));
-            }
-        }
-        Mode::Polygon => {}
-    }
-}
-
-/// The whole per-call setup: derived state computed once.
-struct Setup<'a> {
-    state: &'a State,
-    /// The clip volume with the user clip planes, in clip coordinates.
-    volume: Volume,
-    window_from_ndc: Mat4,
-    ops: Ops,
-    depth: bool,
-    blend: bool,
-    front_lighting: Option<Lighting>,
-    back_lighting: Option<Lighting>,
-}
-
-/// The viewport and depth-range transform from normalized device to window coordinates.
-pub fn window_from_ndc(state: &State) -> Mat4 {
-    let vp = state.viewport;
-    let (n, f) = (
-        state.depth_range.0.clamp(0.0, 1.0),
-        state.depth_range.1.clamp(0.0, 1.0),
-    );
-    Mat4::from_rows([
-        [
-            f64::from(vp.width) / 2.0,
-            0.0,
-            0.0,
-            f64::from(vp.x) + f64::from(vp.width) / 2.0,
-        ],
-        [
-            0.0,
-            f64::from(vp.height) / 2.0,
-            0.0,
-            f64::from(vp.y) + f64::from(vp.height) / 2.0,
-        ],
-        [0.0, 0.0, (f - n) / 2.0, (n + f) / 2.0],
-        [0.0, 0.0, 0.0, 1.0],
-    ])
-}
-
-/// The clip volume of `state`: OpenGL's view volume and the enabled user clip planes, taken from
-/// eye into clip coordinates (p_clip = P⁻ᵀ p_eye, so p_clip · c = p_eye · e). With a singular
-/// projection the user planes cannot be carried over and only the view volume clips.
-pub fn clip_volume(state: &State) -> Volume {
-    let mut volume = Volume::gl();
-    if !state.clip_planes.is_empty() {
-        if let Some(inv_t) = state.projection.inverse().map(|m| m.transpose()) {
-            volume = volume.with_planes(state.clip_planes.iter().map(|&p| inv_t * p));
-        }
-    }
-    volume
-}
-
-/// The pixels fragments may touch, [x0, x1) × [y0, y1): a `width` × `height` window cut to
-/// the scissor box when there is one (pixel ownership and the scissor test, §4.1.1–4.1.2).
-pub fn writable_rect(width: i32, height: i32, scissor: Option<Rect>) -> (i32, i32, i32, i32) {
-    let (mut x0, mut y0, mut x1, mut y1) = (0, 0, width, height);
-    if let Some(s) = scissor {
-        x0 = x0.max(s.x);
-        y0 = y0.max(s.y);
-        x1 = x1.min(s.x.saturating_add(s.width.max(0)));
-        y1 = y1.min(s.y.saturating_add(s.height.max(0)));
-    }
-    (x0, y0, x1, y1)
-}
-
-/// Normals from object to eye coordinates: the inverse transpose of the modelview, then
-/// GL_RESCALE_NORMAL's factor or GL_NORMALIZE.
-struct NormalTransform {
-    matrix: Mat4,
-    rescale: f64,
-    fix: NormalFix,
-}
-
-impl NormalTransform {
-    fn new(state: &State) -> NormalTransform {
-        let m = state.modelview;
-        let matrix = m
-            .inverse()
-            .map(|i| i.transpose())
-            .unwrap_or(Mat4::identity());
-        let rescale = match state.normal_fix {
-            NormalFix::Rescale => m.inverse().map(|inv| {
-                let r = vec3(inv.get(2, 0), inv.get(2, 1), inv.get(2, 2)).length();
-                if r > 0.0 {
-                    1.0 / r
-                } else {
-                    1.0
-                }
-            }),
-            _ => None,
-        }
-        .unwrap_or(1.0);
-        NormalTransform {
-            matrix,
-            rescale,
-            fix: state.normal_fix,
-        }
-    }
-
-    fn apply(&self, n: Vec3) -> Vec3 {
-        let n = self.matrix.transform_direction(n);
-        match self.fix {
-            NormalFix::None => n,
-            NormalFix::Rescale => n * self.rescale,
-            NormalFix::Normalize => n.normalized().unwrap_or(n),
-        }
-    }
-}
-
-/// The colour glRasterPos gives the raster position (OpenGL 1.5 §2.13): the current colour,
-/// or with lighting on, the front colour the lighting equation gives a vertex at `p` with
-/// `normal` and `color` (glColorMaterial included).
-pub fn raster_color(state: &State, p: Vec4, normal: Vec3, color: Rgba) -> Rgba {
-    let Some(l) = state.lighting.as_ref() else {
-        return color;
-    };
-    let eye4 = state.modelview * p;
-    let eye = eye4.project().unwrap_or(eye4.xyz());
-    let material = material_for(&l.front, l.color_material_for(false), color);
-    Lighting::new(&material, &l.lights, &l.model)
-        .shade(eye, NormalTransform::new(state).apply(normal))
-}
-
-/// glRasterPos (OpenGL 1.5 §2.13): `p` in object coordinates through the modelview and
-/// projection matrices; the window position (x, y, depth) when the point is inside the clip
-/// volume and on the kept side of every enabled user clip plane, `None` (the raster position
-/// invalid) otherwise. The fourth value is the raster distance, |z_eye| as for vertices: the
-/// fog coordinate of glBitmap's and glDrawPixels' fragments.
-pub fn raster_position(state: &State, p: Vec4) -> Option<(f64, f64, f64, f64)> {
-    let eye4 = state.modelview * p;
-    let distance = eye4.project().unwrap_or(eye4.xyz()).z.abs();
-    let c = state.projection * eye4;
-    let inside = c.w > 0.0
-        && [c.x, c.y, c.z].iter().all(|v| v.abs() <= c.w)
-        && state.clip_planes.iter().all(|p| p.dot(eye4) >= 0.0);
-    if !inside {
-        return None;
-    }
-    let win = window_from_ndc(state).transform_point(c.project()?)?;
-    [win.x, win.y, win.z]
-        .iter()
-        .all(|v| v.is_finite())
-        .then_some((win.x, win.y, win.z, distance))
 }
 
 /// Fragments made outside primitive assembly (glBitmap, glDrawPixels: window (x, y), depth,
@@ -426,23 +143,24 @@ pub fn draw_with_threads(
     if vp.width <= 0 || vp.height <= 0 || vertices.is_empty() {
         return;
     }
-    let window_from_ndc = window_from_ndc(state);
-    let (ops, depth, blend) = Ops::from_state(state, !fb.stencil.is_empty());
-    let lit = state.lighting.as_ref();
-    let light_for = |m: &Material| lit.map(|l| Lighting::new(m, &l.lights, &l.model));
-    let setup = Setup {
-        state,
-        volume: clip_volume(state),
-        window_from_ndc,
-        ops,
-        depth,
-        blend,
-        front_lighting: lit.and_then(|l| light_for(&l.front)),
-        back_lighting: lit.and_then(|l| light_for(&l.back)),
-    };
-    SCRATCH.with_borrow_mut(|scratch| {
-        draw_scratch(fb, state, mode, vertices, threads, &setup, scratch)
-    });
+    let derived = Derived::new(state.clone(), !fb.stencil.is_empty());
+    draw_derived(fb, &derived, mode, vertices, threads);
+}
+
+/// Draws `vertices` as `mode` into `fb` with state derived beforehand (for a framebuffer with
+/// a stencil buffer exactly when `fb` has one), on `threads` threads.
+pub fn draw_derived(
+    fb: &mut Framebuffer,
+    derived: &Derived,
+    mode: Mode,
+    vertices: &[Vertex],
+    threads: usize,
+) {
+    let vp = derived.state.viewport;
+    if vp.width <= 0 || vp.height <= 0 || vertices.is_empty() {
+        return;
+    }
+    SCRATCH.with_borrow_mut(|scratch| draw_scratch(fb, derived, mode, vertices, threads, scratch));
 }
 
 /// One band of rows for the rasterizer: its index and its colour, depth and stencil rows.
@@ -451,60 +169,15 @@ type Band<'a> = (
     ((&'a mut [crate::color::Rgba8], &'a mut [f32]), &'a mut [u8]),
 );
 
-/// From how many vertices vertex processing is split across threads.
-const PARALLEL_VERTICES: usize = 4096;
-
 /// Buffers reused from call to call (one set per thread), so a frame allocates nothing once
 /// the buffers have grown to its size.
 #[derive(Default)]
 struct Scratch {
     processed: Vec<ClipVertex<Attrs>>,
-    primitives: Vec<Primitive>,
+    primitives: Vec<assembly::Primitive>,
     /// The prepared items, in primitive order, in one or more consecutive chunks (one per
     /// thread that prepared them).
     chunks: Vec<Chunk>,
-}
-
-/// A run of prepared items and, per band of rows, which of them reach it (in order).
-#[derive(Default)]
-struct Chunk {
-    items: Vec<Item>,
-    bins: Vec<Vec<u32>>,
-}
-
-/// How the framebuffer's rows are cut into bands.
-struct Banding {
-    rows: usize,
-    count: usize,
-    y0: i32,
-    y1: i32,
-    h: i32,
-}
-
-impl Chunk {
-    /// Bins the items by the bands their rows reach (one band holds them all).
-    fn bin(&mut self, state: &State, b: &Banding) {
-        self.bins.resize_with(b.count, Vec::new);
-        self.bins.truncate(b.count);
-        for bin in self.bins.iter_mut() {
-            bin.clear();
-        }
-        if b.count == 1 {
-            self.bins[0].extend(0..self.items.len() as u32);
-            return;
-        }
-        for (k, item) in self.items.iter().enumerate() {
-            let (lo, hi) = item.rows(state);
-            if hi < f64::from(b.y0) || lo >= f64::from(b.y1) {
-                continue;
-            }
-            let first = (lo.max(0.0) as usize / b.rows).min(b.count - 1);
-            let last = (hi.clamp(0.0, f64::from(b.h - 1)) as usize / b.rows).min(b.count - 1);
-            for bin in &mut self.bins[first..=last] {
-                bin.push(k as u32);
-            }
-        }
-    }
 }
 
 thread_local! {
@@ -513,97 +186,23 @@ thread_local! {
 
 fn draw_scratch(
     fb: &mut Framebuffer,
-    state: &State,
+    setup: &Derived,
     mode: Mode,
     vertices: &[Vertex],
     threads: usize,
-    setup: &Setup,
     scratch: &mut Scratch,
 ) {
-    let lit = state.lighting.as_ref();
-    let uses_color_material = lit.is_some_and(|l| l.color_material.is_some());
+    let state = &setup.state;
     let Scratch {
         processed,
         primitives,
         chunks,
     } = scratch;
     // 1. Vertex processing.
-    let eye_from_object = state.modelview;
-    let normals = NormalTransform::new(state);
-    let process = |v: &Vertex| {
-        let eye4 = eye_from_object * v.position;
-        let clip = state.projection * eye4;
-        let eye = eye4.project().unwrap_or(eye4.xyz());
-        let normal = normals.apply(v.normal);
-        let (front, back) = match (lit, state.shading) {
-            (Some(l), Shading::Flat | Shading::Gouraud) => {
-                // With glColorMaterial the material follows the vertex colour; otherwise the
-                // lighting prepared once serves every vertex.
-                let per_vertex;
-                let (fl, bl) = if uses_color_material {
-                    per_vertex = (
-                        Lighting::new(
-                            &material_for(&l.front, l.color_material_for(false), v.color),
-                            &l.lights,
-                            &l.model,
-                        ),
-                        Lighting::new(
-                            &material_for(&l.back, l.color_material_for(true), v.color),
-                            &l.lights,
-                            &l.model,
-                        ),
-                    );
-                    (&per_vertex.0, &per_vertex.1)
-                } else {
-                    (
-                        setup.front_lighting.as_ref().unwrap(),
-                        setup.back_lighting.as_ref().unwrap(),
-                    )
-                };
-                let front = fl.shade(eye, normal);
-                let back = if l.model.two_side {
-                    bl.shade(eye, -normal)
-                } else {
-                    front
-                };
-                (front, back)
-            }
-            _ => (v.color, v.color),
-        };
-        ClipVertex {
-            position: clip,
-            attributes: pack(front, back, eye, normal),
-        }
-    };
-    // Vertices are independent: with more than one thread, chunks of them are processed in
-    // parallel straight into place (the buffer keeps its length from frame to frame, so it is
-    // only filled once).
-    let parallel = cfg!(feature = "parallel") && threads > 1 && vertices.len() >= PARALLEL_VERTICES;
-    #[cfg(feature = "parallel")]
-    if parallel {
-        use rayon::prelude::*;
-        if processed.len() != vertices.len() {
-            processed.resize(vertices.len(), process(&vertices[0]));
-        }
-        let chunk = vertices.len().div_ceil(threads * 4);
-        pool().install(|| {
-            processed
-                .par_chunks_mut(chunk)
-                .zip(vertices.par_chunks(chunk))
-                .for_each(|(out, vs)| {
-                    for (o, v) in out.iter_mut().zip(vs) {
-                        *o = process(v);
-                    }
-                })
-        });
-    }
-    if !parallel {
-        processed.clear();
-        processed.extend(vertices.iter().map(process));
-    }
+    vertex::process_vertices(setup, vertices, threads, processed);
     // 2. Assembly.
     primitives.clear();
-    assemble(
+    assembly::assemble(
         mode,
         state.quad_split,
         vertices.len(),
@@ -633,7 +232,7 @@ fn draw_scratch(
         y1,
         h,
     };
-    prepare_all(
+    setup::prepare_all(
         setup, processed, primitives, mode, threads, &banding, chunks,
     );
     if chunks.iter().all(|c| c.items.is_empty()) {
@@ -673,10 +272,10 @@ fn draw_scratch(
                 .iter()
                 .flat_map(|c| c.bins[k].iter().map(|&i| &c.items[i as usize]));
             match (setup.depth, setup.blend) {
-                (false, false) => raster::<false, false>(setup, items, &mut target),
-                (true, false) => raster::<true, false>(setup, items, &mut target),
-                (false, true) => raster::<false, true>(setup, items, &mut target),
-                (true, true) => raster::<true, true>(setup, items, &mut target),
+                (false, false) => rasterize::raster::<false, false>(setup, items, &mut target),
+                (true, false) => rasterize::raster::<true, false>(setup, items, &mut target),
+                (false, true) => rasterize::raster::<false, true>(setup, items, &mut target),
+                (true, true) => rasterize::raster::<true, true>(setup, items, &mut target),
             }
         }
     };
@@ -707,7 +306,7 @@ pub fn threads() -> usize {
 }
 
 #[cfg(feature = "parallel")]
-fn pool() -> &'static rayon::ThreadPool {
+pub(super) fn pool() -> &'static rayon::ThreadPool {
     static POOL: std::sync::OnceLock<rayon::ThreadPool> = std::sync::OnceLock::new();
     POOL.get_or_init(|| {
         rayon::ThreadPoolBuilder::new()
@@ -715,372 +314,6 @@ fn pool() -> &'static rayon::ThreadPool {
             .build()
             .expect("a thread pool")
     })
-}
-
-/// What a triangle's fragments are coloured by.
-#[derive(Clone, Copy, Debug)]
-enum ShadeKind {
-    Flat(Rgba),
-    Gouraud([Rgba; 3]),
-    /// The corners' eye positions and normals, kept in single precision (as the attributes
-    /// are) so that an item stays small.
-    Phong {
-        eye: [[f32; 3]; 3],
-        normal: [[f32; 3]; 3],
-        back: bool,
-    },
-}
-
-/// A primitive ready to rasterize: in window coordinates, culled, its shading decided.
-#[derive(Clone, Copy, Debug)]
-enum Item {
-    Triangle([WindowVertex; 3], ShadeKind),
-    Line {
-        a: LinePoint,
-        b: LinePoint,
-        flat: Option<Rgba>,
-        counter: u64,
-    },
-    Point(LinePoint),
-}
-
-impl Item {
-    /// The window rows (as a y range, inclusive) the item can touch.
-    fn rows(&self, st: &State) -> (f64, f64) {
-        let (lo, hi) = match self {
-            Item::Triangle(v, _) => (
-                v.iter().map(|p| p.y).fold(f64::INFINITY, f64::min),
-                v.iter().map(|p| p.y).fold(f64::NEG_INFINITY, f64::max),
-            ),
-            Item::Line { a, b, .. } => (a.y.min(b.y), a.y.max(b.y)),
-            Item::Point(p) => (p.y, p.y),
-        };
-        let pad = 2.0 + f64::from(st.line_width.max(st.point_size));
-        (lo - pad, hi + pad)
-    }
-}
-
-impl Setup<'_> {
-    fn to_window(&self, v: &ClipVertex<Attrs>) -> Option<WindowVertex> {
-        let c = v.position;
-        if c.w <= 0.0 {
-            return None;
-        }
-        let ndc = c.project()?;
-        let win = self.window_from_ndc.transform_point(ndc)?;
-        Some(WindowVertex {
-            x: win.x,
-            y: win.y,
-            z: win.z,
-            inv_w: 1.0 / c.w,
-            fog: fog_coordinate(&v.attributes),
-        })
-    }
-
-    fn line_point(&self, v: &ClipVertex<Attrs>, back: bool) -> Option<LinePoint> {
-        let w = self.to_window(v)?;
-        Some(LinePoint {
-            x: w.x,
-            y: w.y,
-            z: w.z,
-            color: color_of(&v.attributes, back),
-            fog: w.fog,
-            inv_w: w.inv_w,
-        })
-    }
-
-    /// The clipped segment as a line item, its depth moved by `z_offset` (a polygon's edge
-    /// under glPolygonOffset), its stipple counter advanced past its fragments.
-    fn line_item(
-        &self,
-        a: &ClipVertex<Attrs>,
-        b: &ClipVertex<Attrs>,
-        flat: Option<Rgba>,
-        back: bool,
-        z_offset: f64,
-        counter: &mut u64,
-    ) -> Option<Item> {
-        let (p, q) = self.volume.clip_line(a, b)?;
-        let (mut p, mut q) = (self.line_point(&p, back)?, self.line_point(&q, back)?);
-        p.z += z_offset;
-        q.z += z_offset;
-        let start = *counter;
-        if self.state.line_stipple.is_some() {
-            // Only a stipple reads the counter: skip the count otherwise.
-            *counter += line::fragment_count(&p, &q, self.state.line_width);
-        }
-        Some(Item::Line {
-            a: p,
-            b: q,
-            flat,
-            counter: start,
-        })
-    }
-}
-
-/// The fog coordinate of a vertex: |z_eye| (Mesa's default, GL_EYE_PLANE_ABSOLUTE_NV).
-fn fog_coordinate(a: &Attrs) -> f32 {
-    a[10].abs()
-}
-
-/// The most chunks [`prepare_all`] splits the primitives into.
-const MAX_CHUNKS: usize = 16;
-
-/// Prepares every primitive into `items`: one chunk, or with several threads and many
-/// primitives of a mode without lines (whose stipple counter runs from primitive to
-/// primitive), consecutive chunks prepared in parallel.
-fn prepare_all(
-    s: &Setup,
-    verts: &[ClipVertex<Attrs>],
-    prims: &[Primitive],
-    mode: Mode,
-    threads: usize,
-    banding: &Banding,
-    chunks: &mut Vec<Chunk>,
-) {
-    let lines = matches!(mode, Mode::Lines | Mode::LineStrip | Mode::LineLoop);
-    let parallel =
-        cfg!(feature = "parallel") && threads > 1 && !lines && prims.len() >= PARALLEL_PRIMITIVES;
-    let wanted = if parallel {
-        (threads * 2).min(MAX_CHUNKS)
-    } else {
-        1
-    };
-    let per_chunk = prims.len().div_ceil(wanted).max(1);
-    let n = prims.len().div_ceil(per_chunk).max(1);
-    chunks.resize_with(n, Chunk::default);
-    chunks.truncate(n);
-    let state = s.state;
-    let run = |chunk: &mut Chunk, p: &[Primitive]| {
-        chunk.items.clear();
-        prepare(s, verts, p, &mut chunk.items);
-        chunk.bin(state, banding);
-    };
-    #[cfg(feature = "parallel")]
-    if n > 1 {
-        use rayon::prelude::*;
-        pool().install(|| {
-            chunks
-                .par_iter_mut()
-                .zip(prims.par_chunks(per_chunk))
-                .for_each(|(c, p)| run(c, p))
-        });
-        return;
-    }
-    run(&mut chunks[0], prims);
-}
-
-/// From how many primitives preparation is split across threads.
-const PARALLEL_PRIMITIVES: usize = 2048;
-
-fn prepare(s: &Setup, verts: &[ClipVertex<Attrs>], prims: &[Primitive], items: &mut Vec<Item>) {
-    let state = s.state;
-    let volume = &s.volume;
-    let flat = state.shading == Shading::Flat;
-    let two_side = state.lighting.as_ref().is_some_and(|l| l.model.two_side);
-    let mut counter = 0u64;
-    let mut polygon: Vec<ClipVertex<Attrs>> = Vec::with_capacity(12);
-    let mut win: Vec<WindowVertex> = Vec::with_capacity(12);
-    for &prim in prims {
-        match prim {
-            Primitive::Point(i) => {
-                if volume.contains(verts[i].position) {
-                    items.extend(s.line_point(&verts[i], false).map(Item::Point));
-                }
-            }
-            Primitive::Line(a, b, provoking, first) => {
-                if first {
-                    counter = 0;
-                }
-                let flat = flat.then(|| color_of(&verts[provoking].attributes, false));
-                items.extend(s.line_item(&verts[a], &verts[b], flat, false, 0.0, &mut counter));
-            }
-            Primitive::Triangle(v, provoking, flags) => {
-                // Most triangles need no clipping: use their vertices where they are.
-                let inside = v.iter().all(|&i| volume.contains(verts[i].position));
-                let unclipped = v.map(|i| &verts[i]);
-                let clipped: Vec<&ClipVertex<Attrs>>;
-                let corners: &[&ClipVertex<Attrs>] = if inside {
-                    &unclipped
-                } else {
-                    polygon.clear();
-                    polygon.extend(v.iter().map(|&i| verts[i].clone()));
-                    polygon = volume.clip_polygon(&polygon);
-                    if polygon.len() < 3 {
-                        continue;
-                    }
-                    clipped = polygon.iter().collect();
-                    &clipped
-                };
-                win.clear();
-                for c in corners {
-                    match s.to_window(c) {
-                        Some(w) => win.push(w),
-                        None => break,
-                    }
-                }
-                if win.len() != corners.len() {
-                    continue;
-                }
-                // 5. Facing: the winding of the (clipped) polygon in window coordinates.
-                let area: f64 = (1..win.len() - 1)
-                    .map(|k| triangle::signed_area(&[win[0], win[k], win[k + 1]]))
-                    .sum();
-                if area == 0.0 || !area.is_finite() {
-                    continue;
-                }
-                let front = (area > 0.0) == (state.front_face == Winding::CounterClockwise);
-                match state.cull {
-                    Some(Face::FrontAndBack) => continue,
-                    Some(Face::Front) if front => continue,
-                    Some(Face::Back) if !front => continue,
-                    _ => {}
-                }
-                let back = !front && two_side;
-                let provoking_color = color_of(&verts[provoking].attributes, back);
-                let polygon_mode = state.polygon_mode[usize::from(!front)];
-                // glPolygonOffset: the polygon's depth slope, from its first corners (the
-                // polygon is planar).
-                let z_offset = |v: &[WindowVertex; 3]| {
-                    state.polygon_offset.map_or(0.0, |o| {
-                        let (dx, dy) = triangle::depth_slopes(v);
-                        o.offset(polygon_mode, dx, dy)
-                    })
-                };
-                let edge_offset = z_offset(&[win[0], win[1], win[2]]);
-                match polygon_mode {
-                    PolygonMode::Fill => {
-                        for k in 1..corners.len() - 1 {
-                            let at = [
-                                &corners[0].attributes,
-                                &corners[k].attributes,
-                                &corners[k + 1].attributes,
-                            ];
-                            let shade = match (state.shading, &s.front_lighting) {
-                                (Shading::Phong, Some(_)) => ShadeKind::Phong {
-                                    eye: at.map(|a| [a[8], a[9], a[10]]),
-                                    normal: at.map(|a| [a[11], a[12], a[13]]),
-                                    back,
-                                },
-                                (Shading::Flat, _) => ShadeKind::Flat(provoking_color),
-                                _ => ShadeKind::Gouraud(at.map(|a| color_of(a, back))),
-                            };
-                            let mut tri = [win[0], win[k], win[k + 1]];
-                            let dz = z_offset(&tri);
-                            if dz != 0.0 {
-                                for p in &mut tri {
-                                    p.z += dz;
-                                }
-                            }
-                            items.push(Item::Triangle(tri, shade));
-                        }
-                    }
-                    PolygonMode::Line => {
-                        // The original triangle's boundary edges, each clipped as a line.
-                        for e in 0..3 {
-                            if flags[e] {
-                                let mut c = 0;
-                                items.extend(s.line_item(
-                                    &verts[v[e]],
-                                    &verts[v[(e + 1) % 3]],
-                                    flat.then_some(provoking_color),
-                                    back,
-                                    edge_offset,
-                                    &mut c,
-                                ));
-                            }
-                        }
-                    }
-                    PolygonMode::Point => {
-                        for (e, &i) in v.iter().enumerate() {
-                            if flags[e] && volume.contains(verts[i].position) {
-                                items.extend(s.line_point(&verts[i], back).map(|mut p| {
-                                    p.z += edge_offset;
-                                    Item::Point(p)
-                                }));
-                            }
-                        }
-                    }
-                }
-            }
-        }
-    }
-}
-
-fn raster<'a, const DEPTH: bool, const BLEND: bool>(
-    s: &Setup,
-    items: impl Iterator<Item = &'a Item>,
-    target: &mut Target,
-) {
-    let st = s.state;
-    // A triangle's shade, with fog when it is on.
-    fn fill<S: Shade, const DEPTH: bool, const BLEND: bool>(
-        v: [WindowVertex; 3],
-        shade: &S,
-        ops: &Ops,
-        target: &mut Target,
-    ) {
-        match &ops.fog {
-            None => triangle::rasterize::<_, DEPTH, BLEND>(v, shade, ops, target),
-            Some(fog) => {
-                let fogged = Fogged {
-                    inner: shade,
-                    coord: v.map(|p| p.fog),
-                    fog,
-                };
-                triangle::rasterize::<_, DEPTH, BLEND>(v, &fogged, ops, target)
-            }
-        }
-    }
-    for item in items {
-        match *item {
-            Item::Triangle(v, ShadeKind::Flat(c)) => {
-                fill::<_, DEPTH, BLEND>(v, &Flat(c), &s.ops, target)
-            }
-            Item::Triangle(v, ShadeKind::Gouraud(c)) => {
-                fill::<_, DEPTH, BLEND>(v, &Gouraud::new(c), &s.ops, target)
-            }
-            Item::Triangle(v, ShadeKind::Phong { eye, normal, back }) => {
-                let lighting = if back {
-                    s.back_lighting.as_ref()
-                } else {
-                    s.front_lighting.as_ref()
-                };
-                if let Some(lighting) = lighting {
-                    let v3 = |p: [f32; 3]| vec3(p[0].into(), p[1].into(), p[2].into());
-                    let ph = Phong {
-                        lighting,
-                        eye: eye.map(v3),
-                        normal: normal.map(v3),
-                        flip: back,
-                    };
-                    fill::<_, DEPTH, BLEND>(v, &ph, &s.ops, target);
-                }
-            }
-            Item::Line {
-                a,
-                b,
-                flat,
-                counter,
-            } => {
-                let mut c = counter;
-                line::line::<DEPTH, BLEND>(
-                    a,
-                    b,
-                    flat,
-                    st.line_width,
-                    st.line_smooth,
-                    st.line_stipple,
-                    &mut c,
-                    &s.ops,
-                    target,
-                );
-            }
-            Item::Point(p) => {
-                line::point::<DEPTH, BLEND>(p, st.point_size, st.point_smooth, &s.ops, target)
-            }
-        }
-    }
 }
 
 #[cfg(test)]
@@ -1164,35 +397,6 @@ mod tests {
         assert_eq!(st.update(StencilOp::IncrWrap, 0xFF), 0x0F); // 0x00 through mask 0xF0
         assert_eq!(st.update(StencilOp::Replace, 0x0F), 0x1F);
         assert_eq!(st.update(StencilOp::Invert, 0x5A), 0xAA);
-    }
-
-    #[test]
-    fn assembly_follows_the_specification() {
-        let mut out = Vec::new();
-        assemble(Mode::TriangleStrip, QuadSplit::V0V2, 5, |_| true, &mut out);
-        assert_eq!(
-            out,
-            [
-                Primitive::Triangle([0, 1, 2], 2, [true; 3]),
-                Primitive::Triangle([2, 1, 3], 3, [true; 3]),
-                Primitive::Triangle([2, 3, 4], 4, [true; 3])
-            ]
-        );
-        out.clear();
-        assemble(Mode::Polygon, QuadSplit::V0V2, 5, |_| true, &mut out);
-        assert!(out
-            .iter()
-            .all(|p| matches!(p, Primitive::Triangle(_, 0, _))));
-        assert_eq!(out.len(), 3);
-        out.clear();
-        assemble(Mode::LineLoop, QuadSplit::V0V2, 3, |_| true, &mut out);
-        assert_eq!(out.last(), Some(&Primitive::Line(2, 0, 0, false)));
-        out.clear();
-        assemble(Mode::QuadStrip, QuadSplit::V0V2, 6, |_| true, &mut out);
-        assert_eq!(out.len(), 4);
-        out.clear();
-        assemble(Mode::Triangles, QuadSplit::V0V2, 2, |_| true, &mut out);
-        assert!(out.is_empty());
     }
 
     #[test]

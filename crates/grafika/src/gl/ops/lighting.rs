@@ -3,7 +3,7 @@
 
 use super::enums;
 use crate::gl::consts as gl;
-use crate::gl::{Context, LIGHTS};
+use crate::gl::{Context, MatrixStack, LIGHTS};
 use crate::math::{vec3, vec4};
 use crate::pipeline::{ColorMaterial, Face, Shading};
 
@@ -13,7 +13,7 @@ pub(super) fn light(c: &mut Context, light: u32, pname: u32, p: [f32; 4]) {
     if !(gl::LIGHT0..gl::LIGHT0 + LIGHTS as u32).contains(&light) {
         return c.set_error(gl::INVALID_ENUM);
     }
-    let modelview = c.top(0);
+    let modelview = c.top(MatrixStack::Modelview);
     let l = &mut c.lights[(light - gl::LIGHT0) as usize];
     let f = |v: f32| f64::from(v);
     match pname {
@@ -158,6 +158,7 @@ impl Context {
     /// Mesa makes it when colour material is enabled, its mode changes or glColor is called:
     /// colours glMaterial set since the last draw keep their value, this once.
     pub(in crate::gl) fn track_color_material(&mut self) {
+        self.derived = None;
         let tracked = self.tracked_material_bits();
         for (k, m) in self.materials.iter_mut().enumerate() {
             let bits = tracked[k] & !self.material_pending[k];

@@ -4,7 +4,7 @@
 
 use super::enums;
 use crate::gl::consts as gl;
-use crate::gl::{Context, STACK_DEPTHS};
+use crate::gl::{Context, MatrixStack};
 use crate::math::{vec3, vec4, Mat4};
 use crate::pipeline;
 use crate::transform::d3;
@@ -12,11 +12,9 @@ use crate::view;
 
 /// glMatrixMode(mode).
 pub(super) fn matrix_mode(c: &mut Context, mode: u32) {
-    match mode {
-        gl::MODELVIEW => c.matrix_mode = 0,
-        gl::PROJECTION => c.matrix_mode = 1,
-        gl::TEXTURE => c.matrix_mode = 2,
-        _ => c.set_error(gl::INVALID_ENUM),
+    match MatrixStack::ALL.iter().find(|s| s.gl_enum() == mode) {
+        Some(&s) => c.matrix_mode = s,
+        None => c.set_error(gl::INVALID_ENUM),
     }
 }
 
@@ -67,19 +65,19 @@ pub(super) fn scale(c: &mut Context, x: f64, y: f64, z: f64) {
 /// glPushMatrix: GL_STACK_OVERFLOW at the stack's depth.
 pub(super) fn push_matrix(c: &mut Context) {
     let (k, top) = (c.matrix_mode, c.top(c.matrix_mode));
-    if c.stacks[k].len() >= STACK_DEPTHS[k] {
+    if c.stack(k).len() >= k.max_depth() {
         return c.set_error(gl::STACK_OVERFLOW);
     }
-    c.stacks[k].push(top);
+    c.stack_mut(k).push(top);
 }
 
 /// glPopMatrix: GL_STACK_UNDERFLOW with one matrix left.
 pub(super) fn pop_matrix(c: &mut Context) {
     let k = c.matrix_mode;
-    if c.stacks[k].len() <= 1 {
+    if c.stack(k).len() <= 1 {
         return c.set_error(gl::STACK_UNDERFLOW);
     }
-    c.stacks[k].pop();
+    c.stack_mut(k).pop();
 }
 
 /// glOrtho.
@@ -124,7 +122,7 @@ pub(super) fn clip_plane(c: &mut Context, plane: u32, equation: [f64; 4]) {
         return c.set_error(gl::INVALID_ENUM);
     };
     let p = vec4(equation[0], equation[1], equation[2], equation[3]);
-    c.clip_planes[k] = match c.top(0).inverse() {
+    c.clip_planes[k] = match c.top(MatrixStack::Modelview).inverse() {
         Some(inv) => inv.transpose() * p,
         None => p,
     };
@@ -133,7 +131,7 @@ pub(super) fn clip_plane(c: &mut Context, plane: u32, equation: [f64; 4]) {
 impl Context {
     /// The top of the current matrix stack.
     fn current_top(&mut self) -> &mut Mat4 {
-        self.stacks[self.matrix_mode]
+        self.stack_mut(self.matrix_mode)
             .last_mut()
             .expect("a matrix stack is never empty")
     }

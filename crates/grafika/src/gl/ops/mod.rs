@@ -44,6 +44,10 @@ pub mod flags {
     /// Takes pixel data that is unpacked under glPixelStore when the call is made, so a display
     /// list keeps the image as it was unpacked then.
     pub const UNPACK: u8 = 8;
+    /// Changes no state the pipeline derives from (it draws, or sets a current vertex
+    /// attribute), so the derived state ([`crate::pipeline::Derived`]) is kept; every other call
+    /// discards it, to be made again at the next draw.
+    pub const KEEPS_DERIVED: u8 = 16;
 }
 
 /// What the op table says of one call.
@@ -80,6 +84,11 @@ impl OpInfo {
     /// Unpacks pixel data when called.
     pub fn unpacks(&self) -> bool {
         self.flags & flags::UNPACK != 0
+    }
+
+    /// Keeps the derived state.
+    pub fn keeps_derived(&self) -> bool {
+        self.flags & flags::KEEPS_DERIVED != 0
     }
 }
 
@@ -131,24 +140,24 @@ macro_rules! gl_ops {
 
 gl_ops! {
     /// glBegin(mode).
-    "glBegin" => Begin, begin(mode: u32) => vertex::begin [];
+    "glBegin" => Begin, begin(mode: u32) => vertex::begin [KEEPS_DERIVED];
     /// glEnd().
-    "glEnd" => End, end() => vertex::end [IN_BEGIN];
+    "glEnd" => End, end() => vertex::end [IN_BEGIN KEEPS_DERIVED];
     /// glVertex4f/d (all glVertex forms come here, z = 0 and w = 1 filled in).
-    "glVertex" => Vertex, vertex4(x: f64, y: f64, z: f64, w: f64) => vertex::vertex [IN_BEGIN];
+    "glVertex" => Vertex, vertex4(x: f64, y: f64, z: f64, w: f64) => vertex::vertex [IN_BEGIN KEEPS_DERIVED];
     /// glColor4f/d (all glColor forms come here, normalized to [0, 1]).
-    "glColor" => Color, color4(r: f32, g: f32, b: f32, a: f32) => vertex::color [IN_BEGIN];
+    "glColor" => Color, color4(r: f32, g: f32, b: f32, a: f32) => vertex::color [IN_BEGIN KEEPS_DERIVED];
     /// glNormal3f/d.
-    "glNormal" => Normal, normal3(x: f64, y: f64, z: f64) => vertex::normal [IN_BEGIN];
+    "glNormal" => Normal, normal3(x: f64, y: f64, z: f64) => vertex::normal [IN_BEGIN KEEPS_DERIVED];
     /// glEdgeFlag(flag): whether the edges that start at the next vertices are boundary edges
     /// (drawn in GL_LINE and GL_POINT polygon modes).
-    "glEdgeFlag" => EdgeFlag, edge_flag(flag: bool) => vertex::edge_flag [IN_BEGIN];
+    "glEdgeFlag" => EdgeFlag, edge_flag(flag: bool) => vertex::edge_flag [IN_BEGIN KEEPS_DERIVED];
     /// glPolygonStipple(mask): 128 bytes, bottom row first, most significant bit leftmost.
     "glPolygonStipple" => PolygonStipple, polygon_stipple(mask: [u8; 128]) => raster::polygon_stipple [];
     /// glRect(x1, y1, x2, y2).
-    "glRect" => Rect, rect(x1: f64, y1: f64, x2: f64, y2: f64) => vertex::rect [];
+    "glRect" => Rect, rect(x1: f64, y1: f64, x2: f64, y2: f64) => vertex::rect [KEEPS_DERIVED];
     /// glClear(mask).
-    "glClear" => Clear, clear(mask: u32) => frame::clear [];
+    "glClear" => Clear, clear(mask: u32) => frame::clear [KEEPS_DERIVED];
     /// glClearColor(r, g, b, a).
     "glClearColor" => ClearColor, clear_color(r: f32, g: f32, b: f32, a: f32) => frame::clear_color [];
     /// glClearDepth(depth).
@@ -216,17 +225,17 @@ gl_ops! {
     /// glBlendFunc(sfactor, dfactor).
     "glBlendFunc" => BlendFunc, blend_func(src: u32, dst: u32) => fragment::blend_func [];
     /// glRasterPos4f/d (all glRasterPos forms come here, z = 0 and w = 1 filled in).
-    "glRasterPos" => RasterPos, raster_pos4(x: f64, y: f64, z: f64, w: f64) => pixels::raster_pos [];
+    "glRasterPos" => RasterPos, raster_pos4(x: f64, y: f64, z: f64, w: f64) => pixels::raster_pos [KEEPS_DERIVED];
     /// glBitmap(width, height, xorig, yorig, xmove, ymove, bitmap): rows bottom first, each
     /// padded to GL_UNPACK_ALIGNMENT, most significant bit leftmost. The list keeps the bytes.
-    "glBitmap" => Bitmap, bitmap(width: i32, height: i32, xorig: f32, yorig: f32, xmove: f32, ymove: f32, bits: Vec<u8>) => pixels::bitmap [UNPACK];
+    "glBitmap" => Bitmap, bitmap(width: i32, height: i32, xorig: f32, yorig: f32, xmove: f32, ymove: f32, bits: Vec<u8>) => pixels::bitmap [UNPACK KEEPS_DERIVED];
     /// glDrawPixels(width, height, format, GL_UNSIGNED_BYTE, data): GL_RGB, GL_RGBA or
     /// GL_LUMINANCE rows bottom first, each padded to GL_UNPACK_ALIGNMENT.
-    "glDrawPixels" => DrawPixels, draw_pixels(width: i32, height: i32, format: u32, kind: u32, data: Vec<u8>) => pixels::draw_pixels [UNPACK];
+    "glDrawPixels" => DrawPixels, draw_pixels(width: i32, height: i32, format: u32, kind: u32, data: Vec<u8>) => pixels::draw_pixels [UNPACK KEEPS_DERIVED];
     /// glCopyPixels(x, y, width, height, GL_COLOR): the colour rectangle drawn again at the
     /// raster position, zoomed, through the fragment operations (GL_DEPTH and GL_STENCIL
     /// copies are not implemented: GL_INVALID_ENUM).
-    "glCopyPixels" => CopyPixels, copy_pixels(x: i32, y: i32, width: i32, height: i32, kind: u32) => pixels::copy_pixels [];
+    "glCopyPixels" => CopyPixels, copy_pixels(x: i32, y: i32, width: i32, height: i32, kind: u32) => pixels::copy_pixels [KEEPS_DERIVED];
     /// glPixelZoom(xfactor, yfactor).
     "glPixelZoom" => PixelZoom, pixel_zoom(x: f32, y: f32) => pixels::pixel_zoom [];
     /// glPixelStorei(pname, param): GL_UNPACK_ALIGNMENT and GL_PACK_ALIGNMENT (1, 2, 4 or 8).
@@ -248,10 +257,10 @@ gl_ops! {
     /// glClearStencil(s).
     "glClearStencil" => ClearStencil, clear_stencil(s: i32) => frame::clear_stencil [];
     /// glCallList(list).
-    "glCallList" => CallList, call_list(list: u32) => lists::call_list [IN_BEGIN];
+    "glCallList" => CallList, call_list(list: u32) => lists::call_list [IN_BEGIN KEEPS_DERIVED];
     /// glCallLists(n, type, lists): each name plus the list base, in order (the C ABI converts
     /// the typed array to these names).
-    "glCallLists" => CallLists, call_lists(lists: Vec<u32>) => lists::call_lists [IN_BEGIN];
+    "glCallLists" => CallLists, call_lists(lists: Vec<u32>) => lists::call_lists [IN_BEGIN KEEPS_DERIVED];
     /// glListBase(base).
     "glListBase" => ListBase, list_base(base: u32) => lists::list_base [];
     /// glDrawBuffer(mode): GL_FRONT, GL_BACK, GL_LEFT, GL_FRONT_LEFT, GL_BACK_LEFT,
@@ -262,7 +271,7 @@ gl_ops! {
     /// colour buffer.
     "glReadBuffer" => ReadBuffer, read_buffer(mode: u32) => frame::read_buffer [];
     /// glHint(target, mode): checked and recorded; grafika always renders its nicest.
-    "glHint" => Hint, hint(target: u32, mode: u32) => raster::hint [];
+    "glHint" => Hint, hint(target: u32, mode: u32) => raster::hint [KEEPS_DERIVED];
     /// glColorMask(red, green, blue, alpha).
     "glColorMask" => ColorMask, color_mask(red: bool, green: bool, blue: bool, alpha: bool) => frame::color_mask [];
     /// glIndexMask(mask): colour-index mode only; without effect here.
@@ -278,9 +287,9 @@ gl_ops! {
     /// glMultTransposeMatrixf/d(m), row-major.
     "glMultTransposeMatrix" => MultTransposeMatrix, mult_transpose_matrix(m: [f64; 16]) => matrix::mult_transpose_matrix [];
     /// glFlush().
-    "glFlush" => Flush, flush() => frame::flush [IMMEDIATE];
+    "glFlush" => Flush, flush() => frame::flush [IMMEDIATE KEEPS_DERIVED];
     /// glFinish().
-    "glFinish" => Finish, finish() => frame::finish [IMMEDIATE];
+    "glFinish" => Finish, finish() => frame::finish [IMMEDIATE KEEPS_DERIVED];
 }
 
 impl Op {
@@ -311,8 +320,12 @@ impl Context {
 
     /// Executes a call (also a display list's ops as glCallList replays them).
     pub(super) fn execute(&mut self, op: Op) {
-        if self.begin.is_some() && !op.info().in_begin() {
+        let info = op.info();
+        if self.begin.is_some() && !info.in_begin() {
             return self.set_error(gl::INVALID_OPERATION);
+        }
+        if !info.keeps_derived() {
+            self.derived = None;
         }
         self.dispatch(op);
     }

@@ -107,8 +107,8 @@ impl Context {
 
     /// Draws `vertices` as `m` under the current state.
     pub(in crate::gl) fn draw(&mut self, m: Mode, vertices: &[Vertex]) {
-        let st = self.pipeline_state();
-        pipeline::draw(&mut self.fb, &st, m, vertices);
+        let derived = self.derived();
+        pipeline::draw_derived(&mut self.fb, &derived, m, vertices, pipeline::threads());
         self.material_pending = [0; 2];
     }
 }

@@ -1,0 +1,414 @@
+//! Stages 3–5, set-up: homogeneous clipping ([`crate::clip::homogeneous`]) with every attribute
+//! interpolated, the perspective divide and the viewport and depth-range transform, facing from
+//! the window-space winding, culling, polygon mode per face and polygon offset. In: processed
+//! vertices and primitives; out: [`Item`]s — triangles, lines and points in window coordinates
+//! with their shading decided — in primitive order, in chunks, each binned into bands of rows
+//! as it is made ([`super::bins`]). Also the derived state every draw starts from
+//! ([`Derived`]) and the transforms the GL layer shares (viewport, clip volume, writable
+//! rectangle).
+
+use super::assembly::Primitive;
+use super::attributes::Attrs;
+use super::bins::{Banding, Chunk};
+use super::fragment::Ops;
+use super::line::{self, LinePoint};
+#[cfg(feature = "parallel")]
+use super::pool;
+use super::triangle::{self, WindowVertex};
+use super::vertex::NormalTransform;
+use super::{Face, Mode, PolygonMode, Rect, Shading, State, Winding};
+use crate::clip::homogeneous::{ClipVertex, Volume};
+use crate::light::{Lighting, Material, Rgba};
+use crate::math::Mat4;
+
+/// The derived state of a [`State`]: everything a draw needs that follows from the state
+/// alone — the clip volume with the user planes, the viewport transform, the fragment path,
+/// the normal transform and the lighting prepared for the front and back materials — computed
+/// once. [`super::draw_derived`] draws with it; the GL layer keeps one until the state changes.
+#[derive(Debug)]
+pub struct Derived {
+    pub(super) state: State,
+    /// Whether the framebuffer it was made for has a stencil buffer.
+    pub(super) has_stencil: bool,
+    /// The clip volume with the user clip planes, in clip coordinates.
+    pub(super) volume: Volume,
+    pub(super) window_from_ndc: Mat4,
+    pub(super) ops: Ops,
+    pub(super) depth: bool,
+    pub(super) blend: bool,
+    pub(super) normals: NormalTransform,
+    pub(super) front_lighting: Option<Lighting>,
+    pub(super) back_lighting: Option<Lighting>,
+}
+
+impl Derived {
+    /// The derived state of `state` for a framebuffer with (`has_stencil`) or without a
+    /// stencil buffer.
+    pub fn new(state: State, has_stencil: bool) -> Derived {
+        let (ops, depth, blend) = Ops::from_state(&state, has_stencil);
+        let lit = state.lighting.as_ref();
+        let light_for = |m: &Material| lit.map(|l| Lighting::new(m, &l.lights, &l.model));
+        let (front_lighting, back_lighting) = (
+            lit.and_then(|l| light_for(&l.front)),
+            lit.and_then(|l| light_for(&l.back)),
+        );
+        Derived {
+            has_stencil,
+            volume: clip_volume(&state),
+            window_from_ndc: window_from_ndc(&state),
+            ops,
+            depth,
+            blend,
+            normals: NormalTransform::new(&state),
+            front_lighting,
+            back_lighting,
+            state,
+        }
+    }
+
+    /// The state it was derived from.
+    pub fn state(&self) -> &State {
+        &self.state
+    }
+
+    /// Whether it was made for a framebuffer with a stencil buffer.
+    pub fn has_stencil(&self) -> bool {
+        self.has_stencil
+    }
+}
+
+/// The viewport and depth-range transform from normalized device to window coordinates.
+pub fn window_from_ndc(state: &State) -> Mat4 {
+    let vp = state.viewport;
+    let (n, f) = (
+        state.depth_range.0.clamp(0.0, 1.0),
+        state.depth_range.1.clamp(0.0, 1.0),
+    );
+    Mat4::from_rows([
+        [
+            f64::from(vp.width) / 2.0,
+            0.0,
+            0.0,
+            f64::from(vp.x) + f64::from(vp.width) / 2.0,
+        ],
+        [
+            0.0,
+            f64::from(vp.height) / 2.0,
+            0.0,
+            f64::from(vp.y) + f64::from(vp.height) / 2.0,
+        ],
+        [0.0, 0.0, (f - n) / 2.0, (n + f) / 2.0],
+        [0.0, 0.0, 0.0, 1.0],
+    ])
+}
+
+/// The clip volume of `state`: OpenGL's view volume and the enabled user clip planes, taken from
+/// eye into clip coordinates (p_clip = P⁻ᵀ p_eye, so p_clip · c = p_eye · e). With a singular
+/// projection the user planes cannot be carried over and only the view volume clips.
+pub fn clip_volume(state: &State) -> Volume {
+    let mut volume = Volume::gl();
+    if !state.clip_planes.is_empty() {
+        if let Some(inv_t) = state.projection.inverse().map(|m| m.transpose()) {
+            volume = volume.with_planes(state.clip_planes.iter().map(|&p| inv_t * p));
+        }
+    }
+    volume
+}
+
+/// The pixels fragments may touch, [x0, x1) × [y0, y1): a `width` × `height` window cut to
+/// the scissor box when there is one (pixel ownership and the scissor test, §4.1.1–4.1.2).
+pub fn writable_rect(width: i32, height: i32, scissor: Option<Rect>) -> (i32, i32, i32, i32) {
+    let (mut x0, mut y0, mut x1, mut y1) = (0, 0, width, height);
+    if let Some(s) = scissor {
+        x0 = x0.max(s.x);
+        y0 = y0.max(s.y);
+        x1 = x1.min(s.x.saturating_add(s.width.max(0)));
+        y1 = y1.min(s.y.saturating_add(s.height.max(0)));
+    }
+    (x0, y0, x1, y1)
+}
+
+/// What a triangle's fragments are coloured by.
+#[derive(Clone, Copy, Debug)]
+pub(super) enum ShadeKind {
+    Flat(Rgba),
+    Gouraud([Rgba; 3]),
+    /// The corners' eye positions and normals, kept in single precision (as the attributes
+    /// are) so that an item stays small.
+    Phong {
+        eye: [[f32; 3]; 3],
+        normal: [[f32; 3]; 3],
+        back: bool,
+    },
+}
+
+/// A primitive ready to rasterize: in window coordinates, culled, its shading decided.
+#[derive(Clone, Copy, Debug)]
+pub(super) enum Item {
+    Triangle([WindowVertex; 3], ShadeKind),
+    Line {
+        a: LinePoint,
+        b: LinePoint,
+        flat: Option<Rgba>,
+        counter: u64,
+    },
+    Point(LinePoint),
+}
+
+impl Item {
+    /// The window rows (as a y range, inclusive) the item can touch.
+    pub(super) fn rows(&self, st: &State) -> (f64, f64) {
+        let (lo, hi) = match self {
+            Item::Triangle(v, _) => (
+                v.iter().map(|p| p.y).fold(f64::INFINITY, f64::min),
+                v.iter().map(|p| p.y).fold(f64::NEG_INFINITY, f64::max),
+            ),
+            Item::Line { a, b, .. } => (a.y.min(b.y), a.y.max(b.y)),
+            Item::Point(p) => (p.y, p.y),
+        };
+        let pad = 2.0 + f64::from(st.line_width.max(st.point_size));
+        (lo - pad, hi + pad)
+    }
+}
+
+impl Derived {
+    pub(super) fn to_window(&self, v: &ClipVertex<Attrs>) -> Option<WindowVertex> {
+        let c = v.position;
+        if c.w <= 0.0 {
+            return None;
+        }
+        let ndc = c.project()?;
+        let win = self.window_from_ndc.transform_point(ndc)?;
+        Some(WindowVertex {
+            x: win.x,
+            y: win.y,
+            z: win.z,
+            inv_w: 1.0 / c.w,
+            fog: v.attributes.fog_coordinate(),
+        })
+    }
+
+    pub(super) fn line_point(&self, v: &ClipVertex<Attrs>, back: bool) -> Option<LinePoint> {
+        let w = self.to_window(v)?;
+        Some(LinePoint {
+            x: w.x,
+            y: w.y,
+            z: w.z,
+            color: v.attributes.color(back),
+            fog: w.fog,
+            inv_w: w.inv_w,
+        })
+    }
+
+    /// The clipped segment as a line item, its depth moved by `z_offset` (a polygon's edge
+    /// under glPolygonOffset), its stipple counter advanced past its fragments.
+    pub(super) fn line_item(
+        &self,
+        a: &ClipVertex<Attrs>,
+        b: &ClipVertex<Attrs>,
+        flat: Option<Rgba>,
+        back: bool,
+        z_offset: f64,
+        counter: &mut u64,
+    ) -> Option<Item> {
+        let (p, q) = self.volume.clip_line(a, b)?;
+        let (mut p, mut q) = (self.line_point(&p, back)?, self.line_point(&q, back)?);
+        p.z += z_offset;
+        q.z += z_offset;
+        let start = *counter;
+        if self.state.line_stipple.is_some() {
+            // Only a stipple reads the counter: skip the count otherwise.
+            *counter += line::fragment_count(&p, &q, self.state.line_width);
+        }
+        Some(Item::Line {
+            a: p,
+            b: q,
+            flat,
+            counter: start,
+        })
+    }
+}
+
+/// The most chunks [`prepare_all`] splits the primitives into.
+const MAX_CHUNKS: usize = 16;
+
+/// Prepares every primitive into `items`: one chunk, or with several threads and many
+/// primitives of a mode without lines (whose stipple counter runs from primitive to
+/// primitive), consecutive chunks prepared in parallel.
+pub(super) fn prepare_all(
+    s: &Derived,
+    verts: &[ClipVertex<Attrs>],
+    prims: &[Primitive],
+    mode: Mode,
+    threads: usize,
+    banding: &Banding,
+    chunks: &mut Vec<Chunk>,
+) {
+    let lines = matches!(mode, Mode::Lines | Mode::LineStrip | Mode::LineLoop);
+    let parallel =
+        cfg!(feature = "parallel") && threads > 1 && !lines && prims.len() >= PARALLEL_PRIMITIVES;
+    let wanted = if parallel {
+        (threads * 2).min(MAX_CHUNKS)
+    } else {
+        1
+    };
+    let per_chunk = prims.len().div_ceil(wanted).max(1);
+    let n = prims.len().div_ceil(per_chunk).max(1);
+    chunks.resize_with(n, Chunk::default);
+    chunks.truncate(n);
+    let state = &s.state;
+    let run = |chunk: &mut Chunk, p: &[Primitive]| {
+        chunk.items.clear();
+        prepare(s, verts, p, &mut chunk.items);
+        chunk.bin(state, banding);
+    };
+    #[cfg(feature = "parallel")]
+    if n > 1 {
+        use rayon::prelude::*;
+        pool().install(|| {
+            chunks
+                .par_iter_mut()
+                .zip(prims.par_chunks(per_chunk))
+                .for_each(|(c, p)| run(c, p))
+        });
+        return;
+    }
+    run(&mut chunks[0], prims);
+}
+
+/// From how many primitives preparation is split across threads.
+const PARALLEL_PRIMITIVES: usize = 2048;
+
+fn prepare(s: &Derived, verts: &[ClipVertex<Attrs>], prims: &[Primitive], items: &mut Vec<Item>) {
+    let state = &s.state;
+    let volume = &s.volume;
+    let flat = state.shading == Shading::Flat;
+    let two_side = state.lighting.as_ref().is_some_and(|l| l.model.two_side);
+    let mut counter = 0u64;
+    let mut polygon: Vec<ClipVertex<Attrs>> = Vec::with_capacity(12);
+    let mut win: Vec<WindowVertex> = Vec::with_capacity(12);
+    for &prim in prims {
+        match prim {
+            Primitive::Point(i) => {
+                if volume.contains(verts[i].position) {
+                    items.extend(s.line_point(&verts[i], false).map(Item::Point));
+                }
+            }
+            Primitive::Line(a, b, provoking, first) => {
+                if first {
+                    counter = 0;
+                }
+                let flat = flat.then(|| verts[provoking].attributes.color(false));
+                items.extend(s.line_item(&verts[a], &verts[b], flat, false, 0.0, &mut counter));
+            }
+            Primitive::Triangle(v, provoking, flags) => {
+                // Most triangles need no clipping: use their vertices where they are.
+                let inside = v.iter().all(|&i| volume.contains(verts[i].position));
+                let unclipped = v.map(|i| &verts[i]);
+                let clipped: Vec<&ClipVertex<Attrs>>;
+                let corners: &[&ClipVertex<Attrs>] = if inside {
+                    &unclipped
+                } else {
+                    polygon.clear();
+                    polygon.extend(v.iter().map(|&i| verts[i].clone()));
+                    polygon = volume.clip_polygon(&polygon);
+                    if polygon.len() < 3 {
+                        continue;
+                    }
+                    clipped = polygon.iter().collect();
+                    &clipped
+                };
+                win.clear();
+                for c in corners {
+                    match s.to_window(c) {
+                        Some(w) => win.push(w),
+                        None => break,
+                    }
+                }
+                if win.len() != corners.len() {
+                    continue;
+                }
+                // 5. Facing: the winding of the (clipped) polygon in window coordinates.
+                let area: f64 = (1..win.len() - 1)
+                    .map(|k| triangle::signed_area(&[win[0], win[k], win[k + 1]]))
+                    .sum();
+                if area == 0.0 || !area.is_finite() {
+                    continue;
+                }
+                let front = (area > 0.0) == (state.front_face == Winding::CounterClockwise);
+                match state.cull {
+                    Some(Face::FrontAndBack) => continue,
+                    Some(Face::Front) if front => continue,
+                    Some(Face::Back) if !front => continue,
+                    _ => {}
+                }
+                let back = !front && two_side;
+                let provoking_color = verts[provoking].attributes.color(back);
+                let polygon_mode = state.polygon_mode[usize::from(!front)];
+                // glPolygonOffset: the polygon's depth slope, from its first corners (the
+                // polygon is planar).
+                let z_offset = |v: &[WindowVertex; 3]| {
+                    state.polygon_offset.map_or(0.0, |o| {
+                        let (dx, dy) = triangle::depth_slopes(v);
+                        o.offset(polygon_mode, dx, dy)
+                    })
+                };
+                let edge_offset = z_offset(&[win[0], win[1], win[2]]);
+                match polygon_mode {
+                    PolygonMode::Fill => {
+                        for k in 1..corners.len() - 1 {
+                            let at = [
+                                &corners[0].attributes,
+                                &corners[k].attributes,
+                                &corners[k + 1].attributes,
+                            ];
+                            let shade = match (state.shading, &s.front_lighting) {
+                                (Shading::Phong, Some(_)) => ShadeKind::Phong {
+                                    eye: at.map(Attrs::eye),
+                                    normal: at.map(Attrs::normal),
+                                    back,
+                                },
+                                (Shading::Flat, _) => ShadeKind::Flat(provoking_color),
+                                _ => ShadeKind::Gouraud(at.map(|a| a.color(back))),
+                            };
+                            let mut tri = [win[0], win[k], win[k + 1]];
+                            let dz = z_offset(&tri);
+                            if dz != 0.0 {
+                                for p in &mut tri {
+                                    p.z += dz;
+                                }
+                            }
+                            items.push(Item::Triangle(tri, shade));
+                        }
+                    }
+                    PolygonMode::Line => {
+                        // The original triangle's boundary edges, each clipped as a line.
+                        for e in 0..3 {
+                            if flags[e] {
+                                let mut c = 0;
+                                items.extend(s.line_item(
+                                    &verts[v[e]],
+                                    &verts[v[(e + 1) % 3]],
+                                    flat.then_some(provoking_color),
+                                    back,
+                                    edge_offset,
+                                    &mut c,
+                                ));
+                            }
+                        }
+                    }
+                    PolygonMode::Point => {
+                        for (e, &i) in v.iter().enumerate() {
+                            if flags[e] && volume.contains(verts[i].position) {
+                                items.extend(s.line_point(&verts[i], back).map(|mut p| {
+                                    p.z += edge_offset;
+                                    Item::Point(p)
+                                }));
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+}
