@@ -80,6 +80,9 @@ static int gl_errors(void) {
     glLineWidth(-1.0f); expect("glLineWidth(-1)", GL_INVALID_VALUE);
     glHint(GL_FOG_HINT, GL_LESS); expect("glHint(bad mode)", GL_INVALID_ENUM);
     glLogicOp(GL_LESS); expect("glLogicOp(bad)", GL_INVALID_ENUM);
+    glPopAttrib(); expect("glPopAttrib on an empty stack", GL_STACK_UNDERFLOW);
+    glPopClientAttrib(); expect("glPopClientAttrib on an empty stack", GL_STACK_UNDERFLOW);
+    glPushClientAttrib(GL_CLIENT_ALL_ATTRIB_BITS); glPopClientAttrib(); expect("glPush/PopClientAttrib", GL_NO_ERROR);
     glBlendEquation(GL_ONE); expect("glBlendEquation(bad)", GL_INVALID_ENUM);
     glGetMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, f); expect("glGetMaterialfv(FRONT_AND_BACK)", GL_INVALID_ENUM);
     glGetLightfv(GL_LIGHT0 + 8, GL_DIFFUSE, f); expect("glGetLightfv(LIGHT8)", GL_INVALID_ENUM);

@@ -768,6 +768,69 @@ static void quad_lists(void) {
     glDeleteLists(list, 1);
 }
 
+/* glPushAttrib/glPopAttrib of single groups, nested, of everything, and inside a display list;
+ * each cell draws under the changed state, then under the restored one. */
+static void attrib_cell(int i) { glViewport(50 * i, 0, 50, 100); }
+
+static void attrib_stack(void) {
+    GLuint list = glGenLists(1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glMatrixMode(GL_PROJECTION); glLoadIdentity(); gluOrtho2D(0, 10, 0, 20);
+    glMatrixMode(GL_MODELVIEW); glLoadIdentity();
+    glLineWidth(3.0f);
+    glColor3f(1.0f, 0.5f, 0.1f);
+    /* 0: line width and colour. */
+    attrib_cell(0);
+    glPushAttrib(GL_LINE_BIT | GL_CURRENT_BIT);
+    glLineWidth(1.0f); glColor3f(0.2f, 0.4f, 1.0f);
+    glBegin(GL_LINES); glVertex2d(1.0, 16.0); glVertex2d(9.0, 18.0); glEnd();
+    glPopAttrib();
+    glBegin(GL_LINES); glVertex2d(1.0, 12.0); glVertex2d(9.0, 14.0); glEnd();
+    /* 1: enables. */
+    attrib_cell(1);
+    glPushAttrib(GL_ENABLE_BIT);
+    glEnable(GL_LIGHTING); glEnable(GL_LIGHT0);
+    glNormal3f(0.0f, 0.0f, 1.0f);
+    glRectd(1.0, 11.0, 9.0, 19.0);
+    glPopAttrib();
+    glRectd(1.0, 1.0, 9.0, 9.0);
+    /* 2: polygon state, and the colour buffer's, nested. */
+    attrib_cell(2);
+    glPushAttrib(GL_POLYGON_BIT);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+    glPushAttrib(GL_COLOR_BUFFER_BIT);
+    glEnable(GL_BLEND); glBlendFunc(GL_ONE, GL_ONE);
+    glColor3f(0.3f, 0.3f, 0.9f);
+    glRectd(1.0, 11.0, 9.0, 19.0);
+    glPopAttrib();
+    glRectd(2.0, 12.0, 8.0, 18.0);
+    glPopAttrib();
+    glRectd(2.0, 2.0, 8.0, 8.0);
+    /* 3: everything, inside a display list: viewport, transform, lighting, fog. */
+    attrib_cell(3);
+    glNewList(list, GL_COMPILE);
+    glPushAttrib(GL_ALL_ATTRIB_BITS);
+    glViewport(150, 50, 25, 25);
+    glMatrixMode(GL_PROJECTION); glLoadIdentity(); gluOrtho2D(0, 10, 0, 10);
+    glEnable(GL_FOG); glFogi(GL_FOG_MODE, GL_LINEAR); glFogf(GL_FOG_END, 2.0f);
+    glShadeModel(GL_FLAT);
+    glBegin(GL_TRIANGLES);
+    glColor3f(0.9f, 0.9f, 0.2f); glVertex2d(1.0, 1.0); glVertex2d(9.0, 1.0);
+    glColor3f(0.2f, 0.9f, 0.9f); glVertex2d(5.0, 9.0);
+    glEnd();
+    glPopAttrib();
+    glEndList();
+    glCallList(list);
+    /* glMatrixMode (GL_MODELVIEW) and the viewport are restored; the projection the list
+     * loaded stays, as matrices are no attribute. */
+    glTranslated(0.0, -0.5, 0.0);
+    glBegin(GL_TRIANGLES);
+    glColor3f(0.9f, 0.2f, 0.2f); glVertex2d(1.0, 1.0); glVertex2d(9.0, 1.0);
+    glColor3f(0.2f, 0.9f, 0.2f); glVertex2d(5.0, 4.0);
+    glEnd();
+    glDeleteLists(list, 1);
+}
+
 int main(int argc, char **argv) {
     if (argc != 2) { fprintf(stderr, "usage: %s OUT_PREFIX\n", argv[0]); return 2; }
     if (!fresh(250, 100)) return 1; modes(); if (!save(argv[1], "modes")) return 1;
@@ -792,6 +855,7 @@ int main(int argc, char **argv) {
     if (!fresh(200, 100)) return 1; color_material(); if (!save(argv[1], "color_material")) return 1;
     if (!fresh(250, 100)) return 1; fragment_ops(); if (!save(argv[1], "fragment_ops")) return 1;
     if (!fresh(100, 50)) return 1; quad_lists(); if (!save(argv[1], "quad_lists")) return 1;
+    if (!fresh(200, 100)) return 1; attrib_stack(); if (!save(argv[1], "attrib_stack")) return 1;
     OSMesaDestroyContext(ctx);
     return 0;
 }

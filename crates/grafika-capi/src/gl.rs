@@ -361,6 +361,26 @@ c_api! {
     fn glDrawRangeElements(mode: GLenum, start: GLuint, end: GLuint, count: GLsizei, kind: GLenum, indices: *const GLvoid) {
         on(|c| unsafe { draw_elements(c, mode, Some((start, end)), count, kind, indices) })
     }
+    fn glPushAttrib(mask: GLbitfield) { on(|c| c.push_attrib(mask)) }
+    fn glPopAttrib() { on(|c| c.pop_attrib()) }
+    fn glPushClientAttrib(mask: GLbitfield) {
+        on(|c| {
+            let depth = c.get_integerv(gl::CLIENT_ATTRIB_STACK_DEPTH);
+            c.push_client_attrib(mask);
+            if c.get_integerv(gl::CLIENT_ATTRIB_STACK_DEPTH) != depth {
+                push_client_arrays(c, mask);
+            }
+        })
+    }
+    fn glPopClientAttrib() {
+        on(|c| {
+            let depth = c.get_integerv(gl::CLIENT_ATTRIB_STACK_DEPTH);
+            c.pop_client_attrib();
+            if c.get_integerv(gl::CLIENT_ATTRIB_STACK_DEPTH) != depth {
+                pop_client_arrays(c);
+            }
+        })
+    }
     fn glColorMask(red: GLboolean, green: GLboolean, blue: GLboolean, alpha: GLboolean) {
         on(|c| c.color_mask(red != 0, green != 0, blue != 0, alpha != 0))
     }
@@ -550,9 +570,17 @@ struct ClientState {
     enabled: [bool; 3],
 }
 
+/// A context's client arrays and, for glPushClientAttrib(GL_CLIENT_VERTEX_ARRAY_BIT), the
+/// ones saved.
+#[derive(Clone, Debug, Default)]
+struct Client {
+    arrays: ClientState,
+    saved: Vec<Option<ClientState>>,
+}
+
 thread_local! {
     /// Client state per context, by the context's address.
-    static CLIENT: std::cell::RefCell<HashMap<usize, ClientState>> =
+    static CLIENT: std::cell::RefCell<HashMap<usize, Client>> =
         std::cell::RefCell::new(HashMap::new());
 }
 
@@ -566,7 +594,29 @@ pub(crate) fn forget_client_state(c: &Context) {
 }
 
 fn client<R>(c: &Context, f: impl FnOnce(&mut ClientState) -> R) -> R {
-    CLIENT.with(|m| f(m.borrow_mut().entry(key(c)).or_default()))
+    CLIENT.with(|m| f(&mut m.borrow_mut().entry(key(c)).or_default().arrays))
+}
+
+/// glPushClientAttrib's and glPopClientAttrib's part in the C layer: the vertex arrays saved
+/// (or a placeholder, to pop in step with grafika's stack) and restored.
+fn push_client_arrays(c: &Context, mask: GLbitfield) {
+    CLIENT.with(|m| {
+        let mut m = m.borrow_mut();
+        let e = m.entry(key(c)).or_default();
+        let arrays = e.arrays;
+        e.saved
+            .push((mask & gl::CLIENT_VERTEX_ARRAY_BIT != 0).then_some(arrays));
+    })
+}
+
+fn pop_client_arrays(c: &Context) {
+    CLIENT.with(|m| {
+        let mut m = m.borrow_mut();
+        let e = m.entry(key(c)).or_default();
+        if let Some(Some(arrays)) = e.saved.pop() {
+            e.arrays = arrays;
+        }
+    })
 }
 
 /// Bytes of one component of `kind`.

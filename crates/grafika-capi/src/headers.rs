@@ -38,6 +38,8 @@ fn defines(source: &str, prefix: &str, only: Option<&str>) -> String {
             Some(n) => format!("{n}_BYTES"),
             None => name.to_string(),
         };
+        // Rust's digit separators are not C's.
+        let value = value.replace('_', "");
         out.push_str(&format!("#define {prefix}{name} {value}\n"));
     }
     out

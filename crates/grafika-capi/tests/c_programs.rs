@@ -208,6 +208,7 @@ const OSMESA_PROGRAMS: &[(&str, &str, &[&str])] = &[
             "color_material",
             "fragment_ops",
             "quad_lists",
+            "attrib_stack",
         ],
     ),
     ("lit_scenes", "pipeline", &["gouraud", "flat", "spot"]),

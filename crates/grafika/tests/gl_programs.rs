@@ -1414,3 +1414,79 @@ fn quads_split_as_mesa_splits_them() {
         c.delete_lists(list, 1);
     });
 }
+
+/// glPushAttrib/glPopAttrib of single groups, nested, of everything and inside a display list
+/// (tests/c/gl_programs.c "attrib_stack").
+#[test]
+fn attribute_stack_matches_mesa() {
+    run("attrib_stack", 200, 100, |c| {
+        let cell = |c: &mut Context, i: i32| c.viewport(50 * i, 0, 50, 100);
+        let list = c.gen_lists(1);
+        c.clear(gl::COLOR_BUFFER_BIT);
+        project_2d(c, 0.0, 10.0, 0.0, 20.0);
+        c.matrix_mode(gl::MODELVIEW);
+        c.load_identity();
+        c.line_width(3.0);
+        c.color3(1.0, 0.5, 0.1);
+        cell(c, 0);
+        c.push_attrib(gl::LINE_BIT | gl::CURRENT_BIT);
+        c.line_width(1.0);
+        c.color3(0.2, 0.4, 1.0);
+        let line = |c: &mut Context, y: f64| {
+            c.begin(gl::LINES);
+            c.vertex2(1.0, y);
+            c.vertex2(9.0, y + 2.0);
+            c.end();
+        };
+        line(c, 16.0);
+        c.pop_attrib();
+        line(c, 12.0);
+        cell(c, 1);
+        c.push_attrib(gl::ENABLE_BIT);
+        c.enable(gl::LIGHTING);
+        c.enable(gl::LIGHT0);
+        c.normal3(0.0, 0.0, 1.0);
+        c.rect(1.0, 11.0, 9.0, 19.0);
+        c.pop_attrib();
+        c.rect(1.0, 1.0, 9.0, 9.0);
+        cell(c, 2);
+        c.push_attrib(gl::POLYGON_BIT);
+        c.polygon_mode(gl::FRONT_AND_BACK, gl::LINE);
+        c.push_attrib(gl::COLOR_BUFFER_BIT);
+        c.enable(gl::BLEND);
+        c.blend_func(gl::ONE, gl::ONE);
+        c.color3(0.3, 0.3, 0.9);
+        c.rect(1.0, 11.0, 9.0, 19.0);
+        c.pop_attrib();
+        c.rect(2.0, 12.0, 8.0, 18.0);
+        c.pop_attrib();
+        c.rect(2.0, 2.0, 8.0, 8.0);
+        cell(c, 3);
+        c.new_list(list, gl::COMPILE);
+        c.push_attrib(gl::ALL_ATTRIB_BITS);
+        c.viewport(150, 50, 25, 25);
+        c.matrix_mode(gl::PROJECTION);
+        c.load_identity();
+        c.glu_ortho_2d(0.0, 10.0, 0.0, 10.0);
+        c.enable(gl::FOG);
+        c.fog(gl::FOG_MODE, [gl::LINEAR as f32; 4]);
+        c.fog(gl::FOG_END, [2.0; 4]);
+        c.shade_model(gl::FLAT);
+        let triangle = |c: &mut Context, a: [f32; 3], b: [f32; 3], top: f64| {
+            c.begin(gl::TRIANGLES);
+            c.color3(a[0], a[1], a[2]);
+            c.vertex2(1.0, 1.0);
+            c.vertex2(9.0, 1.0);
+            c.color3(b[0], b[1], b[2]);
+            c.vertex2(5.0, top);
+            c.end();
+        };
+        triangle(c, [0.9, 0.9, 0.2], [0.2, 0.9, 0.9], 9.0);
+        c.pop_attrib();
+        c.end_list();
+        c.call_list(list);
+        c.translate(0.0, -0.5, 0.0);
+        triangle(c, [0.9, 0.2, 0.2], [0.2, 0.9, 0.2], 4.0);
+        c.delete_lists(list, 1);
+    });
+}

@@ -298,3 +298,29 @@ pub const TRANSPOSE_TEXTURE_MATRIX: u32 = 0x84E5;
 
 // The current edge flag.
 pub const EDGE_FLAG: u32 = 0x0B43;
+
+// Attribute groups (glPushAttrib, glPushClientAttrib) and their stacks.
+pub const CURRENT_BIT: u32 = 0x0000_0001;
+pub const POINT_BIT: u32 = 0x0000_0002;
+pub const LINE_BIT: u32 = 0x0000_0004;
+pub const POLYGON_BIT: u32 = 0x0000_0008;
+pub const POLYGON_STIPPLE_BIT: u32 = 0x0000_0010;
+pub const PIXEL_MODE_BIT: u32 = 0x0000_0020;
+pub const LIGHTING_BIT: u32 = 0x0000_0040;
+pub const FOG_BIT: u32 = 0x0000_0080;
+pub const VIEWPORT_BIT: u32 = 0x0000_0800;
+pub const TRANSFORM_BIT: u32 = 0x0000_1000;
+pub const ENABLE_BIT: u32 = 0x0000_2000;
+pub const HINT_BIT: u32 = 0x0000_8000;
+pub const EVAL_BIT: u32 = 0x0001_0000;
+pub const LIST_BIT: u32 = 0x0002_0000;
+pub const TEXTURE_BIT: u32 = 0x0004_0000;
+pub const SCISSOR_BIT: u32 = 0x0008_0000;
+pub const ALL_ATTRIB_BITS: u32 = 0xFFFF_FFFF;
+pub const CLIENT_PIXEL_STORE_BIT: u32 = 0x0000_0001;
+pub const CLIENT_VERTEX_ARRAY_BIT: u32 = 0x0000_0002;
+pub const CLIENT_ALL_ATTRIB_BITS: u32 = 0xFFFF_FFFF;
+pub const ATTRIB_STACK_DEPTH: u32 = 0x0BB0;
+pub const CLIENT_ATTRIB_STACK_DEPTH: u32 = 0x0BB1;
+pub const MAX_ATTRIB_STACK_DEPTH: u32 = 0x0D35;
+pub const MAX_CLIENT_ATTRIB_STACK_DEPTH: u32 = 0x0D3B;

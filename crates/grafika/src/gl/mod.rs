@@ -173,6 +173,10 @@ pub struct Context {
     polygon_offset: (f32, f32),
     stencil: crate::pipeline::Stencil,
     clear_stencil: u8,
+    /// glPushAttrib's stack.
+    attrib_stack: Vec<ops::attrib::Saved>,
+    /// glPushClientAttrib's stack.
+    client_attrib_stack: Vec<ops::attrib::SavedClient>,
 }
 
 /// A valid raster position.
@@ -275,6 +279,8 @@ impl Context {
                 write_mask: 0xFF,
             },
             clear_stencil: 0,
+            attrib_stack: Vec::new(),
+            client_attrib_stack: Vec::new(),
         })
     }
 
@@ -385,6 +391,11 @@ impl Context {
             consts::BLEND_SRC => vec![f64::from(ops::enums::blend_factor_enum(self.blend_func.0))],
             consts::BLEND_DST => vec![f64::from(ops::enums::blend_factor_enum(self.blend_func.1))],
             consts::EDGE_FLAG => flag(self.edge_flag),
+            consts::ATTRIB_STACK_DEPTH => vec![self.attrib_stack.len() as f64],
+            consts::CLIENT_ATTRIB_STACK_DEPTH => vec![self.client_attrib_stack.len() as f64],
+            consts::MAX_ATTRIB_STACK_DEPTH | consts::MAX_CLIENT_ATTRIB_STACK_DEPTH => {
+                vec![ops::attrib::MAX_DEPTH as f64]
+            }
             consts::PROJECTION_MATRIX => self.top(MatrixStack::Projection).m.to_vec(),
             consts::TEXTURE_MATRIX => self.top(MatrixStack::Texture).m.to_vec(),
             consts::VIEWPORT => {

@@ -979,3 +979,55 @@ fn compiled_primitives_draw_as_their_calls() {
     c.end();
     assert_eq!(c.get_error(), gl::INVALID_OPERATION); // the list's glEnd closed it
 }
+
+#[test]
+fn attribute_stacks_overflow_underflow_and_restore_only_their_groups() {
+    let mut c = ctx();
+    c.pop_attrib();
+    assert_eq!(c.get_error(), gl::STACK_UNDERFLOW);
+    c.pop_client_attrib();
+    assert_eq!(c.get_error(), gl::STACK_UNDERFLOW);
+    assert_eq!(c.get_integerv(gl::MAX_ATTRIB_STACK_DEPTH), [16]);
+    for _ in 0..16 {
+        c.push_attrib(gl::ALL_ATTRIB_BITS);
+    }
+    assert_eq!(c.get_error(), gl::NO_ERROR);
+    c.push_attrib(gl::ALL_ATTRIB_BITS);
+    assert_eq!(c.get_error(), gl::STACK_OVERFLOW);
+    assert_eq!(c.get_integerv(gl::ATTRIB_STACK_DEPTH), [16]);
+    for _ in 0..16 {
+        c.pop_attrib();
+    }
+    // Only the groups pushed come back.
+    c.push_attrib(gl::FOG_BIT | gl::SCISSOR_BIT);
+    c.enable(gl::FOG);
+    c.enable(gl::SCISSOR_TEST);
+    c.scissor(1, 2, 3, 4);
+    c.enable(gl::DEPTH_TEST);
+    c.line_width(4.0);
+    c.pop_attrib();
+    assert!(!c.is_enabled(gl::FOG));
+    assert!(!c.is_enabled(gl::SCISSOR_TEST));
+    assert!(c.is_enabled(gl::DEPTH_TEST));
+    assert_eq!(c.get_floatv(gl::LINE_WIDTH), [4.0]);
+    // Matrices are no attribute; the matrix mode is.
+    c.push_attrib(gl::TRANSFORM_BIT);
+    c.matrix_mode(gl::PROJECTION);
+    c.translate(1.0, 0.0, 0.0);
+    c.pop_attrib();
+    assert_eq!(c.get_integerv(gl::MATRIX_MODE), [gl::MODELVIEW as i32]);
+    c.matrix_mode(gl::PROJECTION);
+    assert_eq!(c.get_doublev(gl::PROJECTION_MATRIX)[12], 1.0);
+    // Client state: the pixel-store alignments.
+    c.push_client_attrib(gl::CLIENT_PIXEL_STORE_BIT);
+    c.pixel_store(gl::UNPACK_ALIGNMENT, 1);
+    assert_eq!(c.get_integerv(gl::CLIENT_ATTRIB_STACK_DEPTH), [1]);
+    c.pop_client_attrib();
+    assert_eq!(c.get_integerv(gl::UNPACK_ALIGNMENT), [4]);
+    // Not between glBegin and glEnd.
+    c.begin(gl::POINTS);
+    c.push_attrib(gl::ALL_ATTRIB_BITS);
+    assert_eq!(c.get_error(), gl::INVALID_OPERATION);
+    c.end();
+    assert_eq!(c.get_integerv(gl::ATTRIB_STACK_DEPTH), [0]);
+}

@@ -18,6 +18,7 @@
 //! A handler validates its arguments (a bad enum sets GL_INVALID_ENUM and changes nothing, as
 //! the specification says) and then changes the state or draws.
 
+pub(super) mod attrib;
 pub(super) mod enable;
 pub(super) mod enums;
 pub(super) mod fragment;
@@ -286,6 +287,15 @@ gl_ops! {
     "glLoadTransposeMatrix" => LoadTransposeMatrix, load_transpose_matrix(m: [f64; 16]) => matrix::load_transpose_matrix [];
     /// glMultTransposeMatrixf/d(m), row-major.
     "glMultTransposeMatrix" => MultTransposeMatrix, mult_transpose_matrix(m: [f64; 16]) => matrix::mult_transpose_matrix [];
+    /// glPushAttrib(mask): the attribute groups of `mask` saved.
+    "glPushAttrib" => PushAttrib, push_attrib(mask: u32) => attrib::push_attrib [];
+    /// glPopAttrib(): the groups the matching glPushAttrib saved restored.
+    "glPopAttrib" => PopAttrib, pop_attrib() => attrib::pop_attrib [];
+    /// glPushClientAttrib(mask): GL_CLIENT_PIXEL_STORE_BIT saves the pixel-store state (client
+    /// vertex arrays are the caller's: the C ABI saves its own).
+    "glPushClientAttrib" => PushClientAttrib, push_client_attrib(mask: u32) => attrib::push_client_attrib [CLIENT KEEPS_DERIVED];
+    /// glPopClientAttrib().
+    "glPopClientAttrib" => PopClientAttrib, pop_client_attrib() => attrib::pop_client_attrib [CLIENT KEEPS_DERIVED];
     /// glFlush().
     "glFlush" => Flush, flush() => frame::flush [IMMEDIATE KEEPS_DERIVED];
     /// glFinish().

@@ -1,0 +1,148 @@
+//! The attribute stacks (OpenGL 1.5 §6.1.14): glPushAttrib saves the groups of server state its
+//! mask names, glPopAttrib restores them; glPushClientAttrib and glPopClientAttrib do the same
+//! for client state. Each group is the state of the specification's table 6.x for it that
+//! grafika has (texturing, evaluators, accumulation and hints have none yet).
+
+use crate::gl::consts as gl;
+use crate::gl::Context;
+use crate::pipeline::Framebuffer;
+
+/// GL_MAX_ATTRIB_STACK_DEPTH and GL_MAX_CLIENT_ATTRIB_STACK_DEPTH (the specification's minimum).
+pub(in crate::gl) const MAX_DEPTH: usize = 16;
+
+/// A glPushAttrib entry: the mask and the state as it was.
+#[derive(Clone, Debug)]
+pub(in crate::gl) struct Saved {
+    mask: u32,
+    state: Box<Context>,
+}
+
+/// A glPushClientAttrib entry.
+#[derive(Clone, Copy, Debug)]
+pub(in crate::gl) struct SavedClient {
+    mask: u32,
+    unpack_alignment: usize,
+    pack_alignment: usize,
+}
+
+/// glPushAttrib(mask): GL_STACK_OVERFLOW when the stack is full.
+pub(super) fn push_attrib(c: &mut Context, mask: u32) {
+    if c.attrib_stack.len() >= MAX_DEPTH {
+        return c.set_error(gl::STACK_OVERFLOW);
+    }
+    let state = c.snapshot();
+    c.attrib_stack.push(Saved { mask, state });
+}
+
+/// glPopAttrib(): GL_STACK_UNDERFLOW when the stack is empty.
+pub(super) fn pop_attrib(c: &mut Context) {
+    let Some(saved) = c.attrib_stack.pop() else {
+        return c.set_error(gl::STACK_UNDERFLOW);
+    };
+    c.restore(saved.mask, &saved.state);
+}
+
+/// glPushClientAttrib(mask): the pixel-store state (the vertex arrays are the caller's).
+pub(super) fn push_client_attrib(c: &mut Context, mask: u32) {
+    if c.client_attrib_stack.len() >= MAX_DEPTH {
+        return c.set_error(gl::STACK_OVERFLOW);
+    }
+    c.client_attrib_stack.push(SavedClient {
+        mask,
+        unpack_alignment: c.unpack_alignment,
+        pack_alignment: c.pack_alignment,
+    });
+}
+
+/// glPopClientAttrib().
+pub(super) fn pop_client_attrib(c: &mut Context) {
+    let Some(s) = c.client_attrib_stack.pop() else {
+        return c.set_error(gl::STACK_UNDERFLOW);
+    };
+    if s.mask & gl::CLIENT_PIXEL_STORE_BIT != 0 {
+        c.unpack_alignment = s.unpack_alignment;
+        c.pack_alignment = s.pack_alignment;
+    }
+}
+
+/// Copies each named field from `src` into `dst`.
+macro_rules! copy {
+    ($dst:ident, $src:ident; $($($field:ident).+),* $(,)?) => {
+        $( $dst.$($field).+ = $src.$($field).+.clone(); )*
+    };
+}
+
+impl Context {
+    /// A copy of the state without the buffers, lists and stacks (which no group holds).
+    fn snapshot(&mut self) -> Box<Context> {
+        let fb = std::mem::replace(&mut self.fb, Framebuffer::new(1, 1).expect("1 × 1"));
+        let lists = std::mem::take(&mut self.lists);
+        let vertices = std::mem::take(&mut self.vertices);
+        let compiling = self.compiling.take();
+        let stack = std::mem::take(&mut self.attrib_stack);
+        let copy = Box::new(self.clone());
+        (self.fb, self.lists, self.vertices) = (fb, lists, vertices);
+        (self.compiling, self.attrib_stack) = (compiling, stack);
+        copy
+    }
+
+    /// Restores the groups of `mask` from `s`.
+    fn restore(&mut self, mask: u32, s: &Context) {
+        let d = self;
+        let on = |bit: u32| mask & bit != 0;
+        if on(gl::CURRENT_BIT) {
+            copy!(d, s; color, normal, edge_flag, raster);
+        }
+        if on(gl::POINT_BIT) {
+            copy!(d, s; state.point_size, caps.point_smooth);
+        }
+        if on(gl::LINE_BIT) {
+            copy!(d, s; state.line_width, caps.line_smooth, caps.line_stipple, stipple);
+        }
+        if on(gl::POLYGON_BIT) {
+            copy!(d, s; caps.cull_face, cull_face, state.front_face, state.polygon_mode,
+                caps.polygon_stipple, caps.offset_point, caps.offset_line, caps.offset_fill,
+                polygon_offset);
+        }
+        if on(gl::POLYGON_STIPPLE_BIT) {
+            copy!(d, s; polygon_stipple);
+        }
+        if on(gl::PIXEL_MODE_BIT) {
+            copy!(d, s; zoom);
+        }
+        if on(gl::LIGHTING_BIT) {
+            copy!(d, s; caps.color_material, color_material_mode, color_material_face,
+                materials, light_model, caps.lighting, lights, caps.lights, state.shading);
+        }
+        if on(gl::FOG_BIT) {
+            copy!(d, s; caps.fog, fog);
+        }
+        if on(gl::DEPTH_BUFFER_BIT) {
+            copy!(d, s; caps.depth_test, depth_func, clear_depth, state.depth_write);
+        }
+        if on(gl::STENCIL_BUFFER_BIT) {
+            copy!(d, s; caps.stencil_test, stencil, clear_stencil);
+        }
+        if on(gl::VIEWPORT_BIT) {
+            copy!(d, s; state.viewport, state.depth_range);
+        }
+        if on(gl::TRANSFORM_BIT) {
+            copy!(d, s; matrix_mode, clip_planes, caps.clip_planes, caps.normalize,
+                caps.rescale_normal);
+        }
+        if on(gl::ENABLE_BIT) {
+            copy!(d, s; caps);
+        }
+        if on(gl::COLOR_BUFFER_BIT) {
+            copy!(d, s; caps.alpha_test, alpha_func, caps.blend, blend_func,
+                state.blend_equation, state.blend_color, caps.dither, caps.color_logic_op,
+                caps.index_logic_op, logic_op, clear_color, state.color_mask, index_mask);
+        }
+        if on(gl::LIST_BIT) {
+            copy!(d, s; list_base);
+        }
+        if on(gl::SCISSOR_BIT) {
+            copy!(d, s; caps.scissor, scissor_box);
+        }
+    }
+}
