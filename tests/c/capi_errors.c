@@ -19,6 +19,35 @@ static void expect(const char *what, GLenum want) {
 }
 
 static void display(void) {}
+static void menu_choice(int value) { (void)value; }
+
+/* GLUT menus: made before and after the window, edited, current menu as GLUT defines it. */
+static int menus(void) {
+    int sub = glutCreateMenu(menu_choice), main_menu;
+    glutAddMenuEntry("red", 1);
+    glutAddMenuEntry("green", 2);
+    glutInitWindowSize(32, 32);
+    glutCreateWindow("menus");
+    main_menu = glutCreateMenu(menu_choice);
+    glutAddSubMenu("colour", sub);
+    glutAddMenuEntry("quit", 27);
+    glutChangeToMenuEntry(2, "exit", 99);
+    glutRemoveMenuItem(7); /* no such item: nothing */
+    glutAttachMenu(GLUT_RIGHT_BUTTON);
+    if (sub != 1 || main_menu != 2 || glutGetMenu() != main_menu) {
+        fprintf(stderr, "menu ids %d %d, current %d\n", sub, main_menu, glutGetMenu());
+        return 1;
+    }
+    glutSetMenu(sub);
+    glutRemoveMenuItem(1);
+    glutSetMenu(42); /* no such menu: the current one stays */
+    if (glutGetMenu() != sub) return 1;
+    glutDetachMenu(GLUT_RIGHT_BUTTON);
+    glutDestroyMenu(sub);
+    if (glutGetMenu() != 0) return 1;
+    printf("menus ok\n");
+    return 0;
+}
 
 static int gl_errors(void) {
     static GLubyte buffer[16 * 16 * 4];
@@ -126,6 +155,7 @@ int main(int argc, char **argv) {
     if (!strcmp(c, "gl")) return gl_errors();
     if (!strcmp(c, "no-init")) { glutCreateWindow("x"); return 0; }
     glutInit(&argc, argv);
+    if (!strcmp(c, "menus")) return menus();
     if (!strcmp(c, "no-window")) { glutMainLoop(); return 0; }
     if (!strcmp(c, "callback-without-window")) { glutDisplayFunc(display); return 0; }
     glutInitWindowSize(32, 32);

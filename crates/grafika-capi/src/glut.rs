@@ -29,6 +29,8 @@ pub type GlutSpecialFunc = Option<unsafe extern "C" fn(c_int, c_int, c_int)>;
 pub type GlutMouseFunc = Option<unsafe extern "C" fn(c_int, c_int, c_int, c_int)>;
 /// glutMotionFunc's and glutPassiveMotionFunc's callback: `void (*)(int x, int y)`.
 pub type GlutMotionFunc = Option<unsafe extern "C" fn(c_int, c_int)>;
+/// glutCreateMenu's callback: `void (*)(int value)`.
+pub type GlutMenuFunc = Option<unsafe extern "C" fn(c_int)>;
 /// glutTimerFunc's callback: `void (*)(int value)`.
 pub type GlutTimerFunc = Option<unsafe extern "C" fn(c_int)>;
 
@@ -144,6 +146,8 @@ struct State {
     /// Timers and the idle callback set before the window exists (they are global in GLUT).
     pending_timers: RefCell<Vec<(u32, unsafe extern "C" fn(c_int), c_int)>>,
     pending_idle: Cell<GlutVoidFunc>,
+    /// Menus made before the window exists (they are global in GLUT too).
+    pending_menus: RefCell<g::Menus>,
 }
 
 thread_local! {
@@ -160,6 +164,7 @@ thread_local! {
         destroy_after_loop: Cell::new(false),
         pending_timers: RefCell::new(Vec::new()),
         pending_idle: Cell::new(None),
+        pending_menus: RefCell::new(g::Menus::default()),
     };
 }
 
@@ -232,7 +237,9 @@ fn destroy_window() {
         current::set(Current::None);
     }
     // SAFETY: the pointer came from Box::into_raw in glutCreateWindow and is no longer shared.
-    let w = unsafe { Box::from_raw(p) };
+    let mut w = unsafe { Box::from_raw(p) };
+    // Menus are the program's, not the window's: the next window gets them.
+    state(|s| *s.pending_menus.borrow_mut() = std::mem::take(w.menus()));
     crate::gl::forget_client_state(&w.gl);
 }
 
@@ -245,6 +252,16 @@ unsafe fn text(s: *const c_char) -> String {
         String::new()
     } else {
         unsafe { CStr::from_ptr(s) }.to_string_lossy().into_owned()
+    }
+}
+
+/// Runs `f` on the program's menus: the window's, or those made before it.
+fn menus<R>(function: &str, f: impl FnOnce(&mut g::Menus) -> R) -> R {
+    require_init(function);
+    match with_window(|w| std::ptr::from_mut(w.menus())) {
+        // SAFETY: the window outlives this call; nothing else borrows its menus meanwhile.
+        Some(m) => f(unsafe { &mut *m }),
+        None => state(|s| f(&mut s.pending_menus.borrow_mut())),
     }
 }
 
@@ -298,6 +315,7 @@ c_api! {
         if let Some(f) = state(|s| s.pending_idle.take()) {
             set_idle(&mut window, Some(f));
         }
+        *window.menus() = state(|s| std::mem::take(&mut *s.pending_menus.borrow_mut()));
         let p = Box::into_raw(window);
         current::set(Current::Glut(p));
         state(|s| {
@@ -480,6 +498,37 @@ c_api! {
         require_init("glutStrokeHeight");
         stroke_font(font, "glutStrokeHeight").map_or(0.0, |f| f.font().height)
     }
+    fn glutCreateMenu(callback: GlutMenuFunc) -> c_int {
+        let Some(f) = callback else {
+            fatal("Function <glutCreateMenu> called with a NULL callback.");
+        };
+        let callback: g::MenuCallback = std::rc::Rc::new(RefCell::new(move |w: &mut Glut, v| {
+            in_callback(w, || unsafe { f(v) })
+        }));
+        menus("glutCreateMenu", |m| m.create(callback))
+    }
+    fn glutDestroyMenu(menu: c_int) { menus("glutDestroyMenu", |m| m.destroy(menu)) }
+    fn glutGetMenu() -> c_int { menus("glutGetMenu", |m| m.current()) }
+    fn glutSetMenu(menu: c_int) { menus("glutSetMenu", |m| m.set_current(menu)) }
+    fn glutAddMenuEntry(label: *const c_char, value: c_int) {
+        let label = unsafe { text(label) };
+        menus("glutAddMenuEntry", |m| m.add(g::MenuEntry::Item { label, value }))
+    }
+    fn glutAddSubMenu(label: *const c_char, submenu: c_int) {
+        let label = unsafe { text(label) };
+        menus("glutAddSubMenu", |m| m.add(g::MenuEntry::SubMenu { label, menu: submenu }))
+    }
+    fn glutChangeToMenuEntry(item: c_int, label: *const c_char, value: c_int) {
+        let label = unsafe { text(label) };
+        menus("glutChangeToMenuEntry", |m| m.change(item, g::MenuEntry::Item { label, value }))
+    }
+    fn glutChangeToSubMenu(item: c_int, label: *const c_char, submenu: c_int) {
+        let label = unsafe { text(label) };
+        menus("glutChangeToSubMenu", |m| m.change(item, g::MenuEntry::SubMenu { label, menu: submenu }))
+    }
+    fn glutRemoveMenuItem(item: c_int) { menus("glutRemoveMenuItem", |m| m.remove(item)) }
+    fn glutAttachMenu(button: c_int) { menus("glutAttachMenu", |m| m.attach(button)) }
+    fn glutDetachMenu(button: c_int) { menus("glutDetachMenu", |m| m.detach(button)) }
     fn glutSolidCube(size: GLdouble) { shape(|c| c.glut_solid_cube(size)) }
     fn glutWireCube(size: GLdouble) { shape(|c| c.glut_wire_cube(size)) }
     fn glutSolidSphere(radius: GLdouble, slices: GLint, stacks: GLint) { shape(|c| c.glut_solid_sphere(radius, slices, stacks)) }

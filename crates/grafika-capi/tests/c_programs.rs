@@ -376,6 +376,10 @@ fn invalid_use_sets_gl_errors_or_ends_as_freeglut_does() {
         assert_eq!(out.status.code(), Some(1), "{case}: {stderr}");
         assert!(stderr.contains(message), "{case}: {stderr}");
     }
+    // GLUT menus, made before and after the window and edited.
+    let out = run(&exe, &["menus"], &headless);
+    check_ok("capi_errors menus", &out);
+    assert_eq!(String::from_utf8_lossy(&out.stdout), "menus ok\n");
     // Headless, a program whose main loop has nothing left to do ends with status 0.
     let out = run(&exe, &["returns"], &headless);
     assert_eq!(out.status.code(), Some(0), "{:?}", out);

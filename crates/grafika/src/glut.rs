@@ -21,6 +21,9 @@ use std::path::PathBuf;
 use crate::error::{Error, Result};
 use crate::gl::Context;
 
+pub use menu::{MenuCallback, MenuEntry, Menus};
+
+mod menu;
 mod shapes;
 mod teapot_data;
 mod text;
@@ -231,6 +234,7 @@ pub struct Glut {
     leave: bool,
     swapped: u64,
     written: u64,
+    menus: Menus,
 }
 
 impl Glut {
@@ -274,6 +278,7 @@ impl Glut {
             leave: false,
             swapped: 0,
             written: 0,
+            menus: Menus::default(),
         })
     }
 
@@ -379,6 +384,10 @@ impl Glut {
     /// A mouse button changed at (x, y).
     #[cfg_attr(not(feature = "window"), allow(dead_code))] // events come from a window
     pub(crate) fn mouse_button(&mut self, button: i32, state: i32, x: i32, y: i32) {
+        // A button with a menu attached belongs to the menu (GLUT 3 §6.7).
+        if self.menus.attached(button).is_some() {
+            return;
+        }
         if let Some(mut f) = self.mouse.take() {
             f(self, button, state, x, y);
             self.mouse.get_or_insert(f);
