@@ -831,6 +831,51 @@ static void attrib_stack(void) {
     glDeleteLists(list, 1);
 }
 
+/* Client arrays in every form OpenGL 1.1 has: interleaved formats (colour bytes, normals,
+ * texture coordinates skipped), short vertices with a stride, byte normals, an edge-flag array
+ * in line mode, glDrawRangeElements, glPushClientAttrib of the arrays, glGetPointerv. */
+static void client_arrays(void) {
+    static const struct { GLubyte c[4]; GLfloat v[3]; } c4ub_v3f[4] = {
+        {{255, 40, 40, 255}, {0.5f, 0.5f, 0.0f}}, {{40, 255, 40, 255}, {4.5f, 0.8f, 0.0f}},
+        {{40, 40, 255, 255}, {4.2f, 4.6f, 0.0f}}, {{255, 255, 40, 255}, {0.7f, 4.4f, 0.0f}}};
+    static const GLfloat n3f_v3f[] = {0, 0, 1, 5.5f, 0.5f, 0,  0.6f, 0, 0.8f, 9.5f, 0.5f, 0,
+                                      0, 0.6f, 0.8f, 9.5f, 4.5f, 0,  -0.6f, 0, 0.8f, 5.5f, 4.5f, 0};
+    static const GLfloat t2f_c3f_v3f[] = {0, 0, 1, 0.5f, 0, 0.5f, 5.5f, 0,  1, 0, 0, 1, 0.5f, 4.5f, 5.5f, 0,
+                                          1, 1, 0.5f, 0, 1, 2.5f, 9.5f, 0};
+    static const struct { GLshort xy[2]; GLbyte n[3]; GLubyte edge; } stridden[4] = {
+        {{6, 6}, {0, 0, 127}, 1}, {{9, 6}, {0, 0, 127}, 0}, {{9, 9}, {0, 90, 90}, 1}, {{6, 9}, {90, 0, 90}, 0}};
+    static const GLushort order[6] = {0, 1, 2, 0, 2, 3};
+    GLvoid *p = NULL;
+    glClear(GL_COLOR_BUFFER_BIT);
+    glMatrixMode(GL_PROJECTION); glLoadIdentity(); gluOrtho2D(0, 10, 0, 10);
+    glInterleavedArrays(GL_C4UB_V3F, 0, c4ub_v3f);
+    glDrawArrays(GL_QUADS, 0, 4);
+    glEnable(GL_LIGHTING); glEnable(GL_LIGHT0);
+    glInterleavedArrays(GL_N3F_V3F, 0, n3f_v3f);
+    glDrawRangeElements(GL_TRIANGLES, 0, 3, 6, GL_UNSIGNED_SHORT, order);
+    glDisable(GL_LIGHTING);
+    glPushClientAttrib(GL_CLIENT_VERTEX_ARRAY_BIT);
+    glInterleavedArrays(GL_T2F_C3F_V3F, 0, t2f_c3f_v3f);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glPopClientAttrib();
+    glGetPointerv(GL_VERTEX_ARRAY_POINTER, &p);
+    if (p != (GLvoid *)&n3f_v3f[3]) fprintf(stderr, "client_arrays: glGetPointerv %p\n", p);
+    glDisableClientState(GL_NORMAL_ARRAY);
+    glVertexPointer(2, GL_SHORT, sizeof stridden[0], stridden[0].xy);
+    glNormalPointer(GL_BYTE, sizeof stridden[0], stridden[0].n);
+    glEdgeFlagPointer(sizeof stridden[0], &stridden[0].edge);
+    glEnableClientState(GL_NORMAL_ARRAY);
+    glEnableClientState(GL_EDGE_FLAG_ARRAY);
+    glEnable(GL_LIGHTING);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+    glDrawArrays(GL_POLYGON, 0, 4);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    glDisable(GL_LIGHTING);
+    glDisableClientState(GL_EDGE_FLAG_ARRAY);
+    glDisableClientState(GL_NORMAL_ARRAY);
+    glDisableClientState(GL_VERTEX_ARRAY);
+}
+
 int main(int argc, char **argv) {
     if (argc != 2) { fprintf(stderr, "usage: %s OUT_PREFIX\n", argv[0]); return 2; }
     if (!fresh(250, 100)) return 1; modes(); if (!save(argv[1], "modes")) return 1;
@@ -856,6 +901,7 @@ int main(int argc, char **argv) {
     if (!fresh(250, 100)) return 1; fragment_ops(); if (!save(argv[1], "fragment_ops")) return 1;
     if (!fresh(100, 50)) return 1; quad_lists(); if (!save(argv[1], "quad_lists")) return 1;
     if (!fresh(200, 100)) return 1; attrib_stack(); if (!save(argv[1], "attrib_stack")) return 1;
+    if (!fresh(100, 100)) return 1; client_arrays(); if (!save(argv[1], "client_arrays")) return 1;
     OSMesaDestroyContext(ctx);
     return 0;
 }

@@ -6,7 +6,7 @@ use std::collections::HashMap;
 use std::ffi::CString;
 use std::sync::Mutex;
 
-use grafika::gl::arrays::{ArrayData, ClientArray, ClientArrays};
+use grafika::gl::arrays::{Array, ArraySource};
 use grafika::gl::consts as gl;
 use grafika::gl::forms::Component;
 use grafika::gl::Context;
@@ -328,33 +328,37 @@ c_api! {
     fn glGetFloatv(pname: GLenum, params: *mut GLfloat) { get(params, |c| c.get_floatv(pname)) }
     fn glGetDoublev(pname: GLenum, params: *mut GLdouble) { get(params, |c| c.get_doublev(pname)) }
     fn glVertexPointer(size: GLint, kind: GLenum, stride: GLsizei, pointer: *const GLvoid) {
-        set_pointer(Array::Vertex, size, kind, stride, pointer)
+        on(|c| c.array_pointer(Array::Vertex, size, kind, stride, unsafe { ArraySource::raw(pointer.cast()) }))
     }
     fn glColorPointer(size: GLint, kind: GLenum, stride: GLsizei, pointer: *const GLvoid) {
-        set_pointer(Array::Color, size, kind, stride, pointer)
+        on(|c| c.array_pointer(Array::Color, size, kind, stride, unsafe { ArraySource::raw(pointer.cast()) }))
     }
     fn glNormalPointer(kind: GLenum, stride: GLsizei, pointer: *const GLvoid) {
-        set_pointer(Array::Normal, 3, kind, stride, pointer)
+        on(|c| c.array_pointer(Array::Normal, 3, kind, stride, unsafe { ArraySource::raw(pointer.cast()) }))
     }
-    fn glEnableClientState(array: GLenum) { client_state(array, true) }
-    fn glDisableClientState(array: GLenum) { client_state(array, false) }
-    fn glArrayElement(i: GLint) {
+    fn glEdgeFlagPointer(stride: GLsizei, pointer: *const GLvoid) {
+        on(|c| c.array_pointer(Array::EdgeFlag, 1, gl::UNSIGNED_BYTE, stride, unsafe { ArraySource::raw(pointer.cast()) }))
+    }
+    fn glTexCoordPointer(size: GLint, kind: GLenum, stride: GLsizei, pointer: *const GLvoid) {
+        on(|c| c.array_pointer(Array::TexCoord, size, kind, stride, unsafe { ArraySource::raw(pointer.cast()) }))
+    }
+    fn glInterleavedArrays(format: GLenum, stride: GLsizei, pointer: *const GLvoid) {
+        on(|c| c.interleaved_arrays(format, stride, unsafe { ArraySource::raw(pointer.cast()) }))
+    }
+    fn glGetPointerv(pname: GLenum, params: *mut *mut GLvoid) {
         on(|c| {
-            if let Ok(i) = usize::try_from(i) {
-                let arrays = gather(c, i + 1);
-                c.array_element(i, &arrays.borrowed());
+            if params.is_null() {
+                return c.set_error(gl::INVALID_VALUE);
+            }
+            if let Some(p) = c.get_pointer(pname) {
+                unsafe { write(params, &[p.cast_mut().cast()]) };
             }
         })
     }
-    fn glDrawArrays(mode: GLenum, first: GLint, count: GLsizei) {
-        on(|c| {
-            if first < 0 || count < 0 {
-                return c.draw_arrays(mode, first, count, &ClientArrays::default());
-            }
-            let arrays = gather(c, first as usize + count as usize);
-            c.draw_arrays(mode, first, count, &arrays.borrowed())
-        })
-    }
+    fn glEnableClientState(array: GLenum) { on(|c| c.enable_client_state(array)) }
+    fn glDisableClientState(array: GLenum) { on(|c| c.disable_client_state(array)) }
+    fn glArrayElement(i: GLint) { on(|c| c.array_element(i)) }
+    fn glDrawArrays(mode: GLenum, first: GLint, count: GLsizei) { on(|c| c.draw_arrays(mode, first, count)) }
     fn glDrawElements(mode: GLenum, count: GLsizei, kind: GLenum, indices: *const GLvoid) {
         on(|c| unsafe { draw_elements(c, mode, None, count, kind, indices) })
     }
@@ -363,24 +367,8 @@ c_api! {
     }
     fn glPushAttrib(mask: GLbitfield) { on(|c| c.push_attrib(mask)) }
     fn glPopAttrib() { on(|c| c.pop_attrib()) }
-    fn glPushClientAttrib(mask: GLbitfield) {
-        on(|c| {
-            let depth = c.get_integerv(gl::CLIENT_ATTRIB_STACK_DEPTH);
-            c.push_client_attrib(mask);
-            if c.get_integerv(gl::CLIENT_ATTRIB_STACK_DEPTH) != depth {
-                push_client_arrays(c, mask);
-            }
-        })
-    }
-    fn glPopClientAttrib() {
-        on(|c| {
-            let depth = c.get_integerv(gl::CLIENT_ATTRIB_STACK_DEPTH);
-            c.pop_client_attrib();
-            if c.get_integerv(gl::CLIENT_ATTRIB_STACK_DEPTH) != depth {
-                pop_client_arrays(c);
-            }
-        })
-    }
+    fn glPushClientAttrib(mask: GLbitfield) { on(|c| c.push_client_attrib(mask)) }
+    fn glPopClientAttrib() { on(|c| c.pop_client_attrib()) }
     fn glColorMask(red: GLboolean, green: GLboolean, blue: GLboolean, alpha: GLboolean) {
         on(|c| c.color_mask(red != 0, green != 0, blue != 0, alpha != 0))
     }
@@ -452,11 +440,9 @@ unsafe fn draw_elements(
             _ => u32::from_ne_bytes([b[0], b[1], b[2], b[3]]),
         })
         .collect();
-    let end = index.iter().max().map_or(0, |&i| i as usize + 1);
-    let arrays = gather(c, end);
     match range {
-        None => c.draw_elements(mode, &index, &arrays.borrowed()),
-        Some((start, last)) => c.draw_range_elements(mode, start, last, &index, &arrays.borrowed()),
+        None => c.draw_elements(mode, &index),
+        Some((start, last)) => c.draw_range_elements(mode, start, last, &index),
     }
 }
 
@@ -544,259 +530,4 @@ unsafe fn list_names(n: GLsizei, kind: GLenum, lists: *const GLvoid) -> Result<V
             _ => b.iter().fold(0u32, |a, &x| (a << 8) | u32::from(x)),
         })
         .collect())
-}
-
-/// The client arrays.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-enum Array {
-    Vertex,
-    Color,
-    Normal,
-}
-
-/// A client array as glVertexPointer and friends set it.
-#[derive(Clone, Copy, Debug)]
-struct Pointer {
-    size: usize,
-    kind: GLenum,
-    stride: usize,
-    data: *const GLvoid,
-}
-
-/// A context's client arrays (the client state lives in the C layer, as in real drivers).
-#[derive(Clone, Copy, Debug, Default)]
-struct ClientState {
-    pointers: [Option<Pointer>; 3],
-    enabled: [bool; 3],
-}
-
-/// A context's client arrays and, for glPushClientAttrib(GL_CLIENT_VERTEX_ARRAY_BIT), the
-/// ones saved.
-#[derive(Clone, Debug, Default)]
-struct Client {
-    arrays: ClientState,
-    saved: Vec<Option<ClientState>>,
-}
-
-thread_local! {
-    /// Client state per context, by the context's address.
-    static CLIENT: std::cell::RefCell<HashMap<usize, Client>> =
-        std::cell::RefCell::new(HashMap::new());
-}
-
-fn key(c: &Context) -> usize {
-    std::ptr::from_ref(c) as usize
-}
-
-/// Forgets a context's client state (when it is destroyed).
-pub(crate) fn forget_client_state(c: &Context) {
-    CLIENT.with(|m| m.borrow_mut().remove(&key(c)));
-}
-
-fn client<R>(c: &Context, f: impl FnOnce(&mut ClientState) -> R) -> R {
-    CLIENT.with(|m| f(&mut m.borrow_mut().entry(key(c)).or_default().arrays))
-}
-
-/// glPushClientAttrib's and glPopClientAttrib's part in the C layer: the vertex arrays saved
-/// (or a placeholder, to pop in step with grafika's stack) and restored.
-fn push_client_arrays(c: &Context, mask: GLbitfield) {
-    CLIENT.with(|m| {
-        let mut m = m.borrow_mut();
-        let e = m.entry(key(c)).or_default();
-        let arrays = e.arrays;
-        e.saved
-            .push((mask & gl::CLIENT_VERTEX_ARRAY_BIT != 0).then_some(arrays));
-    })
-}
-
-fn pop_client_arrays(c: &Context) {
-    CLIENT.with(|m| {
-        let mut m = m.borrow_mut();
-        let e = m.entry(key(c)).or_default();
-        if let Some(Some(arrays)) = e.saved.pop() {
-            e.arrays = arrays;
-        }
-    })
-}
-
-/// Bytes of one component of `kind`.
-fn type_size(kind: GLenum) -> Option<usize> {
-    Some(match kind {
-        gl::BYTE | gl::UNSIGNED_BYTE => 1,
-        gl::SHORT | gl::UNSIGNED_SHORT => 2,
-        gl::INT | gl::UNSIGNED_INT | gl::FLOAT => 4,
-        gl::DOUBLE => 8,
-        _ => return None,
-    })
-}
-
-fn set_pointer(array: Array, size: GLint, kind: GLenum, stride: GLsizei, data: *const GLvoid) {
-    on(|c| {
-        let sizes: &[GLint] = match array {
-            Array::Vertex => &[2, 3, 4],
-            Array::Color => &[3, 4],
-            Array::Normal => &[3],
-        };
-        let kinds: &[GLenum] = match array {
-            Array::Vertex => &[gl::SHORT, gl::INT, gl::FLOAT, gl::DOUBLE],
-            Array::Color => &[
-                gl::BYTE,
-                gl::UNSIGNED_BYTE,
-                gl::SHORT,
-                gl::UNSIGNED_SHORT,
-                gl::INT,
-                gl::UNSIGNED_INT,
-                gl::FLOAT,
-                gl::DOUBLE,
-            ],
-            Array::Normal => &[gl::BYTE, gl::SHORT, gl::INT, gl::FLOAT, gl::DOUBLE],
-        };
-        if !sizes.contains(&size) || stride < 0 {
-            return c.set_error(gl::INVALID_VALUE);
-        }
-        if !kinds.contains(&kind) {
-            return c.set_error(gl::INVALID_ENUM);
-        }
-        let size = size as usize;
-        let stride = if stride == 0 {
-            size * type_size(kind).unwrap_or(1)
-        } else {
-            stride as usize
-        };
-        client(c, |s| {
-            s.pointers[array as usize] = Some(Pointer {
-                size,
-                kind,
-                stride,
-                data,
-            })
-        });
-    })
-}
-
-fn client_state(array: GLenum, on_off: bool) {
-    on(|c| {
-        let a = match array {
-            gl::VERTEX_ARRAY => Array::Vertex,
-            gl::COLOR_ARRAY => Array::Color,
-            gl::NORMAL_ARRAY => Array::Normal,
-            _ => return c.set_error(gl::INVALID_ENUM),
-        };
-        client(c, |s| s.enabled[a as usize] = on_off);
-    })
-}
-
-/// Component `k` of element `i` of `p` as f64; colours and normals of integer types normalized
-/// (unsigned c/(2ᵇ − 1), signed (2c + 1)/(2ᵇ − 1)).
-///
-/// # Safety
-/// The array must hold element `i`.
-unsafe fn component_at(p: &Pointer, i: usize, k: usize, normalize: bool) -> f64 {
-    /// The component at `at` as grafika's typed GL calls convert it.
-    unsafe fn value<T: Component>(at: *const u8, normalize: bool) -> f64 {
-        let v = unsafe { at.cast::<T>().read_unaligned() };
-        if normalize {
-            v.normalized()
-        } else {
-            v.coordinate()
-        }
-    }
-    let size = type_size(p.kind).unwrap_or(1);
-    let at = unsafe { p.data.cast::<u8>().add(i * p.stride + k * size) };
-    unsafe {
-        match p.kind {
-            gl::BYTE => value::<i8>(at, normalize),
-            gl::UNSIGNED_BYTE => value::<u8>(at, normalize),
-            gl::SHORT => value::<i16>(at, normalize),
-            gl::UNSIGNED_SHORT => value::<u16>(at, normalize),
-            gl::INT => value::<i32>(at, normalize),
-            gl::UNSIGNED_INT => value::<u32>(at, normalize),
-            gl::FLOAT => value::<f32>(at, normalize),
-            _ => value::<f64>(at, normalize),
-        }
-    }
-}
-
-/// The enabled arrays as grafika reads them: float, double and int arrays (and unsigned-byte
-/// colours) borrowed where the program put them, other types converted to f64 (normalized for
-/// colours and normals).
-struct Gathered {
-    data: [Option<(usize, usize, Held)>; 3],
-}
-
-/// An array's elements, borrowed or converted.
-enum Held {
-    F32(*const f32, usize),
-    F64(*const f64, usize),
-    I32(*const i32, usize),
-    U8(*const u8, usize),
-    Owned(Vec<f64>),
-}
-
-impl Gathered {
-    /// The arrays for grafika (valid while the program's arrays are, i.e. during the draw).
-    fn borrowed(&self) -> ClientArrays<'_> {
-        let array = |k: usize| {
-            self.data[k].as_ref().map(|(size, stride, held)| {
-                // SAFETY: `gather` sized each slice to the elements the draw reads, which the
-                // program promised exist.
-                let data = unsafe {
-                    match held {
-                        Held::F32(p, n) => ArrayData::F32(std::slice::from_raw_parts(*p, *n)),
-                        Held::F64(p, n) => ArrayData::F64(std::slice::from_raw_parts(*p, *n)),
-                        Held::I32(p, n) => ArrayData::I32(std::slice::from_raw_parts(*p, *n)),
-                        Held::U8(p, n) => ArrayData::U8(std::slice::from_raw_parts(*p, *n)),
-                        Held::Owned(v) => ArrayData::F64(v),
-                    }
-                };
-                ClientArray {
-                    size: *size,
-                    stride: *stride,
-                    data,
-                }
-            })
-        };
-        ClientArrays {
-            vertex: array(Array::Vertex as usize),
-            color: array(Array::Color as usize),
-            normal: array(Array::Normal as usize),
-        }
-    }
-}
-
-/// The enabled arrays' elements `0..end` (the program promises they exist, as it does to
-/// every OpenGL).
-fn gather(c: &Context, end: usize) -> Gathered {
-    let state = client(c, |s| *s);
-    let data = std::array::from_fn(|k| {
-        let p = state.pointers[k].filter(|p| state.enabled[k] && !p.data.is_null())?;
-        let component = type_size(p.kind).unwrap_or(1);
-        let direct = p.stride % component == 0 && (p.data as usize) % component == 0;
-        let stride = p.stride / component;
-        // Components the draw reads: up to the last element's last one.
-        let len = if end == 0 {
-            0
-        } else {
-            (end - 1) * stride + p.size
-        };
-        let held = match p.kind {
-            gl::FLOAT if direct => Some(Held::F32(p.data.cast(), len)),
-            gl::DOUBLE if direct => Some(Held::F64(p.data.cast(), len)),
-            gl::INT if direct && k == Array::Vertex as usize => Some(Held::I32(p.data.cast(), len)),
-            gl::UNSIGNED_BYTE if k == Array::Color as usize => Some(Held::U8(p.data.cast(), len)),
-            _ => None,
-        };
-        if let Some(h) = held {
-            return Some((p.size, stride, h));
-        }
-        let normalize = k != Array::Vertex as usize;
-        let mut v = Vec::with_capacity(end * p.size);
-        for i in 0..end {
-            for j in 0..p.size {
-                v.push(unsafe { component_at(&p, i, j, normalize) });
-            }
-        }
-        Some((p.size, 0, Held::Owned(v)))
-    });
-    Gathered { data }
 }

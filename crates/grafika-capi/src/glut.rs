@@ -240,7 +240,6 @@ fn destroy_window() {
     let mut w = unsafe { Box::from_raw(p) };
     // Menus are the program's, not the window's: the next window gets them.
     state(|s| *s.pending_menus.borrow_mut() = std::mem::take(w.menus()));
-    crate::gl::forget_client_state(&w.gl);
 }
 
 /// A C string as text ("" for null).

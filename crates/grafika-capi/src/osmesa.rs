@@ -106,10 +106,7 @@ c_api! {
         if current::get() == Current::OsMesa(ctx) {
             current::set(Current::None);
         }
-        let o = unsafe { Box::from_raw(ctx) };
-        if let Some(c) = &o.context {
-            crate::gl::forget_client_state(c);
-        }
+        drop(unsafe { Box::from_raw(ctx) });
     }
     fn OSMesaMakeCurrent(ctx: OSMesaContext, buffer: *mut GLvoid, kind: GLenum, width: GLsizei, height: GLsizei) -> GLboolean {
         let Some(o) = (unsafe { ctx.as_mut() }) else {

@@ -209,6 +209,7 @@ const OSMESA_PROGRAMS: &[(&str, &str, &[&str])] = &[
             "fragment_ops",
             "quad_lists",
             "attrib_stack",
+            "client_arrays",
         ],
     ),
     ("lit_scenes", "pipeline", &["gouraud", "flat", "spot"]),

@@ -332,7 +332,7 @@ fn display_lists_match_mesa() {
 /// unsigned-byte colours, and a hexagon by glDrawElements with an index list.
 #[test]
 fn vertex_arrays_match_mesa() {
-    use grafika::gl::arrays::{ArrayData, ClientArray, ClientArrays};
+    use grafika::gl::arrays::Array;
     run("vertex_arrays", 200, 200, |c| {
         c.clear(gl::COLOR_BUFFER_BIT);
         project_2d(c, 0.0, 200.0, 0.0, 200.0);
@@ -344,20 +344,19 @@ fn vertex_arrays_match_mesa() {
             band.extend_from_slice(&[x, 20.0 + 3.0 * f32::from(k), x + 5.0, 70.0]);
             band_rgb.extend_from_slice(&[25 * k, 255 - 25 * k, 128, 255, 25 * k, 40]);
         }
-        let arrays = ClientArrays {
-            vertex: Some(ClientArray {
-                size: 2,
-                stride: 0,
-                data: ArrayData::F32(&band),
-            }),
-            color: Some(ClientArray {
-                size: 3,
-                stride: 0,
-                data: ArrayData::U8(&band_rgb),
-            }),
-            normal: None,
-        };
-        c.draw_arrays(gl::TRIANGLE_STRIP, 0, 20, &arrays);
+        // The client state, as the C program sets it: glVertexPointer, glColorPointer,
+        // glEnableClientState, then glDrawArrays and glDrawElements.
+        c.array_pointer(Array::Vertex, 2, gl::FLOAT, 0, band.as_slice().into());
+        c.array_pointer(
+            Array::Color,
+            3,
+            gl::UNSIGNED_BYTE,
+            0,
+            band_rgb.as_slice().into(),
+        );
+        c.enable_client_state(gl::VERTEX_ARRAY);
+        c.enable_client_state(gl::COLOR_ARRAY);
+        c.draw_arrays(gl::TRIANGLE_STRIP, 0, 20);
         let mut hex = vec![130.0f32, 140.0];
         let mut hex_rgb = vec![255u8, 255, 255];
         for k in 0..6 {
@@ -365,21 +364,16 @@ fn vertex_arrays_match_mesa() {
             hex.extend_from_slice(&[130.0 + 50.0 * a.cos(), 140.0 + 50.0 * a.sin()]);
             hex_rgb.extend_from_slice(&[[255, 0, 0], [0, 255, 0], [0, 0, 255]][k % 3]);
         }
-        let arrays = ClientArrays {
-            vertex: Some(ClientArray {
-                size: 2,
-                stride: 0,
-                data: ArrayData::F32(&hex),
-            }),
-            color: Some(ClientArray {
-                size: 3,
-                stride: 0,
-                data: ArrayData::U8(&hex_rgb),
-            }),
-            normal: None,
-        };
+        c.array_pointer(Array::Vertex, 2, gl::FLOAT, 0, hex.as_slice().into());
+        c.array_pointer(
+            Array::Color,
+            3,
+            gl::UNSIGNED_BYTE,
+            0,
+            hex_rgb.as_slice().into(),
+        );
         let indices = [0, 1, 2, 0, 2, 3, 0, 3, 4, 0, 4, 5, 0, 5, 6, 0, 6, 1];
-        c.draw_elements(gl::TRIANGLES, &indices, &arrays);
+        c.draw_elements(gl::TRIANGLES, &indices);
     });
 }
 
@@ -1488,5 +1482,85 @@ fn attribute_stack_matches_mesa() {
         c.translate(0.0, -0.5, 0.0);
         triangle(c, [0.9, 0.2, 0.2], [0.2, 0.9, 0.2], 4.0);
         c.delete_lists(list, 1);
+    });
+}
+
+/// Bytes in the machine's order, as a C struct array lays them out.
+fn bytes_of(parts: &[&[u8]]) -> std::sync::Arc<[u8]> {
+    parts.concat().into()
+}
+
+fn f32s(v: &[f32]) -> Vec<u8> {
+    v.iter().flat_map(|x| x.to_ne_bytes()).collect()
+}
+
+/// Client arrays in every OpenGL 1.1 form: interleaved formats, a shared stride over short
+/// vertices, byte normals and edge flags, glDrawRangeElements, glPushClientAttrib
+/// (tests/c/gl_programs.c "client_arrays").
+#[test]
+fn client_arrays_match_mesa() {
+    use grafika::gl::arrays::{Array, ArraySource};
+    run("client_arrays", 100, 100, |c| {
+        let c4ub_v3f: Vec<u8> = [
+            ([255, 40, 40, 255], [0.5, 0.5, 0.0]),
+            ([40, 255, 40, 255], [4.5, 0.8, 0.0]),
+            ([40, 40, 255, 255], [4.2, 4.6, 0.0]),
+            ([255, 255, 40, 255], [0.7, 4.4, 0.0]),
+        ]
+        .iter()
+        .flat_map(|(rgba, v)| [rgba.to_vec(), f32s(v)].concat())
+        .collect();
+        let n3f_v3f: [f32; 24] = [
+            0.0, 0.0, 1.0, 5.5, 0.5, 0.0, 0.6, 0.0, 0.8, 9.5, 0.5, 0.0, 0.0, 0.6, 0.8, 9.5, 4.5,
+            0.0, -0.6, 0.0, 0.8, 5.5, 4.5, 0.0,
+        ];
+        let t2f_c3f_v3f: [f32; 24] = [
+            0.0, 0.0, 1.0, 0.5, 0.0, 0.5, 5.5, 0.0, 1.0, 0.0, 0.0, 1.0, 0.5, 4.5, 5.5, 0.0, 1.0,
+            1.0, 0.5, 0.0, 1.0, 2.5, 9.5, 0.0,
+        ];
+        // struct { short xy[2]; signed char n[3]; unsigned char edge; }: 8 bytes.
+        let stridden: Vec<u8> = [
+            ([6i16, 6], [0i8, 0, 127], 1u8),
+            ([9, 6], [0, 0, 127], 0),
+            ([9, 9], [0, 90, 90], 1),
+            ([6, 9], [90, 0, 90], 0),
+        ]
+        .iter()
+        .flat_map(|(xy, n, e)| {
+            let mut b: Vec<u8> = xy.iter().flat_map(|v| v.to_ne_bytes()).collect();
+            b.extend(n.iter().map(|&v| v as u8));
+            b.push(*e);
+            b
+        })
+        .collect();
+        c.clear(gl::COLOR_BUFFER_BIT);
+        project_2d(c, 0.0, 10.0, 0.0, 10.0);
+        c.interleaved_arrays(gl::C4UB_V3F, 0, ArraySource::Shared(c4ub_v3f.into()));
+        c.draw_arrays(gl::QUADS, 0, 4);
+        c.enable(gl::LIGHTING);
+        c.enable(gl::LIGHT0);
+        c.interleaved_arrays(gl::N3F_V3F, 0, n3f_v3f.as_slice().into());
+        c.draw_range_elements(gl::TRIANGLES, 0, 3, &[0, 1, 2, 0, 2, 3]);
+        c.disable(gl::LIGHTING);
+        c.push_client_attrib(gl::CLIENT_VERTEX_ARRAY_BIT);
+        c.interleaved_arrays(gl::T2F_C3F_V3F, 0, t2f_c3f_v3f.as_slice().into());
+        c.draw_arrays(gl::TRIANGLES, 0, 3);
+        c.pop_client_attrib();
+        c.disable_client_state(gl::NORMAL_ARRAY);
+        let s = ArraySource::Shared(bytes_of(&[&stridden]));
+        let at = |offset: usize| ArraySource::Shared(bytes_of(&[&stridden[offset..]]));
+        c.array_pointer(Array::Vertex, 2, gl::SHORT, 8, s);
+        c.array_pointer(Array::Normal, 3, gl::BYTE, 8, at(4));
+        c.array_pointer(Array::EdgeFlag, 1, gl::UNSIGNED_BYTE, 8, at(7));
+        c.enable_client_state(gl::NORMAL_ARRAY);
+        c.enable_client_state(gl::EDGE_FLAG_ARRAY);
+        c.enable(gl::LIGHTING);
+        c.polygon_mode(gl::FRONT_AND_BACK, gl::LINE);
+        c.draw_arrays(gl::POLYGON, 0, 4);
+        c.polygon_mode(gl::FRONT_AND_BACK, gl::FILL);
+        c.disable(gl::LIGHTING);
+        for a in [gl::EDGE_FLAG_ARRAY, gl::NORMAL_ARRAY, gl::VERTEX_ARRAY] {
+            c.disable_client_state(a);
+        }
     });
 }

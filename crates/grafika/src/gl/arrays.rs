@@ -1,30 +1,50 @@
 //! Vertex arrays (OpenGL 1.5 §2.8): glDrawArrays and glDrawElements behave as if each element
-//! were sent with glColor, glNormal and glVertex between glBegin and glEnd — and that is how
-//! they run here, so display lists compile them as the specification says (the dereferenced
-//! vertices are stored, not the arrays). The client arrays are borrowed slices, which is what
-//! glVertexPointer and friends become in Rust; the C ABI builds them from its pointers.
+//! were sent with glEdgeFlag, glColor, glNormal and glVertex between glBegin and glEnd — and
+//! that is how they run here, so display lists compile them as the specification says (the
+//! dereferenced vertices are stored, not the arrays).
+//!
+//! The client state is the context's: glVertexPointer and friends ([`Context::array_pointer`],
+//! [`Context::interleaved_arrays`]) record where each array is — in memory the context shares
+//! ([`ArraySource::Shared`]) or, for the C ABI, at a raw address the program promises stays
+//! valid ([`ArraySource::raw`]) — and glEnableClientState switches them on; glDrawArrays,
+//! glDrawElements and glArrayElement read them. Every GL type is read (byte to double), with
+//! any stride; colours and normals of integer types are normalized as glColor and glNormal
+//! normalize them. [`ClientArrays`] is the same as borrowed slices, for Rust code that has its
+//! arrays at hand (`draw_arrays_from` and friends).
+
+use std::sync::Arc;
 
 use super::consts as gl;
+use super::forms::Component;
 use super::Context;
 
 /// One array's data, as the GL types glVertexPointer and friends accept.
 #[derive(Clone, Copy, Debug)]
 pub enum ArrayData<'a> {
+    /// GL_BYTE.
+    I8(&'a [i8]),
+    /// GL_UNSIGNED_BYTE (also GLboolean edge flags).
+    U8(&'a [u8]),
+    /// GL_SHORT.
+    I16(&'a [i16]),
+    /// GL_UNSIGNED_SHORT.
+    U16(&'a [u16]),
+    /// GL_INT.
+    I32(&'a [i32]),
+    /// GL_UNSIGNED_INT.
+    U32(&'a [u32]),
     /// GL_FLOAT.
     F32(&'a [f32]),
     /// GL_DOUBLE.
     F64(&'a [f64]),
-    /// GL_INT.
-    I32(&'a [i32]),
-    /// GL_UNSIGNED_BYTE (colours map 0..255 to 0..1).
-    U8(&'a [u8]),
 }
 
 /// A client array: `size` components per element, elements `stride` components apart
 /// (0: tightly packed).
 #[derive(Clone, Copy, Debug)]
 pub struct ClientArray<'a> {
-    /// Components per element (2–4 for vertices, 3 for normals, 3–4 for colours).
+    /// Components per element (2–4 for vertices, 3 for normals, 3–4 for colours, 1 for edge
+    /// flags).
     pub size: usize,
     /// Distance between elements in components; 0 means `size`.
     pub stride: usize,
@@ -33,8 +53,9 @@ pub struct ClientArray<'a> {
 }
 
 impl ClientArray<'_> {
-    /// Element `i` as f64 components (colours normalized for unsigned bytes); `None` when the
-    /// element lies beyond the data.
+    /// Element `i` as f64 components, normalized for integer types when `normalize` (colours,
+    /// normals); `None` when the element lies beyond the data.
+    #[inline]
     fn element(&self, i: usize, normalize: bool) -> Option<[f64; 4]> {
         let step = if self.stride == 0 {
             self.size
@@ -46,25 +67,33 @@ impl ClientArray<'_> {
         let end = start.checked_add(n)?;
         let mut out = [0.0, 0.0, 0.0, 1.0];
         // One match per element, then a plain loop over its components.
-        fn fill<T: Copy>(out: &mut [f64; 4], d: &[T], f: impl Fn(T) -> f64) {
-            for (o, &x) in out.iter_mut().zip(d) {
-                *o = f(x);
+        #[inline(always)]
+        fn fill<T: Component>(out: &mut [f64; 4], d: &[T], normalize: bool) {
+            if normalize {
+                for (o, &x) in out.iter_mut().zip(d) {
+                    *o = x.normalized();
+                }
+            } else {
+                for (o, &x) in out.iter_mut().zip(d) {
+                    *o = x.coordinate();
+                }
             }
         }
         match self.data {
-            ArrayData::F32(d) => fill(&mut out, d.get(start..end)?, f64::from),
-            ArrayData::F64(d) => fill(&mut out, d.get(start..end)?, |x| x),
-            ArrayData::I32(d) => fill(&mut out, d.get(start..end)?, f64::from),
-            ArrayData::U8(d) => {
-                let divisor = if normalize { 255.0 } else { 1.0 };
-                fill(&mut out, d.get(start..end)?, |x| f64::from(x) / divisor)
-            }
+            ArrayData::I8(d) => fill(&mut out, d.get(start..end)?, normalize),
+            ArrayData::U8(d) => fill(&mut out, d.get(start..end)?, normalize),
+            ArrayData::I16(d) => fill(&mut out, d.get(start..end)?, normalize),
+            ArrayData::U16(d) => fill(&mut out, d.get(start..end)?, normalize),
+            ArrayData::I32(d) => fill(&mut out, d.get(start..end)?, normalize),
+            ArrayData::U32(d) => fill(&mut out, d.get(start..end)?, normalize),
+            ArrayData::F32(d) => fill(&mut out, d.get(start..end)?, normalize),
+            ArrayData::F64(d) => fill(&mut out, d.get(start..end)?, normalize),
         }
         Some(out)
     }
 }
 
-/// The enabled client arrays (glEnableClientState).
+/// The enabled client arrays, borrowed.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct ClientArrays<'a> {
     /// GL_VERTEX_ARRAY.
@@ -73,13 +102,496 @@ pub struct ClientArrays<'a> {
     pub color: Option<ClientArray<'a>>,
     /// GL_NORMAL_ARRAY.
     pub normal: Option<ClientArray<'a>>,
+    /// GL_EDGE_FLAG_ARRAY (one GLboolean per element).
+    pub edge_flag: Option<ClientArray<'a>>,
+}
+
+/// The client arrays of the context's state.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Array {
+    /// GL_VERTEX_ARRAY.
+    Vertex,
+    /// GL_NORMAL_ARRAY.
+    Normal,
+    /// GL_COLOR_ARRAY.
+    Color,
+    /// GL_EDGE_FLAG_ARRAY.
+    EdgeFlag,
+    /// GL_TEXTURE_COORD_ARRAY: recorded (and read back); there is no texturing to use it yet.
+    TexCoord,
+}
+
+impl Array {
+    /// The five, in this order.
+    pub const ALL: [Array; 5] = [
+        Array::Vertex,
+        Array::Normal,
+        Array::Color,
+        Array::EdgeFlag,
+        Array::TexCoord,
+    ];
+
+    /// The array of a glEnableClientState enum.
+    pub fn from_gl(array: u32) -> Option<Array> {
+        Some(match array {
+            gl::VERTEX_ARRAY => Array::Vertex,
+            gl::NORMAL_ARRAY => Array::Normal,
+            gl::COLOR_ARRAY => Array::Color,
+            gl::EDGE_FLAG_ARRAY => Array::EdgeFlag,
+            gl::TEXTURE_COORD_ARRAY => Array::TexCoord,
+            _ => return None,
+        })
+    }
+
+    /// The sizes and types the array's pointer call accepts (OpenGL 1.5 table 2.4).
+    fn accepts(self, size: i32, kind: u32) -> (bool, bool) {
+        let (sizes, kinds): (&[i32], &[u32]) = match self {
+            Array::Vertex => (&[2, 3, 4], &[gl::SHORT, gl::INT, gl::FLOAT, gl::DOUBLE]),
+            Array::Normal => (&[3], &[gl::BYTE, gl::SHORT, gl::INT, gl::FLOAT, gl::DOUBLE]),
+            Array::Color => (
+                &[3, 4],
+                &[
+                    gl::BYTE,
+                    gl::UNSIGNED_BYTE,
+                    gl::SHORT,
+                    gl::UNSIGNED_SHORT,
+                    gl::INT,
+                    gl::UNSIGNED_INT,
+                    gl::FLOAT,
+                    gl::DOUBLE,
+                ],
+            ),
+            Array::EdgeFlag => (&[1], &[gl::UNSIGNED_BYTE]),
+            Array::TexCoord => (&[1, 2, 3, 4], &[gl::SHORT, gl::INT, gl::FLOAT, gl::DOUBLE]),
+        };
+        (sizes.contains(&size), kinds.contains(&kind))
+    }
+}
+
+/// Where a client array's bytes are.
+#[derive(Clone, Debug)]
+pub enum ArraySource {
+    /// Bytes the context shares (a Rust program's arrays).
+    Shared(Arc<[u8]>),
+    /// A program's own memory, at this address (see [`ArraySource::raw`]).
+    Raw(RawAddress),
+}
+
+/// A raw address a C program gave as an array pointer.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct RawAddress(*const u8);
+
+// SAFETY: the address is only read while drawing, under the contract of `ArraySource::raw`,
+// on the thread the program draws from.
+unsafe impl Send for RawAddress {}
+// SAFETY: as above; it is never written through.
+unsafe impl Sync for RawAddress {}
+
+impl ArraySource {
+    /// The array at `p`, as a C program passes it to glVertexPointer.
+    ///
+    /// # Safety
+    /// Every element a later draw reads from this array (while it is set) must be readable at
+    /// `p`, as the OpenGL specification requires of a program's arrays.
+    pub unsafe fn raw(p: *const u8) -> ArraySource {
+        ArraySource::Raw(RawAddress(p))
+    }
+
+    /// The address of the first byte (what glGetPointerv returns).
+    pub fn address(&self) -> *const u8 {
+        match self {
+            ArraySource::Shared(b) => b.as_ptr(),
+            ArraySource::Raw(a) => a.0,
+        }
+    }
+}
+
+macro_rules! shared_from {
+    ($($t:ty),*) => {$(
+        impl From<&[$t]> for ArraySource {
+            /// A shared copy of `data`, in the machine's byte order (as C would lay it out).
+            fn from(data: &[$t]) -> ArraySource {
+                ArraySource::Shared(data.iter().flat_map(|v| v.to_ne_bytes()).collect())
+            }
+        }
+    )*};
+}
+shared_from!(i8, u8, i16, u16, i32, u32, f32, f64);
+
+/// A client array as a pointer call set it.
+#[derive(Clone, Debug)]
+pub struct ArrayPointer {
+    /// Components per element.
+    pub size: usize,
+    /// The component type (GL_FLOAT, …).
+    pub kind: u32,
+    /// Bytes from one element to the next.
+    pub stride: usize,
+    /// The data.
+    pub source: ArraySource,
+}
+
+/// The client-array state: each array's pointer and whether it is enabled.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct ClientState {
+    pointers: [Option<ArrayPointer>; 5],
+    enabled: [bool; 5],
+}
+
+/// Bytes of one component of `kind`.
+fn type_size(kind: u32) -> Option<usize> {
+    Some(match kind {
+        gl::BYTE | gl::UNSIGNED_BYTE => 1,
+        gl::SHORT | gl::UNSIGNED_SHORT => 2,
+        gl::INT | gl::UNSIGNED_INT | gl::FLOAT => 4,
+        gl::DOUBLE => 8,
+        _ => return None,
+    })
+}
+
+/// The enabled arrays' elements `0..end` as borrowed typed slices, or converted copies where
+/// the data is not aligned for its type.
+struct Gathered {
+    arrays: [Option<(usize, usize, Held)>; 5],
+}
+
+/// An array's data for one draw.
+enum Held {
+    /// Aligned typed data: (address, components).
+    Typed(u32, *const u8, usize),
+    /// Unaligned data, read component by component.
+    Owned(Vec<f64>),
+}
+
+impl Gathered {
+    /// The arrays (valid while the sources are: during the draw).
+    fn borrowed(&self) -> ClientArrays<'_> {
+        let array = |k: usize| {
+            self.arrays[k].as_ref().map(|(size, stride, held)| {
+                // SAFETY: `gather` sized each slice to the elements the draw reads, which the
+                // program promised exist (raw) or checked (shared), and checked the alignment.
+                let data = match held {
+                    Held::Typed(kind, p, n) => unsafe { typed(*kind, *p, *n) },
+                    Held::Owned(v) => ArrayData::F64(v),
+                };
+                ClientArray {
+                    size: *size,
+                    stride: *stride,
+                    data,
+                }
+            })
+        };
+        ClientArrays {
+            vertex: array(0),
+            normal: array(1),
+            color: array(2),
+            edge_flag: array(3),
+        }
+    }
+}
+
+/// `n` components of `kind` at `p` as a slice.
+///
+/// # Safety
+/// `p` must be aligned for `kind` and `n` components readable there for the slice's life.
+unsafe fn typed<'a>(kind: u32, p: *const u8, n: usize) -> ArrayData<'a> {
+    use std::slice::from_raw_parts as s;
+    unsafe {
+        match kind {
+            gl::BYTE => ArrayData::I8(s(p.cast(), n)),
+            gl::UNSIGNED_BYTE => ArrayData::U8(s(p, n)),
+            gl::SHORT => ArrayData::I16(s(p.cast(), n)),
+            gl::UNSIGNED_SHORT => ArrayData::U16(s(p.cast(), n)),
+            gl::INT => ArrayData::I32(s(p.cast(), n)),
+            gl::UNSIGNED_INT => ArrayData::U32(s(p.cast(), n)),
+            gl::FLOAT => ArrayData::F32(s(p.cast(), n)),
+            _ => ArrayData::F64(s(p.cast(), n)),
+        }
+    }
+}
+
+/// Component `k` of element `i` of the array at `p`, unaligned, as f64, normalized for integer
+/// types when `normalize`.
+///
+/// # Safety
+/// The component must be readable.
+unsafe fn component_at(
+    p: &ArrayPointer,
+    base: *const u8,
+    i: usize,
+    k: usize,
+    normalize: bool,
+) -> f64 {
+    unsafe fn value<T: Component>(at: *const u8, normalize: bool) -> f64 {
+        let v = unsafe { at.cast::<T>().read_unaligned() };
+        if normalize {
+            v.normalized()
+        } else {
+            v.coordinate()
+        }
+    }
+    let size = type_size(p.kind).unwrap_or(1);
+    let at = unsafe { base.add(i * p.stride + k * size) };
+    unsafe {
+        match p.kind {
+            gl::BYTE => value::<i8>(at, normalize),
+            gl::UNSIGNED_BYTE => value::<u8>(at, normalize),
+            gl::SHORT => value::<i16>(at, normalize),
+            gl::UNSIGNED_SHORT => value::<u16>(at, normalize),
+            gl::INT => value::<i32>(at, normalize),
+            gl::UNSIGNED_INT => value::<u32>(at, normalize),
+            gl::FLOAT => value::<f32>(at, normalize),
+            _ => value::<f64>(at, normalize),
+        }
+    }
+}
+
+impl ClientState {
+    /// The enabled arrays' elements `0..end`, `None` where an array is off or (shared) too
+    /// short for them.
+    fn gather(&self, end: usize) -> Gathered {
+        let arrays = std::array::from_fn(|k| {
+            let p = self.pointers[k].as_ref().filter(|_| self.enabled[k])?;
+            let base = p.source.address();
+            if base.is_null() {
+                return None;
+            }
+            let component = type_size(p.kind)?;
+            // Bytes the draw reads: up to the last element's last component.
+            let bytes = if end == 0 {
+                0
+            } else {
+                (end - 1)
+                    .checked_mul(p.stride)?
+                    .checked_add(p.size * component)?
+            };
+            if let ArraySource::Shared(b) = &p.source {
+                if bytes > b.len() {
+                    return None;
+                }
+            }
+            let aligned = p.stride % component == 0 && (base as usize) % component == 0;
+            let stride = p.stride / component;
+            let held = if aligned {
+                let n = if end == 0 {
+                    0
+                } else {
+                    (end - 1) * stride + p.size
+                };
+                Held::Typed(p.kind, base, n)
+            } else {
+                // Converted here, read unaligned, normalized as the element reader would
+                // normalize typed colours and normals (f64 it takes as it is).
+                let normalize = k == Array::Normal as usize || k == Array::Color as usize;
+                let mut v = Vec::with_capacity(end * p.size);
+                for i in 0..end {
+                    for c in 0..p.size {
+                        // SAFETY: within `bytes`, which the program promised (raw) or checked
+                        // (shared).
+                        v.push(unsafe { component_at(p, base, i, c, normalize) });
+                    }
+                }
+                return Some((p.size, p.size, Held::Owned(v)));
+            };
+            Some((p.size, stride, held))
+        });
+        Gathered { arrays }
+    }
 }
 
 impl Context {
-    /// glArrayElement(i): the element's colour, normal and vertex; elements beyond an array's
-    /// data are skipped.
-    pub fn array_element(&mut self, i: usize, arrays: &ClientArrays) {
-        let (c, n, v) = element(i, arrays);
+    /// glVertexPointer, glNormalPointer, glColorPointer, glEdgeFlagPointer and
+    /// glTexCoordPointer: where `array` is (`stride` in bytes, 0: tightly packed).
+    /// GL_INVALID_VALUE for a size the array does not take or a negative stride,
+    /// GL_INVALID_ENUM for a type it does not take.
+    pub fn array_pointer(
+        &mut self,
+        array: Array,
+        size: i32,
+        kind: u32,
+        stride: i32,
+        source: ArraySource,
+    ) {
+        let (size_ok, kind_ok) = array.accepts(size, kind);
+        if !size_ok || stride < 0 {
+            return self.set_error(gl::INVALID_VALUE);
+        }
+        if !kind_ok {
+            return self.set_error(gl::INVALID_ENUM);
+        }
+        let size = size as usize;
+        let stride = if stride == 0 {
+            size * type_size(kind).unwrap_or(1)
+        } else {
+            stride as usize
+        };
+        self.client.pointers[array as usize] = Some(ArrayPointer {
+            size,
+            kind,
+            stride,
+            source,
+        });
+    }
+
+    /// glEnableClientState(array) / glDisableClientState(array); GL_INVALID_ENUM for a name
+    /// that is no array.
+    pub fn client_state(&mut self, array: u32, on: bool) {
+        match Array::from_gl(array) {
+            Some(a) => self.client.enabled[a as usize] = on,
+            None => self.set_error(gl::INVALID_ENUM),
+        }
+    }
+
+    /// glEnableClientState(array).
+    pub fn enable_client_state(&mut self, array: u32) {
+        self.client_state(array, true);
+    }
+
+    /// glDisableClientState(array).
+    pub fn disable_client_state(&mut self, array: u32) {
+        self.client_state(array, false);
+    }
+
+    /// Whether client array `array` is enabled (glIsEnabled of an array name).
+    pub fn client_state_enabled(&self, array: Array) -> bool {
+        self.client.enabled[array as usize]
+    }
+
+    /// glGetPointerv(pname): the address an array pointer call gave (null when unset);
+    /// GL_INVALID_ENUM for a name that is no pointer.
+    pub fn get_pointer(&mut self, pname: u32) -> Option<*const u8> {
+        let array = match pname {
+            gl::VERTEX_ARRAY_POINTER => Array::Vertex,
+            gl::NORMAL_ARRAY_POINTER => Array::Normal,
+            gl::COLOR_ARRAY_POINTER => Array::Color,
+            gl::EDGE_FLAG_ARRAY_POINTER => Array::EdgeFlag,
+            gl::TEXTURE_COORD_ARRAY_POINTER => Array::TexCoord,
+            _ => {
+                self.set_error(gl::INVALID_ENUM);
+                return None;
+            }
+        };
+        Some(
+            self.client.pointers[array as usize]
+                .as_ref()
+                .map_or(std::ptr::null(), |p| p.source.address()),
+        )
+    }
+
+    /// glInterleavedArrays(format, stride, pointer): the arrays of one of the 14 interleaved
+    /// formats set from one block and enabled, the others disabled (OpenGL 1.5 §2.8, table
+    /// 2.5). GL_INVALID_ENUM for another format, GL_INVALID_VALUE for a negative stride.
+    pub fn interleaved_arrays(&mut self, format: u32, stride: i32, source: ArraySource) {
+        // (texture coordinates, colour components and type, normal, vertex components).
+        let (t, c, n, v): (usize, Option<(usize, u32)>, bool, usize) = match format {
+            gl::V2F => (0, None, false, 2),
+            gl::V3F => (0, None, false, 3),
+            gl::C4UB_V2F => (0, Some((4, gl::UNSIGNED_BYTE)), false, 2),
+            gl::C4UB_V3F => (0, Some((4, gl::UNSIGNED_BYTE)), false, 3),
+            gl::C3F_V3F => (0, Some((3, gl::FLOAT)), false, 3),
+            gl::N3F_V3F => (0, None, true, 3),
+            gl::C4F_N3F_V3F => (0, Some((4, gl::FLOAT)), true, 3),
+            gl::T2F_V3F => (2, None, false, 3),
+            gl::T4F_V4F => (4, None, false, 4),
+            gl::T2F_C4UB_V3F => (2, Some((4, gl::UNSIGNED_BYTE)), false, 3),
+            gl::T2F_C3F_V3F => (2, Some((3, gl::FLOAT)), false, 3),
+            gl::T2F_N3F_V3F => (2, None, true, 3),
+            gl::T2F_C4F_N3F_V3F => (2, Some((4, gl::FLOAT)), true, 3),
+            gl::T4F_C4F_N3F_V4F => (4, Some((4, gl::FLOAT)), true, 4),
+            _ => return self.set_error(gl::INVALID_ENUM),
+        };
+        if stride < 0 {
+            return self.set_error(gl::INVALID_VALUE);
+        }
+        let f = 4; // bytes of a float
+        let colour_bytes = c.map_or(0, |(k, ty)| if ty == gl::FLOAT { k * f } else { 4 });
+        let (pc, pn) = (t * f, t * f + colour_bytes);
+        let pv = pn + if n { 3 * f } else { 0 };
+        let stride = if stride == 0 {
+            pv + v * f
+        } else {
+            stride as usize
+        };
+        let at = |offset: usize| match &source {
+            ArraySource::Shared(b) => {
+                ArraySource::Shared(b.get(offset.min(b.len())..).unwrap_or(&[]).into())
+            }
+            // The offset stays inside the program's block, which the caller vouched for.
+            ArraySource::Raw(a) => ArraySource::Raw(RawAddress(a.0.wrapping_add(offset))),
+        };
+        let set = |s: &mut ClientState, a: Array, size: usize, kind: u32, offset: Option<usize>| {
+            s.enabled[a as usize] = offset.is_some();
+            if let Some(o) = offset {
+                s.pointers[a as usize] = Some(ArrayPointer {
+                    size,
+                    kind,
+                    stride,
+                    source: at(o),
+                });
+            }
+        };
+        let s = &mut self.client;
+        s.enabled[Array::EdgeFlag as usize] = false;
+        set(s, Array::TexCoord, t, gl::FLOAT, (t > 0).then_some(0));
+        let (cs, ct) = c.unwrap_or((4, gl::FLOAT));
+        set(s, Array::Color, cs, ct, c.map(|_| pc));
+        set(s, Array::Normal, 3, gl::FLOAT, n.then_some(pn));
+        set(s, Array::Vertex, v, gl::FLOAT, Some(pv));
+    }
+
+    /// The client state for glPushClientAttrib.
+    pub(crate) fn client_arrays(&self) -> &ClientState {
+        &self.client
+    }
+
+    /// glPopClientAttrib's restore of the vertex-array state.
+    pub(crate) fn set_client_arrays(&mut self, s: ClientState) {
+        self.client = s;
+    }
+
+    /// glArrayElement(i) from the enabled client arrays.
+    pub fn array_element(&mut self, i: i32) {
+        let Ok(i) = usize::try_from(i) else {
+            return;
+        };
+        let g = self.client.gather(i + 1);
+        self.array_element_from(i, &g.borrowed());
+    }
+
+    /// glDrawArrays(mode, first, count) from the enabled client arrays.
+    pub fn draw_arrays(&mut self, mode: u32, first: i32, count: i32) {
+        if first < 0 || count < 0 {
+            return self.draw_arrays_from(mode, first, count, &ClientArrays::default());
+        }
+        let g = self.client.gather(first as usize + count as usize);
+        self.draw_arrays_from(mode, first, count, &g.borrowed());
+    }
+
+    /// glDrawElements(mode, indices) from the enabled client arrays.
+    pub fn draw_elements(&mut self, mode: u32, indices: &[u32]) {
+        let end = indices.iter().max().map_or(0, |&i| i as usize + 1);
+        let g = self.client.gather(end);
+        self.draw_elements_from(mode, indices, &g.borrowed());
+    }
+
+    /// glDrawRangeElements(mode, start, end, indices) (OpenGL 1.2): glDrawElements with the
+    /// promise that every index lies in [start, end]; GL_INVALID_VALUE when end < start.
+    /// Indices outside the range are drawn all the same (the result is undefined; this is
+    /// what Mesa does).
+    pub fn draw_range_elements(&mut self, mode: u32, start: u32, end: u32, indices: &[u32]) {
+        if end < start {
+            return self.set_error(gl::INVALID_VALUE);
+        }
+        self.draw_elements(mode, indices);
+    }
+
+    /// glArrayElement(i) from `arrays`: the element's edge flag, colour, normal and vertex;
+    /// elements beyond an array's data are skipped.
+    pub fn array_element_from(&mut self, i: usize, arrays: &ClientArrays) {
+        let (e, c, n, v) = element(i, arrays);
+        if let Some(e) = e {
+            self.edge_flag(e);
+        }
         if let Some(c) = c {
             self.color4(c[0] as f32, c[1] as f32, c[2] as f32, c[3] as f32);
         }
@@ -92,8 +604,9 @@ impl Context {
     }
 
     /// The elements `indices` between glBegin(mode) and glEnd. While a list is being compiled
-    /// each goes through [`Context::array_element`] (so the list records the calls); otherwise
-    /// the colour, normal and vertex take effect directly, as those calls would.
+    /// each goes through [`Context::array_element_from`] (so the list records the calls);
+    /// otherwise the edge flag, colour, normal and vertex take effect directly, as those calls
+    /// would.
     fn draw_indices(
         &mut self,
         mode: u32,
@@ -103,11 +616,14 @@ impl Context {
         self.begin(mode);
         if self.compiling.is_some() {
             for i in indices {
-                self.array_element(i, arrays);
+                self.array_element_from(i, arrays);
             }
         } else {
             for i in indices {
-                let (c, n, v) = element(i, arrays);
+                let (e, c, n, v) = element(i, arrays);
+                if let Some(e) = e {
+                    self.edge_flag = e;
+                }
                 if let Some(c) = c {
                     self.set_color(c.map(|x| x as f32));
                 }
@@ -138,8 +654,8 @@ impl Context {
         true
     }
 
-    /// glDrawArrays(mode, first, count).
-    pub fn draw_arrays(&mut self, mode: u32, first: i32, count: i32, arrays: &ClientArrays) {
+    /// glDrawArrays(mode, first, count) from `arrays`.
+    pub fn draw_arrays_from(&mut self, mode: u32, first: i32, count: i32, arrays: &ClientArrays) {
         if first < 0 {
             return self.set_error(gl::INVALID_VALUE);
         }
@@ -150,43 +666,35 @@ impl Context {
         self.draw_indices(mode, first..first + count as usize, arrays);
     }
 
-    /// glDrawElements(mode, indices).
-    pub fn draw_elements(&mut self, mode: u32, indices: &[u32], arrays: &ClientArrays) {
+    /// glDrawElements(mode, indices) from `arrays`.
+    pub fn draw_elements_from(&mut self, mode: u32, indices: &[u32], arrays: &ClientArrays) {
         if !self.check_draw(mode, indices.len() as i64) {
             return;
         }
         self.draw_indices(mode, indices.iter().map(|&i| i as usize), arrays);
     }
-
-    /// glDrawRangeElements(mode, start, end, indices) (OpenGL 1.2): glDrawElements with the
-    /// promise that every index lies in [start, end]; GL_INVALID_VALUE when end < start.
-    /// Indices outside the range are drawn all the same (the result is undefined; this is
-    /// what Mesa does).
-    pub fn draw_range_elements(
-        &mut self,
-        mode: u32,
-        start: u32,
-        end: u32,
-        indices: &[u32],
-        arrays: &ClientArrays,
-    ) {
-        if end < start {
-            return self.set_error(gl::INVALID_VALUE);
-        }
-        self.draw_elements(mode, indices, arrays);
-    }
 }
 
-/// Element `i`'s colour (normalized), normal and vertex (z = 0, w = 1 filled in), each `None`
-/// when its array is off or too short.
-fn element(i: usize, arrays: &ClientArrays) -> ColorNormalVertex {
+/// Element `i`'s edge flag, colour (normalized), normal (normalized) and vertex (z = 0,
+/// w = 1 filled in), each `None` when its array is off or too short.
+#[inline(always)]
+fn element(i: usize, arrays: &ClientArrays) -> Element {
+    let e = arrays
+        .edge_flag
+        .and_then(|a| a.element(i, false))
+        .map(|f| f[0] != 0.0);
     let c = arrays.color.and_then(|a| a.element(i, true));
-    let n = arrays.normal.and_then(|a| a.element(i, false));
+    let n = arrays.normal.and_then(|a| a.element(i, true));
     let v = arrays.vertex.and_then(|a| a.element(i, false));
-    (c, n, v)
+    (e, c, n, v)
 }
 
-type ColorNormalVertex = (Option<[f64; 4]>, Option<[f64; 4]>, Option<[f64; 4]>);
+type Element = (
+    Option<bool>,
+    Option<[f64; 4]>,
+    Option<[f64; 4]>,
+    Option<[f64; 4]>,
+);
 
 #[cfg(test)]
 mod tests {
@@ -213,10 +721,11 @@ mod tests {
                 data: ArrayData::U8(&col),
             }),
             normal: None,
+            edge_flag: None,
         };
         let mut a = Context::new(16, 16).unwrap();
         setup(&mut a);
-        a.draw_arrays(gl::QUADS, 0, 4, &arrays);
+        a.draw_arrays_from(gl::QUADS, 0, 4, &arrays);
         let mut b = Context::new(16, 16).unwrap();
         setup(&mut b);
         b.begin(gl::QUADS);
@@ -229,13 +738,13 @@ mod tests {
         // Indexed: the same quad as two triangles.
         let mut e = Context::new(16, 16).unwrap();
         setup(&mut e);
-        e.draw_elements(gl::TRIANGLES, &[0, 1, 2, 0, 2, 3, 99], &arrays);
+        e.draw_elements_from(gl::TRIANGLES, &[0, 1, 2, 0, 2, 3, 99], &arrays);
         assert_eq!(e.get_error(), gl::NO_ERROR);
         assert!(e.framebuffer().color.get(8, 8).unwrap().r > 0);
         // Errors.
-        e.draw_arrays(gl::QUADS, 0, -1, &arrays);
+        e.draw_arrays_from(gl::QUADS, 0, -1, &arrays);
         assert_eq!(e.get_error(), gl::INVALID_VALUE);
-        e.draw_arrays(77, 0, 4, &arrays);
+        e.draw_arrays_from(77, 0, 4, &arrays);
         assert_eq!(e.get_error(), gl::INVALID_ENUM);
     }
 
@@ -245,7 +754,7 @@ mod tests {
         let mut c = Context::new(16, 16).unwrap();
         setup(&mut c);
         c.new_list(1, gl::COMPILE);
-        c.draw_arrays(
+        c.draw_arrays_from(
             gl::TRIANGLES,
             0,
             3,
@@ -263,5 +772,58 @@ mod tests {
         c.call_list(1);
         assert!(c.framebuffer().color.get(8, 5).unwrap().r > 0);
         assert_eq!(c.get_error(), gl::NO_ERROR);
+    }
+
+    #[test]
+    fn client_state_is_checked_and_short_shared_arrays_are_not_overread() {
+        let mut c = Context::new(16, 16).unwrap();
+        setup(&mut c);
+        let pos: &[f32] = &[1.0, 1.0, 15.0, 1.0, 8.0, 15.0];
+        c.array_pointer(Array::Vertex, 5, gl::FLOAT, 0, pos.into());
+        assert_eq!(c.get_error(), gl::INVALID_VALUE);
+        c.array_pointer(Array::Vertex, 2, gl::UNSIGNED_BYTE, 0, pos.into());
+        assert_eq!(c.get_error(), gl::INVALID_ENUM);
+        c.array_pointer(Array::Normal, 3, gl::FLOAT, -4, pos.into());
+        assert_eq!(c.get_error(), gl::INVALID_VALUE);
+        c.enable_client_state(gl::LIGHTING);
+        assert_eq!(c.get_error(), gl::INVALID_ENUM);
+        c.interleaved_arrays(0x1234, 0, pos.into());
+        assert_eq!(c.get_error(), gl::INVALID_ENUM);
+        assert_eq!(c.get_pointer(gl::LIGHTING), None);
+        assert_eq!(c.get_error(), gl::INVALID_ENUM);
+        // Three vertices in a shared array: a draw of six reads nothing beyond it.
+        c.array_pointer(Array::Vertex, 2, gl::FLOAT, 0, pos.into());
+        c.enable_client_state(gl::VERTEX_ARRAY);
+        assert!(c.is_enabled(gl::VERTEX_ARRAY));
+        c.draw_arrays(gl::TRIANGLES, 0, 6);
+        c.draw_elements(gl::TRIANGLES, &[0, 1, 2, 7, 8, u32::MAX]);
+        assert_eq!(c.get_error(), gl::NO_ERROR);
+        assert!(c
+            .get_pointer(gl::VERTEX_ARRAY_POINTER)
+            .is_some_and(|p| !p.is_null()));
+        // Unaligned data is read all the same: a stride of 9 bytes over floats.
+        let mut bytes = [0u8; 27];
+        for (k, v) in [1.0f32, 1.0, 15.0, 1.0, 8.0, 15.0].iter().enumerate() {
+            let at = (k / 2) * 9 + (k % 2) * 4 + 1;
+            bytes[at..at + 4].copy_from_slice(&v.to_ne_bytes());
+        }
+        let mut d = Context::new(16, 16).unwrap();
+        setup(&mut d);
+        d.array_pointer(
+            Array::Vertex,
+            2,
+            gl::FLOAT,
+            9,
+            ArraySource::Shared(bytes[1..].into()),
+        );
+        d.enable_client_state(gl::VERTEX_ARRAY);
+        d.draw_arrays(gl::TRIANGLES, 0, 3);
+        let mut e = Context::new(16, 16).unwrap();
+        setup(&mut e);
+        e.array_pointer(Array::Vertex, 2, gl::FLOAT, 0, pos.into());
+        e.enable_client_state(gl::VERTEX_ARRAY);
+        e.draw_arrays(gl::TRIANGLES, 0, 3);
+        assert!(d.framebuffer().color == e.framebuffer().color);
+        assert!(d.framebuffer().color.get(8, 5).unwrap().r > 0);
     }
 }

@@ -177,6 +177,8 @@ pub struct Context {
     attrib_stack: Vec<ops::attrib::Saved>,
     /// glPushClientAttrib's stack.
     client_attrib_stack: Vec<ops::attrib::SavedClient>,
+    /// The client arrays (glVertexPointer, glEnableClientState …).
+    client: arrays::ClientState,
 }
 
 /// A valid raster position.
@@ -281,6 +283,7 @@ impl Context {
             clear_stencil: 0,
             attrib_stack: Vec::new(),
             client_attrib_stack: Vec::new(),
+            client: arrays::ClientState::default(),
         })
     }
 
@@ -327,6 +330,9 @@ impl Context {
         if self.begin.is_some() {
             self.set_error(consts::INVALID_OPERATION);
             return false;
+        }
+        if let Some(a) = arrays::Array::from_gl(cap) {
+            return self.client_state_enabled(a);
         }
         match self.cap_mut(cap) {
             Some(flag) => *flag,

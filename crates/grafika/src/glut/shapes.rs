@@ -58,6 +58,7 @@ impl Mesh {
             vertex: Some(array(&self.vertices)),
             color: None,
             normal: Some(array(&self.normals)),
+            edge_flag: None,
         }
     }
 }
@@ -113,7 +114,7 @@ impl Polyhedron {
         let per_face = self.faces[0].len();
         if wire {
             for f in 0..self.faces.len() {
-                c.draw_arrays(
+                c.draw_arrays_from(
                     gl::LINE_LOOP,
                     (f * per_face) as i32,
                     per_face as i32,
@@ -123,14 +124,14 @@ impl Polyhedron {
             return;
         }
         let split: &[u32] = match per_face {
-            3 => return c.draw_arrays(gl::TRIANGLES, 0, corners as i32, &arrays),
+            3 => return c.draw_arrays_from(gl::TRIANGLES, 0, corners as i32, &arrays),
             4 => &[0, 1, 2, 0, 2, 3],
             _ => &[0, 1, 2, 0, 2, 4, 4, 2, 3],
         };
         let indices: Vec<u32> = (0..self.faces.len() as u32)
             .flat_map(|f| split.iter().map(move |&k| f * per_face as u32 + k))
             .collect();
-        c.draw_elements(gl::TRIANGLES, &indices, &arrays);
+        c.draw_elements_from(gl::TRIANGLES, &indices, &arrays);
     }
 }
 
@@ -416,7 +417,7 @@ fn torus(inner: f32, outer: f32, sides: i32, rings: i32) -> Option<Mesh> {
 /// Draws `parts` index runs of `per_part` indices each as `mode`.
 fn draw_parts(c: &mut Context, mode: u32, indices: &[u32], per_part: usize, arrays: &ClientArrays) {
     for part in indices.chunks(per_part.max(1)) {
-        c.draw_elements(mode, part, arrays);
+        c.draw_elements_from(mode, part, arrays);
     }
 }
 
@@ -723,7 +724,7 @@ impl Context {
         let lines: Vec<u32> = (0..slices)
             .flat_map(|i| [1 + i + slices, 1 + i + (stacks + 1) * slices])
             .collect();
-        self.draw_elements(gl::LINES, &lines, &arrays);
+        self.draw_elements_from(gl::LINES, &lines, &arrays);
         let rings: Vec<u32> = (0..loops)
             .flat_map(|i| (0..slices).map(move |j| 1 + (i + 1) * slices + j))
             .collect();
@@ -770,7 +771,7 @@ impl Context {
                 }
             }
         }
-        self.draw_elements(gl::TRIANGLES, &idx, &m.arrays());
+        self.draw_elements_from(gl::TRIANGLES, &idx, &m.arrays());
     }
 
     /// glutWireTeapot(size): line strips along both parameters of each patch.

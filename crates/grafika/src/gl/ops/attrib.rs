@@ -18,11 +18,12 @@ pub(in crate::gl) struct Saved {
 }
 
 /// A glPushClientAttrib entry.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Debug)]
 pub(in crate::gl) struct SavedClient {
     mask: u32,
     unpack_alignment: usize,
     pack_alignment: usize,
+    arrays: crate::gl::arrays::ClientState,
 }
 
 /// glPushAttrib(mask): GL_STACK_OVERFLOW when the stack is full.
@@ -42,7 +43,7 @@ pub(super) fn pop_attrib(c: &mut Context) {
     c.restore(saved.mask, &saved.state);
 }
 
-/// glPushClientAttrib(mask): the pixel-store state (the vertex arrays are the caller's).
+/// glPushClientAttrib(mask): the pixel-store state and the vertex arrays.
 pub(super) fn push_client_attrib(c: &mut Context, mask: u32) {
     if c.client_attrib_stack.len() >= MAX_DEPTH {
         return c.set_error(gl::STACK_OVERFLOW);
@@ -51,6 +52,7 @@ pub(super) fn push_client_attrib(c: &mut Context, mask: u32) {
         mask,
         unpack_alignment: c.unpack_alignment,
         pack_alignment: c.pack_alignment,
+        arrays: c.client_arrays().clone(),
     });
 }
 
@@ -62,6 +64,9 @@ pub(super) fn pop_client_attrib(c: &mut Context) {
     if s.mask & gl::CLIENT_PIXEL_STORE_BIT != 0 {
         c.unpack_alignment = s.unpack_alignment;
         c.pack_alignment = s.pack_alignment;
+    }
+    if s.mask & gl::CLIENT_VERTEX_ARRAY_BIT != 0 {
+        c.set_client_arrays(s.arrays);
     }
 }
 

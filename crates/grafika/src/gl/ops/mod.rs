@@ -112,6 +112,7 @@ macro_rules! gl_ops {
 
         impl Op {
             /// The call's table entry.
+            #[inline]
             pub fn info(&self) -> &'static OpInfo {
                 match self {
                     $( Op::$variant { .. } => &OpInfo {
@@ -291,8 +292,8 @@ gl_ops! {
     "glPushAttrib" => PushAttrib, push_attrib(mask: u32) => attrib::push_attrib [];
     /// glPopAttrib(): the groups the matching glPushAttrib saved restored.
     "glPopAttrib" => PopAttrib, pop_attrib() => attrib::pop_attrib [];
-    /// glPushClientAttrib(mask): GL_CLIENT_PIXEL_STORE_BIT saves the pixel-store state (client
-    /// vertex arrays are the caller's: the C ABI saves its own).
+    /// glPushClientAttrib(mask): GL_CLIENT_PIXEL_STORE_BIT saves the pixel-store state,
+    /// GL_CLIENT_VERTEX_ARRAY_BIT the vertex arrays.
     "glPushClientAttrib" => PushClientAttrib, push_client_attrib(mask: u32) => attrib::push_client_attrib [CLIENT KEEPS_DERIVED];
     /// glPopClientAttrib().
     "glPopClientAttrib" => PopClientAttrib, pop_client_attrib() => attrib::pop_client_attrib [CLIENT KEEPS_DERIVED];
@@ -312,6 +313,7 @@ impl Op {
 impl Context {
     /// Issues a call: into the display list being compiled, or executed (or both, for
     /// GL_COMPILE_AND_EXECUTE), as its table entry says.
+    #[inline]
     pub fn call(&mut self, mut op: Op) {
         let info = op.info();
         // Pixel data is unpacked when the call is made (§5.4: a list keeps the unpacked
@@ -329,6 +331,7 @@ impl Context {
     }
 
     /// Executes a call (also a display list's ops as glCallList replays them).
+    #[inline]
     pub(super) fn execute(&mut self, op: Op) {
         let info = op.info();
         if self.begin.is_some() && !info.in_begin() {
