@@ -32,6 +32,9 @@
 
 #![warn(missing_docs)]
 
+// The examples, which `exercises` includes, name the crate as users do.
+extern crate self as grafika;
+
 pub mod canvas;
 pub mod clip;
 pub mod color;
