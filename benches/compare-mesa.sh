@@ -35,7 +35,7 @@ for line in open(sys.argv[1]):
     times.setdefault((config, scene), []).append(float(ms))
 med = {k: statistics.median(v) for k, v in times.items()}
 names = {"a": "(a) lit sphere, 199,712 triangles", "b": "(b) 200 large triangles", "c": "(c) 100,000 lines",
-         "d": "(d) the sphere, immediate mode", "e": "(e) the sphere, display list"}
+         "d": "(d) the sphere in immediate mode", "e": "(e) the sphere from a display list"}
 print(f"medians over {sys.argv[2]} rounds of {sys.argv[3]} frames (softpipe: 1 frame), ms")
 print("| scene | llvmpipe 1 | grafika 1 | grafika/llvmpipe 1 | llvmpipe 2 | grafika 2 | grafika/llvmpipe 2 | softpipe | grafika 1/softpipe |")
 print("| --- | --- | --- | --- | --- | --- | --- | --- | --- |")

@@ -138,8 +138,8 @@ int main(int argc, char **argv) {
         if (scene == 0) printf("(a) lit sphere, 199,712 triangles  %9.2f  %.2f M triangles/s\n", m * 1e3, count / 3 / m / 1e6);
         if (scene == 1) printf("(b) 200 large triangles            %9.2f  %.1f Mpixels/s (%.1f M fragments)\n", m * 1e3, area / m / 1e6, area / 1e6);
         if (scene == 2) printf("(c) 100,000 lines                  %9.2f  %.2f M lines/s\n", m * 1e3, 100000 / m / 1e6);
-        if (scene == 3) printf("(d) (a) in immediate mode          %9.2f  %.2f M triangles/s\n", m * 1e3, count / 3 / m / 1e6);
-        if (scene == 4) printf("(e) (a) from a display list        %9.2f  %.2f M triangles/s\n", m * 1e3, count / 3 / m / 1e6);
+        if (scene == 3) printf("(d) 199,712 triangles, immediate  %9.2f  %.2f M triangles/s\n", m * 1e3, count / 3 / m / 1e6);
+        if (scene == 4) printf("(e) 199,712 triangles, list       %9.2f  %.2f M triangles/s\n", m * 1e3, count / 3 / m / 1e6);
     }
     OSMesaDestroyContext(ctx);
     return 0;
