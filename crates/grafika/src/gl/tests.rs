@@ -1031,3 +1031,45 @@ fn attribute_stacks_overflow_underflow_and_restore_only_their_groups() {
     c.end();
     assert_eq!(c.get_integerv(gl::ATTRIB_STACK_DEPTH), [0]);
 }
+
+/// Every op-table entry is called, with plain, odd and invalid arguments, inside and outside
+/// glBegin/glEnd and while a list is compiled: no panic, and a pending error is one of GL's.
+#[test]
+fn every_table_entry_is_called() {
+    use crate::gl::ops::TABLE;
+    for k in 0..8 {
+        let ops = Op::samples(k);
+        assert_eq!(ops.len(), TABLE.len());
+        for (op, entry) in ops.iter().zip(TABLE) {
+            assert_eq!(op.name(), entry.name);
+            for setting in 0..3 {
+                let mut c = ctx();
+                match setting {
+                    1 => c.begin(gl::TRIANGLES),
+                    2 => c.new_list(1, gl::COMPILE_AND_EXECUTE),
+                    _ => {}
+                }
+                c.call(op.clone());
+                let e = c.get_error();
+                assert!(
+                    [
+                        gl::NO_ERROR,
+                        gl::INVALID_ENUM,
+                        gl::INVALID_VALUE,
+                        gl::INVALID_OPERATION,
+                        gl::STACK_OVERFLOW,
+                        gl::STACK_UNDERFLOW,
+                        gl::OUT_OF_MEMORY,
+                    ]
+                    .contains(&e),
+                    "{} gave {e:#x}",
+                    entry.name
+                );
+                // Between glBegin and glEnd, a call that may not stand there is refused.
+                if setting == 1 && !entry.in_begin() {
+                    assert_eq!(e, gl::INVALID_OPERATION, "{} inside glBegin", entry.name);
+                }
+            }
+        }
+    }
+}

@@ -71,6 +71,9 @@ pub fn xvfb() -> (XServer, String) {
                 "640x480x24",
                 "-nolisten",
                 "tcp",
+                // Without it the server resets when its last client leaves — right after the
+                // readiness probe below — and a client connecting meanwhile is refused.
+                "-noreset",
             ])
             .stdout(Stdio::null())
             .stderr(Stdio::null())

@@ -111,6 +111,13 @@ macro_rules! gl_ops {
         }),*];
 
         impl Op {
+            /// One call of every table entry, with arguments made by [`SampleArg`]: what the
+            /// test that calls every entry runs.
+            #[cfg(test)]
+            pub(crate) fn samples(k: u64) -> Vec<Op> {
+                vec![$( Op::$variant { $($arg: <$ty as SampleArg>::sample(k)),* } ),*]
+            }
+
             /// The call's table entry.
             #[inline]
             pub fn info(&self) -> &'static OpInfo {
@@ -341,5 +348,76 @@ impl Context {
             self.derived = None;
         }
         self.dispatch(op);
+    }
+}
+
+/// Arguments for the test that calls every table entry: a value per seed `k` (0 the type's
+/// plainest, others spread over valid and invalid values).
+#[cfg(test)]
+pub(crate) trait SampleArg {
+    fn sample(k: u64) -> Self;
+}
+
+#[cfg(test)]
+mod samples {
+    use super::SampleArg;
+    const ENUMS: [u32; 12] = [
+        0, 0x0001, 0x0004, 0x0B71, 0x0BE2, 0x1700, 0x1701, 0x4000, 0x0404, 0x1B02, 0x8006, 0xFFFF,
+    ];
+    const VALUES: [f64; 8] = [0.0, 1.0, -1.0, 0.5, 100.0, f64::NAN, f64::INFINITY, -1e30];
+    impl SampleArg for u32 {
+        fn sample(k: u64) -> u32 {
+            ENUMS[k as usize % ENUMS.len()]
+        }
+    }
+    impl SampleArg for i32 {
+        fn sample(k: u64) -> i32 {
+            [0, 1, -1, 7, 64, i32::MAX, i32::MIN, 3][k as usize % 8]
+        }
+    }
+    impl SampleArg for u16 {
+        fn sample(k: u64) -> u16 {
+            [0xFFFF, 0x0F0F, 0, 1][k as usize % 4]
+        }
+    }
+    impl SampleArg for bool {
+        fn sample(k: u64) -> bool {
+            k % 2 == 0
+        }
+    }
+    impl SampleArg for f64 {
+        fn sample(k: u64) -> f64 {
+            VALUES[k as usize % VALUES.len()]
+        }
+    }
+    impl SampleArg for f32 {
+        fn sample(k: u64) -> f32 {
+            VALUES[k as usize % VALUES.len()] as f32
+        }
+    }
+    impl<const N: usize> SampleArg for [f64; N] {
+        fn sample(k: u64) -> [f64; N] {
+            std::array::from_fn(|i| f64::sample(k + i as u64))
+        }
+    }
+    impl<const N: usize> SampleArg for [f32; N] {
+        fn sample(k: u64) -> [f32; N] {
+            std::array::from_fn(|i| f32::sample(k + i as u64))
+        }
+    }
+    impl<const N: usize> SampleArg for [u8; N] {
+        fn sample(k: u64) -> [u8; N] {
+            std::array::from_fn(|i| (k as usize * 31 + i) as u8)
+        }
+    }
+    impl SampleArg for Vec<u8> {
+        fn sample(k: u64) -> Vec<u8> {
+            vec![0xA5; (k as usize * 37) % 200]
+        }
+    }
+    impl SampleArg for Vec<u32> {
+        fn sample(k: u64) -> Vec<u32> {
+            (0..k as u32 % 5).collect()
+        }
     }
 }
