@@ -500,3 +500,70 @@ fn a_c_program_opens_a_real_window_both_ways() {
         window::check_window(cmd, "rainbow", &want);
     }
 }
+
+/// A path in the compiled-against-grafika folder.
+fn way_dir_file(name: &str) -> String {
+    Way::Grafika.dir().join(name).to_str().unwrap().to_string()
+}
+
+/// GLUT menus in a real window on Xvfb: pressing the right button opens the pop-up at the
+/// cursor (its pixels drawn over the picture), moving onto the submenu entry opens the
+/// submenu, releasing over its second item calls the callback with that item's value.
+#[test]
+fn a_menu_pops_up_in_a_real_window_and_its_item_is_chosen() {
+    let exe = build(Way::Grafika, "menu_popup", &["menu_popup.c"], GLUT_LIBS);
+    window::require_x_tools();
+    let (_server, display) = window::xvfb();
+    let child = Command::new(&exe)
+        .env("LD_LIBRARY_PATH", gl_dir())
+        .env("DISPLAY", &display)
+        .env_remove("GRAFIKA_OUTPUT")
+        .stdout(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut program = window::Guard(child);
+    let xdotool = |args: &[&str]| window::x_tool(&display, "xdotool", args).is_some();
+    let start = std::time::Instant::now();
+    while !xdotool(&["search", "--name", "menu_popup"]) {
+        assert!(start.elapsed().as_secs() < 20, "no window appeared");
+        std::thread::sleep(std::time::Duration::from_millis(100));
+    }
+    // The window is at the screen's top left (no window manager).
+    let steps: [&[&str]; 5] = [
+        &["mousemove", "20", "20"],
+        &["mousedown", "3"],
+        &["mousemove", "30", "43"],
+        &["mousemove", "140", "64"],
+        &["mouseup", "3"],
+    ];
+    for (k, step) in steps.iter().enumerate() {
+        std::thread::sleep(std::time::Duration::from_millis(300));
+        assert!(xdotool(step), "xdotool {step:?}");
+        if k == 2 {
+            // The pop-up at (20, 20), its second row ("Colour", under the cursor) highlighted.
+            std::thread::sleep(std::time::Duration::from_millis(300));
+            let file = way_dir_file("menu_popup.xwd");
+            window::x_tool(&display, "xwd", &["-root", "-silent", "-out", &file]).unwrap();
+            let (w, _, pixels) = window::parse_xwd(&std::fs::read(&file).unwrap());
+            let at = |x: usize, y: usize| pixels[y * w + x];
+            assert_eq!(at(24, 24), [222, 222, 222], "the pop-up's face");
+            assert_eq!(at(24, 42), [48, 80, 160], "the highlighted row");
+            assert_eq!(at(150, 130), [51, 77, 128], "the picture beside it");
+        }
+    }
+    let start = std::time::Instant::now();
+    let status = loop {
+        if let Some(status) = program.0.try_wait().unwrap() {
+            break status;
+        }
+        assert!(
+            start.elapsed().as_secs() < 20,
+            "choosing did not end the program"
+        );
+        std::thread::sleep(std::time::Duration::from_millis(100));
+    };
+    let mut out = String::new();
+    std::io::Read::read_to_string(program.0.stdout.as_mut().unwrap(), &mut out).unwrap();
+    assert!(status.success(), "{status}");
+    assert_eq!(out, "chose 8\n");
+}

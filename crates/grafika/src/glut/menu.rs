@@ -1,9 +1,10 @@
 //! GLUT's pop-up menus (GLUT 3 §6): menus of entries, each an item with a value or a submenu,
 //! one current menu that the editing calls change, and menus attached to mouse buttons. A
-//! button with a menu attached no longer reaches the mouse callback; choosing an entry calls
-//! the callback of the menu the entry is in with the entry's value, that menu being current
-//! meanwhile. In a real window the pop-up itself is not drawn yet: [`Glut::choose_menu_entry`]
-//! chooses an entry as a user would (tests, and headless runs, use it).
+//! button with a menu attached no longer reaches the mouse callback: in a real window pressing
+//! it opens the menu's pop-up at the cursor ([`Popup`]; submenus open beside the entry under the
+//! cursor) and releasing it over an item chooses that item. Choosing calls the callback of the
+//! menu the item is in with the item's value, that menu being current meanwhile.
+//! [`Glut::choose_menu_entry`] chooses as a user would, without a window.
 //!
 //! Menu identifiers start at 1; 0 means none. Calls naming a menu, an item or a button that does
 //! not exist do nothing, as freeglut's do.
@@ -12,6 +13,9 @@ use std::cell::RefCell;
 use std::rc::Rc;
 
 use super::Glut;
+use crate::canvas::Canvas;
+use crate::color::Rgba8;
+use crate::text::GlutBitmapFont;
 
 /// A menu callback: `f(glut, value)`.
 pub type MenuCallback = Rc<RefCell<dyn FnMut(&mut Glut, i32)>>;
@@ -47,6 +51,34 @@ pub struct Menus {
     current: i32,
     /// The menu attached to the left, middle and right buttons.
     attached: [i32; 3],
+    /// The pop-up open in the window, if any.
+    popup: Option<Popup>,
+}
+
+/// An open pop-up: the chain of open menus (the attached one, then each submenu opened from an
+/// entry of the one before), where each is drawn, and the entry under the cursor.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Popup {
+    /// The button that opened it.
+    pub button: i32,
+    /// Each open menu and its box's top-left corner in window pixels (y down, as GLUT's
+    /// mouse positions).
+    pub levels: Vec<(i32, i32, i32)>,
+    /// The entry under the cursor: (level, entry index from 0).
+    pub hover: Option<(usize, usize)>,
+}
+
+/// The pop-up's font, row height, and padding left and right of a label.
+const FONT: GlutBitmapFont = GlutBitmapFont::Helvetica12;
+const ROW: i32 = 18;
+const PAD: i32 = 10;
+
+impl MenuEntry {
+    fn label(&self) -> &str {
+        match self {
+            MenuEntry::Item { label, .. } | MenuEntry::SubMenu { label, .. } => label,
+        }
+    }
 }
 
 impl std::fmt::Debug for Menus {
@@ -89,6 +121,13 @@ impl Menus {
         }
         if self.current == id {
             self.current = 0;
+        }
+        if self
+            .popup
+            .as_ref()
+            .is_some_and(|p| p.levels.iter().any(|l| l.0 == id))
+        {
+            self.popup = None;
         }
         for a in &mut self.attached {
             if *a == id {
@@ -166,6 +205,155 @@ impl Menus {
         let id = *self.attached.get(usize::try_from(button).ok()?)?;
         self.menu(id).map(|_| id)
     }
+
+    /// The open pop-up.
+    pub fn popup(&self) -> Option<&Popup> {
+        self.popup.as_ref()
+    }
+
+    /// The size of menu `id`'s box: the widest label (and a submenu's arrow) plus padding, a
+    /// row per entry.
+    fn box_size(&self, id: i32) -> (i32, i32) {
+        let font = FONT.font();
+        let entries = self.entries(id);
+        let width = entries
+            .iter()
+            .map(|e| {
+                let arrow = matches!(e, MenuEntry::SubMenu { .. });
+                font.length(e.label().as_bytes()) as i32 + if arrow { 12 } else { 0 }
+            })
+            .max()
+            .unwrap_or(0);
+        (width + 2 * PAD, ROW * entries.len() as i32)
+    }
+
+    /// The entry of the pop-up at window position (x, y): the deepest open menu first.
+    fn entry_at(&self, p: &Popup, x: i32, y: i32) -> Option<(usize, usize)> {
+        p.levels
+            .iter()
+            .enumerate()
+            .rev()
+            .find_map(|(level, &(id, bx, by))| {
+                let (w, h) = self.box_size(id);
+                (x >= bx && x < bx + w && y >= by && y < by + h)
+                    .then(|| (level, ((y - by) / ROW) as usize))
+            })
+    }
+
+    /// Opens the pop-up of the menu attached to `button` at (x, y); false without one.
+    pub fn open_popup(&mut self, button: i32, x: i32, y: i32) -> bool {
+        let Some(id) = self.attached(button) else {
+            return false;
+        };
+        self.popup = Some(Popup {
+            button,
+            levels: vec![(id, x, y)],
+            hover: None,
+        });
+        true
+    }
+
+    /// The cursor moved to (x, y) with the pop-up open: the entry under it is highlighted; a
+    /// submenu entry opens its submenu beside it, and menus deeper than the entry's close.
+    pub fn popup_motion(&mut self, x: i32, y: i32) {
+        let Some(mut p) = self.popup.take() else {
+            return;
+        };
+        p.hover = self.entry_at(&p, x, y);
+        if let Some((level, k)) = p.hover {
+            p.levels.truncate(level + 1);
+            let (id, bx, by) = p.levels[level];
+            if let Some(MenuEntry::SubMenu { menu, .. }) = self.entries(id).get(k) {
+                if self.menu(*menu).is_some() && !p.levels.iter().any(|l| l.0 == *menu) {
+                    let (w, _) = self.box_size(id);
+                    p.levels.push((*menu, bx + w - 2, by + k as i32 * ROW));
+                }
+            }
+        }
+        self.popup = Some(p);
+    }
+
+    /// Closes the pop-up; the item under the cursor (menu, value), if the cursor was on one.
+    pub fn close_popup(&mut self) -> Option<(i32, i32)> {
+        let p = self.popup.take()?;
+        let (level, k) = p.hover?;
+        let id = p.levels[level].0;
+        match self.entries(id).get(k)? {
+            MenuEntry::Item { value, .. } => Some((id, *value)),
+            MenuEntry::SubMenu { .. } => None,
+        }
+    }
+
+    /// Draws the open pop-up over `picture` (the window's picture, origin bottom left): light
+    /// boxes with dark borders and labels, the entry under the cursor dark with light text.
+    pub fn draw_popup(&self, picture: &mut Canvas) {
+        let Some(p) = &self.popup else {
+            return;
+        };
+        let height = picture.height() as i32;
+        let font = FONT.font();
+        let (face, edge, dark, light) = (
+            Rgba8::rgb(222, 222, 222),
+            Rgba8::rgb(96, 96, 96),
+            Rgba8::rgb(48, 80, 160),
+            Rgba8::WHITE,
+        );
+        for (level, &(id, bx, by)) in p.levels.iter().enumerate() {
+            let (w, h) = self.box_size(id);
+            // Window rows run down from the top; the picture's up from the bottom.
+            let mut put = |x: i32, y: i32, c: Rgba8| picture.set(x, height - 1 - y, c);
+            for y in by..by + h {
+                for x in bx..bx + w {
+                    let on_edge = x == bx || y == by || x == bx + w - 1 || y == by + h - 1;
+                    let row = ((y - by) / ROW) as usize;
+                    let hovered = p.hover == Some((level, row));
+                    put(
+                        x,
+                        y,
+                        if on_edge {
+                            edge
+                        } else if hovered {
+                            dark
+                        } else {
+                            face
+                        },
+                    );
+                }
+            }
+            for (row, entry) in self.entries(id).iter().enumerate() {
+                let ink = if p.hover == Some((level, row)) {
+                    light
+                } else {
+                    Rgba8::BLACK
+                };
+                // The baseline a few pixels above the row's bottom.
+                let baseline = by + (row as i32 + 1) * ROW - 5;
+                let mut pen = bx + PAD;
+                let arrow_at =
+                    matches!(entry, MenuEntry::SubMenu { .. }).then_some(bx + w - PAD - 6);
+                for &ch in entry.label().as_bytes() {
+                    let g = font.glyph(ch);
+                    for gy in 0..g.height {
+                        for gx in 0..g.width {
+                            if g.bit(gx, gy) {
+                                let y = baseline - (gy as i32 - font.yorig as i32);
+                                put(pen + gx as i32, y, ink);
+                            }
+                        }
+                    }
+                    pen += g.width as i32;
+                }
+                if let Some(ax) = arrow_at {
+                    // A small right-pointing triangle.
+                    for i in 0..5 {
+                        for j in -i..=i {
+                            put(ax + (4 - i), baseline - 4 + j, ink);
+                        }
+                    }
+                }
+            }
+        }
+    }
 }
 
 fn index(m: &Menu, item: i32) -> Option<usize> {
@@ -179,6 +367,26 @@ fn entry_mut(m: &mut Menu, item: i32) -> Option<&mut MenuEntry> {
 }
 
 impl Glut {
+    /// Closes the pop-up, calling the callback of the item the cursor was on, if any.
+    pub fn release_popup(&mut self) {
+        if let Some((id, value)) = self.menus.close_popup() {
+            self.call_menu(id, value);
+        }
+    }
+
+    /// Calls menu `id`'s callback with `value`, the menu current meanwhile.
+    fn call_menu(&mut self, id: i32, value: i32) -> bool {
+        let Some(callback) = self.menus.menu(id).map(|m| m.callback.clone()) else {
+            return false;
+        };
+        let previous = std::mem::replace(&mut self.menus.current, id);
+        (callback.borrow_mut())(self, value);
+        if self.menus.current == id {
+            self.menus.current = previous;
+        }
+        true
+    }
+
     /// The program's menus (glutCreateMenu and the calls that edit menus).
     pub fn menus(&mut self) -> &mut Menus {
         &mut self.menus
@@ -208,15 +416,7 @@ impl Glut {
             match entry {
                 MenuEntry::SubMenu { menu, .. } if depth + 1 < path.len() => id = menu,
                 MenuEntry::Item { value, .. } if depth + 1 == path.len() => {
-                    let Some(callback) = self.menus.menu(id).map(|m| m.callback.clone()) else {
-                        return false;
-                    };
-                    let previous = std::mem::replace(&mut self.menus.current, id);
-                    (callback.borrow_mut())(self, value);
-                    if self.menus.current == id {
-                        self.menus.current = previous;
-                    }
-                    return true;
+                    return self.call_menu(id, value);
                 }
                 _ => return false,
             }
@@ -295,5 +495,60 @@ mod tests {
             value: 0,
         });
         assert_eq!(g.menus().current(), 0);
+    }
+
+    #[test]
+    fn the_pop_up_opens_highlights_opens_submenus_draws_and_chooses() {
+        let mut g = Glut::offscreen("popup", GLUT_SINGLE | GLUT_RGB, 200, 150).unwrap();
+        let chosen = Rc::new(RefCell::new(Vec::new()));
+        let log = chosen.clone();
+        let sub = g.create_menu(move |_, v| log.borrow_mut().push(v));
+        g.menus().add(MenuEntry::Item {
+            label: "Red".into(),
+            value: 7,
+        });
+        let log = chosen.clone();
+        g.create_menu(move |_, v| log.borrow_mut().push(v));
+        g.menus().add(MenuEntry::Item {
+            label: "Quit".into(),
+            value: 1,
+        });
+        g.menus().add(MenuEntry::SubMenu {
+            label: "Colour".into(),
+            menu: sub,
+        });
+        g.menus().attach(GLUT_RIGHT_BUTTON);
+        assert!(!g.menus().open_popup(GLUT_LEFT_BUTTON, 10, 10)); // nothing attached there
+        assert!(g.menus().open_popup(GLUT_RIGHT_BUTTON, 20, 30));
+        // Over the first row: highlighted; drawn dark there, light on the second row.
+        g.menus().popup_motion(25, 35);
+        assert_eq!(g.menus().popup().unwrap().hover, Some((0, 0)));
+        let mut picture = Canvas::filled(200, 150, Rgba8::BLACK).unwrap();
+        g.menus().draw_popup(&mut picture);
+        let at = |c: &Canvas, x: i32, y: i32| c.get(x, 149 - y).unwrap();
+        assert_eq!(at(&picture, 21, 31), Rgba8::rgb(48, 80, 160));
+        assert_eq!(at(&picture, 21, 31 + ROW), Rgba8::rgb(222, 222, 222));
+        assert_eq!(at(&picture, 19, 31), Rgba8::BLACK); // outside the box
+                                                        // Some label ink in each row.
+        let ink = |c: &Canvas, row: i32, colour: Rgba8| {
+            (30..60).any(|x| (row * ROW + 32..row * ROW + 46).any(|y| at(c, x, y) == colour))
+        };
+        assert!(ink(&picture, 0, Rgba8::WHITE) && ink(&picture, 1, Rgba8::BLACK));
+        // Over the submenu entry: the submenu opens beside it; choose its item.
+        g.menus().popup_motion(25, 30 + ROW + 5);
+        let levels = g.menus().popup().unwrap().levels.clone();
+        assert_eq!(levels.len(), 2);
+        let (_, sx, sy) = levels[1];
+        assert!(sx > 20 && sy == 30 + ROW);
+        g.menus().popup_motion(sx + 5, sy + 5);
+        assert_eq!(g.menus().popup().unwrap().hover, Some((1, 0)));
+        g.release_popup();
+        assert!(g.menus().popup().is_none());
+        assert_eq!(*chosen.borrow(), [7]);
+        // Released over nothing: nothing chosen.
+        g.menus().open_popup(GLUT_RIGHT_BUTTON, 20, 30);
+        g.menus().popup_motion(190, 140);
+        g.release_popup();
+        assert_eq!(*chosen.borrow(), [7]);
     }
 }

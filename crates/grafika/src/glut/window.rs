@@ -142,7 +142,8 @@ impl App<'_> {
             return;
         }
         if let Ok(mut buffer) = surface.buffer_mut() {
-            let image = self.glut.frame_image();
+            let mut image = self.glut.frame_image();
+            self.glut.menus.draw_popup(&mut image);
             blit(
                 &image,
                 &mut buffer,
@@ -216,7 +217,12 @@ impl ApplicationHandler for App<'_> {
             WindowEvent::CursorMoved { position, .. } => {
                 self.cursor = (position.x as i32, position.y as i32);
                 let (x, y) = self.cursor;
-                self.glut.mouse_moved(self.buttons != 0, x, y);
+                if self.glut.menus.popup().is_some() {
+                    self.glut.menus.popup_motion(x, y);
+                    self.present();
+                } else {
+                    self.glut.mouse_moved(self.buttons != 0, x, y);
+                }
             }
             WindowEvent::MouseInput { state, button, .. } => {
                 if let Some(b) = glut_button(button) {
@@ -226,8 +232,16 @@ impl ApplicationHandler for App<'_> {
                     } else {
                         self.buttons &= !(1 << b);
                     }
-                    self.glut
-                        .mouse_button(b, if down { GLUT_DOWN } else { GLUT_UP }, x, y);
+                    let popup = self.glut.menus.popup().map(|p| p.button);
+                    if down && popup.is_none() && self.glut.menus.open_popup(b, x, y) {
+                        self.present();
+                    } else if !down && popup == Some(b) {
+                        self.glut.release_popup();
+                        self.present();
+                    } else {
+                        self.glut
+                            .mouse_button(b, if down { GLUT_DOWN } else { GLUT_UP }, x, y);
+                    }
                 }
             }
             WindowEvent::MouseWheel { delta, .. } => {
