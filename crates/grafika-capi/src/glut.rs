@@ -29,6 +29,10 @@ pub type GlutSpecialFunc = Option<unsafe extern "C" fn(c_int, c_int, c_int)>;
 pub type GlutMouseFunc = Option<unsafe extern "C" fn(c_int, c_int, c_int, c_int)>;
 /// glutMotionFunc's and glutPassiveMotionFunc's callback: `void (*)(int x, int y)`.
 pub type GlutMotionFunc = Option<unsafe extern "C" fn(c_int, c_int)>;
+/// glutMenuStatusFunc's callback: `void (*)(int status, int x, int y)`.
+pub type GlutMenuStatusFunc = Option<unsafe extern "C" fn(c_int, c_int, c_int)>;
+/// glutMenuStateFunc's callback: `void (*)(int status)`.
+pub type GlutMenuStateFunc = Option<unsafe extern "C" fn(c_int)>;
 /// glutCreateMenu's callback: `void (*)(int value)`.
 pub type GlutMenuFunc = Option<unsafe extern "C" fn(c_int)>;
 /// glutTimerFunc's callback: `void (*)(int value)`.
@@ -527,6 +531,18 @@ c_api! {
     }
     fn glutRemoveMenuItem(item: c_int) { menus("glutRemoveMenuItem", |m| m.remove(item)) }
     fn glutAttachMenu(button: c_int) { menus("glutAttachMenu", |m| m.attach(button)) }
+    fn glutMenuStatusFunc(callback: GlutMenuStatusFunc) {
+        window_or_exit("glutMenuStatusFunc", |w| match callback {
+            Some(f) => w.menu_status_func(move |w, s, x, y| in_callback(w, || unsafe { f(s, x, y) })),
+            None => w.unset_menu_status(),
+        })
+    }
+    fn glutMenuStateFunc(callback: GlutMenuStateFunc) {
+        window_or_exit("glutMenuStateFunc", |w| match callback {
+            Some(f) => w.menu_status_func(move |w, s, _, _| in_callback(w, || unsafe { f(s) })),
+            None => w.unset_menu_status(),
+        })
+    }
     fn glutDetachMenu(button: c_int) { menus("glutDetachMenu", |m| m.detach(button)) }
     fn glutSolidCube(size: GLdouble) { shape(|c| c.glut_solid_cube(size)) }
     fn glutWireCube(size: GLdouble) { shape(|c| c.glut_wire_cube(size)) }

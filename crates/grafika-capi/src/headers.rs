@@ -180,7 +180,8 @@ pub fn glut_h() -> String {
         "\ntypedef void (*GlutVoidFunc)(void);\ntypedef void (*GlutReshapeFunc)(int, int);\n\
          typedef void (*GlutKeyboardFunc)(unsigned char, int, int);\ntypedef void (*GlutSpecialFunc)(int, int, int);\n\
          typedef void (*GlutMouseFunc)(int, int, int, int);\ntypedef void (*GlutMotionFunc)(int, int);\n\
-         typedef void (*GlutTimerFunc)(int);\ntypedef void (*GlutMenuFunc)(int);\n\n",
+         typedef void (*GlutTimerFunc)(int);\ntypedef void (*GlutMenuFunc)(int);\n\
+         typedef void (*GlutMenuStatusFunc)(int, int, int);\ntypedef void (*GlutMenuStateFunc)(int);\n\n",
     );
     s.push_str(BEGIN_C);
     // The bitmap fonts are addresses of variables, as in freeglut.

@@ -508,7 +508,8 @@ fn way_dir_file(name: &str) -> String {
 
 /// GLUT menus in a real window on Xvfb: pressing the right button opens the pop-up at the
 /// cursor (its pixels drawn over the picture), moving onto the submenu entry opens the
-/// submenu, releasing over its second item calls the callback with that item's value.
+/// submenu, releasing over its second item calls the callback with that item's value; the menu
+/// status callback hears the pop-up open and close.
 #[test]
 fn a_menu_pops_up_in_a_real_window_and_its_item_is_chosen() {
     let exe = build(Way::Grafika, "menu_popup", &["menu_popup.c"], GLUT_LIBS);
@@ -565,5 +566,5 @@ fn a_menu_pops_up_in_a_real_window_and_its_item_is_chosen() {
     let mut out = String::new();
     std::io::Read::read_to_string(program.0.stdout.as_mut().unwrap(), &mut out).unwrap();
     assert!(status.success(), "{status}");
-    assert_eq!(out, "chose 8\n");
+    assert_eq!(out, "in use at 20 20\nnot in use at 140 64\nchose 8\n");
 }

@@ -21,7 +21,7 @@ use std::path::PathBuf;
 use crate::error::{Error, Result};
 use crate::gl::Context;
 
-pub use menu::{MenuCallback, MenuEntry, Menus};
+pub use menu::{MenuCallback, MenuEntry, MenuStatusCallback, Menus, Popup};
 
 mod menu;
 mod shapes;
@@ -150,6 +150,11 @@ pub const GLUT_ACTION_GLUTMAINLOOP_RETURNS: i32 = 1;
 /// GLUT_ACTION_ON_WINDOW_CLOSE: glutMainLoop returns (one window, so the same here).
 pub const GLUT_ACTION_CONTINUE_EXECUTION: i32 = 2;
 
+/// glutMenuStatusFunc's status: a pop-up opened.
+pub const GLUT_MENU_IN_USE: i32 = 1;
+/// glutMenuStatusFunc's status: the pop-up closed.
+pub const GLUT_MENU_NOT_IN_USE: i32 = 0;
+
 /// The callbacks a program can unregister by passing NULL (glutIdleFunc(NULL) …).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum CallbackKind {
@@ -235,6 +240,7 @@ pub struct Glut {
     swapped: u64,
     written: u64,
     menus: Menus,
+    menu_status: Option<MenuStatusCallback>,
 }
 
 impl Glut {
@@ -279,6 +285,7 @@ impl Glut {
             swapped: 0,
             written: 0,
             menus: Menus::default(),
+            menu_status: None,
         })
     }
 

@@ -12,7 +12,7 @@
 use std::cell::RefCell;
 use std::rc::Rc;
 
-use super::Glut;
+use super::{Glut, GLUT_MENU_IN_USE, GLUT_MENU_NOT_IN_USE};
 use crate::canvas::Canvas;
 use crate::color::Rgba8;
 use crate::text::GlutBitmapFont;
@@ -366,10 +366,48 @@ fn entry_mut(m: &mut Menu, item: i32) -> Option<&mut MenuEntry> {
     m.entries.get_mut(k)
 }
 
+/// A glutMenuStatusFunc callback: `f(glut, status, x, y)`.
+pub type MenuStatusCallback = Box<dyn FnMut(&mut Glut, i32, i32, i32)>;
+
 impl Glut {
-    /// Closes the pop-up, calling the callback of the item the cursor was on, if any.
-    pub fn release_popup(&mut self) {
-        if let Some((id, value)) = self.menus.close_popup() {
+    /// glutMenuStatusFunc(f(status, x, y)): called with GLUT_MENU_IN_USE when a pop-up opens and
+    /// GLUT_MENU_NOT_IN_USE when it closes (before the chosen item's callback), with the
+    /// cursor's position. (glutMenuStateFunc is the same without the position.)
+    pub fn menu_status_func(&mut self, f: impl FnMut(&mut Glut, i32, i32, i32) + 'static) {
+        self.menu_status = Some(Box::new(f));
+    }
+
+    /// Unregisters the glutMenuStatusFunc callback.
+    pub fn unset_menu_status(&mut self) {
+        self.menu_status = None;
+    }
+
+    fn menu_status(&mut self, status: i32, x: i32, y: i32) {
+        if let Some(mut f) = self.menu_status.take() {
+            f(self, status, x, y);
+            self.menu_status.get_or_insert(f);
+        }
+    }
+
+    /// Opens the pop-up of the menu attached to `button` at (x, y), telling the menu-status
+    /// callback; false without an attached menu.
+    pub fn open_popup(&mut self, button: i32, x: i32, y: i32) -> bool {
+        if !self.menus.open_popup(button, x, y) {
+            return false;
+        }
+        self.menu_status(GLUT_MENU_IN_USE, x, y);
+        true
+    }
+
+    /// Closes the pop-up with the cursor at (x, y), telling the menu-status callback, then
+    /// calling the callback of the item the cursor was on, if any.
+    pub fn release_popup(&mut self, x: i32, y: i32) {
+        if self.menus.popup().is_none() {
+            return;
+        }
+        let chosen = self.menus.close_popup();
+        self.menu_status(GLUT_MENU_NOT_IN_USE, x, y);
+        if let Some((id, value)) = chosen {
             self.call_menu(id, value);
         }
     }
@@ -542,13 +580,20 @@ mod tests {
         assert!(sx > 20 && sy == 30 + ROW);
         g.menus().popup_motion(sx + 5, sy + 5);
         assert_eq!(g.menus().popup().unwrap().hover, Some((1, 0)));
-        g.release_popup();
+        g.release_popup(sx + 5, sy + 5);
         assert!(g.menus().popup().is_none());
         assert_eq!(*chosen.borrow(), [7]);
-        // Released over nothing: nothing chosen.
-        g.menus().open_popup(GLUT_RIGHT_BUTTON, 20, 30);
+        // Released over nothing: nothing chosen; the status callback hears both ends.
+        let statuses = Rc::new(RefCell::new(Vec::new()));
+        let log = statuses.clone();
+        g.menu_status_func(move |_, s, x, y| log.borrow_mut().push((s, x, y)));
+        assert!(g.open_popup(GLUT_RIGHT_BUTTON, 20, 30));
         g.menus().popup_motion(190, 140);
-        g.release_popup();
+        g.release_popup(190, 140);
         assert_eq!(*chosen.borrow(), [7]);
+        assert_eq!(
+            *statuses.borrow(),
+            [(GLUT_MENU_IN_USE, 20, 30), (GLUT_MENU_NOT_IN_USE, 190, 140)]
+        );
     }
 }

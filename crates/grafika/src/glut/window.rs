@@ -233,10 +233,10 @@ impl ApplicationHandler for App<'_> {
                         self.buttons &= !(1 << b);
                     }
                     let popup = self.glut.menus.popup().map(|p| p.button);
-                    if down && popup.is_none() && self.glut.menus.open_popup(b, x, y) {
+                    if down && popup.is_none() && self.glut.open_popup(b, x, y) {
                         self.present();
                     } else if !down && popup == Some(b) {
-                        self.glut.release_popup();
+                        self.glut.release_popup(x, y);
                         self.present();
                     } else {
                         self.glut
