@@ -414,7 +414,22 @@ fn the_kept_derived_state_is_always_current() {
         for _ in 0..400 {
             let k = next();
             let f = f64::from(next() % 100) / 50.0 - 1.0;
-            match k % 14 {
+            match k % 17 {
+                14 => {
+                    c.matrix_mode([gl::MODELVIEW, gl::PROJECTION][next() as usize % 2]);
+                    c.push_matrix();
+                    c.rotate(f * 30.0, 0.0, 0.0, 1.0);
+                }
+                15 => {
+                    c.pop_matrix();
+                    c.matrix_mode(gl::MODELVIEW);
+                }
+                16 => {
+                    c.pixel_store(gl::UNPACK_ALIGNMENT, 1);
+                    c.clear_color(f.abs() as f32, 0.0, 0.0, 1.0);
+                    c.push_attrib(gl::ENABLE_BIT);
+                    c.pop_attrib();
+                }
                 0 => c.enable(caps[next() as usize % caps.len()]),
                 1 => c.disable(caps[next() as usize % caps.len()]),
                 2 => c.shade_model([gl::FLAT, gl::SMOOTH][next() as usize % 2]),

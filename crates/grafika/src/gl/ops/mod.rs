@@ -168,11 +168,11 @@ gl_ops! {
     /// glClear(mask).
     "glClear" => Clear, clear(mask: u32) => frame::clear [KEEPS_DERIVED];
     /// glClearColor(r, g, b, a).
-    "glClearColor" => ClearColor, clear_color(r: f32, g: f32, b: f32, a: f32) => frame::clear_color [];
+    "glClearColor" => ClearColor, clear_color(r: f32, g: f32, b: f32, a: f32) => frame::clear_color [KEEPS_DERIVED];
     /// glClearDepth(depth).
-    "glClearDepth" => ClearDepth, clear_depth(depth: f64) => frame::clear_depth [];
+    "glClearDepth" => ClearDepth, clear_depth(depth: f64) => frame::clear_depth [KEEPS_DERIVED];
     /// glMatrixMode(mode).
-    "glMatrixMode" => MatrixMode, matrix_mode(mode: u32) => matrix::matrix_mode [];
+    "glMatrixMode" => MatrixMode, matrix_mode(mode: u32) => matrix::matrix_mode [KEEPS_DERIVED];
     /// glLoadIdentity().
     "glLoadIdentity" => LoadIdentity, load_identity() => matrix::load_identity [];
     /// glLoadMatrixf/d(m), column-major.
@@ -186,7 +186,7 @@ gl_ops! {
     /// glScalef/d(x, y, z).
     "glScale" => Scale, scale(x: f64, y: f64, z: f64) => matrix::scale [];
     /// glPushMatrix().
-    "glPushMatrix" => PushMatrix, push_matrix() => matrix::push_matrix [];
+    "glPushMatrix" => PushMatrix, push_matrix() => matrix::push_matrix [KEEPS_DERIVED];
     /// glPopMatrix().
     "glPopMatrix" => PopMatrix, pop_matrix() => matrix::pop_matrix [];
     /// glOrtho(l, r, b, t, n, f).
@@ -246,9 +246,9 @@ gl_ops! {
     /// copies are not implemented: GL_INVALID_ENUM).
     "glCopyPixels" => CopyPixels, copy_pixels(x: i32, y: i32, width: i32, height: i32, kind: u32) => pixels::copy_pixels [KEEPS_DERIVED];
     /// glPixelZoom(xfactor, yfactor).
-    "glPixelZoom" => PixelZoom, pixel_zoom(x: f32, y: f32) => pixels::pixel_zoom [];
+    "glPixelZoom" => PixelZoom, pixel_zoom(x: f32, y: f32) => pixels::pixel_zoom [KEEPS_DERIVED];
     /// glPixelStorei(pname, param): GL_UNPACK_ALIGNMENT and GL_PACK_ALIGNMENT (1, 2, 4 or 8).
-    "glPixelStore" => PixelStore, pixel_store(pname: u32, param: i32) => pixels::pixel_store [CLIENT];
+    "glPixelStore" => PixelStore, pixel_store(pname: u32, param: i32) => pixels::pixel_store [CLIENT KEEPS_DERIVED];
     /// glFogfv/glFogi(pname, params): GL_FOG_MODE (GL_LINEAR, GL_EXP, GL_EXP2 as a number),
     /// GL_FOG_DENSITY, GL_FOG_START, GL_FOG_END (`params[0]`) or GL_FOG_COLOR.
     "glFog" => Fog, fog(pname: u32, params: [f32; 4]) => fragment::fog [];
@@ -264,27 +264,27 @@ gl_ops! {
     /// glStencilMask(mask).
     "glStencilMask" => StencilMask, stencil_mask(mask: u32) => frame::stencil_mask [];
     /// glClearStencil(s).
-    "glClearStencil" => ClearStencil, clear_stencil(s: i32) => frame::clear_stencil [];
+    "glClearStencil" => ClearStencil, clear_stencil(s: i32) => frame::clear_stencil [KEEPS_DERIVED];
     /// glCallList(list).
     "glCallList" => CallList, call_list(list: u32) => lists::call_list [IN_BEGIN KEEPS_DERIVED];
     /// glCallLists(n, type, lists): each name plus the list base, in order (the C ABI converts
     /// the typed array to these names).
     "glCallLists" => CallLists, call_lists(lists: Vec<u32>) => lists::call_lists [IN_BEGIN KEEPS_DERIVED];
     /// glListBase(base).
-    "glListBase" => ListBase, list_base(base: u32) => lists::list_base [];
+    "glListBase" => ListBase, list_base(base: u32) => lists::list_base [KEEPS_DERIVED];
     /// glDrawBuffer(mode): GL_FRONT, GL_BACK, GL_LEFT, GL_FRONT_LEFT, GL_BACK_LEFT,
     /// GL_FRONT_AND_BACK or GL_NONE. There is one colour buffer (a double-buffered GLUT window
     /// presents it at glutSwapBuffers), so every mode draws into it.
-    "glDrawBuffer" => DrawBuffer, draw_buffer(mode: u32) => frame::draw_buffer [];
+    "glDrawBuffer" => DrawBuffer, draw_buffer(mode: u32) => frame::draw_buffer [KEEPS_DERIVED];
     /// glReadBuffer(mode): GL_FRONT, GL_BACK, GL_LEFT, GL_FRONT_LEFT or GL_BACK_LEFT, all the one
     /// colour buffer.
-    "glReadBuffer" => ReadBuffer, read_buffer(mode: u32) => frame::read_buffer [];
+    "glReadBuffer" => ReadBuffer, read_buffer(mode: u32) => frame::read_buffer [KEEPS_DERIVED];
     /// glHint(target, mode): checked and recorded; grafika always renders its nicest.
     "glHint" => Hint, hint(target: u32, mode: u32) => raster::hint [KEEPS_DERIVED];
     /// glColorMask(red, green, blue, alpha).
     "glColorMask" => ColorMask, color_mask(red: bool, green: bool, blue: bool, alpha: bool) => frame::color_mask [];
     /// glIndexMask(mask): colour-index mode only; without effect here.
-    "glIndexMask" => IndexMask, index_mask(mask: u32) => frame::index_mask [];
+    "glIndexMask" => IndexMask, index_mask(mask: u32) => frame::index_mask [KEEPS_DERIVED];
     /// glLogicOp(opcode).
     "glLogicOp" => LogicOp, logic_op(opcode: u32) => fragment::logic_op [];
     /// glBlendColor(r, g, b, a).
@@ -296,7 +296,7 @@ gl_ops! {
     /// glMultTransposeMatrixf/d(m), row-major.
     "glMultTransposeMatrix" => MultTransposeMatrix, mult_transpose_matrix(m: [f64; 16]) => matrix::mult_transpose_matrix [];
     /// glPushAttrib(mask): the attribute groups of `mask` saved.
-    "glPushAttrib" => PushAttrib, push_attrib(mask: u32) => attrib::push_attrib [];
+    "glPushAttrib" => PushAttrib, push_attrib(mask: u32) => attrib::push_attrib [KEEPS_DERIVED];
     /// glPopAttrib(): the groups the matching glPushAttrib saved restored.
     "glPopAttrib" => PopAttrib, pop_attrib() => attrib::pop_attrib [];
     /// glPushClientAttrib(mask): GL_CLIENT_PIXEL_STORE_BIT saves the pixel-store state,
