@@ -53,10 +53,10 @@ pub struct ClientArray<'a> {
 }
 
 impl ClientArray<'_> {
-    /// Element `i` as f64 components, normalized for integer types when `normalize` (colours,
+    /// Element `i` as f64 components, normalized for integer types when `NORMALIZE` (colours,
     /// normals); `None` when the element lies beyond the data.
     #[inline]
-    fn element(&self, i: usize, normalize: bool) -> Option<[f64; 4]> {
+    fn element<const NORMALIZE: bool>(&self, i: usize) -> Option<[f64; 4]> {
         let step = if self.stride == 0 {
             self.size
         } else {
@@ -68,8 +68,8 @@ impl ClientArray<'_> {
         let mut out = [0.0, 0.0, 0.0, 1.0];
         // One match per element, then a plain loop over its components.
         #[inline(always)]
-        fn fill<T: Component>(out: &mut [f64; 4], d: &[T], normalize: bool) {
-            if normalize {
+        fn fill<T: Component, const NORMALIZE: bool>(out: &mut [f64; 4], d: &[T]) {
+            if NORMALIZE {
                 for (o, &x) in out.iter_mut().zip(d) {
                     *o = x.normalized();
                 }
@@ -80,14 +80,14 @@ impl ClientArray<'_> {
             }
         }
         match self.data {
-            ArrayData::I8(d) => fill(&mut out, d.get(start..end)?, normalize),
-            ArrayData::U8(d) => fill(&mut out, d.get(start..end)?, normalize),
-            ArrayData::I16(d) => fill(&mut out, d.get(start..end)?, normalize),
-            ArrayData::U16(d) => fill(&mut out, d.get(start..end)?, normalize),
-            ArrayData::I32(d) => fill(&mut out, d.get(start..end)?, normalize),
-            ArrayData::U32(d) => fill(&mut out, d.get(start..end)?, normalize),
-            ArrayData::F32(d) => fill(&mut out, d.get(start..end)?, normalize),
-            ArrayData::F64(d) => fill(&mut out, d.get(start..end)?, normalize),
+            ArrayData::I8(d) => fill::<_, NORMALIZE>(&mut out, d.get(start..end)?),
+            ArrayData::U8(d) => fill::<_, NORMALIZE>(&mut out, d.get(start..end)?),
+            ArrayData::I16(d) => fill::<_, NORMALIZE>(&mut out, d.get(start..end)?),
+            ArrayData::U16(d) => fill::<_, NORMALIZE>(&mut out, d.get(start..end)?),
+            ArrayData::I32(d) => fill::<_, NORMALIZE>(&mut out, d.get(start..end)?),
+            ArrayData::U32(d) => fill::<_, NORMALIZE>(&mut out, d.get(start..end)?),
+            ArrayData::F32(d) => fill::<_, NORMALIZE>(&mut out, d.get(start..end)?),
+            ArrayData::F64(d) => fill::<_, NORMALIZE>(&mut out, d.get(start..end)?),
         }
         Some(out)
     }
@@ -681,11 +681,11 @@ impl Context {
 fn element(i: usize, arrays: &ClientArrays) -> Element {
     let e = arrays
         .edge_flag
-        .and_then(|a| a.element(i, false))
+        .and_then(|a| a.element::<false>(i))
         .map(|f| f[0] != 0.0);
-    let c = arrays.color.and_then(|a| a.element(i, true));
-    let n = arrays.normal.and_then(|a| a.element(i, true));
-    let v = arrays.vertex.and_then(|a| a.element(i, false));
+    let c = arrays.color.and_then(|a| a.element::<true>(i));
+    let n = arrays.normal.and_then(|a| a.element::<true>(i));
+    let v = arrays.vertex.and_then(|a| a.element::<false>(i));
     (e, c, n, v)
 }
 
