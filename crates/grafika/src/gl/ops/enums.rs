@@ -20,6 +20,22 @@ pub(crate) fn mode(m: u32) -> Option<Mode> {
     })
 }
 
+/// The GLenum of a mode (glBegin's argument).
+pub(crate) fn mode_enum(m: Mode) -> u32 {
+    match m {
+        Mode::Points => gl::POINTS,
+        Mode::Lines => gl::LINES,
+        Mode::LineLoop => gl::LINE_LOOP,
+        Mode::LineStrip => gl::LINE_STRIP,
+        Mode::Triangles => gl::TRIANGLES,
+        Mode::TriangleStrip => gl::TRIANGLE_STRIP,
+        Mode::TriangleFan => gl::TRIANGLE_FAN,
+        Mode::Quads => gl::QUADS,
+        Mode::QuadStrip => gl::QUAD_STRIP,
+        Mode::Polygon => gl::POLYGON,
+    }
+}
+
 pub(crate) fn compare(f: u32) -> Option<Compare> {
     Some(match f {
         gl::NEVER => Compare::Never,

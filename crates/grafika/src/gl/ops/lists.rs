@@ -263,7 +263,7 @@ impl Context {
             || (p.inherit[2] > 0 && self.edge_flag != PLACEHOLDER.edge_flag);
         if self.begin.is_none() && !inherits {
             // The common case: the vertices are drawn where they are.
-            super::vertex::begin(self, gl_mode(p.mode));
+            super::vertex::begin(self, enums::mode_enum(p.mode));
             self.begin = None;
             self.end_state(p);
             self.draw(p.mode, &p.vertices);
@@ -276,7 +276,7 @@ impl Context {
         // glBegin (an error inside another glBegin, which then goes on), the vertices with
         // the inherited attributes filled in, glEnd.
         self.execute(Op::Begin {
-            mode: gl_mode(p.mode),
+            mode: enums::mode_enum(p.mode),
         });
         let (color, normal, edge_flag) = (self.color, self.normal, self.edge_flag);
         self.vertices
@@ -309,21 +309,5 @@ impl Context {
         if let Some(f) = p.last_edge_flag {
             self.edge_flag = f;
         }
-    }
-}
-
-/// The glBegin enum of a mode.
-fn gl_mode(m: Mode) -> u32 {
-    match m {
-        Mode::Points => gl::POINTS,
-        Mode::Lines => gl::LINES,
-        Mode::LineLoop => gl::LINE_LOOP,
-        Mode::LineStrip => gl::LINE_STRIP,
-        Mode::Triangles => gl::TRIANGLES,
-        Mode::TriangleStrip => gl::TRIANGLE_STRIP,
-        Mode::TriangleFan => gl::TRIANGLE_FAN,
-        Mode::Quads => gl::QUADS,
-        Mode::QuadStrip => gl::QUAD_STRIP,
-        Mode::Polygon => gl::POLYGON,
     }
 }

@@ -1,0 +1,128 @@
+use super::*;
+
+fn setup(c: &mut Context) {
+    c.matrix_mode(gl::PROJECTION);
+    c.glu_ortho_2d(0.0, 16.0, 0.0, 16.0);
+}
+
+#[test]
+fn arrays_draw_like_immediate_mode() {
+    let pos: [f32; 8] = [1.0, 1.0, 15.0, 1.0, 15.0, 15.0, 1.0, 15.0];
+    let col: [u8; 12] = [255, 0, 0, 0, 255, 0, 0, 0, 255, 255, 255, 0];
+    let arrays = ClientArrays {
+        vertex: Some(ClientArray {
+            size: 2,
+            stride: 0,
+            data: ArrayData::F32(&pos),
+        }),
+        color: Some(ClientArray {
+            size: 3,
+            stride: 0,
+            data: ArrayData::U8(&col),
+        }),
+        normal: None,
+        edge_flag: None,
+    };
+    let mut a = Context::new(16, 16).unwrap();
+    setup(&mut a);
+    a.draw_arrays_from(gl::QUADS, 0, 4, &arrays);
+    let mut b = Context::new(16, 16).unwrap();
+    setup(&mut b);
+    b.begin(gl::QUADS);
+    for k in 0..4 {
+        b.color3ub(col[3 * k], col[3 * k + 1], col[3 * k + 2]);
+        b.vertex2(f64::from(pos[2 * k]), f64::from(pos[2 * k + 1]));
+    }
+    b.end();
+    assert_eq!(a.framebuffer().color, b.framebuffer().color);
+    // Indexed: the same quad as two triangles.
+    let mut e = Context::new(16, 16).unwrap();
+    setup(&mut e);
+    e.draw_elements_from(gl::TRIANGLES, &[0, 1, 2, 0, 2, 3, 99], &arrays);
+    assert_eq!(e.get_error(), gl::NO_ERROR);
+    assert!(e.framebuffer().color.get(8, 8).unwrap().r > 0);
+    // Errors.
+    e.draw_arrays_from(gl::QUADS, 0, -1, &arrays);
+    assert_eq!(e.get_error(), gl::INVALID_VALUE);
+    e.draw_arrays_from(77, 0, 4, &arrays);
+    assert_eq!(e.get_error(), gl::INVALID_ENUM);
+}
+
+#[test]
+fn lists_keep_the_dereferenced_vertices() {
+    let mut pos = vec![1.0f64, 1.0, 0.0, 15.0, 1.0, 0.0, 8.0, 15.0, 0.0];
+    let mut c = Context::new(16, 16).unwrap();
+    setup(&mut c);
+    c.new_list(1, gl::COMPILE);
+    c.draw_arrays_from(
+        gl::TRIANGLES,
+        0,
+        3,
+        &ClientArrays {
+            vertex: Some(ClientArray {
+                size: 3,
+                stride: 0,
+                data: ArrayData::F64(&pos),
+            }),
+            ..ClientArrays::default()
+        },
+    );
+    c.end_list();
+    pos.iter_mut().for_each(|v| *v = -100.0); // changing the array afterwards changes nothing
+    c.call_list(1);
+    assert!(c.framebuffer().color.get(8, 5).unwrap().r > 0);
+    assert_eq!(c.get_error(), gl::NO_ERROR);
+}
+
+#[test]
+fn client_state_is_checked_and_short_shared_arrays_are_not_overread() {
+    let mut c = Context::new(16, 16).unwrap();
+    setup(&mut c);
+    let pos: &[f32] = &[1.0, 1.0, 15.0, 1.0, 8.0, 15.0];
+    c.array_pointer(Array::Vertex, 5, gl::FLOAT, 0, pos.into());
+    assert_eq!(c.get_error(), gl::INVALID_VALUE);
+    c.array_pointer(Array::Vertex, 2, gl::UNSIGNED_BYTE, 0, pos.into());
+    assert_eq!(c.get_error(), gl::INVALID_ENUM);
+    c.array_pointer(Array::Normal, 3, gl::FLOAT, -4, pos.into());
+    assert_eq!(c.get_error(), gl::INVALID_VALUE);
+    c.enable_client_state(gl::LIGHTING);
+    assert_eq!(c.get_error(), gl::INVALID_ENUM);
+    c.interleaved_arrays(0x1234, 0, pos.into());
+    assert_eq!(c.get_error(), gl::INVALID_ENUM);
+    assert_eq!(c.get_pointer(gl::LIGHTING), None);
+    assert_eq!(c.get_error(), gl::INVALID_ENUM);
+    // Three vertices in a shared array: a draw of six reads nothing beyond it.
+    c.array_pointer(Array::Vertex, 2, gl::FLOAT, 0, pos.into());
+    c.enable_client_state(gl::VERTEX_ARRAY);
+    assert!(c.is_enabled(gl::VERTEX_ARRAY));
+    c.draw_arrays(gl::TRIANGLES, 0, 6);
+    c.draw_elements(gl::TRIANGLES, &[0, 1, 2, 7, 8, u32::MAX]);
+    assert_eq!(c.get_error(), gl::NO_ERROR);
+    assert!(c
+        .get_pointer(gl::VERTEX_ARRAY_POINTER)
+        .is_some_and(|p| !p.is_null()));
+    // Unaligned data is read all the same: a stride of 9 bytes over floats.
+    let mut bytes = [0u8; 27];
+    for (k, v) in [1.0f32, 1.0, 15.0, 1.0, 8.0, 15.0].iter().enumerate() {
+        let at = (k / 2) * 9 + (k % 2) * 4 + 1;
+        bytes[at..at + 4].copy_from_slice(&v.to_ne_bytes());
+    }
+    let mut d = Context::new(16, 16).unwrap();
+    setup(&mut d);
+    d.array_pointer(
+        Array::Vertex,
+        2,
+        gl::FLOAT,
+        9,
+        ArraySource::Shared(bytes[1..].into()),
+    );
+    d.enable_client_state(gl::VERTEX_ARRAY);
+    d.draw_arrays(gl::TRIANGLES, 0, 3);
+    let mut e = Context::new(16, 16).unwrap();
+    setup(&mut e);
+    e.array_pointer(Array::Vertex, 2, gl::FLOAT, 0, pos.into());
+    e.enable_client_state(gl::VERTEX_ARRAY);
+    e.draw_arrays(gl::TRIANGLES, 0, 3);
+    assert!(d.framebuffer().color == e.framebuffer().color);
+    assert!(d.framebuffer().color.get(8, 5).unwrap().r > 0);
+}
