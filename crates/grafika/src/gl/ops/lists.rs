@@ -127,7 +127,7 @@ impl Primitive {
 
 impl List {
     /// The list of the recorded `ops`, each complete glBegin … glEnd of vertex calls folded.
-    fn compile(ops: Vec<Op>) -> List {
+    fn compile(mut ops: Vec<Op>) -> List {
         let mut items = Vec::new();
         let mut i = 0;
         while i < ops.len() {
@@ -139,7 +139,8 @@ impl List {
                     continue;
                 }
             }
-            items.push(Item::Op(ops[i].clone()));
+            // Moved out, not copied: the recorded op is not looked at again.
+            items.push(Item::Op(std::mem::replace(&mut ops[i], Op::Flush {})));
             i += 1;
         }
         List { items }
