@@ -113,8 +113,6 @@ pub struct Context {
     fb: Framebuffer,
     width: i32,
     height: i32,
-    /// The pipeline state other than the matrices and lighting, kept as GL sets it.
-    state: crate::pipeline::State,
     caps: Caps,
     stacks: [Stack; 3],
     matrix_mode: MatrixStack,
@@ -122,6 +120,22 @@ pub struct Context {
     normal: Vec3,
     edge_flag: bool,
     polygon_stipple: crate::raster::pattern::Stipple,
+    viewport: pipeline::Rect,
+    /// glDepthRange (n, f), clamped to [0, 1].
+    depth_range: (f64, f64),
+    /// glDepthMask.
+    depth_write: bool,
+    front_face: pipeline::Winding,
+    /// glPolygonMode for front and back faces.
+    polygon_mode: [pipeline::PolygonMode; 2],
+    shading: pipeline::Shading,
+    blend_equation: pipeline::BlendEquation,
+    /// glBlendColor, clamped to [0, 1].
+    blend_color: [f32; 4],
+    /// glColorMask: red, green, blue, alpha.
+    color_mask: [bool; 4],
+    line_width: f32,
+    point_size: f32,
     begin: Option<Mode>,
     vertices: Vec<Vertex>,
     error: u32,
@@ -203,7 +217,6 @@ impl Context {
             fb,
             width: w,
             height: h,
-            state: crate::pipeline::State::new(w, h),
             caps: Caps {
                 dither: true,
                 ..Caps::default()
@@ -215,6 +228,22 @@ impl Context {
             edge_flag: true,
             polygon_stipple: crate::raster::pattern::Stipple::from_gl_bytes(&[0xFF; 128])
                 .expect("128 bytes"),
+            viewport: pipeline::Rect {
+                x: 0,
+                y: 0,
+                width: w,
+                height: h,
+            },
+            depth_range: (0.0, 1.0),
+            depth_write: true,
+            front_face: pipeline::Winding::CounterClockwise,
+            polygon_mode: [pipeline::PolygonMode::Fill; 2],
+            shading: pipeline::Shading::Gouraud,
+            blend_equation: pipeline::BlendEquation::Add,
+            blend_color: [0.0; 4],
+            color_mask: [true; 4],
+            line_width: 1.0,
+            point_size: 1.0,
             begin: None,
             vertices: Vec::new(),
             error: consts::NO_ERROR,
@@ -361,61 +390,74 @@ impl Context {
         }
     }
 
-    /// The pipeline state for the current GL state.
+    /// The pipeline state for the current GL state: made from the Context's fields, which hold
+    /// each GL value once (an enable flag in [`Caps`] beside the value it enables).
     pub(crate) fn pipeline_state(&self) -> pipeline::State {
-        let mut st = self.state.clone();
-        st.modelview = self.top(MatrixStack::Modelview);
-        st.projection = self.top(MatrixStack::Projection);
-        st.depth_test = self.caps.depth_test.then_some(self.depth_func);
-        st.alpha_test = self.caps.alpha_test.then_some(self.alpha_func);
-        st.cull = self.caps.cull_face.then_some(self.cull_face);
-        st.blend = self.caps.blend.then_some(self.blend_func);
-        st.scissor = self.caps.scissor.then_some(self.scissor_box);
-        st.line_stipple = self.caps.line_stipple.then_some(self.stipple);
-        st.polygon_stipple = self.caps.polygon_stipple.then_some(self.polygon_stipple);
-        st.line_smooth = self.caps.line_smooth;
-        st.point_smooth = self.caps.point_smooth;
-        st.fog = self.caps.fog.then_some(self.fog);
-        st.stencil = self.caps.stencil_test.then_some(self.stencil);
-        st.logic_op = self.caps.color_logic_op.then_some(self.logic_op);
-        st.quad_split = if self.begun_in_list {
-            pipeline::QuadSplit::V1V3
-        } else {
-            pipeline::QuadSplit::V0V2
-        };
         let c = &self.caps;
-        st.polygon_offset =
-            (c.offset_point || c.offset_line || c.offset_fill).then_some(pipeline::PolygonOffset {
-                factor: self.polygon_offset.0,
-                units: self.polygon_offset.1,
-                point: c.offset_point,
-                line: c.offset_line,
-                fill: c.offset_fill,
-            });
-        st.clip_planes = (0..CLIP_PLANES)
-            .filter(|&k| c.clip_planes[k])
-            .map(|k| self.clip_planes[k])
-            .collect();
-        st.normal_fix = if self.caps.normalize {
-            NormalFix::Normalize
-        } else if self.caps.rescale_normal {
-            NormalFix::Rescale
-        } else {
-            NormalFix::None
-        };
-        st.lighting = self.caps.lighting.then(|| LightingState {
-            lights: (0..LIGHTS)
-                .filter(|&i| self.caps.lights[i])
-                .map(|i| self.lights[i])
+        pipeline::State {
+            modelview: self.top(MatrixStack::Modelview),
+            projection: self.top(MatrixStack::Projection),
+            viewport: self.viewport,
+            depth_range: self.depth_range,
+            alpha_test: c.alpha_test.then_some(self.alpha_func),
+            depth_test: c.depth_test.then_some(self.depth_func),
+            depth_write: self.depth_write,
+            cull: c.cull_face.then_some(self.cull_face),
+            front_face: self.front_face,
+            polygon_mode: self.polygon_mode,
+            shading: self.shading,
+            lighting: c.lighting.then(|| LightingState {
+                lights: (0..LIGHTS)
+                    .filter(|&i| c.lights[i])
+                    .map(|i| self.lights[i])
+                    .collect(),
+                front: self.materials[0],
+                back: self.materials[1],
+                model: self.light_model,
+                color_material: (c.color_material && self.color_in_begin)
+                    .then_some(self.color_material_mode),
+                color_material_face: self.color_material_face,
+            }),
+            normal_fix: if c.normalize {
+                NormalFix::Normalize
+            } else if c.rescale_normal {
+                NormalFix::Rescale
+            } else {
+                NormalFix::None
+            },
+            scissor: c.scissor.then_some(self.scissor_box),
+            blend: c.blend.then_some(self.blend_func),
+            blend_equation: self.blend_equation,
+            blend_color: self.blend_color,
+            logic_op: c.color_logic_op.then_some(self.logic_op),
+            color_mask: self.color_mask,
+            line_width: self.line_width,
+            point_size: self.point_size,
+            line_stipple: c.line_stipple.then_some(self.stipple),
+            line_smooth: c.line_smooth,
+            point_smooth: c.point_smooth,
+            polygon_stipple: c.polygon_stipple.then_some(self.polygon_stipple),
+            fog: c.fog.then_some(self.fog),
+            stencil: c.stencil_test.then_some(self.stencil),
+            polygon_offset: (c.offset_point || c.offset_line || c.offset_fill).then_some(
+                pipeline::PolygonOffset {
+                    factor: self.polygon_offset.0,
+                    units: self.polygon_offset.1,
+                    point: c.offset_point,
+                    line: c.offset_line,
+                    fill: c.offset_fill,
+                },
+            ),
+            clip_planes: (0..CLIP_PLANES)
+                .filter(|&k| c.clip_planes[k])
+                .map(|k| self.clip_planes[k])
                 .collect(),
-            front: self.materials[0],
-            back: self.materials[1],
-            model: self.light_model,
-            color_material: (self.caps.color_material && self.color_in_begin)
-                .then_some(self.color_material_mode),
-            color_material_face: self.color_material_face,
-        });
-        st
+            quad_split: if self.begun_in_list {
+                pipeline::QuadSplit::V1V3
+            } else {
+                pipeline::QuadSplit::V0V2
+            },
+        }
     }
 
     // Convenience forms with Rust types and the glVertex/glColor families' defaults.

@@ -56,22 +56,13 @@ impl Context {
             consts::TRANSPOSE_TEXTURE_MATRIX => {
                 self.top(MatrixStack::Texture).transpose().m.to_vec()
             }
-            consts::COLOR_WRITEMASK => self
-                .state
-                .color_mask
-                .map(|b| f64::from(u8::from(b)))
-                .to_vec(),
+            consts::COLOR_WRITEMASK => self.color_mask.map(|b| f64::from(u8::from(b))).to_vec(),
             consts::INDEX_WRITEMASK => vec![f64::from(self.index_mask)],
             consts::LOGIC_OP_MODE => vec![f64::from(ops::enums::logic_op_enum(self.logic_op))],
-            consts::BLEND_COLOR => self
-                .state
-                .blend_color
-                .iter()
-                .map(|&v| f64::from(v))
-                .collect(),
+            consts::BLEND_COLOR => self.blend_color.iter().map(|&v| f64::from(v)).collect(),
             consts::BLEND_EQUATION => {
                 vec![f64::from(ops::enums::blend_equation_enum(
-                    self.state.blend_equation,
+                    self.blend_equation,
                 ))]
             }
             consts::BLEND_SRC => vec![f64::from(ops::enums::blend_factor_enum(self.blend_func.0))],
@@ -85,7 +76,7 @@ impl Context {
             consts::PROJECTION_MATRIX => self.top(MatrixStack::Projection).m.to_vec(),
             consts::TEXTURE_MATRIX => self.top(MatrixStack::Texture).m.to_vec(),
             consts::VIEWPORT => {
-                let v = self.state.viewport;
+                let v = self.viewport;
                 vec![v.x.into(), v.y.into(), v.width.into(), v.height.into()]
             }
             consts::MAX_MODELVIEW_STACK_DEPTH => vec![MatrixStack::Modelview.max_depth() as f64],
@@ -103,8 +94,8 @@ impl Context {
             consts::POINT_SIZE_GRANULARITY => vec![1.0],
             consts::LINE_WIDTH_RANGE => vec![1.0, 255.0],
             consts::LINE_WIDTH_GRANULARITY => vec![1.0],
-            consts::POINT_SIZE => vec![self.state.point_size.into()],
-            consts::LINE_WIDTH => vec![self.state.line_width.into()],
+            consts::POINT_SIZE => vec![self.point_size.into()],
+            consts::LINE_WIDTH => vec![self.line_width.into()],
             consts::MATRIX_MODE => vec![f64::from(self.matrix_mode.gl_enum())],
             consts::COLOR_CLEAR_VALUE => self.clear_color.iter().map(|&v| f64::from(v)).collect(),
             consts::CURRENT_COLOR => self.color.iter().map(|&v| f64::from(v)).collect(),
@@ -160,7 +151,7 @@ impl Context {
             consts::CURRENT_NORMAL => vec![self.normal.x, self.normal.y, self.normal.z],
             consts::DEPTH_FUNC => vec![f64::from(ops::enums::compare_enum(self.depth_func))],
             consts::SHADE_MODEL => vec![f64::from(
-                if self.state.shading == crate::pipeline::Shading::Flat {
+                if self.shading == crate::pipeline::Shading::Flat {
                     consts::FLAT
                 } else {
                     consts::SMOOTH

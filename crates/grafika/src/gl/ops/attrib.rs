@@ -99,13 +99,13 @@ impl Context {
             copy!(d, s; color, normal, edge_flag, raster);
         }
         if on(gl::POINT_BIT) {
-            copy!(d, s; state.point_size, caps.point_smooth);
+            copy!(d, s; point_size, caps.point_smooth);
         }
         if on(gl::LINE_BIT) {
-            copy!(d, s; state.line_width, caps.line_smooth, caps.line_stipple, stipple);
+            copy!(d, s; line_width, caps.line_smooth, caps.line_stipple, stipple);
         }
         if on(gl::POLYGON_BIT) {
-            copy!(d, s; caps.cull_face, cull_face, state.front_face, state.polygon_mode,
+            copy!(d, s; caps.cull_face, cull_face, front_face, polygon_mode,
                 caps.polygon_stipple, caps.offset_point, caps.offset_line, caps.offset_fill,
                 polygon_offset);
         }
@@ -117,19 +117,19 @@ impl Context {
         }
         if on(gl::LIGHTING_BIT) {
             copy!(d, s; caps.color_material, color_material_mode, color_material_face,
-                materials, light_model, caps.lighting, lights, caps.lights, state.shading);
+                materials, light_model, caps.lighting, lights, caps.lights, shading);
         }
         if on(gl::FOG_BIT) {
             copy!(d, s; caps.fog, fog);
         }
         if on(gl::DEPTH_BUFFER_BIT) {
-            copy!(d, s; caps.depth_test, depth_func, clear_depth, state.depth_write);
+            copy!(d, s; caps.depth_test, depth_func, clear_depth, depth_write);
         }
         if on(gl::STENCIL_BUFFER_BIT) {
             copy!(d, s; caps.stencil_test, stencil, clear_stencil);
         }
         if on(gl::VIEWPORT_BIT) {
-            copy!(d, s; state.viewport, state.depth_range);
+            copy!(d, s; viewport, depth_range);
         }
         if on(gl::TRANSFORM_BIT) {
             copy!(d, s; matrix_mode, clip_planes, caps.clip_planes, caps.normalize,
@@ -140,8 +140,8 @@ impl Context {
         }
         if on(gl::COLOR_BUFFER_BIT) {
             copy!(d, s; caps.alpha_test, alpha_func, caps.blend, blend_func,
-                state.blend_equation, state.blend_color, caps.dither, caps.color_logic_op,
-                caps.index_logic_op, logic_op, clear_color, state.color_mask, index_mask);
+                blend_equation, blend_color, caps.dither, caps.color_logic_op,
+                caps.index_logic_op, logic_op, clear_color, color_mask, index_mask);
         }
         if on(gl::LIST_BIT) {
             copy!(d, s; list_base);

@@ -112,13 +112,13 @@ pub(super) fn logic_op(c: &mut Context, opcode: u32) {
 
 /// glBlendColor: clamped to [0, 1], NaN as 0.
 pub(super) fn blend_color(c: &mut Context, r: f32, g: f32, b: f32, a: f32) {
-    c.state.blend_color = [r, g, b, a].map(|v| if v.is_nan() { 0.0 } else { v.clamp(0.0, 1.0) });
+    c.blend_color = [r, g, b, a].map(|v| if v.is_nan() { 0.0 } else { v.clamp(0.0, 1.0) });
 }
 
 /// glBlendEquation(mode).
 pub(super) fn blend_equation(c: &mut Context, mode: u32) {
     match enums::blend_equation(mode) {
-        Some(e) => c.state.blend_equation = e,
+        Some(e) => c.blend_equation = e,
         None => c.set_error(gl::INVALID_ENUM),
     }
 }

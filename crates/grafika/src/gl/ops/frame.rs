@@ -17,7 +17,7 @@ pub(super) fn clear(c: &mut Context, mask: u32) {
     if mask & gl::COLOR_BUFFER_BIT != 0 {
         let v = c.clear_color.map(crate::color::to_byte_f32);
         let color = Rgba8::new(v[0], v[1], v[2], v[3]);
-        let m = c.state.color_mask;
+        let m = c.color_mask;
         if m == [true; 4] {
             c.clear_region(|fb, i| fb.color.pixels_mut()[i] = color);
         } else {
@@ -33,7 +33,7 @@ pub(super) fn clear(c: &mut Context, mask: u32) {
             });
         }
     }
-    if mask & gl::DEPTH_BUFFER_BIT != 0 && c.state.depth_write {
+    if mask & gl::DEPTH_BUFFER_BIT != 0 && c.depth_write {
         let d = c.clear_depth as f32;
         c.clear_region(|fb, i| fb.depth[i] = d);
     }
@@ -67,12 +67,12 @@ pub(super) fn clear_stencil(c: &mut Context, s: i32) {
 
 /// glDepthMask(flag).
 pub(super) fn depth_mask(c: &mut Context, flag: bool) {
-    c.state.depth_write = flag;
+    c.depth_write = flag;
 }
 
 /// glColorMask(red, green, blue, alpha): which channels fragments and glClear write.
 pub(super) fn color_mask(c: &mut Context, red: bool, green: bool, blue: bool, alpha: bool) {
-    c.state.color_mask = [red, green, blue, alpha];
+    c.color_mask = [red, green, blue, alpha];
 }
 
 /// glIndexMask: colour-index mode only; recorded for glGet, without effect in RGBA.

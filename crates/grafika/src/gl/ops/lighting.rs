@@ -182,8 +182,8 @@ impl Context {
 /// glShadeModel(mode).
 pub(super) fn shade_model(c: &mut Context, mode: u32) {
     match mode {
-        gl::FLAT => c.state.shading = Shading::Flat,
-        gl::SMOOTH => c.state.shading = Shading::Gouraud,
+        gl::FLAT => c.shading = Shading::Flat,
+        gl::SMOOTH => c.shading = Shading::Gouraud,
         _ => c.set_error(gl::INVALID_ENUM),
     }
 }

@@ -101,7 +101,7 @@ pub(super) fn viewport(c: &mut Context, x: i32, y: i32, width: i32, height: i32)
     if width < 0 || height < 0 {
         return c.set_error(gl::INVALID_VALUE);
     }
-    c.state.viewport = pipeline::Rect {
+    c.viewport = pipeline::Rect {
         x,
         y,
         width: width.min(16384),
@@ -112,7 +112,7 @@ pub(super) fn viewport(c: &mut Context, x: i32, y: i32, width: i32, height: i32)
 /// glDepthRange: both clamped to [0, 1].
 pub(super) fn depth_range(c: &mut Context, near: f64, far: f64) {
     let f = |v: f64| if v.is_nan() { 0.0 } else { v.clamp(0.0, 1.0) };
-    c.state.depth_range = (f(near), f(far));
+    c.depth_range = (f(near), f(far));
 }
 
 /// glClipPlane: p_eye = p_obj · M⁻¹ (OpenGL 1.5 §2.11); a singular modelview keeps the plane

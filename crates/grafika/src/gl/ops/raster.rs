@@ -22,9 +22,9 @@ pub(super) fn polygon_mode(c: &mut Context, face: u32, mode: u32) {
         _ => return c.set_error(gl::INVALID_ENUM),
     };
     match enums::face(face) {
-        Some(Face::Front) => c.state.polygon_mode[0] = m,
-        Some(Face::Back) => c.state.polygon_mode[1] = m,
-        Some(Face::FrontAndBack) => c.state.polygon_mode = [m; 2],
+        Some(Face::Front) => c.polygon_mode[0] = m,
+        Some(Face::Back) => c.polygon_mode[1] = m,
+        Some(Face::FrontAndBack) => c.polygon_mode = [m; 2],
         None => c.set_error(gl::INVALID_ENUM),
     }
 }
@@ -32,8 +32,8 @@ pub(super) fn polygon_mode(c: &mut Context, face: u32, mode: u32) {
 /// glFrontFace(mode).
 pub(super) fn front_face(c: &mut Context, mode: u32) {
     match mode {
-        gl::CCW => c.state.front_face = Winding::CounterClockwise,
-        gl::CW => c.state.front_face = Winding::Clockwise,
+        gl::CCW => c.front_face = Winding::CounterClockwise,
+        gl::CW => c.front_face = Winding::Clockwise,
         _ => c.set_error(gl::INVALID_ENUM),
     }
 }
@@ -51,7 +51,7 @@ pub(super) fn line_width(c: &mut Context, width: f32) {
     if width.is_nan() || width <= 0.0 {
         return c.set_error(gl::INVALID_VALUE);
     }
-    c.state.line_width = width.min(255.0);
+    c.line_width = width.min(255.0);
 }
 
 /// glPointSize: positive; clamped to 255.
@@ -59,7 +59,7 @@ pub(super) fn point_size(c: &mut Context, size: f32) {
     if size.is_nan() || size <= 0.0 {
         return c.set_error(gl::INVALID_VALUE);
     }
-    c.state.point_size = size.min(255.0);
+    c.point_size = size.min(255.0);
 }
 
 /// glLineStipple(factor, pattern).
