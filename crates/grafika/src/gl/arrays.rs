@@ -618,6 +618,11 @@ impl Context {
             for i in indices {
                 self.array_element_from(i, arrays);
             }
+        } else if let Some(fast) = FloatArrays::new(arrays) {
+            self.vertices.reserve(indices.size_hint().0);
+            for i in indices {
+                fast.element(self, i);
+            }
         } else {
             for i in indices {
                 let (e, c, n, v) = element(i, arrays);
@@ -672,6 +677,65 @@ impl Context {
             return;
         }
         self.draw_indices(mode, indices.iter().map(|&i| i as usize), arrays);
+    }
+}
+
+/// The common case read without a per-element type dispatch: every enabled array holds GLfloat
+/// and there is no edge-flag array. Each array is (data, step, components).
+struct FloatArrays<'a> {
+    color: Option<(&'a [f32], usize, usize)>,
+    normal: Option<(&'a [f32], usize, usize)>,
+    vertex: Option<(&'a [f32], usize, usize)>,
+}
+
+impl<'a> FloatArrays<'a> {
+    fn new(arrays: &ClientArrays<'a>) -> Option<FloatArrays<'a>> {
+        if arrays.edge_flag.is_some() {
+            return None;
+        }
+        fn float<'a>(a: Option<ClientArray<'a>>) -> Option<Option<(&'a [f32], usize, usize)>> {
+            match a {
+                None => Some(None),
+                Some(ClientArray {
+                    size,
+                    stride,
+                    data: ArrayData::F32(d),
+                }) => {
+                    let n = size.min(4);
+                    Some(Some((d, if stride == 0 { size } else { stride }, n)))
+                }
+                Some(_) => None,
+            }
+        }
+        Some(FloatArrays {
+            color: float(arrays.color)?,
+            normal: float(arrays.normal)?,
+            vertex: float(arrays.vertex)?,
+        })
+    }
+
+    /// Element `i` of each array (skipped where the array is too short), with the effect of
+    /// glColor, glNormal and glVertex between glBegin and glEnd.
+    #[inline(always)]
+    fn element(&self, c: &mut Context, i: usize) {
+        #[inline(always)]
+        fn get(a: (&[f32], usize, usize), i: usize) -> Option<[f32; 4]> {
+            let (d, step, n) = a;
+            let start = i.checked_mul(step)?;
+            let d = d.get(start..start.checked_add(n)?)?;
+            let mut out = [0.0, 0.0, 0.0, 1.0];
+            out[..n].copy_from_slice(d);
+            Some(out)
+        }
+        if let Some(col) = self.color.and_then(|a| get(a, i)) {
+            c.set_color(col);
+        }
+        if let Some(n) = self.normal.and_then(|a| get(a, i)) {
+            c.normal = crate::math::vec3(n[0].into(), n[1].into(), n[2].into());
+        }
+        if let Some(v) = self.vertex.and_then(|a| get(a, i)) {
+            c.push_vertex(v[0].into(), v[1].into(), v[2].into(), v[3].into());
+        }
     }
 }
 

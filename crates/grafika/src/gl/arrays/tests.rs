@@ -126,3 +126,57 @@ fn client_state_is_checked_and_short_shared_arrays_are_not_overread() {
     assert!(d.framebuffer().color == e.framebuffer().color);
     assert!(d.framebuffer().color.get(8, 5).unwrap().r > 0);
 }
+
+#[test]
+fn float_arrays_read_as_the_general_path_reads_them() {
+    // Interleaved floats (stride 7: position 3, colour 4), normals packed, the colour array two
+    // elements short: the float fast path against the same data as doubles (the general path).
+    let n = 9;
+    let mut inter = Vec::new();
+    let mut normals = Vec::new();
+    for k in 0..n {
+        let a = k as f32 * 0.7;
+        inter.extend_from_slice(&[a.cos() * 7.0 + 8.0, a.sin() * 7.0 + 8.0, 0.1 * k as f32]);
+        inter.extend_from_slice(&[0.1 * k as f32, 1.0 - 0.1 * k as f32, 0.5, 1.0]);
+        normals.extend_from_slice(&[a.cos() * 0.3, 0.2, 1.0]);
+    }
+    let short = &inter[..inter.len() - 14];
+    let wide: Vec<f64> = short.iter().map(|&x| f64::from(x)).collect();
+    let wide_normals: Vec<f64> = normals.iter().map(|&x| f64::from(x)).collect();
+    let draw = |data: ArrayData, normals: ArrayData| {
+        let mut c = Context::new(16, 16).unwrap();
+        setup(&mut c);
+        c.enable(gl::LIGHTING);
+        c.enable(gl::LIGHT0);
+        c.enable(gl::COLOR_MATERIAL);
+        let arrays = ClientArrays {
+            vertex: Some(ClientArray {
+                size: 3,
+                stride: 7,
+                data,
+            }),
+            color: Some(ClientArray {
+                size: 4,
+                stride: 7,
+                data: match data {
+                    ArrayData::F32(d) => ArrayData::F32(&d[3..]),
+                    ArrayData::F64(d) => ArrayData::F64(&d[3..]),
+                    _ => unreachable!(),
+                },
+            }),
+            normal: Some(ClientArray {
+                size: 3,
+                stride: 0,
+                data: normals,
+            }),
+            edge_flag: None,
+        };
+        c.draw_arrays_from(gl::TRIANGLE_FAN, 0, n, &arrays);
+        assert_eq!(c.get_error(), gl::NO_ERROR);
+        (c.framebuffer().color.clone(), c.color, c.normal)
+    };
+    let fast = draw(ArrayData::F32(short), ArrayData::F32(&normals));
+    let general = draw(ArrayData::F64(&wide), ArrayData::F64(&wide_normals));
+    assert_eq!(fast, general);
+    assert!(fast.0.get(8, 8).unwrap().g > 0, "the fan was drawn");
+}
