@@ -24,23 +24,23 @@ pub(super) fn load_identity(c: &mut Context) {
 }
 
 /// glLoadMatrix(m).
-pub(super) fn load_matrix(c: &mut Context, m: [f64; 16]) {
-    *c.current_top() = Mat4::from_gl(m);
+pub(super) fn load_matrix(c: &mut Context, m: Box<[f64; 16]>) {
+    *c.current_top() = Mat4::from_gl(*m);
 }
 
 /// glMultMatrix(m).
-pub(super) fn mult_matrix(c: &mut Context, m: [f64; 16]) {
-    c.multiply(Mat4::from_gl(m));
+pub(super) fn mult_matrix(c: &mut Context, m: Box<[f64; 16]>) {
+    c.multiply(Mat4::from_gl(*m));
 }
 
 /// glLoadTransposeMatrix(m): m in row-major order (OpenGL 1.3).
-pub(super) fn load_transpose_matrix(c: &mut Context, m: [f64; 16]) {
-    *c.current_top() = Mat4::from_gl(m).transpose();
+pub(super) fn load_transpose_matrix(c: &mut Context, m: Box<[f64; 16]>) {
+    *c.current_top() = Mat4::from_gl(*m).transpose();
 }
 
 /// glMultTransposeMatrix(m): m in row-major order (OpenGL 1.3).
-pub(super) fn mult_transpose_matrix(c: &mut Context, m: [f64; 16]) {
-    c.multiply(Mat4::from_gl(m).transpose());
+pub(super) fn mult_transpose_matrix(c: &mut Context, m: Box<[f64; 16]>) {
+    c.multiply(Mat4::from_gl(*m).transpose());
 }
 
 /// glRotate: a zero axis leaves the matrix as it is (Mesa's behaviour; the result is undefined).

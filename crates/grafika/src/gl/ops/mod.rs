@@ -93,12 +93,23 @@ impl OpInfo {
     }
 }
 
+/// The type an op stores an argument as: the argument's own type, or the one after `as` (a
+/// `Box` for the few large arrays, so that an [`Op`] stays small to move: every call moves one).
+macro_rules! stored {
+    ($ty:ty) => {
+        $ty
+    };
+    ($ty:ty, $store:ty) => {
+        $store
+    };
+}
+
 macro_rules! gl_ops {
-    ($( $(#[doc = $doc:literal])* $name:literal => $variant:ident, $method:ident ( $($arg:ident : $ty:ty),* ) => $topic:ident :: $handler:ident [$($flag:ident)*]; )*) => {
+    ($( $(#[doc = $doc:literal])* $name:literal => $variant:ident, $method:ident ( $($arg:ident : $ty:ty $(as $store:ty)?),* ) => $topic:ident :: $handler:ident [$($flag:ident)*]; )*) => {
         /// One OpenGL call with its arguments: an entry of the op table.
         #[derive(Clone, Debug, PartialEq)]
         pub enum Op {
-            $( $(#[doc = $doc])* $variant { $(#[allow(missing_docs)] $arg: $ty),* }, )*
+            $( $(#[doc = $doc])* $variant { $(#[allow(missing_docs)] $arg: stored!($ty $(, $store)?)),* }, )*
         }
 
         /// The op table, in table order.
@@ -115,7 +126,7 @@ macro_rules! gl_ops {
             /// test that calls every entry runs.
             #[cfg(test)]
             pub(crate) fn samples(k: u64) -> Vec<Op> {
-                vec![$( Op::$variant { $($arg: <$ty as SampleArg>::sample(k)),* } ),*]
+                vec![$( Op::$variant { $($arg: <$ty as SampleArg>::sample(k).into()),* } ),*]
             }
 
             /// The call's table entry.
@@ -135,7 +146,7 @@ macro_rules! gl_ops {
 
         impl Context {
             // The methods take the C call's arguments, however many (glBitmap has seven).
-            $( $(#[doc = $doc])* #[allow(clippy::too_many_arguments)] pub fn $method(&mut self, $($arg: $ty),*) { self.call(Op::$variant { $($arg),* }); } )*
+            $( $(#[doc = $doc])* #[allow(clippy::too_many_arguments)] pub fn $method(&mut self, $($arg: $ty),*) { self.call(Op::$variant { $($arg: $arg.into()),* }); } )*
 
             /// Runs the op's handler.
             fn dispatch(&mut self, op: Op) {
@@ -162,7 +173,7 @@ gl_ops! {
     /// (drawn in GL_LINE and GL_POINT polygon modes).
     "glEdgeFlag" => EdgeFlag, edge_flag(flag: bool) => vertex::edge_flag [IN_BEGIN KEEPS_DERIVED];
     /// glPolygonStipple(mask): 128 bytes, bottom row first, most significant bit leftmost.
-    "glPolygonStipple" => PolygonStipple, polygon_stipple(mask: [u8; 128]) => raster::polygon_stipple [];
+    "glPolygonStipple" => PolygonStipple, polygon_stipple(mask: [u8; 128] as Box<[u8; 128]>) => raster::polygon_stipple [];
     /// glRect(x1, y1, x2, y2).
     "glRect" => Rect, rect(x1: f64, y1: f64, x2: f64, y2: f64) => vertex::rect [KEEPS_DERIVED];
     /// glClear(mask).
@@ -176,9 +187,9 @@ gl_ops! {
     /// glLoadIdentity().
     "glLoadIdentity" => LoadIdentity, load_identity() => matrix::load_identity [];
     /// glLoadMatrixf/d(m), column-major.
-    "glLoadMatrix" => LoadMatrix, load_matrix(m: [f64; 16]) => matrix::load_matrix [];
+    "glLoadMatrix" => LoadMatrix, load_matrix(m: [f64; 16] as Box<[f64; 16]>) => matrix::load_matrix [];
     /// glMultMatrixf/d(m), column-major.
-    "glMultMatrix" => MultMatrix, mult_matrix(m: [f64; 16]) => matrix::mult_matrix [];
+    "glMultMatrix" => MultMatrix, mult_matrix(m: [f64; 16] as Box<[f64; 16]>) => matrix::mult_matrix [];
     /// glRotatef/d(angle in degrees, x, y, z).
     "glRotate" => Rotate, rotate(angle: f64, x: f64, y: f64, z: f64) => matrix::rotate [];
     /// glTranslatef/d(x, y, z).
@@ -292,9 +303,9 @@ gl_ops! {
     /// glBlendEquation(mode).
     "glBlendEquation" => BlendEquation, blend_equation(mode: u32) => fragment::blend_equation [];
     /// glLoadTransposeMatrixf/d(m), row-major.
-    "glLoadTransposeMatrix" => LoadTransposeMatrix, load_transpose_matrix(m: [f64; 16]) => matrix::load_transpose_matrix [];
+    "glLoadTransposeMatrix" => LoadTransposeMatrix, load_transpose_matrix(m: [f64; 16] as Box<[f64; 16]>) => matrix::load_transpose_matrix [];
     /// glMultTransposeMatrixf/d(m), row-major.
-    "glMultTransposeMatrix" => MultTransposeMatrix, mult_transpose_matrix(m: [f64; 16]) => matrix::mult_transpose_matrix [];
+    "glMultTransposeMatrix" => MultTransposeMatrix, mult_transpose_matrix(m: [f64; 16] as Box<[f64; 16]>) => matrix::mult_transpose_matrix [];
     /// glPushAttrib(mask): the attribute groups of `mask` saved.
     "glPushAttrib" => PushAttrib, push_attrib(mask: u32) => attrib::push_attrib [KEEPS_DERIVED];
     /// glPopAttrib(): the groups the matching glPushAttrib saved restored.
@@ -419,5 +430,16 @@ mod samples {
         fn sample(k: u64) -> Vec<u32> {
             (0..k as u32 % 5).collect()
         }
+    }
+}
+
+#[cfg(test)]
+mod size {
+    /// Every call moves an op (into the list being compiled, into its handler): the large
+    /// arrays are boxed so that moving one stays a few words.
+    #[test]
+    fn an_op_is_small() {
+        let size = std::mem::size_of::<super::Op>();
+        assert!(size <= 56, "Op is {size} bytes");
     }
 }

@@ -9,8 +9,8 @@ use crate::raster::pattern::Stipple;
 use crate::raster::style::LineStipple;
 
 /// glPolygonStipple(mask).
-pub(super) fn polygon_stipple(c: &mut Context, mask: [u8; 128]) {
-    c.polygon_stipple = Stipple::from_gl_bytes(&mask).expect("128 bytes");
+pub(super) fn polygon_stipple(c: &mut Context, mask: Box<[u8; 128]>) {
+    c.polygon_stipple = Stipple::from_gl_bytes(&mask[..]).expect("128 bytes");
 }
 
 /// glPolygonMode(face, mode).
