@@ -24,21 +24,25 @@ pub(super) fn load_identity(c: &mut Context) {
 }
 
 /// glLoadMatrix(m).
+#[allow(clippy::boxed_local)] // the op table stores the array boxed
 pub(super) fn load_matrix(c: &mut Context, m: Box<[f64; 16]>) {
     *c.current_top() = Mat4::from_gl(*m);
 }
 
 /// glMultMatrix(m).
+#[allow(clippy::boxed_local)] // the op table stores the array boxed
 pub(super) fn mult_matrix(c: &mut Context, m: Box<[f64; 16]>) {
     c.multiply(Mat4::from_gl(*m));
 }
 
 /// glLoadTransposeMatrix(m): m in row-major order (OpenGL 1.3).
+#[allow(clippy::boxed_local)] // the op table stores the array boxed
 pub(super) fn load_transpose_matrix(c: &mut Context, m: Box<[f64; 16]>) {
     *c.current_top() = Mat4::from_gl(*m).transpose();
 }
 
 /// glMultTransposeMatrix(m): m in row-major order (OpenGL 1.3).
+#[allow(clippy::boxed_local)] // the op table stores the array boxed
 pub(super) fn mult_transpose_matrix(c: &mut Context, m: Box<[f64; 16]>) {
     c.multiply(Mat4::from_gl(*m).transpose());
 }

@@ -9,6 +9,7 @@ use crate::raster::pattern::Stipple;
 use crate::raster::style::LineStipple;
 
 /// glPolygonStipple(mask).
+#[allow(clippy::boxed_local)] // the op table stores the array boxed
 pub(super) fn polygon_stipple(c: &mut Context, mask: Box<[u8; 128]>) {
     c.polygon_stipple = Stipple::from_gl_bytes(&mask[..]).expect("128 bytes");
 }
