@@ -74,6 +74,27 @@ enum Command {
         #[arg(long)]
         png: PathBuf,
     },
+    /// Render a scene file (grafika-scene/1, docs/scene-format.md) with a visible-surface
+    /// algorithm.
+    Render {
+        /// The scene file.
+        scene: PathBuf,
+        /// z-buffer or ray-cast.
+        #[arg(long, default_value = "z-buffer")]
+        algorithm: String,
+        /// The PNG to write.
+        #[arg(long)]
+        png: PathBuf,
+        /// Width in pixels (default: the scene's).
+        #[arg(long)]
+        width: Option<u32>,
+        /// Height in pixels (default: the scene's).
+        #[arg(long)]
+        height: Option<u32>,
+        /// Print the algorithm's counters on stderr, one `name: value` per line.
+        #[arg(long)]
+        stats: bool,
+    },
 }
 
 fn main() -> ExitCode {
@@ -108,6 +129,14 @@ fn main() -> ExitCode {
             };
             set_text(&text, &font, &style, &png)
         }
+        Some(Command::Render {
+            scene,
+            algorithm,
+            png,
+            width,
+            height,
+            stats,
+        }) => render(&scene, &algorithm, &png, width, height, stats),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -135,6 +164,39 @@ fn set_text(
         picture.width(),
         picture.height()
     );
+    Ok(())
+}
+
+fn render(
+    scene: &std::path::Path,
+    algorithm: &str,
+    png: &std::path::Path,
+    width: Option<u32>,
+    height: Option<u32>,
+    stats: bool,
+) -> Result<(), String> {
+    use grafika::visible::Algorithm;
+    let algorithm = Algorithm::from_name(algorithm).ok_or_else(|| {
+        let names: Vec<&str> = Algorithm::ALL.iter().map(|a| a.name()).collect();
+        format!(
+            "unknown algorithm \"{algorithm}\" (one of: {})",
+            names.join(", ")
+        )
+    })?;
+    let scene = grafika::scene::Scene::load(scene).map_err(|e| e.to_string())?;
+    let (w, h) = (
+        width.unwrap_or(scene.image.width),
+        height.unwrap_or(scene.image.height),
+    );
+    let start = std::time::Instant::now();
+    let r = grafika::visible::render(&scene, algorithm, w, h).map_err(|e| e.to_string())?;
+    let elapsed = start.elapsed();
+    r.image.write_png(png).map_err(|e| e.to_string())?;
+    if stats {
+        eprint!("{}", r.stats);
+        eprintln!("milliseconds: {}", elapsed.as_millis());
+    }
+    println!("wrote {} ({w} x {h}, {})", png.display(), algorithm.name());
     Ok(())
 }
 

@@ -38,6 +38,16 @@ pub enum Error {
         /// The underlying error.
         source: std::io::Error,
     },
+    /// A scene file is malformed: `at` names the place (`objects[2] "floor": key "radius"`).
+    #[error("{}{at}: {detail}", file.as_ref().map(|f| format!("{}: ", f.display())).unwrap_or_default())]
+    Scene {
+        /// The scene file, when read from one.
+        file: Option<PathBuf>,
+        /// The object and key.
+        at: String,
+        /// What is wrong.
+        detail: String,
+    },
     /// A PNG could not be encoded or decoded.
     #[error("{path}: PNG error: {detail}")]
     Png {

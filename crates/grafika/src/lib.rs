@@ -47,10 +47,12 @@ pub mod light;
 pub mod math;
 pub mod pipeline;
 pub mod raster;
+pub mod scene;
 pub mod showcase;
 pub mod text;
 pub mod transform;
 pub mod view;
+pub mod visible;
 
 pub use canvas::{Canvas, Pixel, Span};
 pub use color::Rgba8;

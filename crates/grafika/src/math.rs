@@ -108,6 +108,12 @@ impl Vec2 {
 }
 
 impl Vec3 {
+    /// The component-wise product (colour times colour).
+    #[inline]
+    pub fn mul_elem(self, o: Vec3) -> Vec3 {
+        vec3(self.x * o.x, self.y * o.y, self.z * o.z)
+    }
+
     /// The cross product.
     pub fn cross(self, o: Vec3) -> Vec3 {
         vec3(

@@ -1,0 +1,347 @@
+use super::*;
+use crate::math::vec3;
+
+const SCENE: &str = r#"{
+  "schema": "grafika-scene/1",
+  "name": "t",
+  "image": { "width": 40, "height": 30 },
+  "camera": { "eye": [0, 0, 5], "look_at": [0, 0, 0], "up": [0, 1, 0], "vfov_deg": 40 },
+  "lights": [ { "type": "point", "position": [1, 2, 3], "color": [1, 1, 1] } ],
+  "materials": { "m": { "color": [1, 0, 0], "ka": 0.1, "kd": 0.9 } },
+  "objects": [
+    { "type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "m", "name": "ball" },
+    { "type": "plane", "point": [0, -1, 0], "normal": [0, 2, 0], "material": "m",
+      "checker": { "size": 1, "u_axis": [1, 0, 0], "v_axis": [0, 0, 1],
+                   "colors": [[1, 1, 1], [0, 0, 0]] } },
+    { "type": "polygon", "vertices": [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]], "material": "m" },
+    { "type": "group", "transform": [2, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 1, 2, 3, 1],
+      "objects": [ { "type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "m" } ] }
+  ]
+}"#;
+
+fn read(text: &str) -> Result<Scene> {
+    Scene::from_json(text, std::path::Path::new("."))
+}
+
+/// The scene with `key` of the JSON object at `pointer` set to `value` (or removed for null).
+fn with(pointer: &str, key: &str, value: serde_json::Value) -> String {
+    let mut v: serde_json::Value = serde_json::from_str(SCENE).unwrap();
+    let o = v.pointer_mut(pointer).unwrap().as_object_mut().unwrap();
+    if value.is_null() {
+        o.remove(key);
+    } else {
+        o.insert(key.to_string(), value);
+    }
+    v.to_string()
+}
+
+fn refusal(text: &str) -> (String, String) {
+    match read(text) {
+        Err(Error::Scene { at, detail, .. }) => (at, detail),
+        other => panic!("expected a scene error, got {other:?}"),
+    }
+}
+
+#[test]
+fn a_scene_reads_with_its_defaults_and_flattens() {
+    let s = read(SCENE).unwrap();
+    assert_eq!(s.name, "t");
+    assert_eq!(s.image.samples_per_pixel, 1);
+    assert_eq!(s.render, RenderSettings::default());
+    assert_eq!(s.material(0).ks, 0.0);
+    assert_eq!(s.material(0).shininess, 1.0);
+    let surfaces = s.surfaces();
+    assert_eq!(surfaces.len(), 4);
+    assert_eq!(surfaces[0].name.as_deref(), Some("ball"));
+    assert_eq!(surfaces[3].path, "objects[3].objects[0]");
+    // The plane's normal is made unit; the polygon's Newell normal is +z.
+    match &surfaces[1].shape {
+        Shape::Plane { normal, .. } => assert_eq!(*normal, vec3(0.0, 1.0, 0.0)),
+        s => panic!("{s:?}"),
+    }
+    match &surfaces[2].shape {
+        Shape::Polygon { normal, .. } => assert_eq!(*normal, vec3(0.0, 0.0, 1.0)),
+        s => panic!("{s:?}"),
+    }
+    // The grouped sphere is an ellipsoid about (1, 2, 3), twice as wide in x.
+    let ray = camera::Ray {
+        origin: vec3(10.0, 2.0, 3.0),
+        dir: vec3(-1.0, 0.0, 0.0),
+    };
+    let t = surfaces[3].intersect_face(&ray, 0, 1e-6).unwrap();
+    assert!((t - 7.0).abs() < 1e-12, "{t}");
+    let n = surfaces[3].normal_at(ray.at(t), 0);
+    assert!((n - vec3(1.0, 0.0, 0.0)).length() < 1e-12);
+}
+
+#[test]
+fn writing_and_reading_back_gives_the_same_scene() {
+    let s = read(SCENE).unwrap();
+    let again = read(&s.to_json()).unwrap();
+    assert_eq!(s, again);
+}
+
+#[test]
+fn malformed_scenes_are_refused_naming_the_place_and_the_key() {
+    use serde_json::json;
+    let cases: Vec<(String, &str, &str)> = vec![
+        ("{".into(), "line", "not valid JSON"),
+        ("[1]".into(), "", "expected an object"),
+        (
+            with("", "schema", json!("grafika-scene/2")),
+            "key \"schema\"",
+            "expected",
+        ),
+        (with("", "schema", json!(null)), "key \"schema\"", "missing"),
+        (with("", "image", json!(null)), "key \"image\"", "missing"),
+        (
+            with("/image", "width", json!(0)),
+            "image: key \"width\"",
+            "integer",
+        ),
+        (
+            with("/image", "height", json!("30")),
+            "image: key \"height\"",
+            "integer",
+        ),
+        (
+            with("/camera", "eye", json!([0, 0])),
+            "camera: key \"eye\"",
+            "[x, y, z]",
+        ),
+        (
+            with("/camera", "look_at", json!([0, 0, 5])),
+            "camera: key \"look_at\"",
+            "equals the eye",
+        ),
+        (
+            with("/camera", "up", json!([0, 0, 1])),
+            "camera: key \"up\"",
+            "parallel",
+        ),
+        (
+            with("/camera", "vfov_deg", json!(180)),
+            "camera: key \"vfov_deg\"",
+            "angle",
+        ),
+        (
+            with("/camera", "projection", json!("fisheye")),
+            "camera: key \"projection\"",
+            "fisheye",
+        ),
+        (
+            with("/materials/m", "kd", json!(null)),
+            "materials \"m\": key \"kd\"",
+            "missing",
+        ),
+        (
+            with("/materials/m", "ka", json!(-1)),
+            "materials \"m\": key \"ka\"",
+            "≥ 0",
+        ),
+        (
+            with("/materials/m", "ior", json!(0)),
+            "materials \"m\": key \"ior\"",
+            "> 0",
+        ),
+        (
+            with("/lights/0", "type", json!("spot")),
+            "lights[0]: key \"type\"",
+            "point",
+        ),
+        (
+            with("/objects/0", "radius", json!(-1)),
+            "objects[0] \"ball\": key \"radius\"",
+            "> 0",
+        ),
+        (
+            with("/objects/0", "radius", json!(null)),
+            "objects[0] \"ball\": key \"radius\"",
+            "missing",
+        ),
+        (
+            with("/objects/0", "center", json!([0, "x", 0])),
+            "objects[0] \"ball\": key \"center\"",
+            "finite",
+        ),
+        (
+            with("/objects/0", "material", json!("gold")),
+            "objects[0] \"ball\": key \"material\"",
+            "no material named \"gold\"",
+        ),
+        (
+            with("/objects/0", "type", json!("torus")),
+            "objects[0] \"ball\": key \"type\"",
+            "unknown type",
+        ),
+        (
+            with("/objects/1", "normal", json!([0, 0, 0])),
+            "objects[1]: key \"normal\"",
+            "zero",
+        ),
+        (
+            with("/objects/1/checker", "colors", json!([[1, 1, 1]])),
+            "objects[1]: key \"checker\": key \"colors\"",
+            "two",
+        ),
+        (
+            with("/objects/2", "vertices", json!([[0, 0, 0], [1, 0, 0]])),
+            "objects[2]: key \"vertices\"",
+            "at least 3",
+        ),
+        (
+            with(
+                "/objects/2",
+                "vertices",
+                json!([[0, 0, 0], [1, 1, 1], [2, 2, 2]]),
+            ),
+            "objects[2]: key \"vertices\"",
+            "degenerate",
+        ),
+        (
+            with(
+                "/objects/2",
+                "vertices",
+                json!([[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0.5]]),
+            ),
+            "objects[2]: key \"vertices\"",
+            "not planar",
+        ),
+        (
+            with(
+                "/objects/3",
+                "transform",
+                serde_json::Value::from(vec![0; 16]),
+            ),
+            "objects[3]: key \"transform\"",
+            "not invertible",
+        ),
+        (
+            with("/objects/3", "transform", json!([1, 2, 3])),
+            "objects[3]: key \"transform\"",
+            "16",
+        ),
+        (
+            with("/objects/3/objects/0", "radius", json!(0)),
+            "objects[3].objects[0]: key \"radius\"",
+            "> 0",
+        ),
+        (
+            with("/objects/0", "type", json!("mesh")),
+            "objects[0] \"ball\": key \"file\"",
+            "missing",
+        ),
+        (
+            with("/objects/0", "file", json!("no/such.obj")).replace("\"sphere\"", "\"mesh\""),
+            "objects[0] \"ball\": key \"file\"",
+            "such.obj",
+        ),
+        (
+            SCENE.replace(
+                "\"radius\": 1, \"material\": \"m\", \"name\"",
+                "\"radius\": 1e999, \"material\": \"m\", \"name\"",
+            ),
+            "line",
+            "not valid JSON",
+        ),
+    ];
+    for (text, at, detail) in cases {
+        let (got_at, got_detail) = refusal(&text);
+        assert!(
+            got_at.starts_with(at),
+            "at {got_at:?}, wanted {at:?} ({got_detail})"
+        );
+        assert!(
+            got_detail.contains(detail),
+            "{got_at}: {got_detail:?} lacks {detail:?}"
+        );
+    }
+}
+
+#[test]
+fn deep_nesting_is_refused() {
+    let mut objects =
+        r#"{ "type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "m" }"#.to_string();
+    for _ in 0..70 {
+        objects = format!(r#"{{ "type": "group", "objects": [{objects}] }}"#);
+    }
+    let text = with("", "objects", serde_json::Value::Null).replace(
+        "\"schema\"",
+        &format!("\"objects\": [{objects}], \"schema\""),
+    );
+    let (_, detail) = refusal(&text);
+    assert!(
+        detail.contains("nest") || detail.contains("JSON"),
+        "{detail}"
+    );
+}
+
+#[test]
+fn obj_meshes_read_their_subset_and_refuse_the_rest() {
+    let p = std::path::Path::new("m.obj");
+    let text = "# a square and a triangle\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvn 0 0 1\n\
+                vt 0 0\nf 1//1 2//1 3//1 4//1\nf -4/1 -3/1 -1/1\ns off\n";
+    let m = obj::Mesh::parse(text, p).unwrap();
+    assert_eq!(m.positions.len(), 4);
+    assert_eq!(m.faces.len(), 2);
+    assert_eq!(m.faces[0][0], (0, Some(0)));
+    assert_eq!(m.faces[1], vec![(0, None), (1, None), (3, None)]);
+    let w = m.to_world(None, true);
+    assert_eq!(w.triangles.len(), 3, "the square is two triangles");
+    assert_eq!(w.corner_normals[0][0], vec3(0.0, 0.0, 1.0));
+    for (bad, detail) in [
+        ("v 0 0\nf 1 1 1\n", "3 coordinates"),
+        ("v 0 0 x\n", "finite"),
+        ("v 0 0 0\nf 1 2 3\n", "out of range"),
+        ("v 0 0 0\nf 0 1 1\n", "out of range"),
+        ("v 0 0 0\nv 1 0 0\nf 1 2\n", "at least 3"),
+        ("v 0 0 0\n", "no faces"),
+        ("v 0 0 0\nf 1 1 1/2/3\n", "normal index"),
+    ] {
+        match obj::Mesh::parse(bad, p) {
+            Err(Error::Scene { at, detail: d, .. }) => {
+                assert!(at.starts_with("line"), "{at}");
+                assert!(d.contains(detail), "{bad:?}: {d}");
+            }
+            other => panic!("{bad:?}: {other:?}"),
+        }
+    }
+}
+
+#[test]
+fn concave_polygons_are_cut_into_triangles_covering_them() {
+    // An L shape: area 3.
+    let l = [
+        vec3(0.0, 0.0, 0.0),
+        vec3(2.0, 0.0, 0.0),
+        vec3(2.0, 1.0, 0.0),
+        vec3(1.0, 1.0, 0.0),
+        vec3(1.0, 2.0, 0.0),
+        vec3(0.0, 2.0, 0.0),
+    ];
+    let pieces = tessellate::convex_pieces(&l, vec3(0.0, 0.0, 1.0));
+    assert_eq!(pieces.len(), 4);
+    let area: f64 = pieces.iter().map(|p| newell_normal(p).z / 2.0).sum();
+    assert!((area - 3.0).abs() < 1e-12, "{area}");
+    let square = &l[..3];
+    assert_eq!(
+        tessellate::convex_pieces(square, vec3(0.0, 0.0, 1.0)).len(),
+        1
+    );
+}
+
+#[test]
+fn the_camera_ray_follows_the_format() {
+    let s = read(SCENE).unwrap();
+    let v = s.camera.view(40, 30);
+    // The centre of the picture looks straight at look_at.
+    let r = v.ray_at(20.0, 15.0);
+    assert!((r.dir - vec3(0.0, 0.0, -1.0)).length() < 1e-12);
+    // Pixel (0, 0) is top left: x < 0, y > 0.
+    let r = v.ray(0, 0);
+    assert!(r.dir.x < 0.0 && r.dir.y > 0.0);
+    // to_pixel inverts ray_at.
+    let e = v.to_eye(r.at(3.0));
+    let (x, y) = v.to_pixel(e);
+    assert!((x - 0.5).abs() < 1e-9 && (y - 0.5).abs() < 1e-9, "{x} {y}");
+}

@@ -1,0 +1,203 @@
+//! The visible-surface algorithms of chapter 13 (slides 292–343), over one scene and with one
+//! kind of result, so that they are interchangeable and can be compared pixel by pixel.
+//!
+//! Each algorithm decides, for every pixel centre, which face of which surface is the nearest
+//! there: a [`Visibility`]. [`shade`] then colours every pixel with the scene format's local
+//! model (no shadows) at the point where the pixel's ray meets that face, the same for every
+//! algorithm, so two algorithms that agree on visibility give the same picture.
+//!
+//! - [`ray_cast`]: the nearest hit of each pixel's ray, with a bounding-volume hierarchy
+//!   (slides 411–417) — the reference the others are checked against;
+//! - [`z_buffer`]: the facets drawn through grafika's own pipeline with the depth test
+//!   (slides 322–325), each facet's number as its flat colour.
+//!
+//! The polygon algorithms share the preliminaries in [`screen`]: tessellation
+//! ([`crate::scene::tessellate`]), back-face culling of closed surfaces, clipping to the view
+//! volume and the projection with normalized depth. `grafika render SCENE --algorithm ALG`
+//! runs them from the command line.
+
+pub mod ray_cast;
+pub mod screen;
+pub mod z_buffer;
+
+use crate::canvas::Canvas;
+use crate::error::{Error, Result};
+use crate::scene::{shade as shading, Scene, Surface};
+
+/// The algorithms, by their command-line names.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Algorithm {
+    /// `z-buffer`.
+    ZBuffer,
+    /// `ray-cast`.
+    RayCast,
+}
+
+impl Algorithm {
+    /// Every algorithm, in the order the course presents them.
+    pub const ALL: [Algorithm; 2] = [Algorithm::ZBuffer, Algorithm::RayCast];
+
+    /// The command-line name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Algorithm::ZBuffer => "z-buffer",
+            Algorithm::RayCast => "ray-cast",
+        }
+    }
+
+    /// The algorithm with command-line name `name`.
+    pub fn from_name(name: &str) -> Option<Algorithm> {
+        Algorithm::ALL.into_iter().find(|a| a.name() == name)
+    }
+}
+
+/// The face seen at a pixel.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct Hit {
+    /// Index into the scene's [`Scene::surfaces`].
+    pub surface: u32,
+    /// The face of that surface (a mesh's triangle; 0 for the others).
+    pub face: u32,
+}
+
+/// Per pixel, rows from the top, the face seen there (`None`: the background).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Visibility {
+    /// Width in pixels.
+    pub width: u32,
+    /// Height in pixels.
+    pub height: u32,
+    /// `width × height` entries, row 0 at the top.
+    pub hits: Vec<Option<Hit>>,
+}
+
+impl Visibility {
+    /// All background.
+    pub fn empty(width: u32, height: u32) -> Visibility {
+        Visibility {
+            width,
+            height,
+            hits: vec![None; width as usize * height as usize],
+        }
+    }
+
+    /// The face seen at pixel (i, j), row 0 at the top.
+    pub fn at(&self, i: u32, j: u32) -> Option<Hit> {
+        self.hits[j as usize * self.width as usize + i as usize]
+    }
+}
+
+/// An algorithm's counters, in the order it reports them (`--stats` prints one
+/// `name: value` per line).
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct Stats {
+    /// (name, value) pairs.
+    pub entries: Vec<(&'static str, u64)>,
+}
+
+impl Stats {
+    /// Adds `n` to the counter `name` (made at the end if new).
+    pub fn add(&mut self, name: &'static str, n: u64) {
+        match self.entries.iter_mut().find(|(k, _)| *k == name) {
+            Some((_, v)) => *v += n,
+            None => self.entries.push((name, n)),
+        }
+    }
+
+    /// The counter `name`, 0 if it was never added to.
+    pub fn get(&self, name: &str) -> u64 {
+        self.entries
+            .iter()
+            .find(|(k, _)| *k == name)
+            .map_or(0, |(_, v)| *v)
+    }
+}
+
+impl std::fmt::Display for Stats {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        for (k, v) in &self.entries {
+            writeln!(f, "{k}: {v}")?;
+        }
+        Ok(())
+    }
+}
+
+/// A rendered picture and the counters of the algorithm that made it.
+#[derive(Clone, Debug)]
+pub struct Rendered {
+    /// The picture.
+    pub image: Canvas,
+    /// What it decided at each pixel.
+    pub visibility: Visibility,
+    /// The algorithm's counters.
+    pub stats: Stats,
+}
+
+/// Which face `algorithm` sees at each pixel of `scene`'s `width × height` picture.
+pub fn visibility(
+    scene: &Scene,
+    surfaces: &[Surface],
+    algorithm: Algorithm,
+    width: u32,
+    height: u32,
+    stats: &mut Stats,
+) -> Result<Visibility> {
+    if width == 0 || height == 0 || u64::from(width) * u64::from(height) > crate::canvas::MAX_PIXELS
+    {
+        return Err(Error::Invalid {
+            what: "picture size",
+            detail: format!("{width}×{height}"),
+        });
+    }
+    let view = scene.camera.view(width, height);
+    Ok(match algorithm {
+        Algorithm::RayCast => ray_cast::visibility(surfaces, &view, stats),
+        Algorithm::ZBuffer => {
+            let facets = crate::scene::tessellate::facets(surfaces, &view);
+            let polygons = screen::project(&facets, &view, stats);
+            z_buffer::visibility(&polygons, width, height, stats)?
+        }
+    })
+}
+
+/// Renders `scene` at `width × height` with `algorithm`: its visibility, shaded.
+pub fn render(scene: &Scene, algorithm: Algorithm, width: u32, height: u32) -> Result<Rendered> {
+    let surfaces = scene.surfaces();
+    let mut stats = Stats::default();
+    let visibility = visibility(scene, &surfaces, algorithm, width, height, &mut stats)?;
+    let image = shade(scene, &surfaces, &visibility)?;
+    Ok(Rendered {
+        image,
+        visibility,
+        stats,
+    })
+}
+
+/// Colours every pixel of `visibility`: the local model at the point where the pixel centre's
+/// ray meets the face seen there, the background where there is none.
+pub fn shade(scene: &Scene, surfaces: &[Surface], visibility: &Visibility) -> Result<Canvas> {
+    let (w, h) = (visibility.width, visibility.height);
+    let view = scene.camera.view(w, h);
+    let background = shading::to_rgba8(scene.render.background);
+    let mut image = Canvas::filled(w, h, background)?;
+    let pixels = image.pixels_mut();
+    for j in 0..h {
+        // Canvas rows are bottom first.
+        let row = (h - 1 - j) as usize * w as usize;
+        for i in 0..w {
+            let Some(hit) = visibility.at(i, j) else {
+                continue;
+            };
+            let surface = &surfaces[hit.surface as usize];
+            let ray = view.ray(i, j);
+            if let Some(t) = surface.locate(&ray, hit.face as usize) {
+                let c = shading::unshadowed(scene, surface, hit.face as usize, &ray, t);
+                pixels[row + i as usize] = shading::to_rgba8(c);
+            }
+        }
+    }
+    Ok(image)
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,318 @@
+use super::*;
+use crate::math::{vec3, Vec3};
+use crate::scene::{ImageSpec, Material, Object, ObjectKind, RenderSettings, Scene};
+use proptest::prelude::*;
+
+/// A scene of flat-coloured polygons (ka = 1, full ambient light, no lights: each shows its
+/// colour), seen from (0, 0, 6) towards the origin.
+fn flat_scene(polygons: Vec<Vec<Vec3>>, width: u32, height: u32) -> Scene {
+    let n = polygons.len();
+    Scene {
+        name: "flat".into(),
+        image: ImageSpec {
+            width,
+            height,
+            samples_per_pixel: 1,
+        },
+        camera: crate::scene::Camera {
+            eye: vec3(0.0, 0.0, 6.0),
+            look_at: vec3(0.0, 0.0, 0.0),
+            up: vec3(0.0, 1.0, 0.0),
+            projection: crate::scene::camera::Projection::Perspective { vfov_deg: 50.0 },
+        },
+        render: RenderSettings {
+            ambient_light: vec3(1.0, 1.0, 1.0),
+            ..RenderSettings::default()
+        },
+        lights: vec![],
+        materials: (0..n)
+            .map(|k| {
+                let h = (k as u64 + 1).wrapping_mul(0x9E37_79B9_7F4A_7C15);
+                let c = |s: u32| ((h >> s) & 0xFF) as f64 / 255.0;
+                (
+                    format!("m{k}"),
+                    Material {
+                        color: vec3(c(0), c(8), c(16)),
+                        ka: 1.0,
+                        kd: 0.0,
+                        ks: 0.0,
+                        shininess: 1.0,
+                        kr: 0.0,
+                        kt: 0.0,
+                        ior: 1.0,
+                    },
+                )
+            })
+            .collect(),
+        objects: polygons
+            .into_iter()
+            .enumerate()
+            .map(|(k, vertices)| Object {
+                name: None,
+                kind: ObjectKind::Polygon {
+                    vertices,
+                    material: k,
+                },
+            })
+            .collect(),
+        base: Default::default(),
+    }
+}
+
+/// The nearest polygon at each pixel centre, computed here without the library's camera or
+/// intersection code: the ray by the format's formulas, each triangle by Möller–Trumbore in f64.
+fn brute_force(scene: &Scene, width: u32, height: u32) -> Vec<Option<usize>> {
+    let c = &scene.camera;
+    let f = {
+        let d = c.look_at - c.eye;
+        d * (1.0 / d.length())
+    };
+    let r = {
+        let d = f.cross(c.up);
+        d * (1.0 / d.length())
+    };
+    let u = r.cross(f);
+    let crate::scene::camera::Projection::Perspective { vfov_deg } = c.projection else {
+        unreachable!()
+    };
+    let sy = (vfov_deg.to_radians() / 2.0).tan();
+    let sx = sy * f64::from(width) / f64::from(height);
+    let mut out = Vec::new();
+    for j in 0..height {
+        for i in 0..width {
+            let x = (2.0 * (f64::from(i) + 0.5) / f64::from(width) - 1.0) * sx;
+            let y = (1.0 - 2.0 * (f64::from(j) + 0.5) / f64::from(height)) * sy;
+            let d = f + r * x + u * y;
+            let d = d * (1.0 / d.length());
+            let mut best = (f64::INFINITY, None);
+            for (k, o) in scene.objects.iter().enumerate() {
+                let ObjectKind::Polygon { vertices: v, .. } = &o.kind else {
+                    unreachable!()
+                };
+                for t in 1..v.len() - 1 {
+                    let (e1, e2) = (v[t] - v[0], v[t + 1] - v[0]);
+                    let p = d.cross(e2);
+                    let det = e1.dot(p);
+                    if det.abs() < 1e-15 {
+                        continue;
+                    }
+                    let s = c.eye - v[0];
+                    let a = s.dot(p) / det;
+                    let q = s.cross(e1);
+                    let b = d.dot(q) / det;
+                    let tt = e2.dot(q) / det;
+                    if a >= 0.0 && b >= 0.0 && a + b <= 1.0 && tt > 1e-6 && tt < best.0 {
+                        best = (tt, Some(k));
+                    }
+                }
+            }
+            out.push(best.1);
+        }
+    }
+    out
+}
+
+fn fixed_scene() -> Scene {
+    flat_scene(
+        vec![
+            // A large square, a triangle through it, a quad in front, one half behind the eye.
+            vec![
+                vec3(-2.0, -2.0, 0.0),
+                vec3(2.0, -2.0, 0.0),
+                vec3(2.0, 2.0, 0.0),
+                vec3(-2.0, 2.0, 0.0),
+            ],
+            vec![
+                vec3(-1.5, -1.0, -1.0),
+                vec3(1.5, -0.5, 1.0),
+                vec3(0.0, 1.8, 0.5),
+            ],
+            vec![
+                vec3(0.5, 0.2, 2.0),
+                vec3(1.5, 0.2, 2.0),
+                vec3(1.5, 1.2, 2.5),
+                vec3(0.5, 1.2, 2.5),
+            ],
+            vec![
+                vec3(-2.0, -1.0, 8.0),
+                vec3(-0.5, -1.5, 3.0),
+                vec3(-1.2, 0.2, 3.0),
+            ],
+        ],
+        96,
+        72,
+    )
+}
+
+#[test]
+fn ray_casting_matches_a_brute_force_computation() {
+    let scene = fixed_scene();
+    let (w, h) = (96, 72);
+    let reference = brute_force(&scene, w, h);
+    let r = render(&scene, Algorithm::RayCast, w, h).unwrap();
+    let differ = reference
+        .iter()
+        .zip(&r.visibility.hits)
+        .filter(|(a, b)| a.map(|k| k as u32) != b.map(|h| h.surface))
+        .count();
+    // Exactly on a shared edge the two inside tests may choose differently.
+    assert!(differ <= 2, "{differ} pixels differ");
+    let seen: std::collections::HashSet<_> = reference.iter().flatten().collect();
+    assert_eq!(seen.len(), 4, "every polygon is seen somewhere");
+}
+
+/// Compares `algorithm`'s picture with ray casting's: equal wherever ray casting sees one
+/// surface in the whole 3×3 neighbourhood, and at most 0.5 % of all pixels different.
+fn agrees_with_ray_casting(scene: &Scene, algorithm: Algorithm) -> std::result::Result<(), String> {
+    let (w, h) = (scene.image.width, scene.image.height);
+    let reference = render(scene, Algorithm::RayCast, w, h).unwrap();
+    let other = render(scene, algorithm, w, h).unwrap();
+    let (mut differ, mut interior_differ) = (0, 0);
+    for j in 0..h {
+        for i in 0..w {
+            let a = reference.image.get(i as i32, (h - 1 - j) as i32);
+            let b = other.image.get(i as i32, (h - 1 - j) as i32);
+            if a == b {
+                continue;
+            }
+            differ += 1;
+            let centre = reference.visibility.at(i, j).map(|x| x.surface);
+            let one = (-1..=1).all(|dj: i32| {
+                (-1..=1).all(|di: i32| {
+                    let (x, y) = (i as i32 + di, j as i32 + dj);
+                    x < 0
+                        || y < 0
+                        || x >= w as i32
+                        || y >= h as i32
+                        || reference
+                            .visibility
+                            .at(x as u32, y as u32)
+                            .map(|x| x.surface)
+                            == centre
+                })
+            });
+            if one {
+                interior_differ += 1;
+            }
+        }
+    }
+    let limit = (w * h) as usize / 200;
+    if interior_differ > 0 || differ > limit {
+        return Err(format!(
+            "{}: {differ} pixels differ (limit {limit}), {interior_differ} inside one surface",
+            algorithm.name()
+        ));
+    }
+    Ok(())
+}
+
+#[test]
+fn every_algorithm_agrees_on_the_fixed_scene() {
+    let scene = fixed_scene();
+    for a in Algorithm::ALL {
+        agrees_with_ray_casting(&scene, a).unwrap();
+    }
+}
+
+#[test]
+fn every_algorithm_agrees_on_the_example_scene() {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../scenes/spheres.json");
+    let mut scene = Scene::load(path).unwrap();
+    scene.image.width = 160;
+    scene.image.height = 120;
+    for a in Algorithm::ALL {
+        agrees_with_ray_casting(&scene, a).unwrap();
+    }
+}
+
+/// A random polygon: a triangle or a convex quad about a centre, of any size from tiny to huge,
+/// any orientation; some reach behind the eye.
+fn polygon() -> impl Strategy<Value = Vec<Vec3>> {
+    (
+        (-3.0..3.0f64, -3.0..3.0f64, -4.0..5.5f64),
+        prop_oneof![Just(0.05), 0.3..2.0f64, Just(40.0)],
+        (
+            0.0..std::f64::consts::TAU,
+            -1.0..1.0f64,
+            0.0..std::f64::consts::TAU,
+        ),
+        prop::bool::ANY,
+    )
+        .prop_map(|((x, y, z), size, (a, b, spin), quad)| {
+            let c = vec3(x, y, z);
+            let n = vec3(b.acos().sin() * a.cos(), b.acos().sin() * a.sin(), b);
+            let t = n
+                .cross(if n.x.abs() < 0.9 {
+                    vec3(1.0, 0.0, 0.0)
+                } else {
+                    vec3(0.0, 1.0, 0.0)
+                })
+                .normalized()
+                .unwrap();
+            let s = n.cross(t);
+            let k = if quad { 4 } else { 3 };
+            (0..k)
+                .map(|i| {
+                    let ang = spin + std::f64::consts::TAU * i as f64 / k as f64;
+                    c + (t * ang.cos() + s * ang.sin()) * size
+                })
+                .collect()
+        })
+}
+
+/// Random scenes: independent polygons (which interpenetrate and overlap cyclically as they
+/// fall), plus pairs sharing an edge.
+fn scene() -> impl Strategy<Value = Scene> {
+    (
+        prop::collection::vec(polygon(), 1..12),
+        prop::collection::vec(polygon(), 0..3),
+    )
+        .prop_map(|(mut ps, pairs)| {
+            for p in pairs {
+                // The triangle on the other side of the first edge.
+                let (a, b) = (p[0], p[1]);
+                let mid = (a + b) * 0.5;
+                let away = mid + (mid - p[2]) * 0.8 + vec3(0.0, 0.0, 0.3);
+                ps.push(p.clone());
+                ps.push(vec![b, a, away]);
+            }
+            flat_scene(ps, 64, 48)
+        })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 48, ..ProptestConfig::default() })]
+    #[test]
+    fn every_algorithm_agrees_with_ray_casting(scene in scene()) {
+        for a in Algorithm::ALL {
+            if a != Algorithm::RayCast {
+                prop_assert!(agrees_with_ray_casting(&scene, a).is_ok(), "{}", agrees_with_ray_casting(&scene, a).unwrap_err());
+            }
+        }
+    }
+}
+
+#[test]
+fn counters_name_what_was_done() {
+    let scene = fixed_scene();
+    let r = render(&scene, Algorithm::RayCast, 96, 72).unwrap();
+    assert_eq!(r.stats.get("rays cast"), 96 * 72);
+    let z = render(&scene, Algorithm::ZBuffer, 96, 72).unwrap();
+    assert_eq!(z.stats.get("polygons in"), 4);
+    assert!(z.stats.get("triangles") >= 6);
+    assert!(z.stats.to_string().contains("overdraw %: "));
+}
+
+#[test]
+fn an_empty_scene_is_background_everywhere() {
+    let scene = flat_scene(vec![], 20, 10);
+    for a in Algorithm::ALL {
+        let r = render(&scene, a, 20, 10).unwrap();
+        assert!(
+            r.visibility.hits.iter().all(Option::is_none),
+            "{}",
+            a.name()
+        );
+    }
+    assert!(render(&scene, Algorithm::RayCast, 0, 10).is_err());
+}
