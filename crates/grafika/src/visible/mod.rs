@@ -9,13 +9,16 @@
 //! - [`ray_cast`]: the nearest hit of each pixel's ray, with a bounding-volume hierarchy
 //!   (slides 411–417) — the reference the others are checked against;
 //! - [`z_buffer`]: the facets drawn through grafika's own pipeline with the depth test
-//!   (slides 322–325), each facet's number as its flat colour.
+//!   (slides 322–325), each facet's number as its flat colour;
+//! - [`depth_sort`]: Newell–Newell–Sancha — sorted by depth, the five tests, swaps, marks
+//!   that break cycles by splitting, painted back to front (slides 328–332).
 //!
 //! The polygon algorithms share the preliminaries in [`screen`]: tessellation
 //! ([`crate::scene::tessellate`]), back-face culling of closed surfaces, clipping to the view
 //! volume and the projection with normalized depth. `grafika render SCENE --algorithm ALG`
 //! runs them from the command line.
 
+pub mod depth_sort;
 pub mod ray_cast;
 pub mod screen;
 pub mod z_buffer;
@@ -29,18 +32,21 @@ use crate::scene::{shade as shading, Scene, Surface};
 pub enum Algorithm {
     /// `z-buffer`.
     ZBuffer,
+    /// `depth-sort`.
+    DepthSort,
     /// `ray-cast`.
     RayCast,
 }
 
 impl Algorithm {
     /// Every algorithm, in the order the course presents them.
-    pub const ALL: [Algorithm; 2] = [Algorithm::ZBuffer, Algorithm::RayCast];
+    pub const ALL: [Algorithm; 3] = [Algorithm::ZBuffer, Algorithm::DepthSort, Algorithm::RayCast];
 
     /// The command-line name.
     pub fn name(self) -> &'static str {
         match self {
             Algorithm::ZBuffer => "z-buffer",
+            Algorithm::DepthSort => "depth-sort",
             Algorithm::RayCast => "ray-cast",
         }
     }
@@ -84,6 +90,42 @@ impl Visibility {
     /// The face seen at pixel (i, j), row 0 at the top.
     pub fn at(&self, i: u32, j: u32) -> Option<Hit> {
         self.hits[j as usize * self.width as usize + i as usize]
+    }
+
+    /// Paints `p` over the pixels whose centres it covers within `area` (columns
+    /// `area.x_min..=x_max`, rows from the top `area.y_min..=y_max`), by the scanline fill of
+    /// [`crate::raster::fill`]: the painter's step of depth sort, BSP and Warnock. Returns the
+    /// pixels painted.
+    pub fn paint(&mut self, p: &screen::ScreenPolygon, area: crate::canvas::PixelRect) -> u64 {
+        // Pixel centres (i + ½, j + ½) are the fill's grid points (i, j).
+        let contour: Vec<(f64, f64)> = p.points.iter().map(|q| (q.x - 0.5, q.y - 0.5)).collect();
+        let Ok(table) =
+            crate::raster::fill::EdgeTable::new(&[contour], crate::raster::fill::FillRule::EvenOdd)
+        else {
+            return 0;
+        };
+        let hit = Some(Hit {
+            surface: p.surface,
+            face: p.face,
+        });
+        let mut painted = 0;
+        let w = self.width as usize;
+        for s in table.spans_clipped(area) {
+            let row = s.y as usize * w;
+            self.hits[row + s.x_start as usize..row + s.x_end as usize].fill(hit);
+            painted += (s.x_end - s.x_start) as u64;
+        }
+        painted
+    }
+
+    /// Every pixel, as a [`crate::canvas::PixelRect`].
+    pub fn everywhere(&self) -> crate::canvas::PixelRect {
+        crate::canvas::PixelRect {
+            x_min: 0,
+            y_min: 0,
+            x_max: self.width as i32 - 1,
+            y_max: self.height as i32 - 1,
+        }
     }
 }
 
@@ -152,10 +194,16 @@ pub fn visibility(
     let view = scene.camera.view(width, height);
     Ok(match algorithm {
         Algorithm::RayCast => ray_cast::visibility(surfaces, &view, stats),
-        Algorithm::ZBuffer => {
+        polygon_algorithm => {
             let facets = crate::scene::tessellate::facets(surfaces, &view);
-            let polygons = screen::project(&facets, &view, stats);
-            z_buffer::visibility(&polygons, width, height, stats)?
+            let (polygons, depth_map) = screen::project(&facets, &view, stats);
+            match polygon_algorithm {
+                Algorithm::ZBuffer => {
+                    z_buffer::visibility(&polygons, depth_map, width, height, stats)?
+                }
+                Algorithm::DepthSort => depth_sort::visibility(polygons, width, height, stats),
+                Algorithm::RayCast => unreachable!("handled above"),
+            }
         }
     })
 }

@@ -4,11 +4,13 @@
 //! coordinates x (right), y (down) and a depth ζ in [0, 1] that grows away from the eye.
 //!
 //! ζ is the course's "depth after normalization" (slides 303–306): for a perspective camera
-//! ζ = (1/n − 1/z)/(1/n − 1/f) with z the distance along the view direction, a projective map
-//! like the perspective→parallel canonical matrix, so planes stay planes and every facet's
-//! depth is a linear function ζ = a·x + b·y + c of the pixel position; for an orthographic
-//! camera ζ = (z − n)/(f − n). The near and far distances n, f are fitted to the clipped
-//! geometry (half the nearest and twice the farthest), so ζ uses its range well.
+//! ζ = −1/z with z the distance along the view direction, a projective map like the
+//! perspective→parallel canonical matrix (x/z, y/z and 1/z share the denominator), so planes
+//! stay planes and every facet's depth is a linear function ζ = a·x + b·y + c of the pixel
+//! position; for an orthographic camera ζ = z. It grows away from the eye. It is not squeezed
+//! into [0, 1]: near 1, doubles are 1e-16 apart however far the surfaces are, while −1/z keeps
+//! its relative precision at every distance. [`DepthMap`] maps it into [0, 1] for a depth
+//! buffer.
 
 use crate::math::{vec3, Vec3};
 use crate::scene::camera::View;
@@ -36,6 +38,15 @@ impl ScreenPolygon {
     #[inline]
     pub fn depth_at(&self, x: f64, y: f64) -> f64 {
         self.depth.0 * x + self.depth.1 * y + self.depth.2
+    }
+
+    /// A piece of this polygon (from a split): its points, on this polygon's plane, which it
+    /// keeps (a thin piece's own points would fit a plane badly). `None` for fewer than three
+    /// points or no area.
+    pub fn piece(&self, points: Vec<Vec3>) -> Option<ScreenPolygon> {
+        let mut p = ScreenPolygon::new(points, self.surface, self.face)?;
+        p.depth = self.depth;
+        Some(p)
     }
 
     /// Makes a polygon from its points (at least three, not all on one screen line): its
@@ -78,40 +89,126 @@ impl ScreenPolygon {
     }
 }
 
-/// The screen polygons of `facets` for `view`, with the preliminaries counted in `stats`
-/// (`polygons in`, `back faces culled`, `clipped away`, `polygons`).
-pub fn project(facets: &[Facet], view: &View, stats: &mut Stats) -> Vec<ScreenPolygon> {
-    stats.add("polygons in", facets.len() as u64);
-    let (w, h) = (f64::from(view.width), f64::from(view.height));
-    // A margin of 4 pixels beyond each side keeps the edge pixels' polygons whole.
-    let (mx, my) = (view.sx * (1.0 + 8.0 / w), view.sy * (1.0 + 8.0 / h));
-    let scale = facets
-        .iter()
-        .flat_map(|f| f.vertices.iter())
-        .map(|&p| (p - view.eye).length())
-        .filter(|d| d.is_finite())
-        .fold(1.0f64, f64::max)
-        .min(1e300);
-    let z_min = if view.perspective { 1e-9 * scale } else { 1e-6 };
-    let mut eye_space: Vec<(Vec<Vec3>, u32, u32)> = Vec::with_capacity(facets.len());
-    let (mut culled, mut clipped) = (0u64, 0u64);
-    for f in facets {
-        if let Some(n) = f.outward {
-            let to = if view.perspective {
-                f.vertices[0] - view.eye
-            } else {
-                view.f
-            };
-            if n.dot(to) >= 0.0 {
-                culled += 1;
-                continue;
+/// ζ mapped into [0, 1] for a depth buffer, larger nearer ("reversed z"): n/z for a
+/// perspective camera (n fitted to half the nearest clipped distance, so the nearest surface
+/// is at most ½), and (f − z)/(f − n) for an orthographic one. A float buffer keeps n/z to the
+/// same relative precision at every distance.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DepthMap {
+    perspective: bool,
+    near: f64,
+    far: f64,
+}
+
+impl DepthMap {
+    /// The buffer depth of ζ.
+    #[inline]
+    pub fn buffer(&self, zeta: f64) -> f64 {
+        if self.perspective {
+            (-zeta * self.near).clamp(0.0, 1.0)
+        } else {
+            ((self.far - zeta) / (self.far - self.near)).clamp(0.0, 1.0)
+        }
+    }
+}
+
+/// The map from world facets to screen polygons for one view: the clipping volume and the
+/// depth buffer's range, fitted to a set of facets.
+#[derive(Clone, Debug)]
+pub struct Projector {
+    view: View,
+    /// Half-extents of the clipping volume (tangents, or world units when orthographic).
+    mx: f64,
+    my: f64,
+    z_min: f64,
+    /// The depth buffer's mapping.
+    pub depth_map: DepthMap,
+}
+
+impl Projector {
+    /// The projector for `view`, with the near and far distances fitted to `facets`.
+    pub fn new(facets: &[Facet], view: &View) -> Projector {
+        let (w, h) = (f64::from(view.width), f64::from(view.height));
+        let scale = facets
+            .iter()
+            .flat_map(|f| f.vertices.iter())
+            .map(|&p| (p - view.eye).length())
+            .filter(|d| d.is_finite())
+            .fold(1.0f64, f64::max)
+            .min(1e300);
+        // A margin of 4 pixels beyond each side keeps the edge pixels' polygons whole.
+        let mut p = Projector {
+            view: *view,
+            mx: view.sx * (1.0 + 8.0 / w),
+            my: view.sy * (1.0 + 8.0 / h),
+            z_min: if view.perspective { 1e-9 * scale } else { 1e-6 },
+            depth_map: DepthMap {
+                perspective: view.perspective,
+                near: 1.0,
+                far: 2.0,
+            },
+        };
+        let (mut lo, mut hi) = (f64::INFINITY, 0.0f64);
+        for f in facets {
+            if let Some(e) = p.clip(f) {
+                for q in e {
+                    lo = lo.min(q.z);
+                    hi = hi.max(q.z);
+                }
             }
         }
-        let mut poly: Vec<Vec3> = f.vertices.iter().map(|&p| view.to_eye(p)).collect();
-        // Keep z ≥ z_min, then |x| ≤ mx·z and |y| ≤ my·z (perspective) or |x| ≤ mx, |y| ≤ my.
-        let planes: [(Vec3, f64); 5] = if view.perspective {
+        if lo.is_finite() {
+            (p.depth_map.near, p.depth_map.far) = if view.perspective {
+                ((0.5 * lo).max(p.z_min), (2.0 * hi).max(lo * 4.0))
+            } else {
+                (lo - 1.0 - 0.5 * lo.abs(), hi + 1.0 + hi.abs())
+            };
+        }
+        p
+    }
+
+    /// Whether `f` faces away from the eye (a facet of a closed surface seen from behind).
+    pub fn is_back_face(&self, f: &Facet) -> bool {
+        f.outward.is_some_and(|n| {
+            let to = if self.view.perspective {
+                f.vertices[0] - self.view.eye
+            } else {
+                self.view.f
+            };
+            n.dot(to) >= 0.0
+        })
+    }
+
+    /// Whether the eye lies in the facet's plane (perspective) or the view direction does
+    /// (orthographic), to within 1e-9 of the facet's size: then every ray meets the plane at the
+    /// eye or never, and the facet is seen as a line, which no pixel centre sees.
+    fn is_edge_on(&self, f: &Facet) -> bool {
+        let n = crate::scene::newell_normal(&f.vertices);
+        let len = n.length();
+        if len.is_nan() || len == 0.0 {
+            return true;
+        }
+        let n = n * (1.0 / len);
+        if self.view.perspective {
+            let far = f
+                .vertices
+                .iter()
+                .map(|&p| (p - self.view.eye).length())
+                .fold(0.0, f64::max);
+            (f.vertices[0] - self.view.eye).dot(n).abs() <= 1e-9 * far
+        } else {
+            n.dot(self.view.f).abs() <= 1e-9
+        }
+    }
+
+    /// The facet in eye coordinates clipped to the view volume: keep z ≥ z_min, then
+    /// |x| ≤ mx·z and |y| ≤ my·z (perspective) or |x| ≤ mx and |y| ≤ my. `None` if nothing is
+    /// left.
+    fn clip(&self, f: &Facet) -> Option<Vec<Vec3>> {
+        let (mx, my) = (self.mx, self.my);
+        let planes: [(Vec3, f64); 5] = if self.view.perspective {
             [
-                (vec3(0.0, 0.0, 1.0), -z_min),
+                (vec3(0.0, 0.0, 1.0), -self.z_min),
                 (vec3(-1.0, 0.0, mx), 0.0),
                 (vec3(1.0, 0.0, mx), 0.0),
                 (vec3(0.0, -1.0, my), 0.0),
@@ -119,58 +216,73 @@ pub fn project(facets: &[Facet], view: &View, stats: &mut Stats) -> Vec<ScreenPo
             ]
         } else {
             [
-                (vec3(0.0, 0.0, 1.0), -z_min),
+                (vec3(0.0, 0.0, 1.0), -self.z_min),
                 (vec3(-1.0, 0.0, 0.0), mx),
                 (vec3(1.0, 0.0, 0.0), mx),
                 (vec3(0.0, -1.0, 0.0), my),
                 (vec3(0.0, 1.0, 0.0), my),
             ]
         };
+        let mut poly: Vec<Vec3> = f.vertices.iter().map(|&p| self.view.to_eye(p)).collect();
         for (n, d) in planes {
             poly = clip_to_half_space(&poly, n, d);
             if poly.len() < 3 {
-                break;
+                return None;
             }
         }
-        if poly.len() < 3 {
-            clipped += 1;
+        Some(poly)
+    }
+
+    /// The normalized depth ζ of eye distance z.
+    #[inline]
+    fn depth(&self, z: f64) -> f64 {
+        if self.view.perspective {
+            -1.0 / z
+        } else {
+            z
+        }
+    }
+
+    /// The facet on the screen, clipped; `None` if nothing of it is left or it is seen
+    /// edge-on (back faces are not culled here).
+    pub fn project(&self, f: &Facet) -> Option<ScreenPolygon> {
+        if self.is_edge_on(f) {
+            return None;
+        }
+        let poly = self.clip(f)?;
+        let points = poly
+            .iter()
+            .map(|&e| {
+                let (x, y) = self.view.to_pixel(e);
+                vec3(x, y, self.depth(e.z))
+            })
+            .collect();
+        ScreenPolygon::new(points, f.surface, f.face)
+    }
+}
+
+/// The screen polygons of `facets` for `view` and their depth map, with the preliminaries
+/// counted in `stats` (`polygons in`, `back faces culled`, `clipped away or edge-on`,
+/// `polygons`).
+pub fn project(facets: &[Facet], view: &View, stats: &mut Stats) -> (Vec<ScreenPolygon>, DepthMap) {
+    stats.add("polygons in", facets.len() as u64);
+    let projector = Projector::new(facets, view);
+    let (mut culled, mut clipped) = (0u64, 0u64);
+    let mut out = Vec::with_capacity(facets.len());
+    for f in facets {
+        if projector.is_back_face(f) {
+            culled += 1;
             continue;
         }
-        eye_space.push((poly, f.surface, f.face));
+        match projector.project(f) {
+            Some(p) => out.push(p),
+            None => clipped += 1,
+        }
     }
     stats.add("back faces culled", culled);
-    stats.add("clipped away", clipped);
-    let zs = eye_space.iter().flat_map(|(p, _, _)| p.iter().map(|q| q.z));
-    let (lo, hi) = zs.fold((f64::INFINITY, 0.0f64), |(lo, hi), z| {
-        (lo.min(z), hi.max(z))
-    });
-    let (near, far) = if view.perspective {
-        ((0.5 * lo).max(z_min), (2.0 * hi).max(lo * 4.0))
-    } else {
-        (lo - 1.0 - 0.5 * lo.abs(), hi + 1.0 + hi.abs())
-    };
-    let depth = |z: f64| {
-        if view.perspective {
-            (1.0 / near - 1.0 / z) / (1.0 / near - 1.0 / far)
-        } else {
-            (z - near) / (far - near)
-        }
-    };
-    let out: Vec<ScreenPolygon> = eye_space
-        .into_iter()
-        .filter_map(|(poly, s, f)| {
-            let points = poly
-                .iter()
-                .map(|&e| {
-                    let (x, y) = view.to_pixel(e);
-                    vec3(x, y, depth(e.z))
-                })
-                .collect();
-            ScreenPolygon::new(points, s, f)
-        })
-        .collect();
+    stats.add("clipped away or edge-on", clipped);
     stats.add("polygons", out.len() as u64);
-    out
+    (out, projector.depth_map)
 }
 
 /// Sutherland–Hodgman against one plane: keeps the part where n·p + d ≥ 0.

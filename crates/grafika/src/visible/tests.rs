@@ -161,12 +161,36 @@ fn ray_casting_matches_a_brute_force_computation() {
     assert_eq!(seen.len(), 4, "every polygon is seen somewhere");
 }
 
-/// Compares `algorithm`'s picture with ray casting's: equal wherever ray casting sees one
-/// surface in the whole 3×3 neighbourhood, and at most 0.5 % of all pixels different.
+/// Whether an edge of a projected facet crosses the 3×3-pixel square about the centre of pixel
+/// (i, j): then the neighbourhood may see two surfaces, though no ray-cast pixel centre in it
+/// shows the second (a sliver thinner than a pixel).
+fn edge_near(polygons: &[screen::ScreenPolygon], i: u32, j: u32) -> bool {
+    let (cx, cy) = (f64::from(i) + 0.5, f64::from(j) + 0.5);
+    let square = crate::clip::Window {
+        x_min: cx - 1.5,
+        y_min: cy - 1.5,
+        x_max: cx + 1.5,
+        y_max: cy + 1.5,
+    };
+    polygons.iter().any(|p| {
+        (0..p.points.len()).any(|k| {
+            let (a, b) = (p.points[k], p.points[(k + 1) % p.points.len()]);
+            let (a, b) = (crate::math::vec2(a.x, a.y), crate::math::vec2(b.x, b.y));
+            crate::clip::line::liang_barsky(a, b, &square).0.is_some()
+        })
+    })
+}
+
+/// Compares `algorithm`'s picture with ray casting's: equal wherever the 3×3 neighbourhood
+/// sees one surface only (ray casting shows one surface at all nine pixel centres and no facet
+/// edge crosses the neighbourhood), and at most 0.5 % of all pixels different.
 fn agrees_with_ray_casting(scene: &Scene, algorithm: Algorithm) -> std::result::Result<(), String> {
     let (w, h) = (scene.image.width, scene.image.height);
     let reference = render(scene, Algorithm::RayCast, w, h).unwrap();
     let other = render(scene, algorithm, w, h).unwrap();
+    let view = scene.camera.view(w, h);
+    let facets = crate::scene::tessellate::facets(&scene.surfaces(), &view);
+    let (polygons, _) = screen::project(&facets, &view, &mut Stats::default());
     let (mut differ, mut interior_differ) = (0, 0);
     for j in 0..h {
         for i in 0..w {
@@ -191,16 +215,23 @@ fn agrees_with_ray_casting(scene: &Scene, algorithm: Algorithm) -> std::result::
                             == centre
                 })
             });
-            if one {
+            if one && !edge_near(&polygons, i, j) {
                 interior_differ += 1;
             }
         }
     }
     let limit = (w * h) as usize / 200;
     if interior_differ > 0 || differ > limit {
+        // The scene, to look at with `grafika render`.
+        let path =
+            std::env::temp_dir().join(format!("grafika-disagreement-{}.json", algorithm.name()));
+        let _ = std::fs::write(&path, scene.to_json());
         return Err(format!(
-            "{}: {differ} pixels differ (limit {limit}), {interior_differ} inside one surface",
-            algorithm.name()
+            "{}: {differ} pixels differ (limit {limit}), {interior_differ} inside one surface; \
+             the scene is {}; counters:\n{}",
+            algorithm.name(),
+            path.display(),
+            other.stats
         ));
     }
     Ok(())
@@ -315,4 +346,80 @@ fn an_empty_scene_is_background_everywhere() {
         );
     }
     assert!(render(&scene, Algorithm::RayCast, 0, 10).is_err());
+}
+
+/// Three bars round a triangle, each lying over the next at one corner and under the previous
+/// at another: no order of the three paints them right (the course's cyclic overlap).
+fn cyclic_triple() -> Scene {
+    let corner = |k: usize| {
+        let a = std::f64::consts::TAU * k as f64 / 3.0 + 0.3;
+        vec3(1.8 * a.cos(), 1.8 * a.sin(), 0.0)
+    };
+    let bars = (0..3)
+        .map(|k| {
+            let (a, b) = (corner(k), corner(k + 1));
+            let u = (b - a) * (1.0 / (b - a).length());
+            let n = vec3(-u.y, u.x, 0.0) * 0.25;
+            let (s, e) = (a - u * 0.6, b + u * 0.6);
+            // Near at the start, far at the end.
+            let (s, e) = (s + vec3(0.0, 0.0, 0.5), e - vec3(0.0, 0.0, 0.5));
+            vec![s - n, e - n, e + n, s + n]
+        })
+        .collect();
+    flat_scene(bars, 120, 90)
+}
+
+#[test]
+fn a_cyclic_triple_needs_a_split_and_comes_out_right() {
+    let scene = cyclic_triple();
+    let r = render(&scene, Algorithm::DepthSort, 120, 90).unwrap();
+    // Split by a cycle's marks, or because the bars' planes cut each other.
+    let splits = r.stats.get("loop-breaks") + r.stats.get("interpenetration splits");
+    assert!(splits >= 1, "{}", r.stats);
+    assert_eq!(r.stats.get("unresolved"), 0, "{}", r.stats);
+    assert!(r.stats.get("polygons after splits") > 3);
+    for a in Algorithm::ALL {
+        agrees_with_ray_casting(&scene, a).unwrap();
+    }
+    // Each bar is seen, and each covers another somewhere.
+    let seen: std::collections::HashSet<_> = r
+        .visibility
+        .hits
+        .iter()
+        .flatten()
+        .map(|h| h.surface)
+        .collect();
+    assert_eq!(seen.len(), 3);
+}
+
+#[test]
+fn polygons_that_do_not_overlap_need_no_swap_or_split() {
+    // A 4 × 4 grid of small squares at different depths, none covering another.
+    let squares = (0..16)
+        .map(|k| {
+            let (x, y, z) = (
+                (k % 4) as f64 - 1.5,
+                (k / 4) as f64 - 1.5,
+                -(k as f64) * 0.2,
+            );
+            let d = 0.3;
+            vec![
+                vec3(x - d, y - d, z),
+                vec3(x + d, y - d, z + 0.1),
+                vec3(x + d, y + d, z + 0.1),
+                vec3(x - d, y + d, z),
+            ]
+        })
+        .collect();
+    let scene = flat_scene(squares, 120, 90);
+    let r = render(&scene, Algorithm::DepthSort, 120, 90).unwrap();
+    for k in [
+        "swaps",
+        "loop-breaks",
+        "interpenetration splits",
+        "unresolved",
+    ] {
+        assert_eq!(r.stats.get(k), 0, "{k}: {}", r.stats);
+    }
+    assert_eq!(r.stats.get("polygons after splits"), 16);
 }

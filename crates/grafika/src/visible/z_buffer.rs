@@ -2,12 +2,17 @@
 //! [`crate::pipeline`] as triangles with the depth test (GL_LESS) on, and each polygon's number
 //! is its flat colour (the "item buffer"), so the colour buffer ends up holding, per pixel, the
 //! polygon whose depth at the pixel centre was the smallest.
+//!
+//! The depth buffer holds [`DepthMap::buffer`] of ζ, larger nearer (n/z for a perspective
+//! camera), compared with GL_GREATER and cleared to 0 ("reversed z"): the pipeline's f32 depth
+//! then keeps the same relative precision at every distance, where a depth growing to 1 would
+//! crowd the far half of the scene into the last few representable values below 1.
 
 use crate::error::Result;
 use crate::math::{vec3, vec4, Mat4};
 use crate::pipeline::{self, Compare, Framebuffer, Mode, Shading, State, Vertex};
 
-use super::screen::ScreenPolygon;
+use super::screen::{DepthMap, ScreenPolygon};
 use super::{Hit, Stats, Visibility};
 
 /// The number `id` (≥ 1) as an exact 8-bit-per-channel colour.
@@ -25,6 +30,7 @@ fn color_id(c: crate::color::Rgba8) -> u32 {
 /// pixels covered).
 pub fn visibility(
     polygons: &[ScreenPolygon],
+    depth_map: DepthMap,
     width: u32,
     height: u32,
     stats: &mut Stats,
@@ -45,14 +51,15 @@ pub fn visibility(
         [0.0, 0.0, 2.0, -1.0],
         [0.0, 0.0, 0.0, 1.0],
     ]);
-    state.depth_test = Some(Compare::Less);
+    state.depth_test = Some(Compare::Greater);
+    fb.depth.fill(0.0);
     state.shading = Shading::Flat;
     let mut vertices = Vec::with_capacity(polygons.len() * 6);
     let mut area = 0.0;
     for (k, p) in polygons.iter().enumerate() {
         let color = id_color(k as u32 + 1);
         let v = |q: crate::math::Vec3| Vertex {
-            position: vec4(q.x, q.y, q.z, 1.0),
+            position: vec4(q.x, q.y, depth_map.buffer(q.z), 1.0),
             color,
             normal: vec3(0.0, 0.0, 1.0),
             edge_flag: true,
