@@ -11,13 +11,16 @@
 //! - [`z_buffer`]: the facets drawn through grafika's own pipeline with the depth test
 //!   (slides 322–325), each facet's number as its flat colour;
 //! - [`depth_sort`]: Newell–Newell–Sancha — sorted by depth, the five tests, swaps, marks
-//!   that break cycles by splitting, painted back to front (slides 328–332).
+//!   that break cycles by splitting, painted back to front (slides 328–332);
+//! - [`bsp`]: a BSP tree of the facets built once in world coordinates, traversed back to
+//!   front from the eye and painted (slides 333–339).
 //!
 //! The polygon algorithms share the preliminaries in [`screen`]: tessellation
 //! ([`crate::scene::tessellate`]), back-face culling of closed surfaces, clipping to the view
 //! volume and the projection with normalized depth. `grafika render SCENE --algorithm ALG`
 //! runs them from the command line.
 
+pub mod bsp;
 pub mod depth_sort;
 pub mod ray_cast;
 pub mod screen;
@@ -34,19 +37,27 @@ pub enum Algorithm {
     ZBuffer,
     /// `depth-sort`.
     DepthSort,
+    /// `bsp`.
+    Bsp,
     /// `ray-cast`.
     RayCast,
 }
 
 impl Algorithm {
     /// Every algorithm, in the order the course presents them.
-    pub const ALL: [Algorithm; 3] = [Algorithm::ZBuffer, Algorithm::DepthSort, Algorithm::RayCast];
+    pub const ALL: [Algorithm; 4] = [
+        Algorithm::ZBuffer,
+        Algorithm::DepthSort,
+        Algorithm::Bsp,
+        Algorithm::RayCast,
+    ];
 
     /// The command-line name.
     pub fn name(self) -> &'static str {
         match self {
             Algorithm::ZBuffer => "z-buffer",
             Algorithm::DepthSort => "depth-sort",
+            Algorithm::Bsp => "bsp",
             Algorithm::RayCast => "ray-cast",
         }
     }
@@ -92,28 +103,63 @@ impl Visibility {
         self.hits[j as usize * self.width as usize + i as usize]
     }
 
-    /// Paints `p` over the pixels whose centres it covers within `area` (columns
-    /// `area.x_min..=x_max`, rows from the top `area.y_min..=y_max`), by the scanline fill of
-    /// [`crate::raster::fill`]: the painter's step of depth sort, BSP and Warnock. Returns the
-    /// pixels painted.
+    /// Paints the convex polygon `p` over the pixels whose centres it covers within `area`
+    /// (columns `area.x_min..=x_max`, rows from the top `area.y_min..=y_max`): the painter's
+    /// step of depth sort, BSP and Warnock. Returns the pixels painted.
+    ///
+    /// Each row's span is found in f64 at the pixel centres' height, edges included (a centre
+    /// within 1e-9 pixel of an edge counts as inside), rather than by the fixed-point edge table
+    /// of [`crate::raster::fill`]: the pieces of a split polygon then meet without pinholes even
+    /// where their edges end at different points of one line (where vertices snapped to 1/256
+    /// pixel drift apart by up to 1/512).
     pub fn paint(&mut self, p: &screen::ScreenPolygon, area: crate::canvas::PixelRect) -> u64 {
-        // Pixel centres (i + ½, j + ½) are the fill's grid points (i, j).
-        let contour: Vec<(f64, f64)> = p.points.iter().map(|q| (q.x - 0.5, q.y - 0.5)).collect();
-        let Ok(table) =
-            crate::raster::fill::EdgeTable::new(&[contour], crate::raster::fill::FillRule::EvenOdd)
-        else {
-            return 0;
-        };
+        const SLACK: f64 = 1e-9;
         let hit = Some(Hit {
             surface: p.surface,
             face: p.face,
         });
-        let mut painted = 0;
+        let [x_lo, x_hi, y_lo, y_hi, ..] = p.bounds;
+        let rows = (y_lo - 0.5 - SLACK).ceil().max(f64::from(area.y_min)) as i64
+            ..=(y_hi - 0.5 + SLACK).floor().min(f64::from(area.y_max)) as i64;
         let w = self.width as usize;
-        for s in table.spans_clipped(area) {
-            let row = s.y as usize * w;
-            self.hits[row + s.x_start as usize..row + s.x_end as usize].fill(hit);
-            painted += (s.x_end - s.x_start) as u64;
+        let n = p.points.len();
+        let mut painted = 0;
+        for j in rows {
+            let yc = j as f64 + 0.5;
+            let (mut l, mut r) = (f64::INFINITY, f64::NEG_INFINITY);
+            for k in 0..n {
+                let (a, b) = (p.points[k], p.points[(k + 1) % n]);
+                let (lo, hi) = if a.y <= b.y { (a, b) } else { (b, a) };
+                if yc < lo.y - SLACK || yc > hi.y + SLACK {
+                    continue;
+                }
+                let x = if hi.y - lo.y > 0.0 {
+                    let t = ((yc - lo.y) / (hi.y - lo.y)).clamp(0.0, 1.0);
+                    lo.x + t * (hi.x - lo.x)
+                } else {
+                    l = l.min(lo.x.min(hi.x));
+                    hi.x.max(lo.x)
+                };
+                l = l.min(x);
+                r = r.max(x);
+            }
+            if l > r || !(l.is_finite() && r.is_finite()) {
+                continue;
+            }
+            let first = (l - 0.5 - SLACK)
+                .ceil()
+                .max(f64::from(area.x_min).max(x_lo.floor() - 1.0));
+            let last = (r - 0.5 + SLACK)
+                .floor()
+                .min(f64::from(area.x_max))
+                .min(x_hi.ceil() + 1.0);
+            if first > last {
+                continue;
+            }
+            let (first, last) = (first as usize, last as usize);
+            let row = j as usize * w;
+            self.hits[row + first..=row + last].fill(hit);
+            painted += (last - first + 1) as u64;
         }
         painted
     }
@@ -194,6 +240,10 @@ pub fn visibility(
     let view = scene.camera.view(width, height);
     Ok(match algorithm {
         Algorithm::RayCast => ray_cast::visibility(surfaces, &view, stats),
+        Algorithm::Bsp => {
+            let facets = crate::scene::tessellate::facets(surfaces, &view);
+            bsp::visibility(facets, &view, stats)
+        }
         polygon_algorithm => {
             let facets = crate::scene::tessellate::facets(surfaces, &view);
             let (polygons, depth_map) = screen::project(&facets, &view, stats);
@@ -202,7 +252,7 @@ pub fn visibility(
                     z_buffer::visibility(&polygons, depth_map, width, height, stats)?
                 }
                 Algorithm::DepthSort => depth_sort::visibility(polygons, width, height, stats),
-                Algorithm::RayCast => unreachable!("handled above"),
+                Algorithm::RayCast | Algorithm::Bsp => unreachable!("handled above"),
             }
         }
     })

@@ -285,6 +285,19 @@ pub fn project(facets: &[Facet], view: &View, stats: &mut Stats) -> (Vec<ScreenP
     (out, projector.depth_map)
 }
 
+/// Where the edge a–b (signed distances da, db of opposite signs) meets the plane, computed
+/// from the lexicographically smaller end: the same point bit for bit whichever way round the
+/// edge is walked and whichever side is kept, so the pieces of a split, and neighbours clipped
+/// separately, share their new vertices exactly (no cracks between them).
+#[inline]
+fn crossing(a: Vec3, da: f64, b: Vec3, db: f64) -> Vec3 {
+    if (a.x, a.y, a.z) <= (b.x, b.y, b.z) {
+        a.lerp(b, da / (da - db))
+    } else {
+        b.lerp(a, db / (db - da))
+    }
+}
+
 /// Sutherland–Hodgman against one plane: keeps the part where n·p + d ≥ 0.
 pub fn clip_to_half_space(poly: &[Vec3], n: Vec3, d: f64) -> Vec<Vec3> {
     let mut out = Vec::with_capacity(poly.len() + 2);
@@ -299,10 +312,10 @@ pub fn clip_to_half_space(poly: &[Vec3], n: Vec3, d: f64) -> Vec<Vec3> {
             if db >= 0.0 {
                 out.push(b);
             } else {
-                out.push(a.lerp(b, da / (da - db)));
+                out.push(crossing(a, da, b, db));
             }
         } else if db >= 0.0 {
-            out.push(a.lerp(b, da / (da - db)));
+            out.push(crossing(a, da, b, db));
             out.push(b);
         }
         (a, da) = (b, db);
