@@ -79,7 +79,7 @@ enum Command {
     Render {
         /// The scene file.
         scene: PathBuf,
-        /// z-buffer or ray-cast.
+        /// z-buffer, depth-sort, bsp, warnock, scanline or ray-cast.
         #[arg(long, default_value = "z-buffer")]
         algorithm: String,
         /// The PNG to write.

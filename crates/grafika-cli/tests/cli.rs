@@ -707,7 +707,14 @@ const EXAMPLE_SCENE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../scenes/s
 #[test]
 fn render_writes_the_picture_and_prints_the_counters() {
     let dir = scratch("render");
-    for algorithm in ["z-buffer", "ray-cast"] {
+    for algorithm in [
+        "z-buffer",
+        "depth-sort",
+        "bsp",
+        "warnock",
+        "scanline",
+        "ray-cast",
+    ] {
         let png = dir.join(format!("{algorithm}.png"));
         let o = grafika(&[
             "render",

@@ -13,7 +13,11 @@
 //! - [`depth_sort`]: Newell–Newell–Sancha — sorted by depth, the five tests, swaps, marks
 //!   that break cycles by splitting, painted back to front (slides 328–332);
 //! - [`bsp`]: a BSP tree of the facets built once in world coordinates, traversed back to
-//!   front from the eye and painted (slides 333–339).
+//!   front from the eye and painted (slides 333–339);
+//! - [`warnock`]: area subdivision with the four relations and the four easy cases, down to
+//!   single pixels (slides 307–321);
+//! - [`scanline`]: Watkins' scanline method — edge table, polygon table with in/out flags,
+//!   active edge list, depths only where several polygons are in, penetrations followed.
 //!
 //! The polygon algorithms share the preliminaries in [`screen`]: tessellation
 //! ([`crate::scene::tessellate`]), back-face culling of closed surfaces, clipping to the view
@@ -23,7 +27,9 @@
 pub mod bsp;
 pub mod depth_sort;
 pub mod ray_cast;
+pub mod scanline;
 pub mod screen;
+pub mod warnock;
 pub mod z_buffer;
 
 use crate::canvas::Canvas;
@@ -39,16 +45,22 @@ pub enum Algorithm {
     DepthSort,
     /// `bsp`.
     Bsp,
+    /// `warnock`.
+    Warnock,
+    /// `scanline`.
+    Scanline,
     /// `ray-cast`.
     RayCast,
 }
 
 impl Algorithm {
     /// Every algorithm, in the order the course presents them.
-    pub const ALL: [Algorithm; 4] = [
+    pub const ALL: [Algorithm; 6] = [
         Algorithm::ZBuffer,
         Algorithm::DepthSort,
         Algorithm::Bsp,
+        Algorithm::Warnock,
+        Algorithm::Scanline,
         Algorithm::RayCast,
     ];
 
@@ -58,6 +70,8 @@ impl Algorithm {
             Algorithm::ZBuffer => "z-buffer",
             Algorithm::DepthSort => "depth-sort",
             Algorithm::Bsp => "bsp",
+            Algorithm::Warnock => "warnock",
+            Algorithm::Scanline => "scanline",
             Algorithm::RayCast => "ray-cast",
         }
     }
@@ -252,6 +266,8 @@ pub fn visibility(
                     z_buffer::visibility(&polygons, depth_map, width, height, stats)?
                 }
                 Algorithm::DepthSort => depth_sort::visibility(polygons, width, height, stats),
+                Algorithm::Warnock => warnock::visibility(&polygons, width, height, stats),
+                Algorithm::Scanline => scanline::visibility(&polygons, width, height, stats),
                 Algorithm::RayCast | Algorithm::Bsp => unreachable!("handled above"),
             }
         }

@@ -346,6 +346,10 @@ fn an_empty_scene_is_background_everywhere() {
         );
     }
     assert!(render(&scene, Algorithm::RayCast, 0, 10).is_err());
+    // Warnock decides the whole empty picture at its first area.
+    let r = render(&scene, Algorithm::Warnock, 20, 10).unwrap();
+    assert_eq!(r.stats.get("areas visited"), 1);
+    assert_eq!(r.stats.get("empty areas"), 1);
 }
 
 /// Three bars round a triangle, each lying over the next at one corner and under the previous
