@@ -50,8 +50,12 @@ impl Mesh {
             let numbers = |words: std::str::SplitWhitespace| -> Result<Vec<f64>> {
                 words
                     .map(|w| match w.parse::<f64>() {
-                        Ok(x) if x.is_finite() => Ok(x),
-                        _ => Err(bad(path, n, format!("\"{w}\" is not a finite number"))),
+                        Ok(x) if x.is_finite() && x.abs() <= super::parse::MAX_MAGNITUDE => Ok(x),
+                        _ => Err(bad(
+                            path,
+                            n,
+                            format!("\"{w}\" is not a finite number of at most 1e100"),
+                        )),
                     })
                     .collect()
             };

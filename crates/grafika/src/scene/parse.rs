@@ -12,6 +12,15 @@ use crate::math::vec3;
 /// How deep groups may nest.
 const MAX_NESTING: usize = 64;
 
+/// The largest magnitude a scene number may have: squares and products of a few stay finite
+/// in f64 (areas, normals, plane equations).
+pub(crate) const MAX_MAGNITUDE: f64 = 1e100;
+
+/// Whether `x` is a number the renderers can work with.
+fn usable(x: f64) -> bool {
+    x.is_finite() && x.abs() <= MAX_MAGNITUDE
+}
+
 fn err(at: &str, detail: impl Into<String>) -> Error {
     Error::Scene {
         file: None,
@@ -70,7 +79,11 @@ impl<'a> Obj<'a> {
             (Some(v), _) => v,
         };
         match v.as_f64() {
-            Some(x) if x.is_finite() && ok(x) => Ok(x),
+            Some(x) if usable(x) && ok(x) => Ok(x),
+            Some(x) if x.is_finite() && !usable(x) => Err(err(
+                &self.key(key),
+                format!("{x:e} is too large (at most {MAX_MAGNITUDE:e})"),
+            )),
             _ => Err(err(
                 &self.key(key),
                 format!("expected {what}, got {}", show(v)),
@@ -160,7 +173,10 @@ fn vector(v: &Value, at: &str) -> Result<Vec3> {
     let bad = || {
         err(
             at,
-            format!("expected [x, y, z] of finite numbers, got {}", show(v)),
+            format!(
+                "expected [x, y, z] of finite numbers of at most {MAX_MAGNITUDE:e}, got {}",
+                show(v)
+            ),
         )
     };
     let a = v.as_array().ok_or_else(bad)?;
@@ -170,7 +186,7 @@ fn vector(v: &Value, at: &str) -> Result<Vec3> {
     let c: Vec<f64> = a
         .iter()
         .filter_map(Value::as_f64)
-        .filter(|x| x.is_finite())
+        .filter(|&x| usable(x))
         .collect();
     if c.len() != 3 {
         return Err(bad());
@@ -443,21 +459,21 @@ fn read_objects(
                         let bad = || {
                             err(
                                 &o.key("transform"),
-                                format!("expected 16 finite numbers, got {}", show(v)),
+                                format!("expected 16 finite numbers of at most {MAX_MAGNITUDE:e}, got {}", show(v)),
                             )
                         };
                         let a = v.as_array().ok_or_else(bad)?;
                         let m: Vec<f64> = a
                             .iter()
                             .filter_map(Value::as_f64)
-                            .filter(|x| x.is_finite())
+                            .filter(|&x| usable(x))
                             .collect();
                         if a.len() != 16 || m.len() != 16 {
                             return Err(bad());
                         }
                         let m = Mat4::from_gl(m.try_into().expect("16"));
                         if m.inverse().is_none() || m.determinant().abs() < 1e-300 {
-                            return Err(err(&o.key("transform"), "is not invertible"));
+                            return Err(err(&o.key("transform"), "is not invertible (singular, or too badly conditioned: |det| below 1e-12 of its largest entry to the 4th)"));
                         }
                         m
                     }

@@ -155,6 +155,16 @@ fn malformed_scenes_are_refused_naming_the_place_and_the_key() {
             "> 0",
         ),
         (
+            with("/objects/0", "radius", json!(1e101)),
+            "objects[0] \"ball\": key \"radius\"",
+            "too large",
+        ),
+        (
+            with("/objects/0", "center", json!([0, 1e101, 0])),
+            "objects[0] \"ball\": key \"center\"",
+            "at most 1e100",
+        ),
+        (
             with("/objects/0", "radius", json!(null)),
             "objects[0] \"ball\": key \"radius\"",
             "missing",

@@ -8,7 +8,11 @@
 //!
 //! The root of each subtree is chosen among a few candidates spread over its facets as the one
 //! whose plane splits the fewest of the others (the course's advice for keeping the tree
-//! small); the counters report the splits.
+//! small); the counters report the splits. Two refinements keep a tessellated sphere from
+//! turning the tree into a chain of one node per facet: facets of one closed convex surface
+//! (whose front faces never hide each other) end in one leaf painted in any order, and
+//! several such surfaces are first divided by a plane between their centres. The splits are
+//! bounded (8 per facet); past that, lists are left unordered and counted.
 
 use super::screen::{clip_to_half_space, Projector};
 use super::{Stats, Visibility};
@@ -19,7 +23,9 @@ use crate::scene::tessellate::Facet;
 /// How many candidate roots each subtree tries.
 const CANDIDATES: usize = 8;
 
-/// A node: a plane n·p + d = 0 (n unit), the facets in it, the subtrees.
+/// A node: a plane n·p + d = 0 (n unit), the facets in it, the subtrees; or a leaf of facets
+/// painted in any order (a piece of one convex closed surface, whose front faces never hide
+/// one another).
 #[derive(Clone, Debug)]
 struct Node {
     n: Vec3,
@@ -27,6 +33,7 @@ struct Node {
     facets: Vec<Facet>,
     front: Option<u32>,
     back: Option<u32>,
+    leaf: bool,
 }
 
 /// A subtree still to build: its facets, its parent and side (front?), its depth.
@@ -40,6 +47,10 @@ pub struct Bsp {
     pub splits: u64,
     /// The deepest path from the root.
     pub depth: u64,
+    /// Leaves holding (part of) one convex closed surface.
+    pub convex_leaves: u64,
+    /// Lists left unordered because the splits reached their bound (8 per facet).
+    pub unordered: u64,
 }
 
 /// Where a facet lies relative to a plane.
@@ -108,13 +119,42 @@ impl Bsp {
         // Work list: (facets, parent node and which side, depth). Iterative, so a deep tree
         // cannot overflow the stack.
         let mut work: Vec<Subtree> = vec![(facets, None, 1)];
+        let split_budget = 8 * work[0].0.len() as u64 + 10_000;
         while let Some((facets, parent, depth)) = work.pop() {
             tree.depth = tree.depth.max(depth);
-            let root = choose_root(&facets);
-            let (n, d) = plane(&facets[root]).expect("facets have area");
+            let convex = facets
+                .iter()
+                .all(|f| f.outward.is_some() && f.surface == facets[0].surface);
+            if convex || tree.splits >= split_budget {
+                if !convex {
+                    tree.unordered += 1;
+                } else {
+                    tree.convex_leaves += 1;
+                }
+                tree.push(
+                    Node {
+                        n: Vec3::default(),
+                        d: 0.0,
+                        facets,
+                        front: None,
+                        back: None,
+                        leaf: true,
+                    },
+                    parent,
+                );
+                continue;
+            }
+            let (n, d, root) = match separating_plane(&facets) {
+                Some((n, d)) => (n, d, None),
+                None => {
+                    let root = choose_root(&facets);
+                    let (n, d) = plane(&facets[root]).expect("facets have area");
+                    (n, d, Some(root))
+                }
+            };
             let (mut on, mut front, mut back) = (Vec::new(), Vec::new(), Vec::new());
             for (k, f) in facets.into_iter().enumerate() {
-                if k == root {
+                if Some(k) == root {
                     on.push(f);
                     continue;
                 }
@@ -134,22 +174,17 @@ impl Bsp {
                     }
                 }
             }
-            let me = tree.nodes.len() as u32;
-            tree.nodes.push(Node {
-                n,
-                d,
-                facets: on,
-                front: None,
-                back: None,
-            });
-            if let Some((p, is_front)) = parent {
-                let p = &mut tree.nodes[p as usize];
-                if is_front {
-                    p.front = Some(me);
-                } else {
-                    p.back = Some(me);
-                }
-            }
+            let me = tree.push(
+                Node {
+                    n,
+                    d,
+                    facets: on,
+                    front: None,
+                    back: None,
+                    leaf: false,
+                },
+                parent,
+            );
             for (list, is_front) in [(front, true), (back, false)] {
                 let list: Vec<Facet> = list.into_iter().filter(|f| plane(f).is_some()).collect();
                 if !list.is_empty() {
@@ -158,6 +193,21 @@ impl Bsp {
             }
         }
         tree
+    }
+
+    /// Appends `node` as its parent's front or back child; its index.
+    fn push(&mut self, node: Node, parent: Option<(u32, bool)>) -> u32 {
+        let me = self.nodes.len() as u32;
+        self.nodes.push(node);
+        if let Some((p, is_front)) = parent {
+            let p = &mut self.nodes[p as usize];
+            if is_front {
+                p.front = Some(me);
+            } else {
+                p.back = Some(me);
+            }
+        }
+        me
     }
 
     /// How many nodes the tree has.
@@ -175,7 +225,7 @@ impl Bsp {
         let mut stack = vec![(0u32, false)];
         while let Some((k, expanded)) = stack.pop() {
             let node = &self.nodes[k as usize];
-            if expanded {
+            if expanded || node.leaf {
                 node.facets.iter().for_each(&mut visit);
                 continue;
             }
@@ -201,14 +251,71 @@ impl Bsp {
     }
 }
 
-/// Among up to [`CANDIDATES`] facets spread over the list, the one whose plane splits the
-/// fewest others (ties: the more even division).
+/// When every facet belongs to a convex closed surface and there are several surfaces: a
+/// plane between them (across the longest spread of their centres, at the median), which keeps
+/// each surface whole where it can; `None` otherwise or when it would not divide the list.
+fn separating_plane(facets: &[Facet]) -> Option<(Vec3, f64)> {
+    if !facets.iter().all(|f| f.outward.is_some()) {
+        return None;
+    }
+    let mut centres: Vec<(u32, Vec3, usize)> = Vec::new();
+    for f in facets {
+        let c = f.vertices[0];
+        match centres.iter_mut().find(|(s, _, _)| *s == f.surface) {
+            Some((_, sum, k)) => {
+                *sum = *sum + c;
+                *k += 1;
+            }
+            None => centres.push((f.surface, c, 1)),
+        }
+    }
+    if centres.len() < 2 {
+        return None;
+    }
+    let points: Vec<Vec3> = centres
+        .iter()
+        .map(|&(_, s, k)| s * (1.0 / k as f64))
+        .collect();
+    let axis = |a: usize| -> Vec<f64> { points.iter().map(|p| [p.x, p.y, p.z][a]).collect() };
+    let spread = |v: &[f64]| {
+        v.iter().cloned().fold(f64::NEG_INFINITY, f64::max)
+            - v.iter().cloned().fold(f64::INFINITY, f64::min)
+    };
+    let a = (0..3)
+        .max_by(|&a, &b| spread(&axis(a)).total_cmp(&spread(&axis(b))))
+        .expect("three axes");
+    let mut values = axis(a);
+    values.sort_by(f64::total_cmp);
+    // Between the two middle centres.
+    let m = values.len() / 2;
+    let cut = (values[m - 1] + values[m]) / 2.0;
+    let n = [
+        crate::math::vec3(1.0, 0.0, 0.0),
+        crate::math::vec3(0.0, 1.0, 0.0),
+        crate::math::vec3(0.0, 0.0, 1.0),
+    ][a];
+    (values[m - 1] < cut && cut < values[m]).then_some((n, -cut))
+}
+
+/// Among up to [`CANDIDATES`] facets spread over the list — those of open surfaces when there
+/// are any (a closed convex surface's plane leaves all its other facets on one side, and a
+/// tree of such planes is a chain) — the one whose plane splits the fewest others (ties: the
+/// more even division).
 fn choose_root(facets: &[Facet]) -> usize {
     if facets.len() <= 2 {
         return 0;
     }
-    let step = (facets.len() / CANDIDATES).max(1);
-    (0..facets.len())
+    let open: Vec<usize> = (0..facets.len())
+        .filter(|&k| facets[k].outward.is_none())
+        .collect();
+    let pool: Vec<usize> = if open.is_empty() {
+        (0..facets.len()).collect()
+    } else {
+        open
+    };
+    let step = (pool.len() / CANDIDATES).max(1);
+    pool.iter()
+        .copied()
         .step_by(step)
         .take(CANDIDATES)
         .min_by_key(|&c| {
@@ -239,6 +346,8 @@ pub fn visibility(facets: Vec<Facet>, view: &View, stats: &mut Stats) -> Visibil
     stats.add("BSP nodes", tree.nodes() as u64);
     stats.add("BSP splits", tree.splits);
     stats.add("tree depth", tree.depth);
+    stats.add("convex leaves", tree.convex_leaves);
+    stats.add("unordered (work bound)", tree.unordered);
     let mut out = Visibility::empty(view.width, view.height);
     let all = out.everywhere();
     let (mut culled, mut painted, mut drawn) = (0u64, 0u64, 0u64);

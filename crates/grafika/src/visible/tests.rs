@@ -427,3 +427,31 @@ fn polygons_that_do_not_overlap_need_no_swap_or_split() {
     }
     assert_eq!(r.stats.get("polygons after splits"), 16);
 }
+
+#[test]
+fn extreme_scenes_render_in_bounded_time_without_panicking() {
+    // The largest accepted magnitudes, a tiny polygon, an eye inside a sphere, a plane almost
+    // through the eye, a squashed ellipsoid, a light far away with a huge exponent.
+    let text = r#"{ "schema": "grafika-scene/1", "image": {"width": 32, "height": 24},
+      "camera": {"eye": [0, 0, 6], "look_at": [0, 0, 0], "up": [0, 1, 0], "vfov_deg": 50},
+      "render": {"ambient_light": [1, 1, 1]},
+      "lights": [{"type": "point", "position": [1e99, 1e99, 1e99], "color": [1, 1, 1]}],
+      "materials": {"a": {"color": [1, 0, 0], "ka": 1, "kd": 1, "ks": 1, "shininess": 1e99}},
+      "objects": [
+        {"type": "polygon", "material": "a", "vertices": [[-1e99, -1e99, 0], [1e99, -1e99, 0], [1e99, 1e99, 0]]},
+        {"type": "polygon", "material": "a", "vertices": [[-1e-30, -1e-30, 1], [1e-30, -1e-30, 1], [1e-30, 1e-30, 1]]},
+        {"type": "sphere", "material": "a", "center": [1e99, 0, 0], "radius": 1e99},
+        {"type": "sphere", "material": "a", "center": [0, 0, 6], "radius": 0.5},
+        {"type": "plane", "material": "a", "point": [0, -1e-12, 6], "normal": [0, 1, 1e-30]},
+        {"type": "group", "transform": [100, 0, 0, 0, 0, 0.01, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1],
+         "objects": [{"type": "sphere", "material": "a", "center": [0, 0, 0], "radius": 1}]}
+      ]}"#;
+    let scene = Scene::from_json(text, std::path::Path::new(".")).unwrap();
+    for a in Algorithm::ALL {
+        let start = std::time::Instant::now();
+        let r = render(&scene, a, 32, 24).unwrap();
+        assert_eq!(r.visibility.hits.len(), 32 * 24);
+        // Generous: the point is that it ends (a hang or a quadratic blow-up would not).
+        assert!(start.elapsed().as_secs() < 60, "{}", a.name());
+    }
+}
