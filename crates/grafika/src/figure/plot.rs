@@ -47,6 +47,11 @@ impl Plot {
         })
     }
 
+    /// The canvas drawn on, to draw on it directly (a picture under the plot's lines).
+    pub fn canvas_mut(&mut self) -> &mut Canvas {
+        &mut self.canvas
+    }
+
     /// A world point's position on the canvas.
     pub fn to_screen(&self, p: Vec2) -> Vec2 {
         self.screen_from_world.transform_affine(p)

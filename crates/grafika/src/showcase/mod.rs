@@ -13,6 +13,7 @@ mod label;
 mod lines;
 mod shading;
 mod text;
+mod visible;
 
 use crate::canvas::{Canvas, PixelRect};
 use crate::color::{Rgb, Rgba8};
@@ -243,6 +244,51 @@ pub const PLATES: &[Plate] = &[
                   (slide 323).",
         chapter: "Visible surfaces, slides 320–323",
         render: shading::depth_buffer_plate,
+    },
+    Plate {
+        name: "visible-six-algorithms",
+        title: "One scene, six visible-surface algorithms",
+        caption: "scenes/spheres.json — three spheres, an ellipsoid, a triangle leaning into the \
+                  red sphere, a checkered floor — by the z-buffer over grafika's pipeline, depth \
+                  sort, a BSP tree, Warnock's area subdivision, the scanline method and ray \
+                  casting. Each decides which face is nearest at every pixel centre; one shading \
+                  pass (the scene format's local model) colours them all, so the six agree \
+                  wherever their decisions do: everywhere but a few silhouette pixels.",
+        chapter: "Visible surfaces, slides 289–343 and 411–417",
+        render: visible::six_algorithms,
+    },
+    Plate {
+        name: "visible-depth-sort-cycle",
+        title: "Depth sort through a cyclic overlap",
+        caption: "Three bars, each lying over the next at one corner: no order of the three paints \
+                  them right. Newell's tests find that each may hide another; depth sort moves, \
+                  marks and, where the order would go round the cycle or the planes cut the bars, \
+                  splits a bar by another's plane. Right: the pieces outlined and numbered in the \
+                  order they are painted, back to front.",
+        chapter: "Visible surfaces, depth sort, slides 328–332",
+        render: visible::depth_sort_cycle,
+    },
+    Plate {
+        name: "visible-warnock",
+        title: "Warnock's area subdivision",
+        caption: "The example scene by area subdivision, magnified 2×, with every area of 4 \
+                  pixels across or more that an easy case decided outlined: grey, case 1, no polygon; green, case 2, one polygon inside; blue, case 3, one \
+                  polygon surrounding the area; orange, case 4, a surrounding polygon in front of all the \
+                  others. Areas still undecided are quartered down to single pixels (not outlined), \
+                  so the work follows the picture's edges.",
+        chapter: "Visible surfaces, area subdivision, slides 307–321",
+        render: visible::warnock_subdivision,
+    },
+    Plate {
+        name: "visible-time",
+        title: "Time against polygon count",
+        caption: "Each algorithm's time for its decisions (tessellation, culling, clipping and \
+                  projection included, shading not) on random triangles at 320×240, the triangles \
+                  smaller as they are more, so the depth complexity stays the same; log–log axes. \
+                  Measured by benches/visible.rs (criterion) into benches/visible-polygons.csv; \
+                  the table and what the course predicts are in benches/README.md.",
+        chapter: "Visible surfaces, slides 289–343",
+        render: visible::time_against_polygons,
     },
     Plate {
         name: "text-bitmap-fonts",

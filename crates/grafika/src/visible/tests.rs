@@ -246,6 +246,24 @@ fn every_algorithm_agrees_on_the_fixed_scene() {
 }
 
 #[test]
+fn every_algorithm_agrees_on_the_mesh_scene() {
+    // OBJ meshes read from the file beside the scene, flat and smooth, under group transforms.
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../scenes/meshes.json");
+    let mut scene = Scene::load(path).unwrap();
+    scene.image.width = 180;
+    scene.image.height = 120;
+    let surfaces = scene.surfaces();
+    let crate::scene::Shape::Mesh(m) = &surfaces[2].shape else {
+        panic!("{:?}", surfaces[2].shape)
+    };
+    assert_eq!(m.triangles.len(), 8);
+    assert_eq!(m.corner_normals.len(), 8, "smooth: corner normals");
+    for a in Algorithm::ALL {
+        agrees_with_ray_casting(&scene, a).unwrap();
+    }
+}
+
+#[test]
 fn every_algorithm_agrees_on_the_example_scene() {
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../scenes/spheres.json");
     let mut scene = Scene::load(path).unwrap();

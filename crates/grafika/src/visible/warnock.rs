@@ -114,6 +114,25 @@ struct Counts {
     depth_tests: u64,
 }
 
+/// Which easy case decided an area.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Case {
+    /// 1: every polygon disjoint.
+    Empty,
+    /// 2: one polygon intersecting or contained.
+    OneInside,
+    /// 3: one surrounding polygon.
+    OneSurrounding,
+    /// 4: a surrounding polygon in front of the others.
+    SurroundingInFront,
+    /// None of them, at a single pixel: decided at its centre.
+    Pixel,
+}
+
+/// A decided area: its pixels (columns `x_min..=x_max`, rows from the top `y_min..=y_max`) and
+/// the case that decided it.
+pub type Area = (PixelRect, Case);
+
 /// The visible polygon at each pixel by area subdivision (`areas visited`, per case: `empty
 /// areas`, `one polygon inside`, `one surrounding polygon`, `surrounding polygon in front`,
 /// `pixel areas`; `depth tests` at pixel centres).
@@ -122,6 +141,29 @@ pub fn visibility(
     width: u32,
     height: u32,
     stats: &mut Stats,
+) -> Visibility {
+    subdivide(polygons, width, height, stats, None)
+}
+
+/// The areas the subdivision decides, each with its case (for pictures of the quadtree).
+pub fn areas(polygons: &[ScreenPolygon], width: u32, height: u32) -> Vec<Area> {
+    let mut out = Vec::new();
+    subdivide(
+        polygons,
+        width,
+        height,
+        &mut Stats::default(),
+        Some(&mut out),
+    );
+    out
+}
+
+fn subdivide(
+    polygons: &[ScreenPolygon],
+    width: u32,
+    height: u32,
+    stats: &mut Stats,
+    mut record: Option<&mut Vec<Area>>,
 ) -> Visibility {
     let mut out = Visibility::empty(width, height);
     let orientations: Vec<f64> = polygons.iter().map(orientation).collect();
@@ -163,20 +205,28 @@ pub fn visibility(
                 out.hits[row + x0 as usize..row + x1 as usize].fill(hit);
             }
         };
+        let mut decided = |case: Case| {
+            if let Some(r) = record.as_deref_mut() {
+                r.push((area, case));
+            }
+        };
         // Case 1.
         if surrounding.is_empty() && others.is_empty() {
             c.empty += 1;
+            decided(Case::Empty);
             continue;
         }
         // Case 2.
         if surrounding.is_empty() && others.len() == 1 {
             c.one_inside += 1;
+            decided(Case::OneInside);
             out.paint(&polygons[others[0] as usize], area);
             continue;
         }
         // Case 3.
         if surrounding.len() == 1 && others.is_empty() {
             c.one_surrounding += 1;
+            decided(Case::OneSurrounding);
             fill(&mut out, surrounding[0]);
             continue;
         }
@@ -207,6 +257,7 @@ pub fn visibility(
                 .all(|&k| k == s || f < nearest(k))
             {
                 c.surrounding_in_front += 1;
+                decided(Case::SurroundingInFront);
                 fill(&mut out, s);
                 continue;
             }
@@ -214,6 +265,7 @@ pub fn visibility(
         if x1 - x0 == 1 && y1 - y0 == 1 {
             // A pixel: the nearest polygon covering its centre.
             c.pixels += 1;
+            decided(Case::Pixel);
             let (x, y) = (r.x0, r.y0);
             let best = surrounding
                 .iter()

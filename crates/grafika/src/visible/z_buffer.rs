@@ -15,14 +15,19 @@ use crate::pipeline::{self, Compare, Framebuffer, Mode, Shading, State, Vertex};
 use super::screen::{DepthMap, ScreenPolygon};
 use super::{Hit, Stats, Visibility};
 
-/// The number `id` (≥ 1) as an exact 8-bit-per-channel colour.
+/// Vertices drawn per call of the pipeline.
+const BATCH: usize = 3 * 16384;
+
+/// The number `id` as an exact 8-bit-per-channel colour: the bytes of `id` xor 0xFF as red,
+/// green, blue, alpha, so that 0 (no polygon) is opaque black, the colour a new framebuffer
+/// is cleared to.
 fn id_color(id: u32) -> [f32; 4] {
-    id.to_be_bytes().map(|b| f32::from(b) / 255.0)
+    (id ^ 0xFF).to_be_bytes().map(|b| f32::from(b) / 255.0)
 }
 
-/// What [`pipeline::draw`] made of [`id_color`].
+/// The number [`id_color`] made a colour of.
 fn color_id(c: crate::color::Rgba8) -> u32 {
-    u32::from_be_bytes([c.r, c.g, c.b, c.a])
+    u32::from_be_bytes([c.r, c.g, c.b, c.a]) ^ 0xFF
 }
 
 /// The polygon nearest at each pixel centre, by the pipeline's depth test (`triangles`,
@@ -35,13 +40,8 @@ pub fn visibility(
     height: u32,
     stats: &mut Stats,
 ) -> Result<Visibility> {
+    // Cleared to opaque black: polygon number 0, none.
     let mut fb = Framebuffer::new(width, height)?;
-    fb.color.clear(crate::color::Rgba8 {
-        r: 0,
-        g: 0,
-        b: 0,
-        a: 0,
-    });
     let (w, h) = (f64::from(width), f64::from(height));
     let mut state = State::new(width as i32, height as i32);
     // Pixels (x right, y down) and ζ ∈ [0, 1] to normalized device coordinates.
@@ -54,8 +54,12 @@ pub fn visibility(
     state.depth_test = Some(Compare::Greater);
     fb.depth.fill(0.0);
     state.shading = Shading::Flat;
-    let mut vertices = Vec::with_capacity(polygons.len() * 6);
-    let mut area = 0.0;
+    // Drawn in batches through one derived state: a small buffer used again, not a copy of
+    // every vertex at once.
+    let derived = pipeline::Derived::new(state, false);
+    let threads = pipeline::threads();
+    let mut vertices = Vec::with_capacity(BATCH + 3 * 8);
+    let (mut area, mut triangles) = (0.0, 0u64);
     for (k, p) in polygons.iter().enumerate() {
         let color = id_color(k as u32 + 1);
         let v = |q: crate::math::Vec3| Vertex {
@@ -67,21 +71,26 @@ pub fn visibility(
         for t in 1..p.points.len() - 1 {
             vertices.extend([v(p.points[0]), v(p.points[t]), v(p.points[t + 1])]);
         }
+        triangles += p.points.len() as u64 - 2;
         area += visible_area(p, w, h);
+        if vertices.len() >= BATCH {
+            pipeline::draw_derived(&mut fb, &derived, Mode::Triangles, &vertices, threads);
+            vertices.clear();
+        }
     }
-    pipeline::draw(&mut fb, &state, Mode::Triangles, &vertices);
+    pipeline::draw_derived(&mut fb, &derived, Mode::Triangles, &vertices, threads);
     let mut out = Visibility::empty(width, height);
     let mut covered = 0u64;
-    for j in 0..height {
-        for i in 0..width {
-            let c = fb
-                .color
-                .get(i as i32, (height - 1 - j) as i32)
-                .expect("inside");
+    let pixels = fb.color.pixels();
+    for j in 0..height as usize {
+        // Framebuffer rows are bottom first.
+        let src = &pixels[(height as usize - 1 - j) * width as usize..][..width as usize];
+        let dst = &mut out.hits[j * width as usize..][..width as usize];
+        for (d, &c) in dst.iter_mut().zip(src) {
             let id = color_id(c);
             if id != 0 {
                 let p = &polygons[id as usize - 1];
-                out.hits[j as usize * width as usize + i as usize] = Some(Hit {
+                *d = Some(Hit {
                     surface: p.surface,
                     face: p.face,
                 });
@@ -89,7 +98,7 @@ pub fn visibility(
             }
         }
     }
-    stats.add("triangles", vertices.len() as u64 / 3);
+    stats.add("triangles", triangles);
     stats.add("fragment area", area.round() as u64);
     stats.add(
         "overdraw %",
@@ -105,6 +114,18 @@ pub fn visibility(
 /// The area of `p` inside the picture (the polygon clipped to the picture's rectangle).
 fn visible_area(p: &ScreenPolygon, w: f64, h: f64) -> f64 {
     use super::screen::clip_to_half_space;
+    let b = &p.bounds;
+    if b[0] >= 0.0 && b[1] <= w && b[2] >= 0.0 && b[3] <= h {
+        // Wholly inside: the shoelace formula on the points as they are.
+        let n = p.points.len();
+        let twice: f64 = (0..n)
+            .map(|k| {
+                let (a, c) = (p.points[k], p.points[(k + 1) % n]);
+                a.x * c.y - a.y * c.x
+            })
+            .sum();
+        return twice.abs() / 2.0;
+    }
     let mut q: Vec<crate::math::Vec3> = p.points.iter().map(|v| vec3(v.x, v.y, 0.0)).collect();
     for (n, d) in [
         (vec3(1.0, 0.0, 0.0), 0.0),
