@@ -189,7 +189,27 @@ fn render(
         height.unwrap_or(scene.image.height),
     );
     let start = std::time::Instant::now();
-    let r = grafika::visible::render(&scene, algorithm, w, h).map_err(|e| e.to_string())?;
+    // A bar on stderr when it is a terminal (indicatif draws nothing otherwise), shown once a
+    // render has taken a moment.
+    let bar = indicatif::ProgressBar::with_draw_target(
+        Some(1000),
+        indicatif::ProgressDrawTarget::stderr_with_hz(10),
+    );
+    bar.set_style(
+        indicatif::ProgressStyle::with_template("{msg} [{bar:40}] {percent}% {elapsed}")
+            .expect("a valid template")
+            .progress_chars("=> "),
+    );
+    bar.set_message(algorithm.name());
+    let progress = |f: f64| {
+        if start.elapsed().as_millis() > 300 {
+            bar.set_position((f.clamp(0.0, 1.0) * 1000.0) as u64);
+        }
+    };
+    let r = grafika::visible::render_with_progress(&scene, algorithm, w, h, &progress)
+        .map_err(|e| e.to_string());
+    bar.finish_and_clear();
+    let r = r?;
     let elapsed = start.elapsed();
     r.image.write_png(png).map_err(|e| e.to_string())?;
     if stats {

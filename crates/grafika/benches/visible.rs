@@ -74,7 +74,15 @@ fn z_buffer_against_gl(c: &mut Criterion) {
         b.iter(|| {
             let mut stats = Stats::default();
             black_box(
-                visible::z_buffer::visibility(&polygons, depth_map, w, h, &mut stats).unwrap(),
+                visible::z_buffer::visibility(
+                    &polygons,
+                    depth_map,
+                    w,
+                    h,
+                    &mut stats,
+                    visible::NO_PROGRESS,
+                )
+                .unwrap(),
             )
         })
     });

@@ -339,10 +339,18 @@ fn choose_root(facets: &[Facet]) -> usize {
 
 /// The facets painted back to front from the tree's traversal (`BSP nodes`, `BSP splits`,
 /// `tree depth`, `back faces culled`, `pixels painted`).
-pub fn visibility(facets: Vec<Facet>, view: &View, stats: &mut Stats) -> Visibility {
+pub fn visibility(
+    facets: Vec<Facet>,
+    view: &View,
+    stats: &mut Stats,
+    progress: super::Progress,
+) -> Visibility {
     stats.add("polygons in", facets.len() as u64);
     let projector = Projector::new(&facets, view);
     let tree = Bsp::build(facets);
+    progress(0.5);
+    let total: usize = tree.nodes.iter().map(|n| n.facets.len()).sum();
+    let mut seen = 0usize;
     stats.add("BSP nodes", tree.nodes() as u64);
     stats.add("BSP splits", tree.splits);
     stats.add("tree depth", tree.depth);
@@ -352,6 +360,10 @@ pub fn visibility(facets: Vec<Facet>, view: &View, stats: &mut Stats) -> Visibil
     let all = out.everywhere();
     let (mut culled, mut painted, mut drawn) = (0u64, 0u64, 0u64);
     tree.back_to_front(view, |f| {
+        seen += 1;
+        if seen % 1024 == 0 {
+            progress(0.5 + 0.5 * seen as f64 / total as f64);
+        }
         if projector.is_back_face(f) {
             culled += 1;
         } else if let Some(p) = projector.project(f) {

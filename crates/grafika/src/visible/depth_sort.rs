@@ -261,11 +261,19 @@ pub fn visibility(
     width: u32,
     height: u32,
     stats: &mut Stats,
+    progress: super::Progress,
 ) -> Visibility {
     let ordered = order(polygons, stats);
+    progress(0.5);
     let mut out = Visibility::empty(width, height);
     let all = out.everywhere();
-    let painted: u64 = ordered.iter().map(|p| out.paint(p, all)).sum();
+    let mut painted = 0;
+    for (k, p) in ordered.iter().enumerate() {
+        painted += out.paint(p, all);
+        if k % 1024 == 1023 {
+            progress(0.5 + 0.5 * (k + 1) as f64 / ordered.len() as f64);
+        }
+    }
     stats.add("pixels painted", painted);
     out
 }

@@ -189,6 +189,13 @@ impl Visibility {
     }
 }
 
+/// Told how much of the picture is decided so far, from 0 to 1 (a progress bar's feed); the
+/// algorithms call it now and then, not per pixel.
+pub type Progress<'a> = &'a dyn Fn(f64);
+
+/// A [`Progress`] that ignores what it is told.
+pub const NO_PROGRESS: Progress<'static> = &|_| {};
+
 /// An algorithm's counters, in the order it reports them (`--stats` prints one
 /// `name: value` per line).
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
@@ -244,6 +251,27 @@ pub fn visibility(
     height: u32,
     stats: &mut Stats,
 ) -> Result<Visibility> {
+    visibility_with_progress(
+        scene,
+        surfaces,
+        algorithm,
+        width,
+        height,
+        stats,
+        NO_PROGRESS,
+    )
+}
+
+/// [`visibility`], telling `progress` how far it has got.
+pub fn visibility_with_progress(
+    scene: &Scene,
+    surfaces: &[Surface],
+    algorithm: Algorithm,
+    width: u32,
+    height: u32,
+    stats: &mut Stats,
+    progress: Progress,
+) -> Result<Visibility> {
     if width == 0 || height == 0 || u64::from(width) * u64::from(height) > crate::canvas::MAX_PIXELS
     {
         return Err(Error::Invalid {
@@ -253,21 +281,27 @@ pub fn visibility(
     }
     let view = scene.camera.view(width, height);
     Ok(match algorithm {
-        Algorithm::RayCast => ray_cast::visibility(surfaces, &view, stats),
+        Algorithm::RayCast => ray_cast::visibility(surfaces, &view, stats, progress),
         Algorithm::Bsp => {
             let facets = crate::scene::tessellate::facets(surfaces, &view);
-            bsp::visibility(facets, &view, stats)
+            bsp::visibility(facets, &view, stats, progress)
         }
         polygon_algorithm => {
             let facets = crate::scene::tessellate::facets(surfaces, &view);
             let (polygons, depth_map) = screen::project(&facets, &view, stats);
             match polygon_algorithm {
                 Algorithm::ZBuffer => {
-                    z_buffer::visibility(&polygons, depth_map, width, height, stats)?
+                    z_buffer::visibility(&polygons, depth_map, width, height, stats, progress)?
                 }
-                Algorithm::DepthSort => depth_sort::visibility(polygons, width, height, stats),
-                Algorithm::Warnock => warnock::visibility(&polygons, width, height, stats),
-                Algorithm::Scanline => scanline::visibility(&polygons, width, height, stats),
+                Algorithm::DepthSort => {
+                    depth_sort::visibility(polygons, width, height, stats, progress)
+                }
+                Algorithm::Warnock => {
+                    warnock::visibility(&polygons, width, height, stats, progress)
+                }
+                Algorithm::Scanline => {
+                    scanline::visibility(&polygons, width, height, stats, progress)
+                }
                 Algorithm::RayCast | Algorithm::Bsp => unreachable!("handled above"),
             }
         }
@@ -276,9 +310,22 @@ pub fn visibility(
 
 /// Renders `scene` at `width × height` with `algorithm`: its visibility, shaded.
 pub fn render(scene: &Scene, algorithm: Algorithm, width: u32, height: u32) -> Result<Rendered> {
+    render_with_progress(scene, algorithm, width, height, NO_PROGRESS)
+}
+
+/// [`render`], telling `progress` how much of the picture is decided.
+pub fn render_with_progress(
+    scene: &Scene,
+    algorithm: Algorithm,
+    width: u32,
+    height: u32,
+    progress: Progress,
+) -> Result<Rendered> {
     let surfaces = scene.surfaces();
     let mut stats = Stats::default();
-    let visibility = visibility(scene, &surfaces, algorithm, width, height, &mut stats)?;
+    let visibility = visibility_with_progress(
+        scene, &surfaces, algorithm, width, height, &mut stats, progress,
+    )?;
     let image = shade(scene, &surfaces, &visibility)?;
     Ok(Rendered {
         image,

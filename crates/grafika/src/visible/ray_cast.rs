@@ -268,7 +268,12 @@ pub struct RayStats {
 
 /// The face nearest along each pixel centre's ray (`rays cast`, `box tests`, `intersection
 /// tests`, `pixels hit`).
-pub fn visibility(surfaces: &[Surface], view: &View, stats: &mut Stats) -> Visibility {
+pub fn visibility(
+    surfaces: &[Surface],
+    view: &View,
+    stats: &mut Stats,
+    progress: super::Progress,
+) -> Visibility {
     let bvh = Bvh::new(surfaces);
     let mut out = Visibility::empty(view.width, view.height);
     let mut rs = RayStats::default();
@@ -281,6 +286,7 @@ pub fn visibility(surfaces: &[Surface], view: &View, stats: &mut Stats) -> Visib
                 hit += 1;
             }
         }
+        progress(f64::from(j + 1) / f64::from(view.height));
     }
     stats.add("faces", bvh.items.len() as u64 + bvh.planes.len() as u64);
     stats.add("hierarchy nodes", bvh.nodes.len() as u64);

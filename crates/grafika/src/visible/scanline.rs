@@ -36,6 +36,7 @@ pub fn visibility(
     width: u32,
     height: u32,
     stats: &mut Stats,
+    progress: super::Progress,
 ) -> Visibility {
     let mut out = Visibility::empty(width, height);
     // The edge table, bucketed by first scanline (clipped to the picture).
@@ -158,6 +159,7 @@ pub fn visibility(
         for (_, e) in &active {
             flags[e.polygon as usize] = false;
         }
+        progress((j + 1) as f64 / f64::from(height));
     }
     stats.add("edge table entries", entries);
     stats.add("largest active edge list", largest);

@@ -141,8 +141,9 @@ pub fn visibility(
     width: u32,
     height: u32,
     stats: &mut Stats,
+    progress: super::Progress,
 ) -> Visibility {
-    subdivide(polygons, width, height, stats, None)
+    subdivide(polygons, width, height, stats, None, progress)
 }
 
 /// The areas the subdivision decides, each with its case (for pictures of the quadtree).
@@ -154,6 +155,7 @@ pub fn areas(polygons: &[ScreenPolygon], width: u32, height: u32) -> Vec<Area> {
         height,
         &mut Stats::default(),
         Some(&mut out),
+        super::NO_PROGRESS,
     );
     out
 }
@@ -164,7 +166,11 @@ fn subdivide(
     height: u32,
     stats: &mut Stats,
     mut record: Option<&mut Vec<Area>>,
+    progress: super::Progress,
 ) -> Visibility {
+    // The pixels of the areas decided so far, and when progress was last told.
+    let total = f64::from(width) * f64::from(height);
+    let (mut decided_pixels, mut told) = (0u64, 0u64);
     let mut out = Visibility::empty(width, height);
     let orientations: Vec<f64> = polygons.iter().map(orientation).collect();
     let mut c = Counts::default();
@@ -205,9 +211,15 @@ fn subdivide(
                 out.hits[row + x0 as usize..row + x1 as usize].fill(hit);
             }
         };
+        let size = u64::from(x1 - x0) * u64::from(y1 - y0);
         let mut decided = |case: Case| {
             if let Some(r) = record.as_deref_mut() {
                 r.push((area, case));
+            }
+            decided_pixels += size;
+            if decided_pixels - told >= 4096 {
+                told = decided_pixels;
+                progress(decided_pixels as f64 / total);
             }
         };
         // Case 1.

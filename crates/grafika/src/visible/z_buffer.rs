@@ -39,6 +39,7 @@ pub fn visibility(
     width: u32,
     height: u32,
     stats: &mut Stats,
+    progress: super::Progress,
 ) -> Result<Visibility> {
     // Cleared to opaque black: polygon number 0, none.
     let mut fb = Framebuffer::new(width, height)?;
@@ -76,6 +77,7 @@ pub fn visibility(
         if vertices.len() >= BATCH {
             pipeline::draw_derived(&mut fb, &derived, Mode::Triangles, &vertices, threads);
             vertices.clear();
+            progress(k as f64 / polygons.len() as f64);
         }
     }
     pipeline::draw_derived(&mut fb, &derived, Mode::Triangles, &vertices, threads);
