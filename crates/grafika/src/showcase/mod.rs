@@ -269,6 +269,30 @@ pub const PLATES: &[Plate] = &[
         render: visible::depth_sort_cycle,
     },
     Plate {
+        name: "visible-bsp-tree",
+        title: "A BSP tree and the scene it orders",
+        caption: "Left: three bars in a cycle, a square behind them and a triangle through the \
+                  square, each lettered. Right: the BSP tree built from them in world coordinates — \
+                  each node holds a polygon's plane and the pieces lying in it (lettered by their \
+                  polygon; a letter appears again where its polygon was split), its front subtree \
+                  joined in green, its back subtree in orange. Traversed from the eye — the far \
+                  side, the node, the near side — it paints the polygons back to front from any \
+                  eye point.",
+        chapter: "Visible surfaces, BSP trees, slides 333–339",
+        render: visible::bsp_tree,
+    },
+    Plate {
+        name: "visible-scanline",
+        title: "The scanline algorithm on one scanline",
+        caption: "The scene of the BSP plate by the scanline method, with scanline 150 drawn across \
+                  it and its active edges marked in orange: walking them left to right, each \
+                  crossing flips its polygon's in/out flag. Below: the scanline's pixels, the \
+                  crossings, and over each span the number of polygons in — depths are computed \
+                  only where it is more than one.",
+        chapter: "Visible surfaces, the scanline method",
+        render: visible::scanline_active_edges,
+    },
+    Plate {
         name: "visible-warnock",
         title: "Warnock's area subdivision",
         caption: "The example scene by area subdivision, magnified 2×, with every area of 4 \

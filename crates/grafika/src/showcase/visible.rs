@@ -69,8 +69,9 @@ fn flat(polygons: Vec<(Vec<Vec3>, Vec3)>) -> Scene {
     scene
 }
 
-/// Three bars, each over the next at one corner: a cycle no order of the three paints.
-fn cyclic_bars() -> Scene {
+/// Three bars, each over the next at one corner, with their colours: a cycle no order of the
+/// three paints.
+fn bars() -> Vec<(Vec<Vec3>, Vec3)> {
     let corner = |k: usize| {
         let a = std::f64::consts::TAU * k as f64 / 3.0 + 0.3;
         vec3(1.8 * a.cos(), 1.8 * a.sin(), 0.0)
@@ -80,18 +81,20 @@ fn cyclic_bars() -> Scene {
         vec3(0.25, 0.6, 0.9),
         vec3(0.4, 0.8, 0.35),
     ];
-    flat(
-        (0..3)
-            .map(|k| {
-                let (a, b) = (corner(k), corner(k + 1));
-                let u = (b - a) * (1.0 / (b - a).length());
-                let n = vec3(-u.y, u.x, 0.0) * 0.3;
-                let (s, e) = (a - u * 0.7, b + u * 0.7);
-                let (s, e) = (s + vec3(0.0, 0.0, 0.5), e - vec3(0.0, 0.0, 0.5));
-                (vec![s - n, e - n, e + n, s + n], colors[k])
-            })
-            .collect(),
-    )
+    (0..3)
+        .map(|k| {
+            let (a, b) = (corner(k), corner(k + 1));
+            let u = (b - a) * (1.0 / (b - a).length());
+            let n = vec3(-u.y, u.x, 0.0) * 0.3;
+            let (s, e) = (a - u * 0.7, b + u * 0.7);
+            let (s, e) = (s + vec3(0.0, 0.0, 0.5), e - vec3(0.0, 0.0, 0.5));
+            (vec![s - n, e - n, e + n, s + n], colors[k])
+        })
+        .collect()
+}
+
+fn cyclic_bars() -> Scene {
+    flat(bars())
 }
 
 /// Draws the outline of a screen polygon (pixel coordinates from the top) on `plot`.
@@ -263,4 +266,181 @@ pub(super) fn time_against_polygons() -> Result<Canvas> {
         label::draw(&mut canvas, &text, x, y, 1, color);
     }
     label::labelled(&canvas, "TIME AGAINST POLYGONS  320 X 240", INK)
+}
+
+/// Three bars in a cycle, a square behind them cut by one, and a triangle through the square.
+fn bsp_scene() -> Scene {
+    let mut polygons = bars();
+    polygons.push((
+        vec![
+            vec3(-2.6, -2.0, -1.2),
+            vec3(2.6, -2.0, -0.2),
+            vec3(2.6, 2.0, -0.2),
+            vec3(-2.6, 2.0, -1.2),
+        ],
+        vec3(0.75, 0.75, 0.8),
+    ));
+    polygons.push((
+        vec![
+            vec3(-2.2, -1.6, -2.0),
+            vec3(-0.4, -1.9, 0.6),
+            vec3(-1.0, 0.2, 0.2),
+        ],
+        vec3(0.95, 0.8, 0.3),
+    ));
+    flat(polygons)
+}
+
+/// The letter of surface `k`.
+fn letter(k: u32) -> String {
+    char::from(b'A' + (k % 26) as u8).to_string()
+}
+
+/// A BSP tree beside the picture it paints: nodes lettered by the polygon whose plane (and
+/// pieces) they hold, front children joined in green, back children in orange.
+pub(super) fn bsp_tree() -> Result<Canvas> {
+    let (w, h) = (320u32, 240u32);
+    let scene = bsp_scene();
+    let r = visible::render(&scene, Algorithm::Bsp, w, h)?;
+    let view = scene.camera.view(w, h);
+    let surfaces = scene.surfaces();
+    let facets = crate::scene::tessellate::facets(&surfaces, &view);
+    let (polygons, _) = screen::project(&facets, &view, &mut Stats::default());
+    // The picture, each polygon lettered at its centre.
+    let mut picture = r.image.clone();
+    for p in &polygons {
+        let c =
+            p.points.iter().fold(Vec3::default(), |s, &q| s + q) * (1.0 / p.points.len() as f64);
+        let text = letter(p.surface);
+        label::draw(
+            &mut picture,
+            &text,
+            c.x as i32 - 5,
+            (f64::from(h) - c.y) as i32 - 7,
+            2,
+            INK,
+        );
+    }
+    // The tree: x by in-order position, y by depth.
+    let tree = visible::bsp::Bsp::build(facets);
+    let n = tree.nodes();
+    let (mut x_of, mut depth_of) = (vec![0usize; n], vec![0usize; n]);
+    let mut next = 0;
+    // In-order walk (front subtree, node, back subtree) with an explicit stack.
+    let mut stack: Vec<(u32, usize, bool)> = vec![(0, 0, false)];
+    while let Some((k, d, visited)) = stack.pop() {
+        let info = tree.node(k as usize);
+        if visited {
+            x_of[k as usize] = next;
+            depth_of[k as usize] = d;
+            next += 1;
+            continue;
+        }
+        if let Some(b) = info.back {
+            stack.push((b, d + 1, false));
+        }
+        stack.push((k, d, true));
+        if let Some(f) = info.front {
+            stack.push((f, d + 1, false));
+        }
+    }
+    let levels = depth_of.iter().max().map_or(1, |d| d + 1);
+    let world = Rect::new(-0.5, -(levels as f64) + 0.5, n.max(1) as f64 - 0.5, 0.5)?;
+    let mut plot = Plot::new(world, w + 40, h, 20, BACKDROP)?;
+    let at = |k: usize| vec2(x_of[k] as f64, -(depth_of[k] as f64));
+    for k in 0..n {
+        let info = tree.node(k);
+        for (child, color) in [(info.front, GREEN), (info.back, ORANGE)] {
+            if let Some(c) = child {
+                plot.thick_line(at(k), at(c as usize), 2.0, color);
+            }
+        }
+    }
+    let mut names = Vec::new();
+    for k in 0..n {
+        let info = tree.node(k);
+        let mut s: Vec<u32> = info.surfaces.clone();
+        s.sort_unstable();
+        s.dedup();
+        let text: String = s.iter().map(|&k| letter(k)).collect();
+        plot.dot(at(k), 11, INK);
+        names.push((plot.to_screen(at(k)), text));
+    }
+    let mut diagram = plot.into_canvas();
+    for (p, text) in names {
+        let tw = label::width(&text, 1) as i32;
+        label::draw(
+            &mut diagram,
+            &text,
+            p.x as i32 - tw / 2 + 1,
+            p.y as i32 - 3,
+            1,
+            Rgba8::WHITE,
+        );
+    }
+    side_by_side(
+        &[
+            label::labelled(&picture, "THE SCENE", INK)?,
+            label::labelled(&diagram, "ITS BSP TREE", INK)?,
+        ],
+        12,
+    )
+}
+
+/// One scanline of the scanline algorithm: the active edges where the scanline crosses the
+/// polygons, and under the picture the row's spans with how many polygons are in each.
+pub(super) fn scanline_active_edges() -> Result<Canvas> {
+    let (w, h) = (320u32, 240u32);
+    let scene = bsp_scene();
+    let r = visible::render(&scene, Algorithm::Scanline, w, h)?;
+    let view = scene.camera.view(w, h);
+    let facets = crate::scene::tessellate::facets(&scene.surfaces(), &view);
+    let (polygons, _) = screen::project(&facets, &view, &mut Stats::default());
+    let row = 150u32;
+    let edges = visible::scanline::active_edges(&polygons, h, row);
+    let y = (h - 1 - row) as i32;
+    let mut picture = r.image.clone();
+    for x in 0..w as i32 {
+        picture.set(x, y, GREY);
+    }
+    for &(x, _) in &edges {
+        for dy in -4..=4 {
+            picture.set(x.round() as i32, y + dy, ORANGE);
+        }
+    }
+    // The strip: the row's pixels, tall, with the crossings and the count of polygons in.
+    let strip_h = 40u32;
+    let mut strip = Canvas::filled(w, strip_h, BACKDROP)?;
+    for x in 0..w as i32 {
+        let c = r.image.get(x, y).unwrap_or(BACKDROP);
+        for yy in 16..strip_h as i32 {
+            strip.set(x, yy, c);
+        }
+    }
+    let mut inside: Vec<u32> = Vec::new();
+    for (k, &(x, p)) in edges.iter().enumerate() {
+        match inside.iter().position(|&q| q == p) {
+            Some(at) => {
+                inside.swap_remove(at);
+            }
+            None => inside.push(p),
+        }
+        for yy in 10..strip_h as i32 {
+            strip.set(x.round() as i32, yy, ORANGE);
+        }
+        if let Some(&(next, _)) = edges.get(k + 1) {
+            let mid = ((x + next) / 2.0) as i32;
+            if next - x > 8.0 {
+                label::draw(&mut strip, &inside.len().to_string(), mid - 3, 1, 1, INK);
+            }
+        }
+    }
+    let mut out = Canvas::filled(w, h + strip_h + 6, BACKDROP)?;
+    out.blit(&picture, 0, (strip_h + 6) as i32);
+    out.blit(&strip, 0, 0);
+    label::labelled(
+        &out,
+        &format!("SCANLINE {row} - {} EDGES", edges.len()),
+        INK,
+    )
 }

@@ -36,6 +36,19 @@ struct Node {
     leaf: bool,
 }
 
+/// What [`Bsp::node`] tells about a node.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct NodeInfo {
+    /// The front subtree's root.
+    pub front: Option<u32>,
+    /// The back subtree's root.
+    pub back: Option<u32>,
+    /// The surface of each facet in the node.
+    pub surfaces: Vec<u32>,
+    /// A leaf of one convex surface's facets (painted in any order).
+    pub leaf: bool,
+}
+
 /// A subtree still to build: its facets, its parent and side (front?), its depth.
 type Subtree = (Vec<Facet>, Option<(u32, bool)>, u64);
 
@@ -213,6 +226,18 @@ impl Bsp {
     /// How many nodes the tree has.
     pub fn nodes(&self) -> usize {
         self.nodes.len()
+    }
+
+    /// Node `k` (0 is the root; `k` < [`Bsp::nodes`]): its front and back children, the
+    /// surfaces of the facets it holds, and whether it is a convex leaf.
+    pub fn node(&self, k: usize) -> NodeInfo {
+        let n = &self.nodes[k];
+        NodeInfo {
+            front: n.front,
+            back: n.back,
+            surfaces: n.facets.iter().map(|f| f.surface).collect(),
+            leaf: n.leaf,
+        }
     }
 
     /// Calls `visit` on every facet, back to front as seen from `view`'s eye (for an

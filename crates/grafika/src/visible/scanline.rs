@@ -28,18 +28,9 @@ struct Edge {
     polygon: u32,
 }
 
-/// The nearest visible polygon at each pixel, scanline by scanline (`edge table entries`,
-/// `largest active edge list`, `spans`, `spans with several polygons`, `depth evaluations`,
-/// `penetrations`).
-pub fn visibility(
-    polygons: &[ScreenPolygon],
-    width: u32,
-    height: u32,
-    stats: &mut Stats,
-    progress: super::Progress,
-) -> Visibility {
-    let mut out = Visibility::empty(width, height);
-    // The edge table, bucketed by first scanline (clipped to the picture).
+/// The edge table: every edge that crosses a scanline's centres, filed under its first
+/// scanline (clipped to the picture), and how many there are.
+fn edge_table(polygons: &[ScreenPolygon], height: u32) -> (Vec<Vec<Edge>>, u64) {
     let mut table: Vec<Vec<Edge>> = vec![Vec::new(); height as usize];
     let mut entries = 0u64;
     for (k, p) in polygons.iter().enumerate() {
@@ -66,6 +57,37 @@ pub fn visibility(
             });
         }
     }
+    (table, entries)
+}
+
+/// The active edge list of scanline `row` (rows from the top): each crossing's x and polygon,
+/// sorted by x — what the algorithm walks on that scanline.
+pub fn active_edges(polygons: &[ScreenPolygon], height: u32, row: u32) -> Vec<(f64, u32)> {
+    let (table, _) = edge_table(polygons, height);
+    let yc = f64::from(row) + 0.5;
+    let mut out: Vec<(f64, u32)> = table
+        .iter()
+        .take(row as usize + 1)
+        .flatten()
+        .filter(|e| e.last >= i64::from(row))
+        .map(|e| (e.x0 + (yc - e.y0) * e.dxdy, e.polygon))
+        .collect();
+    out.sort_by(|a, b| a.0.total_cmp(&b.0));
+    out
+}
+
+/// The nearest visible polygon at each pixel, scanline by scanline (`edge table entries`,
+/// `largest active edge list`, `spans`, `spans with several polygons`, `depth evaluations`,
+/// `penetrations`).
+pub fn visibility(
+    polygons: &[ScreenPolygon],
+    width: u32,
+    height: u32,
+    stats: &mut Stats,
+    progress: super::Progress,
+) -> Visibility {
+    let mut out = Visibility::empty(width, height);
+    let (mut table, entries) = edge_table(polygons, height);
     let mut active: Vec<(f64, Edge)> = Vec::new();
     let mut inside: Vec<u32> = Vec::new();
     let mut flags = vec![false; polygons.len()];
