@@ -1,6 +1,6 @@
 //! Surfaces as convex polygons, for the polygon algorithms (`docs/scene-format.md`, "Renderers
-//! other than the ray tracer"): a sphere as latitude–longitude facets fine enough that the
-//! silhouette lies within a quarter pixel of the true one, a plane as a square far larger than
+//! other than the ray tracer"): a sphere as latitude–longitude facets fine enough, and pushed
+//! out enough, that the silhouette lies within about a quarter pixel of the true one, a plane as a square far larger than
 //! the scene (the projection clips it to the view volume), a convex polygon as itself, a
 //! concave one cut into triangles by ear clipping, a mesh as its triangles.
 //!
@@ -64,7 +64,8 @@ fn max_scale(m: &crate::math::Mat4) -> f64 {
 }
 
 /// How many longitude segments a sphere of projected radius `r_px` pixels needs for its
-/// inscribed polygon to stay within a quarter pixel of the circle.
+/// silhouette to stay within a quarter pixel of the circle (with the vertices pushed out as
+/// [`facets`] does; an inscribed polyhedron with as many would err by up to half a pixel).
 pub fn sphere_segments(r_px: f64) -> usize {
     if r_px.is_nan() || r_px <= 1.0 {
         return 8;
@@ -172,10 +173,15 @@ fn sphere(
     };
     let n_lon = sphere_segments(r_px);
     let n_lat = (n_lon / 2).max(4);
+    // The vertices lie a little outside the sphere and the facets' middles as far inside
+    // (the factor 2/(1 + c), c the cosine product at a facet's middle), which halves the
+    // silhouette's largest distance from the true one.
+    let mid = (PI / n_lon as f64).cos() * (PI / (2.0 * n_lat as f64)).cos();
+    let pushed = radius * 2.0 / (1.0 + mid);
     let at = |i: usize, j: usize| {
         let t = PI * i as f64 / n_lat as f64;
         let f = 2.0 * PI * j as f64 / n_lon as f64;
-        center + vec3(t.sin() * f.cos(), t.cos(), t.sin() * f.sin()) * radius
+        center + vec3(t.sin() * f.cos(), t.cos(), t.sin() * f.sin()) * pushed
     };
     for i in 0..n_lat {
         for j in 0..n_lon {

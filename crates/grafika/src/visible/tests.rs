@@ -473,3 +473,20 @@ fn extreme_scenes_render_in_bounded_time_without_panicking() {
         assert!(start.elapsed().as_secs() < 60, "{}", a.name());
     }
 }
+
+#[test]
+fn every_algorithm_agrees_with_an_orthographic_camera() {
+    let mut scene = fixed_scene();
+    scene.camera.projection = crate::scene::camera::Projection::Orthographic { height: 5.0 };
+    for a in Algorithm::ALL {
+        agrees_with_ray_casting(&scene, a).unwrap();
+    }
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../scenes/spheres.json");
+    let mut scene = Scene::load(path).unwrap();
+    scene.camera.projection = crate::scene::camera::Projection::Orthographic { height: 4.0 };
+    scene.image.width = 160;
+    scene.image.height = 120;
+    for a in Algorithm::ALL {
+        agrees_with_ray_casting(&scene, a).unwrap();
+    }
+}
