@@ -306,7 +306,7 @@ pub fn threads() -> usize {
 }
 
 #[cfg(feature = "parallel")]
-pub(super) fn pool() -> &'static rayon::ThreadPool {
+pub(crate) fn pool() -> &'static rayon::ThreadPool {
     static POOL: std::sync::OnceLock<rayon::ThreadPool> = std::sync::OnceLock::new();
     POOL.get_or_init(|| {
         rayon::ThreadPoolBuilder::new()

@@ -191,7 +191,31 @@ impl Visibility {
 
 /// Told how much of the picture is decided so far, from 0 to 1 (a progress bar's feed); the
 /// algorithms call it now and then, not per pixel.
-pub type Progress<'a> = &'a dyn Fn(f64);
+pub type Progress<'a> = &'a (dyn Fn(f64) + Sync);
+
+/// Runs `f(row, data of the row)` for every `width`-long row of `data`, on the pipeline's
+/// thread pool ([`crate::pipeline::threads`], `GRAFIKA_THREADS`) when it has more than one
+/// thread; the results come back in row order, so the outcome is the same for any thread count.
+pub(crate) fn par_rows<T: Send, R: Send>(
+    data: &mut [T],
+    width: usize,
+    f: impl Fn(usize, &mut [T]) -> R + Sync,
+) -> Vec<R> {
+    #[cfg(feature = "parallel")]
+    if crate::pipeline::threads() > 1 {
+        use rayon::prelude::*;
+        return crate::pipeline::pool().install(|| {
+            data.par_chunks_mut(width)
+                .enumerate()
+                .map(|(j, row)| f(j, row))
+                .collect()
+        });
+    }
+    data.chunks_mut(width)
+        .enumerate()
+        .map(|(j, row)| f(j, row))
+        .collect()
+}
 
 /// A [`Progress`] that ignores what it is told.
 pub const NO_PROGRESS: Progress<'static> = &|_| {};
@@ -341,22 +365,21 @@ pub fn shade(scene: &Scene, surfaces: &[Surface], visibility: &Visibility) -> Re
     let view = scene.camera.view(w, h);
     let background = shading::to_rgba8(scene.render.background);
     let mut image = Canvas::filled(w, h, background)?;
-    let pixels = image.pixels_mut();
-    for j in 0..h {
+    par_rows(image.pixels_mut(), w as usize, |row, pixels| {
         // Canvas rows are bottom first.
-        let row = (h - 1 - j) as usize * w as usize;
-        for i in 0..w {
-            let Some(hit) = visibility.at(i, j) else {
+        let j = h - 1 - row as u32;
+        for (i, pixel) in pixels.iter_mut().enumerate() {
+            let Some(hit) = visibility.at(i as u32, j) else {
                 continue;
             };
             let surface = &surfaces[hit.surface as usize];
-            let ray = view.ray(i, j);
+            let ray = view.ray(i as u32, j);
             if let Some(t) = surface.locate(&ray, hit.face as usize) {
                 let c = shading::unshadowed(scene, surface, hit.face as usize, &ray, t);
-                pixels[row + i as usize] = shading::to_rgba8(c);
+                *pixel = shading::to_rgba8(c);
             }
         }
-    }
+    });
     Ok(image)
 }
 

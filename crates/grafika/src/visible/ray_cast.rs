@@ -276,18 +276,32 @@ pub fn visibility(
 ) -> Visibility {
     let bvh = Bvh::new(surfaces);
     let mut out = Visibility::empty(view.width, view.height);
-    let mut rs = RayStats::default();
-    let mut hit = 0u64;
-    for j in 0..view.height {
-        for i in 0..view.width {
-            let ray = view.ray(i, j);
+    let rows_done = std::sync::atomic::AtomicU32::new(0);
+    let per_row = super::par_rows(&mut out.hits, view.width as usize, |j, row| {
+        let mut rs = RayStats::default();
+        let mut hit = 0u64;
+        for (i, slot) in row.iter_mut().enumerate() {
+            let ray = view.ray(i as u32, j as u32);
             if let Some((_, h)) = bvh.nearest(surfaces, &ray, T_MIN, &mut rs) {
-                out.hits[j as usize * view.width as usize + i as usize] = Some(h);
+                *slot = Some(h);
                 hit += 1;
             }
         }
-        progress(f64::from(j + 1) / f64::from(view.height));
-    }
+        let done = rows_done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
+        progress(f64::from(done) / f64::from(view.height));
+        (rs, hit)
+    });
+    let (rs, hit) = per_row
+        .iter()
+        .fold((RayStats::default(), 0u64), |(a, h), (r, k)| {
+            (
+                RayStats {
+                    box_tests: a.box_tests + r.box_tests,
+                    tests: a.tests + r.tests,
+                },
+                h + k,
+            )
+        });
     stats.add("faces", bvh.items.len() as u64 + bvh.planes.len() as u64);
     stats.add("hierarchy nodes", bvh.nodes.len() as u64);
     stats.add("rays cast", u64::from(view.width) * u64::from(view.height));
