@@ -23,6 +23,9 @@ use crate::scene::tessellate::Facet;
 /// How many candidate roots each subtree tries.
 const CANDIDATES: usize = 8;
 
+/// How many of a list's facets a candidate root is judged against.
+const SAMPLE: usize = 256;
+
 /// A node: a plane n·p + d = 0 (n unit), the facets in it, the subtrees; or a leaf of facets
 /// painted in any order (a piece of one convex closed surface, whose front faces never hide
 /// one another).
@@ -325,7 +328,7 @@ fn separating_plane(facets: &[Facet]) -> Option<(Vec3, f64)> {
 /// Among up to [`CANDIDATES`] facets spread over the list — those of open surfaces when there
 /// are any (a closed convex surface's plane leaves all its other facets on one side, and a
 /// tree of such planes is a chain) — the one whose plane splits the fewest others (ties: the
-/// more even division).
+/// more even division), counted on up to [`SAMPLE`] facets spread over the list.
 fn choose_root(facets: &[Facet]) -> usize {
     if facets.len() <= 2 {
         return 0;
@@ -346,7 +349,10 @@ fn choose_root(facets: &[Facet]) -> usize {
         .min_by_key(|&c| {
             let (n, d) = plane(&facets[c]).expect("facets have area");
             let (mut splits, mut front, mut back) = (0usize, 0i64, 0i64);
-            for (k, f) in facets.iter().enumerate() {
+            // Judged on at most SAMPLE facets spread over the list: the estimate is as good for
+            // choosing, and the build stays n log n instead of a full pass per candidate.
+            let every = (facets.len() / SAMPLE).max(1);
+            for (k, f) in facets.iter().enumerate().step_by(every) {
                 if k == c {
                     continue;
                 }
