@@ -221,6 +221,7 @@ pub(super) fn time_against_polygons() -> Result<Canvas> {
         GREY,
     ];
     let mut labels: Vec<(String, i32, i32, Rgba8)> = Vec::new();
+    let mut names: Vec<(String, i32, i32, Rgba8)> = Vec::new();
     for (k, (name, points)) in series.iter().enumerate() {
         let color = colors[k % colors.len()];
         let pts: Vec<_> = points.iter().map(|&(x, y)| at(x, y)).collect();
@@ -233,14 +234,17 @@ pub(super) fn time_against_polygons() -> Result<Canvas> {
         // The name beside the last point.
         if let Some(&last) = pts.last() {
             let s = plot.to_screen(last);
-            labels.push((
-                name.to_uppercase(),
-                s.x as i32 + 8,
-                s.y as i32 - 3 + 9 * (k as i32 % 2),
-                color,
-            ));
+            names.push((name.to_uppercase(), s.x as i32 + 8, s.y as i32 - 3, color));
         }
     }
+    // Names at least 10 pixels apart, keeping their order.
+    names.sort_by_key(|n| n.2);
+    for k in 1..names.len() {
+        if names[k].2 < names[k - 1].2 + 10 {
+            names[k].2 = names[k - 1].2 + 10;
+        }
+    }
+    labels.extend(names);
     for (d, text) in [(2, "100"), (3, "1000"), (4, "10000"), (5, "100000")] {
         let s = plot.to_screen(at(f64::from(d), -2.4));
         labels.push((
