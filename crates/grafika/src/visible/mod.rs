@@ -127,54 +127,17 @@ impl Visibility {
     /// where their edges end at different points of one line (where vertices snapped to 1/256
     /// pixel drift apart by up to 1/512).
     pub fn paint(&mut self, p: &screen::ScreenPolygon, area: crate::canvas::PixelRect) -> u64 {
-        const SLACK: f64 = 1e-9;
         let hit = Some(Hit {
             surface: p.surface,
             face: p.face,
         });
-        let [x_lo, x_hi, y_lo, y_hi, ..] = p.bounds;
-        let rows = (y_lo - 0.5 - SLACK).ceil().max(f64::from(area.y_min)) as i64
-            ..=(y_hi - 0.5 + SLACK).floor().min(f64::from(area.y_max)) as i64;
         let w = self.width as usize;
-        let n = p.points.len();
         let mut painted = 0;
-        for j in rows {
-            let yc = j as f64 + 0.5;
-            let (mut l, mut r) = (f64::INFINITY, f64::NEG_INFINITY);
-            for k in 0..n {
-                let (a, b) = (p.points[k], p.points[(k + 1) % n]);
-                let (lo, hi) = if a.y <= b.y { (a, b) } else { (b, a) };
-                if yc < lo.y - SLACK || yc > hi.y + SLACK {
-                    continue;
-                }
-                let x = if hi.y - lo.y > 0.0 {
-                    let t = ((yc - lo.y) / (hi.y - lo.y)).clamp(0.0, 1.0);
-                    lo.x + t * (hi.x - lo.x)
-                } else {
-                    l = l.min(lo.x.min(hi.x));
-                    hi.x.max(lo.x)
-                };
-                l = l.min(x);
-                r = r.max(x);
-            }
-            if l > r || !(l.is_finite() && r.is_finite()) {
-                continue;
-            }
-            let first = (l - 0.5 - SLACK)
-                .ceil()
-                .max(f64::from(area.x_min).max(x_lo.floor() - 1.0));
-            let last = (r - 0.5 + SLACK)
-                .floor()
-                .min(f64::from(area.x_max))
-                .min(x_hi.ceil() + 1.0);
-            if first > last {
-                continue;
-            }
-            let (first, last) = (first as usize, last as usize);
-            let row = j as usize * w;
+        for_each_span(p, area, |j, first, last| {
+            let row = j * w;
             self.hits[row + first..=row + last].fill(hit);
             painted += (last - first + 1) as u64;
-        }
+        });
         painted
     }
 
@@ -186,6 +149,54 @@ impl Visibility {
             x_max: self.width as i32 - 1,
             y_max: self.height as i32 - 1,
         }
+    }
+}
+
+/// Calls `span(row, first, last)` for each row (from the top) of `area` where the convex
+/// polygon `p` covers the pixel centres of columns `first..=last`; see [`Visibility::paint`].
+pub fn for_each_span(
+    p: &screen::ScreenPolygon,
+    area: crate::canvas::PixelRect,
+    mut span: impl FnMut(usize, usize, usize),
+) {
+    const SLACK: f64 = 1e-9;
+    let [x_lo, x_hi, y_lo, y_hi, ..] = p.bounds;
+    let rows = (y_lo - 0.5 - SLACK).ceil().max(f64::from(area.y_min)) as i64
+        ..=(y_hi - 0.5 + SLACK).floor().min(f64::from(area.y_max)) as i64;
+    let n = p.points.len();
+    for j in rows {
+        let yc = j as f64 + 0.5;
+        let (mut l, mut r) = (f64::INFINITY, f64::NEG_INFINITY);
+        for k in 0..n {
+            let (a, b) = (p.points[k], p.points[(k + 1) % n]);
+            let (lo, hi) = if a.y <= b.y { (a, b) } else { (b, a) };
+            if yc < lo.y - SLACK || yc > hi.y + SLACK {
+                continue;
+            }
+            let x = if hi.y - lo.y > 0.0 {
+                let t = ((yc - lo.y) / (hi.y - lo.y)).clamp(0.0, 1.0);
+                lo.x + t * (hi.x - lo.x)
+            } else {
+                l = l.min(lo.x.min(hi.x));
+                hi.x.max(lo.x)
+            };
+            l = l.min(x);
+            r = r.max(x);
+        }
+        if l > r || !(l.is_finite() && r.is_finite()) {
+            continue;
+        }
+        let first = (l - 0.5 - SLACK)
+            .ceil()
+            .max(f64::from(area.x_min).max(x_lo.floor() - 1.0));
+        let last = (r - 0.5 + SLACK)
+            .floor()
+            .min(f64::from(area.x_max))
+            .min(x_hi.ceil() + 1.0);
+        if first > last {
+            continue;
+        }
+        span(j as usize, first as usize, last as usize);
     }
 }
 

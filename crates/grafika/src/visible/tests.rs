@@ -490,3 +490,49 @@ fn every_algorithm_agrees_with_an_orthographic_camera() {
         agrees_with_ray_casting(&scene, a).unwrap();
     }
 }
+
+#[test]
+fn the_z_buffer_counts_its_depth_tests() {
+    let square = |z: f64| {
+        vec![
+            vec3(-1.0, -1.0, z),
+            vec3(1.0, -1.0, z),
+            vec3(1.0, 1.0, z),
+            vec3(-1.0, 1.0, z),
+        ]
+    };
+    let one = render(
+        &flat_scene(vec![square(0.0)], 96, 72),
+        Algorithm::ZBuffer,
+        96,
+        72,
+    )
+    .unwrap();
+    let covered = one.visibility.hits.iter().flatten().count() as u64;
+    assert!(covered > 500);
+    // Each covered pixel centre is one depth test; the count's edge rule may differ from the
+    // pipeline's on a few edge pixels.
+    let tests = one.stats.get("depth tests");
+    assert!(tests.abs_diff(covered) <= 8, "{tests} against {covered}");
+    // The same square twice, one behind the other: twice the tests, overdraw about 200 %.
+    let two = render(
+        &flat_scene(vec![square(0.0), square(-0.5)], 96, 72),
+        Algorithm::ZBuffer,
+        96,
+        72,
+    )
+    .unwrap();
+    let behind_covered = {
+        let b = render(
+            &flat_scene(vec![square(-0.5)], 96, 72),
+            Algorithm::ZBuffer,
+            96,
+            72,
+        )
+        .unwrap();
+        b.stats.get("depth tests")
+    };
+    assert_eq!(two.stats.get("depth tests"), tests + behind_covered);
+    let overdraw = two.stats.get("overdraw %");
+    assert!((170..=200).contains(&overdraw), "{overdraw}");
+}

@@ -31,8 +31,9 @@ fn color_id(c: crate::color::Rgba8) -> u32 {
 }
 
 /// The polygon nearest at each pixel centre, by the pipeline's depth test (`triangles`,
-/// `fragment area`: the polygons' summed area on the picture, `overdraw %`: that area over the
-/// pixels covered).
+/// `depth tests`: the pixel centres each polygon covers, summed — the fragments the depth test
+/// sees, counted with [`super::for_each_span`], which may differ from the pipeline's own edge
+/// rule at a few edge pixels; `overdraw %`: depth tests over the pixels covered).
 pub fn visibility(
     polygons: &[ScreenPolygon],
     depth_map: DepthMap,
@@ -60,7 +61,13 @@ pub fn visibility(
     let derived = pipeline::Derived::new(state, false);
     let threads = pipeline::threads();
     let mut vertices = Vec::with_capacity(BATCH + 3 * 8);
-    let (mut area, mut triangles) = (0.0, 0u64);
+    let (mut depth_tests, mut triangles) = (0u64, 0u64);
+    let everywhere = crate::canvas::PixelRect {
+        x_min: 0,
+        y_min: 0,
+        x_max: width as i32 - 1,
+        y_max: height as i32 - 1,
+    };
     for (k, p) in polygons.iter().enumerate() {
         let color = id_color(k as u32 + 1);
         let v = |q: crate::math::Vec3| Vertex {
@@ -73,7 +80,9 @@ pub fn visibility(
             vertices.extend([v(p.points[0]), v(p.points[t]), v(p.points[t + 1])]);
         }
         triangles += p.points.len() as u64 - 2;
-        area += visible_area(p, w, h);
+        super::for_each_span(p, everywhere, |_, first, last| {
+            depth_tests += (last - first + 1) as u64;
+        });
         if vertices.len() >= BATCH {
             pipeline::draw_derived(&mut fb, &derived, Mode::Triangles, &vertices, threads);
             vertices.clear();
@@ -101,44 +110,14 @@ pub fn visibility(
         }
     }
     stats.add("triangles", triangles);
-    stats.add("fragment area", area.round() as u64);
+    stats.add("depth tests", depth_tests);
     stats.add(
         "overdraw %",
         if covered == 0 {
             0
         } else {
-            (100.0 * area / covered as f64).round() as u64
+            (100.0 * depth_tests as f64 / covered as f64).round() as u64
         },
     );
     Ok(out)
-}
-
-/// The area of `p` inside the picture (the polygon clipped to the picture's rectangle).
-fn visible_area(p: &ScreenPolygon, w: f64, h: f64) -> f64 {
-    use super::screen::clip_to_half_space;
-    let b = &p.bounds;
-    if b[0] >= 0.0 && b[1] <= w && b[2] >= 0.0 && b[3] <= h {
-        // Wholly inside: the shoelace formula on the points as they are.
-        let n = p.points.len();
-        let twice: f64 = (0..n)
-            .map(|k| {
-                let (a, c) = (p.points[k], p.points[(k + 1) % n]);
-                a.x * c.y - a.y * c.x
-            })
-            .sum();
-        return twice.abs() / 2.0;
-    }
-    let mut q: Vec<crate::math::Vec3> = p.points.iter().map(|v| vec3(v.x, v.y, 0.0)).collect();
-    for (n, d) in [
-        (vec3(1.0, 0.0, 0.0), 0.0),
-        (vec3(-1.0, 0.0, 0.0), w),
-        (vec3(0.0, 1.0, 0.0), 0.0),
-        (vec3(0.0, -1.0, 0.0), h),
-    ] {
-        q = clip_to_half_space(&q, n, d);
-    }
-    if q.len() < 3 {
-        return 0.0;
-    }
-    crate::scene::newell_normal(&q).z.abs() / 2.0
 }
