@@ -22,19 +22,25 @@ pub fn plane_t(ray: &Ray, point: Vec3, n: Vec3) -> Option<f64> {
     t.is_finite().then_some(t)
 }
 
+/// The point `q` in the coordinate plane a polygon with normal `n` is most parallel to: `q`
+/// without the coordinate of `n`'s largest component, the other two in cyclic order (so the
+/// projection keeps the orientation seen from the side `n` points to).
+#[inline]
+pub fn dominant_projection(q: Vec3, n: Vec3) -> (f64, f64) {
+    let (ax, ay, az) = (n.x.abs(), n.y.abs(), n.z.abs());
+    if ax >= ay && ax >= az {
+        (q.y, q.z)
+    } else if ay >= az {
+        (q.z, q.x)
+    } else {
+        (q.x, q.y)
+    }
+}
+
 /// Whether `p`, on the plane of polygon `v` with normal `n`, lies inside it (even-odd rule in
 /// the projection that drops `n`'s largest component).
 pub fn inside_polygon(p: Vec3, v: &[Vec3], n: Vec3) -> bool {
-    let (ax, ay, az) = (n.x.abs(), n.y.abs(), n.z.abs());
-    let proj = |q: Vec3| -> (f64, f64) {
-        if ax >= ay && ax >= az {
-            (q.y, q.z)
-        } else if ay >= az {
-            (q.z, q.x)
-        } else {
-            (q.x, q.y)
-        }
-    };
+    let proj = |q: Vec3| dominant_projection(q, n);
     let (px, py) = proj(p);
     let mut inside = false;
     let mut a = proj(v[v.len() - 1]);

@@ -5,7 +5,7 @@
 
 use super::camera::{Camera, Projection};
 use super::{ImageSpec, Material, Object, ObjectKind, RenderSettings, Scene};
-use crate::math::vec3;
+use crate::math::{vec3, Vec3};
 
 /// A 64-bit LCG (Knuth's MMIX constants), top 53 bits as a number in [0, 1).
 struct Lcg(u64);
@@ -20,45 +20,31 @@ impl Lcg {
     }
 }
 
-/// `n` random triangles (see the module doc), `colors` distinct materials, seen from
-/// (0, 0, 6) towards the origin with a 50° field of view, lit by ambient light only (each
-/// triangle shows its material's colour), for a `width × height` picture.
-pub fn triangles(n: usize, colors: usize, seed: u64, width: u32, height: u32) -> Scene {
-    let mut r = Lcg(seed ^ 0x9E37_79B9_7F4A_7C15);
-    let colors = colors.max(1);
-    let size = 3.0 / (n.max(1) as f64).sqrt();
-    let objects = (0..n)
-        .map(|k| {
-            let c = vec3(
-                (r.next() - 0.5) * 4.0,
-                (r.next() - 0.5) * 3.0,
-                (r.next() - 0.5) * 3.0,
-            );
-            let mut corner =
-                || c + vec3(r.next() - 0.5, r.next() - 0.5, r.next() - 0.5) * (2.0 * size);
-            let vertices = vec![corner(), corner(), corner()];
-            Object {
-                name: None,
-                kind: ObjectKind::Polygon {
-                    vertices,
-                    material: k % colors,
-                },
-            }
-        })
-        // Triangles without area would be refused by the reader; leave them out here too.
-        .filter(|o| match &o.kind {
-            ObjectKind::Polygon { vertices, .. } => super::parse::check_polygon(vertices).is_ok(),
-            _ => true,
-        })
-        .collect();
-    let materials = (0..colors)
+/// `n` distinct colours, reproducibly spread over the RGB cube (each channel in [0.2, 1]).
+pub fn palette(n: usize) -> Vec<Vec3> {
+    (0..n)
         .map(|k| {
             let h = (k as u64 + 1).wrapping_mul(0x9E37_79B9_7F4A_7C15);
             let ch = |s: u32| 0.2 + 0.8 * ((h >> s) & 0xFF) as f64 / 255.0;
+            vec3(ch(0), ch(8), ch(16))
+        })
+        .collect()
+}
+
+/// A scene of flat-coloured polygons: polygon k with vertices `polygons[k].0` in colour
+/// `colors[polygons[k].1]`, lit by ambient light only (ka = 1, no lights: each shows its
+/// colour), seen from (0, 0, 6) towards the origin with a 50° field of view, for a
+/// `width × height` picture. Polygons the scene reader would refuse (no area, not planar) are
+/// left out.
+pub fn flat(polygons: Vec<(Vec<Vec3>, usize)>, colors: &[Vec3], width: u32, height: u32) -> Scene {
+    let materials = colors
+        .iter()
+        .enumerate()
+        .map(|(k, &color)| {
             (
                 format!("m{k:04}"),
                 Material {
-                    color: vec3(ch(0), ch(8), ch(16)),
+                    color,
                     ka: 1.0,
                     kd: 0.0,
                     ks: 0.0,
@@ -70,8 +56,16 @@ pub fn triangles(n: usize, colors: usize, seed: u64, width: u32, height: u32) ->
             )
         })
         .collect();
+    let objects = polygons
+        .into_iter()
+        .filter(|(v, m)| *m < colors.len() && super::parse::check_polygon(v).is_ok())
+        .map(|(vertices, material)| Object {
+            name: None,
+            kind: ObjectKind::Polygon { vertices, material },
+        })
+        .collect();
     Scene {
-        name: format!("{n} random triangles"),
+        name: "flat polygons".into(),
         image: ImageSpec {
             width,
             height,
@@ -92,4 +86,27 @@ pub fn triangles(n: usize, colors: usize, seed: u64, width: u32, height: u32) ->
         objects,
         base: Default::default(),
     }
+}
+
+/// `n` random triangles (see the module doc) in `colors` distinct colours ([`palette`]), as
+/// [`flat`] sets them up.
+pub fn triangles(n: usize, colors: usize, seed: u64, width: u32, height: u32) -> Scene {
+    let mut r = Lcg(seed ^ 0x9E37_79B9_7F4A_7C15);
+    let colors = colors.max(1);
+    let size = 3.0 / (n.max(1) as f64).sqrt();
+    let polygons = (0..n)
+        .map(|k| {
+            let c = vec3(
+                (r.next() - 0.5) * 4.0,
+                (r.next() - 0.5) * 3.0,
+                (r.next() - 0.5) * 3.0,
+            );
+            let mut corner =
+                || c + vec3(r.next() - 0.5, r.next() - 0.5, r.next() - 0.5) * (2.0 * size);
+            (vec![corner(), corner(), corner()], k % colors)
+        })
+        .collect();
+    let mut scene = flat(polygons, &palette(colors), width, height);
+    scene.name = format!("{n} random triangles");
+    scene
 }

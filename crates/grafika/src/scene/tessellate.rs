@@ -267,16 +267,7 @@ pub fn convex_pieces(v: &[Vec3], n: Vec3) -> Vec<Vec<Vec3>> {
 
 /// The polygon in the coordinate plane its normal is most along.
 fn project(v: &[Vec3], n: Vec3) -> Vec<(f64, f64)> {
-    let (ax, ay, az) = (n.x.abs(), n.y.abs(), n.z.abs());
     v.iter()
-        .map(|q| {
-            if ax >= ay && ax >= az {
-                (q.y, q.z)
-            } else if ay >= az {
-                (q.z, q.x)
-            } else {
-                (q.x, q.y)
-            }
-        })
+        .map(|&q| super::intersect::dominant_projection(q, n))
         .collect()
 }

@@ -9,7 +9,7 @@ use crate::color::Rgba8;
 use crate::error::Result;
 use crate::figure::Plot;
 use crate::math::{vec2, vec3, Vec3};
-use crate::scene::{Material, Object, ObjectKind, Scene};
+use crate::scene::Scene;
 use crate::transform::d2::Rect;
 use crate::visible::{self, screen, warnock, Algorithm, Stats};
 
@@ -41,32 +41,13 @@ pub(super) fn six_algorithms() -> Result<Canvas> {
 
 /// A scene of flat-coloured polygons with these colours.
 fn flat(polygons: Vec<(Vec<Vec3>, Vec3)>) -> Scene {
-    let mut scene = crate::scene::random::triangles(0, 1, 0, 320, 240);
-    scene.materials = polygons
-        .iter()
-        .enumerate()
-        .map(|(k, (_, c))| {
-            (
-                format!("m{k}"),
-                Material {
-                    color: *c,
-                    ..scene.materials[0].1
-                },
-            )
-        })
-        .collect();
-    scene.objects = polygons
+    let colors: Vec<Vec3> = polygons.iter().map(|(_, c)| *c).collect();
+    let polygons = polygons
         .into_iter()
         .enumerate()
-        .map(|(k, (vertices, _))| Object {
-            name: None,
-            kind: ObjectKind::Polygon {
-                vertices,
-                material: k,
-            },
-        })
+        .map(|(k, (p, _))| (p, k))
         .collect();
-    scene
+    crate::scene::random::flat(polygons, &colors, 320, 240)
 }
 
 /// Three bars, each over the next at one corner, with their colours: a cycle no order of the

@@ -127,10 +127,7 @@ impl Visibility {
     /// where their edges end at different points of one line (where vertices snapped to 1/256
     /// pixel drift apart by up to 1/512).
     pub fn paint(&mut self, p: &screen::ScreenPolygon, area: crate::canvas::PixelRect) -> u64 {
-        let hit = Some(Hit {
-            surface: p.surface,
-            face: p.face,
-        });
+        let hit = Some(p.hit());
         let w = self.width as usize;
         let mut painted = 0;
         for_each_span(p, area, |j, first, last| {

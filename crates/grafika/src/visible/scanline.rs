@@ -13,7 +13,7 @@
 //! Spans cover the pixel centres in [x_a, x_b) of the centres' height.
 
 use super::screen::ScreenPolygon;
-use super::{Hit, Stats, Visibility};
+use super::{Stats, Visibility};
 
 /// An edge of the edge table.
 #[derive(Clone, Copy, Debug)]
@@ -132,13 +132,7 @@ pub fn visibility(
             spans += 1;
             let (first, end) = (first as usize, end as usize);
             let row = j as usize * w;
-            let hit = |k: u32| {
-                let p = &polygons[k as usize];
-                Some(Hit {
-                    surface: p.surface,
-                    face: p.face,
-                })
-            };
+            let hit = |k: u32| Some(polygons[k as usize].hit());
             if inside.len() == 1 {
                 out.hits[row + first..row + end].fill(hit(inside[0]));
                 continue;

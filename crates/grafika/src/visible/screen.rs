@@ -34,6 +34,15 @@ pub struct ScreenPolygon {
 }
 
 impl ScreenPolygon {
+    /// The face it shows, as a pixel of a [`super::Visibility`] records it.
+    #[inline]
+    pub fn hit(&self) -> super::Hit {
+        super::Hit {
+            surface: self.surface,
+            face: self.face,
+        }
+    }
+
     /// The polygon's depth at (x, y).
     #[inline]
     pub fn depth_at(&self, x: f64, y: f64) -> f64 {

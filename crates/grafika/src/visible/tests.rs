@@ -1,62 +1,17 @@
 use super::*;
 use crate::math::{vec3, Vec3};
-use crate::scene::{ImageSpec, Material, Object, ObjectKind, RenderSettings, Scene};
+use crate::scene::{ObjectKind, Scene};
 use proptest::prelude::*;
 
-/// A scene of flat-coloured polygons (ka = 1, full ambient light, no lights: each shows its
-/// colour), seen from (0, 0, 6) towards the origin.
+/// A scene of flat-coloured polygons, each in its own colour ([`crate::scene::random::flat`]).
 fn flat_scene(polygons: Vec<Vec<Vec3>>, width: u32, height: u32) -> Scene {
-    let n = polygons.len();
-    Scene {
-        name: "flat".into(),
-        image: ImageSpec {
-            width,
-            height,
-            samples_per_pixel: 1,
-        },
-        camera: crate::scene::Camera {
-            eye: vec3(0.0, 0.0, 6.0),
-            look_at: vec3(0.0, 0.0, 0.0),
-            up: vec3(0.0, 1.0, 0.0),
-            projection: crate::scene::camera::Projection::Perspective { vfov_deg: 50.0 },
-        },
-        render: RenderSettings {
-            ambient_light: vec3(1.0, 1.0, 1.0),
-            ..RenderSettings::default()
-        },
-        lights: vec![],
-        materials: (0..n)
-            .map(|k| {
-                let h = (k as u64 + 1).wrapping_mul(0x9E37_79B9_7F4A_7C15);
-                let c = |s: u32| ((h >> s) & 0xFF) as f64 / 255.0;
-                (
-                    format!("m{k}"),
-                    Material {
-                        color: vec3(c(0), c(8), c(16)),
-                        ka: 1.0,
-                        kd: 0.0,
-                        ks: 0.0,
-                        shininess: 1.0,
-                        kr: 0.0,
-                        kt: 0.0,
-                        ior: 1.0,
-                    },
-                )
-            })
-            .collect(),
-        objects: polygons
-            .into_iter()
-            .enumerate()
-            .map(|(k, vertices)| Object {
-                name: None,
-                kind: ObjectKind::Polygon {
-                    vertices,
-                    material: k,
-                },
-            })
-            .collect(),
-        base: Default::default(),
-    }
+    let colors = crate::scene::random::palette(polygons.len());
+    let polygons = polygons
+        .into_iter()
+        .enumerate()
+        .map(|(k, p)| (p, k))
+        .collect();
+    crate::scene::random::flat(polygons, &colors, width, height)
 }
 
 /// The nearest polygon at each pixel centre, computed here without the library's camera or

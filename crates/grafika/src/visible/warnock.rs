@@ -19,7 +19,7 @@
 //! centres, the only points the picture samples.
 
 use super::screen::ScreenPolygon;
-use super::{Hit, Stats, Visibility};
+use super::{Stats, Visibility};
 use crate::canvas::PixelRect;
 
 /// How a polygon relates to an area.
@@ -201,11 +201,7 @@ fn subdivide(
             y_max: y1 as i32 - 1,
         };
         let fill = |out: &mut Visibility, k: u32| {
-            let p = &polygons[k as usize];
-            let hit = Some(Hit {
-                surface: p.surface,
-                face: p.face,
-            });
+            let hit = Some(polygons[k as usize].hit());
             for j in y0..y1 {
                 let row = j as usize * width as usize;
                 out.hits[row + x0 as usize..row + x1 as usize].fill(hit);

@@ -13,7 +13,7 @@ use crate::math::{vec3, vec4, Mat4};
 use crate::pipeline::{self, Compare, Framebuffer, Mode, Shading, State, Vertex};
 
 use super::screen::{DepthMap, ScreenPolygon};
-use super::{Hit, Stats, Visibility};
+use super::{Stats, Visibility};
 
 /// Vertices drawn per call of the pipeline.
 const BATCH: usize = 3 * 16384;
@@ -100,11 +100,7 @@ pub fn visibility(
         for (d, &c) in dst.iter_mut().zip(src) {
             let id = color_id(c);
             if id != 0 {
-                let p = &polygons[id as usize - 1];
-                *d = Some(Hit {
-                    surface: p.surface,
-                    face: p.face,
-                });
+                *d = Some(polygons[id as usize - 1].hit());
                 covered += 1;
             }
         }
