@@ -1,0 +1,220 @@
+//! Drawing from the client arrays: glArrayElement, glDrawArrays, glDrawElements and
+//! glDrawRangeElements, each element taking effect as glEdgeFlag, glColor, glNormal and
+//! glVertex would between glBegin and glEnd (or recorded as those calls while a display list is
+//! compiled), with a fast path for arrays of GLfloat.
+
+use super::{ArrayData, ClientArray, ClientArrays};
+use crate::gl::consts as gl;
+use crate::gl::Context;
+
+impl Context {
+    /// glArrayElement(i) from the enabled client arrays.
+    pub fn array_element(&mut self, i: i32) {
+        let Ok(i) = usize::try_from(i) else {
+            return;
+        };
+        let g = self.client.gather(i + 1);
+        self.array_element_from(i, &g.borrowed());
+    }
+
+    /// glDrawArrays(mode, first, count) from the enabled client arrays.
+    pub fn draw_arrays(&mut self, mode: u32, first: i32, count: i32) {
+        if first < 0 || count < 0 {
+            return self.draw_arrays_from(mode, first, count, &ClientArrays::default());
+        }
+        let g = self.client.gather(first as usize + count as usize);
+        self.draw_arrays_from(mode, first, count, &g.borrowed());
+    }
+
+    /// glDrawElements(mode, indices) from the enabled client arrays.
+    pub fn draw_elements(&mut self, mode: u32, indices: &[u32]) {
+        let end = indices.iter().max().map_or(0, |&i| i as usize + 1);
+        let g = self.client.gather(end);
+        self.draw_elements_from(mode, indices, &g.borrowed());
+    }
+
+    /// glDrawRangeElements(mode, start, end, indices) (OpenGL 1.2): glDrawElements with the
+    /// promise that every index lies in [start, end]; GL_INVALID_VALUE when end < start.
+    /// Indices outside the range are drawn all the same (the result is undefined; this is
+    /// what Mesa does).
+    pub fn draw_range_elements(&mut self, mode: u32, start: u32, end: u32, indices: &[u32]) {
+        if end < start {
+            return self.set_error(gl::INVALID_VALUE);
+        }
+        self.draw_elements(mode, indices);
+    }
+
+    /// glArrayElement(i) from `arrays`: the element's edge flag, colour, normal and vertex;
+    /// elements beyond an array's data are skipped.
+    pub fn array_element_from(&mut self, i: usize, arrays: &ClientArrays) {
+        let (e, c, n, v) = element(i, arrays);
+        if let Some(e) = e {
+            self.edge_flag(e);
+        }
+        if let Some(c) = c {
+            self.color4(c[0] as f32, c[1] as f32, c[2] as f32, c[3] as f32);
+        }
+        if let Some(n) = n {
+            self.normal3(n[0], n[1], n[2]);
+        }
+        if let Some(v) = v {
+            self.vertex4(v[0], v[1], v[2], v[3]);
+        }
+    }
+
+    /// The elements `indices` between glBegin(mode) and glEnd. While a list is being compiled
+    /// each goes through [`Context::array_element_from`] (so the list records the calls);
+    /// otherwise the edge flag, colour, normal and vertex take effect directly, as those calls
+    /// would.
+    fn draw_indices(
+        &mut self,
+        mode: u32,
+        indices: impl Iterator<Item = usize>,
+        arrays: &ClientArrays,
+    ) {
+        self.begin(mode);
+        if self.compiling.is_some() {
+            for i in indices {
+                self.array_element_from(i, arrays);
+            }
+        } else if let Some(fast) = FloatArrays::new(arrays) {
+            self.vertices.reserve(indices.size_hint().0);
+            for i in indices {
+                fast.element(self, i);
+            }
+        } else {
+            for i in indices {
+                let (e, c, n, v) = element(i, arrays);
+                if let Some(e) = e {
+                    self.edge_flag = e;
+                }
+                if let Some(c) = c {
+                    self.set_color(c.map(|x| x as f32));
+                }
+                if let Some(n) = n {
+                    self.normal = crate::math::vec3(n[0], n[1], n[2]);
+                }
+                if let Some(v) = v {
+                    self.push_vertex(v[0], v[1], v[2], v[3]);
+                }
+            }
+        }
+        self.end();
+    }
+
+    fn check_draw(&mut self, mode: u32, count: i64) -> bool {
+        if !(gl::POINTS..=gl::POLYGON).contains(&mode) {
+            self.set_error(gl::INVALID_ENUM);
+            return false;
+        }
+        if count < 0 {
+            self.set_error(gl::INVALID_VALUE);
+            return false;
+        }
+        if self.begin.is_some() {
+            self.set_error(gl::INVALID_OPERATION);
+            return false;
+        }
+        true
+    }
+
+    /// glDrawArrays(mode, first, count) from `arrays`.
+    pub fn draw_arrays_from(&mut self, mode: u32, first: i32, count: i32, arrays: &ClientArrays) {
+        if first < 0 {
+            return self.set_error(gl::INVALID_VALUE);
+        }
+        if !self.check_draw(mode, count.into()) {
+            return;
+        }
+        let first = first as usize;
+        self.draw_indices(mode, first..first + count as usize, arrays);
+    }
+
+    /// glDrawElements(mode, indices) from `arrays`.
+    pub fn draw_elements_from(&mut self, mode: u32, indices: &[u32], arrays: &ClientArrays) {
+        if !self.check_draw(mode, indices.len() as i64) {
+            return;
+        }
+        self.draw_indices(mode, indices.iter().map(|&i| i as usize), arrays);
+    }
+}
+
+/// The common case read without a per-element type dispatch: every enabled array holds GLfloat
+/// and there is no edge-flag array. Each array is (data, step, components).
+struct FloatArrays<'a> {
+    color: Option<(&'a [f32], usize, usize)>,
+    normal: Option<(&'a [f32], usize, usize)>,
+    vertex: Option<(&'a [f32], usize, usize)>,
+}
+
+impl<'a> FloatArrays<'a> {
+    fn new(arrays: &ClientArrays<'a>) -> Option<FloatArrays<'a>> {
+        if arrays.edge_flag.is_some() {
+            return None;
+        }
+        fn float<'a>(a: Option<ClientArray<'a>>) -> Option<Option<(&'a [f32], usize, usize)>> {
+            match a {
+                None => Some(None),
+                Some(ClientArray {
+                    size,
+                    stride,
+                    data: ArrayData::F32(d),
+                }) => {
+                    let n = size.min(4);
+                    Some(Some((d, if stride == 0 { size } else { stride }, n)))
+                }
+                Some(_) => None,
+            }
+        }
+        Some(FloatArrays {
+            color: float(arrays.color)?,
+            normal: float(arrays.normal)?,
+            vertex: float(arrays.vertex)?,
+        })
+    }
+
+    /// Element `i` of each array (skipped where the array is too short), with the effect of
+    /// glColor, glNormal and glVertex between glBegin and glEnd.
+    #[inline(always)]
+    fn element(&self, c: &mut Context, i: usize) {
+        #[inline(always)]
+        fn get(a: (&[f32], usize, usize), i: usize) -> Option<[f32; 4]> {
+            let (d, step, n) = a;
+            let start = i.checked_mul(step)?;
+            let d = d.get(start..start.checked_add(n)?)?;
+            let mut out = [0.0, 0.0, 0.0, 1.0];
+            out[..n].copy_from_slice(d);
+            Some(out)
+        }
+        if let Some(col) = self.color.and_then(|a| get(a, i)) {
+            c.set_color(col);
+        }
+        if let Some(n) = self.normal.and_then(|a| get(a, i)) {
+            c.normal = crate::math::vec3(n[0].into(), n[1].into(), n[2].into());
+        }
+        if let Some(v) = self.vertex.and_then(|a| get(a, i)) {
+            c.push_vertex(v[0].into(), v[1].into(), v[2].into(), v[3].into());
+        }
+    }
+}
+
+/// Element `i`'s edge flag, colour (normalized), normal (normalized) and vertex (z = 0,
+/// w = 1 filled in), each `None` when its array is off or too short.
+#[inline(always)]
+fn element(i: usize, arrays: &ClientArrays) -> Element {
+    let e = arrays
+        .edge_flag
+        .and_then(|a| a.element::<false>(i))
+        .map(|f| f[0] != 0.0);
+    let c = arrays.color.and_then(|a| a.element::<true>(i));
+    let n = arrays.normal.and_then(|a| a.element::<true>(i));
+    let v = arrays.vertex.and_then(|a| a.element::<false>(i));
+    (e, c, n, v)
+}
+
+type Element = (
+    Option<bool>,
+    Option<[f64; 4]>,
+    Option<[f64; 4]>,
+    Option<[f64; 4]>,
+);
