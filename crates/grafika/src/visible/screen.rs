@@ -99,8 +99,8 @@ impl ScreenPolygon {
 }
 
 /// ζ mapped into [0, 1] for a depth buffer, larger nearer ("reversed z"): n/z for a
-/// perspective camera (n fitted to half the nearest clipped distance, so the nearest surface
-/// is at most ½), and (f − z)/(f − n) for an orthographic one. A float buffer keeps n/z to the
+/// perspective camera (n fitted by [`project`] to half the nearest clipped distance, so the
+/// nearest surface is at most ½), and (f − z)/(f − n) for an orthographic one. A float buffer keeps n/z to the
 /// same relative precision at every distance.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct DepthMap {
@@ -121,8 +121,8 @@ impl DepthMap {
     }
 }
 
-/// The map from world facets to screen polygons for one view: the clipping volume and the
-/// depth buffer's range, fitted to a set of facets.
+/// The map from world facets to screen polygons for one view: the clipping volume (its near
+/// plane scaled to the facets).
 #[derive(Clone, Debug)]
 pub struct Projector {
     view: View,
@@ -130,12 +130,10 @@ pub struct Projector {
     mx: f64,
     my: f64,
     z_min: f64,
-    /// The depth buffer's mapping.
-    pub depth_map: DepthMap,
 }
 
 impl Projector {
-    /// The projector for `view`, with the near and far distances fitted to `facets`.
+    /// The projector for `view`, its near plane a billionth of the farthest facet's distance.
     pub fn new(facets: &[Facet], view: &View) -> Projector {
         let (w, h) = (f64::from(view.width), f64::from(view.height));
         let scale = facets
@@ -146,34 +144,12 @@ impl Projector {
             .fold(1.0f64, f64::max)
             .min(1e300);
         // A margin of 4 pixels beyond each side keeps the edge pixels' polygons whole.
-        let mut p = Projector {
+        Projector {
             view: *view,
             mx: view.sx * (1.0 + 8.0 / w),
             my: view.sy * (1.0 + 8.0 / h),
             z_min: if view.perspective { 1e-9 * scale } else { 1e-6 },
-            depth_map: DepthMap {
-                perspective: view.perspective,
-                near: 1.0,
-                far: 2.0,
-            },
-        };
-        let (mut lo, mut hi) = (f64::INFINITY, 0.0f64);
-        for f in facets {
-            if let Some(e) = p.clip(f) {
-                for q in e {
-                    lo = lo.min(q.z);
-                    hi = hi.max(q.z);
-                }
-            }
         }
-        if lo.is_finite() {
-            (p.depth_map.near, p.depth_map.far) = if view.perspective {
-                ((0.5 * lo).max(p.z_min), (2.0 * hi).max(lo * 4.0))
-            } else {
-                (lo - 1.0 - 0.5 * lo.abs(), hi + 1.0 + hi.abs())
-            };
-        }
-        p
     }
 
     /// Whether `f` faces away from the eye (a facet of a closed surface seen from behind).
@@ -255,10 +231,19 @@ impl Projector {
     /// The facet on the screen, clipped; `None` if nothing of it is left or it is seen
     /// edge-on (back faces are not culled here).
     pub fn project(&self, f: &Facet) -> Option<ScreenPolygon> {
+        self.to_screen(&self.eye_polygon(f)?, f)
+    }
+
+    /// The facet in eye coordinates, clipped; `None` if nothing is left or it is seen edge-on.
+    fn eye_polygon(&self, f: &Facet) -> Option<Vec<Vec3>> {
         if self.is_edge_on(f) {
             return None;
         }
-        let poly = self.clip(f)?;
+        self.clip(f)
+    }
+
+    /// The clipped eye-space polygon `poly` of `f` on the screen.
+    fn to_screen(&self, poly: &[Vec3], f: &Facet) -> Option<ScreenPolygon> {
         let points = poly
             .iter()
             .map(|&e| {
@@ -277,21 +262,49 @@ pub fn project(facets: &[Facet], view: &View, stats: &mut Stats) -> (Vec<ScreenP
     stats.add("polygons in", facets.len() as u64);
     let projector = Projector::new(facets, view);
     let (mut culled, mut clipped) = (0u64, 0u64);
-    let mut out = Vec::with_capacity(facets.len());
+    // Clipped once; the depth buffer's near and far fitted to what is kept (half the nearest
+    // and twice the farthest distance).
+    let mut kept = Vec::with_capacity(facets.len());
+    let (mut lo, mut hi) = (f64::INFINITY, 0.0f64);
     for f in facets {
         if projector.is_back_face(f) {
             culled += 1;
             continue;
         }
-        match projector.project(f) {
+        match projector.eye_polygon(f) {
+            Some(e) => {
+                for q in &e {
+                    lo = lo.min(q.z);
+                    hi = hi.max(q.z);
+                }
+                kept.push((e, f));
+            }
+            None => clipped += 1,
+        }
+    }
+    let mut out = Vec::with_capacity(kept.len());
+    for (e, f) in &kept {
+        match projector.to_screen(e, f) {
             Some(p) => out.push(p),
             None => clipped += 1,
         }
     }
+    let (near, far) = if !lo.is_finite() {
+        (1.0, 2.0)
+    } else if view.perspective {
+        ((0.5 * lo).max(projector.z_min), (2.0 * hi).max(lo * 4.0))
+    } else {
+        (lo - 1.0 - 0.5 * lo.abs(), hi + 1.0 + hi.abs())
+    };
     stats.add("back faces culled", culled);
     stats.add("clipped away or edge-on", clipped);
     stats.add("polygons", out.len() as u64);
-    (out, projector.depth_map)
+    let depth_map = DepthMap {
+        perspective: view.perspective,
+        near,
+        far,
+    };
+    (out, depth_map)
 }
 
 /// Where the edge a–b (signed distances da, db of opposite signs) meets the plane, computed
