@@ -75,11 +75,11 @@ enum Command {
         png: PathBuf,
     },
     /// Render a scene file (grafika-scene/1, docs/scene-format.md) with a visible-surface
-    /// algorithm.
+    /// algorithm or the ray tracer.
     Render {
         /// The scene file.
         scene: PathBuf,
-        /// z-buffer, depth-sort, bsp, warnock, scanline or ray-cast.
+        /// z-buffer, depth-sort, bsp, warnock, scanline, ray-cast or ray-trace.
         #[arg(long, default_value = "z-buffer")]
         algorithm: String,
         /// The PNG to write.
@@ -94,6 +94,24 @@ enum Command {
         /// Print the algorithm's counters on stderr, one `name: value` per line.
         #[arg(long)]
         stats: bool,
+        /// Rendering threads (default: GRAFIKA_THREADS, or every core).
+        #[arg(long)]
+        threads: Option<usize>,
+    },
+    /// Convert a scene file to POV-Ray 3.7's scene language, one to one (render it with
+    /// `povray +I OUT.pov -A +Q9 File_Gamma=1.0` to compare pictures).
+    Povray {
+        /// The scene file.
+        scene: PathBuf,
+        /// The .pov file to write.
+        #[arg(long)]
+        pov: PathBuf,
+        /// Width in pixels the camera is set up for (default: the scene's).
+        #[arg(long)]
+        width: Option<u32>,
+        /// Height in pixels (default: the scene's).
+        #[arg(long)]
+        height: Option<u32>,
     },
 }
 
@@ -136,7 +154,14 @@ fn main() -> ExitCode {
             width,
             height,
             stats,
-        }) => render(&scene, &algorithm, &png, width, height, stats),
+            threads,
+        }) => render(&scene, &algorithm, &png, (width, height), stats, threads),
+        Some(Command::Povray {
+            scene,
+            pov,
+            width,
+            height,
+        }) => povray(&scene, &pov, width, height),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -167,22 +192,35 @@ fn set_text(
     Ok(())
 }
 
+/// The ray tracer's name for `--algorithm`.
+const RAY_TRACE: &str = "ray-trace";
+
 fn render(
     scene: &std::path::Path,
     algorithm: &str,
     png: &std::path::Path,
-    width: Option<u32>,
-    height: Option<u32>,
+    (width, height): (Option<u32>, Option<u32>),
     stats: bool,
+    threads: Option<usize>,
 ) -> Result<(), String> {
     use grafika::visible::Algorithm;
-    let algorithm = Algorithm::from_name(algorithm).ok_or_else(|| {
-        let names: Vec<&str> = Algorithm::ALL.iter().map(|a| a.name()).collect();
-        format!(
+    let visible = Algorithm::from_name(algorithm);
+    if visible.is_none() && algorithm != RAY_TRACE {
+        let mut names: Vec<&str> = Algorithm::ALL.iter().map(|a| a.name()).collect();
+        names.push(RAY_TRACE);
+        return Err(format!(
             "unknown algorithm \"{algorithm}\" (one of: {})",
             names.join(", ")
-        )
-    })?;
+        ));
+    }
+    if threads == Some(0) {
+        return Err("--threads must be at least 1".into());
+    }
+    if let Some(n) = threads {
+        // Before any thread pool exists: the visible-surface algorithms and the pipeline read
+        // it once.
+        std::env::set_var("GRAFIKA_THREADS", n.to_string());
+    }
     let scene = grafika::scene::Scene::load(scene).map_err(|e| e.to_string())?;
     let (w, h) = (
         width.unwrap_or(scene.image.width),
@@ -200,13 +238,44 @@ fn render(
             .expect("a valid template")
             .progress_chars("=> "),
     );
-    bar.set_message(algorithm.name());
+    bar.set_message(algorithm.to_string());
     let progress = |f: f64| {
         if start.elapsed().as_millis() > 300 {
             bar.set_position((f.clamp(0.0, 1.0) * 1000.0) as u64);
         }
     };
-    let r = grafika::visible::render_with_progress(&scene, algorithm, w, h, &progress)
+    let Some(visible) = visible else {
+        let options = grafika::trace::Options {
+            threads,
+            ..Default::default()
+        };
+        let r =
+            grafika::trace::render(&scene, w, h, &options, &progress).map_err(|e| e.to_string());
+        bar.finish_and_clear();
+        let r = r?;
+        r.image.write_png(png).map_err(|e| e.to_string())?;
+        let c = r.counts;
+        eprintln!(
+            "ray-trace: {} rays cast (camera {}, reflected {}, refracted {}, shadow {}) in {:.3} s, {:.2} Mrays/s; hierarchy of {} primitives built in {:.3} s",
+            c.total(),
+            c.camera,
+            c.reflected,
+            c.refracted,
+            c.shadow,
+            r.trace_time.as_secs_f64(),
+            r.mrays_per_second(),
+            r.prims,
+            r.build_time.as_secs_f64(),
+        );
+        if stats {
+            eprintln!("hierarchy nodes: {}", r.nodes);
+            eprintln!("hierarchy bytes: {}", r.memory);
+            eprintln!("milliseconds: {}", start.elapsed().as_millis());
+        }
+        println!("wrote {} ({w} x {h}, {RAY_TRACE})", png.display());
+        return Ok(());
+    };
+    let r = grafika::visible::render_with_progress(&scene, visible, w, h, &progress)
         .map_err(|e| e.to_string());
     bar.finish_and_clear();
     let r = r?;
@@ -216,7 +285,24 @@ fn render(
         eprint!("{}", r.stats);
         eprintln!("milliseconds: {}", elapsed.as_millis());
     }
-    println!("wrote {} ({w} x {h}, {})", png.display(), algorithm.name());
+    println!("wrote {} ({w} x {h}, {})", png.display(), visible.name());
+    Ok(())
+}
+
+fn povray(
+    scene: &std::path::Path,
+    pov: &std::path::Path,
+    width: Option<u32>,
+    height: Option<u32>,
+) -> Result<(), String> {
+    let scene = grafika::scene::Scene::load(scene).map_err(|e| e.to_string())?;
+    let (w, h) = (
+        width.unwrap_or(scene.image.width),
+        height.unwrap_or(scene.image.height),
+    );
+    let text = grafika::scene::povray::to_pov(&scene, w, h).map_err(|e| e.to_string())?;
+    std::fs::write(pov, text).map_err(|e| format!("{}: {e}", pov.display()))?;
+    println!("wrote {} ({w} x {h})", pov.display());
     Ok(())
 }
 

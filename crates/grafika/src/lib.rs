@@ -50,6 +50,7 @@ pub mod raster;
 pub mod scene;
 pub mod showcase;
 pub mod text;
+pub mod trace;
 pub mod transform;
 pub mod view;
 pub mod visible;

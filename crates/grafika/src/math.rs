@@ -108,6 +108,12 @@ impl Vec2 {
 }
 
 impl Vec3 {
+    /// (a, a, a).
+    #[inline]
+    pub const fn splat(a: f64) -> Vec3 {
+        vec3(a, a, a)
+    }
+
     /// The component-wise product (colour times colour).
     #[inline]
     pub fn mul_elem(self, o: Vec3) -> Vec3 {
@@ -115,6 +121,7 @@ impl Vec3 {
     }
 
     /// The cross product.
+    #[inline]
     pub fn cross(self, o: Vec3) -> Vec3 {
         vec3(
             self.y * o.z - self.z * o.y,

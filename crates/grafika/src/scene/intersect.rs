@@ -1,7 +1,8 @@
 //! Rays against the scene's surfaces (slides 411–417): the sphere by the quadratic, planes by
 //! the plane equation, polygons by their plane and then the inside test in the projection onto
 //! the coordinate plane the polygon is most parallel to (drop the largest normal component, count
-//! edge crossings of a half-line), mesh triangles the same way.
+//! edge crossings of a half-line), mesh triangles the same way; [`moller_trumbore`] is the
+//! faster triangle test the ray tracer uses for meshes.
 
 use super::camera::Ray;
 use super::{Shape, Surface};
@@ -65,9 +66,47 @@ pub fn triangle_t(ray: &Ray, t: [Vec3; 3], n: Vec3, t_min: f64) -> Option<f64> {
     (s > t_min && inside_polygon(ray.at(s), &t, n)).then_some(s)
 }
 
-/// The sphere's hits (entry and exit parameters), in the sphere's own coordinates.
+/// Möller and Trumbore's ray–triangle test: where the ray from `origin` along `dir` meets the
+/// triangle with corner `v0` and edges `e1 = v1 − v0`, `e2 = v2 − v0`, as (t, u, v) with the
+/// point `v0 + u·e1 + v·e2`, if it does with `t_min < t < t_max`. It solves
+/// `origin + t·dir = v0 + u·e1 + v·e2` by Cramer's rule with scalar triple products, so it
+/// needs neither the plane nor a projection; a ray parallel to the triangle's plane (or a
+/// degenerate triangle) misses.
 #[inline]
-fn sphere_ts(origin: Vec3, dir: Vec3, center: Vec3, radius: f64) -> Option<(f64, f64)> {
+pub fn moller_trumbore(
+    origin: Vec3,
+    dir: Vec3,
+    v0: Vec3,
+    e1: Vec3,
+    e2: Vec3,
+    t_min: f64,
+    t_max: f64,
+) -> Option<(f64, f64, f64)> {
+    let p = dir.cross(e2);
+    let det = e1.dot(p);
+    if det == 0.0 || !det.is_finite() {
+        return None;
+    }
+    let inv = 1.0 / det;
+    let s = origin - v0;
+    let u = s.dot(p) * inv;
+    if !(0.0..=1.0).contains(&u) {
+        return None;
+    }
+    let q = s.cross(e1);
+    let v = dir.dot(q) * inv;
+    if v < 0.0 || u + v > 1.0 {
+        return None;
+    }
+    let t = e2.dot(q) * inv;
+    (t > t_min && t < t_max).then_some((t, u, v))
+}
+
+/// The parameters where the ray from `origin` along `dir` (any length) enters and leaves the
+/// sphere of `radius` about `center`, from the quadratic `|origin + t·dir − center|² = r²`
+/// (its roots taken in the numerically stable way); `None` if it misses.
+#[inline]
+pub fn sphere_ts(origin: Vec3, dir: Vec3, center: Vec3, radius: f64) -> Option<(f64, f64)> {
     let oc = origin - center;
     let a = dir.dot(dir);
     let b = oc.dot(dir);

@@ -18,6 +18,7 @@ pub mod camera;
 pub mod intersect;
 pub mod obj;
 mod parse;
+pub mod povray;
 pub mod random;
 pub mod shade;
 pub mod tessellate;

@@ -1,0 +1,613 @@
+//! What the tracer intersects, prepared once (slide 413: precompute what every ray would
+//! otherwise recompute), in a bounding-volume hierarchy (slides 413–414).
+//!
+//! Every finite face of the scene becomes a [`Prim`]: a triangle as its corner and two edges
+//! (for [`moller_trumbore`]), a sphere as its centre and squared radius, a polygon as its plane
+//! and its vertices already projected onto the coordinate plane it is most parallel to, an
+//! ellipsoid (a sphere under a non-uniform scale) as the inverse of its transform. Infinite
+//! planes stay outside the hierarchy and every ray tests them.
+//!
+//! The hierarchy is built top-down with the surface-area heuristic over 16 bins per axis: a
+//! node is split where `A_left·N_left + A_right·N_right` is least, and stays a leaf where that
+//! costs more than testing its primitives. It is flattened depth-first (a node's first child
+//! follows it, the second is named), with the primitives in leaf order. A nearest-hit search
+//! visits the nearer child first and skips any node that starts beyond the best hit so far; a
+//! shadow search ([`Accel::transmission`]) stops at the first opaque crossing.
+
+use crate::math::{vec3, Mat4, Vec3};
+use crate::scene::camera::Ray;
+use crate::scene::intersect::{dominant_projection, moller_trumbore, sphere_ts};
+use crate::scene::{Shape, Surface};
+
+mod build;
+use build::{build, Item, SAH_DEPTH};
+
+/// An axis-aligned box.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Aabb {
+    /// The low corner.
+    pub lo: Vec3,
+    /// The high corner.
+    pub hi: Vec3,
+}
+
+impl Aabb {
+    /// The box of nothing (adding a point to it gives that point).
+    pub const EMPTY: Aabb = Aabb {
+        lo: vec3(f64::INFINITY, f64::INFINITY, f64::INFINITY),
+        hi: vec3(f64::NEG_INFINITY, f64::NEG_INFINITY, f64::NEG_INFINITY),
+    };
+
+    /// The box grown to hold `p`.
+    #[inline]
+    pub fn grow(self, p: Vec3) -> Aabb {
+        Aabb {
+            lo: vec3(self.lo.x.min(p.x), self.lo.y.min(p.y), self.lo.z.min(p.z)),
+            hi: vec3(self.hi.x.max(p.x), self.hi.y.max(p.y), self.hi.z.max(p.z)),
+        }
+    }
+
+    /// The box holding both.
+    #[inline]
+    pub fn union(self, o: Aabb) -> Aabb {
+        self.grow(o.lo).grow(o.hi)
+    }
+
+    /// The centre.
+    pub fn center(&self) -> Vec3 {
+        (self.lo + self.hi) * 0.5
+    }
+
+    /// Half the surface area (0 for an empty box), the heuristic's measure.
+    fn half_area(&self) -> f64 {
+        let e = self.hi - self.lo;
+        if e.x < 0.0 || e.y < 0.0 || e.z < 0.0 {
+            return 0.0;
+        }
+        e.x * e.y + e.y * e.z + e.z * e.x
+    }
+
+    /// The slab test: where the ray from `o` with inverse direction `inv` enters the box, if it
+    /// does before `t_max` (and after 0).
+    #[inline]
+    pub fn entry(&self, o: Vec3, inv: Vec3, t_max: f64) -> Option<f64> {
+        let (mut t0, mut t1) = (0.0f64, t_max);
+        for (lo, hi, o, inv) in [
+            (self.lo.x, self.hi.x, o.x, inv.x),
+            (self.lo.y, self.hi.y, o.y, inv.y),
+            (self.lo.z, self.hi.z, o.z, inv.z),
+        ] {
+            let (a, b) = ((lo - o) * inv, (hi - o) * inv);
+            let (a, b) = if a <= b { (a, b) } else { (b, a) };
+            // NaN (0 · ∞ for a ray in the slab's plane) keeps the old bounds.
+            if a > t0 {
+                t0 = a;
+            }
+            if b < t1 {
+                t1 = b;
+            }
+            if t0 > t1 {
+                return None;
+            }
+        }
+        Some(t0)
+    }
+}
+
+/// A prepared primitive and the face it stands for.
+#[derive(Clone, Copy, Debug)]
+pub struct Prim {
+    /// Its geometry.
+    pub kind: Kind,
+    /// Index into the surfaces it was made from.
+    pub surface: u32,
+    /// The face of that surface (a mesh's triangle; 0 for the others).
+    pub face: u32,
+}
+
+/// The prepared geometry of a [`Prim`].
+#[derive(Clone, Copy, Debug)]
+pub enum Kind {
+    /// A triangle: a corner and the two edges from it.
+    Triangle {
+        /// The first corner.
+        v0: Vec3,
+        /// Second corner minus the first.
+        e1: Vec3,
+        /// Third corner minus the first.
+        e2: Vec3,
+    },
+    /// A sphere in world coordinates.
+    Sphere {
+        /// The centre.
+        center: Vec3,
+        /// The radius.
+        radius: f64,
+    },
+    /// A sphere under a transform: [`Accel`]'s ellipsoid `index`.
+    Ellipsoid {
+        /// Index into the accelerator's ellipsoids.
+        index: u32,
+    },
+    /// A planar polygon: its plane `n·p = d` and [`Accel`]'s projected outline `index`.
+    Polygon {
+        /// The unit normal.
+        n: Vec3,
+        /// The plane's offset.
+        d: f64,
+        /// Index into the accelerator's outlines.
+        index: u32,
+    },
+    /// An infinite plane `n·p = d`.
+    Plane {
+        /// The unit normal.
+        n: Vec3,
+        /// The plane's offset.
+        d: f64,
+    },
+}
+
+/// A node of the flattened hierarchy.
+#[derive(Clone, Copy, Debug)]
+struct Node {
+    bounds: Aabb,
+    /// Leaf: the first primitive; inner: the second child (the first follows the node).
+    start: u32,
+    /// Leaf: how many primitives (> 0); inner: 0.
+    count: u32,
+}
+
+/// A sphere under a transform, tested in its own coordinates.
+#[derive(Clone, Copy, Debug)]
+struct Ellipsoid {
+    to_local: Mat4,
+    center: Vec3,
+    radius: f64,
+}
+
+/// A polygon's outline projected onto its dominant coordinate plane.
+#[derive(Clone, Debug)]
+struct Outline {
+    points: Vec<(f64, f64)>,
+}
+
+/// Counts of what a search did (the ray caster reports them); `()` counts nothing.
+pub trait Tally {
+    /// A box was tested.
+    fn box_test(&mut self) {}
+    /// A primitive was tested.
+    fn prim_test(&mut self) {}
+}
+
+impl Tally for () {}
+
+/// Boxes and primitives tested.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Counts {
+    /// Boxes tested.
+    pub box_tests: u64,
+    /// Primitives tested.
+    pub prim_tests: u64,
+}
+
+impl Tally for Counts {
+    #[inline]
+    fn box_test(&mut self) {
+        self.box_tests += 1;
+    }
+    #[inline]
+    fn prim_test(&mut self) {
+        self.prim_tests += 1;
+    }
+}
+
+/// The primitives of a scene in their hierarchy.
+#[derive(Clone, Debug)]
+pub struct Accel {
+    nodes: Vec<Node>,
+    prims: Vec<Prim>,
+    planes: Vec<Prim>,
+    ellipsoids: Vec<Ellipsoid>,
+    outlines: Vec<Outline>,
+}
+
+/// The traversal stack: enough for [`SAH_DEPTH`] plus 32 median levels.
+const STACK: usize = SAH_DEPTH + 40;
+
+impl Accel {
+    /// Prepares every face of `surfaces` and builds the hierarchy over the finite ones.
+    pub fn new(surfaces: &[Surface]) -> Accel {
+        let mut a = Accel {
+            nodes: Vec::new(),
+            prims: Vec::new(),
+            planes: Vec::new(),
+            ellipsoids: Vec::new(),
+            outlines: Vec::new(),
+        };
+        let mut prims = Vec::new();
+        let mut items = Vec::new();
+        for (k, s) in surfaces.iter().enumerate() {
+            let surface = k as u32;
+            let mut push = |kind: Kind, face: u32, bounds: Aabb| {
+                items.push(Item {
+                    bounds,
+                    center: bounds.center(),
+                    prim: prims.len() as u32,
+                });
+                prims.push(Prim {
+                    kind,
+                    surface,
+                    face,
+                });
+            };
+            match &s.shape {
+                Shape::Plane { point, normal, .. } => a.planes.push(Prim {
+                    kind: Kind::Plane {
+                        n: *normal,
+                        d: normal.dot(*point),
+                    },
+                    surface,
+                    face: 0,
+                }),
+                Shape::Sphere {
+                    center,
+                    radius,
+                    to_world: None,
+                } => {
+                    let r = Vec3::splat(*radius);
+                    push(
+                        Kind::Sphere {
+                            center: *center,
+                            radius: *radius,
+                        },
+                        0,
+                        Aabb {
+                            lo: *center - r,
+                            hi: *center + r,
+                        },
+                    );
+                }
+                Shape::Sphere {
+                    center,
+                    radius,
+                    to_world: Some((m, inv)),
+                } => {
+                    let bounds = (0..8).fold(Aabb::EMPTY, |b, k| {
+                        let c = vec3(
+                            if k & 1 == 0 { -1.0 } else { 1.0 },
+                            if k & 2 == 0 { -1.0 } else { 1.0 },
+                            if k & 4 == 0 { -1.0 } else { 1.0 },
+                        );
+                        let p = *center + c * *radius;
+                        b.grow(m.transform_point(p).unwrap_or(p))
+                    });
+                    let index = a.ellipsoids.len() as u32;
+                    a.ellipsoids.push(Ellipsoid {
+                        to_local: *inv,
+                        center: *center,
+                        radius: *radius,
+                    });
+                    push(Kind::Ellipsoid { index }, 0, bounds);
+                }
+                Shape::Polygon { vertices, normal } => {
+                    let index = a.outlines.len() as u32;
+                    a.outlines.push(Outline {
+                        points: vertices
+                            .iter()
+                            .map(|&v| dominant_projection(v, *normal))
+                            .collect(),
+                    });
+                    let bounds = vertices.iter().fold(Aabb::EMPTY, |b, &p| b.grow(p));
+                    push(
+                        Kind::Polygon {
+                            n: *normal,
+                            d: normal.dot(vertices[0]),
+                            index,
+                        },
+                        0,
+                        bounds,
+                    );
+                }
+                Shape::Mesh(m) => {
+                    for (f, t) in m.triangles.iter().enumerate() {
+                        let [v0, v1, v2] = t.map(|v| m.positions[v as usize]);
+                        push(
+                            Kind::Triangle {
+                                v0,
+                                e1: v1 - v0,
+                                e2: v2 - v0,
+                            },
+                            f as u32,
+                            Aabb::EMPTY.grow(v0).grow(v1).grow(v2),
+                        );
+                    }
+                }
+            }
+        }
+        if !items.is_empty() {
+            a.nodes.reserve(items.len());
+            build(&mut items, 0, 0, &mut a.nodes);
+        }
+        a.prims = items.iter().map(|it| prims[it.prim as usize]).collect();
+        a
+    }
+
+    /// The primitives in the hierarchy, in leaf order ([`Accel::nearest`]'s index).
+    pub fn prims(&self) -> &[Prim] {
+        &self.prims
+    }
+
+    /// The infinite planes ([`Accel::nearest`]'s index counts them after the primitives).
+    pub fn planes(&self) -> &[Prim] {
+        &self.planes
+    }
+
+    /// Primitive `index` of a hit.
+    #[inline]
+    pub fn prim(&self, index: u32) -> &Prim {
+        let i = index as usize;
+        if i < self.prims.len() {
+            &self.prims[i]
+        } else {
+            &self.planes[i - self.prims.len()]
+        }
+    }
+
+    /// How many nodes the hierarchy has.
+    pub fn node_count(&self) -> usize {
+        self.nodes.len()
+    }
+
+    /// The bytes the prepared primitives and the hierarchy take.
+    pub fn memory(&self) -> usize {
+        use std::mem::size_of;
+        self.nodes.capacity() * size_of::<Node>()
+            + (self.prims.capacity() + self.planes.capacity()) * size_of::<Prim>()
+            + self.ellipsoids.capacity() * size_of::<Ellipsoid>()
+            + self
+                .outlines
+                .iter()
+                .map(|o| size_of::<Outline>() + o.points.capacity() * 16)
+                .sum::<usize>()
+    }
+
+    /// Every node's box with its depth (the root is 0) and whether it is a leaf, for drawing
+    /// the hierarchy.
+    pub fn boxes(&self) -> Vec<(Aabb, usize, bool)> {
+        let mut out = Vec::with_capacity(self.nodes.len());
+        let mut stack = vec![(0usize, 0usize)];
+        if self.nodes.is_empty() {
+            return out;
+        }
+        while let Some((n, depth)) = stack.pop() {
+            let node = self.nodes[n];
+            out.push((node.bounds, depth, node.count > 0));
+            if node.count == 0 {
+                stack.push((node.start as usize, depth + 1));
+                stack.push((n + 1, depth + 1));
+            }
+        }
+        out
+    }
+
+    /// The nearest hit of `ray` with `t > t_min`: (t, primitive index for [`Accel::prim`]).
+    #[inline]
+    pub fn nearest(&self, ray: &Ray, t_min: f64, tally: &mut impl Tally) -> Option<(f64, u32)> {
+        let mut best = None;
+        let mut t_best = f64::INFINITY;
+        for (k, p) in self.planes.iter().enumerate() {
+            tally.prim_test();
+            if let Some(t) = self.hit(p, ray, t_min, t_best) {
+                t_best = t;
+                best = Some((t, (self.prims.len() + k) as u32));
+            }
+        }
+        if self.nodes.is_empty() {
+            return best;
+        }
+        let o = ray.origin;
+        let inv = vec3(1.0 / ray.dir.x, 1.0 / ray.dir.y, 1.0 / ray.dir.z);
+        let mut stack = [(0u32, 0.0f64); STACK];
+        let mut sp = 0;
+        tally.box_test();
+        if let Some(t) = self.nodes[0].bounds.entry(o, inv, t_best) {
+            stack[0] = (0, t);
+            sp = 1;
+        }
+        while sp > 0 {
+            sp -= 1;
+            let (n, t_enter) = stack[sp];
+            if t_enter > t_best {
+                continue;
+            }
+            let node = &self.nodes[n as usize];
+            if node.count > 0 {
+                let first = node.start as usize;
+                for (k, p) in self.prims[first..first + node.count as usize]
+                    .iter()
+                    .enumerate()
+                {
+                    tally.prim_test();
+                    if let Some(t) = self.hit(p, ray, t_min, t_best) {
+                        t_best = t;
+                        best = Some((t, (first + k) as u32));
+                    }
+                }
+                continue;
+            }
+            let (a, b) = (n + 1, node.start);
+            tally.box_test();
+            tally.box_test();
+            let ta = self.nodes[a as usize].bounds.entry(o, inv, t_best);
+            let tb = self.nodes[b as usize].bounds.entry(o, inv, t_best);
+            // Push the farther first, so the nearer is searched first.
+            match (ta, tb) {
+                (Some(x), Some(y)) => {
+                    let (near, far) = if x <= y {
+                        ((a, x), (b, y))
+                    } else {
+                        ((b, y), (a, x))
+                    };
+                    stack[sp] = far;
+                    stack[sp + 1] = near;
+                    sp += 2;
+                }
+                (Some(x), None) => {
+                    stack[sp] = (a, x);
+                    sp += 1;
+                }
+                (None, Some(y)) => {
+                    stack[sp] = (b, y);
+                    sp += 1;
+                }
+                (None, None) => {}
+            }
+        }
+        best
+    }
+
+    /// The light that gets through along `ray` between `t_lo` and `t_hi`: the product of
+    /// `kt(surface)` over every surface crossing in that open interval (a sphere crossed twice
+    /// counts twice), 0 as soon as an opaque one (kt = 0) is met.
+    pub fn transmission(
+        &self,
+        ray: &Ray,
+        t_lo: f64,
+        t_hi: f64,
+        kt: &[f64],
+        tally: &mut impl Tally,
+    ) -> f64 {
+        let mut s = 1.0;
+        let mut cross = |p: &Prim| -> bool {
+            let n = self.crossings(p, ray, t_lo, t_hi);
+            if n > 0 {
+                let k = kt[p.surface as usize];
+                s *= k.powi(n as i32);
+            }
+            s != 0.0
+        };
+        for p in &self.planes {
+            tally.prim_test();
+            if !cross(p) {
+                return 0.0;
+            }
+        }
+        if self.nodes.is_empty() {
+            return s;
+        }
+        let o = ray.origin;
+        let inv = vec3(1.0 / ray.dir.x, 1.0 / ray.dir.y, 1.0 / ray.dir.z);
+        let mut stack = [0u32; STACK];
+        let mut sp = 0;
+        tally.box_test();
+        if self.nodes[0].bounds.entry(o, inv, t_hi).is_some() {
+            sp = 1;
+        }
+        while sp > 0 {
+            sp -= 1;
+            let n = stack[sp];
+            let node = &self.nodes[n as usize];
+            if node.count > 0 {
+                let first = node.start as usize;
+                for p in &self.prims[first..first + node.count as usize] {
+                    tally.prim_test();
+                    if !cross(p) {
+                        return 0.0;
+                    }
+                }
+                continue;
+            }
+            for c in [n + 1, node.start] {
+                tally.box_test();
+                if self.nodes[c as usize].bounds.entry(o, inv, t_hi).is_some() {
+                    stack[sp] = c;
+                    sp += 1;
+                }
+            }
+        }
+        s
+    }
+
+    /// The nearest hit of `ray` on `p` with `t_min < t < t_max`.
+    #[inline]
+    pub fn hit(&self, p: &Prim, ray: &Ray, t_min: f64, t_max: f64) -> Option<f64> {
+        match p.kind {
+            Kind::Triangle { v0, e1, e2 } => {
+                moller_trumbore(ray.origin, ray.dir, v0, e1, e2, t_min, t_max).map(|h| h.0)
+            }
+            Kind::Sphere { center, radius } => {
+                let (t0, t1) = sphere_ts(ray.origin, ray.dir, center, radius)?;
+                first_between(t0, t1, t_min, t_max)
+            }
+            Kind::Ellipsoid { index } => {
+                let (t0, t1) = self.ellipsoid_ts(index, ray)?;
+                first_between(t0, t1, t_min, t_max)
+            }
+            Kind::Polygon { n, d, index } => {
+                let t = plane_hit(n, d, ray)?;
+                (t > t_min && t < t_max && self.inside(index, ray.at(t), n)).then_some(t)
+            }
+            Kind::Plane { n, d } => plane_hit(n, d, ray).filter(|&t| t > t_min && t < t_max),
+        }
+    }
+
+    /// How many times `ray` crosses `p` with `t_lo < t < t_hi`.
+    fn crossings(&self, p: &Prim, ray: &Ray, t_lo: f64, t_hi: f64) -> u32 {
+        let within = |t: f64| u32::from(t > t_lo && t < t_hi);
+        match p.kind {
+            Kind::Sphere { center, radius } => sphere_ts(ray.origin, ray.dir, center, radius)
+                .map_or(0, |(t0, t1)| within(t0) + within(t1)),
+            Kind::Ellipsoid { index } => self
+                .ellipsoid_ts(index, ray)
+                .map_or(0, |(t0, t1)| within(t0) + within(t1)),
+            _ => u32::from(self.hit(p, ray, t_lo, t_hi).is_some()),
+        }
+    }
+
+    fn ellipsoid_ts(&self, index: u32, ray: &Ray) -> Option<(f64, f64)> {
+        let e = &self.ellipsoids[index as usize];
+        let o = e.to_local.transform_point(ray.origin)?;
+        // With the direction not unit in the sphere's coordinates the parameters are still
+        // the world ray's.
+        let d = e.to_local.transform_direction(ray.dir);
+        sphere_ts(o, d, e.center, e.radius)
+    }
+
+    /// The even-odd test of `p` against outline `index` (as
+    /// [`crate::scene::intersect::inside_polygon`], with the projection made once).
+    fn inside(&self, index: u32, p: Vec3, n: Vec3) -> bool {
+        let points = &self.outlines[index as usize].points;
+        let (px, py) = dominant_projection(p, n);
+        let mut inside = false;
+        let mut a = points[points.len() - 1];
+        for &b in points {
+            if (a.1 > py) != (b.1 > py) {
+                let x = a.0 + (py - a.1) * (b.0 - a.0) / (b.1 - a.1);
+                if x > px {
+                    inside = !inside;
+                }
+            }
+            a = b;
+        }
+        inside
+    }
+}
+
+#[inline]
+fn first_between(t0: f64, t1: f64, t_min: f64, t_max: f64) -> Option<f64> {
+    if t0 > t_min {
+        (t0 < t_max).then_some(t0)
+    } else {
+        (t1 > t_min && t1 < t_max).then_some(t1)
+    }
+}
+
+#[inline]
+fn plane_hit(n: Vec3, d: f64, ray: &Ray) -> Option<f64> {
+    let denom = n.dot(ray.dir);
+    if denom == 0.0 {
+        return None;
+    }
+    let t = (d - n.dot(ray.origin)) / denom;
+    t.is_finite().then_some(t)
+}
