@@ -6,6 +6,8 @@
 //!   `right` and `up` vectors is the format's camera exactly (POV-Ray puts image x in
 //!   [−½, ½] along `right`, so `right` is 2·sx·r and `up` 2·sy·u);
 //! - linear light: `assumed_gamma 1` here and `File_Gamma=1.0` on POV-Ray's command line;
+//! - no shadows: every object is `no_shadow` (a `shadowless` light would also lose its
+//!   highlights: POV-Ray treats it as a fill light);
 //! - the depth rule: `max_trace_level` = `max_depth`, and `adc_bailout 0` so that POV-Ray
 //!   never stops a ray early because its weight is small;
 //! - materials: POV-Ray scales a transmitting surface's ambient and diffuse terms by
@@ -105,10 +107,9 @@ pub fn to_pov(scene: &Scene, width: u32, height: u32) -> Result<String> {
         w(
             &mut out,
             format!(
-                "light_source {{ {} color {}{} }}",
+                "light_source {{ {} color {} }}",
                 v(l.position),
                 rgb(l.color),
-                if r.shadows { "" } else { " shadowless" }
             ),
         );
     }
@@ -143,8 +144,10 @@ pub fn to_pov(scene: &Scene, width: u32, height: u32) -> Result<String> {
         let (name, m) = &scene.materials[s.material];
         let id = ident(name);
         let pigment = |c: Vec3| format!("pigment {{ {} transmit {} }}", rgb(c), m.kt);
-        let tail =
-            |pigment: String| format!("{pigment} finish {{ F_{id} }} interior {{ I_{id} }}",);
+        let shadow = if r.shadows { "" } else { " no_shadow" };
+        let tail = |pigment: String| {
+            format!("{pigment} finish {{ F_{id} }} interior {{ I_{id} }}{shadow}")
+        };
         let _ = writeln!(out, "// {}", s.name.as_deref().unwrap_or(&s.path));
         match &s.shape {
             Shape::Sphere {

@@ -78,8 +78,14 @@ impl Aabb {
             (self.lo.z, self.hi.z, o.z, inv.z),
         ] {
             let (a, b) = ((lo - o) * inv, (hi - o) * inv);
-            let (a, b) = if a <= b { (a, b) } else { (b, a) };
-            // NaN (0 · ∞ for a ray in the slab's plane) keeps the old bounds.
+            let (a, b) = if a <= b {
+                (a, b)
+            } else if a > b {
+                (b, a)
+            } else {
+                // NaN: 0 · ∞, a ray lying in one of the slab's planes, so within the slab.
+                continue;
+            };
             if a > t0 {
                 t0 = a;
             }
