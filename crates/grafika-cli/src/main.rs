@@ -98,6 +98,18 @@ enum Command {
         #[arg(long)]
         threads: Option<usize>,
     },
+    /// Write one of the example scenes (whitted, sphere-field, terrain) as a scene file, with
+    /// the OBJ file of a mesh beside it.
+    Scene {
+        /// whitted, sphere-field or terrain.
+        name: String,
+        /// The scene file to write.
+        #[arg(long)]
+        json: PathBuf,
+        /// Its size: spheres of sphere-field (1024), triangles of terrain (1000000).
+        #[arg(long)]
+        n: Option<usize>,
+    },
     /// Convert a scene file to POV-Ray 3.7's scene language, one to one (render it with
     /// `povray +I OUT.pov -A +Q9 File_Gamma=1.0` to compare pictures).
     Povray {
@@ -156,6 +168,7 @@ fn main() -> ExitCode {
             stats,
             threads,
         }) => render(&scene, &algorithm, &png, (width, height), stats, threads),
+        Some(Command::Scene { name, json, n }) => example_scene(&name, &json, n),
         Some(Command::Povray {
             scene,
             pov,
@@ -286,6 +299,29 @@ fn render(
         eprintln!("milliseconds: {}", elapsed.as_millis());
     }
     println!("wrote {} ({w} x {h}, {})", png.display(), visible.name());
+    Ok(())
+}
+
+fn example_scene(name: &str, json: &std::path::Path, n: Option<usize>) -> Result<(), String> {
+    use grafika::scene::{examples, ObjectKind};
+    let scene = examples::by_name(name, n).ok_or_else(|| {
+        format!(
+            "unknown scene \"{name}\" (one of: {})",
+            examples::NAMES.join(", ")
+        )
+    })?;
+    let write = |path: &std::path::Path, text: String| {
+        std::fs::write(path, text).map_err(|e| format!("{}: {e}", path.display()))
+    };
+    let folder = json.parent().unwrap_or(std::path::Path::new(""));
+    for o in &scene.objects {
+        if let ObjectKind::Mesh { file, mesh, .. } = &o.kind {
+            write(&folder.join(file), mesh.to_obj())?;
+            println!("wrote {}", folder.join(file).display());
+        }
+    }
+    write(json, scene.to_json())?;
+    println!("wrote {} ({})", json.display(), scene.name);
     Ok(())
 }
 

@@ -15,6 +15,7 @@
 //! "floor"`) and the key.
 
 pub mod camera;
+pub mod examples;
 pub mod intersect;
 pub mod obj;
 mod parse;

@@ -39,6 +39,30 @@ impl Mesh {
         Mesh::parse(&text, path)
     }
 
+    /// The mesh as OBJ text (`v`, `vn`, `f` with `v//n` where a corner has a normal); reading
+    /// it back gives an equal mesh.
+    pub fn to_obj(&self) -> String {
+        use std::fmt::Write;
+        let mut out = String::with_capacity(40 * (self.positions.len() + self.faces.len()));
+        for p in &self.positions {
+            let _ = writeln!(out, "v {} {} {}", p.x, p.y, p.z);
+        }
+        for n in &self.normals {
+            let _ = writeln!(out, "vn {} {} {}", n.x, n.y, n.z);
+        }
+        for f in &self.faces {
+            out.push('f');
+            for (v, n) in f {
+                let _ = match n {
+                    Some(n) => write!(out, " {}//{}", v + 1, n + 1),
+                    None => write!(out, " {}", v + 1),
+                };
+            }
+            out.push('\n');
+        }
+        out
+    }
+
     /// Reads OBJ text; `path` names it in errors.
     pub fn parse(text: &str, path: &Path) -> Result<Mesh> {
         let mut m = Mesh::default();

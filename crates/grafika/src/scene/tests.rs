@@ -355,3 +355,44 @@ fn the_camera_ray_follows_the_format() {
     let (x, y) = v.to_pixel(e);
     assert!((x - 0.5).abs() < 1e-9 && (y - 0.5).abs() < 1e-9, "{x} {y}");
 }
+
+#[test]
+fn an_obj_mesh_written_out_reads_back_the_same() {
+    let m = obj::Mesh::parse(
+        "v 0 0 0\nv 1 0 0\nv 1 1 0.5\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//1 4//1\nf 1 3 2\n",
+        std::path::Path::new("q.obj"),
+    )
+    .unwrap();
+    let back = obj::Mesh::parse(&m.to_obj(), std::path::Path::new("q.obj")).unwrap();
+    assert_eq!(back, m);
+    let t = examples::terrain(200);
+    let ObjectKind::Mesh { mesh, .. } = &t.objects[0].kind else {
+        panic!("the terrain is a mesh")
+    };
+    assert_eq!(mesh.faces.len(), 2 * 7 * 14);
+    let back = obj::Mesh::parse(&mesh.to_obj(), std::path::Path::new("t.obj")).unwrap();
+    assert_eq!(back.faces, mesh.faces);
+}
+
+#[test]
+fn the_povray_converter_refuses_what_povray_cannot_say() {
+    let clear = with(
+        "/materials",
+        "m",
+        serde_json::json!({ "color": [1, 1, 1], "ka": 0.1, "kd": 0.5, "kt": 1.0 }),
+    );
+    let s = read(&clear).unwrap();
+    let e = povray::to_pov(&s, 40, 30).unwrap_err().to_string();
+    assert!(e.contains("kt = 1"), "{e}");
+    // The ordinary scene converts, groups flattened: four surfaces, two of them spheres.
+    let text = povray::to_pov(&read(SCENE).unwrap(), 40, 30).unwrap();
+    assert_eq!(text.matches("sphere {").count(), 2);
+    assert_eq!(text.matches("plane {").count(), 1);
+    assert_eq!(text.matches("polygon {").count(), 1);
+    // The sphere in the scaled group carries its matrix (POV-Ray's row-vector order: the
+    // translation last).
+    assert!(
+        text.contains("matrix <2, 0, 0, 0, 1, 0, 0, 0, 1, 1, 2, 3>"),
+        "{text}"
+    );
+}

@@ -153,14 +153,97 @@ pub enum Kind {
     },
 }
 
-/// A node of the flattened hierarchy.
-#[derive(Clone, Copy, Debug)]
-struct Node {
-    bounds: Aabb,
-    /// Leaf: the first primitive; inner: the second child (the first follows the node).
-    start: u32,
+/// A reference to a subtree: an inner node (`count` 0) or a leaf's run of primitives.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+struct Child {
+    /// Inner: the node's index; leaf: its first primitive.
+    index: u32,
     /// Leaf: how many primitives (> 0); inner: 0.
     count: u32,
+}
+
+/// An inner node of the flattened hierarchy: the boxes of its two children, side by side so that
+/// one pass of the slab test does both (two f64 lanes), and where they are.
+#[derive(Clone, Copy, Debug)]
+#[repr(C, align(16))]
+struct Node {
+    /// `bounds[0]` the low corners, `bounds[1]` the high ones: `[side][axis][child]`.
+    bounds: [[[f64; 2]; 3]; 2],
+    child: [Child; 2],
+}
+
+impl Node {
+    const EMPTY: Node = Node {
+        bounds: [[[0.0; 2]; 3]; 2],
+        child: [Child { index: 0, count: 0 }; 2],
+    };
+
+    fn new(b: [Aabb; 2], child: [Child; 2]) -> Node {
+        Node {
+            bounds: [
+                [
+                    [b[0].lo.x, b[1].lo.x],
+                    [b[0].lo.y, b[1].lo.y],
+                    [b[0].lo.z, b[1].lo.z],
+                ],
+                [
+                    [b[0].hi.x, b[1].hi.x],
+                    [b[0].hi.y, b[1].hi.y],
+                    [b[0].hi.z, b[1].hi.z],
+                ],
+            ],
+            child,
+        }
+    }
+
+    fn child_box(&self, k: usize) -> Aabb {
+        let [lo, hi] = self
+            .bounds
+            .map(|side| vec3(side[0][k], side[1][k], side[2][k]));
+        Aabb { lo, hi }
+    }
+
+    /// The slab test of both children against the ray: where each is entered, if it is
+    /// within [0, `t_max`].
+    #[inline(always)]
+    fn entries(&self, r: &RayData, t_max: f64) -> [f64; 2] {
+        let mut t0 = [0.0f64; 2];
+        let mut t1 = [t_max; 2];
+        for axis in 0..3 {
+            let (o, inv) = (r.origin[axis], r.inv[axis]);
+            let near = &self.bounds[r.sign[axis]][axis];
+            let far = &self.bounds[1 - r.sign[axis]][axis];
+            for k in 0..2 {
+                let a = (near[k] - o) * inv;
+                let b = (far[k] - o) * inv;
+                // Written so that NaN (0 · ∞: a ray in one of the slab's planes, so within
+                // the slab) keeps the bounds.
+                t0[k] = if a > t0[k] { a } else { t0[k] };
+                t1[k] = if b < t1[k] { b } else { t1[k] };
+            }
+        }
+        [0, 1].map(|k| if t0[k] <= t1[k] { t0[k] } else { f64::INFINITY })
+    }
+}
+
+/// A ray prepared for the slab tests: the inverse direction and which side of each slab it
+/// meets first.
+struct RayData {
+    origin: [f64; 3],
+    inv: [f64; 3],
+    sign: [usize; 3],
+}
+
+impl RayData {
+    #[inline(always)]
+    fn new(ray: &Ray) -> RayData {
+        let inv = [1.0 / ray.dir.x, 1.0 / ray.dir.y, 1.0 / ray.dir.z];
+        RayData {
+            origin: [ray.origin.x, ray.origin.y, ray.origin.z],
+            inv,
+            sign: inv.map(|i| usize::from(i < 0.0)),
+        }
+    }
 }
 
 /// A sphere under a transform, tested in its own coordinates.
@@ -211,6 +294,8 @@ impl Tally for Counts {
 #[derive(Clone, Debug)]
 pub struct Accel {
     nodes: Vec<Node>,
+    root: Child,
+    root_bounds: Aabb,
     prims: Vec<Prim>,
     planes: Vec<Prim>,
     ellipsoids: Vec<Ellipsoid>,
@@ -221,17 +306,27 @@ pub struct Accel {
 const STACK: usize = SAH_DEPTH + 40;
 
 impl Accel {
-    /// Prepares every face of `surfaces` and builds the hierarchy over the finite ones.
+    /// Prepares every face of `surfaces` and builds the hierarchy over the finite ones, on
+    /// the pipeline's threads ([`crate::pipeline::threads`]).
     pub fn new(surfaces: &[Surface]) -> Accel {
+        Accel::build(surfaces, crate::pipeline::threads() > 1)
+    }
+
+    /// [`Accel::new`], the top of the hierarchy built on two threads of the current rayon pool
+    /// when `parallel` (the same hierarchy either way).
+    pub fn build(surfaces: &[Surface], parallel: bool) -> Accel {
         let mut a = Accel {
             nodes: Vec::new(),
+            root: Child { index: 0, count: 0 },
+            root_bounds: Aabb::EMPTY,
             prims: Vec::new(),
             planes: Vec::new(),
             ellipsoids: Vec::new(),
             outlines: Vec::new(),
         };
-        let mut prims = Vec::new();
-        let mut items = Vec::new();
+        let faces: usize = surfaces.iter().map(Surface::faces).sum();
+        let mut prims = Vec::with_capacity(faces);
+        let mut items = Vec::with_capacity(faces);
         for (k, s) in surfaces.iter().enumerate() {
             let surface = k as u32;
             let mut push = |kind: Kind, face: u32, bounds: Aabb| {
@@ -331,8 +426,14 @@ impl Accel {
             }
         }
         if !items.is_empty() {
-            a.nodes.reserve(items.len());
-            build(&mut items, 0, 0, &mut a.nodes);
+            a.nodes.reserve(items.len() / 2);
+            (a.root_bounds, a.root) = build(
+                &mut items,
+                0,
+                0,
+                parallel && cfg!(feature = "parallel"),
+                &mut a.nodes,
+            );
         }
         a.prims = items.iter().map(|it| prims[it.prim as usize]).collect();
         a
@@ -359,9 +460,13 @@ impl Accel {
         }
     }
 
-    /// How many nodes the hierarchy has.
+    /// How many boxes the hierarchy has (inner nodes and leaves).
     pub fn node_count(&self) -> usize {
-        self.nodes.len()
+        if self.prims.is_empty() {
+            0
+        } else {
+            2 * self.nodes.len() + 1
+        }
     }
 
     /// The bytes the prepared primitives and the hierarchy take.
@@ -377,20 +482,21 @@ impl Accel {
                 .sum::<usize>()
     }
 
-    /// Every node's box with its depth (the root is 0) and whether it is a leaf, for drawing
-    /// the hierarchy.
+    /// Every box of the hierarchy with its depth (the root is 0) and whether it is a leaf, for
+    /// drawing the hierarchy.
     pub fn boxes(&self) -> Vec<(Aabb, usize, bool)> {
-        let mut out = Vec::with_capacity(self.nodes.len());
-        let mut stack = vec![(0usize, 0usize)];
-        if self.nodes.is_empty() {
+        let mut out = Vec::with_capacity(self.node_count());
+        if self.prims.is_empty() {
             return out;
         }
-        while let Some((n, depth)) = stack.pop() {
-            let node = self.nodes[n];
-            out.push((node.bounds, depth, node.count > 0));
-            if node.count == 0 {
-                stack.push((node.start as usize, depth + 1));
-                stack.push((n + 1, depth + 1));
+        let mut stack = vec![(self.root_bounds, self.root, 0usize)];
+        while let Some((b, c, depth)) = stack.pop() {
+            out.push((b, depth, c.count > 0));
+            if c.count == 0 {
+                let node = &self.nodes[c.index as usize];
+                for k in [1, 0] {
+                    stack.push((node.child_box(k), node.child[k], depth + 1));
+                }
             }
         }
         out
@@ -408,28 +514,25 @@ impl Accel {
                 best = Some((t, (self.prims.len() + k) as u32));
             }
         }
-        if self.nodes.is_empty() {
+        if self.prims.is_empty() {
             return best;
         }
-        let o = ray.origin;
-        let inv = vec3(1.0 / ray.dir.x, 1.0 / ray.dir.y, 1.0 / ray.dir.z);
-        let mut stack = [(0u32, 0.0f64); STACK];
-        let mut sp = 0;
+        let r = RayData::new(ray);
         tally.box_test();
-        if let Some(t) = self.nodes[0].bounds.entry(o, inv, t_best) {
-            stack[0] = (0, t);
-            sp = 1;
+        if self
+            .root_bounds
+            .entry(ray.origin, vec3(r.inv[0], r.inv[1], r.inv[2]), t_best)
+            .is_none()
+        {
+            return best;
         }
-        while sp > 0 {
-            sp -= 1;
-            let (n, t_enter) = stack[sp];
-            if t_enter > t_best {
-                continue;
-            }
-            let node = &self.nodes[n as usize];
-            if node.count > 0 {
-                let first = node.start as usize;
-                for (k, p) in self.prims[first..first + node.count as usize]
+        let mut stack = [(Child { index: 0, count: 0 }, 0.0f64); STACK];
+        let mut sp = 0;
+        let mut current = self.root;
+        loop {
+            if current.count > 0 {
+                let first = current.index as usize;
+                for (k, p) in self.prims[first..first + current.count as usize]
                     .iter()
                     .enumerate()
                 {
@@ -439,37 +542,44 @@ impl Accel {
                         best = Some((t, (first + k) as u32));
                     }
                 }
-                continue;
-            }
-            let (a, b) = (n + 1, node.start);
-            tally.box_test();
-            tally.box_test();
-            let ta = self.nodes[a as usize].bounds.entry(o, inv, t_best);
-            let tb = self.nodes[b as usize].bounds.entry(o, inv, t_best);
-            // Push the farther first, so the nearer is searched first.
-            match (ta, tb) {
-                (Some(x), Some(y)) => {
-                    let (near, far) = if x <= y {
-                        ((a, x), (b, y))
+            } else {
+                let node = &self.nodes[current.index as usize];
+                tally.box_test();
+                tally.box_test();
+                let [ta, tb] = node.entries(&r, t_best);
+                let (a, b) = (ta < f64::INFINITY, tb < f64::INFINITY);
+                if a && b {
+                    // The nearer first; the farther waits with where it starts.
+                    let (near, far, t_far) = if ta <= tb {
+                        (node.child[0], node.child[1], tb)
                     } else {
-                        ((b, y), (a, x))
+                        (node.child[1], node.child[0], ta)
                     };
-                    stack[sp] = far;
-                    stack[sp + 1] = near;
-                    sp += 2;
-                }
-                (Some(x), None) => {
-                    stack[sp] = (a, x);
+                    stack[sp] = (far, t_far);
                     sp += 1;
+                    current = near;
+                    continue;
+                } else if a {
+                    current = node.child[0];
+                    continue;
+                } else if b {
+                    current = node.child[1];
+                    continue;
                 }
-                (None, Some(y)) => {
-                    stack[sp] = (b, y);
-                    sp += 1;
+            }
+            // Next: the nearest waiting subtree that may still hold a nearer hit.
+            loop {
+                if sp == 0 {
+                    return best;
                 }
-                (None, None) => {}
+                sp -= 1;
+                let (c, t) = stack[sp];
+                if t <= t_best {
+                    current = c;
+                    break;
+                }
             }
         }
-        best
     }
 
     /// The light that gets through along `ray` between `t_lo` and `t_hi`: the product of
@@ -498,40 +608,54 @@ impl Accel {
                 return 0.0;
             }
         }
-        if self.nodes.is_empty() {
+        if self.prims.is_empty() {
             return s;
         }
-        let o = ray.origin;
-        let inv = vec3(1.0 / ray.dir.x, 1.0 / ray.dir.y, 1.0 / ray.dir.z);
-        let mut stack = [0u32; STACK];
-        let mut sp = 0;
+        let r = RayData::new(ray);
         tally.box_test();
-        if self.nodes[0].bounds.entry(o, inv, t_hi).is_some() {
-            sp = 1;
+        if self
+            .root_bounds
+            .entry(ray.origin, vec3(r.inv[0], r.inv[1], r.inv[2]), t_hi)
+            .is_none()
+        {
+            return s;
         }
-        while sp > 0 {
-            sp -= 1;
-            let n = stack[sp];
-            let node = &self.nodes[n as usize];
-            if node.count > 0 {
-                let first = node.start as usize;
-                for p in &self.prims[first..first + node.count as usize] {
+        let mut stack = [Child { index: 0, count: 0 }; STACK];
+        let mut sp = 0;
+        let mut current = self.root;
+        loop {
+            if current.count > 0 {
+                let first = current.index as usize;
+                for p in &self.prims[first..first + current.count as usize] {
                     tally.prim_test();
                     if !cross(p) {
                         return 0.0;
                     }
                 }
-                continue;
-            }
-            for c in [n + 1, node.start] {
+            } else {
+                let node = &self.nodes[current.index as usize];
                 tally.box_test();
-                if self.nodes[c as usize].bounds.entry(o, inv, t_hi).is_some() {
-                    stack[sp] = c;
-                    sp += 1;
+                tally.box_test();
+                let [ta, tb] = node.entries(&r, t_hi);
+                let (a, b) = (ta < f64::INFINITY, tb < f64::INFINITY);
+                if a {
+                    if b {
+                        stack[sp] = node.child[1];
+                        sp += 1;
+                    }
+                    current = node.child[0];
+                    continue;
+                } else if b {
+                    current = node.child[1];
+                    continue;
                 }
             }
+            if sp == 0 {
+                return s;
+            }
+            sp -= 1;
+            current = stack[sp];
         }
-        s
     }
 
     /// The nearest hit of `ray` on `p` with `t_min < t < t_max`.

@@ -112,10 +112,15 @@ pub struct Tracer<'s> {
 }
 
 impl<'s> Tracer<'s> {
-    /// Flattens `scene` and builds the hierarchy over its surfaces.
+    /// Flattens `scene` and builds the hierarchy over its surfaces (on the pipeline's threads).
     pub fn new(scene: &'s Scene) -> Tracer<'s> {
+        Tracer::build(scene, crate::pipeline::threads() > 1)
+    }
+
+    /// [`Tracer::new`], building on two threads of the current pool when `parallel`.
+    pub fn build(scene: &'s Scene, parallel: bool) -> Tracer<'s> {
         let surfaces = scene.surfaces();
-        let accel = Accel::new(&surfaces);
+        let accel = Accel::build(&surfaces, parallel);
         let kt = surfaces
             .iter()
             .map(|s| scene.material(s.material).kt)
@@ -314,33 +319,40 @@ pub fn render(
             detail: "0".into(),
         });
     }
-    let start = Instant::now();
-    let tracer = Tracer::new(scene);
-    let build_time = start.elapsed();
+    let threads = options.threads.unwrap_or_else(crate::pipeline::threads);
     let view = scene.camera.view(width, height);
     let samples = scene.image.samples_per_pixel;
     let tile = options.tile;
     let (tx, ty) = (width.div_ceil(tile), height.div_ceil(tile));
     let tiles = tx as usize * ty as usize;
     let done = AtomicUsize::new(0);
-    let trace_tile = |k: usize| {
-        let (x0, y0) = ((k as u32 % tx) * tile, (k as u32 / tx) * tile);
-        let (x1, y1) = ((x0 + tile).min(width), (y0 + tile).min(height));
-        let mut counts = RayCounts::default();
-        let mut pixels = Vec::with_capacity(((x1 - x0) * (y1 - y0)) as usize);
-        for j in y0..y1 {
-            for i in x0..x1 {
-                let c = tracer.pixel(&view, i, j, samples, &mut counts);
-                pixels.push(shade::to_rgba8(c));
+    let (tracer, results, build_time, trace_time) = in_pool(threads, |parallel| {
+        let start = Instant::now();
+        let tracer = Tracer::build(scene, parallel);
+        let build_time = start.elapsed();
+        let trace_tile = |k: usize| {
+            let (x0, y0) = ((k as u32 % tx) * tile, (k as u32 / tx) * tile);
+            let (x1, y1) = ((x0 + tile).min(width), (y0 + tile).min(height));
+            let mut counts = RayCounts::default();
+            let mut pixels = Vec::with_capacity(((x1 - x0) * (y1 - y0)) as usize);
+            for j in y0..y1 {
+                for i in x0..x1 {
+                    let c = tracer.pixel(&view, i, j, samples, &mut counts);
+                    pixels.push(shade::to_rgba8(c));
+                }
             }
-        }
-        let n = done.fetch_add(1, Ordering::Relaxed) + 1;
-        progress(n as f64 / tiles as f64);
-        ((x0, y0, x1, y1), pixels, counts)
-    };
-    let begin = Instant::now();
-    let results = run_tiles(tiles, options.threads, trace_tile)?;
-    let trace_time = begin.elapsed();
+            let n = done.fetch_add(1, Ordering::Relaxed) + 1;
+            progress(n as f64 / tiles as f64);
+            ((x0, y0, x1, y1), pixels, counts)
+        };
+        let begin = Instant::now();
+        let results: Vec<_> = if parallel {
+            par_map(tiles, trace_tile)
+        } else {
+            (0..tiles).map(trace_tile).collect()
+        };
+        (tracer, results, build_time, begin.elapsed())
+    })?;
     let mut counts = RayCounts::default();
     let w = width as usize;
     let out = image.pixels_mut();
@@ -365,13 +377,9 @@ pub fn render(
     })
 }
 
-/// `f(k)` for every tile `k`, in tile order, on `threads` threads.
-fn run_tiles<R: Send>(
-    tiles: usize,
-    threads: Option<usize>,
-    f: impl Fn(usize) -> R + Sync,
-) -> Result<Vec<R>> {
-    let threads = threads.unwrap_or_else(crate::pipeline::threads);
+/// Runs `f(parallel)` on `threads` threads: in the pipeline's pool when that has as many, in a
+/// pool of its own otherwise, on this thread alone (`parallel` false) for 1.
+fn in_pool<R: Send>(threads: usize, f: impl FnOnce(bool) -> R + Send) -> Result<R> {
     if threads == 0 {
         return Err(Error::Invalid {
             what: "thread count",
@@ -380,10 +388,8 @@ fn run_tiles<R: Send>(
     }
     #[cfg(feature = "parallel")]
     if threads > 1 {
-        use rayon::prelude::*;
-        let run = || (0..tiles).into_par_iter().map(&f).collect();
         if threads == crate::pipeline::threads() {
-            return Ok(crate::pipeline::pool().install(run));
+            return Ok(crate::pipeline::pool().install(|| f(true)));
         }
         let pool = rayon::ThreadPoolBuilder::new()
             .num_threads(threads)
@@ -392,9 +398,22 @@ fn run_tiles<R: Send>(
                 what: "thread pool",
                 detail: e.to_string(),
             })?;
-        return Ok(pool.install(run));
+        return Ok(pool.install(|| f(true)));
     }
-    Ok((0..tiles).map(f).collect())
+    Ok(f(false))
+}
+
+/// `f(k)` for every `k < n`, in order, on the current pool.
+fn par_map<R: Send>(n: usize, f: impl Fn(usize) -> R + Sync) -> Vec<R> {
+    #[cfg(feature = "parallel")]
+    {
+        use rayon::prelude::*;
+        (0..n).into_par_iter().map(&f).collect()
+    }
+    #[cfg(not(feature = "parallel"))]
+    {
+        (0..n).map(f).collect()
+    }
 }
 
 #[cfg(test)]

@@ -1,7 +1,7 @@
 //! Building the hierarchy: top-down, each node split where the surface-area heuristic over 16
 //! bins per axis is least, or kept a leaf where testing its primitives costs less.
 
-use super::{Aabb, Node};
+use super::{Aabb, Child, Node};
 use crate::math::Vec3;
 
 /// Bins per axis of the heuristic.
@@ -11,6 +11,8 @@ const MAX_LEAF: usize = 8;
 /// Below this depth the heuristic chooses; deeper, splits are at the median (which bounds the
 /// depth, and the traversal stack, whatever the input).
 pub(super) const SAH_DEPTH: usize = 64;
+/// From how many primitives a node is binned along its longest side only.
+const LARGE: usize = 4096;
 /// A primitive while the hierarchy is built.
 #[derive(Clone, Copy)]
 pub(super) struct Item {
@@ -19,39 +21,111 @@ pub(super) struct Item {
     pub(super) prim: u32,
 }
 
+/// From how many primitives the two halves of a node are built on two threads.
+const PARALLEL: usize = 1 << 15;
+
 /// Builds the subtree over `items` (which it reorders; they start at `offset` of the whole
-/// list), appending its nodes depth-first.
-pub(super) fn build(items: &mut [Item], offset: usize, depth: usize, nodes: &mut Vec<Node>) {
+/// list), on two threads of the current pool where `parallel` says so, appending its inner nodes to `nodes` depth-first (a node before its first child's
+/// subtree, that before its second's); returns the subtree's box and its root.
+pub(super) fn build(
+    items: &mut [Item],
+    offset: usize,
+    depth: usize,
+    parallel: bool,
+    nodes: &mut Vec<Node>,
+) -> (Aabb, Child) {
     let bounds = items.iter().fold(Aabb::EMPTY, |b, it| b.union(it.bounds));
-    let me = nodes.len();
-    nodes.push(Node {
-        bounds,
-        start: offset as u32,
-        count: items.len() as u32,
-    });
     let n = items.len();
+    let leaf = (
+        bounds,
+        Child {
+            index: offset as u32,
+            count: n as u32,
+        },
+    );
     if n == 1 {
-        return;
+        return leaf;
     }
     let mid = match (depth < SAH_DEPTH)
         .then(|| sah_split(items, &bounds))
         .flatten()
     {
-        Some(Split::Leaf) => return,
+        Some(Split::Leaf) => return leaf,
         Some(Split::At(mid)) => mid,
         None => {
             if n <= MAX_LEAF {
-                return;
+                return leaf;
             }
             median_split(items)
         }
     };
+    let me = nodes.len();
+    nodes.push(Node::EMPTY);
     let (left, right) = items.split_at_mut(mid);
-    build(left, offset, depth + 1, nodes);
-    let second = nodes.len();
-    build(right, offset + mid, depth + 1, nodes);
-    nodes[me].start = second as u32;
-    nodes[me].count = 0;
+    let (a, b) = if parallel && n >= PARALLEL {
+        // Each half into a list of its own, appended in the serial order with the inner
+        // references moved along: the same nodes, in the same order, as one thread makes.
+        let ((a, mut l), (b, mut r)) = join(
+            || {
+                let mut l = Vec::new();
+                (build(left, offset, depth + 1, true, &mut l), l)
+            },
+            || {
+                let mut r = Vec::new();
+                (build(right, offset + mid, depth + 1, true, &mut r), r)
+            },
+        );
+        let shift = |nodes: &mut [Node], by: usize| {
+            for node in nodes {
+                for c in &mut node.child {
+                    if c.count == 0 {
+                        c.index += by as u32;
+                    }
+                }
+            }
+        };
+        let (lb, rb) = (nodes.len(), nodes.len() + l.len());
+        shift(&mut l, lb);
+        shift(&mut r, rb);
+        let moved = |(bounds, c): (Aabb, Child), by: usize| {
+            (
+                bounds,
+                Child {
+                    index: if c.count == 0 {
+                        c.index + by as u32
+                    } else {
+                        c.index
+                    },
+                    count: c.count,
+                },
+            )
+        };
+        nodes.append(&mut l);
+        nodes.append(&mut r);
+        (moved(a, lb), moved(b, rb))
+    } else {
+        let a = build(left, offset, depth + 1, parallel, nodes);
+        let b = build(right, offset + mid, depth + 1, parallel, nodes);
+        (a, b)
+    };
+    nodes[me] = Node::new([a.0, b.0], [a.1, b.1]);
+    (
+        bounds,
+        Child {
+            index: me as u32,
+            count: 0,
+        },
+    )
+}
+
+#[cfg(feature = "parallel")]
+fn join<A: Send, B: Send>(a: impl FnOnce() -> A + Send, b: impl FnOnce() -> B + Send) -> (A, B) {
+    rayon::join(a, b)
+}
+
+#[cfg(not(feature = "parallel"))]
+fn join<A, B>(a: impl FnOnce() -> A, b: impl FnOnce() -> B) -> (A, B) {
+    (a(), b())
 }
 
 enum Split {
@@ -70,19 +144,43 @@ fn sah_split(items: &mut [Item], bounds: &Aabb) -> Option<Split> {
     let coord = |c: Vec3, axis: usize| [c.x, c.y, c.z][axis];
     let n = items.len();
     let mut best: Option<(f64, usize, usize)> = None; // (cost, axis, bins on the left)
-    for axis in 0..3 {
-        if ext[axis].is_nan() || ext[axis] <= 0.0 {
+    let scale: [f64; 3] = std::array::from_fn(|a| {
+        if ext[a] > 0.0 {
+            BINS as f64 / ext[a]
+        } else {
+            0.0
+        }
+    });
+    let bin_of =
+        |c: Vec3, axis: usize| (((coord(c, axis) - lo[axis]) * scale[axis]) as usize).min(BINS - 1);
+    // One pass over the items bins them along all three axes; a large node only along the
+    // longest side of its centres' box (a third of the work, hardly a worse split).
+    let longest = if ext[0] >= ext[1] && ext[0] >= ext[2] {
+        0
+    } else if ext[1] >= ext[2] {
+        1
+    } else {
+        2
+    };
+    let axes = if n > LARGE {
+        longest..longest + 1
+    } else {
+        0..3
+    };
+    let mut count = [[0usize; BINS]; 3];
+    let mut bb = [[Aabb::EMPTY; BINS]; 3];
+    for it in items.iter() {
+        for axis in axes.clone() {
+            let b = bin_of(it.center, axis);
+            count[axis][b] += 1;
+            bb[axis][b] = bb[axis][b].union(it.bounds);
+        }
+    }
+    for axis in axes {
+        if scale[axis] == 0.0 {
             continue;
         }
-        let scale = BINS as f64 / ext[axis];
-        let bin_of = |c: Vec3| (((coord(c, axis) - lo[axis]) * scale) as usize).min(BINS - 1);
-        let mut count = [0usize; BINS];
-        let mut bb = [Aabb::EMPTY; BINS];
-        for it in items.iter() {
-            let b = bin_of(it.center);
-            count[b] += 1;
-            bb[b] = bb[b].union(it.bounds);
-        }
+        let (count, bb) = (&count[axis], &bb[axis]);
         // Sweep from the right: the area and count of bins k.. for each k.
         let mut right_area = [0.0; BINS];
         let mut right_count = [0usize; BINS];
@@ -113,9 +211,7 @@ fn sah_split(items: &mut [Item], bounds: &Aabb) -> Option<Split> {
     if n <= MAX_LEAF && n as f64 <= split_cost {
         return Some(Split::Leaf);
     }
-    let scale = BINS as f64 / ext[axis];
-    let left =
-        |it: &Item| ((((coord(it.center, axis) - lo[axis]) * scale) as usize).min(BINS - 1)) < k;
+    let left = |it: &Item| bin_of(it.center, axis) < k;
     // Partition in place: the left ones first.
     let mut mid = 0;
     for i in 0..n {

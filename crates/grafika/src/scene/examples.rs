@@ -1,0 +1,200 @@
+//! The scenes the ray tracer's benchmarks, comparisons and showcase plates use, built in code so
+//! that every one of them is the same everywhere (`grafika scene NAME --json OUT` writes them
+//! out, with the OBJ file a mesh needs beside the JSON):
+//!
+//! - [`whitted`]: `scenes/whitted.json`, Whitted's checkered floor with a mirror and a glass
+//!   sphere;
+//! - [`sphere_field`]: `n` reflective spheres in a square grid on a checkered plane;
+//! - [`terrain`]: a height-field mesh of about `n` triangles (hills from a few sine waves)
+//!   under one shadowing light.
+
+use std::sync::Arc;
+
+use super::camera::{Camera, Projection};
+use super::obj::Mesh;
+use super::{Checker, ImageSpec, Material, Object, ObjectKind, PointLight, RenderSettings, Scene};
+use crate::math::{vec3, Vec3};
+
+/// The names [`by_name`] knows.
+pub const NAMES: [&str; 3] = ["whitted", "sphere-field", "terrain"];
+
+/// Example `name` with its size parameter (spheres, triangles; `None`: the benchmark's 1024
+/// spheres, 1,000,000 triangles).
+pub fn by_name(name: &str, n: Option<usize>) -> Option<Scene> {
+    Some(match name {
+        "whitted" => whitted(),
+        "sphere-field" => sphere_field(n.unwrap_or(1024)),
+        "terrain" => terrain(n.unwrap_or(1_000_000)),
+        _ => return None,
+    })
+}
+
+/// `scenes/whitted.json`, 800 × 600.
+pub fn whitted() -> Scene {
+    Scene::from_json(
+        include_str!("../../../../scenes/whitted.json"),
+        std::path::Path::new("."),
+    )
+    .expect("scenes/whitted.json is a valid scene")
+}
+
+fn material(color: Vec3, ka: f64, kd: f64, ks: f64, shininess: f64, kr: f64) -> Material {
+    Material {
+        color,
+        ka,
+        kd,
+        ks,
+        shininess,
+        kr,
+        kt: 0.0,
+        ior: 1.0,
+    }
+}
+
+fn object(kind: ObjectKind) -> Object {
+    Object { name: None, kind }
+}
+
+/// `n` reflective spheres (radius 0.35, in ⌈√n⌉ columns one unit apart, four colours) on a
+/// checkered plane, two lights, 1024 × 768, depth 5.
+pub fn sphere_field(n: usize) -> Scene {
+    let columns = (n as f64).sqrt().ceil().max(1.0) as usize;
+    let colors = [
+        vec3(0.9, 0.3, 0.2),
+        vec3(0.3, 0.8, 0.4),
+        vec3(0.3, 0.5, 0.9),
+        vec3(0.9, 0.8, 0.3),
+    ];
+    let mut materials: Vec<(String, Material)> = colors
+        .iter()
+        .enumerate()
+        .map(|(k, &c)| (format!("ball{k}"), material(c, 0.1, 0.6, 0.6, 60.0, 0.45)))
+        .collect();
+    materials.push((
+        "floor".into(),
+        material(vec3(1.0, 1.0, 1.0), 0.15, 0.75, 0.0, 1.0, 0.15),
+    ));
+    let half = (columns as f64 - 1.0) / 2.0;
+    let mut objects = vec![object(ObjectKind::Plane {
+        point: Vec3::default(),
+        normal: vec3(0.0, 1.0, 0.0),
+        material: 4,
+        checker: Some(Checker {
+            size: 1.0,
+            u_axis: vec3(1.0, 0.0, 0.0),
+            v_axis: vec3(0.0, 0.0, 1.0),
+            colors: [vec3(0.85, 0.85, 0.85), vec3(0.2, 0.2, 0.25)],
+        }),
+    })];
+    for k in 0..n {
+        let (i, j) = ((k % columns) as f64, (k / columns) as f64);
+        objects.push(object(ObjectKind::Sphere {
+            center: vec3(i - half, 0.35, j - half),
+            radius: 0.35,
+            material: (k * 7 + k / columns) % 4,
+        }));
+    }
+    let size = columns as f64;
+    materials.sort_by(|a, b| a.0.cmp(&b.0));
+    // Sorting put "ball0".."ball3" before "floor": the indices above hold.
+    Scene {
+        name: format!("{n} reflective spheres"),
+        image: ImageSpec {
+            width: 1024,
+            height: 768,
+            samples_per_pixel: 1,
+        },
+        camera: Camera {
+            eye: vec3(0.0, 0.35 * size, 0.75 * size),
+            look_at: vec3(0.0, 0.0, 0.05 * size),
+            up: vec3(0.0, 1.0, 0.0),
+            projection: Projection::Perspective { vfov_deg: 50.0 },
+        },
+        render: RenderSettings {
+            max_depth: 5,
+            background: vec3(0.5, 0.65, 0.9),
+            ambient_light: vec3(1.0, 1.0, 1.0),
+            ..RenderSettings::default()
+        },
+        lights: vec![
+            PointLight {
+                position: vec3(-0.6 * size, 0.8 * size, 0.5 * size),
+                color: vec3(0.8, 0.8, 0.8),
+            },
+            PointLight {
+                position: vec3(0.7 * size, 0.5 * size, -0.2 * size),
+                color: vec3(0.35, 0.35, 0.4),
+            },
+        ],
+        materials,
+        objects,
+        base: Default::default(),
+    }
+}
+
+/// A height field of about `n` triangles: a grid twice as wide (x, 40 units) as deep (z, 20
+/// units), each cell two triangles, heights a sum of sine waves; one light casting shadows
+/// across it, 1024 × 768. The mesh's file name is `terrain.obj`.
+pub fn terrain(n: usize) -> Scene {
+    let rows = ((n as f64 / 4.0).sqrt().round() as usize).max(1);
+    let columns = 2 * rows;
+    let height = |x: f64, z: f64| {
+        1.6 * (0.21 * x + 0.4).sin() * (0.27 * z).cos()
+            + 0.7 * (0.53 * x - 0.35 * z + 1.0).sin()
+            + 0.35 * (1.1 * x + 0.9 * z).sin() * (0.8 * z - 0.3 * x).cos()
+            + 0.12 * (2.9 * x + 0.5).sin() * (3.1 * z + 0.2).sin()
+    };
+    let mut mesh = Mesh::default();
+    for j in 0..=rows {
+        for i in 0..=columns {
+            let x = -20.0 + 40.0 * i as f64 / columns as f64;
+            let z = -10.0 + 20.0 * j as f64 / rows as f64;
+            mesh.positions.push(vec3(x, height(x, z), z));
+        }
+    }
+    let at = |i: usize, j: usize| ((j * (columns + 1) + i) as u32, None);
+    mesh.faces.reserve(2 * rows * columns);
+    for j in 0..rows {
+        for i in 0..columns {
+            // Counter-clockwise from above: normals point up.
+            mesh.faces.push(vec![at(i, j), at(i, j + 1), at(i + 1, j)]);
+            mesh.faces
+                .push(vec![at(i + 1, j), at(i, j + 1), at(i + 1, j + 1)]);
+        }
+    }
+    Scene {
+        name: format!("terrain of {} triangles", 2 * rows * columns),
+        image: ImageSpec {
+            width: 1024,
+            height: 768,
+            samples_per_pixel: 1,
+        },
+        camera: Camera {
+            eye: vec3(-6.0, 9.0, 19.0),
+            look_at: vec3(1.0, -0.5, 0.0),
+            up: vec3(0.0, 1.0, 0.0),
+            projection: Projection::Perspective { vfov_deg: 55.0 },
+        },
+        render: RenderSettings {
+            max_depth: 5,
+            background: vec3(0.55, 0.7, 0.9),
+            ambient_light: vec3(1.0, 1.0, 1.0),
+            ..RenderSettings::default()
+        },
+        lights: vec![PointLight {
+            position: vec3(-30.0, 14.0, -12.0),
+            color: vec3(1.0, 0.95, 0.85),
+        }],
+        materials: vec![(
+            "ground".into(),
+            material(vec3(0.45, 0.6, 0.3), 0.15, 0.85, 0.0, 1.0, 0.0),
+        )],
+        objects: vec![object(ObjectKind::Mesh {
+            file: "terrain.obj".into(),
+            smooth: false,
+            material: 0,
+            mesh: Arc::new(mesh),
+        })],
+        base: Default::default(),
+    }
+}
