@@ -13,6 +13,7 @@ mod label;
 mod lines;
 mod shading;
 mod text;
+mod trace;
 mod visible;
 
 use crate::canvas::{Canvas, PixelRect};
@@ -313,6 +314,50 @@ pub const PLATES: &[Plate] = &[
                   the table and what the course predicts are in benches/README.md.",
         chapter: "Visible surfaces, slides 289–343",
         render: visible::time_against_polygons,
+    },
+    Plate {
+        name: "trace-whitted",
+        title: "Whitted's scene, ray traced",
+        caption: "scenes/whitted.json: a checkered floor, a mirror sphere and a glass sphere \
+                  (ior 1.5) under two lights, traced with the scene format's model — local Phong \
+                  term with shadow rays, a reflected ray where kr > 0, a refracted ray where \
+                  kt > 0 (the mirror ray alone in total internal reflection), to depth 5. The \
+                  glass ball's shadow lets kt² of the light through. POV-Ray 3.7 renders the \
+                  same file (converted by grafika povray) within 1/255 at every pixel.",
+        chapter: "Ray tracing, slides 398–410",
+        render: trace::whitted,
+    },
+    Plate {
+        name: "trace-depth",
+        title: "Recursion depth 1 to 5",
+        caption: "The same scene with max_depth 1 (camera rays only: local shading and shadows), \
+                  2 (one bounce: the mirror shows the floor, the glass ball its first surface), \
+                  and on to 5; a ray that would go deeper brings back black, which is what \
+                  darkens the glass at low depths.",
+        chapter: "Ray tracing, slides 400–402",
+        render: trace::depths,
+    },
+    Plate {
+        name: "trace-ray-tree",
+        title: "The ray tree of one pixel",
+        caption: "Left: the scene from the side with every ray behind one pixel on the glass \
+                  ball — the camera ray (white) from the eye, reflected rays (blue), refracted \
+                  rays (green), total internal reflections (cyan), shadow rays to the lights \
+                  (yellow where light gets through, red dashes where an opaque surface blocks \
+                  it). Right: the same rays as the tree of slide 401, a row per level — E the \
+                  camera ray, R reflected, T refracted — with the shadow rays as stubs.",
+        chapter: "Ray tracing, slide 401",
+        render: trace::ray_tree,
+    },
+    Plate {
+        name: "trace-bvh",
+        title: "A bounding-volume hierarchy over a mesh",
+        caption: "A 1,200-triangle height field with the boxes of the tracer's hierarchy (built \
+                  with the surface-area heuristic over 16 bins): left, the first three levels \
+                  below the root (orange, blue, magenta); right, every leaf's box. A ray tests \
+                  only the triangles in the leaves whose boxes it passes through, nearest first.",
+        chapter: "Ray tracing, acceleration, slides 413–417",
+        render: trace::bvh_boxes,
     },
     Plate {
         name: "text-bitmap-fonts",

@@ -41,16 +41,27 @@ impl Aabb {
     /// The box grown to hold `p`.
     #[inline]
     pub fn grow(self, p: Vec3) -> Aabb {
-        Aabb {
-            lo: vec3(self.lo.x.min(p.x), self.lo.y.min(p.y), self.lo.z.min(p.z)),
-            hi: vec3(self.hi.x.max(p.x), self.hi.y.max(p.y), self.hi.z.max(p.z)),
-        }
+        self.union(Aabb { lo: p, hi: p })
     }
 
-    /// The box holding both.
+    /// The box holding both (either may be [`Aabb::EMPTY`]).
     #[inline]
     pub fn union(self, o: Aabb) -> Aabb {
-        self.grow(o.lo).grow(o.hi)
+        // Plain comparisons (the coordinates are never NaN): one instruction each.
+        let min = |a: f64, b: f64| if a < b { a } else { b };
+        let max = |a: f64, b: f64| if a > b { a } else { b };
+        Aabb {
+            lo: vec3(
+                min(self.lo.x, o.lo.x),
+                min(self.lo.y, o.lo.y),
+                min(self.lo.z, o.lo.z),
+            ),
+            hi: vec3(
+                max(self.hi.x, o.hi.x),
+                max(self.hi.y, o.hi.y),
+                max(self.hi.z, o.hi.z),
+            ),
+        }
     }
 
     /// The centre.
@@ -332,7 +343,6 @@ impl Accel {
             let mut push = |kind: Kind, face: u32, bounds: Aabb| {
                 items.push(Item {
                     bounds,
-                    center: bounds.center(),
                     prim: prims.len() as u32,
                 });
                 prims.push(Prim {
@@ -427,8 +437,10 @@ impl Accel {
         }
         if !items.is_empty() {
             a.nodes.reserve(items.len() / 2);
+            let bounds = items.iter().fold(Aabb::EMPTY, |b, it| b.union(it.bounds));
             (a.root_bounds, a.root) = build(
                 &mut items,
+                bounds,
                 0,
                 0,
                 parallel && cfg!(feature = "parallel"),

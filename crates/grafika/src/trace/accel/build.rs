@@ -17,8 +17,15 @@ const LARGE: usize = 4096;
 #[derive(Clone, Copy)]
 pub(super) struct Item {
     pub(super) bounds: Aabb,
-    pub(super) center: Vec3,
     pub(super) prim: u32,
+}
+
+impl Item {
+    /// Twice the centre of the box (the binning only compares centres).
+    #[inline]
+    fn key(&self) -> Vec3 {
+        self.bounds.lo + self.bounds.hi
+    }
 }
 
 /// From how many primitives the two halves of a node are built on two threads.
@@ -29,12 +36,12 @@ const PARALLEL: usize = 1 << 15;
 /// subtree, that before its second's); returns the subtree's box and its root.
 pub(super) fn build(
     items: &mut [Item],
+    bounds: Aabb,
     offset: usize,
     depth: usize,
     parallel: bool,
     nodes: &mut Vec<Node>,
 ) -> (Aabb, Child) {
-    let bounds = items.iter().fold(Aabb::EMPTY, |b, it| b.union(it.bounds));
     let n = items.len();
     let leaf = (
         bounds,
@@ -51,14 +58,17 @@ pub(super) fn build(
         .flatten()
     {
         Some(Split::Leaf) => return leaf,
-        Some(Split::At(mid)) => mid,
+        Some(Split::At(mid, boxes)) => (mid, boxes),
         None => {
             if n <= MAX_LEAF {
                 return leaf;
             }
-            median_split(items)
+            let mid = median_split(items);
+            let fold = |items: &[Item]| items.iter().fold(Aabb::EMPTY, |b, it| b.union(it.bounds));
+            (mid, [fold(&items[..mid]), fold(&items[mid..])])
         }
     };
+    let (mid, [left_box, right_box]) = mid;
     let me = nodes.len();
     nodes.push(Node::EMPTY);
     let (left, right) = items.split_at_mut(mid);
@@ -68,11 +78,14 @@ pub(super) fn build(
         let ((a, mut l), (b, mut r)) = join(
             || {
                 let mut l = Vec::new();
-                (build(left, offset, depth + 1, true, &mut l), l)
+                (build(left, left_box, offset, depth + 1, true, &mut l), l)
             },
             || {
                 let mut r = Vec::new();
-                (build(right, offset + mid, depth + 1, true, &mut r), r)
+                (
+                    build(right, right_box, offset + mid, depth + 1, true, &mut r),
+                    r,
+                )
             },
         );
         let shift = |nodes: &mut [Node], by: usize| {
@@ -104,8 +117,8 @@ pub(super) fn build(
         nodes.append(&mut r);
         (moved(a, lb), moved(b, rb))
     } else {
-        let a = build(left, offset, depth + 1, parallel, nodes);
-        let b = build(right, offset + mid, depth + 1, parallel, nodes);
+        let a = build(left, left_box, offset, depth + 1, parallel, nodes);
+        let b = build(right, right_box, offset + mid, depth + 1, parallel, nodes);
         (a, b)
     };
     nodes[me] = Node::new([a.0, b.0], [a.1, b.1]);
@@ -130,20 +143,22 @@ fn join<A, B>(a: impl FnOnce() -> A, b: impl FnOnce() -> B) -> (A, B) {
 
 enum Split {
     Leaf,
-    At(usize),
+    /// The first `.0` items go left; the two sides' boxes.
+    At(usize, [Aabb; 2]),
 }
 
 /// The heuristic's choice for `items` (in a node of `bounds`): a leaf, a split (items
 /// partitioned, the first `mid` going left), or `None` when the centres coincide and no plane
 /// separates them.
 fn sah_split(items: &mut [Item], bounds: &Aabb) -> Option<Split> {
-    let cb = items.iter().fold(Aabb::EMPTY, |b, it| b.grow(it.center));
+    let cb = items.iter().fold(Aabb::EMPTY, |b, it| b.grow(it.key()));
     let extent = cb.hi - cb.lo;
     let ext = [extent.x, extent.y, extent.z];
     let lo = [cb.lo.x, cb.lo.y, cb.lo.z];
     let coord = |c: Vec3, axis: usize| [c.x, c.y, c.z][axis];
     let n = items.len();
-    let mut best: Option<(f64, usize, usize)> = None; // (cost, axis, bins on the left)
+    // (cost, axis, bins on the left, the two sides' boxes)
+    let mut best: Option<(f64, usize, usize, [Aabb; 2])> = None;
     let scale: [f64; 3] = std::array::from_fn(|a| {
         if ext[a] > 0.0 {
             BINS as f64 / ext[a]
@@ -171,7 +186,7 @@ fn sah_split(items: &mut [Item], bounds: &Aabb) -> Option<Split> {
     let mut bb = [[Aabb::EMPTY; BINS]; 3];
     for it in items.iter() {
         for axis in axes.clone() {
-            let b = bin_of(it.center, axis);
+            let b = bin_of(it.key(), axis);
             count[axis][b] += 1;
             bb[axis][b] = bb[axis][b].union(it.bounds);
         }
@@ -182,13 +197,13 @@ fn sah_split(items: &mut [Item], bounds: &Aabb) -> Option<Split> {
         }
         let (count, bb) = (&count[axis], &bb[axis]);
         // Sweep from the right: the area and count of bins k.. for each k.
-        let mut right_area = [0.0; BINS];
+        let mut right_box = [Aabb::EMPTY; BINS];
         let mut right_count = [0usize; BINS];
         let (mut acc, mut c) = (Aabb::EMPTY, 0);
         for k in (1..BINS).rev() {
             acc = acc.union(bb[k]);
             c += count[k];
-            right_area[k] = acc.half_area();
+            right_box[k] = acc;
             right_count[k] = c;
         }
         let (mut acc, mut c) = (Aabb::EMPTY, 0);
@@ -198,20 +213,21 @@ fn sah_split(items: &mut [Item], bounds: &Aabb) -> Option<Split> {
             if c == 0 || right_count[k] == 0 {
                 continue;
             }
-            let cost = acc.half_area() * c as f64 + right_area[k] * right_count[k] as f64;
+            let cost =
+                acc.half_area() * c as f64 + right_box[k].half_area() * right_count[k] as f64;
             if best.is_none_or(|b| cost < b.0) {
-                best = Some((cost, axis, k));
+                best = Some((cost, axis, k, [acc, right_box[k]]));
             }
         }
     }
-    let (cost, axis, k) = best?;
+    let (cost, axis, k, boxes) = best?;
     // Traversal costs about one primitive test; a leaf costs one test per primitive.
     let area = bounds.half_area();
     let split_cost = 1.0 + if area > 0.0 { cost / area } else { n as f64 };
     if n <= MAX_LEAF && n as f64 <= split_cost {
         return Some(Split::Leaf);
     }
-    let left = |it: &Item| bin_of(it.center, axis) < k;
+    let left = |it: &Item| bin_of(it.key(), axis) < k;
     // Partition in place: the left ones first.
     let mut mid = 0;
     for i in 0..n {
@@ -220,13 +236,13 @@ fn sah_split(items: &mut [Item], bounds: &Aabb) -> Option<Split> {
             mid += 1;
         }
     }
-    (mid > 0 && mid < n).then_some(Split::At(mid))
+    (mid > 0 && mid < n).then_some(Split::At(mid, boxes))
 }
 
 /// Splits at the median centre along the longest side of the centres' box (or, centres all
 /// equal, by position in the list).
 fn median_split(items: &mut [Item]) -> usize {
-    let cb = items.iter().fold(Aabb::EMPTY, |b, it| b.grow(it.center));
+    let cb = items.iter().fold(Aabb::EMPTY, |b, it| b.grow(it.key()));
     let e = cb.hi - cb.lo;
     let axis = if e.x >= e.y && e.x >= e.z {
         0
@@ -238,8 +254,8 @@ fn median_split(items: &mut [Item]) -> usize {
     let mid = items.len() / 2;
     items.select_nth_unstable_by(mid, |a, b| {
         let (a, b) = (
-            [a.center.x, a.center.y, a.center.z],
-            [b.center.x, b.center.y, b.center.z],
+            [a.key().x, a.key().y, a.key().z],
+            [b.key().x, b.key().y, b.key().z],
         );
         a[axis].total_cmp(&b[axis])
     });
