@@ -376,6 +376,9 @@ impl Canvas {
         let mut encoder = png::Encoder::new(BufWriter::new(file), self.width, self.height);
         encoder.set_color(png::ColorType::Rgba);
         encoder.set_depth(png::BitDepth::Eight);
+        // fdeflate's fast mode: several times quicker than the default for files a little
+        // larger (rendered pictures, written once per frame or render).
+        encoder.set_compression(png::Compression::Fast);
         let mut writer = encoder.write_header().map_err(png_err)?;
         writer
             .write_image_data(&self.to_rgba_top_down())

@@ -174,13 +174,48 @@ struct Child {
 }
 
 /// An inner node of the flattened hierarchy: the boxes of its two children, side by side so that
-/// one pass of the slab test does both (two f64 lanes), and where they are.
+/// one pass of the slab test does both (two f64 lanes), and where they are. The boxes are stored
+/// in f32 rounded outwards — each holds its f64 box, so no hit is lost, and a node fits one
+/// 64-byte cache line — and tested in f64.
 #[derive(Clone, Copy, Debug)]
-#[repr(C, align(16))]
+#[repr(C, align(64))]
 struct Node {
     /// `bounds[0]` the low corners, `bounds[1]` the high ones: `[side][axis][child]`.
-    bounds: [[[f64; 2]; 3]; 2],
+    bounds: [[[f32; 2]; 3]; 2],
     child: [Child; 2],
+}
+
+/// The next f32 above `f` (a finite one, or −∞; the project's Rust 1.85 has no
+/// `f32::next_up`).
+fn next_up(f: f32) -> f32 {
+    if f == f32::NEG_INFINITY {
+        return f32::MIN;
+    }
+    if f == 0.0 {
+        return f32::from_bits(1);
+    }
+    let bits = f.to_bits();
+    f32::from_bits(if f > 0.0 { bits + 1 } else { bits - 1 })
+}
+
+/// The largest f32 at most `x` (−∞ below f32's range).
+pub(crate) fn round_down(x: f64) -> f32 {
+    let f = x as f32;
+    if f64::from(f) > x {
+        -next_up(-f)
+    } else {
+        f
+    }
+}
+
+/// The smallest f32 at least `x` (+∞ above f32's range).
+pub(crate) fn round_up(x: f64) -> f32 {
+    let f = x as f32;
+    if f64::from(f) < x {
+        next_up(f)
+    } else {
+        f
+    }
 }
 
 impl Node {
@@ -190,27 +225,38 @@ impl Node {
     };
 
     fn new(b: [Aabb; 2], child: [Child; 2]) -> Node {
+        let lo = |k: usize| {
+            [
+                round_down(b[k].lo.x),
+                round_down(b[k].lo.y),
+                round_down(b[k].lo.z),
+            ]
+        };
+        let hi = |k: usize| {
+            [
+                round_up(b[k].hi.x),
+                round_up(b[k].hi.y),
+                round_up(b[k].hi.z),
+            ]
+        };
+        let (l, h) = ([lo(0), lo(1)], [hi(0), hi(1)]);
         Node {
             bounds: [
-                [
-                    [b[0].lo.x, b[1].lo.x],
-                    [b[0].lo.y, b[1].lo.y],
-                    [b[0].lo.z, b[1].lo.z],
-                ],
-                [
-                    [b[0].hi.x, b[1].hi.x],
-                    [b[0].hi.y, b[1].hi.y],
-                    [b[0].hi.z, b[1].hi.z],
-                ],
+                [[l[0][0], l[1][0]], [l[0][1], l[1][1]], [l[0][2], l[1][2]]],
+                [[h[0][0], h[1][0]], [h[0][1], h[1][1]], [h[0][2], h[1][2]]],
             ],
             child,
         }
     }
 
     fn child_box(&self, k: usize) -> Aabb {
-        let [lo, hi] = self
-            .bounds
-            .map(|side| vec3(side[0][k], side[1][k], side[2][k]));
+        let [lo, hi] = self.bounds.map(|side| {
+            vec3(
+                f64::from(side[0][k]),
+                f64::from(side[1][k]),
+                f64::from(side[2][k]),
+            )
+        });
         Aabb { lo, hi }
     }
 
@@ -225,8 +271,8 @@ impl Node {
             let near = &self.bounds[r.sign[axis]][axis];
             let far = &self.bounds[1 - r.sign[axis]][axis];
             for k in 0..2 {
-                let a = (near[k] - o) * inv;
-                let b = (far[k] - o) * inv;
+                let a = (f64::from(near[k]) - o) * inv;
+                let b = (f64::from(far[k]) - o) * inv;
                 // Written so that NaN (0 · ∞: a ray in one of the slab's planes, so within
                 // the slab) keeps the bounds.
                 t0[k] = if a > t0[k] { a } else { t0[k] };

@@ -516,3 +516,16 @@ proptest! {
         }
     }
 }
+
+proptest! {
+    /// A node's f32 box holds its f64 box: rounded outwards, however large the coordinates.
+    #[test]
+    fn f32_boxes_round_outwards(x in prop_oneof![-1e6f64..1e6, -1e40f64..1e40, -1e-30f64..1e-30, Just(0.0)]) {
+        let (lo, hi) = (accel::round_down(x), accel::round_up(x));
+        prop_assert!(f64::from(lo) <= x && x <= f64::from(hi), "{} {} {}", lo, x, hi);
+        // And no further than the next f32.
+        if x.abs() < 1e38 {
+            prop_assert!(f64::from(hi) - f64::from(lo) <= 2.0 * (x.abs() * f64::EPSILON * 2f64.powi(29)).max(1e-44));
+        }
+    }
+}
