@@ -359,6 +359,41 @@ pub struct Accel {
     outlines: Vec<Outline>,
 }
 
+/// A traversal stack of [`STACK`] entries that is not cleared when made (a zeroed array would
+/// cost a memset of over a kilobyte per ray).
+struct Stack<T: Copy> {
+    items: [std::mem::MaybeUninit<T>; STACK],
+    len: usize,
+}
+
+impl<T: Copy> Stack<T> {
+    #[inline(always)]
+    fn new() -> Stack<T> {
+        Stack {
+            items: [const { std::mem::MaybeUninit::uninit() }; STACK],
+            len: 0,
+        }
+    }
+
+    /// Pushes `x`; the hierarchy's depth bound keeps the stack from filling (the index check
+    /// would stop it otherwise).
+    #[inline(always)]
+    fn push(&mut self, x: T) {
+        self.items[self.len].write(x);
+        self.len += 1;
+    }
+
+    #[inline(always)]
+    fn pop(&mut self) -> Option<T> {
+        if self.len == 0 {
+            return None;
+        }
+        self.len -= 1;
+        // SAFETY: entries below `len` were written by `push`, and `len` only shrinks here.
+        Some(unsafe { self.items[self.len].assume_init() })
+    }
+}
+
 /// The traversal stack: enough for [`SAH_DEPTH`] plus 32 median levels.
 const STACK: usize = SAH_DEPTH + 40;
 
@@ -584,8 +619,7 @@ impl Accel {
         {
             return best;
         }
-        let mut stack = [(Child { index: 0, count: 0 }, 0.0f64); STACK];
-        let mut sp = 0;
+        let mut stack = Stack::<(Child, f64)>::new();
         let mut current = self.root;
         loop {
             if current.count > 0 {
@@ -613,8 +647,7 @@ impl Accel {
                     } else {
                         (node.child[1], node.child[0], ta)
                     };
-                    stack[sp] = (far, t_far);
-                    sp += 1;
+                    stack.push((far, t_far));
                     current = near;
                     continue;
                 } else if a {
@@ -627,11 +660,9 @@ impl Accel {
             }
             // Next: the nearest waiting subtree that may still hold a nearer hit.
             loop {
-                if sp == 0 {
+                let Some((c, t)) = stack.pop() else {
                     return best;
-                }
-                sp -= 1;
-                let (c, t) = stack[sp];
+                };
                 if t <= t_best {
                     current = c;
                     break;
@@ -678,8 +709,7 @@ impl Accel {
         {
             return s;
         }
-        let mut stack = [Child { index: 0, count: 0 }; STACK];
-        let mut sp = 0;
+        let mut stack = Stack::<Child>::new();
         let mut current = self.root;
         loop {
             if current.count > 0 {
@@ -698,8 +728,7 @@ impl Accel {
                 let (a, b) = (ta < f64::INFINITY, tb < f64::INFINITY);
                 if a {
                     if b {
-                        stack[sp] = node.child[1];
-                        sp += 1;
+                        stack.push(node.child[1]);
                     }
                     current = node.child[0];
                     continue;
@@ -708,11 +737,10 @@ impl Accel {
                     continue;
                 }
             }
-            if sp == 0 {
+            let Some(c) = stack.pop() else {
                 return s;
-            }
-            sp -= 1;
-            current = stack[sp];
+            };
+            current = c;
         }
     }
 
