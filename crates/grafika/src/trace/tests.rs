@@ -529,3 +529,67 @@ proptest! {
         }
     }
 }
+
+#[test]
+fn bad_input_is_refused_with_a_message_or_renders() {
+    let base = |objects: &str| {
+        format!(
+            r#"{{ "schema": "grafika-scene/1", "image": {{ "width": 8, "height": 8 }},
+  "camera": {{ "eye": [0, 0, 5], "look_at": [0, 0, 0], "up": [0, 1, 0], "vfov_deg": 40 }},
+  "lights": [ {{ "type": "point", "position": [1, 2, 3], "color": [1, 1, 1] }} ],
+  "materials": {{ "m": {{ "color": [1, 1, 1], "ka": 0.1, "kd": 0.9, "kr": 0.5 }} }},
+  "objects": [ {objects} ] }}"#
+        )
+    };
+    // Not a finite number (JSON has no NaN; 1e999 is out of f64's range), a zero radius, a
+    // zero normal: refused with the place and the problem.
+    for (objects, key) in [
+        (
+            r#"{ "type": "sphere", "center": [1e999, 0, 0], "radius": 1, "material": "m" }"#,
+            "out of range",
+        ),
+        (
+            r#"{ "type": "sphere", "center": [0, 0, 0], "radius": 0, "material": "m" }"#,
+            "radius",
+        ),
+        (
+            r#"{ "type": "plane", "point": [0, 0, 0], "normal": [0, 0, 0], "material": "m" }"#,
+            "normal",
+        ),
+    ] {
+        let e = Scene::from_json(&base(objects), std::path::Path::new("."))
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains(key), "{e}");
+    }
+    // Degenerate triangles (a point, a line) are left out of a mesh; one that is all
+    // degenerate renders as the background.
+    let mesh = crate::scene::obj::Mesh::parse(
+        "v 0 0 0\nv 1 1 1\nv 2 2 2\nf 1 1 1\nf 1 2 3\n",
+        std::path::Path::new("flat.obj"),
+    )
+    .unwrap();
+    let mut s = scene(&base(
+        r#"{ "type": "sphere", "center": [9, 9, -9], "radius": 1, "material": "m" }"#,
+    ));
+    s.objects.push(crate::scene::Object {
+        name: None,
+        kind: crate::scene::ObjectKind::Mesh {
+            file: "flat.obj".into(),
+            smooth: true,
+            material: 0,
+            mesh: std::sync::Arc::new(mesh),
+        },
+    });
+    let r = render(&s, 8, 8, &Options::default(), crate::visible::NO_PROGRESS).unwrap();
+    assert_eq!(r.prims, 1);
+    assert!(r
+        .image
+        .pixels()
+        .iter()
+        .all(|p| (p.r, p.g, p.b) == (0, 0, 0)));
+    // No picture of no pixels, or of more than the canvas allows.
+    for (w, h) in [(0, 8), (8, 0), (1 << 20, 1 << 20)] {
+        assert!(render(&s, w, h, &Options::default(), crate::visible::NO_PROGRESS).is_err());
+    }
+}
