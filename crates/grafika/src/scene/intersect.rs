@@ -42,12 +42,22 @@ pub fn dominant_projection(q: Vec3, n: Vec3) -> (f64, f64) {
 /// the projection that drops `n`'s largest component).
 pub fn inside_polygon(p: Vec3, v: &[Vec3], n: Vec3) -> bool {
     let proj = |q: Vec3| dominant_projection(q, n);
-    let (px, py) = proj(p);
+    even_odd(proj(p), proj(v[v.len() - 1]), v.iter().map(|&q| proj(q)))
+}
+
+/// The even-odd test of the point `p` against a closed outline in the plane: its points in
+/// order, `last` the final one (where the first edge starts). A half-line from `p` towards +x
+/// is crossed by the edges that straddle it (half-open in y) right of `p`.
+#[inline]
+pub fn even_odd(
+    p: (f64, f64),
+    last: (f64, f64),
+    outline: impl IntoIterator<Item = (f64, f64)>,
+) -> bool {
+    let (px, py) = p;
     let mut inside = false;
-    let mut a = proj(v[v.len() - 1]);
-    for &q in v {
-        let b = proj(q);
-        // The half-line from p towards +x crosses edge a-b (half-open in y).
+    let mut a = last;
+    for b in outline {
         if (a.1 > py) != (b.1 > py) {
             let x = a.0 + (py - a.1) * (b.0 - a.0) / (b.1 - a.1);
             if x > px {

@@ -16,7 +16,7 @@
 
 use crate::math::{vec3, Mat4, Vec3};
 use crate::scene::camera::Ray;
-use crate::scene::intersect::{dominant_projection, moller_trumbore, sphere_ts};
+use crate::scene::intersect::{dominant_projection, even_odd, moller_trumbore, sphere_ts};
 use crate::scene::{Shape, Surface};
 
 mod build;
@@ -62,11 +62,6 @@ impl Aabb {
                 max(self.hi.z, o.hi.z),
             ),
         }
-    }
-
-    /// The centre.
-    pub fn center(&self) -> Vec3 {
-        (self.lo + self.hi) * 0.5
     }
 
     /// Half the surface area (0 for an empty box), the heuristic's measure.
@@ -793,19 +788,11 @@ impl Accel {
     /// [`crate::scene::intersect::inside_polygon`], with the projection made once).
     fn inside(&self, index: u32, p: Vec3, n: Vec3) -> bool {
         let points = &self.outlines[index as usize].points;
-        let (px, py) = dominant_projection(p, n);
-        let mut inside = false;
-        let mut a = points[points.len() - 1];
-        for &b in points {
-            if (a.1 > py) != (b.1 > py) {
-                let x = a.0 + (py - a.1) * (b.0 - a.0) / (b.1 - a.1);
-                if x > px {
-                    inside = !inside;
-                }
-            }
-            a = b;
-        }
-        inside
+        even_odd(
+            dominant_projection(p, n),
+            points[points.len() - 1],
+            points.iter().copied(),
+        )
     }
 }
 
