@@ -396,3 +396,144 @@ fn the_povray_converter_refuses_what_povray_cannot_say() {
         "{text}"
     );
 }
+
+mod intersections {
+    //! The course's intersections (slides 412–417) against analytic and brute-force answers.
+
+    use super::super::camera::Ray;
+    use super::super::intersect::{inside_polygon, plane_t, sphere_ts};
+    use crate::math::{vec3, Vec3};
+    use proptest::prelude::*;
+
+    fn arb(r: f64) -> impl Strategy<Value = Vec3> {
+        (-r..r, -r..r, -r..r).prop_map(|(x, y, z)| vec3(x, y, z))
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 512, ..ProptestConfig::default() })]
+
+        /// The plane's parameter puts the point on the plane; a ray parallel to it has none.
+        #[test]
+        fn ray_plane(o in arb(10.0), d in arb(1.0), q in arb(10.0), n in arb(1.0)) {
+            prop_assume!(d.length() > 1e-3 && n.length() > 1e-3);
+            let (d, n) = (d.normalized().unwrap(), n.normalized().unwrap());
+            let ray = Ray { origin: o, dir: d };
+            match plane_t(&ray, q, n) {
+                Some(t) => prop_assert!((ray.at(t) - q).dot(n).abs() < 1e-9 * (1.0 + t.abs())),
+                None => prop_assert!(d.dot(n) == 0.0),
+            }
+            // Exactly along the plane: none.
+            let flat = Ray { origin: o, dir: vec3(1.0, 0.0, 0.0) };
+            prop_assert_eq!(plane_t(&flat, q, vec3(0.0, 0.0, 1.0)), None);
+        }
+
+        /// Both roots of the quadratic are on the sphere, and the ray misses exactly when its
+        /// line passes farther than the radius from the centre.
+        #[test]
+        fn ray_sphere(o in arb(10.0), d in arb(1.0), c in arb(5.0), r in 0.01f64..5.0) {
+            prop_assume!(d.length() > 1e-3);
+            let d = d.normalized().unwrap();
+            let closest = o + d * (c - o).dot(d);
+            let distance = (closest - c).length();
+            match sphere_ts(o, d, c, r) {
+                Some((t0, t1)) => {
+                    prop_assert!(t0 <= t1);
+                    for t in [t0, t1] {
+                        prop_assert!(((o + d * t - c).length() - r).abs() < 1e-7 * (1.0 + r + t.abs()));
+                    }
+                    prop_assert!(distance <= r * (1.0 + 1e-9));
+                }
+                None => prop_assert!(distance >= r * (1.0 - 1e-9)),
+            }
+        }
+
+        /// The projected even-odd test against the brute-force test of a convex polygon: inside
+        /// exactly when the point is on the inner side of every edge, in 3D.
+        #[test]
+        fn ray_polygon(
+            n in 3usize..9,
+            turn in 0.0f64..6.3,
+            axis in arb(1.0),
+            centre in arb(3.0),
+            (u, v) in (-1.5f64..1.5, -1.5f64..1.5),
+        ) {
+            prop_assume!(axis.length() > 1e-2);
+            let normal = axis.normalized().unwrap();
+            let e1 = normal.cross(vec3(0.3, 0.5, 0.7)).normalized().unwrap();
+            let e2 = normal.cross(e1);
+            let poly: Vec<Vec3> = (0..n)
+                .map(|k| {
+                    let a = turn + std::f64::consts::TAU * k as f64 / n as f64;
+                    centre + e1 * a.cos() + e2 * a.sin()
+                })
+                .collect();
+            let p = centre + e1 * u + e2 * v;
+            // Counter-clockwise about `normal`: inside is left of every edge.
+            let sides: Vec<f64> = (0..n)
+                .map(|k| (poly[(k + 1) % n] - poly[k]).cross(p - poly[k]).dot(normal))
+                .collect();
+            prop_assume!(sides.iter().all(|s| s.abs() > 1e-9));
+            let brute = sides.iter().all(|&s| s > 0.0);
+            prop_assert_eq!(inside_polygon(p, &poly, normal), brute);
+            prop_assert_eq!(inside_polygon(p, &poly, -normal), brute);
+        }
+    }
+
+    #[test]
+    fn a_concave_polygon_holds_its_inner_corner_not_its_notch() {
+        // An L in the plane z = 2, seen along z.
+        let l: Vec<Vec3> = [
+            (0.0, 0.0),
+            (3.0, 0.0),
+            (3.0, 1.0),
+            (1.0, 1.0),
+            (1.0, 3.0),
+            (0.0, 3.0),
+        ]
+        .iter()
+        .map(|&(x, y)| vec3(x, y, 2.0))
+        .collect();
+        let n = vec3(0.0, 0.0, 1.0);
+        for (x, y, inside) in [
+            (0.5, 0.5, true),
+            (2.5, 0.5, true),
+            (0.5, 2.5, true),
+            (2.0, 2.0, false),
+            (3.5, 0.5, false),
+        ] {
+            assert_eq!(inside_polygon(vec3(x, y, 2.0), &l, n), inside, "({x}, {y})");
+        }
+    }
+
+    #[test]
+    fn an_ellipsoids_normal_is_square_to_its_surface() {
+        // The grouped sphere of SCENE: twice as wide in x, about (1, 2, 3).
+        let surfaces = super::read(super::SCENE).unwrap().surfaces();
+        let e = &surfaces[3];
+        let centre = vec3(1.0, 2.0, 3.0);
+        for k in 0..50 {
+            let a = f64::from(k) * 0.7;
+            let from = centre + vec3(5.0 * a.cos(), 4.0 * a.sin(), 3.0 * (0.3 * a).cos());
+            let hit = |target: Vec3| {
+                let ray = Ray {
+                    origin: from,
+                    dir: (target - from).normalized().unwrap(),
+                };
+                ray.at(e.intersect_face(&ray, 0, 1e-9).unwrap())
+            };
+            let p = hit(centre);
+            let n = e.normal_at(p, 0);
+            // Two nearby points of the surface: the chords to them are square to the normal.
+            for off in [vec3(1e-4, 0.0, 0.0), vec3(0.0, 1e-4, 1e-4)] {
+                let q = hit(centre + off);
+                let chord = q - p;
+                assert!(
+                    n.dot(chord).abs() < 1e-3 * chord.length(),
+                    "{p:?}: {n:?} · {chord:?}"
+                );
+            }
+            // And it points outwards.
+            assert!(n.dot(p - centre) > 0.0);
+        }
+    }
+}
