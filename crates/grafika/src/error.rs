@@ -48,6 +48,15 @@ pub enum Error {
         /// What is wrong.
         detail: String,
     },
+    /// An expression (a function to plot) could not be read: `at` is the column (1 = its first
+    /// character) where the problem is.
+    #[error("expression, column {at}: {detail}")]
+    Expression {
+        /// The column, counted in characters from 1.
+        at: usize,
+        /// What is wrong there.
+        detail: String,
+    },
     /// A PNG could not be encoded or decoded.
     #[error("{path}: PNG error: {detail}")]
     Png {

@@ -46,6 +46,7 @@ pub mod glut;
 pub mod light;
 pub mod math;
 pub mod pipeline;
+pub mod plot;
 pub mod raster;
 pub mod scene;
 pub mod showcase;
