@@ -213,21 +213,14 @@ pub(super) fn bvh_boxes() -> Result<Canvas> {
     let tracer = Tracer::new(&scene);
     let view = scene.camera.view(w, h);
     let mut panels = Vec::new();
-    for (name, levels) in [
-        ("LEVELS 1 TO 3", 1..=3usize),
-        ("LEAVES", usize::MAX..=usize::MAX),
-    ] {
+    // The first panel: levels 1 to 3 in colour; the second: the leaves.
+    for (name, leaves) in [("LEVELS 1 TO 3", false), ("LEAVES", true)] {
         let mut plot = over(&r.image)?;
         for (b, depth, leaf) in tracer.accel().boxes() {
-            let color = if levels.contains(&usize::MAX) {
-                if !leaf {
-                    continue;
-                }
-                Rgba8::rgb(60, 60, 70)
-            } else if levels.contains(&depth) {
-                [ORANGE, BLUE, Rgba8::rgb(200, 40, 160)][depth - 1]
-            } else {
-                continue;
+            let color = match (leaves, leaf, depth) {
+                (true, true, _) => Rgba8::rgb(60, 60, 70),
+                (false, _, 1..=3) => [ORANGE, BLUE, Rgba8::rgb(200, 40, 160)][depth - 1],
+                _ => continue,
             };
             let corner = |k: usize| {
                 vec3(
@@ -251,7 +244,7 @@ pub(super) fn bvh_boxes() -> Result<Canvas> {
                 (3, 7),
             ] {
                 if let Some((a, c)) = project(&view, corner(p), corner(q)) {
-                    if levels.contains(&usize::MAX) {
+                    if leaves {
                         plot.line(a, c, color);
                     } else {
                         plot.thick_line(a, c, 2.0, color);
