@@ -2,6 +2,7 @@
 
 mod area;
 mod geometry;
+mod plot;
 mod raster;
 
 use std::path::PathBuf;
@@ -98,6 +99,43 @@ enum Command {
         #[arg(long)]
         threads: Option<usize>,
     },
+    /// Plot y = f(x, z) with the horizon-line algorithm (slides 295–305) as PNG and/or SVG.
+    Plot {
+        /// The function, an expression in x and z: numbers, + - * / ^, parentheses, unary minus,
+        /// sin cos tan asin acos atan exp ln log sqrt abs floor min max, pi, e.
+        expr: String,
+        /// The x range.
+        #[arg(long, num_args = 2, value_names = ["XMIN", "XMAX"], allow_negative_numbers = true, default_values_t = [-3.0, 3.0])]
+        x: Vec<f64>,
+        /// The z range.
+        #[arg(long, num_args = 2, value_names = ["ZMIN", "ZMAX"], allow_negative_numbers = true, default_values_t = [-3.0, 3.0])]
+        z: Vec<f64>,
+        /// Samples along x (M) and along z (N).
+        #[arg(long, num_args = 2, value_names = ["M", "N"], default_values_t = [41, 41])]
+        grid: Vec<usize>,
+        /// x (lines of constant z), z (lines of constant x), both (combined correctly), or
+        /// overlay (the two pictures drawn over each other: slide 303's wrong way).
+        #[arg(long, default_value = "both")]
+        lines: String,
+        /// Azimuth and elevation in degrees.
+        #[arg(long, num_args = 2, value_names = ["AZIMUTH", "ELEVATION"], allow_negative_numbers = true, default_values_t = [30.0, 30.0])]
+        view: Vec<f64>,
+        /// The PNG to write.
+        #[arg(long)]
+        png: Option<PathBuf>,
+        /// The SVG to write.
+        #[arg(long)]
+        svg: Option<PathBuf>,
+        /// Width in pixels.
+        #[arg(long, default_value_t = 800)]
+        width: u32,
+        /// Height in pixels.
+        #[arg(long, default_value_t = 600)]
+        height: u32,
+        /// One-pixel midpoint lines instead of antialiased ones.
+        #[arg(long)]
+        aliased: bool,
+    },
     /// Write one of the example scenes (whitted, sphere-field, terrain) as a scene file, with
     /// the OBJ file of a mesh beside it.
     Scene {
@@ -127,8 +165,62 @@ enum Command {
     },
 }
 
+/// Where a line drawing goes: a PNG, an SVG, or both (at least one).
+pub struct Output {
+    /// The PNG to write.
+    pub png: Option<PathBuf>,
+    /// The SVG to write.
+    pub svg: Option<PathBuf>,
+}
+
+impl Output {
+    /// Writes `drawing` where asked; says what was written.
+    pub fn write(
+        &self,
+        drawing: &grafika::drawing::Drawing,
+        pen: &grafika::drawing::Pen,
+        what: &str,
+    ) -> Result<(), String> {
+        if let Some(png) = &self.png {
+            let c = drawing.to_canvas(pen).map_err(|e| e.to_string())?;
+            c.write_png(png).map_err(|e| e.to_string())?;
+            println!(
+                "wrote {} ({} x {}, {what})",
+                png.display(),
+                c.width(),
+                c.height()
+            );
+        }
+        if let Some(svg) = &self.svg {
+            std::fs::write(svg, drawing.to_svg(pen))
+                .map_err(|e| format!("{}: {e}", svg.display()))?;
+            println!("wrote {} ({what})", svg.display());
+        }
+        Ok(())
+    }
+
+    /// An error unless at least one file is asked for.
+    pub fn check(&self) -> Result<(), String> {
+        if self.png.is_none() && self.svg.is_none() {
+            return Err("nothing to write: give --png OUT.png and/or --svg OUT.svg".into());
+        }
+        Ok(())
+    }
+}
+
 fn main() -> ExitCode {
-    let cli = Cli::parse();
+    // Usage errors exit with 1 like every other error (help and --version with 0).
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => {
+            let _ = e.print();
+            return if e.use_stderr() {
+                ExitCode::FAILURE
+            } else {
+                ExitCode::SUCCESS
+            };
+        }
+    };
     let result = match cli.command {
         None => showcase(PathBuf::from("grafika-out")),
         Some(Command::Showcase { out }) => showcase(out),
@@ -168,6 +260,34 @@ fn main() -> ExitCode {
             stats,
             threads,
         }) => render(&scene, &algorithm, &png, (width, height), stats, threads),
+        Some(Command::Plot {
+            expr,
+            x,
+            z,
+            grid,
+            lines,
+            view,
+            png,
+            svg,
+            width,
+            height,
+            aliased,
+        }) => {
+            let pen = grafika::drawing::Pen {
+                antialias: !aliased,
+                ..Default::default()
+            };
+            plot::run(
+                &expr,
+                [x[0], x[1], z[0], z[1]],
+                (grid[0], grid[1]),
+                &lines,
+                (view[0], view[1]),
+                (width, height),
+                &pen,
+                Output { png, svg },
+            )
+        }
         Some(Command::Scene { name, json, n }) => example_scene(&name, &json, n),
         Some(Command::Povray {
             scene,

@@ -38,6 +38,7 @@ extern crate self as grafika;
 pub mod canvas;
 pub mod clip;
 pub mod color;
+pub mod drawing;
 pub mod error;
 pub mod exercises;
 pub mod figure;
