@@ -76,16 +76,29 @@ enum Command {
         png: PathBuf,
     },
     /// Render a scene file (grafika-scene/1, docs/scene-format.md) with a visible-surface
-    /// algorithm or the ray tracer.
+    /// algorithm, the ray tracer, or a hidden-line algorithm (a line drawing of its polyhedra).
     Render {
         /// The scene file.
         scene: PathBuf,
-        /// z-buffer, depth-sort, bsp, warnock, scanline, ray-cast or ray-trace.
+        /// z-buffer, depth-sort, bsp, warnock, scanline, ray-cast, ray-trace; or the hidden-line
+        /// algorithms roberts, appel, haloed.
         #[arg(long, default_value = "z-buffer")]
         algorithm: String,
         /// The PNG to write.
         #[arg(long)]
         png: PathBuf,
+        /// Hidden lines: the SVG to write too.
+        #[arg(long)]
+        svg: Option<PathBuf>,
+        /// Hidden lines: how hidden parts are drawn — none, dashed, dotted or faint.
+        #[arg(long, default_value = "none")]
+        hidden: String,
+        /// Haloed lines: the band each line masks on either side, in pixels.
+        #[arg(long, default_value_t = 4.0, allow_negative_numbers = true)]
+        halo: f64,
+        /// Hidden lines: one-pixel midpoint lines instead of antialiased ones.
+        #[arg(long)]
+        aliased: bool,
         /// Width in pixels (default: the scene's).
         #[arg(long)]
         width: Option<u32>,
@@ -255,11 +268,30 @@ fn main() -> ExitCode {
             scene,
             algorithm,
             png,
+            svg,
+            hidden,
+            halo,
+            aliased,
             width,
             height,
             stats,
             threads,
-        }) => render(&scene, &algorithm, &png, (width, height), stats, threads),
+        }) => match grafika::hidden::Algorithm::from_name(&algorithm) {
+            Some(lines) => plot::hidden_lines(
+                &scene,
+                lines,
+                (width, height),
+                &hidden,
+                halo,
+                !aliased,
+                stats,
+                Output {
+                    png: Some(png),
+                    svg,
+                },
+            ),
+            None => render(&scene, &algorithm, &png, (width, height), stats, threads),
+        },
         Some(Command::Plot {
             expr,
             x,
@@ -341,6 +373,7 @@ fn render(
     if visible.is_none() && algorithm != RAY_TRACE {
         let mut names: Vec<&str> = Algorithm::ALL.iter().map(|a| a.name()).collect();
         names.push(RAY_TRACE);
+        names.extend(grafika::hidden::Algorithm::ALL.iter().map(|a| a.name()));
         return Err(format!(
             "unknown algorithm \"{algorithm}\" (one of: {})",
             names.join(", ")

@@ -1,4 +1,5 @@
-//! `grafika plot`: a function of x and z drawn with the horizon-line algorithm.
+//! Line drawings: `grafika plot` (a function of x and z by the horizon-line algorithm) and
+//! `grafika render --algorithm roberts|appel|haloed` (hidden lines of a scene's polyhedra).
 
 use grafika::drawing::Pen;
 use grafika::plot::{self, expr::Expr, Lines, Spec};
@@ -42,4 +43,48 @@ pub fn run(
         elapsed.as_secs_f64()
     );
     out.write(&p.drawing(), pen, "horizon-line plot")
+}
+
+/// `grafika render SCENE --algorithm roberts|appel|haloed`.
+#[allow(clippy::too_many_arguments)]
+pub fn hidden_lines(
+    scene: &std::path::Path,
+    algorithm: grafika::hidden::Algorithm,
+    (width, height): (Option<u32>, Option<u32>),
+    hidden: &str,
+    halo: f64,
+    antialias: bool,
+    stats: bool,
+    out: Output,
+) -> Result<(), String> {
+    use grafika::hidden::{lines, Hidden};
+    let style = Hidden::from_name(hidden).ok_or_else(|| {
+        format!("unknown --hidden \"{hidden}\" (one of: none, dashed, dotted, faint)")
+    })?;
+    let scene = grafika::scene::Scene::load(scene).map_err(|e| e.to_string())?;
+    let (w, h) = (
+        width.unwrap_or(scene.image.width),
+        height.unwrap_or(scene.image.height),
+    );
+    let start = std::time::Instant::now();
+    let r = lines(&scene, algorithm, w, h, halo).map_err(|e| e.to_string())?;
+    let elapsed = start.elapsed();
+    if stats {
+        eprint!("{}", r.stats);
+        eprintln!("milliseconds: {}", elapsed.as_millis());
+    }
+    eprintln!(
+        "{}: {} edges, {} pieces ({:.0} px visible, {:.0} px hidden) in {:.3} s",
+        algorithm.name(),
+        r.model.edges.len(),
+        r.pieces.len(),
+        r.length(true),
+        r.length(false),
+        elapsed.as_secs_f64()
+    );
+    let pen = Pen {
+        antialias,
+        ..Pen::default()
+    };
+    out.write(&r.drawing(style), &pen, algorithm.name())
 }

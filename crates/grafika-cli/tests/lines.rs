@@ -127,3 +127,97 @@ fn plot_refuses_bad_input_with_exit_1() {
         assert!(stderr(&o).contains(says), "{args:?}: {}", stderr(&o));
     }
 }
+
+const BOXES: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../scenes/boxes.json");
+
+#[test]
+fn hidden_line_algorithms_draw_the_boxes() {
+    let dir = scratch("hidden");
+    let mut lengths = Vec::new();
+    for (algorithm, hidden) in [
+        ("roberts", "none"),
+        ("appel", "none"),
+        ("roberts", "dashed"),
+        ("appel", "faint"),
+        ("haloed", "none"),
+    ] {
+        let png = dir.join(format!("{algorithm}-{hidden}.png"));
+        let svg = dir.join(format!("{algorithm}-{hidden}.svg"));
+        let o = grafika(&[
+            "render",
+            BOXES,
+            "--algorithm",
+            algorithm,
+            "--hidden",
+            hidden,
+            "--png",
+            png.to_str().unwrap(),
+            "--svg",
+            svg.to_str().unwrap(),
+            "--stats",
+        ]);
+        assert!(o.status.success(), "{}", stderr(&o));
+        let err = stderr(&o);
+        assert!(err.contains(&format!("{algorithm}: 70 edges")), "{err}");
+        lengths.push(inked(&png));
+        let text = std::fs::read_to_string(&svg).unwrap();
+        assert_eq!(
+            text.contains("stroke-dasharray"),
+            hidden == "dashed",
+            "{algorithm} {hidden}"
+        );
+    }
+    // Roberts and Appel draw the same lines; dashed hidden lines add ink; all haloed lines
+    // more than the visible ones.
+    assert_eq!(lengths[0], lengths[1]);
+    assert!(lengths[2] > lengths[0] + 500);
+    assert!(lengths[4] > lengths[0]);
+}
+
+#[test]
+fn hidden_line_algorithms_refuse_what_they_cannot_draw() {
+    let dir = scratch("hidden-bad");
+    let png = dir.join("x.png");
+    let png = png.to_str().unwrap();
+    let spheres = concat!(env!("CARGO_MANIFEST_DIR"), "/../../scenes/spheres.json");
+    for (args, says) in [
+        (
+            vec!["render", spheres, "--algorithm", "appel", "--png", png],
+            "is a plane: the hidden-line algorithms draw polyhedra",
+        ),
+        (
+            vec![
+                "render",
+                BOXES,
+                "--algorithm",
+                "appel",
+                "--hidden",
+                "wavy",
+                "--png",
+                png,
+            ],
+            "--hidden",
+        ),
+        (
+            vec![
+                "render",
+                BOXES,
+                "--algorithm",
+                "haloed",
+                "--halo",
+                "-2",
+                "--png",
+                png,
+            ],
+            "halo",
+        ),
+        (
+            vec!["render", BOXES, "--algorithm", "hidden", "--png", png],
+            "roberts, appel, haloed",
+        ),
+    ] {
+        let o = grafika(&args);
+        assert_eq!(o.status.code(), Some(1), "{args:?}");
+        assert!(stderr(&o).contains(says), "{args:?}: {}", stderr(&o));
+    }
+}

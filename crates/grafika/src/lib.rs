@@ -44,6 +44,7 @@ pub mod exercises;
 pub mod figure;
 pub mod gl;
 pub mod glut;
+pub mod hidden;
 pub mod light;
 pub mod math;
 pub mod pipeline;

@@ -6,7 +6,9 @@
 //!   sphere;
 //! - [`sphere_field`]: `n` reflective spheres in a square grid on a checkered plane;
 //! - [`terrain`]: a height-field mesh of about `n` triangles (hills from a few sine waves)
-//!   under one shadowing light.
+//!   under one shadowing light;
+//! - [`boxes`]: boxes and pyramids standing apart (`n` of them in rows, 7 by default), the
+//!   hidden-line algorithms' scene: one OBJ mesh whose connected parts are the solids.
 
 use std::sync::Arc;
 
@@ -16,15 +18,16 @@ use super::{Checker, ImageSpec, Material, Object, ObjectKind, PointLight, Render
 use crate::math::{vec3, Vec3};
 
 /// The names [`by_name`] knows.
-pub const NAMES: [&str; 3] = ["whitted", "sphere-field", "terrain"];
+pub const NAMES: [&str; 4] = ["whitted", "sphere-field", "terrain", "boxes"];
 
-/// Example `name` with its size parameter (spheres, triangles; `None`: the benchmark's 1024
-/// spheres, 1,000,000 triangles).
+/// Example `name` with its size parameter (spheres, triangles, solids; `None`: the
+/// benchmark's 1024 spheres, 1,000,000 triangles, and 7 solids).
 pub fn by_name(name: &str, n: Option<usize>) -> Option<Scene> {
     Some(match name {
         "whitted" => whitted(),
         "sphere-field" => sphere_field(n.unwrap_or(1024)),
         "terrain" => terrain(n.unwrap_or(1_000_000)),
+        "boxes" => boxes(n.unwrap_or(7)),
         _ => return None,
     })
 }
@@ -191,6 +194,128 @@ pub fn terrain(n: usize) -> Scene {
         )],
         objects: vec![object(ObjectKind::Mesh {
             file: "terrain.obj".into(),
+            smooth: false,
+            material: 0,
+            mesh: Arc::new(mesh),
+        })],
+        base: Default::default(),
+    }
+}
+
+/// A box (`kind` 0), a square pyramid (1) or a triangular prism (2) standing on y = 0 at
+/// (x, z), `w` wide and `h` tall, turned by `yaw` radians about the vertical; appended to
+/// `mesh`.
+fn add_solid(mesh: &mut Mesh, kind: usize, (x, z): (f64, f64), w: f64, h: f64, yaw: f64) {
+    let (s, c) = yaw.sin_cos();
+    let at = |u: f64, y: f64, v: f64| vec3(x + c * u + s * v, y, z - s * u + c * v);
+    let first = mesh.positions.len() as u32;
+    let r = w / 2.0;
+    let (points, faces): (Vec<Vec3>, Vec<Vec<u32>>) = match kind {
+        0 => (
+            [0.0, h]
+                .iter()
+                .flat_map(|&y| [(-r, -r), (r, -r), (r, r), (-r, r)].map(|(u, v)| at(u, y, v)))
+                .collect(),
+            vec![
+                vec![0, 3, 2, 1],
+                vec![4, 5, 6, 7],
+                vec![0, 1, 5, 4],
+                vec![1, 2, 6, 5],
+                vec![2, 3, 7, 6],
+                vec![3, 0, 4, 7],
+            ],
+        ),
+        1 => {
+            let mut p: Vec<Vec3> = [(-r, -r), (r, -r), (r, r), (-r, r)]
+                .iter()
+                .map(|&(u, v)| at(u, 0.0, v))
+                .collect();
+            p.push(at(0.0, h, 0.0));
+            (
+                p,
+                vec![
+                    vec![0, 3, 2, 1],
+                    vec![0, 1, 4],
+                    vec![1, 2, 4],
+                    vec![2, 3, 4],
+                    vec![3, 0, 4],
+                ],
+            )
+        }
+        _ => (
+            [-r, r]
+                .iter()
+                .flat_map(|&v| [at(-r, 0.0, v), at(r, 0.0, v), at(0.0, h, v)])
+                .collect(),
+            vec![
+                vec![0, 2, 1],
+                vec![3, 4, 5],
+                vec![0, 1, 4, 3],
+                vec![1, 2, 5, 4],
+                vec![2, 0, 3, 5],
+            ],
+        ),
+    };
+    // Every face turned outwards (the solids are convex: away from the centre).
+    let centre = points.iter().fold(Vec3::default(), |a, &p| a + p) * (1.0 / points.len() as f64);
+    let faces: Vec<Vec<(u32, Option<u32>)>> = faces
+        .into_iter()
+        .map(|mut f| {
+            let corners: Vec<Vec3> = f.iter().map(|&i| points[i as usize]).collect();
+            let middle =
+                corners.iter().fold(Vec3::default(), |a, &p| a + p) * (1.0 / corners.len() as f64);
+            if super::newell_normal(&corners).dot(middle - centre) < 0.0 {
+                f.reverse();
+            }
+            f.into_iter().map(|i| (first + i, None)).collect()
+        })
+        .collect();
+    mesh.positions.extend(points);
+    mesh.faces.extend(faces);
+}
+
+/// `n` boxes, pyramids and prisms in staggered rows, apart but overlapping in the picture,
+/// 640 × 480: the scene of the hidden-line plates.
+pub fn boxes(n: usize) -> Scene {
+    let mut mesh = Mesh::default();
+    let per_row = 4;
+    for k in 0..n.max(1) {
+        let (row, col) = ((k / per_row) as f64, (k % per_row) as f64);
+        let x = -4.5 + 3.0 * col + 1.5 * (row % 2.0);
+        let z = 2.0 - 2.6 * row;
+        let h = 1.2 + 0.9 * ((k * 7) % 5) as f64 / 4.0;
+        let yaw = 0.35 + 0.5 * k as f64;
+        add_solid(&mut mesh, k % 3, (x, z), 1.7, h, yaw);
+    }
+    let rows = n.max(1).div_ceil(per_row) as f64;
+    Scene {
+        name: format!("{n} boxes, pyramids and prisms"),
+        image: ImageSpec {
+            width: 640,
+            height: 480,
+            samples_per_pixel: 1,
+        },
+        camera: Camera {
+            eye: vec3(5.0, 6.5, 11.0),
+            look_at: vec3(0.75, 0.6, 2.0 - 1.3 * (rows - 1.0)),
+            up: vec3(0.0, 1.0, 0.0),
+            projection: Projection::Perspective { vfov_deg: 44.0 },
+        },
+        render: RenderSettings {
+            background: vec3(1.0, 1.0, 1.0),
+            ambient_light: vec3(1.0, 1.0, 1.0),
+            ..RenderSettings::default()
+        },
+        lights: vec![PointLight {
+            position: vec3(6.0, 12.0, 8.0),
+            color: vec3(0.9, 0.9, 0.9),
+        }],
+        materials: vec![(
+            "paper".into(),
+            material(vec3(0.9, 0.88, 0.8), 0.3, 0.7, 0.0, 1.0, 0.0),
+        )],
+        objects: vec![object(ObjectKind::Mesh {
+            file: "boxes.obj".into(),
             smooth: false,
             material: 0,
             mesh: Arc::new(mesh),

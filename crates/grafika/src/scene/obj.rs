@@ -163,8 +163,19 @@ impl Mesh {
         let mut face_normals = Vec::new();
         let mut file_normals = Vec::new();
         for f in &self.faces {
-            for k in 1..f.len() - 1 {
-                let c = [f[0], f[k], f[k + 1]];
+            // A convex face is a fan of triangles; a concave one is ear-clipped first (a fan
+            // from a corner that does not see every other corner would cover the outside).
+            let corners: Vec<Vec3> = f.iter().map(|&(v, _)| positions[v as usize]).collect();
+            let pieces = if f.len() > 3 {
+                super::tessellate::convex_piece_corners(&corners, super::newell_normal(&corners))
+            } else {
+                vec![(0..f.len()).collect()]
+            };
+            let fans = pieces.iter().flat_map(|piece| {
+                (1..piece.len() - 1).map(move |k| [piece[0], piece[k], piece[k + 1]])
+            });
+            for [i, j, l] in fans {
+                let c = [f[i], f[j], f[l]];
                 let [a, b, d] = c.map(|(v, _)| positions[v as usize]);
                 let Some(n) = (b - a).cross(d - a).normalized() else {
                     continue;

@@ -211,6 +211,15 @@ fn sphere(
 
 /// The polygon itself when it is convex, else its ear-clipped triangles.
 pub fn convex_pieces(v: &[Vec3], n: Vec3) -> Vec<Vec<Vec3>> {
+    convex_piece_corners(v, n)
+        .into_iter()
+        .map(|piece| piece.into_iter().map(|i| v[i]).collect())
+        .collect()
+}
+
+/// [`convex_pieces`] as indices into `v`: all of them when the polygon (normal `n`) is convex,
+/// else the corners of its ear-clipped triangles.
+pub fn convex_piece_corners(v: &[Vec3], n: Vec3) -> Vec<Vec<usize>> {
     let p = project(v, n);
     let m = p.len();
     let turn = |a: (f64, f64), b: (f64, f64), c: (f64, f64)| {
@@ -225,7 +234,7 @@ pub fn convex_pieces(v: &[Vec3], n: Vec3) -> Vec<Vec<Vec3>> {
     let sign = area.signum();
     let convex = (0..m).all(|i| turn(p[i], p[(i + 1) % m], p[(i + 2) % m]) * sign >= 0.0);
     if convex {
-        return vec![v.to_vec()];
+        return vec![(0..m).collect()];
     }
     // Ear clipping: cut off a convex corner with no other vertex inside, until three remain.
     let mut idx: Vec<usize> = (0..m).collect();
@@ -256,11 +265,11 @@ pub fn convex_pieces(v: &[Vec3], n: Vec3) -> Vec<Vec<Vec3>> {
         // A self-touching polygon may have no clean ear: cut any convex corner.
         let k = cut.unwrap_or(0);
         let (a, b, c) = (idx[(k + l - 1) % l], idx[k], idx[(k + 1) % l]);
-        out.push(vec![v[a], v[b], v[c]]);
+        out.push(vec![a, b, c]);
         idx.remove(k);
     }
     if idx.len() == 3 {
-        out.push(idx.iter().map(|&i| v[i]).collect());
+        out.push(idx);
     }
     out
 }

@@ -9,6 +9,7 @@ use std::path::{Path, PathBuf};
 mod areas;
 mod colour;
 mod geometry;
+mod hidden;
 mod label;
 mod lines;
 mod shading;
@@ -245,6 +246,38 @@ pub const PLATES: &[Plate] = &[
                   (slide 323).",
         chapter: "Visible surfaces, slides 320–323",
         render: shading::depth_buffer_plate,
+    },
+    Plate {
+        name: "hidden-roberts-appel",
+        title: "Hidden lines by Roberts and by Appel",
+        caption: "Boxes, pyramids and prisms (grafika scene boxes), hidden lines dashed. Left: \
+                  Roberts' algorithm — edges between two back faces hidden at once, every other \
+                  edge cut by every other convex solid, each hiding one interval of it. Right: \
+                  Appel's quantitative invisibility — counted directly at one vertex per solid, \
+                  then carried along the edges, changing where they pass behind contour lines. \
+                  The two give the same pieces.",
+        chapter: "Hidden lines, slides 281–285",
+        render: hidden::roberts_appel,
+    },
+    Plate {
+        name: "hidden-haloed",
+        title: "Haloed lines",
+        caption: "Slide 286's three pictures: (a) every edge; (b) haloed lines — each edge masks a \
+                  5-pixel band around itself, so an edge passing behind it is interrupted near \
+                  the crossing; (c) the visible edges only (Appel).",
+        chapter: "Hidden lines, slides 286–287",
+        render: hidden::haloed,
+    },
+    Plate {
+        name: "plot-horizon",
+        title: "y = sin 2x · sin 2z by the horizon-line algorithm",
+        caption: "An 11 × 11 grid drawn front to back against the upper and lower silhouette, kept \
+                  with all its break points. Top: lines of constant z, lines of constant x. Bottom \
+                  left: the two pictures overlaid — z-lines show through where x-lines hide them \
+                  (slide 303: this is wrong). Bottom right: each x-line followed by the z-line \
+                  pieces between it and the previous one (slide 304).",
+        chapter: "Plotting y = f(x, z), slides 295–305",
+        render: hidden::horizon,
     },
     Plate {
         name: "visible-six-algorithms",
