@@ -3,9 +3,10 @@
 //! A software computer-graphics system: the algorithms of a classic computer-graphics course
 //! (scan conversion, filling, thick and styled lines, clipping, transforms, projections, the
 //! z-buffer pipeline with lighting and shading, fonts, colour models) as real, tested, fast
-//! code, and an OpenGL 1.x + GLU + GLUT interface over them ([`gl`], [`glut`]). Hidden lines
-//! and surfaces beyond the z-buffer, shadows and ray tracing are the course's chapters still
-//! to be built.
+//! code, and an OpenGL 1.x + GLU + GLUT interface over them ([`gl`], [`glut`]); the visible
+//! surface algorithms ([`visible`]), the ray tracer ([`trace`]), hidden lines ([`hidden`]) and
+//! function plots ([`plot`]) over one scene model ([`scene`]). Shadows and the interactive
+//! viewer are the course's chapters still to be built.
 //!
 //! ```
 //! use grafika::gl::{self, Context};

@@ -207,6 +207,12 @@ impl Lines {
         d
     }
 
+    /// A piece's ends in world coordinates.
+    pub fn world_ends(&self, p: &Piece) -> (Vec3, Vec3) {
+        let e = &self.model.edges[p.edge as usize];
+        (self.model.point(e, p.s.0), self.model.point(e, p.s.1))
+    }
+
     /// The total length in pixels of the visible (or hidden) pieces.
     pub fn length(&self, visible: bool) -> f64 {
         self.pieces

@@ -278,7 +278,8 @@ fn add_solid(mesh: &mut Mesh, kind: usize, (x, z): (f64, f64), w: f64, h: f64, y
 /// 640 × 480: the scene of the hidden-line plates.
 pub fn boxes(n: usize) -> Scene {
     let mut mesh = Mesh::default();
-    let per_row = 4;
+    // Four to a row, or a square when there are many.
+    let per_row = 4.max((n as f64).sqrt().ceil() as usize);
     for k in 0..n.max(1) {
         let (row, col) = ((k / per_row) as f64, (k % per_row) as f64);
         let x = -4.5 + 3.0 * col + 1.5 * (row % 2.0);

@@ -1,6 +1,6 @@
 //! The scene model: one whole scene for every renderer that works on one (the visible-surface
-//! algorithms of [`crate::visible`], and later hidden lines, shadows, the ray tracer and the
-//! viewer).
+//! algorithms of [`crate::visible`], the hidden lines of [`crate::hidden`], the ray tracer, and
+//! later shadows and the viewer).
 //!
 //! A scene is read from and written to the `grafika-scene/1` JSON format
 //! (`docs/scene-format.md`, normative): [`Scene::load`], [`Scene::from_json`],
