@@ -61,6 +61,11 @@ pub fn hidden_lines(
     let style = Hidden::from_name(hidden).ok_or_else(|| {
         format!("unknown --hidden \"{hidden}\" (one of: none, dashed, dotted, faint)")
     })?;
+    if algorithm == grafika::hidden::Algorithm::Haloed && style != Hidden::None {
+        return Err(format!(
+            "--hidden {hidden}: haloed lines have no hidden parts, only gaps (--hidden applies to roberts and appel)"
+        ));
+    }
     let scene = grafika::scene::Scene::load(scene).map_err(|e| e.to_string())?;
     let (w, h) = (
         width.unwrap_or(scene.image.width),

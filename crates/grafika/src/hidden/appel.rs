@@ -20,7 +20,7 @@
 
 use std::collections::HashMap;
 
-use super::{Edge, Face, Model, Piece};
+use super::{crossing, meet, Edge, Face, Model, Piece};
 use crate::error::{Error, Result};
 use crate::math::{vec2, Vec2, Vec3};
 use crate::scene::intersect::moller_trumbore;
@@ -180,50 +180,27 @@ pub fn pieces(m: &Model, stats: &mut Stats) -> Result<Vec<Piece>> {
 fn changes(m: &Model, k: usize, contours: &[Contour]) -> Vec<(f64, i64)> {
     let e = &m.edges[k];
     let (qa, qb) = (m.screen[e.a as usize], m.screen[e.b as usize]);
-    let (a, b) = (xy(qa), xy(qb));
-    let r = b - a;
     let mut out = Vec::new();
     for c in contours {
         let ce = &m.edges[c.edge];
-        if c.edge == k || ce.a == e.a || ce.a == e.b || ce.b == e.a || ce.b == e.b {
+        if c.edge == k || meet(e, ce) {
             continue;
         }
         let (q0, q1) = (m.screen[ce.a as usize], m.screen[ce.b as usize]);
-        let (c0, c1) = (xy(q0), xy(q1));
-        if c0.x.max(c1.x) < a.x.min(b.x)
-            || c0.x.min(c1.x) > a.x.max(b.x)
-            || c0.y.max(c1.y) < a.y.min(b.y)
-            || c0.y.min(c1.y) > a.y.max(b.y)
-        {
+        let Some(x) = crossing((qa, qb), (q0, q1), true) else {
             continue;
-        }
-        // The contour's ends on either side of the edge's line (an end on the line counts as
-        // the left side, so a contour line through it is crossed once).
-        if (r.cross(c0 - a) >= 0.0) == (r.cross(c1 - a) >= 0.0) {
-            continue;
-        }
-        let q = c1 - c0;
-        let denom = r.cross(q);
-        if denom == 0.0 {
-            continue;
-        }
-        let t = (c0 - a).cross(q) / denom;
-        let u = ((c0 - a).cross(r) / denom).clamp(0.0, 1.0);
-        if !(t > 0.0 && t < 1.0) {
-            continue;
-        }
-        let (ze, zc) = (qa.z + t * (qb.z - qa.z), q0.z + u * (q1.z - q0.z));
-        if zc >= ze {
+        };
+        if !x.nearer {
             continue; // the contour is behind the edge
         }
         // Going a → b the edge enters the contour's right side if a is on its left.
-        let a_left = q.cross(a - c0) > 0.0;
+        let a_left = (xy(q1) - xy(q0)).cross(xy(qa) - xy(q0)) > 0.0;
         let dq = if a_left {
             c.right - c.left
         } else {
             c.left - c.right
         };
-        out.push((t, dq));
+        out.push((x.t, dq));
     }
     out.sort_by(|x, y| x.0.total_cmp(&y.0));
     out

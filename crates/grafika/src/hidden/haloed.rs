@@ -8,7 +8,7 @@
 //! the line within the halo's width of the nearer line is cut out; once every crossing is
 //! done, what is left is drawn. Lines meeting at a vertex do not cut each other.
 
-use super::{Model, Piece};
+use super::{crossing, meet, Model, Piece};
 use crate::error::{Error, Result};
 use crate::math::{vec2, Vec2, Vec3};
 use crate::visible::Stats;
@@ -51,32 +51,18 @@ pub fn pieces(m: &Model, halo: f64, stats: &mut Stats) -> Result<Vec<Piece>> {
         let r = b - a;
         let mut cut = Vec::new();
         for (j, c) in m.edges.iter().enumerate() {
-            if j == k || c.a == e.a || c.a == e.b || c.b == e.a || c.b == e.b {
+            if j == k || meet(e, c) {
                 continue;
             }
             let (q0, q1) = ends[j];
             let (c0, c1) = (xy(q0), xy(q1));
-            if c0.x.max(c1.x) < a.x.min(b.x)
-                || c0.x.min(c1.x) > a.x.max(b.x)
-                || c0.y.max(c1.y) < a.y.min(b.y)
-                || c0.y.min(c1.y) > a.y.max(b.y)
-            {
+            let Some(x) = crossing((qa, qb), (q0, q1), false) else {
                 continue;
-            }
-            let q = c1 - c0;
-            let denom = r.cross(q);
-            if denom == 0.0 {
-                continue;
-            }
-            let t = (c0 - a).cross(q) / denom;
-            let u = (c0 - a).cross(r) / denom;
-            if !(t > 0.0 && t < 1.0 && u > 0.0 && u < 1.0) {
-                continue;
-            }
-            let (ze, zc) = (qa.z + t * (qb.z - qa.z), q0.z + u * (q1.z - q0.z));
-            if zc >= ze {
+            };
+            if !x.nearer {
                 continue; // this line is the nearer one here
             }
+            let t = x.t;
             crossings += 1;
             // The points of this line within `halo` of the nearer one: an interval about t
             // (the distance to a segment is convex along a line), found by bisection.

@@ -534,6 +534,55 @@ impl Model {
     }
 }
 
+/// A point where the projections of two edges cross.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Crossing {
+    /// The fraction along the first edge's projection, in (0, 1).
+    pub t: f64,
+    /// Whether the second edge is nearer the eye there.
+    pub nearer: bool,
+}
+
+/// Where the projection of the screen-space segment `c` crosses that of `e` (both pixel x, y
+/// and depth ζ). The crossing must be strictly inside `e`; on `c` it must be strictly inside
+/// too, unless `half_open`, when an end of `c` on `e`'s line counts as lying on its left — so a
+/// chain of segments through a point of `e` crosses it once.
+#[inline]
+pub(crate) fn crossing(e: (Vec3, Vec3), c: (Vec3, Vec3), half_open: bool) -> Option<Crossing> {
+    let (a, b) = (vec2(e.0.x, e.0.y), vec2(e.1.x, e.1.y));
+    let (c0, c1) = (vec2(c.0.x, c.0.y), vec2(c.1.x, c.1.y));
+    if c0.x.max(c1.x) < a.x.min(b.x)
+        || c0.x.min(c1.x) > a.x.max(b.x)
+        || c0.y.max(c1.y) < a.y.min(b.y)
+        || c0.y.min(c1.y) > a.y.max(b.y)
+    {
+        return None;
+    }
+    let r = b - a;
+    if half_open && (r.cross(c0 - a) >= 0.0) == (r.cross(c1 - a) >= 0.0) {
+        return None;
+    }
+    let q = c1 - c0;
+    let denom = r.cross(q);
+    if denom == 0.0 {
+        return None;
+    }
+    let t = (c0 - a).cross(q) / denom;
+    let u = (c0 - a).cross(r) / denom;
+    let inside = |x: f64| x > 0.0 && x < 1.0;
+    if !inside(t) || !(half_open || inside(u)) {
+        return None;
+    }
+    let u = u.clamp(0.0, 1.0);
+    let (ze, zc) = (e.0.z + t * (e.1.z - e.0.z), c.0.z + u * (c.1.z - c.0.z));
+    Some(Crossing { t, nearer: zc < ze })
+}
+
+/// Whether two edges share an end.
+pub(crate) fn meet(e: &Edge, c: &Edge) -> bool {
+    c.a == e.a || c.a == e.b || c.b == e.a || c.b == e.b
+}
+
 /// The connected parts of a mesh: lists of face indices, faces joined where they share a
 /// vertex position.
 fn components(positions: &[Vec3], faces: &[Vec<u32>]) -> Vec<Vec<usize>> {

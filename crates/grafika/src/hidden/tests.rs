@@ -405,6 +405,25 @@ fn what_each_algorithm_refuses() {
         assert!(lines(&scene, Algorithm::Haloed, 100, 100, halo).is_err());
     }
     assert!(lines(&scene, Algorithm::Roberts, 0, 100, 0.0).is_err());
+    // Nothing to draw is not an error; nor are vertices far away (their pieces are finite or
+    // left out when drawn).
+    for a in Algorithm::ALL {
+        let empty = lines(&scene_of(vec![], cam), a, 100, 100, 2.0).unwrap();
+        assert!(empty.pieces.is_empty());
+        let far = scene_of(
+            vec![solid(
+                a as usize,
+                vec3(1.0, 1.0, 1.0),
+                d3::scale(vec3(1e150, 1e150, 1e150)),
+                vec3(0.0, 0.0, -1e200),
+            )],
+            cam,
+        );
+        let l = lines(&far, a, 100, 100, 2.0).unwrap();
+        l.drawing(Hidden::Dashed)
+            .to_canvas(&crate::drawing::Pen::default())
+            .unwrap();
+    }
 }
 
 #[test]
