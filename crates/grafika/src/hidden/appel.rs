@@ -20,7 +20,7 @@
 
 use std::collections::HashMap;
 
-use super::{crossing, meet, Edge, Face, Model, Piece};
+use super::{crossing, grid, meet, Edge, Face, Model, Piece};
 use crate::error::{Error, Result};
 use crate::math::{vec2, Vec2, Vec3};
 use crate::scene::intersect::moller_trumbore;
@@ -68,6 +68,21 @@ pub fn pieces(m: &Model, stats: &mut Stats) -> Result<Vec<Piece>> {
     }
     stats.add("edges", n as u64);
     stats.add("contour edges", contours.len() as u64);
+    // The contours sorted into a grid over the picture: an edge meets only those near it.
+    let boxes: Vec<grid::Bounds> = contours.iter().map(|c| m.edge_bounds(c.edge)).collect();
+    let mut near = grid::Grid::new(&boxes);
+    let face_boxes: Vec<grid::Bounds> = m
+        .faces
+        .iter()
+        .map(|f| {
+            let inf = f64::INFINITY;
+            f.vertices.iter().fold([inf, inf, -inf, -inf], |b, &v| {
+                let q = m.screen[v as usize];
+                [b[0].min(q.x), b[1].min(q.y), b[2].max(q.x), b[3].max(q.y)]
+            })
+        })
+        .collect();
+    let mut face_grid = grid::Grid::new(&face_boxes);
     // The faces and the edges at each vertex.
     let mut faces_at: HashMap<u32, Vec<u32>> = HashMap::new();
     for (k, f) in m.faces.iter().enumerate() {
@@ -117,7 +132,8 @@ pub fn pieces(m: &Model, stats: &mut Stats) -> Result<Vec<Piece>> {
         }
         let v0 = m.edges[start].a;
         if qi[v0 as usize].is_none() {
-            qi[v0 as usize] = Some(direct_count(m, m.world[v0 as usize], Some(v0)));
+            let p = m.world[v0 as usize];
+            qi[v0 as usize] = Some(direct_count(m, p, Some(v0), &mut face_grid));
             direct += 1;
         }
         let mut stack = vec![v0];
@@ -130,7 +146,7 @@ pub fn pieces(m: &Model, stats: &mut Stats) -> Result<Vec<Piece>> {
                 let e = &m.edges[k];
                 let w = if e.a == v { e.b } else { e.a };
                 // The changes along a → b.
-                let steps = changes(m, k, &contours);
+                let steps = changes(m, k, &contours, &mut near);
                 crossings += steps.len() as u64;
                 let total: i64 = steps.iter().map(|s| s.1).sum();
                 let at_v = qi[v as usize].expect("set before it is stacked") + at_vertex(e, v);
@@ -177,11 +193,13 @@ pub fn pieces(m: &Model, stats: &mut Stats) -> Result<Vec<Piece>> {
 
 /// The crossings of edge `k`'s projection with the contour lines in front of it: (screen
 /// fraction along a → b, change of the count), in order.
-fn changes(m: &Model, k: usize, contours: &[Contour]) -> Vec<(f64, i64)> {
+fn changes(m: &Model, k: usize, contours: &[Contour], near: &mut grid::Grid) -> Vec<(f64, i64)> {
     let e = &m.edges[k];
     let (qa, qb) = (m.screen[e.a as usize], m.screen[e.b as usize]);
     let mut out = Vec::new();
-    for c in contours {
+    let mut found = Vec::new();
+    near.near(&m.edge_bounds(k), |c| found.push(c));
+    for c in found.into_iter().map(|c| &contours[c]) {
         let ce = &m.edges[c.edge];
         if c.edge == k || meet(e, ce) {
             continue;
@@ -267,25 +285,29 @@ fn in_wedge(m: &Model, f: &Face, v: u32, d: Vec2) -> bool {
 }
 
 /// How many covering faces a line of sight from `p` to the eye crosses (faces with vertex
-/// `skip` left out).
-pub(crate) fn direct_count(m: &Model, p: Vec3, skip: Option<u32>) -> i64 {
+/// `skip` left out). The faces are in a grid of their screen boxes: the line of sight projects
+/// to one point, so only the faces whose boxes hold that point can be crossed.
+fn direct_count(m: &Model, p: Vec3, skip: Option<u32>, faces: &mut grid::Grid) -> i64 {
     let v = &m.view;
     let (dir, t_max) = if v.perspective {
         (v.eye - p, 1.0)
     } else {
         (-v.f, v.to_eye(p).z)
     };
+    let q = m.pixel(p);
+    let slack = 1e-6 * (1.0 + q.x.abs() + q.y.abs());
     let mut count = 0;
-    for f in &m.faces {
+    faces.near(&[q.x - slack, q.y - slack, q.x + slack, q.y + slack], |k| {
+        let f = &m.faces[k];
         if !f.covers || skip.is_some_and(|s| f.vertices.contains(&s)) {
-            continue;
+            return;
         }
         let w = |i: usize| m.world[f.vertices[i] as usize];
         let hit = (1..f.vertices.len() - 1).any(|i| {
             moller_trumbore(p, dir, w(0), w(i) - w(0), w(i + 1) - w(0), 1e-9, t_max).is_some()
         });
         count += i64::from(hit);
-    }
+    });
     count
 }
 

@@ -23,6 +23,7 @@
 //! [`Lines::drawing`]. `grafika render SCENE --algorithm roberts|appel|haloed` runs them.
 
 pub mod appel;
+pub mod grid;
 pub mod haloed;
 pub mod roberts;
 
@@ -481,6 +482,13 @@ impl Model {
         }
         let (za, zb) = (self.depth[e.a as usize], self.depth[e.b as usize]);
         (t * za / (zb - t * (zb - za))).clamp(0.0, 1.0)
+    }
+
+    /// The screen box of edge `k` (pixels).
+    pub fn edge_bounds(&self, k: usize) -> grid::Bounds {
+        let e = &self.edges[k];
+        let (a, b) = (self.screen[e.a as usize], self.screen[e.b as usize]);
+        grid::bounds_of((a.x, a.y), (b.x, b.y))
     }
 
     /// Whether both faces of `e` face away from the eye (it is hidden by its own solid).

@@ -4,7 +4,9 @@
 //! 2. An edge between two back faces is hidden by its own solid: it is not compared further.
 //! 3. Every other edge is compared with every other solid; extent tests first (the solid's
 //!    screen box misses the edge's, or the whole solid lies behind the edge's nearest point),
-//!    and otherwise the part of the edge the solid hides is computed exactly.
+//!    and otherwise the part of the edge the solid hides is computed exactly. A uniform grid
+//!    over the picture ([`super::grid`]) hands each edge only the solids near it, so the
+//!    solids far away in the picture are not even extent-tested.
 //!
 //! A convex solid is the intersection of the half-spaces behind its faces' planes, so the
 //! points between the eye and the edge that lie inside it form a convex set: the triangle
@@ -14,7 +16,7 @@
 //! hides: so each solid leaves none, one or two visible pieces of an edge. A line of sight that
 //! only grazes a face (within 10⁻⁹ of the scene's size) does not hide.
 
-use super::{Edge, Model, Piece, Solid};
+use super::{grid, Edge, Model, Piece, Solid};
 use crate::error::{Error, Result};
 use crate::math::{vec2, Vec2, Vec3};
 use crate::visible::Stats;
@@ -53,6 +55,13 @@ pub fn pieces(m: &Model, stats: &mut Stats) -> Result<Vec<Piece>> {
         }
     }
     let mut out = Vec::new();
+    let boxes: Vec<grid::Bounds> = m
+        .solids
+        .iter()
+        .map(|s| [s.min.x, s.min.y, s.max.x, s.max.y])
+        .collect();
+    let mut near = grid::Grid::new(&boxes);
+    let mut candidates = Vec::new();
     for (k, e) in m.edges.iter().enumerate() {
         stats.add("edges", 1);
         if m.is_back(e) {
@@ -62,7 +71,12 @@ pub fn pieces(m: &Model, stats: &mut Stats) -> Result<Vec<Piece>> {
         }
         let (qa, qb) = (m.screen[e.a as usize], m.screen[e.b as usize]);
         let mut hidden = Vec::new();
-        for (j, s) in m.solids.iter().enumerate() {
+        // The solids whose screen boxes share a cell of the grid with the edge's.
+        candidates.clear();
+        near.near(&m.edge_bounds(k), |j| candidates.push(j));
+        candidates.sort_unstable();
+        for &j in &candidates {
+            let s = &m.solids[j];
             if j == e.solid as usize {
                 continue;
             }
