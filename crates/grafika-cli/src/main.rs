@@ -99,6 +99,16 @@ enum Command {
         /// Hidden lines: one-pixel midpoint lines instead of antialiased ones.
         #[arg(long)]
         aliased: bool,
+        /// Visible surfaces: shadows by none, projected, scanline, two-pass, volumes or map
+        /// (built so far: none and map).
+        #[arg(long)]
+        shadows: Option<String>,
+        /// Shadow maps: the side of each cube face in texels.
+        #[arg(long, default_value_t = 1024)]
+        map_size: u32,
+        /// Shadow maps: percentage-closer filtering over 3 × 3 texels.
+        #[arg(long)]
+        pcf: bool,
         /// Width in pixels (default: the scene's).
         #[arg(long)]
         width: Option<u32>,
@@ -272,6 +282,9 @@ fn main() -> ExitCode {
             hidden,
             halo,
             aliased,
+            shadows,
+            map_size,
+            pcf,
             width,
             height,
             stats,
@@ -290,7 +303,27 @@ fn main() -> ExitCode {
                     svg,
                 },
             ),
-            None => render(&scene, &algorithm, &png, (width, height), stats, threads),
+            None => {
+                let shadows = shadows.map(|name| {
+                    (
+                        name,
+                        grafika::shadow::Options {
+                            map_size,
+                            pcf,
+                            ..Default::default()
+                        },
+                    )
+                });
+                render(
+                    &scene,
+                    &algorithm,
+                    &png,
+                    (width, height),
+                    stats,
+                    threads,
+                    shadows,
+                )
+            }
         },
         Some(Command::Plot {
             expr,
@@ -367,6 +400,7 @@ fn render(
     (width, height): (Option<u32>, Option<u32>),
     stats: bool,
     threads: Option<usize>,
+    shadows: Option<(String, grafika::shadow::Options)>,
 ) -> Result<(), String> {
     use grafika::visible::Algorithm;
     let visible = Algorithm::from_name(algorithm);
@@ -411,6 +445,12 @@ fn render(
         }
     };
     let Some(visible) = visible else {
+        if shadows.is_some() {
+            return Err(
+                "--shadows is for the visible-surface algorithms: the ray tracer casts shadow rays (the scene's render.shadows)"
+                    .into(),
+            );
+        }
         let options = grafika::trace::Options {
             threads,
             ..Default::default()
@@ -441,8 +481,23 @@ fn render(
         println!("wrote {} ({w} x {h}, {RAY_TRACE})", png.display());
         return Ok(());
     };
-    let r = grafika::visible::render_with_progress(&scene, visible, w, h, &progress)
-        .map_err(|e| e.to_string());
+    let r = match &shadows {
+        None => grafika::visible::render_with_progress(&scene, visible, w, h, &progress),
+        Some((name, options)) => {
+            let method = grafika::shadow::Method::from_name(name).ok_or_else(|| {
+                let names: Vec<&str> = grafika::shadow::Method::ALL
+                    .iter()
+                    .map(|m| m.name())
+                    .collect();
+                format!(
+                    "unknown --shadows \"{name}\" (one of: {})",
+                    names.join(", ")
+                )
+            })?;
+            grafika::shadow::render(&scene, visible, method, w, h, options).map(|(r, _)| r)
+        }
+    }
+    .map_err(|e| e.to_string());
     bar.finish_and_clear();
     let r = r?;
     let elapsed = start.elapsed();

@@ -369,6 +369,17 @@ pub fn render_with_progress(
 /// Colours every pixel of `visibility`: the local model at the point where the pixel centre's
 /// ray meets the face seen there, the background where there is none.
 pub fn shade(scene: &Scene, surfaces: &[Surface], visibility: &Visibility) -> Result<Canvas> {
+    shade_with(scene, surfaces, visibility, |_, _, _| 1.0)
+}
+
+/// [`shade`] with the shadow term: `s(i, j, light)` is S of that light at pixel (i, j), row 0
+/// at the top ([`crate::shadow`]).
+pub fn shade_with(
+    scene: &Scene,
+    surfaces: &[Surface],
+    visibility: &Visibility,
+    s: impl Fn(u32, u32, usize) -> f64 + Sync,
+) -> Result<Canvas> {
     let (w, h) = (visibility.width, visibility.height);
     let view = scene.camera.view(w, h);
     let background = shading::to_rgba8(scene.render.background);
@@ -383,7 +394,9 @@ pub fn shade(scene: &Scene, surfaces: &[Surface], visibility: &Visibility) -> Re
             let surface = &surfaces[hit.surface as usize];
             let ray = view.ray(i as u32, j);
             if let Some(t) = surface.locate(&ray, hit.face as usize) {
-                let c = shading::unshadowed(scene, surface, hit.face as usize, &ray, t);
+                let c = shading::local(scene, surface, hit.face as usize, &ray, t, |l, _| {
+                    s(i as u32, j, l)
+                });
                 *pixel = shading::to_rgba8(c);
             }
         }
