@@ -100,7 +100,7 @@ enum Command {
         #[arg(long)]
         aliased: bool,
         /// Visible surfaces: shadows by none, projected, scanline, two-pass, volumes or map
-        /// (built so far: none and map).
+        /// (built so far: none, projected and map).
         #[arg(long)]
         shadows: Option<String>,
         /// Shadow maps: the side of each cube face in texels.

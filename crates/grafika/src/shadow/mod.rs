@@ -9,17 +9,21 @@
 //!
 //! Built so far (issue 16, first step):
 //! - [`Method::None`]: every light reaches every point (S = 1);
+//! - [`Method::Projected`]: Blinn's projected shadows ([`projected`]): every other object's
+//!   facets projected from the light onto each receiving plane, and the pixels where that plane
+//!   is seen and a shadow polygon covers them darkened once (as the stencil buffer does);
+//!   shadows fall on planes only;
 //! - [`Method::Map`]: shadow maps (Williams' two-pass z-buffer, [`map`]): a depth map from each
 //!   light (six faces of a cube around a point light), each point compared with it with a
 //!   constant and a slope-scaled bias, optionally percentage-closer filtered;
 //! - [`reference()`]: the ray tracer's shadow rays with every surface opaque — the mask the
 //!   methods are checked against.
 //!
-//! Not built yet, refused with an error that says so: projected shadows (Blinn), scanline
-//! shadows (Bouknight–Kelley), the two-pass object-space method (Atherton–Weiler–Greenberg)
-//! and shadow volumes (Crow).
+//! Not built yet, refused with an error that says so: scanline shadows (Bouknight–Kelley), the
+//! two-pass object-space method (Atherton–Weiler–Greenberg) and shadow volumes (Crow).
 
 pub mod map;
+pub mod projected;
 
 use crate::error::{Error, Result};
 use crate::scene::camera::View;
@@ -73,7 +77,7 @@ impl Method {
 
     /// Whether it is built.
     pub fn is_built(self) -> bool {
-        matches!(self, Method::None | Method::Map)
+        matches!(self, Method::None | Method::Projected | Method::Map)
     }
 }
 
@@ -165,7 +169,7 @@ fn mask_of(
     scene: &Scene,
     surfaces: &[Surface],
     visibility: &Visibility,
-    mut s: impl FnMut(&shading::SurfacePoint, usize) -> f32,
+    mut s: impl FnMut(usize, &shading::SurfacePoint, usize) -> f32,
 ) -> Mask {
     let view = scene.camera.view(visibility.width, visibility.height);
     let lights = scene.lights.len();
@@ -179,7 +183,7 @@ fn mask_of(
                 // there anyway (N·L ≤ 1e-10).
                 let to = scene.lights[l].position - p.p;
                 let facing = to.length() > 0.0 && p.n.dot(to) / to.length() > 1e-10;
-                out[k * lights + l] = if facing { s(p, l) } else { 0.0 };
+                out[k * lights + l] = if facing { s(k, p, l) } else { 0.0 };
             }
         }
     }
@@ -198,7 +202,7 @@ pub fn reference(scene: &Scene, surfaces: &[Surface], visibility: &Visibility) -
     let accel = crate::trace::Accel::new(surfaces);
     let opaque = vec![0.0; surfaces.len()];
     let eps = scene.render.shadow_epsilon;
-    mask_of(scene, surfaces, visibility, |p, l| {
+    mask_of(scene, surfaces, visibility, |_, p, l| {
         let to = scene.lights[l].position - p.p;
         let dist = to.length();
         let ray = crate::scene::camera::Ray {
@@ -219,17 +223,28 @@ pub fn mask(
     stats: &mut Stats,
 ) -> Result<Mask> {
     match method {
-        Method::None => Ok(mask_of(scene, surfaces, visibility, |_, _| 1.0)),
+        Method::None => Ok(mask_of(scene, surfaces, visibility, |_, _, _| 1.0)),
         Method::Map => {
             let maps = map::ShadowMaps::build(scene, surfaces, options, stats)?;
-            Ok(mask_of(scene, surfaces, visibility, |p, l| {
+            Ok(mask_of(scene, surfaces, visibility, |_, p, l| {
                 maps.lit(l, p, options)
+            }))
+        }
+        Method::Projected => {
+            let dark = projected::shadowed(scene, surfaces, visibility, stats);
+            let lights = scene.lights.len();
+            Ok(mask_of(scene, surfaces, visibility, |k, _, l| {
+                if dark[k * lights + l] {
+                    0.0
+                } else {
+                    1.0
+                }
             }))
         }
         other => Err(Error::Invalid {
             what: "shadow method",
             detail: format!(
-                "\"{}\" is not built yet (issue 16): built are none and map",
+                "\"{}\" is not built yet (issue 16): built are none, projected and map",
                 other.name()
             ),
         }),

@@ -315,3 +315,196 @@ fn methods_not_built_say_so_and_bad_maps_are_refused() {
     .unwrap();
     assert!(m.s.iter().filter(|&&x| x == 0.0).count() > 64 * 48 / 2);
 }
+
+/// The ground pixels of a rendered scene: (i, j, point on the ground).
+fn ground_points(scene: &Scene, vis: &Visibility) -> Vec<(u32, u32, Vec3)> {
+    let surfaces = scene.surfaces();
+    let view = scene.camera.view(vis.width, vis.height);
+    let mut out = Vec::new();
+    for j in 0..vis.height {
+        for i in 0..vis.width {
+            if vis.at(i, j).is_some_and(|h| h.surface == 0) {
+                let ray = view.ray(i, j);
+                let t = surfaces[0].locate(&ray, 0).unwrap();
+                out.push((i, j, ray.at(t)));
+            }
+        }
+    }
+    out
+}
+
+#[test]
+fn projected_shadows_fall_where_the_projected_vertices_say() {
+    let mut scene = scene(11);
+    scene.objects.truncate(2); // the ground and one box
+    let light = scene.lights[0].position;
+    let crate::scene::Shape::Mesh(mesh) = &scene.surfaces()[1].shape else {
+        unreachable!()
+    };
+    // Brute force: each vertex projected through the light onto y = 0; the shadow of a convex
+    // solid is the convex hull of those points.
+    let pts: Vec<(f64, f64)> = mesh
+        .positions
+        .iter()
+        .map(|&p| {
+            let t = light.y / (light.y - p.y);
+            let x = light + (p - light) * t;
+            (x.x, x.z)
+        })
+        .collect();
+    let inside = |q: (f64, f64)| {
+        // Inside the hull: on the same side of every hull edge; the hull by gift wrapping.
+        let mut hull = Vec::new();
+        let start = (0..pts.len())
+            .min_by(|&a, &b| pts[a].partial_cmp(&pts[b]).unwrap())
+            .unwrap();
+        let mut p = start;
+        loop {
+            hull.push(pts[p]);
+            let mut q2 = (p + 1) % pts.len();
+            for r in 0..pts.len() {
+                let (a, b, c) = (pts[p], pts[q2], pts[r]);
+                if (b.0 - a.0) * (c.1 - a.1) - (b.1 - a.1) * (c.0 - a.0) < 0.0 {
+                    q2 = r;
+                }
+            }
+            p = q2;
+            if p == start || hull.len() > pts.len() {
+                break;
+            }
+        }
+        let n = hull.len();
+        (0..n).all(|k| {
+            let (a, b) = (hull[k], hull[(k + 1) % n]);
+            (b.0 - a.0) * (q.1 - a.1) - (b.1 - a.1) * (q.0 - a.0) >= 0.0
+        })
+    };
+    let surfaces = scene.surfaces();
+    let mut stats = Stats::default();
+    let vis = visible::visibility(
+        &scene,
+        &surfaces,
+        visible::Algorithm::ZBuffer,
+        320,
+        240,
+        &mut stats,
+    )
+    .unwrap();
+    let got = mask(
+        &scene,
+        &surfaces,
+        &vis,
+        Method::Projected,
+        &Options::default(),
+        &mut stats,
+    )
+    .unwrap();
+    let ground = ground_points(&scene, &vis);
+    let truth: std::collections::HashMap<(u32, u32), bool> = ground
+        .iter()
+        .map(|&(i, j, p)| ((i, j), inside((p.x, p.z))))
+        .collect();
+    let mut dark = 0;
+    for &(i, j, _) in &ground {
+        let want = truth[&(i, j)];
+        dark += usize::from(want);
+        // Within one pixel of the hull's edge either answer is right.
+        let edge = [(1i64, 0i64), (-1, 0), (0, 1), (0, -1)]
+            .iter()
+            .any(|&(di, dj)| {
+                truth
+                    .get(&((i as i64 + di) as u32, (j as i64 + dj) as u32))
+                    .is_some_and(|&t| t != want)
+            });
+        if !edge {
+            assert_eq!(got.shadowed(i, j, 0), want, "pixel ({i}, {j})");
+        }
+    }
+    assert!(dark > 200, "the box casts a shadow: {dark}");
+}
+
+#[test]
+fn projected_shadows_agree_with_shadow_rays_on_the_ground() {
+    for seed in 0..4 {
+        let scene = scene(seed);
+        let surfaces = scene.surfaces();
+        let mut stats = Stats::default();
+        let vis = visible::visibility(
+            &scene,
+            &surfaces,
+            visible::Algorithm::ZBuffer,
+            320,
+            240,
+            &mut stats,
+        )
+        .unwrap();
+        let want = reference(&scene, &surfaces, &vis);
+        let edges = distance_to_edges(&want);
+        let got = mask(
+            &scene,
+            &surfaces,
+            &vis,
+            Method::Projected,
+            &Options::default(),
+            &mut stats,
+        )
+        .unwrap();
+        for (i, j, _) in ground_points(&scene, &vis) {
+            if edges[(j * 320 + i) as usize] > 1 {
+                assert_eq!(
+                    got.shadowed(i, j, 0),
+                    want.shadowed(i, j, 0),
+                    "seed {seed} ({i}, {j})"
+                );
+            }
+        }
+        assert!(stats.get("shadow polygons") > 10);
+    }
+    // The light on the ground plane, and a box above the light: no panic; the box above the
+    // light casts nothing on the ground, as the shadow rays agree.
+    let mut s = scene(5);
+    s.lights[0].position.y = 0.0;
+    let (_, m) = render(
+        &s,
+        visible::Algorithm::ZBuffer,
+        Method::Projected,
+        64,
+        48,
+        &Options::default(),
+    )
+    .unwrap();
+    assert_eq!(m.s.len(), 64 * 48);
+    let mut s = scene(5);
+    s.lights[0].position.y = 1.0;
+    let surfaces = s.surfaces();
+    let mut stats = Stats::default();
+    let vis = visible::visibility(
+        &s,
+        &surfaces,
+        visible::Algorithm::ZBuffer,
+        160,
+        120,
+        &mut stats,
+    )
+    .unwrap();
+    let want = reference(&s, &surfaces, &vis);
+    let got = mask(
+        &s,
+        &surfaces,
+        &vis,
+        Method::Projected,
+        &Options::default(),
+        &mut stats,
+    )
+    .unwrap();
+    let edges = distance_to_edges(&want);
+    for (i, j, _) in ground_points(&s, &vis) {
+        if edges[(j * 160 + i) as usize] > 1 {
+            assert_eq!(
+                got.shadowed(i, j, 0),
+                want.shadowed(i, j, 0),
+                "low light ({i}, {j})"
+            );
+        }
+    }
+}

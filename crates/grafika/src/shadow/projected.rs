@@ -1,0 +1,122 @@
+//! Blinn's projected shadows (slides 383–384): each object's shadow on a receiving plane is the
+//! object projected onto that plane from the light.
+//!
+//! For a point light L and the plane n·x + d = 0, a point P on the light's side and nearer the
+//! plane than the light goes to the point where the ray from L through P meets the plane:
+//! X = L + t·(P − L) with t = dist(L) / (dist(L) − dist(P)) — the shadow matrix's projection
+//! (dist(L)·I − L·[n, d] in homogeneous coordinates). Each facet of every other object is first
+//! clipped to the part of space where that holds (on the light's side of the plane, and below
+//! the light), so no piece projects through infinity or behind the light.
+//!
+//! The shadow polygons are then scan-converted into the picture, and a pixel is darkened for a
+//! light when the receiving plane is what is seen there and a shadow polygon covers it — once,
+//! however many cover it: what the stencil buffer does in the OpenGL version (no
+//! double-darkening, and no fight over depth, since the test is "this plane is seen here", not
+//! a depth comparison). Shadows fall on the scene's planes only; infinite planes cast none. A
+//! light on a plane (within 10⁻⁹ of the scene's size) casts none on it.
+
+use crate::canvas::PixelRect;
+use crate::math::{vec3, Vec3};
+use crate::scene::{tessellate, Scene, Shape, Surface};
+use crate::visible::screen::ScreenPolygon;
+use crate::visible::{for_each_span, Stats, Visibility};
+
+/// Sutherland–Hodgman against one plane: the part of the convex polygon where h ≥ 0.
+fn clip(poly: &[Vec3], h: impl Fn(Vec3) -> f64) -> Vec<Vec3> {
+    let mut out = Vec::with_capacity(poly.len() + 1);
+    for k in 0..poly.len() {
+        let (p, q) = (poly[k], poly[(k + 1) % poly.len()]);
+        let (hp, hq) = (h(p), h(q));
+        if hp >= 0.0 {
+            out.push(p);
+        }
+        if (hp > 0.0 && hq < 0.0) || (hp < 0.0 && hq > 0.0) {
+            out.push(p + (q - p) * (hp / (hp - hq)));
+        }
+    }
+    out
+}
+
+/// Per pixel (row 0 at the top) and light, whether a projected shadow darkens it.
+pub fn shadowed(
+    scene: &Scene,
+    surfaces: &[Surface],
+    visibility: &Visibility,
+    stats: &mut Stats,
+) -> Vec<bool> {
+    let (w, h) = (visibility.width, visibility.height);
+    let lights = scene.lights.len();
+    let mut dark = vec![false; w as usize * h as usize * lights];
+    let view = scene.camera.view(w, h);
+    let facets = tessellate::facets(surfaces, &view);
+    let scale = tessellate::scene_scale(surfaces, view.eye);
+    let near = 1e-6 * scale;
+    let area = PixelRect {
+        x_min: 0,
+        y_min: 0,
+        x_max: w as i32 - 1,
+        y_max: h as i32 - 1,
+    };
+    for (l, light) in scene.lights.iter().enumerate() {
+        let light = light.position;
+        for (k, receiver) in surfaces.iter().enumerate() {
+            let Shape::Plane { point, normal, .. } = &receiver.shape else {
+                continue;
+            };
+            let dist = |p: Vec3| normal.dot(p - *point);
+            let dl = dist(light);
+            if dl.abs() <= 1e-9 * scale {
+                continue; // the light lies on the plane
+            }
+            let side = dl.signum();
+            for f in &facets {
+                if matches!(surfaces[f.surface as usize].shape, Shape::Plane { .. }) {
+                    continue;
+                }
+                // On the light's side of the plane, and nearer to it than the light.
+                let mut poly = clip(&f.vertices, |p| side * dist(p));
+                poly = clip(&poly, |p| side * (dl - dist(p)) - 1e-6 * dl.abs());
+                if poly.len() < 3 {
+                    continue;
+                }
+                let on_plane: Vec<Vec3> = poly
+                    .iter()
+                    .map(|&p| light + (p - light) * (dl / (dl - dist(p))))
+                    .collect();
+                // In front of the eye, then into the picture.
+                let eye: Vec<Vec3> = on_plane.iter().map(|&p| view.to_eye(p)).collect();
+                let eye = if view.perspective {
+                    clip(&eye, |e| e.z - near)
+                } else {
+                    eye
+                };
+                if eye.len() < 3 {
+                    continue;
+                }
+                let points: Vec<Vec3> = eye
+                    .iter()
+                    .map(|&e| {
+                        let (x, y) = view.to_pixel(e);
+                        vec3(x, y, 0.0)
+                    })
+                    .collect();
+                if !points.iter().all(|p| p.is_finite()) {
+                    continue;
+                }
+                let Some(sp) = ScreenPolygon::new(points, f.surface, f.face) else {
+                    continue;
+                };
+                stats.add("shadow polygons", 1);
+                for_each_span(&sp, area, |row, first, last| {
+                    for c in first..=last {
+                        let seen = visibility.at(c as u32, row as u32);
+                        if seen.is_some_and(|hit| hit.surface as usize == k) {
+                            dark[(row * w as usize + c) * lights + l] = true;
+                        }
+                    }
+                });
+            }
+        }
+    }
+    dark
+}
