@@ -18,7 +18,8 @@
 
 use super::{grid, Edge, Model, Piece, Solid};
 use crate::error::{Error, Result};
-use crate::math::{vec2, Vec2, Vec3};
+use crate::math::{vec2, vec3, Vec2, Vec3};
+use crate::visible::screen::clip_to_half_space;
 use crate::visible::Stats;
 
 /// The visible and hidden pieces of every edge of `m`, whose solids must be closed and
@@ -128,8 +129,12 @@ fn hidden_by(m: &Model, e: &Edge, s: &Solid, eps: f64) -> Option<(f64, f64)> {
         // h = n·X + d is linear in (α, β); keep h ≤ −eps (strictly inside).
         let h0 = f.normal.dot(origin) + f.d + eps;
         let (ha, hb) = (f.normal.dot(da), f.normal.dot(db));
-        let h = |p: Vec2| h0 + ha * p.x + hb * p.y;
-        poly = clip(&poly, h);
+        // The polygon of (α, β) as points (α, β, 0), cut to the half-plane −h ≥ 0.
+        let flat: Vec<Vec3> = poly.iter().map(|p| vec3(p.x, p.y, 0.0)).collect();
+        poly = clip_to_half_space(&flat, vec3(-ha, -hb, 0.0), -h0)
+            .into_iter()
+            .map(|p| vec2(p.x, p.y))
+            .collect();
         if poly.len() < 3 {
             return None;
         }
@@ -149,20 +154,4 @@ fn hidden_by(m: &Model, e: &Edge, s: &Solid, eps: f64) -> Option<(f64, f64)> {
             (l.min(s), h.max(s))
         });
     (hi > lo).then_some((lo.max(0.0), hi.min(1.0)))
-}
-
-/// Sutherland–Hodgman against one half-plane: the part of the convex polygon where h ≤ 0.
-fn clip(poly: &[Vec2], h: impl Fn(Vec2) -> f64) -> Vec<Vec2> {
-    let mut out = Vec::with_capacity(poly.len() + 1);
-    for k in 0..poly.len() {
-        let (p, q) = (poly[k], poly[(k + 1) % poly.len()]);
-        let (hp, hq) = (h(p), h(q));
-        if hp <= 0.0 {
-            out.push(p);
-        }
-        if (hp < 0.0 && hq > 0.0) || (hp > 0.0 && hq < 0.0) {
-            out.push(p + (q - p) * (hp / (hp - hq)));
-        }
-    }
-    out
 }

@@ -22,7 +22,7 @@ use crate::math::{vec3, Vec3};
 use crate::scene::camera::View;
 use crate::scene::shade::SurfacePoint;
 use crate::scene::{tessellate, Scene, Shape, Surface};
-use crate::visible::screen::ScreenPolygon;
+use crate::visible::screen::{clip_to_half_space, ScreenPolygon};
 use crate::visible::Stats;
 
 /// The largest face side accepted (six faces of 4096² f32 are 384 MiB per light).
@@ -221,7 +221,7 @@ impl CubeMap {
                     } else {
                         0.0
                     };
-                    poly = clip(&poly, |e| plane.dot(e) - off);
+                    poly = clip_to_half_space(&poly, plane, -off);
                     if poly.len() < 3 {
                         break;
                     }
@@ -282,20 +282,4 @@ fn is_closed(s: &Surface) -> bool {
         }
     }
     !count.is_empty() && count.values().all(|&c| c == 2)
-}
-
-/// Sutherland–Hodgman against one plane: the part of the convex polygon where h ≥ 0.
-fn clip(poly: &[Vec3], h: impl Fn(Vec3) -> f64) -> Vec<Vec3> {
-    let mut out = Vec::with_capacity(poly.len() + 1);
-    for k in 0..poly.len() {
-        let (p, q) = (poly[k], poly[(k + 1) % poly.len()]);
-        let (hp, hq) = (h(p), h(q));
-        if hp >= 0.0 {
-            out.push(p);
-        }
-        if (hp > 0.0 && hq < 0.0) || (hp < 0.0 && hq > 0.0) {
-            out.push(p + (q - p) * (hp / (hp - hq)));
-        }
-    }
-    out
 }

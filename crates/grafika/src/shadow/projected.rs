@@ -18,24 +18,8 @@
 use crate::canvas::PixelRect;
 use crate::math::{vec3, Vec3};
 use crate::scene::{tessellate, Scene, Shape, Surface};
-use crate::visible::screen::ScreenPolygon;
+use crate::visible::screen::{clip_to_half_space, ScreenPolygon};
 use crate::visible::{for_each_span, Stats, Visibility};
-
-/// Sutherland–Hodgman against one plane: the part of the convex polygon where h ≥ 0.
-fn clip(poly: &[Vec3], h: impl Fn(Vec3) -> f64) -> Vec<Vec3> {
-    let mut out = Vec::with_capacity(poly.len() + 1);
-    for k in 0..poly.len() {
-        let (p, q) = (poly[k], poly[(k + 1) % poly.len()]);
-        let (hp, hq) = (h(p), h(q));
-        if hp >= 0.0 {
-            out.push(p);
-        }
-        if (hp > 0.0 && hq < 0.0) || (hp < 0.0 && hq > 0.0) {
-            out.push(p + (q - p) * (hp / (hp - hq)));
-        }
-    }
-    out
-}
 
 /// Per pixel (row 0 at the top) and light, whether a projected shadow darkens it.
 pub fn shadowed(
@@ -74,8 +58,9 @@ pub fn shadowed(
                     continue;
                 }
                 // On the light's side of the plane, and nearer to it than the light.
-                let mut poly = clip(&f.vertices, |p| side * dist(p));
-                poly = clip(&poly, |p| side * (dl - dist(p)) - 1e-6 * dl.abs());
+                let (n, at) = (*normal * side, side * normal.dot(*point));
+                let poly = clip_to_half_space(&f.vertices, n, -at);
+                let poly = clip_to_half_space(&poly, -n, at + dl.abs() * (1.0 - 1e-6));
                 if poly.len() < 3 {
                     continue;
                 }
@@ -86,7 +71,7 @@ pub fn shadowed(
                 // In front of the eye, then into the picture.
                 let eye: Vec<Vec3> = on_plane.iter().map(|&p| view.to_eye(p)).collect();
                 let eye = if view.perspective {
-                    clip(&eye, |e| e.z - near)
+                    clip_to_half_space(&eye, vec3(0.0, 0.0, 1.0), -near)
                 } else {
                     eye
                 };
