@@ -159,15 +159,16 @@ enum Command {
         #[arg(long)]
         aliased: bool,
     },
-    /// Write one of the example scenes (whitted, sphere-field, terrain) as a scene file, with
-    /// the OBJ file of a mesh beside it.
+    /// Write one of the example scenes (whitted, sphere-field, terrain, boxes, shadows) as a
+    /// scene file, with the OBJ file of each mesh beside it.
     Scene {
-        /// whitted, sphere-field or terrain.
+        /// whitted, sphere-field, terrain, boxes or shadows.
         name: String,
         /// The scene file to write.
         #[arg(long)]
         json: PathBuf,
-        /// Its size: spheres of sphere-field (1024), triangles of terrain (1000000).
+        /// Its size: spheres of sphere-field (1024), triangles of terrain (1000000), solids of
+        /// boxes (7).
         #[arg(long)]
         n: Option<usize>,
     },

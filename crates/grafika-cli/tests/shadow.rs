@@ -5,6 +5,7 @@ mod common;
 use common::{grafika, scratch, stderr};
 
 const WHITTED: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../scenes/whitted.json");
+const SHADOWS: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../scenes/shadows.json");
 
 fn brightness(png: &std::path::Path) -> u64 {
     let c = grafika::Canvas::read_png(png).unwrap();
@@ -44,16 +45,68 @@ fn shadow_maps_darken_the_floor() {
     assert!(brightness(&map) < brightness(&none) * 97 / 100);
 }
 
+/// Every method on `scenes/shadows.json` with both visible-surface algorithms the issue names:
+/// each darkens the picture by about as much as the others, and reports its own counters.
+#[test]
+fn every_method_shadows_the_shadow_scene() {
+    let dir = scratch("shadow-all");
+    let none = dir.join("none.png");
+    let mut dark = Vec::new();
+    for (shadows, counter) in [
+        ("none", "polygons"),
+        ("projected", "shadow polygons"),
+        ("scanline", "spans split"),
+        ("two-pass", "lit detail polygons"),
+        ("volumes", "volume faces"),
+        ("map", "map texels"),
+    ] {
+        for algorithm in ["z-buffer", "scanline"] {
+            let png = dir.join(format!("{shadows}-{algorithm}.png"));
+            let o = grafika(&[
+                "render",
+                SHADOWS,
+                "--algorithm",
+                algorithm,
+                "--shadows",
+                shadows,
+                "--width",
+                "160",
+                "--height",
+                "120",
+                "--stats",
+                "--png",
+                png.to_str().unwrap(),
+            ]);
+            assert!(o.status.success(), "{shadows}: {}", stderr(&o));
+            assert!(stderr(&o).contains(counter), "{shadows}: {}", stderr(&o));
+            if shadows == "none" {
+                std::fs::copy(&png, &none).unwrap();
+            } else {
+                dark.push((shadows, brightness(&png)));
+            }
+        }
+    }
+    let lit = brightness(&none);
+    for (shadows, b) in &dark {
+        // Projected shadows fall on the ground only, so they darken less.
+        let most = if *shadows == "projected" { 98 } else { 96 };
+        assert!(*b < lit * most / 100, "{shadows}: {b} of {lit}");
+    }
+    let solid: Vec<u64> = dark
+        .iter()
+        .filter(|(s, _)| *s != "projected")
+        .map(|(_, b)| *b)
+        .collect();
+    let (lo, hi) = (solid.iter().min().unwrap(), solid.iter().max().unwrap());
+    assert!(hi - lo < lit / 100, "the methods disagree: {dark:?}");
+}
+
 #[test]
 fn shadow_options_are_checked() {
     let dir = scratch("shadow-bad");
     let png = dir.join("x.png");
     let png = png.to_str().unwrap();
     for (args, says) in [
-        (
-            vec!["--algorithm", "z-buffer", "--shadows", "volumes"],
-            "not built yet",
-        ),
         (
             vec!["--algorithm", "z-buffer", "--shadows", "sunny"],
             "unknown --shadows",

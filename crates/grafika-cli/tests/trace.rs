@@ -131,6 +131,27 @@ fn example_scenes_are_written_and_trace() {
         assert!(o.status.success(), "{name}: {}", stderr(&o));
     }
     assert!(dir.join("terrain.obj").exists());
+    // The committed example scenes are what the command writes.
+    let committed = concat!(env!("CARGO_MANIFEST_DIR"), "/../../scenes");
+    for (name, files) in [
+        ("boxes", &["boxes.json", "boxes.obj"][..]),
+        (
+            "shadows",
+            &["shadows.json", "shadow-solids.obj", "shadow-slab.obj"][..],
+        ),
+    ] {
+        let json = dir.join(format!("{name}.json"));
+        let o = grafika(&["scene", name, "--json", json.to_str().unwrap()]);
+        assert!(o.status.success(), "{}", stderr(&o));
+        for f in files {
+            let want = std::fs::read_to_string(format!("{committed}/{f}")).unwrap();
+            let got = std::fs::read_to_string(dir.join(f)).unwrap();
+            assert!(
+                got == want,
+                "scenes/{f} is not what `grafika scene {name}` writes"
+            );
+        }
+    }
     let o = grafika(&[
         "scene",
         "teapot",

@@ -5,9 +5,8 @@
 //! z-buffer pipeline with lighting and shading, fonts, colour models) as real, tested, fast
 //! code, and an OpenGL 1.x + GLU + GLUT interface over them ([`gl`], [`glut`]); the visible
 //! surface algorithms ([`visible`]), the ray tracer ([`trace`]), hidden lines ([`hidden`]) and
-//! function plots ([`plot`]) over one scene model ([`scene`]), with projected shadows and
-//! shadow maps ([`shadow`]). The other shadow methods and the interactive viewer are the
-//! course's parts still to be built.
+//! function plots ([`plot`]) over one scene model ([`scene`]), with the five shadow methods
+//! ([`shadow`]). The interactive viewer is the course's part still to be built.
 //!
 //! ```
 //! use grafika::gl::{self, Context};

@@ -8,7 +8,10 @@
 //! - [`terrain`]: a height-field mesh of about `n` triangles (hills from a few sine waves)
 //!   under one shadowing light;
 //! - [`boxes`]: boxes and pyramids standing apart (`n` of them in rows, 7 by default), the
-//!   hidden-line algorithms' scene: one OBJ mesh whose connected parts are the solids.
+//!   hidden-line algorithms' scene: one OBJ mesh whose connected parts are the solids;
+//! - [`shadows`]: the shadow methods' scene, five of those solids standing on a ground plane
+//!   with a slab floating over two of them, under one point light low enough for long
+//!   shadows.
 
 use std::sync::Arc;
 
@@ -18,7 +21,7 @@ use super::{Checker, ImageSpec, Material, Object, ObjectKind, PointLight, Render
 use crate::math::{vec3, Vec3};
 
 /// The names [`by_name`] knows.
-pub const NAMES: [&str; 4] = ["whitted", "sphere-field", "terrain", "boxes"];
+pub const NAMES: [&str; 5] = ["whitted", "sphere-field", "terrain", "boxes", "shadows"];
 
 /// Example `name` with its size parameter (spheres, triangles, solids; `None`: the
 /// benchmark's 1024 spheres, 1,000,000 triangles, and 7 solids).
@@ -28,6 +31,7 @@ pub fn by_name(name: &str, n: Option<usize>) -> Option<Scene> {
         "sphere-field" => sphere_field(n.unwrap_or(1024)),
         "terrain" => terrain(n.unwrap_or(1_000_000)),
         "boxes" => boxes(n.unwrap_or(7)),
+        "shadows" => shadows(),
         _ => return None,
     })
 }
@@ -323,4 +327,38 @@ pub fn boxes(n: usize) -> Scene {
         })],
         base: Default::default(),
     }
+}
+
+/// [`boxes`] of five on a ground plane, a slab floating over two of them (a second mesh),
+/// the light to the left and low: every solid casts on the ground, the slab on the solids.
+pub fn shadows() -> Scene {
+    let mut scene = boxes(5);
+    scene.name = "solids and a slab over a ground plane".into();
+    if let ObjectKind::Mesh { file, .. } = &mut scene.objects[0].kind {
+        *file = "shadow-solids.obj".into();
+    }
+    let mut slab = Mesh::default();
+    add_solid(&mut slab, 0, (-1.4, 2.0), 3.2, 0.15, 0.2);
+    for p in &mut slab.positions {
+        p.y += 2.9;
+    }
+    scene.objects.push(object(ObjectKind::Mesh {
+        file: "shadow-slab.obj".into(),
+        smooth: false,
+        material: 0,
+        mesh: Arc::new(slab),
+    }));
+    scene.objects.push(object(ObjectKind::Plane {
+        point: vec3(0.0, 0.0, 0.0),
+        normal: vec3(0.0, 1.0, 0.0),
+        material: 1,
+        checker: None,
+    }));
+    scene.materials.push((
+        "ground".into(),
+        material(vec3(0.75, 0.78, 0.72), 0.3, 0.7, 0.0, 1.0, 0.0),
+    ));
+    scene.lights[0].position = vec3(-6.0, 9.0, 9.0);
+    scene.render.background = vec3(0.85, 0.9, 1.0);
+    scene
 }

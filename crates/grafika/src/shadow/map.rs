@@ -21,7 +21,7 @@ use crate::error::{Error, Result};
 use crate::math::{vec3, Vec3};
 use crate::scene::camera::View;
 use crate::scene::shade::SurfacePoint;
-use crate::scene::{tessellate, Scene, Shape, Surface};
+use crate::scene::{tessellate, Scene, Surface};
 use crate::visible::screen::{clip_to_half_space, ScreenPolygon};
 use crate::visible::Stats;
 
@@ -170,7 +170,7 @@ impl CubeMap {
     pub fn render(light: Vec3, surfaces: &[Surface], n: u32, stats: &mut Stats) -> (CubeMap, f64) {
         let scale = tessellate::scene_scale(surfaces, light);
         let near = 1e-6 * scale;
-        let closed: Vec<bool> = surfaces.iter().map(is_closed).collect();
+        let closed: Vec<bool> = surfaces.iter().map(super::cast::is_closed).collect();
         let mut faces: [Vec<f32>; 6] =
             std::array::from_fn(|_| vec![f32::INFINITY; (n * n) as usize]);
         for (k, &(f, r, u)) in FACES.iter().enumerate() {
@@ -192,15 +192,7 @@ impl CubeMap {
                 // map (second-depth, Wang and Molnar): a lit face is then compared with the
                 // solid's far side and never shadows itself, and its points that face away are
                 // in attached shadow anyway.
-                let outward =
-                    facet
-                        .outward
-                        .or_else(|| match &surfaces[facet.surface as usize].shape {
-                            Shape::Mesh(m) if closed[facet.surface as usize] => {
-                                Some(m.face_normals[facet.face as usize])
-                            }
-                            _ => None,
-                        });
+                let outward = super::cast::outward(surfaces, &closed, &facet);
                 if let Some(n) = outward {
                     if n.dot(facet.vertices[0] - light) < 0.0 {
                         continue;
@@ -267,19 +259,4 @@ impl CubeMap {
             scale,
         )
     }
-}
-
-/// Whether a surface is a closed mesh: every edge shared by exactly two triangles.
-fn is_closed(s: &Surface) -> bool {
-    let Shape::Mesh(m) = &s.shape else {
-        return false;
-    };
-    let mut count: std::collections::HashMap<(u32, u32), u32> = std::collections::HashMap::new();
-    for t in &m.triangles {
-        for k in 0..3 {
-            let (a, b) = (t[k], t[(k + 1) % 3]);
-            *count.entry((a.min(b), a.max(b))).or_default() += 1;
-        }
-    }
-    !count.is_empty() && count.values().all(|&c| c == 2)
 }

@@ -7,25 +7,40 @@
 //! shadow method decides, for the point seen there, which lights reach it: a [`Mask`]. The
 //! picture is then shaded with the scene format's local model with those S.
 //!
-//! Built so far (issue 16, first step):
+//! The methods, in the course's order:
 //! - [`Method::None`]: every light reaches every point (S = 1);
 //! - [`Method::Projected`]: Blinn's projected shadows ([`projected`]): every other object's
 //!   facets projected from the light onto each receiving plane, and the pixels where that plane
 //!   is seen and a shadow polygon covers them darkened once (as the stencil buffer does);
 //!   shadows fall on planes only;
+//! - [`Method::Scanline`]: Bouknight and Kelley's scanline shadows ([`scanline`]): the shadow
+//!   polygons that fall on each polygon, after the light-sphere pre-filter, and each span of
+//!   it lit, covered, or split;
+//! - [`Method::TwoPass`]: Atherton, Weiler and Greenberg ([`two_pass`]): each polygon cut into
+//!   its lit detail polygons as the light sees it, then the picture from the eye;
+//! - [`Method::Volumes`]: Crow's shadow volumes ([`volumes`]): silhouette edges extruded from
+//!   the light, capped, and the faces in front of (z-pass) or behind (z-fail) the visible point
+//!   counted per pixel as the stencil buffer counts them;
 //! - [`Method::Map`]: shadow maps (Williams' two-pass z-buffer, [`map`]): a depth map from each
 //!   light (six faces of a cube around a point light), each point compared with it with a
 //!   constant and a slope-scaled bias, optionally percentage-closer filtered;
 //! - [`reference()`]: the ray tracer's shadow rays with every surface opaque — the mask the
 //!   methods are checked against.
 //!
-//! Not built yet, refused with an error that says so: scanline shadows (Bouknight–Kelley), the
-//! two-pass object-space method (Atherton–Weiler–Greenberg) and shadow volumes (Crow).
-
+//! What the object-space methods share (the casters, the shadow polygon of one polygon on
+//! another's plane, the light-sphere pre-filter) is in [`cast`]. The scene format's lights
+//! are points; a parallel light is a point light far away (the tests put one at 10⁷ times the
+//! scene's size). In the polygon methods infinite planes cast no shadow polygons; a point on
+//! the far side of a plane from the light is in its shadow all the same.
+//!
+pub mod cast;
 pub mod map;
 pub mod projected;
+pub mod scanline;
+pub mod two_pass;
+pub mod volumes;
 
-use crate::error::{Error, Result};
+use crate::error::Result;
 use crate::scene::camera::View;
 use crate::scene::{shade as shading, Scene, Surface};
 use crate::visible::{self, Rendered, Stats, Visibility};
@@ -74,11 +89,6 @@ impl Method {
     pub fn from_name(name: &str) -> Option<Method> {
         Method::ALL.into_iter().find(|m| m.name() == name)
     }
-
-    /// Whether it is built.
-    pub fn is_built(self) -> bool {
-        matches!(self, Method::None | Method::Projected | Method::Map)
-    }
 }
 
 /// The shadow methods' settings.
@@ -93,6 +103,8 @@ pub struct Options {
     pub slope_bias: f64,
     /// Percentage-closer filtering over 3 × 3 texels.
     pub pcf: bool,
+    /// How shadow volumes are counted.
+    pub counting: volumes::Counting,
 }
 
 impl Default for Options {
@@ -102,6 +114,7 @@ impl Default for Options {
             bias: 1e-4,
             slope_bias: 1.5,
             pcf: false,
+            counting: volumes::Counting::Auto,
         }
     }
 }
@@ -230,25 +243,49 @@ pub fn mask(
                 maps.lit(l, p, options)
             }))
         }
-        Method::Projected => {
-            let dark = projected::shadowed(scene, surfaces, visibility, stats);
-            let lights = scene.lights.len();
-            Ok(mask_of(scene, surfaces, visibility, |k, _, l| {
-                if dark[k * lights + l] {
-                    0.0
-                } else {
-                    1.0
-                }
-            }))
+        Method::Projected => Ok(dark_mask(
+            scene,
+            surfaces,
+            visibility,
+            &projected::shadowed(scene, surfaces, visibility, stats),
+        )),
+        Method::Scanline => Ok(dark_mask(
+            scene,
+            surfaces,
+            visibility,
+            &scanline::shadowed(scene, surfaces, visibility, stats)?,
+        )),
+        Method::TwoPass => Ok(dark_mask(
+            scene,
+            surfaces,
+            visibility,
+            &two_pass::shadowed(scene, surfaces, visibility, stats)?,
+        )),
+        Method::Volumes => {
+            let view = scene.camera.view(visibility.width, visibility.height);
+            let pts = points(scene, surfaces, visibility, &view);
+            let dark =
+                volumes::shadowed(scene, surfaces, visibility, &pts, options.counting, stats);
+            Ok(dark_mask(scene, surfaces, visibility, &dark))
         }
-        other => Err(Error::Invalid {
-            what: "shadow method",
-            detail: format!(
-                "\"{}\" is not built yet (issue 16): built are none, projected and map",
-                other.name()
-            ),
-        }),
     }
+}
+
+/// The mask of a method that says per pixel and light whether it is dark; a point beyond one of
+/// the scene's planes from the light is dark too (the planes cast no shadow polygons).
+fn dark_mask(scene: &Scene, surfaces: &[Surface], visibility: &Visibility, dark: &[bool]) -> Mask {
+    let lights = scene.lights.len();
+    let view = scene.camera.view(visibility.width, visibility.height);
+    let gap = 1e-9 * crate::scene::tessellate::scene_scale(surfaces, view.eye);
+    mask_of(scene, surfaces, visibility, |k, p, l| {
+        let blocked = dark[k * lights + l]
+            || cast::beyond_a_plane(surfaces, p.p, scene.lights[l].position, gap);
+        if blocked {
+            0.0
+        } else {
+            1.0
+        }
+    })
 }
 
 /// Renders `scene` with the visible-surface `algorithm` and shadows by `method`: the
@@ -278,5 +315,7 @@ pub fn render(
     ))
 }
 
+#[cfg(test)]
+mod polygon_tests;
 #[cfg(test)]
 mod tests;

@@ -15,6 +15,7 @@
 //! a depth comparison). Shadows fall on the scene's planes only; infinite planes cast none. A
 //! light on a plane (within 10⁻⁹ of the scene's size) casts none on it.
 
+use super::cast::shadow_on_plane;
 use crate::canvas::PixelRect;
 use crate::math::{vec3, Vec3};
 use crate::scene::{tessellate, Scene, Shape, Surface};
@@ -47,27 +48,17 @@ pub fn shadowed(
             let Shape::Plane { point, normal, .. } = &receiver.shape else {
                 continue;
             };
-            let dist = |p: Vec3| normal.dot(p - *point);
-            let dl = dist(light);
-            if dl.abs() <= 1e-9 * scale {
+            if normal.dot(light - *point).abs() <= 1e-9 * scale {
                 continue; // the light lies on the plane
             }
-            let side = dl.signum();
             for f in &facets {
                 if matches!(surfaces[f.surface as usize].shape, Shape::Plane { .. }) {
                     continue;
                 }
-                // On the light's side of the plane, and nearer to it than the light.
-                let (n, at) = (*normal * side, side * normal.dot(*point));
-                let poly = clip_to_half_space(&f.vertices, n, -at);
-                let poly = clip_to_half_space(&poly, -n, at + dl.abs() * (1.0 - 1e-6));
-                if poly.len() < 3 {
+                let Some(on_plane) = shadow_on_plane(light, *normal, *point, &f.vertices, 0.0)
+                else {
                     continue;
-                }
-                let on_plane: Vec<Vec3> = poly
-                    .iter()
-                    .map(|&p| light + (p - light) * (dl / (dl - dist(p))))
-                    .collect();
+                };
                 // In front of the eye, then into the picture.
                 let eye: Vec<Vec3> = on_plane.iter().map(|&p| view.to_eye(p)).collect();
                 let eye = if view.perspective {

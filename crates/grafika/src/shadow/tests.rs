@@ -8,7 +8,7 @@ use crate::scene::{ImageSpec, Material, Object, ObjectKind, PointLight, RenderSe
 use crate::transform::d3;
 
 /// A box of half-sizes `h`, turned by `axis`/`angle`, centred at `c`.
-fn cuboid(h: Vec3, axis: Vec3, angle: f64, c: Vec3) -> Mesh {
+pub(super) fn cuboid(h: Vec3, axis: Vec3, angle: f64, c: Vec3) -> Mesh {
     let m = d3::rotate(angle, axis).unwrap();
     let positions: Vec<Vec3> = (0..8)
         .map(|i| {
@@ -49,7 +49,7 @@ impl Rng {
 }
 
 /// Random boxes and slabs at random poses floating over a ground plane, one point light.
-fn scene(seed: u64) -> Scene {
+pub(super) fn scene(seed: u64) -> Scene {
     let mut rng = Rng(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1);
     let material = Material {
         color: vec3(0.8, 0.8, 0.8),
@@ -124,7 +124,7 @@ fn scene(seed: u64) -> Scene {
 
 /// Per pixel, the distance (in pixels, 8-connected steps) to the nearest pixel where the
 /// reference mask changes between neighbours.
-fn distance_to_edges(m: &Mask) -> Vec<u32> {
+pub(super) fn distance_to_edges(m: &Mask) -> Vec<u32> {
     let (w, h) = (m.width as i64, m.height as i64);
     let mut d = vec![u32::MAX; (w * h) as usize];
     let mut queue = std::collections::VecDeque::new();
@@ -227,21 +227,20 @@ fn shadow_maps_agree_with_shadow_rays_within_their_aliasing() {
 }
 
 #[test]
-fn methods_not_built_say_so_and_bad_maps_are_refused() {
+fn every_method_renders_and_bad_maps_are_refused() {
     let scene = scene(7);
     for m in Method::ALL {
-        let r = render(
+        let (_, mask) = render(
             &scene,
             visible::Algorithm::ZBuffer,
             m,
             64,
             48,
             &Options::default(),
-        );
-        assert_eq!(r.is_ok(), m.is_built(), "{m:?}");
-        if let Err(e) = r {
-            assert!(e.to_string().contains("not built yet"), "{e}");
-        }
+        )
+        .unwrap();
+        assert_eq!(mask.s.len(), 64 * 48, "{m:?}");
+        assert_eq!(Method::from_name(m.name()), Some(m));
     }
     for bad in [
         Options {
@@ -317,7 +316,7 @@ fn methods_not_built_say_so_and_bad_maps_are_refused() {
 }
 
 /// The ground pixels of a rendered scene: (i, j, point on the ground).
-fn ground_points(scene: &Scene, vis: &Visibility) -> Vec<(u32, u32, Vec3)> {
+pub(super) fn ground_points(scene: &Scene, vis: &Visibility) -> Vec<(u32, u32, Vec3)> {
     let surfaces = scene.surfaces();
     let view = scene.camera.view(vis.width, vis.height);
     let mut out = Vec::new();

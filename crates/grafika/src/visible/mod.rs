@@ -154,12 +154,22 @@ impl Visibility {
 pub fn for_each_span(
     p: &screen::ScreenPolygon,
     area: crate::canvas::PixelRect,
+    span: impl FnMut(usize, usize, usize),
+) {
+    for_each_span_within(p, area, 1e-9, span);
+}
+
+/// [`for_each_span`] with the centres within `slack` pixels outside an edge counted as
+/// inside (measured along the row or column).
+pub fn for_each_span_within(
+    p: &screen::ScreenPolygon,
+    area: crate::canvas::PixelRect,
+    slack: f64,
     mut span: impl FnMut(usize, usize, usize),
 ) {
-    const SLACK: f64 = 1e-9;
     let [x_lo, x_hi, y_lo, y_hi, ..] = p.bounds;
-    let rows = (y_lo - 0.5 - SLACK).ceil().max(f64::from(area.y_min)) as i64
-        ..=(y_hi - 0.5 + SLACK).floor().min(f64::from(area.y_max)) as i64;
+    let rows = (y_lo - 0.5 - slack).ceil().max(f64::from(area.y_min)) as i64
+        ..=(y_hi - 0.5 + slack).floor().min(f64::from(area.y_max)) as i64;
     let n = p.points.len();
     for j in rows {
         let yc = j as f64 + 0.5;
@@ -167,7 +177,7 @@ pub fn for_each_span(
         for k in 0..n {
             let (a, b) = (p.points[k], p.points[(k + 1) % n]);
             let (lo, hi) = if a.y <= b.y { (a, b) } else { (b, a) };
-            if yc < lo.y - SLACK || yc > hi.y + SLACK {
+            if yc < lo.y - slack || yc > hi.y + slack {
                 continue;
             }
             let x = if hi.y - lo.y > 0.0 {
@@ -183,10 +193,10 @@ pub fn for_each_span(
         if l > r || !(l.is_finite() && r.is_finite()) {
             continue;
         }
-        let first = (l - 0.5 - SLACK)
+        let first = (l - 0.5 - slack)
             .ceil()
             .max(f64::from(area.x_min).max(x_lo.floor() - 1.0));
-        let last = (r - 0.5 + SLACK)
+        let last = (r - 0.5 + slack)
             .floor()
             .min(f64::from(area.x_max))
             .min(x_hi.ceil() + 1.0);
