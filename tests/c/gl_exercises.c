@@ -22,15 +22,23 @@ static void save(const char *prefix, const char *name) {
     fclose(f);
 }
 
-/* A fresh w × h drawable in GL's initial state for the next exercise. */
-static OSMesaContext fresh(OSMesaContext old, int width, int height) {
+/* A fresh w × h drawable in GL's initial state for the next exercise, with a stencil buffer
+ * of `stencil` bits. */
+static OSMesaContext fresh_stencil(OSMesaContext old, int width, int height, int stencil) {
     if (old) OSMesaDestroyContext(old);
-    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
+    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, stencil, 0, NULL);
     w = width; h = height;
     if (!ctx || !OSMesaMakeCurrent(ctx, buffer, GL_UNSIGNED_BYTE, w, h)) { fprintf(stderr, "OSMesa failed\n"); return NULL; }
     glViewport(0, 0, w, h);
     return ctx;
 }
+
+static OSMesaContext fresh(OSMesaContext old, int width, int height) {
+    return fresh_stencil(old, width, height, 0);
+}
+
+/* Shadows: the course's programs' own drawing (tests/c/exercises/shadows.h). */
+#include "exercises/shadows.h"
 
 /* Slides 70-74: the midpoint circle, written here independently of grafika's Rust version. */
 static void circle_points(int cx, int cy, int x, int y) {
@@ -270,6 +278,14 @@ int main(int argc, char **argv) {
     glPopMatrix();
     glFlush();
     save(argv[1], "animation");
+
+    /* Slides 383-384: projected shadows; 396-397: shadow volumes (8-bit stencil). */
+    if (!(ctx = fresh_stencil(ctx, S, S, 8))) return 1;
+    projected_shadow_display();
+    save(argv[1], "projected_shadow");
+    if (!(ctx = fresh_stencil(ctx, S, S, 8))) return 1;
+    shadow_volume_display();
+    save(argv[1], "shadow_volume");
     OSMesaDestroyContext(ctx);
     return 0;
 }

@@ -180,6 +180,8 @@ const OSMESA_PROGRAMS: &[(&str, &str, &[&str])] = &[
             "lit_die",
             "rainbow",
             "animation",
+            "projected_shadow",
+            "shadow_volume",
         ],
     ),
     (
@@ -239,6 +241,8 @@ const EXERCISES: &[(&str, u32)] = &[
     ("lit_die", 1),
     ("rainbow", 1),
     ("animation", 10),
+    ("projected_shadow", 1),
+    ("shadow_volume", 1),
 ];
 
 const OSMESA_LIBS: &[&str] = &["-lOSMesa", "-lGLU", "-lGL"];

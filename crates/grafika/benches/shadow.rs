@@ -45,7 +45,13 @@ fn shadows(c: &mut Criterion) {
             &mut Stats::default(),
         )
         .unwrap();
-        for method in [Method::Projected, Method::Map] {
+        for method in [
+            Method::Projected,
+            Method::Scanline,
+            Method::TwoPass,
+            Method::Volumes,
+            Method::Map,
+        ] {
             g.bench_with_input(BenchmarkId::new(method.name(), n), &n, |b, _| {
                 b.iter(|| {
                     let mut stats = Stats::default();

@@ -4,7 +4,7 @@
 //! code a reader finds there: the picture a student sees is the one that is tested.
 
 use crate::gl::Context;
-use crate::glut::{Glut, GLUT_DEPTH, GLUT_DOUBLE, GLUT_RGB, GLUT_SINGLE};
+use crate::glut::{Glut, GLUT_DEPTH, GLUT_DOUBLE, GLUT_RGB, GLUT_SINGLE, GLUT_STENCIL};
 
 // The example programs, included (their `main` is the example's, unused here).
 #[path = "../examples/animation.rs"]
@@ -28,9 +28,15 @@ mod midpoint_circle;
 #[path = "../examples/polygon.rs"]
 #[allow(dead_code)]
 mod polygon;
+#[path = "../examples/projected_shadow.rs"]
+#[allow(dead_code, clippy::duplicate_mod)]
+mod projected_shadow;
 #[path = "../examples/rainbow.rs"]
 #[allow(dead_code)]
 mod rainbow;
+#[path = "../examples/shadow_volume.rs"]
+#[allow(dead_code)]
+mod shadow_volume;
 #[path = "../examples/stippled_pentagon.rs"]
 #[allow(dead_code)]
 mod stippled_pentagon;
@@ -159,7 +165,37 @@ pub const EXERCISES: &[Exercise] = &[
         caption: "Twelve smooth-shaded GL_QUAD_STRIP rings with vertex colours converted from HSV, hue running from red outside to violet inside.",
         program: Program::Still(rainbow::display),
     },
+    Exercise {
+        name: "projected_shadow",
+        size: (200, 200),
+        slides: "383–384",
+        title: "Projected shadows",
+        caption: "A slab over a ground of quads and a cube under it, one point light: each box squashed onto the ground by Blinn's shadow matrix through glMultMatrix, drawn half-transparent black where the stencil buffer marks the ground, clearing the mark so that no pixel darkens twice.",
+        program: Program::Glut {
+            mode: GLUT_SINGLE | GLUT_RGB | GLUT_DEPTH | GLUT_STENCIL,
+            setup: projected_shadow::setup,
+            frame: 1,
+        },
+    },
+    Exercise {
+        name: "shadow_volume",
+        size: (200, 200),
+        slides: "396–397",
+        title: "Shadow volumes with the stencil buffer",
+        caption: "The same scene by ambient light; the boxes' silhouette edges extruded from the light, front faces adding 1 to the stencil and back faces taking 1 (z-pass); the scene lit again where the count is 0. The slab's shadow falls on the cube too.",
+        program: Program::Glut {
+            mode: GLUT_SINGLE | GLUT_RGB | GLUT_DEPTH | GLUT_STENCIL,
+            setup: shadow_volume::setup,
+            frame: 1,
+        },
+    },
 ];
+
+/// The shadow-volume exercise's volumes drawn as translucent geometry over its picture
+/// (`examples/shadow_volume.rs`, `show_volumes`), for the showcase.
+pub(crate) fn shadow_volumes_shown(c: &mut Context) {
+    shadow_volume::show_volumes(c);
+}
 
 /// The exercise's window (made by `open`: a real one or offscreen) with its callbacks
 /// registered, ready for glutMainLoop; ESC leaves the main loop, as the course's programs do.

@@ -127,6 +127,16 @@ fn lit_die_matches_mesa() {
 }
 
 #[test]
+fn projected_shadow_matches_mesa() {
+    compare("projected_shadow", exercise("projected_shadow"));
+}
+
+#[test]
+fn shadow_volume_matches_mesa() {
+    compare("shadow_volume", exercise("shadow_volume"));
+}
+
+#[test]
 fn rainbow_matches_mesa() {
     compare("rainbow", exercise("rainbow"));
 }

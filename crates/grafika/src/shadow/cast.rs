@@ -16,10 +16,41 @@
 
 use crate::error::Result;
 use crate::math::Vec3;
-use crate::scene::tessellate::Facet;
-use crate::scene::{Shape, Surface};
+use crate::scene::camera::View;
+use crate::scene::tessellate::{self, Facet};
+use crate::scene::{Scene, Shape, Surface};
 use crate::visible::screen::{clip_to_half_space, Projector, ScreenPolygon};
 use crate::visible::{for_each_span_within, Stats, Visibility};
+
+/// What every object-space method starts from: the picture's view, the scene's facets for
+/// it, their projector onto the picture, and the scene's size (the longest distance from the
+/// eye to a finite surface).
+pub struct Setting {
+    /// The camera's view of the picture.
+    pub view: View,
+    /// The surfaces as convex polygons ([`crate::scene::tessellate`]).
+    pub facets: Vec<Facet>,
+    /// Puts polygons on the picture, clipped.
+    pub projector: Projector,
+    /// The scene's size.
+    pub scale: f64,
+}
+
+impl Setting {
+    /// The setting of `scene` seen as `visibility` was.
+    pub fn new(scene: &Scene, surfaces: &[Surface], visibility: &Visibility) -> Setting {
+        let view = scene.camera.view(visibility.width, visibility.height);
+        let facets = tessellate::facets(surfaces, &view);
+        let projector = Projector::new(&facets, &view);
+        let scale = tessellate::scene_scale(surfaces, view.eye);
+        Setting {
+            view,
+            facets,
+            projector,
+            scale,
+        }
+    }
+}
 
 /// A cone from the light bounding a polygon: its axis and the cosine and sine of its half
 /// angle (cosine −1 when the polygon surrounds the light).

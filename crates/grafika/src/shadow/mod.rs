@@ -148,7 +148,7 @@ impl Mask {
 
 /// The point seen at every pixel of `visibility` (`None` for the background), with its unit
 /// normal turned towards the eye.
-fn points(
+pub fn points(
     scene: &Scene,
     surfaces: &[Surface],
     visibility: &Visibility,

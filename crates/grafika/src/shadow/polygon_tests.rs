@@ -1,7 +1,7 @@
 //! The object-space methods (scanline shadows, two-pass, shadow volumes) against the shadow
 //! rays, on the random scenes of [`super::tests`].
 
-use super::tests::{distance_to_edges, scene};
+use super::tests::{distance_to_edges, scene, seen};
 use super::*;
 
 /// The mask of `method` against the reference on scene `seed`: every pixel more than one
@@ -137,17 +137,7 @@ fn an_eye_in_shadow_needs_z_fail() {
         visible::Algorithm::ZBuffer,
         &z_fail,
     );
-    let surfaces = s.surfaces();
-    let mut stats = Stats::default();
-    let vis = visible::visibility(
-        &s,
-        &surfaces,
-        visible::Algorithm::ZBuffer,
-        320,
-        240,
-        &mut stats,
-    )
-    .unwrap();
+    let (surfaces, vis, mut stats) = seen(&s, 320, 240);
     let z_pass = Options {
         counting: volumes::Counting::ZPass,
         ..Options::default()

@@ -18,7 +18,7 @@
 use super::cast::shadow_on_plane;
 use crate::canvas::PixelRect;
 use crate::math::{vec3, Vec3};
-use crate::scene::{tessellate, Scene, Shape, Surface};
+use crate::scene::{Scene, Shape, Surface};
 use crate::visible::screen::{clip_to_half_space, ScreenPolygon};
 use crate::visible::{for_each_span, Stats, Visibility};
 
@@ -32,9 +32,12 @@ pub fn shadowed(
     let (w, h) = (visibility.width, visibility.height);
     let lights = scene.lights.len();
     let mut dark = vec![false; w as usize * h as usize * lights];
-    let view = scene.camera.view(w, h);
-    let facets = tessellate::facets(surfaces, &view);
-    let scale = tessellate::scene_scale(surfaces, view.eye);
+    let super::cast::Setting {
+        view,
+        facets,
+        scale,
+        ..
+    } = super::cast::Setting::new(scene, surfaces, visibility);
     let near = 1e-6 * scale;
     let area = PixelRect {
         x_min: 0,

@@ -16,8 +16,7 @@
 
 use super::cast;
 use crate::error::Result;
-use crate::scene::{tessellate, Scene, Surface};
-use crate::visible::screen::Projector;
+use crate::scene::{Scene, Surface};
 use crate::visible::{for_each_span, Stats, Visibility};
 
 /// Per pixel (row 0 at the top) and light, whether the pixel is in a shadow polygon of the
@@ -31,10 +30,13 @@ pub fn shadowed(
     let (w, h) = (visibility.width as usize, visibility.height as usize);
     let lights = scene.lights.len();
     let mut dark = vec![false; w * h * lights];
-    let view = scene.camera.view(visibility.width, visibility.height);
-    let facets = tessellate::facets(surfaces, &view);
-    let projector = Projector::new(&facets, &view);
-    let gap = 1e-6 * tessellate::scene_scale(surfaces, view.eye);
+    let cast::Setting {
+        facets,
+        projector,
+        scale,
+        ..
+    } = cast::Setting::new(scene, surfaces, visibility);
+    let gap = 1e-6 * scale;
     let mut cases = [0u64; 4];
     for (l, light) in scene.lights.iter().enumerate() {
         cast::receivers(

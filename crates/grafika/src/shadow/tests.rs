@@ -4,7 +4,7 @@ use super::*;
 use crate::math::{vec3, Vec3};
 use crate::scene::camera::{Camera, Projection};
 use crate::scene::obj::Mesh;
-use crate::scene::{ImageSpec, Material, Object, ObjectKind, PointLight, RenderSettings};
+use crate::scene::{ImageSpec, Material, Object, ObjectKind, PointLight, RenderSettings, Surface};
 use crate::transform::d3;
 
 /// A box of half-sizes `h`, turned by `axis`/`angle`, centred at `c`.
@@ -122,6 +122,22 @@ pub(super) fn scene(seed: u64) -> Scene {
     }
 }
 
+/// The scene's surfaces, what the z-buffer sees of them at `w × h`, and its counters.
+pub(super) fn seen(scene: &Scene, w: u32, h: u32) -> (Vec<Surface>, Visibility, Stats) {
+    let surfaces = scene.surfaces();
+    let mut stats = Stats::default();
+    let vis = visible::visibility(
+        scene,
+        &surfaces,
+        visible::Algorithm::ZBuffer,
+        w,
+        h,
+        &mut stats,
+    )
+    .unwrap();
+    (surfaces, vis, stats)
+}
+
 /// Per pixel, the distance (in pixels, 8-connected steps) to the nearest pixel where the
 /// reference mask changes between neighbours.
 pub(super) fn distance_to_edges(m: &Mask) -> Vec<u32> {
@@ -183,17 +199,7 @@ fn texels_in_pixels(scene: &Scene, visibility: &Visibility, n: u32, i: u32, j: u
 fn shadow_maps_agree_with_shadow_rays_within_their_aliasing() {
     for seed in 0..3 {
         let scene = scene(seed);
-        let surfaces = scene.surfaces();
-        let mut stats = Stats::default();
-        let vis = visible::visibility(
-            &scene,
-            &surfaces,
-            visible::Algorithm::ZBuffer,
-            320,
-            240,
-            &mut stats,
-        )
-        .unwrap();
+        let (surfaces, vis, mut stats) = seen(&scene, 320, 240);
         let want = reference(&scene, &surfaces, &vis);
         let edges = distance_to_edges(&want);
         let shadowed = want.s.iter().filter(|&&s| s < 0.5).count();
@@ -378,17 +384,7 @@ fn projected_shadows_fall_where_the_projected_vertices_say() {
             (b.0 - a.0) * (q.1 - a.1) - (b.1 - a.1) * (q.0 - a.0) >= 0.0
         })
     };
-    let surfaces = scene.surfaces();
-    let mut stats = Stats::default();
-    let vis = visible::visibility(
-        &scene,
-        &surfaces,
-        visible::Algorithm::ZBuffer,
-        320,
-        240,
-        &mut stats,
-    )
-    .unwrap();
+    let (surfaces, vis, mut stats) = seen(&scene, 320, 240);
     let got = mask(
         &scene,
         &surfaces,
@@ -426,17 +422,7 @@ fn projected_shadows_fall_where_the_projected_vertices_say() {
 fn projected_shadows_agree_with_shadow_rays_on_the_ground() {
     for seed in 0..4 {
         let scene = scene(seed);
-        let surfaces = scene.surfaces();
-        let mut stats = Stats::default();
-        let vis = visible::visibility(
-            &scene,
-            &surfaces,
-            visible::Algorithm::ZBuffer,
-            320,
-            240,
-            &mut stats,
-        )
-        .unwrap();
+        let (surfaces, vis, mut stats) = seen(&scene, 320, 240);
         let want = reference(&scene, &surfaces, &vis);
         let edges = distance_to_edges(&want);
         let got = mask(
@@ -475,17 +461,7 @@ fn projected_shadows_agree_with_shadow_rays_on_the_ground() {
     assert_eq!(m.s.len(), 64 * 48);
     let mut s = scene(5);
     s.lights[0].position.y = 1.0;
-    let surfaces = s.surfaces();
-    let mut stats = Stats::default();
-    let vis = visible::visibility(
-        &s,
-        &surfaces,
-        visible::Algorithm::ZBuffer,
-        160,
-        120,
-        &mut stats,
-    )
-    .unwrap();
+    let (surfaces, vis, mut stats) = seen(&s, 160, 120);
     let want = reference(&s, &surfaces, &vis);
     let got = mask(
         &s,

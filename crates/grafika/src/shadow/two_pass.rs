@@ -18,8 +18,8 @@
 use super::cast;
 use crate::error::{Error, Result};
 use crate::math::Vec3;
-use crate::scene::{newell_normal, tessellate, Scene, Surface};
-use crate::visible::screen::{clip_to_half_space, Projector};
+use crate::scene::{newell_normal, Scene, Surface};
+use crate::visible::screen::clip_to_half_space;
 use crate::visible::{for_each_span_within, Stats, Visibility};
 
 /// The most lit detail polygons one polygon may be cut into.
@@ -95,10 +95,12 @@ pub fn shadowed(
     let w = visibility.width as usize;
     let lights = scene.lights.len();
     let mut dark = vec![false; visibility.hits.len() * lights];
-    let view = scene.camera.view(visibility.width, visibility.height);
-    let facets = tessellate::facets(surfaces, &view);
-    let projector = Projector::new(&facets, &view);
-    let scale = tessellate::scene_scale(surfaces, view.eye);
+    let cast::Setting {
+        facets,
+        projector,
+        scale,
+        ..
+    } = cast::Setting::new(scene, surfaces, visibility);
     let gap = 1e-6 * scale;
     let min_area = 1e-12 * scale * scale;
     let mut details = 0u64;

@@ -30,9 +30,8 @@
 use super::cast::is_closed;
 use crate::math::Vec3;
 use crate::scene::shade::SurfacePoint;
-use crate::scene::tessellate::{self, Facet};
+use crate::scene::tessellate::Facet;
 use crate::scene::{newell_normal, Scene, Shape, Surface};
-use crate::visible::screen::Projector;
 use crate::visible::{for_each_span, Stats, Visibility};
 
 /// The counting rule.
@@ -197,7 +196,7 @@ fn inside_count(p: Vec3, faces: &[Vec<Vec3>]) -> i64 {
 }
 
 /// Per pixel (row 0 at the top) and light, whether the point seen there is inside a shadow
-/// volume. `points` are the visible points ([`super::points`]).
+/// volume. `points` are the visible points, pixel by pixel ([`super::points`]).
 pub fn shadowed(
     scene: &Scene,
     surfaces: &[Surface],
@@ -209,10 +208,12 @@ pub fn shadowed(
     let w = visibility.width as usize;
     let lights = scene.lights.len();
     let mut dark = vec![false; points.len() * lights];
-    let view = scene.camera.view(visibility.width, visibility.height);
-    let facets = tessellate::facets(surfaces, &view);
-    let projector = Projector::new(&facets, &view);
-    let scale = tessellate::scene_scale(surfaces, view.eye);
+    let super::cast::Setting {
+        view,
+        facets,
+        projector,
+        scale,
+    } = super::cast::Setting::new(scene, surfaces, visibility);
     // The depth ζ of each visible point, as the projector computes it for the faces.
     let zeta: Vec<f64> = points
         .iter()

@@ -13,6 +13,7 @@ mod hidden;
 mod label;
 mod lines;
 mod shading;
+mod shadows;
 mod text;
 mod trace;
 mod visible;
@@ -278,6 +279,42 @@ pub const PLATES: &[Plate] = &[
                   pieces between it and the previous one (slide 304).",
         chapter: "Plotting y = f(x, z), slides 295–305",
         render: hidden::horizon,
+    },
+    Plate {
+        name: "shadow-methods",
+        title: "One scene, five shadow methods and the ray tracer",
+        caption: "scenes/shadows.json (grafika scene shadows): solids on a ground plane and a slab \
+                  over two of them, one point light, visible surfaces by the z-buffer. Top: \
+                  Blinn's projected shadows (on the ground plane only, so the slab's shadow on the \
+                  solids is missing), Bouknight–Kelley scanline shadows, Atherton–Weiler–Greenberg's \
+                  two passes. Bottom: Crow's shadow volumes, a 1024-texel cube shadow map, the ray \
+                  tracer. Magenta: pixels where the method's shadow mask differs from the ray \
+                  tracer's shadow rays; the count is in each title.",
+        chapter: "Shadows, slides 380–397",
+        render: shadows::methods,
+    },
+    Plate {
+        name: "shadow-map-aliasing",
+        title: "Shadow maps: resolution and bias",
+        caption: "The same scene by shadow maps, magenta where they differ from the shadow rays. Top: \
+                  64, 256 and 2048 texels a cube face — the shadow edges are staircases of texels \
+                  seen from the light. Bottom, 1024 texels, unmarked, with the count of differing \
+                  pixels: no bias at all — the ground, an open surface, shadows itself in stripes \
+                  (acne); the default constant and slope-scaled bias; a bias of 3 % of the scene \
+                  — the shadows come loose from the solids standing on the ground (peter \
+                  panning).",
+        chapter: "Shadows, slides 394–395",
+        render: shadows::map_aliasing,
+    },
+    Plate {
+        name: "shadow-volume-geometry",
+        title: "Shadow volumes as geometry",
+        caption: "The OpenGL shadow-volume exercise with its volumes drawn in translucent orange, \
+                  edges outlined: each box's silhouette edges, seen from the light, extruded away \
+                  from it. A point is in shadow where the ray from the eye has entered more volume \
+                  faces than it has left — what the stencil buffer counts.",
+        chapter: "Shadows, slides 396–397",
+        render: shadows::volume_geometry,
     },
     Plate {
         name: "visible-six-algorithms",
