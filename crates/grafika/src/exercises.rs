@@ -229,3 +229,43 @@ pub fn render(ex: &Exercise) -> crate::Result<crate::Canvas> {
     };
     Ok(window(ex, Glut::offscreen)?.render_frame(frame))
 }
+
+#[cfg(test)]
+mod tests {
+    /// Blinn's shadow matrix of the projected-shadow exercise puts each point on the plane, on
+    /// the line from a point light through it — or along the direction of a light at infinity
+    /// (w = 0: a parallel projection) — for a tilted plane.
+    #[test]
+    fn the_shadow_matrix_projects_onto_the_plane_from_the_light() {
+        let plane = [0.3, 1.0, -0.2, 0.5];
+        for light in [[-2.0f32, 6.0, 1.5, 1.0], [1.0, 2.0, 0.5, 0.0]] {
+            let m = super::projected_shadow::shadow_matrix(plane, light);
+            let l = light.map(f64::from);
+            for p in [
+                [0.5, 1.0, 0.2, 1.0],
+                [2.0, 3.0, -1.0, 1.0],
+                [-1.5, 0.4, 2.5, 1.0],
+            ] {
+                let q: Vec<f64> = (0..4)
+                    .map(|r| (0..4).map(|c| m[c * 4 + r] * p[c]).sum())
+                    .collect();
+                let q: Vec<f64> = q.iter().map(|v| v / q[3]).collect();
+                let on = plane[0] * q[0] + plane[1] * q[1] + plane[2] * q[2] + plane[3];
+                assert!(on.abs() < 1e-9, "{light:?} {p:?}: {on}");
+                // q − p along the light's ray through p.
+                let d = if l[3] == 0.0 {
+                    [l[0], l[1], l[2]]
+                } else {
+                    [p[0] - l[0], p[1] - l[1], p[2] - l[2]]
+                };
+                let e = [q[0] - p[0], q[1] - p[1], q[2] - p[2]];
+                let cross = [
+                    d[1] * e[2] - d[2] * e[1],
+                    d[2] * e[0] - d[0] * e[2],
+                    d[0] * e[1] - d[1] * e[0],
+                ];
+                assert!(cross.iter().all(|c| c.abs() < 1e-9), "{light:?} {p:?}");
+            }
+        }
+    }
+}

@@ -9,7 +9,11 @@
 //! - The **shadow polygon** of a caster on a plane is the part of it on the light's side of the
 //!   plane and nearer to the plane than the light, projected from the light onto the plane:
 //!   X = L + t·(P − L) with t = dist(L) / (dist(L) − dist(P)). Clipping first is what keeps a
-//!   piece behind the light or beyond the plane from projecting through infinity.
+//!   piece behind the light or beyond the plane from projecting through infinity. The
+//!   scanline and two-pass methods keep only what is more than 10⁻⁶ of the scene's size off the
+//!   plane: a caster coplanar with the receiver casts nothing on it, so the pieces of one face
+//!   never shadow each other, and a solid standing on the ground casts nothing on the ground
+//!   under its base (which it hides anyway).
 //! - The **light-sphere pre-filter**: each polygon projected onto a sphere about the light is
 //!   bounded by a cap (a cone from the light); two polygons whose caps do not meet cannot
 //!   shadow one another, and the pair is dropped before any clipping.
@@ -186,15 +190,23 @@ pub fn shadow_on_plane(
     out.iter().all(|p| p.is_finite()).then_some(out)
 }
 
-/// Whether `p` and `light` lie on opposite sides of one of the scene's planes (by more than
-/// `gap`): then the plane blocks the light.
-pub fn beyond_a_plane(surfaces: &[Surface], p: Vec3, light: Vec3, gap: f64) -> bool {
-    surfaces.iter().any(|s| match &s.shape {
-        Shape::Plane { point, normal, .. } => {
-            let (a, b) = (normal.dot(p - *point), normal.dot(light - *point));
-            (a < -gap && b > gap) || (a > gap && b < -gap)
-        }
-        _ => false,
+/// The scene's infinite planes, as (point, normal).
+pub fn planes(surfaces: &[Surface]) -> Vec<(Vec3, Vec3)> {
+    surfaces
+        .iter()
+        .filter_map(|s| match &s.shape {
+            Shape::Plane { point, normal, .. } => Some((*point, *normal)),
+            _ => None,
+        })
+        .collect()
+}
+
+/// Whether `p` and `light` lie on opposite sides of one of the `planes` (by more than `gap`):
+/// then the plane blocks the light.
+pub fn beyond_a_plane(planes: &[(Vec3, Vec3)], p: Vec3, light: Vec3, gap: f64) -> bool {
+    planes.iter().any(|&(point, normal)| {
+        let (a, b) = (normal.dot(p - point), normal.dot(light - point));
+        (a < -gap && b > gap) || (a > gap && b < -gap)
     })
 }
 

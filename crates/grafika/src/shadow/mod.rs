@@ -277,9 +277,10 @@ fn dark_mask(scene: &Scene, surfaces: &[Surface], visibility: &Visibility, dark:
     let lights = scene.lights.len();
     let view = scene.camera.view(visibility.width, visibility.height);
     let gap = 1e-9 * crate::scene::tessellate::scene_scale(surfaces, view.eye);
+    let planes = cast::planes(surfaces);
     mask_of(scene, surfaces, visibility, |k, p, l| {
         let blocked = dark[k * lights + l]
-            || cast::beyond_a_plane(surfaces, p.p, scene.lights[l].position, gap);
+            || cast::beyond_a_plane(&planes, p.p, scene.lights[l].position, gap);
         if blocked {
             0.0
         } else {

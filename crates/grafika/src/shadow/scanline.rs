@@ -7,9 +7,13 @@
 //! span of the visible polygon is one of four cases:
 //! 1. the polygon has no shadow polygons: the span is lit;
 //! 2. shadow polygons exist but none crosses the span: lit;
-//! 3. one shadow polygon covers the whole span: in shadow;
-//! 4. shadow polygons cover part of it: the span is split where their edges cross the
-//!    scanline, and each piece is lit or not.
+//! 3. the shadow polygons cover the whole span: in shadow;
+//! 4. they cover part of it: the span is split where their edges cross the scanline, and each
+//!    piece is lit or not.
+//!
+//! On each scanline the shadow polygons' spans are first merged into their union (sorted by
+//! where they begin), so that a span of the visible polygon finds those that reach it by a
+//! binary search.
 //!
 //! The spans are those of the visible-surface pass already made ([`crate::visible`]): the runs
 //! of pixels where the polygon is the one seen.
@@ -71,26 +75,43 @@ pub fn shadowed(
                         });
                     }
                 }
+                // Each row's shadow spans as their union: sorted, overlapping ones merged.
+                for spans in &mut rows {
+                    spans.sort_unstable();
+                    let mut merged: Vec<(usize, usize)> = Vec::with_capacity(spans.len());
+                    for &(a, b) in spans.iter() {
+                        match merged.last_mut() {
+                            Some(m) if a <= m.1 + 1 => m.1 = m.1.max(b),
+                            _ => merged.push((a, b)),
+                        }
+                    }
+                    *spans = merged;
+                }
                 cast::visible_runs(&sp, visibility, |row, first, last| {
                     let Some(spans) = rows.get(row.wrapping_sub(top)) else {
                         return;
                     };
-                    let crossing: Vec<&(usize, usize)> = spans
-                        .iter()
-                        .filter(|&&(a, b)| a <= last && b >= first)
-                        .collect();
-                    let mark =
-                        |c: usize, dark: &mut Vec<bool>| dark[(row * w + c) * lights + l] = true;
-                    if crossing.is_empty() {
-                        cases[1] += 1;
-                    } else if crossing.iter().any(|&&(a, b)| a <= first && b >= last) {
-                        cases[2] += 1;
-                        (first..=last).for_each(|c| mark(c, &mut dark));
-                    } else {
-                        // Split at the shadow spans' ends: each piece is in one or none.
-                        cases[3] += 1;
-                        for &&(a, b) in &crossing {
-                            (a.max(first)..=b.min(last)).for_each(|c| mark(c, &mut dark));
+                    // The merged spans that reach the run.
+                    let from = spans.partition_point(|&(_, b)| b < first);
+                    let crossing = spans[from..].iter().take_while(|&&(a, _)| a <= last);
+                    let mut mark = |a: usize, b: usize| {
+                        for c in a.max(first)..=b.min(last) {
+                            dark[(row * w + c) * lights + l] = true;
+                        }
+                    };
+                    match spans.get(from) {
+                        Some(&(a, _)) if a > last => cases[1] += 1,
+                        None => cases[1] += 1,
+                        Some(&(a, b)) if a <= first && b >= last => {
+                            cases[2] += 1;
+                            mark(first, last);
+                        }
+                        Some(_) => {
+                            // Split where the shadow spans begin and end.
+                            cases[3] += 1;
+                            for &(a, b) in crossing {
+                                mark(a, b);
+                            }
                         }
                     }
                 });

@@ -483,3 +483,54 @@ fn projected_shadows_agree_with_shadow_rays_on_the_ground() {
         }
     }
 }
+
+/// Projected shadows on a tilted wall as well as the ground (a receiving plane in any
+/// position): both agree with the shadow rays except within one pixel of a shadow edge.
+#[test]
+fn projected_shadows_fall_on_a_tilted_plane() {
+    let mut s = scene(8);
+    s.objects.push(Object {
+        name: Some("wall".into()),
+        kind: ObjectKind::Plane {
+            point: vec3(-4.0, 0.0, 0.0),
+            normal: vec3(1.0, 0.25, 0.3).normalized().unwrap(),
+            material: 0,
+            checker: None,
+        },
+    });
+    s.lights[0].position = vec3(4.0, 6.0, 1.0);
+    let (surfaces, vis, mut stats) = seen(&s, 320, 240);
+    let wall = surfaces.len() - 1;
+    let want = reference(&s, &surfaces, &vis);
+    let edges = distance_to_edges(&want);
+    let got = mask(
+        &s,
+        &surfaces,
+        &vis,
+        Method::Projected,
+        &Options::default(),
+        &mut stats,
+    )
+    .unwrap();
+    let mut on_wall = 0;
+    let mut dark_on_wall = 0;
+    for j in 0..240 {
+        for i in 0..320 {
+            let Some(hit) = vis.at(i, j) else { continue };
+            if hit.surface != 0 && hit.surface as usize != wall {
+                continue;
+            }
+            if hit.surface as usize == wall {
+                on_wall += 1;
+                dark_on_wall += usize::from(want.shadowed(i, j, 0));
+            }
+            if edges[(j * 320 + i) as usize] > 1 {
+                assert_eq!(got.shadowed(i, j, 0), want.shadowed(i, j, 0), "({i}, {j})");
+            }
+        }
+    }
+    assert!(
+        on_wall > 2000 && dark_on_wall > 200,
+        "{on_wall} {dark_on_wall}"
+    );
+}

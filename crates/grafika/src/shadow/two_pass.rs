@@ -32,23 +32,26 @@ pub fn subtract(pieces: Vec<Vec<Vec3>>, hole: &[Vec3], n: Vec3, min_area: f64) -
     if newell_normal(&hole).dot(n) < 0.0 {
         hole.reverse();
     }
+    let (lo, hi) = bounds(&hole);
+    let size = (0..3).map(|k| hi[k] - lo[k]).fold(0.0, f64::max);
     // Each edge's inward half-space, inward·p ≥ offset (edges of no length left out).
-    let edges = inward_edges(&hole, n);
+    let edges = inward_edges(&hole, n, 1.0);
     let area = |p: &[Vec3]| 0.5 * newell_normal(p).length();
     let mut out = Vec::with_capacity(pieces.len());
     for piece in pieces {
-        // Separated by one of the hole's edges, or by one of the piece's own: untouched.
-        let apart_by_hole = edges
-            .iter()
-            .any(|&(e, o)| piece.iter().all(|&p| e.dot(p) <= o));
-        let mut ccw = piece.clone();
-        if newell_normal(&ccw).dot(n) < 0.0 {
-            ccw.reverse();
-        }
-        let apart_by_piece = inward_edges(&ccw, n)
-            .iter()
-            .any(|&(e, o)| hole.iter().all(|&p| e.dot(p) <= o));
-        if apart_by_hole || apart_by_piece {
+        // Apart by their boxes, by one of the hole's edges, or by one of the piece's own:
+        // untouched.
+        let (plo, phi) = bounds(&piece);
+        let slack = 1e-9 * size;
+        let boxes_apart = (0..3).any(|k| plo[k] > hi[k] + slack || phi[k] < lo[k] - slack);
+        if boxes_apart
+            || edges
+                .iter()
+                .any(|&(e, o)| piece.iter().all(|&p| e.dot(p) <= o))
+            || inward_edges(&piece, n, newell_normal(&piece).dot(n).signum())
+                .iter()
+                .any(|&(e, o)| hole.iter().all(|&p| e.dot(p) <= o))
+        {
             out.push(piece);
             continue;
         }
@@ -67,9 +70,163 @@ pub fn subtract(pieces: Vec<Vec<Vec3>>, hole: &[Vec3], n: Vec3, min_area: f64) -
     out
 }
 
-/// The inward half-spaces (inward·p ≥ offset) of the edges of the convex polygon `p`, counter-
-/// clockwise about `n`; edges too short to have a direction are left out.
-fn inward_edges(p: &[Vec3], n: Vec3) -> Vec<(Vec3, f64)> {
+/// The convex polygon `a` (unit normal `n`) minus every one of `holes`: its lit detail
+/// polygons. Many holes are first sorted into a grid of cells over their bounds on the plane,
+/// so that each cell of `a` is cut only by the holes over it (and the part of `a` outside the
+/// grid by none). `None` beyond [`MAX_PIECES`] pieces.
+pub fn lit_pieces(
+    a: &[Vec3],
+    n: Vec3,
+    holes: &[Vec<Vec3>],
+    min_area: f64,
+) -> Option<Vec<Vec<Vec3>>> {
+    let sequential = |piece: Vec<Vec3>, holes: &mut dyn Iterator<Item = &Vec<Vec3>>| {
+        let mut pieces = vec![piece];
+        for h in holes {
+            pieces = subtract(pieces, h, n, min_area);
+            if pieces.len() > MAX_PIECES {
+                return None;
+            }
+            if pieces.is_empty() {
+                break;
+            }
+        }
+        Some(pieces)
+    };
+    // Axes on the plane, and each hole's box in them.
+    let u = n.cross(if n.x.abs() < 0.9 {
+        Vec3 {
+            x: 1.0,
+            y: 0.0,
+            z: 0.0,
+        }
+    } else {
+        Vec3 {
+            x: 0.0,
+            y: 1.0,
+            z: 0.0,
+        }
+    });
+    let u = u.normalized()?;
+    let v = n.cross(u);
+    let boxes: Vec<[f64; 4]> = holes
+        .iter()
+        .map(|h| {
+            h.iter().fold(
+                [
+                    f64::INFINITY,
+                    f64::NEG_INFINITY,
+                    f64::INFINITY,
+                    f64::NEG_INFINITY,
+                ],
+                |b, &p| {
+                    let (x, y) = (p.dot(u), p.dot(v));
+                    [b[0].min(x), b[1].max(x), b[2].min(y), b[3].max(y)]
+                },
+            )
+        })
+        .collect();
+    let all = boxes.iter().fold(
+        [
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+        ],
+        |b, h| {
+            [
+                b[0].min(h[0]),
+                b[1].max(h[1]),
+                b[2].min(h[2]),
+                b[3].max(h[3]),
+            ]
+        },
+    );
+    let (du, dv) = (all[1] - all[0], all[3] - all[2]);
+    if holes.len() <= 16 || !(du > 0.0 && dv > 0.0 && du.is_finite() && dv.is_finite()) {
+        return sequential(a.to_vec(), &mut holes.iter());
+    }
+    let g = ((holes.len() as f64 / 8.0).sqrt().ceil() as usize).clamp(2, 64);
+    let (cu, cv) = (du / g as f64, dv / g as f64);
+    let mut cells: Vec<Vec<usize>> = vec![Vec::new(); g * g];
+    for (k, b) in boxes.iter().enumerate() {
+        let cell = |x: f64, lo: f64, c: f64| (((x - lo) / c).floor().max(0.0) as usize).min(g - 1);
+        for i in cell(b[0], all[0], cu)..=cell(b[1], all[0], cu) {
+            for j in cell(b[2], all[2], cv)..=cell(b[3], all[2], cv) {
+                cells[j * g + i].push(k);
+            }
+        }
+    }
+    // x ≥ at along `axis` keeps clip(axis, −at); x ≤ at keeps clip(−axis, at).
+    let at_least = |p: &[Vec3], axis: Vec3, at: f64| clip_to_half_space(p, axis, -at);
+    let at_most = |p: &[Vec3], axis: Vec3, at: f64| clip_to_half_space(p, -axis, at);
+    let mut out = Vec::new();
+    let keep = |p: Vec<Vec3>, out: &mut Vec<Vec<Vec3>>| {
+        if p.len() >= 3 && 0.5 * newell_normal(&p).length() > min_area {
+            out.push(p);
+        }
+    };
+    // Outside the grid: left, right, and below and above between them.
+    keep(at_most(a, u, all[0]), &mut out);
+    keep(at_least(a, u, all[1]), &mut out);
+    let middle = at_most(&at_least(a, u, all[0]), u, all[1]);
+    keep(at_most(&middle, v, all[2]), &mut out);
+    keep(at_least(&middle, v, all[3]), &mut out);
+    for j in 0..g {
+        let row = at_most(
+            &at_least(&middle, v, all[2] + cv * j as f64),
+            v,
+            if j + 1 == g {
+                all[3]
+            } else {
+                all[2] + cv * (j + 1) as f64
+            },
+        );
+        if row.len() < 3 {
+            continue;
+        }
+        for i in 0..g {
+            let cell = at_most(
+                &at_least(&row, u, all[0] + cu * i as f64),
+                u,
+                if i + 1 == g {
+                    all[1]
+                } else {
+                    all[0] + cu * (i + 1) as f64
+                },
+            );
+            if cell.len() < 3 {
+                continue;
+            }
+            let pieces = sequential(cell, &mut cells[j * g + i].iter().map(|&k| &holes[k]))?;
+            for p in pieces {
+                keep(p, &mut out);
+            }
+            if out.len() > MAX_PIECES {
+                return None;
+            }
+        }
+    }
+    Some(out)
+}
+
+/// The corners of the box about `p`.
+fn bounds(p: &[Vec3]) -> ([f64; 3], [f64; 3]) {
+    let mut lo = [f64::INFINITY; 3];
+    let mut hi = [f64::NEG_INFINITY; 3];
+    for q in p {
+        for (k, v) in [q.x, q.y, q.z].into_iter().enumerate() {
+            lo[k] = lo[k].min(v);
+            hi[k] = hi[k].max(v);
+        }
+    }
+    (lo, hi)
+}
+
+/// The inward half-spaces (inward·p ≥ offset) of the edges of the convex polygon `p`, which
+/// runs counter-clockwise about `n` when `turn` is 1 and clockwise when it is −1; edges too
+/// short to have a direction are left out.
+fn inward_edges(p: &[Vec3], n: Vec3, turn: f64) -> Vec<(Vec3, f64)> {
     let m = p.len();
     let size = p
         .iter()
@@ -78,7 +235,7 @@ fn inward_edges(p: &[Vec3], n: Vec3) -> Vec<(Vec3, f64)> {
     (0..m)
         .filter_map(|i| {
             let (a, b) = (p[i], p[(i + 1) % m]);
-            let inward = n.cross(b - a);
+            let inward = n.cross(b - a) * turn;
             (inward.length() > 1e-12 * size).then(|| (inward, inward.dot(a)))
         })
         .collect()
@@ -118,22 +275,15 @@ pub fn shadowed(
                 let Some(n) = newell_normal(&a.vertices).normalized() else {
                     return Ok(());
                 };
-                let mut pieces = vec![a.vertices.clone()];
-                for s in &shadows {
-                    pieces = subtract(pieces, s, n, min_area);
-                    if pieces.len() > MAX_PIECES {
-                        return Err(Error::Invalid {
-                            what: "two-pass shadows",
-                            detail: format!(
+                let pieces = lit_pieces(&a.vertices, n, &shadows, min_area).ok_or_else(|| {
+                    Error::Invalid {
+                        what: "two-pass shadows",
+                        detail: format!(
                             "a polygon of surface {} is cut into more than {MAX_PIECES} lit pieces",
                             a.surface
                         ),
-                        });
                     }
-                    if pieces.is_empty() {
-                        break;
-                    }
-                }
+                })?;
                 details += pieces.len() as u64;
                 lit.push((k, pieces));
                 Ok(())
@@ -210,5 +360,44 @@ mod tests {
             let c = piece.iter().fold(Vec3::default(), |s, &q| s + q) * (1.0 / piece.len() as f64);
             assert!(!(c.x > 1.0 && c.x < 2.0 && c.y > 1.0 && c.y < 2.0), "{c:?}");
         }
+    }
+
+    #[test]
+    fn many_holes_through_the_grid_leave_what_one_by_one_leaves() {
+        let z = vec3(0.0, 0.0, 1.0);
+        let a = square(0.0, 0.0, 10.0, 10.0);
+        // 40 disjoint holes: 100 − 40 · ¼.
+        let disjoint: Vec<Vec<Vec3>> = (0..40)
+            .map(|k| {
+                let (x, y) = (0.5 + 1.2 * (k % 8) as f64, 0.5 + 1.9 * (k / 8) as f64);
+                square(x, y, x + 0.5, y + 0.5)
+            })
+            .collect();
+        let got = lit_pieces(&a, z, &disjoint, 1e-12).unwrap();
+        assert!((total(&got) - 90.0).abs() < 1e-9, "{}", total(&got));
+        // Overlapping triangles: the grid agrees with subtracting them one by one.
+        let overlapping: Vec<Vec<Vec3>> = (0..60)
+            .map(|k| {
+                let t = k as f64 * 0.7;
+                let (x, y) = (5.0 + 4.0 * t.cos() * 0.9, 5.0 + 3.0 * (1.3 * t).sin());
+                vec![
+                    vec3(x, y, 0.0),
+                    vec3(x + 1.3, y + 0.2, 0.0),
+                    vec3(x + 0.4, y + 1.1, 0.0),
+                ]
+            })
+            .collect();
+        let grid = lit_pieces(&a, z, &overlapping, 1e-12).unwrap();
+        let mut one_by_one = vec![a.clone()];
+        for h in &overlapping {
+            one_by_one = subtract(one_by_one, h, z, 1e-12);
+        }
+        assert!(
+            (total(&grid) - total(&one_by_one)).abs() < 1e-9,
+            "{} {}",
+            total(&grid),
+            total(&one_by_one)
+        );
+        assert!(total(&grid) < 95.0);
     }
 }
