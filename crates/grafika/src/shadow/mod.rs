@@ -33,6 +33,19 @@
 //! scene's size). In the polygon methods infinite planes cast no shadow polygons; a point on
 //! the far side of a plane from the light is in its shadow all the same.
 //!
+//! The degenerate cases, as the tests check them against the shadow rays:
+//! - **a light inside a closed solid**: every point outside it is dark (its faces all turn
+//!   away from the light, and each method finds them between);
+//! - **a light on a receiving plane** (within 10⁻⁹ of the scene's size): the plane gets no
+//!   shadow polygons, and its points are lit at grazing incidence, N·L = 0 — in their attached
+//!   shadow, which the lighting sum leaves out anyway;
+//! - **a light at infinity** (parallel light): a point light 10⁷ times the scene's size away;
+//!   the methods work in doubles and agree with the rays there too;
+//! - **an occluder behind the light** (farther from the receiver than the light): it casts
+//!   nothing on that receiver — the part of it beyond the light is clipped away before the
+//!   projection;
+//! - **an occluder coplanar with the receiver**: it casts nothing on it ([`cast`]).
+//!
 pub mod cast;
 pub mod map;
 pub mod projected;

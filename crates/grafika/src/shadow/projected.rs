@@ -16,10 +16,7 @@
 //! light on a plane (within 10⁻⁹ of the scene's size) casts none on it.
 
 use super::cast::shadow_on_plane;
-use crate::canvas::PixelRect;
-use crate::math::{vec3, Vec3};
 use crate::scene::{Scene, Shape, Surface};
-use crate::visible::screen::{clip_to_half_space, ScreenPolygon};
 use crate::visible::{for_each_span, Stats, Visibility};
 
 /// Per pixel (row 0 at the top) and light, whether a projected shadow darkens it.
@@ -33,18 +30,12 @@ pub fn shadowed(
     let lights = scene.lights.len();
     let mut dark = vec![false; w as usize * h as usize * lights];
     let super::cast::Setting {
-        view,
         facets,
+        projector,
         scale,
         ..
     } = super::cast::Setting::new(scene, surfaces, visibility);
-    let near = 1e-6 * scale;
-    let area = PixelRect {
-        x_min: 0,
-        y_min: 0,
-        x_max: w as i32 - 1,
-        y_max: h as i32 - 1,
-    };
+    let area = visibility.everywhere();
     for (l, light) in scene.lights.iter().enumerate() {
         let light = light.position;
         for (k, receiver) in surfaces.iter().enumerate() {
@@ -62,27 +53,8 @@ pub fn shadowed(
                 else {
                     continue;
                 };
-                // In front of the eye, then into the picture.
-                let eye: Vec<Vec3> = on_plane.iter().map(|&p| view.to_eye(p)).collect();
-                let eye = if view.perspective {
-                    clip_to_half_space(&eye, vec3(0.0, 0.0, 1.0), -near)
-                } else {
-                    eye
-                };
-                if eye.len() < 3 {
-                    continue;
-                }
-                let points: Vec<Vec3> = eye
-                    .iter()
-                    .map(|&e| {
-                        let (x, y) = view.to_pixel(e);
-                        vec3(x, y, 0.0)
-                    })
-                    .collect();
-                if !points.iter().all(|p| p.is_finite()) {
-                    continue;
-                }
-                let Some(sp) = ScreenPolygon::new(points, f.surface, f.face) else {
+                // Into the picture, clipped to the view.
+                let Some(sp) = super::cast::on_screen(&projector, f, on_plane) else {
                     continue;
                 };
                 stats.add("shadow polygons", 1);
