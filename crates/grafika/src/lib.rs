@@ -55,6 +55,7 @@ pub mod scene;
 pub mod shadow;
 pub mod showcase;
 pub mod text;
+pub mod texture;
 pub mod trace;
 pub mod transform;
 pub mod view;

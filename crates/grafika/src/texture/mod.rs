@@ -1,0 +1,399 @@
+//! Texture images and their sampling, as OpenGL 1.3 specifies them (section 3.8): the wrap modes
+//! (3.8.7), minification and magnification with the level of detail λ (3.8.8–3.8.9), the
+//! mipmap level choice, and the texture functions of glTexEnv (3.8.13, [`env`]).
+//!
+//! A texture is a stack of images, level 0 the largest; each texel is kept as four floats in
+//! [0, 1] with the image's base format (which components it has). Sampling works on the
+//! texture coordinates s, t, r scaled by the image's size: u = w·s, v = h·t, w = d·r.
+//!
+//! - **Wrap** (per coordinate): `Repeat` keeps the fractional part; `Clamp` clamps the
+//!   coordinate to [0, 1] and lets linear filtering reach the border colour beyond the edge
+//!   texels; `ClampToEdge` clamps to [1/2N, 1 − 1/2N], so only edge texels are used;
+//!   `ClampToBorder` clamps to [−1/2N, 1 + 1/2N], so the border colour takes over fully;
+//!   `MirroredRepeat` (1.4) reflects every other repetition.
+//! - **Nearest**: the texel whose cell holds (u, v, w); **linear**: the 2 × 2 (× 2) texels
+//!   around (u − ½, v − ½, w − ½), weighted by the fractional parts; a texel outside the image
+//!   under `Clamp` or `ClampToBorder` is the border colour.
+//! - **λ** = log₂ ρ, ρ the larger of the lengths of ∂(u, v, w)/∂x and ∂(u, v, w)/∂y, clamped to
+//!   [min LOD, max LOD]. λ ≤ c magnifies (c = ½ when magnifying linearly and minifying with a
+//!   `NEAREST_MIPMAP_*` filter, else 0), λ > c minifies.
+//! - **Mipmaps**: `*_MIPMAP_NEAREST` samples level d = base for λ ≤ ½, ⌈base + λ + ½⌉ − 1
+//!   up to q; `*_MIPMAP_LINEAR` blends levels ⌊base + λ⌋ and the next by the fraction of λ; q is
+//!   the smaller of the max level and the last level the base's size allows.
+
+pub mod env;
+
+use crate::error::{Error, Result};
+
+/// Which components an image has (its base internal format).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Base {
+    /// A.
+    Alpha,
+    /// L (red, green and blue alike).
+    Luminance,
+    /// L and A.
+    LuminanceAlpha,
+    /// I (all four alike).
+    Intensity,
+    /// R, G, B.
+    Rgb,
+    /// R, G, B, A.
+    Rgba,
+}
+
+/// What happens to a texture coordinate outside [0, 1].
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Wrap {
+    /// GL_REPEAT.
+    Repeat,
+    /// GL_CLAMP.
+    Clamp,
+    /// GL_CLAMP_TO_EDGE.
+    ClampToEdge,
+    /// GL_CLAMP_TO_BORDER.
+    ClampToBorder,
+    /// GL_MIRRORED_REPEAT.
+    MirroredRepeat,
+}
+
+/// A minification or magnification filter.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Filter {
+    /// GL_NEAREST.
+    Nearest,
+    /// GL_LINEAR.
+    Linear,
+    /// GL_NEAREST_MIPMAP_NEAREST.
+    NearestMipmapNearest,
+    /// GL_LINEAR_MIPMAP_NEAREST.
+    LinearMipmapNearest,
+    /// GL_NEAREST_MIPMAP_LINEAR.
+    NearestMipmapLinear,
+    /// GL_LINEAR_MIPMAP_LINEAR.
+    LinearMipmapLinear,
+}
+
+impl Filter {
+    /// Whether it uses mipmaps.
+    pub fn mipmapped(self) -> bool {
+        !matches!(self, Filter::Nearest | Filter::Linear)
+    }
+
+    /// The filter within one level: nearest or linear.
+    fn within_level(self) -> Filter {
+        match self {
+            Filter::Nearest | Filter::NearestMipmapNearest | Filter::NearestMipmapLinear => {
+                Filter::Nearest
+            }
+            _ => Filter::Linear,
+        }
+    }
+}
+
+/// One image of a texture: `width × height × depth` texels, row by row from t = 0, slice by
+/// slice from r = 0.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Image {
+    /// Width.
+    pub width: u32,
+    /// Height (1 for a 1D texture).
+    pub height: u32,
+    /// Depth (1 for 1D and 2D).
+    pub depth: u32,
+    /// Its base format.
+    pub base: Base,
+    /// RGBA per texel, in [0, 1]; the components the base format lacks are 0 (colour) or 1
+    /// (alpha).
+    pub texels: Vec<[f32; 4]>,
+}
+
+impl Image {
+    /// An image of these sizes from its texels (`width · height · depth` of them).
+    pub fn new(
+        width: u32,
+        height: u32,
+        depth: u32,
+        base: Base,
+        texels: Vec<[f32; 4]>,
+    ) -> Result<Image> {
+        let n = u64::from(width) * u64::from(height) * u64::from(depth);
+        if width == 0 || height == 0 || depth == 0 || n != texels.len() as u64 {
+            return Err(Error::Invalid {
+                what: "texture image",
+                detail: format!(
+                    "{width} × {height} × {depth} needs that many texels, not {}",
+                    texels.len()
+                ),
+            });
+        }
+        Ok(Image {
+            width,
+            height,
+            depth,
+            base,
+            texels,
+        })
+    }
+
+    #[inline]
+    fn texel(&self, i: i64, j: i64, k: i64) -> [f32; 4] {
+        self.texels[((k * i64::from(self.height) + j) * i64::from(self.width) + i) as usize]
+    }
+}
+
+/// How a texture is sampled (glTexParameter).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Params {
+    /// GL_TEXTURE_MIN_FILTER (initially NEAREST_MIPMAP_LINEAR).
+    pub min_filter: Filter,
+    /// GL_TEXTURE_MAG_FILTER: Nearest or Linear (initially LINEAR).
+    pub mag_filter: Filter,
+    /// GL_TEXTURE_WRAP_S, _T, _R (initially REPEAT).
+    pub wrap: [Wrap; 3],
+    /// GL_TEXTURE_BORDER_COLOR (initially transparent black).
+    pub border: [f32; 4],
+    /// GL_TEXTURE_MIN_LOD and MAX_LOD (initially −1000 and 1000).
+    pub lod: (f32, f32),
+    /// GL_TEXTURE_BASE_LEVEL and MAX_LEVEL (initially 0 and 1000).
+    pub levels: (u32, u32),
+}
+
+impl Default for Params {
+    fn default() -> Params {
+        Params {
+            min_filter: Filter::NearestMipmapLinear,
+            mag_filter: Filter::Linear,
+            wrap: [Wrap::Repeat; 3],
+            border: [0.0; 4],
+            lod: (-1000.0, 1000.0),
+            levels: (0, 1000),
+        }
+    }
+}
+
+/// How many coordinates a texture uses.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Dims {
+    /// s.
+    One,
+    /// s, t.
+    Two,
+    /// s, t, r.
+    Three,
+}
+
+/// A texture: its images by level and how it is sampled.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Texture {
+    /// 1D, 2D or 3D.
+    pub dims: Dims,
+    /// Level 0 first; `None` for a level not specified.
+    pub levels: Vec<Option<Image>>,
+    /// The sampling parameters.
+    pub params: Params,
+}
+
+/// The texel coordinate along one axis of `n` texels for coordinate `s` under `wrap`, before
+/// nearest or linear filtering picks texels: u = n·s after the wrap's clamping.
+fn wrapped_u(s: f32, n: u32, wrap: Wrap) -> f32 {
+    let nf = n as f32;
+    match wrap {
+        Wrap::Repeat | Wrap::MirroredRepeat => nf * s,
+        Wrap::Clamp => nf * s.clamp(0.0, 1.0),
+        Wrap::ClampToEdge => nf * s.clamp(0.5 / nf, 1.0 - 0.5 / nf),
+        Wrap::ClampToBorder => nf * s.clamp(-0.5 / nf, 1.0 + 0.5 / nf),
+    }
+}
+
+/// Texel index `i` along an axis of `n` under `wrap`: `None` for the border.
+#[inline]
+fn index(i: i64, n: u32, wrap: Wrap) -> Option<i64> {
+    let n = i64::from(n);
+    match wrap {
+        Wrap::Repeat => Some(i.rem_euclid(n)),
+        Wrap::MirroredRepeat => {
+            let m = i.rem_euclid(2 * n);
+            Some(if m < n { m } else { 2 * n - 1 - m })
+        }
+        Wrap::ClampToEdge => Some(i.clamp(0, n - 1)),
+        Wrap::Clamp | Wrap::ClampToBorder => (0..n).contains(&i).then_some(i),
+    }
+}
+
+impl Texture {
+    /// An empty texture of `dims` coordinates with the initial parameters.
+    pub fn new(dims: Dims) -> Texture {
+        Texture {
+            dims,
+            levels: Vec::new(),
+            params: Params::default(),
+        }
+    }
+
+    /// The last level q that mipmapping may use: the base level plus log₂ of its largest side,
+    /// no more than the max level.
+    pub fn last_level(&self) -> u32 {
+        let base = self.params.levels.0;
+        let Some(Some(img)) = self.levels.get(base as usize) else {
+            return base;
+        };
+        let side = img.width.max(img.height).max(img.depth);
+        (base + (31 - side.leading_zeros())).min(self.params.levels.1)
+    }
+
+    /// Whether it can be sampled: its base level exists and, when the minification filter uses
+    /// mipmaps, every level from base to q exists with halved sizes (the spec's completeness).
+    pub fn is_complete(&self) -> bool {
+        let base = self.params.levels.0 as usize;
+        let Some(Some(first)) = self.levels.get(base) else {
+            return false;
+        };
+        if !self.params.min_filter.mipmapped() {
+            return true;
+        }
+        let (mut w, mut h, mut d) = (first.width, first.height, first.depth);
+        for level in base + 1..=self.last_level() as usize {
+            (w, h, d) = ((w / 2).max(1), (h / 2).max(1), (d / 2).max(1));
+            match self.levels.get(level) {
+                Some(Some(img))
+                    if img.width == w
+                        && img.height == h
+                        && img.depth == d
+                        && img.base == first.base => {}
+                _ => return false,
+            }
+        }
+        true
+    }
+
+    /// The texel colour at coordinates `str` with level of detail `lambda` (log₂ of the scale
+    /// factor, before the LOD clamp). An incomplete texture samples as if texturing were off:
+    /// `None`.
+    pub fn sample(&self, str: [f32; 3], lambda: f32) -> Option<[f32; 4]> {
+        if !self.is_complete() {
+            return None;
+        }
+        let p = &self.params;
+        let lambda = lambda.clamp(p.lod.0, p.lod.1);
+        let c = if p.mag_filter == Filter::Linear
+            && matches!(
+                p.min_filter,
+                Filter::NearestMipmapNearest | Filter::NearestMipmapLinear
+            ) {
+            0.5
+        } else {
+            0.0
+        };
+        let base = p.levels.0;
+        let level = |d: u32| self.levels[d as usize].as_ref().expect("complete");
+        if lambda <= c || lambda.is_nan() {
+            return Some(self.filtered(level(base), str, p.mag_filter));
+        }
+        let within = p.min_filter.within_level();
+        let q = self.last_level();
+        let at = base as f32 + lambda;
+        Some(match p.min_filter {
+            Filter::Nearest | Filter::Linear => self.filtered(level(base), str, p.min_filter),
+            Filter::NearestMipmapNearest | Filter::LinearMipmapNearest => {
+                let d = if lambda <= 0.5 {
+                    base
+                } else if at <= q as f32 + 0.5 {
+                    ((at + 0.5).ceil() as u32).saturating_sub(1).clamp(base, q)
+                } else {
+                    q
+                };
+                self.filtered(level(d), str, within)
+            }
+            Filter::NearestMipmapLinear | Filter::LinearMipmapLinear => {
+                if at >= q as f32 {
+                    self.filtered(level(q), str, within)
+                } else {
+                    let d1 = at.floor() as u32;
+                    let f = at - at.floor();
+                    let t1 = self.filtered(level(d1), str, within);
+                    let t2 = self.filtered(level(d1 + 1), str, within);
+                    [0, 1, 2, 3].map(|k| (1.0 - f) * t1[k] + f * t2[k])
+                }
+            }
+        })
+    }
+
+    /// `img` sampled at `str` by `filter` (Nearest or Linear).
+    fn filtered(&self, img: &Image, str: [f32; 3], filter: Filter) -> [f32; 4] {
+        let p = &self.params;
+        let axes = match self.dims {
+            Dims::One => 1,
+            Dims::Two => 2,
+            Dims::Three => 3,
+        };
+        let sizes = [img.width, img.height, img.depth];
+        let mut u = [0.0f32; 3];
+        for a in 0..axes {
+            u[a] = wrapped_u(str[a], sizes[a], p.wrap[a]);
+        }
+        let fetch = |ijk: [i64; 3]| -> [f32; 4] {
+            let mut at = [0i64; 3];
+            for a in 0..3 {
+                if a >= axes {
+                    at[a] = 0;
+                    continue;
+                }
+                match index(ijk[a], sizes[a], p.wrap[a]) {
+                    Some(i) => at[a] = i,
+                    None => return p.border,
+                }
+            }
+            img.texel(at[0], at[1], at[2])
+        };
+        if filter == Filter::Nearest {
+            let mut ijk = [0i64; 3];
+            for a in 0..axes {
+                let n = i64::from(sizes[a]);
+                let i = u[a].floor() as i64;
+                // s = 1 exactly, clamped, falls in the last texel (REPEAT wraps it to 0).
+                let repeats = matches!(p.wrap[a], Wrap::Repeat | Wrap::MirroredRepeat);
+                ijk[a] = if !repeats && i == n && u[a] == n as f32 {
+                    n - 1
+                } else {
+                    i
+                };
+            }
+            return fetch(ijk);
+        }
+        // Linear: the texels around u − ½ on each axis, weighted.
+        let mut lo = [0i64; 3];
+        let mut frac = [0.0f32; 3];
+        for a in 0..axes {
+            let x = u[a] - 0.5;
+            lo[a] = x.floor() as i64;
+            frac[a] = x - x.floor();
+        }
+        let mut out = [0.0f32; 4];
+        let corners = 1usize << axes;
+        for corner in 0..corners {
+            let mut ijk = lo;
+            let mut weight = 1.0f32;
+            for a in 0..axes {
+                let up = (corner >> a) & 1 == 1;
+                ijk[a] += i64::from(up);
+                weight *= if up { frac[a] } else { 1.0 - frac[a] };
+            }
+            let t = fetch(ijk);
+            for k in 0..4 {
+                out[k] += weight * t[k];
+            }
+        }
+        out
+    }
+}
+
+/// The level of detail λ = log₂ ρ of a fragment whose texel coordinates (u, v, w) change by
+/// `dx` per pixel step in x and `dy` per step in y.
+pub fn lambda(dx: [f32; 3], dy: [f32; 3]) -> f32 {
+    let len = |d: [f32; 3]| (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+    len(dx).max(len(dy)).log2()
+}
+
+#[cfg(test)]
+mod tests;

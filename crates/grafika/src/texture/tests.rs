@@ -1,0 +1,353 @@
+use proptest::prelude::*;
+
+use super::*;
+
+/// The specification's sampling written again, independently and in f64: a linear filter as
+/// the tent weight max(0, 1 − |u − (x + ½)|) of every texel slot x near u, each slot wrapped
+/// (or the border beyond the image), the mipmap level chosen by section 3.8.8's formulas.
+mod spec {
+    use super::super::{Dims, Filter, Image, Params, Texture, Wrap};
+
+    fn u_of(s: f64, n: u32, wrap: Wrap) -> f64 {
+        let n = f64::from(n);
+        match wrap {
+            Wrap::Repeat | Wrap::MirroredRepeat => n * s,
+            Wrap::Clamp => n * s.clamp(0.0, 1.0),
+            Wrap::ClampToEdge => n * s.clamp(0.5 / n, 1.0 - 0.5 / n),
+            Wrap::ClampToBorder => n * s.clamp(-0.5 / n, 1.0 + 0.5 / n),
+        }
+    }
+
+    /// Slot x of an axis of n texels: the texel, or `None` for the border colour.
+    fn slot(x: i64, n: u32, wrap: Wrap) -> Option<i64> {
+        let n = i64::from(n);
+        match wrap {
+            Wrap::Repeat => Some(((x % n) + n) % n),
+            Wrap::MirroredRepeat => {
+                // Slots 0..n forwards, n..2n backwards, and so on.
+                let period = ((x % (2 * n)) + 2 * n) % (2 * n);
+                Some(if period < n {
+                    period
+                } else {
+                    2 * n - 1 - period
+                })
+            }
+            Wrap::ClampToEdge => Some(x.max(0).min(n - 1)),
+            Wrap::Clamp | Wrap::ClampToBorder => {
+                if x >= 0 && x < n {
+                    Some(x)
+                } else {
+                    None
+                }
+            }
+        }
+    }
+
+    fn axes(t: &Texture) -> usize {
+        match t.dims {
+            Dims::One => 1,
+            Dims::Two => 2,
+            Dims::Three => 3,
+        }
+    }
+
+    fn texel(img: &Image, p: &Params, axes: usize, x: [i64; 3]) -> [f64; 4] {
+        let sizes = [img.width, img.height, img.depth];
+        let mut at = [0i64; 3];
+        for a in 0..axes {
+            match slot(x[a], sizes[a], p.wrap[a]) {
+                Some(i) => at[a] = i,
+                None => return p.border.map(f64::from),
+            }
+        }
+        let k = ((at[2] * i64::from(img.height) + at[1]) * i64::from(img.width) + at[0]) as usize;
+        img.texels[k].map(f64::from)
+    }
+
+    pub fn filtered(t: &Texture, img: &Image, s: [f64; 3], linear: bool) -> [f64; 4] {
+        let p = &t.params;
+        let axes = axes(t);
+        let sizes = [img.width, img.height, img.depth];
+        let u: Vec<f64> = (0..axes).map(|a| u_of(s[a], sizes[a], p.wrap[a])).collect();
+        if !linear {
+            let mut x = [0i64; 3];
+            for a in 0..axes {
+                let n = f64::from(sizes[a]);
+                let repeats = matches!(p.wrap[a], Wrap::Repeat | Wrap::MirroredRepeat);
+                x[a] = if !repeats && u[a] == n {
+                    sizes[a] as i64 - 1
+                } else {
+                    u[a].floor() as i64
+                };
+            }
+            return texel(img, p, axes, x);
+        }
+        // Every slot combination within two of u on each axis, by its tent weight.
+        let mut out = [0.0f64; 4];
+        let ranges: Vec<Vec<(i64, f64)>> = (0..axes)
+            .map(|a| {
+                let base = u[a].floor() as i64;
+                (base - 2..=base + 2)
+                    .map(|x| (x, (1.0 - (u[a] - (x as f64 + 0.5)).abs()).max(0.0)))
+                    .filter(|&(_, w)| w > 0.0)
+                    .collect()
+            })
+            .collect();
+        let mut walk = vec![0usize; axes];
+        loop {
+            let mut x = [0i64; 3];
+            let mut w = 1.0;
+            for a in 0..axes {
+                let (xa, wa) = ranges[a][walk[a]];
+                x[a] = xa;
+                w *= wa;
+            }
+            let c = texel(img, p, axes, x);
+            for k in 0..4 {
+                out[k] += w * c[k];
+            }
+            // The next combination.
+            let mut a = 0;
+            loop {
+                if a == axes {
+                    return out;
+                }
+                walk[a] += 1;
+                if walk[a] < ranges[a].len() {
+                    break;
+                }
+                walk[a] = 0;
+                a += 1;
+            }
+        }
+    }
+
+    pub fn sample(t: &Texture, s: [f64; 3], lambda: f64) -> [f64; 4] {
+        let p = &t.params;
+        let lambda = lambda.max(f64::from(p.lod.0)).min(f64::from(p.lod.1));
+        let base = p.levels.0 as usize;
+        let first = t.levels[base].as_ref().unwrap();
+        let side = first.width.max(first.height).max(first.depth);
+        let q = (base + (f64::from(side).log2().round() as usize)).min(p.levels.1 as usize);
+        let c = if p.mag_filter == Filter::Linear
+            && (p.min_filter == Filter::NearestMipmapNearest
+                || p.min_filter == Filter::NearestMipmapLinear)
+        {
+            0.5
+        } else {
+            0.0
+        };
+        let level = |d: usize| t.levels[d].as_ref().unwrap();
+        if lambda <= c {
+            return filtered(t, first, s, p.mag_filter == Filter::Linear);
+        }
+        let linear_within = matches!(
+            p.min_filter,
+            Filter::Linear | Filter::LinearMipmapNearest | Filter::LinearMipmapLinear
+        );
+        match p.min_filter {
+            Filter::Nearest | Filter::Linear => filtered(t, first, s, linear_within),
+            Filter::NearestMipmapNearest | Filter::LinearMipmapNearest => {
+                let at = base as f64 + lambda;
+                let d = if lambda <= 0.5 {
+                    base
+                } else if at <= q as f64 + 0.5 {
+                    (at + 0.5).ceil() as usize - 1
+                } else {
+                    q
+                };
+                filtered(t, level(d), s, linear_within)
+            }
+            _ => {
+                let at = base as f64 + lambda;
+                if at >= q as f64 {
+                    return filtered(t, level(q), s, linear_within);
+                }
+                let d1 = at.floor() as usize;
+                let f = lambda - lambda.floor();
+                let (a, b) = (
+                    filtered(t, level(d1), s, linear_within),
+                    filtered(t, level(d1 + 1), s, linear_within),
+                );
+                [0, 1, 2, 3].map(|k| (1.0 - f) * a[k] + f * b[k])
+            }
+        }
+    }
+}
+
+const FILTERS: [Filter; 6] = [
+    Filter::Nearest,
+    Filter::Linear,
+    Filter::NearestMipmapNearest,
+    Filter::LinearMipmapNearest,
+    Filter::NearestMipmapLinear,
+    Filter::LinearMipmapLinear,
+];
+const WRAPS: [Wrap; 5] = [
+    Wrap::Repeat,
+    Wrap::Clamp,
+    Wrap::ClampToEdge,
+    Wrap::ClampToBorder,
+    Wrap::MirroredRepeat,
+];
+
+/// A random complete texture: `dims`, level 0 of 2^log2 sides, every level down to 1 × 1 of
+/// random texels, random parameters.
+fn texture(dims: Dims, log2: [u32; 3], seed: u64, pick: [usize; 6], lod: (f32, f32)) -> Texture {
+    let mut x = seed | 1;
+    let mut next = move || {
+        x ^= x << 13;
+        x ^= x >> 7;
+        x ^= x << 17;
+        (x >> 40) as f32 / (1u64 << 24) as f32
+    };
+    let axes = match dims {
+        Dims::One => 1,
+        Dims::Two => 2,
+        Dims::Three => 3,
+    };
+    let mut size = [1u32; 3];
+    for a in 0..axes {
+        size[a] = 1 << log2[a];
+    }
+    let mut t = Texture::new(dims);
+    loop {
+        let n = (size[0] * size[1] * size[2]) as usize;
+        let texels = (0..n).map(|_| [next(), next(), next(), next()]).collect();
+        t.levels.push(Some(
+            Image::new(size[0], size[1], size[2], Base::Rgba, texels).unwrap(),
+        ));
+        if size.iter().all(|&s| s == 1) {
+            break;
+        }
+        size = size.map(|s| (s / 2).max(1));
+    }
+    let top = t.levels.len() as u32 - 1;
+    t.params = Params {
+        min_filter: FILTERS[pick[0] % 6],
+        mag_filter: [Filter::Nearest, Filter::Linear][pick[1] % 2],
+        wrap: [WRAPS[pick[2] % 5], WRAPS[pick[3] % 5], WRAPS[pick[4] % 5]],
+        border: [next(), next(), next(), next()],
+        lod,
+        levels: (0, [top, 1000, top.saturating_sub(1)][pick[5] % 3]),
+    };
+    t
+}
+
+/// Whether u = n·s lies within `eps` of a texel boundary (for nearest) or of a texel centre
+/// (where linear filtering changes texels) on some axis of some level: there f32 and f64 may
+/// round to different texels, both right.
+fn near_a_boundary(t: &Texture, s: [f32; 3]) -> bool {
+    let axes = match t.dims {
+        Dims::One => 1,
+        Dims::Two => 2,
+        Dims::Three => 3,
+    };
+    t.levels.iter().flatten().any(|img| {
+        let sizes = [img.width, img.height, img.depth];
+        (0..axes).any(|a| {
+            let u = f64::from(s[a]) * f64::from(sizes[a]);
+            let d = |v: f64| (v - v.round()).abs() < 1e-3;
+            d(u) || d(u - 0.5) || s[a].abs() > 4.0
+        })
+    })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(600))]
+
+    #[test]
+    fn sampling_equals_the_specification_in_f64(
+        dims in 0usize..3,
+        log2 in prop::array::uniform3(0u32..4),
+        seed in any::<u64>(),
+        pick in prop::array::uniform6(0usize..30),
+        s in prop::array::uniform3(-2.5f32..2.5),
+        // λ away from the integers and halves where the level choice switches.
+        lambda_eighths in -24i32..48,
+        lod in (-3i32..2, 0i32..6),
+    ) {
+        let dims = [Dims::One, Dims::Two, Dims::Three][dims];
+        let lod = (lod.0 as f32 - 0.03125, (lod.0 + lod.1) as f32 + 0.03125);
+        let t = texture(dims, log2, seed, pick, lod);
+        prop_assume!(!near_a_boundary(&t, s));
+        let lambda = lambda_eighths as f32 / 8.0 + 1.0 / 16.0;
+        prop_assert!(t.is_complete());
+        let got = t.sample(s, lambda).unwrap();
+        let want = spec::sample(&t, s.map(f64::from), f64::from(lambda));
+        for k in 0..4 {
+            prop_assert!((f64::from(got[k]) - want[k]).abs() < 1e-4, "{:?} vs {:?} at {:?} λ {}", got, want, s, lambda);
+        }
+    }
+}
+
+#[test]
+fn completeness_follows_the_levels() {
+    let img = |n: u32| {
+        Image::new(
+            n,
+            n,
+            1,
+            Base::Rgb,
+            vec![[0.5, 0.5, 0.5, 1.0]; (n * n) as usize],
+        )
+        .unwrap()
+    };
+    let mut t = Texture::new(Dims::Two);
+    assert!(!t.is_complete(), "no image");
+    t.levels.push(Some(img(4)));
+    assert!(!t.is_complete(), "mipmapped without levels 1 and 2");
+    t.params.min_filter = Filter::Linear;
+    assert!(t.is_complete());
+    t.params.min_filter = Filter::LinearMipmapLinear;
+    t.levels.push(Some(img(2)));
+    t.levels.push(Some(img(2)));
+    assert!(!t.is_complete(), "level 2 of the wrong size");
+    t.levels[2] = Some(img(1));
+    assert!(t.is_complete());
+    assert_eq!(t.last_level(), 2);
+    t.params.levels.1 = 1;
+    assert_eq!(t.last_level(), 1);
+    assert!(Image::new(0, 1, 1, Base::Rgb, vec![]).is_err());
+    assert!(Image::new(2, 2, 1, Base::Rgb, vec![[0.0; 4]; 3]).is_err());
+    // An incomplete texture samples as no texture.
+    t.levels.truncate(1);
+    t.params.levels.1 = 1000;
+    assert_eq!(t.sample([0.5, 0.5, 0.0], 0.0), None);
+}
+
+/// A magnified 2 × 2 checkerboard: nearest keeps the squares, linear blends them at the
+/// middle; REPEAT wraps to the opposite edge, CLAMP_TO_EDGE stays on it, CLAMP_TO_BORDER
+/// reaches the border colour.
+#[test]
+fn a_checkerboard_magnified_by_hand() {
+    let (b, w) = ([0.0, 0.0, 0.0, 1.0], [1.0, 1.0, 1.0, 1.0]);
+    let mut t = Texture::new(Dims::Two);
+    t.levels.push(Some(
+        Image::new(2, 2, 1, Base::Rgb, vec![b, w, w, b]).unwrap(),
+    ));
+    t.params.min_filter = Filter::Nearest;
+    t.params.mag_filter = Filter::Nearest;
+    assert_eq!(t.sample([0.25, 0.25, 0.0], -2.0), Some(b));
+    assert_eq!(t.sample([0.75, 0.25, 0.0], -2.0), Some(w));
+    assert_eq!(t.sample([1.25, 0.25, 0.0], -2.0), Some(b), "repeat");
+    t.params.mag_filter = Filter::Linear;
+    assert_eq!(t.sample([0.5, 0.5, 0.0], -2.0), Some([0.5, 0.5, 0.5, 1.0]));
+    // At s = 0 under REPEAT the left texel's neighbour is the right edge's: half and half.
+    assert_eq!(t.sample([0.0, 0.25, 0.0], -2.0), Some([0.5, 0.5, 0.5, 1.0]));
+    t.params.wrap = [Wrap::ClampToEdge; 3];
+    assert_eq!(t.sample([0.0, 0.25, 0.0], -2.0), Some(b));
+    t.params.wrap = [Wrap::ClampToBorder; 3];
+    t.params.border = [1.0, 0.0, 0.0, 1.0];
+    assert_eq!(
+        t.sample([-1.0, -1.0, 0.0], -2.0),
+        Some([1.0, 0.0, 0.0, 1.0])
+    );
+}
+
+#[test]
+fn lambda_is_log2_of_the_longer_derivative() {
+    assert_eq!(lambda([2.0, 0.0, 0.0], [0.0, 1.0, 0.0]), 1.0);
+    assert_eq!(lambda([0.5, 0.0, 0.0], [0.0, 0.25, 0.0]), -1.0);
+    assert_eq!(lambda([3.0, 4.0, 0.0], [0.0, 0.0, 0.0]), 5f32.log2());
+}
