@@ -1,6 +1,6 @@
 //! Texture images and their sampling, as OpenGL 1.3 specifies them (section 3.8): the wrap modes
 //! (3.8.7), minification and magnification with the level of detail λ (3.8.8–3.8.9), the
-//! mipmap level choice, and the texture functions of glTexEnv (3.8.13, [`env`]).
+//! mipmap level choice, and the texture functions of glTexEnv (3.8.13, [`mod@env`]).
 //!
 //! A texture is a stack of images, level 0 the largest; each texel is kept as four floats in
 //! [0, 1] with the image's base format (which components it has). Sampling works on the
