@@ -49,6 +49,7 @@ pub mod hidden;
 pub mod light;
 pub mod math;
 pub mod pipeline;
+pub mod pixels;
 pub mod plot;
 pub mod raster;
 pub mod scene;

@@ -1,0 +1,528 @@
+//! Pixel transfer from client memory (OpenGL 1.3 §3.6.4, "Unpacking"): how glTexImage,
+//! glDrawPixels (and, packing the other way, glReadPixels) read an image of groups of
+//! elements under glPixelStore's settings, and what values its components stand for.
+//!
+//! - **Addressing.** A row holds `row_length` groups (or `width` when that is 0) of n
+//!   elements of s bytes, padded to `alignment` bytes when s < alignment; an image holds
+//!   `image_height` rows (or `height`); reading starts `skip_images` images, `skip_rows` rows
+//!   and `skip_pixels` groups in. `swap_bytes` reverses each multi-byte element.
+//! - **Elements.** A packed type (`UNSIGNED_SHORT_5_6_5`, …) is one element per group whose
+//!   bit fields are the components, most significant field first — or least significant first
+//!   for a `_REV` type — in the format's order (so BGRA's first field is blue). GL_BITMAP is
+//!   one bit per group, most significant bit first unless `lsb_first`.
+//! - **Values.** An unsigned b-bit integer c stands for c / (2ᵇ − 1), a signed one for
+//!   (2c + 1) / (2ᵇ − 1), floats for themselves; colour and depth components are converted so,
+//!   stencil and colour indices stay integers. LUMINANCE becomes R = G = B = L, and the
+//!   components a format lacks are 0 (colour) and 1 (alpha).
+
+use crate::gl::consts as gl;
+
+/// glPixelStore's unpacking (or packing) settings.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Store {
+    /// GL_UNPACK_ALIGNMENT: 1, 2, 4 or 8 (initially 4).
+    pub alignment: usize,
+    /// GL_UNPACK_ROW_LENGTH (0: the width).
+    pub row_length: usize,
+    /// GL_UNPACK_SKIP_PIXELS.
+    pub skip_pixels: usize,
+    /// GL_UNPACK_SKIP_ROWS.
+    pub skip_rows: usize,
+    /// GL_UNPACK_SKIP_IMAGES.
+    pub skip_images: usize,
+    /// GL_UNPACK_IMAGE_HEIGHT (0: the height).
+    pub image_height: usize,
+    /// GL_UNPACK_SWAP_BYTES.
+    pub swap_bytes: bool,
+    /// GL_UNPACK_LSB_FIRST.
+    pub lsb_first: bool,
+}
+
+impl Default for Store {
+    fn default() -> Store {
+        Store {
+            alignment: 4,
+            row_length: 0,
+            skip_pixels: 0,
+            skip_rows: 0,
+            skip_images: 0,
+            image_height: 0,
+            swap_bytes: false,
+            lsb_first: false,
+        }
+    }
+}
+
+/// Why an image cannot be read: the GL error to set.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Refused {
+    /// GL_INVALID_ENUM: not a format or type.
+    Enum,
+    /// GL_INVALID_OPERATION: a packed type whose fields do not match the format's components,
+    /// or GL_BITMAP with a format other than an index.
+    Operation,
+    /// GL_INVALID_VALUE: a negative size.
+    Value,
+}
+
+/// The format's components, in order, as indices into RGBA (4 = depth, 5 = stencil or index,
+/// 6 = luminance); `None` for an unknown format.
+fn components(format: u32) -> Option<&'static [usize]> {
+    Some(match format {
+        gl::RED => &[0],
+        gl::GREEN => &[1],
+        gl::BLUE => &[2],
+        gl::ALPHA => &[3],
+        gl::RGB => &[0, 1, 2],
+        gl::RGBA => &[0, 1, 2, 3],
+        gl::BGR => &[2, 1, 0],
+        gl::BGRA => &[2, 1, 0, 3],
+        gl::LUMINANCE => &[6],
+        gl::LUMINANCE_ALPHA => &[6, 3],
+        gl::DEPTH_COMPONENT => &[4],
+        gl::STENCIL_INDEX | gl::COLOR_INDEX => &[5],
+        _ => return None,
+    })
+}
+
+/// A packed type's bit fields, first component first: (shift, bits).
+fn fields(kind: u32) -> Option<&'static [(u32, u32)]> {
+    Some(match kind {
+        gl::UNSIGNED_BYTE_3_3_2 => &[(5, 3), (2, 3), (0, 2)],
+        gl::UNSIGNED_BYTE_2_3_3_REV => &[(0, 3), (3, 3), (6, 2)],
+        gl::UNSIGNED_SHORT_5_6_5 => &[(11, 5), (5, 6), (0, 5)],
+        gl::UNSIGNED_SHORT_5_6_5_REV => &[(0, 5), (5, 6), (11, 5)],
+        gl::UNSIGNED_SHORT_4_4_4_4 => &[(12, 4), (8, 4), (4, 4), (0, 4)],
+        gl::UNSIGNED_SHORT_4_4_4_4_REV => &[(0, 4), (4, 4), (8, 4), (12, 4)],
+        gl::UNSIGNED_SHORT_5_5_5_1 => &[(11, 5), (6, 5), (1, 5), (0, 1)],
+        gl::UNSIGNED_SHORT_1_5_5_5_REV => &[(0, 5), (5, 5), (10, 5), (15, 1)],
+        gl::UNSIGNED_INT_8_8_8_8 => &[(24, 8), (16, 8), (8, 8), (0, 8)],
+        gl::UNSIGNED_INT_8_8_8_8_REV => &[(0, 8), (8, 8), (16, 8), (24, 8)],
+        gl::UNSIGNED_INT_10_10_10_2 => &[(22, 10), (12, 10), (2, 10), (0, 2)],
+        gl::UNSIGNED_INT_2_10_10_10_REV => &[(0, 10), (10, 10), (20, 10), (30, 2)],
+        _ => return None,
+    })
+}
+
+/// Bytes per element of `kind` (0 for GL_BITMAP); `None` for an unknown type.
+fn element_bytes(kind: u32) -> Option<usize> {
+    Some(match kind {
+        gl::BITMAP => 0,
+        gl::UNSIGNED_BYTE | gl::BYTE | gl::UNSIGNED_BYTE_3_3_2 | gl::UNSIGNED_BYTE_2_3_3_REV => 1,
+        gl::UNSIGNED_SHORT
+        | gl::SHORT
+        | gl::UNSIGNED_SHORT_5_6_5
+        | gl::UNSIGNED_SHORT_5_6_5_REV
+        | gl::UNSIGNED_SHORT_4_4_4_4
+        | gl::UNSIGNED_SHORT_4_4_4_4_REV
+        | gl::UNSIGNED_SHORT_5_5_5_1
+        | gl::UNSIGNED_SHORT_1_5_5_5_REV => 2,
+        gl::UNSIGNED_INT
+        | gl::INT
+        | gl::FLOAT
+        | gl::UNSIGNED_INT_8_8_8_8
+        | gl::UNSIGNED_INT_8_8_8_8_REV
+        | gl::UNSIGNED_INT_10_10_10_2
+        | gl::UNSIGNED_INT_2_10_10_10_REV => 4,
+        _ => return None,
+    })
+}
+
+/// An image's layout in client memory.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Layout {
+    comps: &'static [usize],
+    kind: u32,
+    /// Bytes per element (0: bits).
+    size: usize,
+    /// Elements per group.
+    per_group: usize,
+    /// The sizes.
+    width: usize,
+    height: usize,
+    depth: usize,
+    store: Store,
+}
+
+impl Layout {
+    /// The layout of a `width × height × depth` image of `format` and `kind` under `store`,
+    /// or the GL error.
+    pub fn new(
+        store: Store,
+        width: i32,
+        height: i32,
+        depth: i32,
+        format: u32,
+        kind: u32,
+    ) -> Result<Layout, Refused> {
+        let comps = components(format).ok_or(Refused::Enum)?;
+        let size = element_bytes(kind).ok_or(Refused::Enum)?;
+        let packed = fields(kind);
+        if packed.is_some_and(|f| f.len() != comps.len()) {
+            return Err(Refused::Operation);
+        }
+        if kind == gl::BITMAP && comps != [5] {
+            return Err(Refused::Operation);
+        }
+        let size_of = |v: i32| usize::try_from(v).map_err(|_| Refused::Value);
+        Ok(Layout {
+            comps,
+            kind,
+            size,
+            per_group: if packed.is_some() { 1 } else { comps.len() },
+            width: size_of(width)?,
+            height: size_of(height)?,
+            depth: size_of(depth)?,
+            store,
+        })
+    }
+
+    /// Bytes in a row (bits rows rounded up to bytes), padded to the alignment.
+    fn row_bytes(&self) -> usize {
+        let groups = if self.store.row_length > 0 {
+            self.store.row_length
+        } else {
+            self.width
+        };
+        let a = self.store.alignment.max(1);
+        if self.size == 0 {
+            return groups.div_ceil(8).div_ceil(a) * a;
+        }
+        let bytes = groups * self.per_group * self.size;
+        if self.size >= a {
+            bytes
+        } else {
+            bytes.div_ceil(a) * a
+        }
+    }
+
+    fn image_bytes(&self) -> usize {
+        let rows = if self.store.image_height > 0 {
+            self.store.image_height
+        } else {
+            self.height
+        };
+        rows * self.row_bytes()
+    }
+
+    /// Where group (i, j, k) starts: its byte, and for bitmaps the bit within it.
+    fn at(&self, i: usize, j: usize, k: usize) -> (usize, usize) {
+        let s = &self.store;
+        let base = (s.skip_images + k) * self.image_bytes() + (s.skip_rows + j) * self.row_bytes();
+        if self.size == 0 {
+            let bit = s.skip_pixels + i;
+            (base + bit / 8, bit % 8)
+        } else {
+            (base + (s.skip_pixels + i) * self.per_group * self.size, 0)
+        }
+    }
+
+    /// How many bytes from the start of the data the image reaches: what a caller must
+    /// provide. 0 for an empty image.
+    pub fn extent(&self) -> usize {
+        if self.width == 0 || self.height == 0 || self.depth == 0 {
+            return 0;
+        }
+        let (last, _) = self.at(self.width - 1, self.height - 1, self.depth - 1);
+        last + self.size.max(1) * self.per_group
+    }
+
+    /// Element `e` of the group at byte `at` as an unsigned integer (swapped if asked).
+    fn raw(&self, data: &[u8], at: usize, e: usize) -> u32 {
+        let b = &data[at + e * self.size..at + (e + 1) * self.size];
+        let mut bytes = [0u8; 4];
+        bytes[..self.size].copy_from_slice(b);
+        if self.store.swap_bytes {
+            bytes[..self.size].reverse();
+        }
+        match self.size {
+            1 => u32::from(bytes[0]),
+            2 => u32::from(u16::from_ne_bytes([bytes[0], bytes[1]])),
+            _ => u32::from_ne_bytes(bytes),
+        }
+    }
+
+    /// The group at (i, j, k) as RGBA, depth and index: [R, G, B, A, depth, index], the
+    /// missing colour components 0 and alpha 1.
+    fn group(&self, data: &[u8], i: usize, j: usize, k: usize) -> [f64; 6] {
+        let (at, bit) = self.at(i, j, k);
+        let mut v = [0.0, 0.0, 0.0, 1.0, 0.0, 0.0];
+        let mut put = |c: usize, x: f64| {
+            if c == 6 {
+                v[0] = x;
+                v[1] = x;
+                v[2] = x;
+            } else {
+                v[c] = x;
+            }
+        };
+        if self.size == 0 {
+            let shift = if self.store.lsb_first { bit } else { 7 - bit };
+            put(5, f64::from((data[at] >> shift) & 1));
+            return v;
+        }
+        if let Some(f) = fields(self.kind) {
+            let word = self.raw(data, at, 0);
+            for (&c, &(shift, bits)) in self.comps.iter().zip(f) {
+                let max = (1u32 << bits) - 1;
+                put(c, f64::from((word >> shift) & max) / f64::from(max));
+            }
+            return v;
+        }
+        for (e, &c) in self.comps.iter().enumerate() {
+            let r = self.raw(data, at, e);
+            let index = c == 5;
+            let x = match self.kind {
+                gl::FLOAT => f64::from(f32::from_bits(r)),
+                gl::UNSIGNED_BYTE | gl::UNSIGNED_SHORT | gl::UNSIGNED_INT if index => f64::from(r),
+                gl::UNSIGNED_BYTE => f64::from(r) / 255.0,
+                gl::UNSIGNED_SHORT => f64::from(r) / 65535.0,
+                gl::UNSIGNED_INT => f64::from(r) / 4_294_967_295.0,
+                gl::BYTE if index => f64::from(r as u8 as i8),
+                gl::SHORT if index => f64::from(r as u16 as i16),
+                gl::INT if index => f64::from(r as i32),
+                gl::BYTE => (2.0 * f64::from(r as u8 as i8) + 1.0) / 255.0,
+                gl::SHORT => (2.0 * f64::from(r as u16 as i16) + 1.0) / 65535.0,
+                _ => (2.0 * f64::from(r as i32) + 1.0) / 4_294_967_295.0,
+            };
+            put(c, x);
+        }
+        v
+    }
+
+    /// Every group of the image, row by row from the first, slice by slice: [R, G, B, A,
+    /// depth, index]. `None` when `data` is shorter than [`Layout::extent`].
+    pub fn unpack(&self, data: &[u8]) -> Option<Vec<[f64; 6]>> {
+        if data.len() < self.extent() {
+            return None;
+        }
+        let mut out = Vec::with_capacity(self.width * self.height * self.depth);
+        for k in 0..self.depth {
+            for j in 0..self.height {
+                for i in 0..self.width {
+                    out.push(self.group(data, i, j, k));
+                }
+            }
+        }
+        Some(out)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn layout(w: i32, h: i32, format: u32, kind: u32) -> Layout {
+        Layout::new(Store::default(), w, h, 1, format, kind).unwrap()
+    }
+
+    #[test]
+    fn bytes_shorts_ints_and_floats_become_values() {
+        let l = layout(2, 1, gl::RGB, gl::UNSIGNED_BYTE);
+        let g = l.unpack(&[255, 0, 51, 102, 204, 255]).unwrap();
+        assert_eq!(g[0][..4], [1.0, 0.0, 0.2, 1.0]);
+        assert_eq!(g[1][..4], [0.4, 0.8, 1.0, 1.0]);
+        // Signed: (2c + 1) / (2⁸ − 1); −128 is −1, 127 is 1.
+        let l = layout(1, 1, gl::LUMINANCE_ALPHA, gl::BYTE);
+        let g = l.unpack(&[127, 0x80]).unwrap();
+        assert_eq!(g[0][..4], [1.0, 1.0, 1.0, -1.0]);
+        let l = layout(1, 1, gl::ALPHA, gl::UNSIGNED_SHORT);
+        let g = l.unpack(&0x8000u16.to_ne_bytes()).unwrap();
+        assert_eq!(g[0][..3], [0.0, 0.0, 0.0]);
+        assert!((g[0][3] - 32768.0 / 65535.0).abs() < 1e-15);
+        let l = layout(1, 1, gl::DEPTH_COMPONENT, gl::FLOAT);
+        assert_eq!(l.unpack(&0.25f32.to_ne_bytes()).unwrap()[0][4], 0.25);
+        let l = layout(1, 1, gl::STENCIL_INDEX, gl::UNSIGNED_INT);
+        assert_eq!(l.unpack(&70_000u32.to_ne_bytes()).unwrap()[0][5], 70_000.0);
+        // BGRA: blue first.
+        let l = layout(1, 1, gl::BGRA, gl::UNSIGNED_BYTE);
+        assert_eq!(
+            l.unpack(&[255, 0, 0, 0]).unwrap()[0][..4],
+            [0.0, 0.0, 1.0, 0.0]
+        );
+    }
+
+    #[test]
+    fn packed_types_split_their_fields_in_the_formats_order() {
+        let one = |format: u32, kind: u32, word: u32, bytes: usize| {
+            let l = layout(1, 1, format, kind);
+            l.unpack(&word.to_ne_bytes()[..bytes]).unwrap()[0]
+        };
+        // 5_6_5: red the top five bits.
+        assert_eq!(
+            one(gl::RGB, gl::UNSIGNED_SHORT_5_6_5, 0xF800, 2)[..3],
+            [1.0, 0.0, 0.0]
+        );
+        assert_eq!(
+            one(gl::RGB, gl::UNSIGNED_SHORT_5_6_5_REV, 0x001F, 2)[..3],
+            [1.0, 0.0, 0.0]
+        );
+        assert_eq!(
+            one(gl::RGB, gl::UNSIGNED_BYTE_3_3_2, 0x03, 1)[..3],
+            [0.0, 0.0, 1.0]
+        );
+        assert_eq!(
+            one(gl::RGB, gl::UNSIGNED_BYTE_2_3_3_REV, 0xC0, 1)[..3],
+            [0.0, 0.0, 1.0]
+        );
+        assert_eq!(
+            one(gl::RGBA, gl::UNSIGNED_SHORT_4_4_4_4, 0x000F, 2)[..4],
+            [0.0, 0.0, 0.0, 1.0]
+        );
+        assert_eq!(
+            one(gl::RGBA, gl::UNSIGNED_SHORT_4_4_4_4_REV, 0x000F, 2)[..4],
+            [1.0, 0.0, 0.0, 0.0]
+        );
+        assert_eq!(
+            one(gl::RGBA, gl::UNSIGNED_SHORT_5_5_5_1, 0x0001, 2)[..4],
+            [0.0, 0.0, 0.0, 1.0]
+        );
+        assert_eq!(
+            one(gl::RGBA, gl::UNSIGNED_SHORT_1_5_5_5_REV, 0x8000, 2)[..4],
+            [0.0, 0.0, 0.0, 1.0]
+        );
+        assert_eq!(
+            one(gl::RGBA, gl::UNSIGNED_INT_8_8_8_8, 0xFF00_0000, 4)[..4],
+            [1.0, 0.0, 0.0, 0.0]
+        );
+        // BGRA with 8_8_8_8_REV: the lowest byte is blue (the common little-endian BGRA).
+        assert_eq!(
+            one(gl::BGRA, gl::UNSIGNED_INT_8_8_8_8_REV, 0x0000_00FF, 4)[..4],
+            [0.0, 0.0, 1.0, 0.0]
+        );
+        assert_eq!(
+            one(gl::RGBA, gl::UNSIGNED_INT_10_10_10_2, 0x0000_0003, 4)[..4],
+            [0.0, 0.0, 0.0, 1.0]
+        );
+        assert_eq!(
+            one(gl::RGBA, gl::UNSIGNED_INT_2_10_10_10_REV, 0x0000_03FF, 4)[..4],
+            [1.0, 0.0, 0.0, 0.0]
+        );
+        // A packed type whose fields do not match the format's components.
+        assert_eq!(
+            Layout::new(
+                Store::default(),
+                1,
+                1,
+                1,
+                gl::RGBA,
+                gl::UNSIGNED_SHORT_5_6_5
+            ),
+            Err(Refused::Operation)
+        );
+        assert_eq!(
+            Layout::new(Store::default(), 1, 1, 1, gl::RGB, gl::BITMAP),
+            Err(Refused::Operation)
+        );
+        assert_eq!(
+            Layout::new(Store::default(), 1, 1, 1, 0x1234, gl::BYTE),
+            Err(Refused::Enum)
+        );
+        assert_eq!(
+            Layout::new(Store::default(), 1, 1, 1, gl::RGB, 0x1234),
+            Err(Refused::Enum)
+        );
+        assert_eq!(
+            Layout::new(Store::default(), -1, 1, 1, gl::RGB, gl::BYTE),
+            Err(Refused::Value)
+        );
+    }
+
+    #[test]
+    fn the_store_addresses_rows_images_and_skips() {
+        // A 2 × 2 RGB byte image out of a 3-wide, 4-aligned store, one pixel and one row in.
+        let store = Store {
+            row_length: 3,
+            skip_pixels: 1,
+            skip_rows: 1,
+            ..Store::default()
+        };
+        // Rows of 9 bytes padded to 12.
+        let mut data = vec![0u8; 36];
+        for j in 0..3 {
+            for i in 0..3 {
+                data[j * 12 + i * 3] = (10 * j + i) as u8;
+            }
+        }
+        let l = Layout::new(store, 2, 2, 1, gl::RGB, gl::UNSIGNED_BYTE).unwrap();
+        assert_eq!(l.extent(), 2 * 12 + 3 * 3);
+        let reds: Vec<u8> = l
+            .unpack(&data)
+            .unwrap()
+            .iter()
+            .map(|g| (g[0] * 255.0).round() as u8)
+            .collect();
+        assert_eq!(reds, [11, 12, 21, 22]);
+        assert!(l.unpack(&data[..30]).is_none(), "too short");
+        // Alignment 1 packs rows tight; 8 pads them.
+        let tight = Store {
+            alignment: 1,
+            ..Store::default()
+        };
+        assert_eq!(
+            Layout::new(tight, 3, 2, 1, gl::RGB, gl::UNSIGNED_BYTE)
+                .unwrap()
+                .extent(),
+            18
+        );
+        let wide = Store {
+            alignment: 8,
+            ..Store::default()
+        };
+        assert_eq!(
+            Layout::new(wide, 3, 2, 1, gl::RGB, gl::UNSIGNED_BYTE)
+                .unwrap()
+                .extent(),
+            25
+        );
+        // Images: image height 3 rows of a 1 × 2 image, the second image skipped into.
+        let store = Store {
+            alignment: 1,
+            image_height: 3,
+            skip_images: 1,
+            ..Store::default()
+        };
+        let l = Layout::new(store, 1, 2, 2, gl::LUMINANCE, gl::UNSIGNED_BYTE).unwrap();
+        let data: Vec<u8> = (0..9).map(|k| k * 20).collect();
+        let l_of: Vec<u8> = l
+            .unpack(&data)
+            .unwrap()
+            .iter()
+            .map(|g| (g[0] * 255.0).round() as u8)
+            .collect();
+        assert_eq!(l_of, [60, 80, 120, 140]);
+    }
+
+    #[test]
+    fn swapped_bytes_and_bits_first_from_either_end() {
+        let store = Store {
+            swap_bytes: true,
+            ..Store::default()
+        };
+        let l = Layout::new(store, 1, 1, 1, gl::ALPHA, gl::UNSIGNED_SHORT).unwrap();
+        let g = l.unpack(&[0x12, 0x34]).unwrap();
+        let want = f64::from(u16::from_ne_bytes([0x34, 0x12])) / 65535.0;
+        assert_eq!(g[0][3], want);
+        // Bitmaps: 0b1000_0001 read from the top bit, and from the bottom.
+        let l = Layout::new(Store::default(), 3, 1, 1, gl::COLOR_INDEX, gl::BITMAP).unwrap();
+        let bits: Vec<f64> = l
+            .unpack(&[0b1000_0001])
+            .unwrap()
+            .iter()
+            .map(|g| g[5])
+            .collect();
+        assert_eq!(bits, [1.0, 0.0, 0.0]);
+        let lsb = Store {
+            lsb_first: true,
+            ..Store::default()
+        };
+        let l = Layout::new(lsb, 3, 1, 1, gl::COLOR_INDEX, gl::BITMAP).unwrap();
+        let bits: Vec<f64> = l
+            .unpack(&[0b0000_0110])
+            .unwrap()
+            .iter()
+            .map(|g| g[5])
+            .collect();
+        assert_eq!(bits, [0.0, 1.0, 1.0]);
+    }
+}
