@@ -42,6 +42,83 @@ pub enum Base {
     Rgba,
 }
 
+impl Base {
+    /// The base format of a texture internal format of OpenGL 1.3's table 3.16 (also the
+    /// legacy 1, 2, 3, 4), and the bits it keeps per component: 8 for the sized formats of at
+    /// most 8 bits and the unsized ones, 16 for the larger (kept as 16-bit values); `None`
+    /// for a value that is not an internal format.
+    pub fn of_internal_format(format: i32) -> Option<(Base, u32)> {
+        use crate::gl::consts as gl;
+        let Ok(f) = u32::try_from(format) else {
+            return None;
+        };
+        Some(match f {
+            1 | gl::LUMINANCE | gl::LUMINANCE4 | gl::LUMINANCE8 => (Base::Luminance, 8),
+            gl::LUMINANCE12 | gl::LUMINANCE16 => (Base::Luminance, 16),
+            2
+            | gl::LUMINANCE_ALPHA
+            | gl::LUMINANCE4_ALPHA4
+            | gl::LUMINANCE6_ALPHA2
+            | gl::LUMINANCE8_ALPHA8 => (Base::LuminanceAlpha, 8),
+            gl::LUMINANCE12_ALPHA4 | gl::LUMINANCE12_ALPHA12 | gl::LUMINANCE16_ALPHA16 => {
+                (Base::LuminanceAlpha, 16)
+            }
+            gl::ALPHA | gl::ALPHA4 | gl::ALPHA8 => (Base::Alpha, 8),
+            gl::ALPHA12 | gl::ALPHA16 => (Base::Alpha, 16),
+            gl::INTENSITY | gl::INTENSITY4 | gl::INTENSITY8 => (Base::Intensity, 8),
+            gl::INTENSITY12 | gl::INTENSITY16 => (Base::Intensity, 16),
+            3 | gl::RGB | gl::R3_G3_B2 | gl::RGB4 | gl::RGB5 | gl::RGB8 => (Base::Rgb, 8),
+            gl::RGB10 | gl::RGB12 | gl::RGB16 => (Base::Rgb, 16),
+            4 | gl::RGBA | gl::RGBA2 | gl::RGBA4 | gl::RGB5_A1 | gl::RGBA8 => (Base::Rgba, 8),
+            gl::RGB10_A2 | gl::RGBA12 | gl::RGBA16 => (Base::Rgba, 16),
+            _ => return None,
+        })
+    }
+
+    /// A texel of this base format from a pixel group's R, G, B, A (after pixel transfer,
+    /// luminance already in R): the format's components kept, clamped to [0, 1] and rounded to
+    /// `bits`; the others 0 (colour) and 1 (alpha). L and I are taken from R (table 3.15).
+    pub fn texel(self, rgba: [f64; 4], bits: u32) -> [f32; 4] {
+        let max = f64::from((1u32 << bits) - 1);
+        let q = |v: f64| ((v.clamp(0.0, 1.0) * max).round() / max) as f32;
+        let [r, g, b, a] = rgba;
+        match self {
+            Base::Alpha => [0.0, 0.0, 0.0, q(a)],
+            Base::Luminance => [q(r), q(r), q(r), 1.0],
+            Base::LuminanceAlpha => [q(r), q(r), q(r), q(a)],
+            Base::Intensity => [q(r); 4],
+            Base::Rgb => [q(r), q(g), q(b), 1.0],
+            Base::Rgba => [q(r), q(g), q(b), q(a)],
+        }
+    }
+}
+
+impl Image {
+    /// The image glTexImage makes of a client image: `layout` ([`crate::pixels`]) read from
+    /// `data` and converted to `internal_format`. The GL error as `Err`: GL_INVALID_VALUE for
+    /// an internal format not in the table, a size not a power of two (OpenGL 1.3 has no
+    /// others) or an empty image; the layout's own error for a bad format or type; a `data`
+    /// too short for the layout is GL_INVALID_OPERATION.
+    pub fn from_client(
+        internal_format: i32,
+        layout: &crate::pixels::Layout,
+        sizes: [u32; 3],
+        data: &[u8],
+    ) -> std::result::Result<Image, u32> {
+        use crate::gl::consts as gl;
+        let (base, bits) = Base::of_internal_format(internal_format).ok_or(gl::INVALID_VALUE)?;
+        if sizes.iter().any(|&n| n == 0 || !n.is_power_of_two()) {
+            return Err(gl::INVALID_VALUE);
+        }
+        let groups = layout.unpack(data).ok_or(gl::INVALID_OPERATION)?;
+        let texels = groups
+            .iter()
+            .map(|g| base.texel([g[0], g[1], g[2], g[3]], bits))
+            .collect();
+        Image::new(sizes[0], sizes[1], sizes[2], base, texels).map_err(|_| gl::INVALID_VALUE)
+    }
+}
+
 /// What happens to a texture coordinate outside [0, 1].
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Wrap {

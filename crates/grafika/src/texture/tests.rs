@@ -351,3 +351,49 @@ fn lambda_is_log2_of_the_longer_derivative() {
     assert_eq!(lambda([0.5, 0.0, 0.0], [0.0, 0.25, 0.0]), -1.0);
     assert_eq!(lambda([3.0, 4.0, 0.0], [0.0, 0.0, 0.0]), 5f32.log2());
 }
+
+#[test]
+fn client_images_become_texels_of_their_internal_format() {
+    use crate::gl::consts as gl;
+    use crate::pixels::{Layout, Store};
+    let store = Store {
+        alignment: 1,
+        ..Store::default()
+    };
+    // A 2 × 1 RGB byte image as LUMINANCE (from red), ALPHA, INTENSITY and RGBA.
+    let layout = Layout::new(store, 2, 1, 1, gl::RGB, gl::UNSIGNED_BYTE).unwrap();
+    let data = [255, 0, 0, 51, 102, 153];
+    let tex = |f: u32| Image::from_client(f as i32, &layout, [2, 1, 1], &data).unwrap();
+    assert_eq!(
+        tex(gl::LUMINANCE).texels,
+        [[1.0, 1.0, 1.0, 1.0], [0.2, 0.2, 0.2, 1.0]]
+    );
+    assert_eq!(
+        tex(gl::ALPHA).texels,
+        [[0.0, 0.0, 0.0, 1.0], [0.0, 0.0, 0.0, 1.0]]
+    );
+    assert_eq!(tex(gl::INTENSITY).texels[1], [0.2; 4]);
+    assert_eq!(tex(3).texels[1], [0.2, 0.4, 0.6, 1.0]);
+    assert_eq!(tex(gl::RGBA8).base, Base::Rgba);
+    // Errors: a size not a power of two, an unknown internal format, too little data.
+    let three = Layout::new(store, 3, 1, 1, gl::RGB, gl::UNSIGNED_BYTE).unwrap();
+    assert_eq!(
+        Image::from_client(gl::RGB as i32, &three, [3, 1, 1], &[0; 9]),
+        Err(gl::INVALID_VALUE)
+    );
+    assert_eq!(
+        Image::from_client(0x1234, &layout, [2, 1, 1], &data),
+        Err(gl::INVALID_VALUE)
+    );
+    assert_eq!(
+        Image::from_client(gl::RGB as i32, &layout, [2, 1, 1], &data[..4]),
+        Err(gl::INVALID_OPERATION)
+    );
+    // 16-bit formats keep 16 bits; 8-bit ones round to 1/255.
+    let short = Layout::new(store, 1, 1, 1, gl::LUMINANCE, gl::UNSIGNED_SHORT).unwrap();
+    let v = 1000u16.to_ne_bytes();
+    let l16 = Image::from_client(gl::LUMINANCE16 as i32, &short, [1, 1, 1], &v).unwrap();
+    assert!((f64::from(l16.texels[0][0]) - 1000.0 / 65535.0).abs() < 1e-7);
+    let l8 = Image::from_client(gl::LUMINANCE8 as i32, &short, [1, 1, 1], &v).unwrap();
+    assert_eq!(l8.texels[0][0], (4.0f64 / 255.0) as f32);
+}
