@@ -41,6 +41,7 @@ pub mod clip;
 pub mod color;
 pub mod drawing;
 pub mod error;
+pub mod eval;
 pub mod exercises;
 pub mod figure;
 pub mod gl;

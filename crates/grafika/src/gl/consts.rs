@@ -409,3 +409,23 @@ pub const RGBA8: u32 = 0x8058;
 pub const RGB10_A2: u32 = 0x8059;
 pub const RGBA12: u32 = 0x805A;
 pub const RGBA16: u32 = 0x805B;
+
+// Evaluator targets.
+pub const MAP1_COLOR_4: u32 = 0x0D90;
+pub const MAP1_INDEX: u32 = 0x0D91;
+pub const MAP1_NORMAL: u32 = 0x0D92;
+pub const MAP1_TEXTURE_COORD_1: u32 = 0x0D93;
+pub const MAP1_TEXTURE_COORD_2: u32 = 0x0D94;
+pub const MAP1_TEXTURE_COORD_3: u32 = 0x0D95;
+pub const MAP1_TEXTURE_COORD_4: u32 = 0x0D96;
+pub const MAP1_VERTEX_3: u32 = 0x0D97;
+pub const MAP1_VERTEX_4: u32 = 0x0D98;
+pub const MAP2_COLOR_4: u32 = 0x0DB0;
+pub const MAP2_INDEX: u32 = 0x0DB1;
+pub const MAP2_NORMAL: u32 = 0x0DB2;
+pub const MAP2_TEXTURE_COORD_1: u32 = 0x0DB3;
+pub const MAP2_TEXTURE_COORD_2: u32 = 0x0DB4;
+pub const MAP2_TEXTURE_COORD_3: u32 = 0x0DB5;
+pub const MAP2_TEXTURE_COORD_4: u32 = 0x0DB6;
+pub const MAP2_VERTEX_3: u32 = 0x0DB7;
+pub const MAP2_VERTEX_4: u32 = 0x0DB8;
