@@ -18,14 +18,16 @@ static const float colours[8][3] = {
 };
 
 /* A fresh width × height drawable (24-bit depth, 8-bit stencil) in GL's initial state. */
-static int fresh(int width, int height) {
+static int fresh_accum(int width, int height, int accum_bits) {
     if (ctx) OSMesaDestroyContext(ctx);
-    ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, NULL);
+    ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, accum_bits, NULL);
     w = width; h = height;
     if (!ctx || !OSMesaMakeCurrent(ctx, buffer, GL_UNSIGNED_BYTE, w, h)) { fprintf(stderr, "OSMesa failed\n"); return 0; }
     glViewport(0, 0, w, h);
     return 1;
 }
+
+static int fresh(int width, int height) { return fresh_accum(width, height, 0); }
 
 static int save(const char *prefix, const char *name) {
     char path[512];
@@ -469,6 +471,41 @@ static void clip_planes(void) {
     glEnd();
 }
 
+/* The accumulation buffer: a triangle drawn at eight sub-pixel jitters of the projection,
+ * each frame added with weight 1/8, then returned (antialiasing, left); a square loaded into
+ * it, multiplied by 0.5, 0.25 added and returned inside a scissor box (right). */
+static void accum(void) {
+    static const double jitter[8][2] = {
+        {-0.334818, 0.435331}, {0.286438, -0.393495}, {0.459462, 0.141540}, {-0.414498, -0.192829},
+        {-0.183790, 0.082102}, {-0.079263, -0.317383}, {0.102254, 0.299133}, {0.164216, -0.054399},
+    };
+    glClearAccum(0.0f, 0.0f, 0.0f, 0.0f);
+    glClear(GL_ACCUM_BUFFER_BIT);
+    glClearColor(0.1f, 0.1f, 0.2f, 0.0f);
+    for (int k = 0; k < 8; k++) {
+        glClear(GL_COLOR_BUFFER_BIT);
+        glMatrixMode(GL_PROJECTION); glLoadIdentity();
+        glOrtho(-jitter[k][0], 200 - jitter[k][0], -jitter[k][1], 100 - jitter[k][1], -1, 1);
+        glBegin(GL_TRIANGLES);
+        glColor3f(1.0f, 0.8f, 0.2f); glVertex2d(10, 10);
+        glColor3f(0.9f, 0.3f, 0.3f); glVertex2d(90, 30);
+        glColor3f(0.3f, 0.5f, 1.0f); glVertex2d(40, 92);
+        glEnd();
+        glAccum(GL_ACCUM, 0.125f);
+    }
+    glAccum(GL_RETURN, 1.0f);
+    glMatrixMode(GL_PROJECTION); glLoadIdentity(); glOrtho(0, 200, 0, 100, -1, 1);
+    glColor3f(0.2f, 0.9f, 0.4f);
+    glRectd(110, 10, 190, 90);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(120, 20, 60, 60);
+    glAccum(GL_LOAD, 1.0f);
+    glAccum(GL_MULT, 0.5f);
+    glAccum(GL_ADD, 0.25f);
+    glAccum(GL_RETURN, 1.0f);
+    glDisable(GL_SCISSOR_TEST);
+}
+
 static void stencil(void) {
     glClearStencil(0);
     glClear(GL_COLOR_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -894,6 +931,7 @@ int main(int argc, char **argv) {
     if (!fresh(240, 100)) return 1; fog(); if (!save(argv[1], "fog")) return 1;
     if (!fresh(200, 200)) return 1; clip_planes(); if (!save(argv[1], "clip_planes")) return 1;
     if (!fresh(200, 200)) return 1; stencil(); if (!save(argv[1], "stencil")) return 1;
+    if (!fresh_accum(200, 100, 16)) return 1; accum(); if (!save(argv[1], "accum")) return 1;
     if (!fresh(200, 100)) return 1; polygon_offset(); if (!save(argv[1], "polygon_offset")) return 1;
     if (!fresh(240, 240)) return 1; quadrics(); if (!save(argv[1], "quadrics")) return 1;
     if (!fresh(200, 100)) return 1; edge_flags(); if (!save(argv[1], "edge_flags")) return 1;

@@ -173,6 +173,10 @@ c_api! {
     }
     fn glClearDepth(depth: GLclampd) { on(|c| c.clear_depth(depth)) }
     fn glClearStencil(s: GLint) { on(|c| c.clear_stencil(s)) }
+    fn glClearAccum(red: GLfloat, green: GLfloat, blue: GLfloat, alpha: GLfloat) {
+        on(|c| c.clear_accum(red, green, blue, alpha))
+    }
+    fn glAccum(op: GLenum, value: GLfloat) { on(|c| c.accum(op, value)) }
     fn glMatrixMode(mode: GLenum) { on(|c| c.matrix_mode(mode)) }
     fn glLoadIdentity() { on(|c| c.load_identity()) }
     fn glLoadMatrixf(m: *const GLfloat) { with_matrix(unsafe { matrix(m) }, |c, m| c.load_matrix(m)) }

@@ -204,6 +204,7 @@ const OSMESA_PROGRAMS: &[(&str, &str, &[&str])] = &[
             "fog",
             "clip_planes",
             "stencil",
+            "accum",
             "polygon_offset",
             "quadrics",
             "edge_flags",

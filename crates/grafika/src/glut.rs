@@ -45,6 +45,8 @@ pub const GLUT_DOUBLE: u32 = 2;
 pub const GLUT_DEPTH: u32 = 16;
 /// A stencil buffer (8 bits).
 pub const GLUT_STENCIL: u32 = 32;
+/// An accumulation buffer (16 bits a component; every window has one, made at its first use).
+pub const GLUT_ACCUM: u32 = 4;
 /// glutGet: the window's position.
 pub const GLUT_WINDOW_X: u32 = 100;
 /// glutGet: the window's position.
@@ -55,6 +57,14 @@ pub const GLUT_WINDOW_BUFFER_SIZE: u32 = 104;
 pub const GLUT_WINDOW_STENCIL_SIZE: u32 = 105;
 /// glutGet: depth bits.
 pub const GLUT_WINDOW_DEPTH_SIZE: u32 = 106;
+/// glutGet: accumulation-buffer bits of red, green, blue and alpha.
+pub const GLUT_WINDOW_ACCUM_RED_SIZE: u32 = 0x6F;
+/// glutGet: accumulation green bits.
+pub const GLUT_WINDOW_ACCUM_GREEN_SIZE: u32 = 0x70;
+/// glutGet: accumulation blue bits.
+pub const GLUT_WINDOW_ACCUM_BLUE_SIZE: u32 = 0x71;
+/// glutGet: accumulation alpha bits.
+pub const GLUT_WINDOW_ACCUM_ALPHA_SIZE: u32 = 0x72;
 /// glutGet: red bits.
 pub const GLUT_WINDOW_RED_SIZE: u32 = 107;
 /// glutGet: green bits.
@@ -494,6 +504,10 @@ impl Glut {
             GLUT_WINDOW_ALPHA_SIZE => 8 * bit(GLUT_ALPHA),
             GLUT_WINDOW_DEPTH_SIZE => 24 * bit(GLUT_DEPTH),
             GLUT_WINDOW_STENCIL_SIZE => 8 * bit(GLUT_STENCIL),
+            GLUT_WINDOW_ACCUM_RED_SIZE
+            | GLUT_WINDOW_ACCUM_GREEN_SIZE
+            | GLUT_WINDOW_ACCUM_BLUE_SIZE
+            | GLUT_WINDOW_ACCUM_ALPHA_SIZE => 16 * bit(GLUT_ACCUM),
             GLUT_WINDOW_DOUBLEBUFFER => bit(GLUT_DOUBLE),
             GLUT_WINDOW_RGBA | GLUT_DISPLAY_MODE_POSSIBLE => 1,
             GLUT_SCREEN_WIDTH => self.size.0 as i32,

@@ -678,6 +678,54 @@ fn quad_at(c: &mut Context, x0: f64, y0: f64, x1: f64, y1: f64, z: f64) {
     c.end();
 }
 
+/// The accumulation buffer: a triangle at eight sub-pixel jitters of the projection, each
+/// frame added with weight 1/8 and returned (antialiasing); a square loaded, multiplied by ½,
+/// ¼ added and returned inside a scissor box.
+#[test]
+fn accumulation_matches_mesa() {
+    const JITTER: [(f64, f64); 8] = [
+        (-0.334818, 0.435331),
+        (0.286438, -0.393495),
+        (0.459462, 0.141540),
+        (-0.414498, -0.192829),
+        (-0.183790, 0.082102),
+        (-0.079263, -0.317383),
+        (0.102254, 0.299133),
+        (0.164216, -0.054399),
+    ];
+    run("accum", 200, 100, |c| {
+        c.clear_accum(0.0, 0.0, 0.0, 0.0);
+        c.clear(gl::ACCUM_BUFFER_BIT);
+        c.clear_color(0.1, 0.1, 0.2, 0.0);
+        for (jx, jy) in JITTER {
+            c.clear(gl::COLOR_BUFFER_BIT);
+            c.matrix_mode(gl::PROJECTION);
+            c.load_identity();
+            c.ortho(-jx, 200.0 - jx, -jy, 100.0 - jy, -1.0, 1.0);
+            c.begin(gl::TRIANGLES);
+            c.color3(1.0, 0.8, 0.2);
+            c.vertex2(10.0, 10.0);
+            c.color3(0.9, 0.3, 0.3);
+            c.vertex2(90.0, 30.0);
+            c.color3(0.3, 0.5, 1.0);
+            c.vertex2(40.0, 92.0);
+            c.end();
+            c.accum(gl::ACCUM, 0.125);
+        }
+        c.accum(gl::RETURN, 1.0);
+        project_2d(c, 0.0, 200.0, 0.0, 100.0);
+        c.color3(0.2, 0.9, 0.4);
+        c.rect(110.0, 10.0, 190.0, 90.0);
+        c.enable(gl::SCISSOR_TEST);
+        c.scissor(120, 20, 60, 60);
+        c.accum(gl::LOAD, 1.0);
+        c.accum(gl::MULT, 0.5);
+        c.accum(gl::ADD, 0.25);
+        c.accum(gl::RETURN, 1.0);
+        c.disable(gl::SCISSOR_TEST);
+    });
+}
+
 /// The stencil buffer: three discs counting their overlaps with GL_INCR, each count shown
 /// through GL_EQUAL; GL_REPLACE on depth fail where a far square hides behind a near one; and
 /// the write and value masks with GL_INVERT on bit 0 only.

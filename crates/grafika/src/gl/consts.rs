@@ -429,3 +429,15 @@ pub const MAP2_TEXTURE_COORD_3: u32 = 0x0DB5;
 pub const MAP2_TEXTURE_COORD_4: u32 = 0x0DB6;
 pub const MAP2_VERTEX_3: u32 = 0x0DB7;
 pub const MAP2_VERTEX_4: u32 = 0x0DB8;
+
+// The accumulation buffer.
+pub const ACCUM: u32 = 0x0100;
+pub const LOAD: u32 = 0x0101;
+pub const RETURN: u32 = 0x0102;
+pub const MULT: u32 = 0x0103;
+pub const ADD: u32 = 0x0104;
+pub const ACCUM_RED_BITS: u32 = 0x0D58;
+pub const ACCUM_GREEN_BITS: u32 = 0x0D59;
+pub const ACCUM_BLUE_BITS: u32 = 0x0D5A;
+pub const ACCUM_ALPHA_BITS: u32 = 0x0D5B;
+pub const ACCUM_CLEAR_VALUE: u32 = 0x0B80;

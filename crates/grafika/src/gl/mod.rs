@@ -188,6 +188,11 @@ pub struct Context {
     polygon_offset: (f32, f32),
     stencil: crate::pipeline::Stencil,
     clear_stencil: u8,
+    /// glClearAccum's value.
+    clear_accum: [f32; 4],
+    /// The accumulation buffer, RGBA per pixel in [−1, 1], rows bottom first; empty until
+    /// glAccum or glClear first uses it.
+    accum: Vec<[f32; 4]>,
     /// glPushAttrib's stack.
     attrib_stack: Vec<ops::attrib::Saved>,
     /// glPushClientAttrib's stack.
@@ -311,6 +316,8 @@ impl Context {
                 write_mask: 0xFF,
             },
             clear_stencil: 0,
+            clear_accum: [0.0; 4],
+            accum: Vec::new(),
             attrib_stack: Vec::new(),
             client_attrib_stack: Vec::new(),
             client: arrays::ClientState::default(),
@@ -322,6 +329,7 @@ impl Context {
     /// reshape callback usually sets. Errors for an empty or huge size, leaving all as it was.
     pub fn resize(&mut self, width: u32, height: u32) -> crate::Result<()> {
         self.fb = Framebuffer::new(width, height)?;
+        self.accum = Vec::new();
         self.derived = None;
         (self.width, self.height) = (width as i32, height as i32);
         Ok(())

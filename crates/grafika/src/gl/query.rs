@@ -143,6 +143,11 @@ impl Context {
                 vec![f64::from(ops::enums::stencil_op_enum(self.stencil.pass))]
             }
             consts::STENCIL_CLEAR_VALUE => vec![f64::from(self.clear_stencil)],
+            consts::ACCUM_CLEAR_VALUE => self.clear_accum.iter().map(|&v| f64::from(v)).collect(),
+            consts::ACCUM_RED_BITS
+            | consts::ACCUM_GREEN_BITS
+            | consts::ACCUM_BLUE_BITS
+            | consts::ACCUM_ALPHA_BITS => vec![16.0],
             consts::RED_BITS | consts::GREEN_BITS | consts::BLUE_BITS | consts::ALPHA_BITS => {
                 vec![8.0]
             }

@@ -125,6 +125,9 @@ impl Context {
         if on(gl::DEPTH_BUFFER_BIT) {
             copy!(d, s; caps.depth_test, depth_func, clear_depth, depth_write);
         }
+        if on(gl::ACCUM_BUFFER_BIT) {
+            copy!(d, s; clear_accum);
+        }
         if on(gl::STENCIL_BUFFER_BIT) {
             copy!(d, s; caps.stencil_test, stencil, clear_stencil);
         }

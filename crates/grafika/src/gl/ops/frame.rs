@@ -37,6 +37,10 @@ pub(super) fn clear(c: &mut Context, mask: u32) {
         let d = c.clear_depth as f32;
         c.clear_region(|fb, i| fb.depth[i] = d);
     }
+    if mask & gl::ACCUM_BUFFER_BIT != 0 {
+        let v = c.clear_accum;
+        c.each_accum(|a, _| *a = v);
+    }
     if mask & gl::STENCIL_BUFFER_BIT != 0 && !c.fb.stencil.is_empty() {
         let (value, keep) = (c.clear_stencil, !c.stencil.write_mask);
         c.clear_region(|fb, i| {
@@ -63,6 +67,61 @@ pub(super) fn clear_depth(c: &mut Context, depth: f64) {
 /// glClearStencil: the low 8 bits.
 pub(super) fn clear_stencil(c: &mut Context, s: i32) {
     c.clear_stencil = (s & 0xFF) as u8;
+}
+
+/// glClearAccum: clamped to [−1, 1], NaN as 0.
+pub(super) fn clear_accum(c: &mut Context, r: f32, g: f32, b: f32, a: f32) {
+    c.clear_accum = [r, g, b, a].map(|v| if v.is_nan() { 0.0 } else { v.clamp(-1.0, 1.0) });
+}
+
+/// glAccum(op, value) (OpenGL 1.3 §4.2.4), on the pixels inside the scissor box when it is
+/// on: GL_ACCUM adds value × the colour buffer to the accumulation buffer, GL_LOAD replaces it
+/// with that, GL_ADD adds value, GL_MULT multiplies by value (each kept in [−1, 1], as Mesa's
+/// 16-bit signed buffer keeps it), GL_RETURN writes value × the accumulation buffer, clamped
+/// to [0, 1], into the colour buffer through glColorMask. A NaN value counts as 0.
+pub(super) fn accum(c: &mut Context, op: u32, value: f32) {
+    if !matches!(op, gl::ACCUM | gl::LOAD | gl::RETURN | gl::MULT | gl::ADD) {
+        return c.set_error(gl::INVALID_ENUM);
+    }
+    let v = if value.is_nan() { 0.0 } else { value };
+    let keep = |x: f32| x.clamp(-1.0, 1.0);
+    if op == gl::RETURN {
+        let m = c.color_mask;
+        let pixels: Vec<(usize, [f32; 4])> = {
+            let mut out = Vec::new();
+            c.each_accum(|a, i| out.push((i, *a)));
+            out
+        };
+        let px = c.fb.color.pixels_mut();
+        for (i, a) in pixels {
+            let b = a.map(|x| crate::color::to_byte_f32((v * x).clamp(0.0, 1.0)));
+            let p = &mut px[i];
+            *p = Rgba8::new(
+                if m[0] { b[0] } else { p.r },
+                if m[1] { b[1] } else { p.g },
+                if m[2] { b[2] } else { p.b },
+                if m[3] { b[3] } else { p.a },
+            );
+        }
+        return;
+    }
+    let colors: Vec<[f32; 4]> =
+        c.fb.color
+            .pixels()
+            .iter()
+            .map(|p| [p.r, p.g, p.b, p.a].map(|x| f32::from(x) / 255.0))
+            .collect();
+    c.each_accum(|a, i| {
+        let col = colors[i];
+        for k in 0..4 {
+            a[k] = keep(match op {
+                gl::ACCUM => a[k] + v * col[k],
+                gl::LOAD => v * col[k],
+                gl::ADD => a[k] + v,
+                _ => a[k] * v,
+            });
+        }
+    });
 }
 
 /// glDepthMask(flag).
@@ -123,6 +182,24 @@ pub(super) fn finish(c: &mut Context) {
 }
 
 impl Context {
+    /// Calls `f` on every accumulation-buffer pixel inside the scissor box (when enabled),
+    /// with its index; the buffer is made (zero) at its first use.
+    fn each_accum(&mut self, mut f: impl FnMut(&mut [f32; 4], usize)) {
+        let (w, h) = (self.width, self.height);
+        let n = (w.max(0) as usize) * (h.max(0) as usize);
+        if self.accum.len() != n {
+            self.accum = vec![[0.0; 4]; n];
+        }
+        let scissor = self.caps.scissor.then_some(self.scissor_box);
+        let (x0, y0, x1, y1) = pipeline::writable_rect(w, h, scissor);
+        for y in y0..y1 {
+            for x in x0..x1 {
+                let i = (y * w + x) as usize;
+                f(&mut self.accum[i], i);
+            }
+        }
+    }
+
     /// Writes every pixel of the framebuffer inside the scissor box (when enabled).
     fn clear_region(&mut self, mut write: impl FnMut(&mut pipeline::Framebuffer, usize)) {
         let w = self.width;

@@ -276,6 +276,10 @@ gl_ops! {
     "glStencilMask" => StencilMask, stencil_mask(mask: u32) => frame::stencil_mask [];
     /// glClearStencil(s).
     "glClearStencil" => ClearStencil, clear_stencil(s: i32) => frame::clear_stencil [KEEPS_DERIVED];
+    /// glClearAccum(r, g, b, a).
+    "glClearAccum" => ClearAccum, clear_accum(r: f32, g: f32, b: f32, a: f32) => frame::clear_accum [KEEPS_DERIVED];
+    /// glAccum(op, value).
+    "glAccum" => Accum, accum(op: u32, value: f32) => frame::accum [KEEPS_DERIVED];
     /// glCallList(list).
     "glCallList" => CallList, call_list(list: u32) => lists::call_list [IN_BEGIN KEEPS_DERIVED];
     /// glCallLists(n, type, lists): each name plus the list base, in order (the C ABI converts

@@ -242,3 +242,49 @@ fn compiled_primitives_draw_as_their_calls() {
     c.end();
     assert_eq!(c.get_error(), gl::INVALID_OPERATION); // the list's glEnd closed it
 }
+
+#[test]
+fn the_accumulation_buffer_loads_adds_multiplies_and_returns() {
+    let mut c = ctx();
+    c.clear_color(0.5, 0.25, 1.0, 1.0);
+    c.clear(gl::COLOR_BUFFER_BIT);
+    c.accum(gl::LOAD, 0.5);
+    c.accum(gl::ACCUM, 0.5);
+    c.accum(gl::MULT, 0.5);
+    c.accum(gl::ADD, 0.125);
+    c.accum(gl::RETURN, 2.0);
+    // ((½ + ½)·v·½ + ⅛)·2 = v + ¼, clamped, with v the stored byte (128/255 for ½).
+    let p = c.framebuffer().color.pixels()[0];
+    assert_eq!((p.r, p.g, p.b, p.a), (192, 128, 255, 255));
+    assert_eq!(c.get_error(), gl::NO_ERROR);
+    // The clear value is clamped to [−1, 1], read back, and pushed with ACCUM_BUFFER_BIT.
+    c.clear_accum(2.0, -3.0, 0.5, f32::NAN);
+    assert_eq!(
+        c.get_floatv(gl::ACCUM_CLEAR_VALUE),
+        vec![1.0, -1.0, 0.5, 0.0]
+    );
+    assert_eq!(c.get_integerv(gl::ACCUM_RED_BITS), vec![16]);
+    c.push_attrib(gl::ACCUM_BUFFER_BIT);
+    c.clear_accum(0.0, 0.0, 0.0, 0.0);
+    c.pop_attrib();
+    assert_eq!(
+        c.get_floatv(gl::ACCUM_CLEAR_VALUE),
+        vec![1.0, -1.0, 0.5, 0.0]
+    );
+    c.clear(gl::ACCUM_BUFFER_BIT);
+    c.accum(gl::RETURN, 1.0);
+    let p = c.framebuffer().color.pixels()[0];
+    assert_eq!((p.r, p.g, p.b, p.a), (255, 0, 128, 0));
+    // A bad operation, and glAccum between glBegin and glEnd.
+    c.accum(0x1234, 1.0);
+    assert_eq!(c.get_error(), gl::INVALID_ENUM);
+    c.begin(gl::POINTS);
+    c.accum(gl::ACCUM, 1.0);
+    c.end();
+    assert_eq!(c.get_error(), gl::INVALID_OPERATION);
+    // A NaN value counts as 0.
+    c.accum(gl::MULT, f32::NAN);
+    c.accum(gl::RETURN, 1.0);
+    let p = c.framebuffer().color.pixels()[0];
+    assert_eq!((p.r, p.g, p.b, p.a), (0, 0, 0, 0));
+}
