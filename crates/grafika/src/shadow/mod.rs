@@ -45,7 +45,7 @@
 //!   nothing on that receiver — the part of it beyond the light is clipped away before the
 //!   projection;
 //! - **an occluder coplanar with the receiver**: it casts nothing on it ([`cast`]).
-//!
+
 pub mod cast;
 pub mod map;
 pub mod projected;
@@ -63,13 +63,13 @@ use crate::visible::{self, Rendered, Stats, Visibility};
 pub enum Method {
     /// `none`: no shadows.
     None,
-    /// `projected`: Blinn's projected shadows (not built yet).
+    /// `projected`: Blinn's projected shadows.
     Projected,
-    /// `scanline`: Bouknight–Kelley scanline shadows (not built yet).
+    /// `scanline`: Bouknight–Kelley scanline shadows.
     Scanline,
-    /// `two-pass`: Atherton–Weiler–Greenberg (not built yet).
+    /// `two-pass`: Atherton–Weiler–Greenberg's two passes.
     TwoPass,
-    /// `volumes`: Crow's shadow volumes (not built yet).
+    /// `volumes`: Crow's shadow volumes.
     Volumes,
     /// `map`: shadow maps.
     Map,
