@@ -355,6 +355,112 @@ static void pixels(void) {
     glDrawPixels(40, 30, GL_RGBA, GL_UNSIGNED_BYTE, block);
 }
 
+/* glDrawPixels in the formats and types of OpenGL 1.2 under glPixelStore's row length, skips,
+ * alignment and byte swapping: the same 16 x 12 pattern (component c of pixel (i, j) is
+ * (13 i + 29 j + 71 c) mod 256) in nine encodings, zoomed 2x; a depth ramp drawn into the depth
+ * buffer and a quad tested against it; a stencil checker and a rectangle through it; a bitmap
+ * read LSB first from 3 bits in. */
+static GLubyte pf_v(int i, int j, int c) { return (GLubyte)((13 * i + 29 * j + 71 * c) % 256); }
+static void pixel_formats(void) {
+    static GLubyte bytes[20 * 14 * 4];
+    static GLushort shorts[16 * 12 * 2];
+    static GLuint ints[16 * 12];
+    static GLfloat floats[16 * 12 * 2];
+    static GLbyte sbytes[16 * 12];
+    static const GLubyte bits[12] = {0x81, 0x42, 0x24, 0x18, 0x18, 0x24, 0x42, 0x81, 0xff, 0x00, 0xaa, 0x55};
+    const int W = 16, H = 12;
+    int i, j, k;
+    glClearColor(0.2f, 0.2f, 0.25f, 1.0f);
+    glClearStencil(0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    glMatrixMode(GL_PROJECTION); glLoadIdentity(); gluOrtho2D(0, 200, 0, 200);
+    glPixelZoom(2.0f, 2.0f);
+    /* 1: RGB bytes out of a 20-wide, 14-high store, 2 pixels and 1 row in, tight rows. */
+    for (j = 0; j < 14; j++) for (i = 0; i < 20; i++) for (k = 0; k < 3; k++) bytes[(j * 20 + i) * 3 + k] = pf_v(i - 2, j - 1, k);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, 20);
+    glPixelStorei(GL_UNPACK_SKIP_PIXELS, 2);
+    glPixelStorei(GL_UNPACK_SKIP_ROWS, 1);
+    glRasterPos2i(4, 170); glDrawPixels(W, H, GL_RGB, GL_UNSIGNED_BYTE, bytes);
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+    glPixelStorei(GL_UNPACK_SKIP_PIXELS, 0);
+    glPixelStorei(GL_UNPACK_SKIP_ROWS, 0);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    /* 2: BGRA bytes. */
+    for (j = 0; j < H; j++) for (i = 0; i < W; i++) {
+        GLubyte *p = &bytes[(j * W + i) * 4];
+        p[0] = pf_v(i, j, 2); p[1] = pf_v(i, j, 1); p[2] = pf_v(i, j, 0); p[3] = 255;
+    }
+    glRasterPos2i(40, 170); glDrawPixels(W, H, GL_BGRA, GL_UNSIGNED_BYTE, bytes);
+    /* 3: RGB 5_6_5. */
+    for (j = 0; j < H; j++) for (i = 0; i < W; i++)
+        shorts[j * W + i] = (GLushort)(((pf_v(i, j, 0) >> 3) << 11) | ((pf_v(i, j, 1) >> 2) << 5) | (pf_v(i, j, 2) >> 3));
+    glRasterPos2i(76, 170); glDrawPixels(W, H, GL_RGB, GL_UNSIGNED_SHORT_5_6_5, shorts);
+    /* 4: RGBA 4_4_4_4_REV. */
+    for (j = 0; j < H; j++) for (i = 0; i < W; i++)
+        shorts[j * W + i] = (GLushort)((pf_v(i, j, 0) >> 4) | ((pf_v(i, j, 1) >> 4) << 4) | ((pf_v(i, j, 2) >> 4) << 8) | (15 << 12));
+    glRasterPos2i(112, 170); glDrawPixels(W, H, GL_RGBA, GL_UNSIGNED_SHORT_4_4_4_4_REV, shorts);
+    /* 5: RGBA 8_8_8_8. */
+    for (j = 0; j < H; j++) for (i = 0; i < W; i++)
+        ints[j * W + i] = ((GLuint)pf_v(i, j, 0) << 24) | ((GLuint)pf_v(i, j, 1) << 16) | ((GLuint)pf_v(i, j, 2) << 8) | 255u;
+    glRasterPos2i(148, 170); glDrawPixels(W, H, GL_RGBA, GL_UNSIGNED_INT_8_8_8_8, ints);
+    /* 6: LUMINANCE_ALPHA floats. */
+    for (j = 0; j < H; j++) for (i = 0; i < W; i++) {
+        floats[(j * W + i) * 2] = pf_v(i, j, 0) / 255.0f;
+        floats[(j * W + i) * 2 + 1] = 1.0f;
+    }
+    glRasterPos2i(4, 136); glDrawPixels(W, H, GL_LUMINANCE_ALPHA, GL_FLOAT, floats);
+    /* 7: LUMINANCE unsigned shorts, bytes swapped. */
+    for (j = 0; j < H; j++) for (i = 0; i < W; i++) {
+        GLushort s = (GLushort)(pf_v(i, j, 1) * 257);
+        shorts[j * W + i] = (GLushort)((s >> 8) | (s << 8));
+    }
+    glPixelStorei(GL_UNPACK_SWAP_BYTES, GL_TRUE);
+    glRasterPos2i(40, 136); glDrawPixels(W, H, GL_LUMINANCE, GL_UNSIGNED_SHORT, shorts);
+    glPixelStorei(GL_UNPACK_SWAP_BYTES, GL_FALSE);
+    /* 8: RGB 2_3_3_REV (red in the low three bits). */
+    for (j = 0; j < H; j++) for (i = 0; i < W; i++)
+        bytes[j * W + i] = (GLubyte)((pf_v(i, j, 0) >> 5) | ((pf_v(i, j, 1) >> 5) << 3) | ((pf_v(i, j, 2) >> 6) << 6));
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glRasterPos2i(76, 136); glDrawPixels(W, H, GL_RGB, GL_UNSIGNED_BYTE_2_3_3_REV, bytes);
+    /* 9: RED signed bytes (negative values clamp to 0). */
+    for (j = 0; j < H; j++) for (i = 0; i < W; i++) sbytes[j * W + i] = (GLbyte)(pf_v(i, j, 0) - 128);
+    glRasterPos2i(112, 136); glDrawPixels(W, H, GL_RED, GL_BYTE, sbytes);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    /* A depth ramp, then a quad at depth 0.5 where the ramp is farther. */
+    for (j = 0; j < H; j++) for (i = 0; i < W; i++) floats[j * W + i] = (float)i / (W - 1);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_ALWAYS);
+    glColor3f(0.5f, 0.5f, 0.5f);
+    glRasterPos2i(4, 90); glDrawPixels(W, H, GL_DEPTH_COMPONENT, GL_FLOAT, floats);
+    glDepthFunc(GL_LESS);
+    glColor3f(1.0f, 0.2f, 0.2f);
+    glRecti(0, 80, 60, 130);
+    glDisable(GL_DEPTH_TEST);
+    /* A stencil checker, then a rectangle where it is 1. */
+    for (j = 0; j < H; j++) for (i = 0; i < W; i++) bytes[j * W + i] = (GLubyte)(((i / 4) + (j / 4)) % 2);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glRasterPos2i(76, 90); glDrawPixels(W, H, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, bytes);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    glEnable(GL_STENCIL_TEST);
+    glStencilFunc(GL_EQUAL, 1, 0xFF);
+    glColor3f(0.2f, 1.0f, 0.4f);
+    glRecti(70, 80, 120, 130);
+    glDisable(GL_STENCIL_TEST);
+    /* A bitmap read LSB first, 3 bits into each row of 2 bytes. */
+    glPixelZoom(1.0f, 1.0f);
+    glPixelStorei(GL_UNPACK_LSB_FIRST, GL_TRUE);
+    glPixelStorei(GL_UNPACK_SKIP_PIXELS, 3);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 2);
+    glColor3f(1.0f, 1.0f, 0.2f);
+    glRasterPos2i(140, 100);
+    glBitmap(8, 6, 0, 0, 10, 0, bits);
+    glBitmap(8, 6, 0, 0, 10, 0, bits);
+    glPixelStorei(GL_UNPACK_LSB_FIRST, GL_FALSE);
+    glPixelStorei(GL_UNPACK_SKIP_PIXELS, 0);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+}
+
 static void alpha_test(void) {
     static const GLenum funcs[8] = {GL_NEVER, GL_LESS, GL_EQUAL, GL_LEQUAL, GL_GREATER, GL_NOTEQUAL, GL_GEQUAL, GL_ALWAYS};
     glClear(GL_COLOR_BUFFER_BIT);
@@ -927,6 +1033,7 @@ int main(int argc, char **argv) {
     if (!fresh(200, 200)) return 1; two_sided(); if (!save(argv[1], "two_sided")) return 1;
     if (!fresh(200, 200)) return 1; pixels(); if (!save(argv[1], "pixels")) return 1;
     if (!fresh(200, 100)) return 1; alpha_test(); if (!save(argv[1], "alpha_test")) return 1;
+    if (!fresh(200, 200)) return 1; pixel_formats(); if (!save(argv[1], "pixel_formats")) return 1;
     if (!fresh(200, 200)) return 1; copy_pixels(); if (!save(argv[1], "copy_pixels")) return 1;
     if (!fresh(240, 100)) return 1; fog(); if (!save(argv[1], "fog")) return 1;
     if (!fresh(200, 200)) return 1; clip_planes(); if (!save(argv[1], "clip_planes")) return 1;

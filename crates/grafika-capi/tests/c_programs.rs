@@ -199,6 +199,7 @@ const OSMESA_PROGRAMS: &[(&str, &str, &[&str])] = &[
             "blending",
             "two_sided",
             "pixels",
+            "pixel_formats",
             "alpha_test",
             "copy_pixels",
             "fog",

@@ -158,7 +158,11 @@ impl Layout {
         let comps = components(format).ok_or(Refused::Enum)?;
         let size = element_bytes(kind).ok_or(Refused::Enum)?;
         let packed = fields(kind);
-        if packed.is_some_and(|f| f.len() != comps.len()) {
+        // The three-field packed types go with RGB only, the four-field ones with RGBA or BGRA.
+        if packed.is_some_and(|f| match f.len() {
+            3 => format != gl::RGB,
+            _ => format != gl::RGBA && format != gl::BGRA,
+        }) {
             return Err(Refused::Operation);
         }
         if kind == gl::BITMAP && comps != [5] {
@@ -409,6 +413,11 @@ mod tests {
                 gl::UNSIGNED_SHORT_5_6_5
             ),
             Err(Refused::Operation)
+        );
+        assert_eq!(
+            Layout::new(Store::default(), 1, 1, 1, gl::BGR, gl::UNSIGNED_SHORT_5_6_5),
+            Err(Refused::Operation),
+            "the three-field types are for RGB only"
         );
         assert_eq!(
             Layout::new(Store::default(), 1, 1, 1, gl::RGB, gl::BITMAP),

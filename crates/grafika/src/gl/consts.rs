@@ -441,3 +441,19 @@ pub const ACCUM_GREEN_BITS: u32 = 0x0D59;
 pub const ACCUM_BLUE_BITS: u32 = 0x0D5A;
 pub const ACCUM_ALPHA_BITS: u32 = 0x0D5B;
 pub const ACCUM_CLEAR_VALUE: u32 = 0x0B80;
+
+// glPixelStore's other parameters.
+pub const UNPACK_SWAP_BYTES: u32 = 0x0CF0;
+pub const UNPACK_LSB_FIRST: u32 = 0x0CF1;
+pub const UNPACK_ROW_LENGTH: u32 = 0x0CF2;
+pub const UNPACK_SKIP_ROWS: u32 = 0x0CF3;
+pub const UNPACK_SKIP_PIXELS: u32 = 0x0CF4;
+pub const PACK_SWAP_BYTES: u32 = 0x0D00;
+pub const PACK_LSB_FIRST: u32 = 0x0D01;
+pub const PACK_ROW_LENGTH: u32 = 0x0D02;
+pub const PACK_SKIP_ROWS: u32 = 0x0D03;
+pub const PACK_SKIP_PIXELS: u32 = 0x0D04;
+pub const UNPACK_SKIP_IMAGES: u32 = 0x806D;
+pub const UNPACK_IMAGE_HEIGHT: u32 = 0x806E;
+pub const PACK_SKIP_IMAGES: u32 = 0x806B;
+pub const PACK_IMAGE_HEIGHT: u32 = 0x806C;

@@ -180,8 +180,10 @@ pub struct Context {
     raster: Option<RasterPos>,
     list_base: u32,
     zoom: (f32, f32),
-    unpack_alignment: usize,
-    pack_alignment: usize,
+    /// glPixelStore's unpacking settings (GL_UNPACK_*).
+    unpack: crate::pixels::Store,
+    /// glPixelStore's packing settings (GL_PACK_*; glReadPixels honours the alignment).
+    pack: crate::pixels::Store,
     fog: crate::pipeline::Fog,
     /// The user clip planes in eye coordinates.
     clip_planes: [crate::math::Vec4; CLIP_PLANES],
@@ -295,8 +297,8 @@ impl Context {
             }),
             zoom: (1.0, 1.0),
             list_base: 0,
-            unpack_alignment: 4,
-            pack_alignment: 4,
+            unpack: crate::pixels::Store::default(),
+            pack: crate::pixels::Store::default(),
             fog: crate::pipeline::Fog {
                 mode: crate::pipeline::FogMode::Exp,
                 density: 1.0,

@@ -7,6 +7,7 @@ mod common;
 
 mod buffers;
 mod glut_and_glu;
+mod pixels;
 mod primitives;
 mod state;
 

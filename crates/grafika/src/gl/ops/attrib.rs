@@ -21,8 +21,8 @@ pub(in crate::gl) struct Saved {
 #[derive(Clone, Debug)]
 pub(in crate::gl) struct SavedClient {
     mask: u32,
-    unpack_alignment: usize,
-    pack_alignment: usize,
+    unpack: crate::pixels::Store,
+    pack: crate::pixels::Store,
     arrays: crate::gl::arrays::ClientState,
 }
 
@@ -50,8 +50,8 @@ pub(super) fn push_client_attrib(c: &mut Context, mask: u32) {
     }
     c.client_attrib_stack.push(SavedClient {
         mask,
-        unpack_alignment: c.unpack_alignment,
-        pack_alignment: c.pack_alignment,
+        unpack: c.unpack,
+        pack: c.pack,
         arrays: c.client_arrays().clone(),
     });
 }
@@ -62,8 +62,8 @@ pub(super) fn pop_client_attrib(c: &mut Context) {
         return c.set_error(gl::STACK_UNDERFLOW);
     };
     if s.mask & gl::CLIENT_PIXEL_STORE_BIT != 0 {
-        c.unpack_alignment = s.unpack_alignment;
-        c.pack_alignment = s.pack_alignment;
+        c.unpack = s.unpack;
+        c.pack = s.pack;
     }
     if s.mask & gl::CLIENT_VERTEX_ARRAY_BIT != 0 {
         c.set_client_arrays(s.arrays);

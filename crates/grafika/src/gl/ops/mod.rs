@@ -246,11 +246,13 @@ gl_ops! {
     "glBlendFunc" => BlendFunc, blend_func(src: u32, dst: u32) => fragment::blend_func [];
     /// glRasterPos4f/d (all glRasterPos forms come here, z = 0 and w = 1 filled in).
     "glRasterPos" => RasterPos, raster_pos4(x: f64, y: f64, z: f64, w: f64) => pixels::raster_pos [KEEPS_DERIVED];
-    /// glBitmap(width, height, xorig, yorig, xmove, ymove, bitmap): rows bottom first, each
-    /// padded to GL_UNPACK_ALIGNMENT, most significant bit leftmost. The list keeps the bytes.
+    /// glBitmap(width, height, xorig, yorig, xmove, ymove, bitmap): rows bottom first, read
+    /// under glPixelStore's GL_UNPACK_* settings (most significant bit leftmost unless
+    /// GL_UNPACK_LSB_FIRST). The list keeps the bits as they were read.
     "glBitmap" => Bitmap, bitmap(width: i32, height: i32, xorig: f32, yorig: f32, xmove: f32, ymove: f32, bits: Vec<u8>) => pixels::bitmap [UNPACK KEEPS_DERIVED];
-    /// glDrawPixels(width, height, format, GL_UNSIGNED_BYTE, data): GL_RGB, GL_RGBA or
-    /// GL_LUMINANCE rows bottom first, each padded to GL_UNPACK_ALIGNMENT.
+    /// glDrawPixels(width, height, format, type, data): every format and type of OpenGL 1.2
+    /// (colour, depth, stencil, colour index under the default maps), rows bottom first, read
+    /// under glPixelStore's GL_UNPACK_* settings ([`crate::pixels`]).
     "glDrawPixels" => DrawPixels, draw_pixels(width: i32, height: i32, format: u32, kind: u32, data: Vec<u8>) => pixels::draw_pixels [UNPACK KEEPS_DERIVED];
     /// glCopyPixels(x, y, width, height, GL_COLOR): the colour rectangle drawn again at the
     /// raster position, zoomed, through the fragment operations (GL_DEPTH and GL_STENCIL
@@ -258,7 +260,8 @@ gl_ops! {
     "glCopyPixels" => CopyPixels, copy_pixels(x: i32, y: i32, width: i32, height: i32, kind: u32) => pixels::copy_pixels [KEEPS_DERIVED];
     /// glPixelZoom(xfactor, yfactor).
     "glPixelZoom" => PixelZoom, pixel_zoom(x: f32, y: f32) => pixels::pixel_zoom [KEEPS_DERIVED];
-    /// glPixelStorei(pname, param): GL_UNPACK_ALIGNMENT and GL_PACK_ALIGNMENT (1, 2, 4 or 8).
+    /// glPixelStorei(pname, param): every GL_UNPACK_* and GL_PACK_* parameter (alignment 1, 2,
+    /// 4 or 8; the counts not negative); glReadPixels honours GL_PACK_ALIGNMENT only so far.
     "glPixelStore" => PixelStore, pixel_store(pname: u32, param: i32) => pixels::pixel_store [CLIENT KEEPS_DERIVED];
     /// glFogfv/glFogi(pname, params): GL_FOG_MODE (GL_LINEAR, GL_EXP, GL_EXP2 as a number),
     /// GL_FOG_DENSITY, GL_FOG_START, GL_FOG_END (`params[0]`) or GL_FOG_COLOR.

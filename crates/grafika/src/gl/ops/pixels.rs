@@ -6,6 +6,7 @@
 use crate::gl::consts as gl;
 use crate::gl::{Context, Op, RasterPos};
 use crate::math::vec4;
+use crate::pixels::{Layout, Refused, Store};
 
 /// glRasterPos.
 pub(super) fn raster_pos(c: &mut Context, x: f64, y: f64, z: f64, w: f64) {
@@ -56,9 +57,13 @@ pub(super) fn pixel_store(c: &mut Context, pname: u32, param: i32) {
     c.set_pixel_store(pname, param);
 }
 
-/// Repacks glBitmap's and glDrawPixels' data from GL_UNPACK_ALIGNMENT rows to tight rows.
+/// Unpacks glBitmap's and glDrawPixels' data under glPixelStore's GL_UNPACK_* settings when
+/// the call is made ([`crate::pixels`]): a bitmap into tight rows, most significant bit first;
+/// an image into tight groups of floats — (GL_RGBA, GL_FLOAT) for the colour formats, or its
+/// own format in GL_FLOAT (depth), GL_UNSIGNED_INT (stencil and colour indices). A display
+/// list then keeps the image as it was read. Data too short or arguments refused are left as
+/// they are, for the call to report.
 pub(super) fn unpack_rows(c: &Context, op: &mut Op) {
-    let a = c.unpack_alignment;
     match op {
         Op::Bitmap {
             width,
@@ -66,19 +71,63 @@ pub(super) fn unpack_rows(c: &Context, op: &mut Op) {
             bits,
             ..
         } if *width > 0 && *height > 0 => {
-            let row = (*width as usize).div_ceil(8);
-            *bits = repack(bits, row, *height as usize, a);
+            let Ok(layout) = Layout::new(c.unpack, *width, *height, 1, gl::COLOR_INDEX, gl::BITMAP)
+            else {
+                return;
+            };
+            let Some(groups) = layout.unpack(bits) else {
+                *bits = Vec::new();
+                return;
+            };
+            let (w, h) = (*width as usize, *height as usize);
+            let row = w.div_ceil(8);
+            let mut out = vec![0u8; row * h];
+            for j in 0..h {
+                for i in 0..w {
+                    if groups[j * w + i][5] != 0.0 {
+                        out[j * row + i / 8] |= 0x80 >> (i % 8);
+                    }
+                }
+            }
+            *bits = out;
         }
         Op::DrawPixels {
             width,
             height,
             format,
+            kind,
             data,
-            ..
         } if *width > 0 && *height > 0 => {
-            if let Some(bpp) = format_bytes(*format) {
-                *data = repack(data, *width as usize * bpp, *height as usize, a);
-            }
+            let Ok(layout) = Layout::new(c.unpack, *width, *height, 1, *format, *kind) else {
+                return;
+            };
+            let Some(groups) = layout.unpack(data) else {
+                *data = Vec::new(); // too short: the call says GL_INVALID_VALUE
+                return;
+            };
+            let (f, k, words): (u32, u32, Vec<u32>) = match *format {
+                gl::DEPTH_COMPONENT => (
+                    gl::DEPTH_COMPONENT,
+                    gl::FLOAT,
+                    groups.iter().map(|g| (g[4] as f32).to_bits()).collect(),
+                ),
+                gl::STENCIL_INDEX | gl::COLOR_INDEX => (
+                    *format,
+                    gl::UNSIGNED_INT,
+                    groups.iter().map(|g| g[5] as i64 as u32).collect(),
+                ),
+                _ => (
+                    gl::RGBA,
+                    gl::FLOAT,
+                    groups
+                        .iter()
+                        .flat_map(|g| [g[0], g[1], g[2], g[3]].map(|v| (v as f32).to_bits()))
+                        .collect(),
+                ),
+            };
+            *format = f;
+            *kind = k;
+            *data = words.iter().flat_map(|w| w.to_ne_bytes()).collect();
         }
         _ => {}
     }
@@ -116,30 +165,11 @@ fn covered(a: f64, b: f64, size: i32) -> std::ops::Range<i32> {
     clamp((lo + 0.5).floor())..clamp((hi + 0.5).floor())
 }
 
-/// `data` with rows of `row` bytes padded to `alignment` repacked without padding; empty when
-/// it is too short for `rows` rows.
-fn repack(data: &[u8], row: usize, rows: usize, alignment: usize) -> Vec<u8> {
-    let stride = row_bytes(row, 1, alignment);
-    if rows == 0 || row == 0 {
-        return Vec::new();
-    }
-    if data.len() < stride * (rows - 1) + row {
-        return Vec::new();
-    }
-    if stride == row {
-        return data[..row * rows].to_vec();
-    }
-    (0..rows)
-        .flat_map(|j| &data[j * stride..j * stride + row])
-        .copied()
-        .collect()
-}
-
 impl Context {
     /// How many bytes a client image of `width` × `height` pixels in `format` and `kind`
-    /// occupies under the current GL_UNPACK_ALIGNMENT (`pack`: GL_PACK_ALIGNMENT), as glDrawPixels
-    /// reads it and glReadPixels writes it; `None` for a format, type or size the calls reject.
-    /// The C ABI uses it to know how far a pointer may be read.
+    /// occupies as glDrawPixels reads it under the GL_UNPACK_* settings ([`Layout::extent`]), or
+    /// (`pack`) as glReadPixels writes it under GL_PACK_ALIGNMENT; `None` for a format, type or
+    /// size the calls reject. The C ABI uses it to know how far a pointer may be read.
     pub fn image_bytes(
         &self,
         width: i32,
@@ -148,21 +178,21 @@ impl Context {
         kind: u32,
         pack: bool,
     ) -> Option<usize> {
-        let bpp = format_bytes(format).filter(|_| kind == gl::UNSIGNED_BYTE)?;
-        let (w, h) = (usize::try_from(width).ok()?, usize::try_from(height).ok()?);
-        let a = if pack {
-            self.pack_alignment
-        } else {
-            self.unpack_alignment
-        };
-        row_bytes(w, bpp, a).checked_mul(h)
+        if pack {
+            let bpp = format_bytes(format).filter(|_| kind == gl::UNSIGNED_BYTE)?;
+            let (w, h) = (usize::try_from(width).ok()?, usize::try_from(height).ok()?);
+            return row_bytes(w, bpp, self.pack.alignment).checked_mul(h);
+        }
+        let layout = Layout::new(self.unpack, width, height, 1, format, kind).ok()?;
+        Some(layout.extent())
     }
 
-    /// How many bytes glBitmap reads for a `width` × `height` bitmap under the current
-    /// GL_UNPACK_ALIGNMENT; `None` for a negative size.
+    /// How many bytes glBitmap reads for a `width` × `height` bitmap under the GL_UNPACK_*
+    /// settings; `None` for a negative size.
     pub fn bitmap_bytes(&self, width: i32, height: i32) -> Option<usize> {
-        let (w, h) = (usize::try_from(width).ok()?, usize::try_from(height).ok()?);
-        row_bytes(w.div_ceil(8), 1, self.unpack_alignment).checked_mul(h)
+        let layout =
+            Layout::new(self.unpack, width, height, 1, gl::COLOR_INDEX, gl::BITMAP).ok()?;
+        Some(layout.extent())
     }
 
     /// The fog factor at the raster distance and the fog colour, when fog is on.
@@ -238,44 +268,76 @@ impl Context {
     /// glDrawPixels for GL_UNSIGNED_BYTE data: pixel (i, j) becomes the fragments whose centres
     /// lie in its zoomed rectangle from the raster position, at the raster depth.
     fn draw_pixel_rect(&mut self, width: i32, height: i32, format: u32, kind: u32, data: &[u8]) {
-        if width < 0 || height < 0 {
-            return self.set_error(gl::INVALID_VALUE);
-        }
-        let Some(bpp) = format_bytes(format) else {
-            return self.set_error(gl::INVALID_ENUM);
+        // The data is tight here (`unpack_rows` made it so, or glCopyPixels's own rows).
+        let tight = Store {
+            alignment: 1,
+            ..Store::default()
         };
-        if kind != gl::UNSIGNED_BYTE {
-            return self.set_error(gl::INVALID_ENUM);
-        }
+        let layout = match Layout::new(tight, width, height, 1, format, kind) {
+            Ok(l) => l,
+            Err(Refused::Enum) => return self.set_error(gl::INVALID_ENUM),
+            Err(Refused::Operation) => return self.set_error(gl::INVALID_OPERATION),
+            Err(Refused::Value) => return self.set_error(gl::INVALID_VALUE),
+        };
         let (w, h) = (width as usize, height as usize);
-        let stride = w * bpp; // tightly packed by `Context::call`
-        if w > 0 && h > 0 && data.len() < stride * h {
-            return self.set_error(gl::INVALID_VALUE);
+        if w == 0 || h == 0 {
+            return;
         }
+        let Some(groups) = layout.unpack(data) else {
+            return self.set_error(gl::INVALID_VALUE);
+        };
         let Some(rp) = self.raster else {
             return;
         };
         let (zx, zy) = (f64::from(self.zoom.0), f64::from(self.zoom.1));
-        let st = self.pipeline_state();
         let (fw, fh) = (self.width, self.height);
-        let fog = self.raster_fog(&rp);
-        let pixel = move |i: usize, j: usize| {
-            let p = &data[j * stride + i * bpp..][..bpp];
-            let c = |v: u8| f32::from(v) / 255.0;
-            let color = match bpp {
-                1 => [c(p[0]), c(p[0]), c(p[0]), 1.0],
-                3 => [c(p[0]), c(p[1]), c(p[2]), 1.0],
-                _ => [c(p[0]), c(p[1]), c(p[2]), c(p[3])],
-            };
-            fogged(fog, color)
-        };
-        let fragments = (0..h).flat_map(move |j| {
+        // The window pixels each image pixel covers, zoomed.
+        let cells = move |i: usize, j: usize| {
             let rows = covered(rp.y + zy * j as f64, rp.y + zy * (j + 1) as f64, fh);
+            let cols = covered(rp.x + zx * i as f64, rp.x + zx * (i + 1) as f64, fw);
+            rows.flat_map(move |y| cols.clone().map(move |x| (x, y)))
+        };
+        if format == gl::STENCIL_INDEX {
+            // Straight into the stencil buffer through the write mask, inside the window and
+            // the scissor box.
+            let mask = self.stencil.write_mask;
+            let scissor = self.caps.scissor.then_some(self.scissor_box);
+            let (x0, y0, x1, y1) = crate::pipeline::writable_rect(fw, fh, scissor);
+            for j in 0..h {
+                for i in 0..w {
+                    let v = groups[j * w + i][5] as i64 as u8;
+                    for (x, y) in cells(i, j) {
+                        if (x0..x1).contains(&x) && (y0..y1).contains(&y) {
+                            let s = &mut self.fb.stencil[(y * fw + x) as usize];
+                            *s = (*s & !mask) | (v & mask);
+                        }
+                    }
+                }
+            }
+            return;
+        }
+        let st = self.pipeline_state();
+        let fog = self.raster_fog(&rp);
+        let fragment = move |g: &[f64; 6]| -> (f32, [f32; 4]) {
+            match format {
+                // Depth from the image, the colour the raster position's.
+                gl::DEPTH_COMPONENT => (g[4].clamp(0.0, 1.0) as f32, fogged(fog, rp.color)),
+                // The default index-to-RGBA maps (one entry, 0): transparent black.
+                gl::COLOR_INDEX => (rp.z as f32, fogged(fog, [0.0; 4])),
+                _ => (
+                    rp.z as f32,
+                    fogged(
+                        fog,
+                        [g[0], g[1], g[2], g[3]].map(|v| v.clamp(0.0, 1.0) as f32),
+                    ),
+                ),
+            }
+        };
+        let groups = &groups;
+        let fragments = (0..h).flat_map(move |j| {
             (0..w).flat_map(move |i| {
-                let color = pixel(i, j);
-                let cols = covered(rp.x + zx * i as f64, rp.x + zx * (i + 1) as f64, fw);
-                rows.clone()
-                    .flat_map(move |y| cols.clone().map(move |x| (x, y, rp.z as f32, color)))
+                let (z, color) = fragment(&groups[j * w + i]);
+                cells(i, j).map(move |(x, y)| (x, y, z, color))
             })
         });
         crate::pipeline::draw_fragments(&mut self.fb, &st, fragments);
@@ -302,14 +364,61 @@ impl Context {
 
     /// glPixelStorei for the row alignments.
     fn set_pixel_store(&mut self, pname: u32, param: i32) {
-        let slot = match pname {
-            gl::UNPACK_ALIGNMENT => &mut self.unpack_alignment,
-            gl::PACK_ALIGNMENT => &mut self.pack_alignment,
+        let (store, key) = match pname {
+            gl::UNPACK_ALIGNMENT
+            | gl::UNPACK_ROW_LENGTH
+            | gl::UNPACK_SKIP_ROWS
+            | gl::UNPACK_SKIP_PIXELS
+            | gl::UNPACK_SKIP_IMAGES
+            | gl::UNPACK_IMAGE_HEIGHT
+            | gl::UNPACK_SWAP_BYTES
+            | gl::UNPACK_LSB_FIRST => (&mut self.unpack, pname),
+            gl::PACK_ALIGNMENT => (&mut self.pack, gl::UNPACK_ALIGNMENT),
+            gl::PACK_ROW_LENGTH => (&mut self.pack, gl::UNPACK_ROW_LENGTH),
+            gl::PACK_SKIP_ROWS => (&mut self.pack, gl::UNPACK_SKIP_ROWS),
+            gl::PACK_SKIP_PIXELS => (&mut self.pack, gl::UNPACK_SKIP_PIXELS),
+            gl::PACK_SKIP_IMAGES => (&mut self.pack, gl::UNPACK_SKIP_IMAGES),
+            gl::PACK_IMAGE_HEIGHT => (&mut self.pack, gl::UNPACK_IMAGE_HEIGHT),
+            gl::PACK_SWAP_BYTES => (&mut self.pack, gl::UNPACK_SWAP_BYTES),
+            gl::PACK_LSB_FIRST => (&mut self.pack, gl::UNPACK_LSB_FIRST),
             _ => return self.set_error(gl::INVALID_ENUM),
         };
-        match param {
-            1 | 2 | 4 | 8 => *slot = param as usize,
-            _ => self.set_error(gl::INVALID_VALUE),
+        let count = usize::try_from(param).ok();
+        let ok = match key {
+            gl::UNPACK_ALIGNMENT => match param {
+                1 | 2 | 4 | 8 => {
+                    store.alignment = param as usize;
+                    true
+                }
+                _ => false,
+            },
+            gl::UNPACK_SWAP_BYTES => {
+                store.swap_bytes = param != 0;
+                true
+            }
+            gl::UNPACK_LSB_FIRST => {
+                store.lsb_first = param != 0;
+                true
+            }
+            _ => {
+                let slot = match key {
+                    gl::UNPACK_ROW_LENGTH => &mut store.row_length,
+                    gl::UNPACK_SKIP_ROWS => &mut store.skip_rows,
+                    gl::UNPACK_SKIP_PIXELS => &mut store.skip_pixels,
+                    gl::UNPACK_SKIP_IMAGES => &mut store.skip_images,
+                    _ => &mut store.image_height,
+                };
+                match count {
+                    Some(n) => {
+                        *slot = n;
+                        true
+                    }
+                    None => false,
+                }
+            }
+        };
+        if !ok {
+            self.set_error(gl::INVALID_VALUE);
         }
     }
 
@@ -339,7 +448,7 @@ impl Context {
             return None;
         };
         let (w, h) = (width as usize, height as usize);
-        let stride = row_bytes(w, bpp, self.pack_alignment);
+        let stride = row_bytes(w, bpp, self.pack.alignment);
         if stride.saturating_mul(h) > 4 * MAX_RECT_PIXELS {
             self.set_error(gl::OUT_OF_MEMORY);
             return None;

@@ -288,3 +288,51 @@ fn the_accumulation_buffer_loads_adds_multiplies_and_returns() {
     let p = c.framebuffer().color.pixels()[0];
     assert_eq!((p.r, p.g, p.b, p.a), (0, 0, 0, 0));
 }
+
+#[test]
+fn every_pixel_store_parameter_reads_back_and_bad_ones_are_refused() {
+    let mut c = ctx();
+    for (pname, value) in [
+        (gl::UNPACK_ROW_LENGTH, 20),
+        (gl::UNPACK_SKIP_ROWS, 3),
+        (gl::UNPACK_SKIP_PIXELS, 2),
+        (gl::UNPACK_SKIP_IMAGES, 1),
+        (gl::UNPACK_IMAGE_HEIGHT, 7),
+        (gl::UNPACK_SWAP_BYTES, 1),
+        (gl::UNPACK_LSB_FIRST, 1),
+        (gl::UNPACK_ALIGNMENT, 8),
+        (gl::PACK_ROW_LENGTH, 5),
+        (gl::PACK_SKIP_ROWS, 4),
+        (gl::PACK_SKIP_PIXELS, 6),
+        (gl::PACK_SKIP_IMAGES, 2),
+        (gl::PACK_IMAGE_HEIGHT, 9),
+        (gl::PACK_SWAP_BYTES, 1),
+        (gl::PACK_LSB_FIRST, 1),
+        (gl::PACK_ALIGNMENT, 2),
+    ] {
+        c.pixel_store(pname, value);
+        assert_eq!(c.get_error(), gl::NO_ERROR, "{pname:#x}");
+        assert_eq!(c.get_integerv(pname), vec![value], "{pname:#x}");
+    }
+    c.pixel_store(gl::UNPACK_ROW_LENGTH, -1);
+    assert_eq!(c.get_error(), gl::INVALID_VALUE);
+    c.pixel_store(gl::PACK_ALIGNMENT, 3);
+    assert_eq!(c.get_error(), gl::INVALID_VALUE);
+    c.pixel_store(gl::FOG, 1);
+    assert_eq!(c.get_error(), gl::INVALID_ENUM);
+    // glPushClientAttrib keeps them all.
+    c.push_client_attrib(gl::CLIENT_PIXEL_STORE_BIT);
+    c.pixel_store(gl::UNPACK_ROW_LENGTH, 0);
+    c.pixel_store(gl::PACK_SKIP_ROWS, 0);
+    c.pop_client_attrib();
+    assert_eq!(c.get_integerv(gl::UNPACK_ROW_LENGTH), vec![20]);
+    assert_eq!(c.get_integerv(gl::PACK_SKIP_ROWS), vec![4]);
+    // What glDrawPixels reads follows them: 20-pixel rows, 3 rows and 2 pixels in, 8-aligned,
+    // one image.
+    // Rows of 60 bytes padded to 64, images of 7 rows: the last pixel's last byte is at
+    // 1 image + 4 rows + 3 pixels in: 448 + 256 + 9 + 3.
+    assert_eq!(
+        c.image_bytes(2, 2, gl::RGB, gl::UNSIGNED_BYTE, false),
+        Some(716)
+    );
+}
