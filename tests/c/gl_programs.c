@@ -461,6 +461,59 @@ static void pixel_formats(void) {
     glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
 }
 
+/* glReadPixels in the formats and types of OpenGL 1.2 under glPixelStore's GL_PACK_*: a smooth
+ * square over a depth-tested, stencilled scene read back five ways — RGB 5_6_5; BGRA 8_8_8_8_REV
+ * into a 40-wide store 3 pixels and 2 rows in; LUMINANCE floats; the depth buffer as unsigned
+ * shorts; the stencil buffer as bytes, times 60 — each drawn again beside it. */
+static void read_formats(void) {
+    static GLushort shorts[40 * 30 * 2];
+    static GLuint ints[40 * 40];
+    static GLfloat floats[40 * 30];
+    static GLubyte bytes[40 * 30];
+    const int W = 32, H = 24;
+    int k;
+    glClearColor(0.1f, 0.1f, 0.15f, 1.0f);
+    glClearStencil(0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    glMatrixMode(GL_PROJECTION); glLoadIdentity(); glOrtho(0, 200, 0, 200, -1, 1);
+    glEnable(GL_DEPTH_TEST);
+    glEnable(GL_STENCIL_TEST);
+    glStencilFunc(GL_ALWAYS, 0, 0xFF);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_INCR);
+    glBegin(GL_QUADS);
+    glColor3f(1.0f, 0.2f, 0.2f); glVertex3d(4, 170, -0.8);
+    glColor3f(0.2f, 1.0f, 0.2f); glVertex3d(36, 170, 0.0);
+    glColor3f(0.2f, 0.3f, 1.0f); glVertex3d(36, 194, 0.8);
+    glColor3f(1.0f, 1.0f, 0.3f); glVertex3d(4, 194, 0.0);
+    glEnd();
+    glColor3f(0.9f, 0.9f, 0.9f);
+    glRectd(14, 176, 26, 188);
+    glDisable(GL_STENCIL_TEST);
+    glDisable(GL_DEPTH_TEST);
+    glPixelZoom(1.0f, 1.0f);
+    /* RGB 5_6_5, drawn back at (44, 170). */
+    glReadPixels(4, 170, W, H, GL_RGB, GL_UNSIGNED_SHORT_5_6_5, shorts);
+    glRasterPos2i(44, 170); glDrawPixels(W, H, GL_RGB, GL_UNSIGNED_SHORT_5_6_5, shorts);
+    /* BGRA 8_8_8_8_REV into a 40-wide store, 3 pixels and 2 rows in, read back alike. */
+    for (k = 0; k < 40 * 40; k++) ints[k] = 0x80808080u;
+    glPixelStorei(GL_PACK_ROW_LENGTH, 40); glPixelStorei(GL_PACK_SKIP_PIXELS, 3); glPixelStorei(GL_PACK_SKIP_ROWS, 2);
+    glReadPixels(4, 170, W, H, GL_BGRA, GL_UNSIGNED_INT_8_8_8_8_REV, ints);
+    glPixelStorei(GL_PACK_ROW_LENGTH, 0); glPixelStorei(GL_PACK_SKIP_PIXELS, 0); glPixelStorei(GL_PACK_SKIP_ROWS, 0);
+    glRasterPos2i(84, 166); glDrawPixels(40, 30, GL_BGRA, GL_UNSIGNED_INT_8_8_8_8_REV, ints);
+    /* LUMINANCE floats. */
+    glReadPixels(4, 170, W, H, GL_LUMINANCE, GL_FLOAT, floats);
+    glRasterPos2i(130, 170); glDrawPixels(W, H, GL_LUMINANCE, GL_FLOAT, floats);
+    /* The depth buffer as unsigned shorts, shown as luminance. */
+    glReadPixels(4, 170, W, H, GL_DEPTH_COMPONENT, GL_UNSIGNED_SHORT, shorts);
+    glRasterPos2i(4, 130); glDrawPixels(W, H, GL_LUMINANCE, GL_UNSIGNED_SHORT, shorts);
+    /* The stencil buffer as bytes, times 60, shown as luminance. */
+    glPixelStorei(GL_PACK_ALIGNMENT, 1); glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glReadPixels(4, 170, W, H, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, bytes);
+    for (k = 0; k < W * H; k++) bytes[k] = (GLubyte)(bytes[k] * 60);
+    glRasterPos2i(44, 130); glDrawPixels(W, H, GL_LUMINANCE, GL_UNSIGNED_BYTE, bytes);
+    glPixelStorei(GL_PACK_ALIGNMENT, 4); glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+}
+
 static void alpha_test(void) {
     static const GLenum funcs[8] = {GL_NEVER, GL_LESS, GL_EQUAL, GL_LEQUAL, GL_GREATER, GL_NOTEQUAL, GL_GEQUAL, GL_ALWAYS};
     glClear(GL_COLOR_BUFFER_BIT);
@@ -1034,6 +1087,7 @@ int main(int argc, char **argv) {
     if (!fresh(200, 200)) return 1; pixels(); if (!save(argv[1], "pixels")) return 1;
     if (!fresh(200, 100)) return 1; alpha_test(); if (!save(argv[1], "alpha_test")) return 1;
     if (!fresh(200, 200)) return 1; pixel_formats(); if (!save(argv[1], "pixel_formats")) return 1;
+    if (!fresh(200, 200)) return 1; read_formats(); if (!save(argv[1], "read_formats")) return 1;
     if (!fresh(200, 200)) return 1; copy_pixels(); if (!save(argv[1], "copy_pixels")) return 1;
     if (!fresh(240, 100)) return 1; fog(); if (!save(argv[1], "fog")) return 1;
     if (!fresh(200, 200)) return 1; clip_planes(); if (!save(argv[1], "clip_planes")) return 1;

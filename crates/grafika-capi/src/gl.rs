@@ -267,8 +267,10 @@ c_api! {
             if n > 0 && pixels.is_null() {
                 return c.set_error(gl::INVALID_VALUE);
             }
-            if let Some(data) = c.read_pixels(x, y, width, height, format, kind) {
-                unsafe { write(pixels.cast::<u8>(), &data[..data.len().min(n)]) };
+            // The bytes the layout skips or pads keep their values: read, packed into, written.
+            let mut data = unsafe { bytes(pixels.cast_const(), n) };
+            if c.read_pixels_into(x, y, width, height, format, kind, &mut data) {
+                unsafe { write(pixels.cast::<u8>(), &data) };
             }
         })
     }

@@ -200,6 +200,7 @@ const OSMESA_PROGRAMS: &[(&str, &str, &[&str])] = &[
             "two_sided",
             "pixels",
             "pixel_formats",
+            "read_formats",
             "alpha_test",
             "copy_pixels",
             "fog",

@@ -294,6 +294,88 @@ impl Layout {
         v
     }
 
+    /// Element `e` of the group at byte `at` written from an unsigned integer (swapped if
+    /// asked).
+    fn put_raw(&self, out: &mut [u8], at: usize, e: usize, v: u32) {
+        let mut bytes = match self.size {
+            1 => vec![v as u8],
+            2 => (v as u16).to_ne_bytes().to_vec(),
+            _ => v.to_ne_bytes().to_vec(),
+        };
+        if self.store.swap_bytes {
+            bytes.reverse();
+        }
+        out[at + e * self.size..at + (e + 1) * self.size].copy_from_slice(&bytes);
+    }
+
+    /// Writes `groups` ([R, G, B, A, depth, index], row by row, slice by slice) into `out` as
+    /// glReadPixels packs them (§4.3.2): each component the format has — LUMINANCE as
+    /// R + G + B — clamped to [0, 1] and converted to the type (c = round((2ᵇ − 1)·v) unsigned,
+    /// round(((2ᵇ − 1)·v − 1)/2) signed, the float itself), indices as integers; the bytes the
+    /// layout skips or pads are left as they were. `false` when `out` is shorter than
+    /// [`Layout::extent`] or `groups` than the image.
+    pub fn pack(&self, groups: &[[f64; 6]], out: &mut [u8]) -> bool {
+        let n = self.width * self.height * self.depth;
+        if out.len() < self.extent() || groups.len() < n {
+            return false;
+        }
+        let value = |g: &[f64; 6], c: usize| -> f64 {
+            match c {
+                6 => (g[0] + g[1] + g[2]).clamp(0.0, 1.0),
+                5 => g[5],
+                _ => g[c].clamp(0.0, 1.0),
+            }
+        };
+        let mut k = 0;
+        for z in 0..self.depth {
+            for j in 0..self.height {
+                for i in 0..self.width {
+                    let g = &groups[k];
+                    k += 1;
+                    let (at, bit) = self.at(i, j, z);
+                    if self.size == 0 {
+                        let shift = if self.store.lsb_first { bit } else { 7 - bit };
+                        if g[5] as i64 & 1 == 1 {
+                            out[at] |= 1 << shift;
+                        } else {
+                            out[at] &= !(1 << shift);
+                        }
+                        continue;
+                    }
+                    if let Some(f) = fields(self.kind) {
+                        let mut word = 0u32;
+                        for (&c, &(shift, bits)) in self.comps.iter().zip(f) {
+                            let max = f64::from((1u32 << bits) - 1);
+                            word |= ((value(g, c) * max).round() as u32) << shift;
+                        }
+                        self.put_raw(out, at, 0, word);
+                        continue;
+                    }
+                    for (e, &c) in self.comps.iter().enumerate() {
+                        let v = value(g, c);
+                        let index = c == 5;
+                        let bits = 8 * self.size as u32;
+                        let max = if bits == 32 {
+                            4_294_967_295.0
+                        } else {
+                            f64::from((1u32 << bits) - 1)
+                        };
+                        let word = match self.kind {
+                            gl::FLOAT => (v as f32).to_bits(),
+                            _ if index => v as i64 as u32,
+                            gl::UNSIGNED_BYTE | gl::UNSIGNED_SHORT | gl::UNSIGNED_INT => {
+                                (v * max).round() as u32
+                            }
+                            _ => (((max * v - 1.0) / 2.0).round() as i64) as u32,
+                        };
+                        self.put_raw(out, at, e, word);
+                    }
+                }
+            }
+        }
+        true
+    }
+
     /// Every group of the image, row by row from the first, slice by slice: [R, G, B, A,
     /// depth, index]. `None` when `data` is shorter than [`Layout::extent`].
     pub fn unpack(&self, data: &[u8]) -> Option<Vec<[f64; 6]>> {
@@ -533,5 +615,75 @@ mod tests {
             .map(|g| g[5])
             .collect();
         assert_eq!(bits, [0.0, 1.0, 1.0]);
+    }
+
+    /// Packing then unpacking gives the values back, to the type's precision, under a store
+    /// with skips, row length, alignment and swapped bytes; the skipped bytes stay untouched.
+    #[test]
+    fn packed_images_unpack_to_what_was_packed() {
+        let store = Store {
+            alignment: 8,
+            row_length: 5,
+            skip_pixels: 1,
+            skip_rows: 1,
+            swap_bytes: true,
+            ..Store::default()
+        };
+        let groups: Vec<[f64; 6]> = (0..6)
+            .map(|k| {
+                let v = k as f64 / 5.0;
+                [v, 1.0 - v, 0.5, v * v, v, (k * 7) as f64]
+            })
+            .collect();
+        for (format, kind, tol) in [
+            (gl::RGBA, gl::UNSIGNED_BYTE, 0.5 / 255.0),
+            (gl::BGRA, gl::UNSIGNED_INT_8_8_8_8_REV, 0.5 / 255.0),
+            (gl::RGB, gl::UNSIGNED_SHORT_5_6_5, 0.5 / 31.0),
+            (gl::RGBA, gl::UNSIGNED_SHORT, 0.5 / 65535.0),
+            (gl::RGBA, gl::FLOAT, 1e-7),
+            (gl::RGBA, gl::SHORT, 1.0 / 65535.0),
+            (gl::DEPTH_COMPONENT, gl::UNSIGNED_INT, 1e-9),
+            (gl::STENCIL_INDEX, gl::UNSIGNED_BYTE, 0.0),
+        ] {
+            let l = Layout::new(store, 3, 2, 1, format, kind).unwrap();
+            let mut out = vec![0xEEu8; l.extent()];
+            assert!(l.pack(&groups, &mut out));
+            assert_eq!(out[0], 0xEE, "the skipped bytes are kept");
+            let back = l.unpack(&out).unwrap();
+            for (g, b) in groups.iter().zip(&back) {
+                for &c in components(format).unwrap() {
+                    let c = if c == 6 { 0 } else { c };
+                    assert!(
+                        (g[c] - b[c]).abs() <= tol,
+                        "{format:#x} {kind:#x}: {} vs {}",
+                        g[c],
+                        b[c]
+                    );
+                }
+            }
+        }
+        // LUMINANCE is R + G + B, clamped; a bitmap keeps the low bit of each index.
+        let l = Layout::new(Store::default(), 2, 1, 1, gl::LUMINANCE, gl::UNSIGNED_BYTE).unwrap();
+        let mut out = vec![0u8; l.extent()];
+        l.pack(
+            &[
+                [0.1, 0.2, 0.3, 1.0, 0.0, 0.0],
+                [0.5, 0.5, 0.5, 1.0, 0.0, 0.0],
+            ],
+            &mut out,
+        );
+        assert_eq!(&out[..2], &[153, 255]);
+        let l = Layout::new(Store::default(), 3, 1, 1, gl::STENCIL_INDEX, gl::BITMAP).unwrap();
+        let mut out = vec![0u8; l.extent()];
+        l.pack(
+            &[
+                [0.0; 6],
+                [0.0, 0.0, 0.0, 0.0, 0.0, 1.0],
+                [0.0, 0.0, 0.0, 0.0, 0.0, 3.0],
+            ],
+            &mut out,
+        );
+        assert_eq!(out[0], 0b0110_0000);
+        assert!(!l.pack(&[], &mut out), "too few groups");
     }
 }

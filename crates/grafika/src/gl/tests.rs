@@ -493,13 +493,18 @@ fn raster_position_bitmap_draw_and_read_pixels() {
         .read_pixels(0, 0, 16, 8, gl::RGB, gl::UNSIGNED_BYTE)
         .unwrap();
     assert_eq!(again, rgb);
-    // glReadPixels pads rows to GL_PACK_ALIGNMENT and reads zero outside the window.
+    // glReadPixels pads rows to GL_PACK_ALIGNMENT (but not after the last row: a buffer just
+    // long enough for the pixels is never written past) and reads zero outside the window.
     c.pixel_store(gl::PACK_ALIGNMENT, 4);
     let padded = c
         .read_pixels(15, 0, 2, 1, gl::RGB, gl::UNSIGNED_BYTE)
         .unwrap();
-    assert_eq!(padded.len(), 8);
+    assert_eq!(padded.len(), 6);
     assert_eq!(&padded[3..6], black);
+    let two_rows = c
+        .read_pixels(15, 0, 2, 2, gl::RGB, gl::UNSIGNED_BYTE)
+        .unwrap();
+    assert_eq!(two_rows.len(), 8 + 6);
 }
 
 #[test]

@@ -168,3 +168,81 @@ fn pixel_formats_match_mesa() {
         c.pixel_store(gl::UNPACK_ALIGNMENT, 4);
     });
 }
+
+/// glReadPixels under GL_PACK_*: a smooth square over a depth-tested, stencilled scene read
+/// back as RGB 5_6_5, as BGRA 8_8_8_8_REV into a 40-wide store with skips (over a grey
+/// buffer, whose skipped bytes must stay), as LUMINANCE floats, the depth buffer as unsigned
+/// shorts and the stencil buffer as bytes (times 60), each drawn again beside it.
+#[test]
+fn read_formats_match_mesa() {
+    const W: i32 = 32;
+    const H: i32 = 24;
+    run("read_formats", 200, 200, |c| {
+        c.clear_color(0.1, 0.1, 0.15, 1.0);
+        c.clear_stencil(0);
+        c.clear(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT | gl::STENCIL_BUFFER_BIT);
+        c.matrix_mode(gl::PROJECTION);
+        c.load_identity();
+        c.ortho(0.0, 200.0, 0.0, 200.0, -1.0, 1.0);
+        c.enable(gl::DEPTH_TEST);
+        c.enable(gl::STENCIL_TEST);
+        c.stencil_func(gl::ALWAYS, 0, 0xFF);
+        c.stencil_op(gl::KEEP, gl::KEEP, gl::INCR);
+        c.begin(gl::QUADS);
+        c.color3(1.0, 0.2, 0.2);
+        c.vertex3(4.0, 170.0, -0.8);
+        c.color3(0.2, 1.0, 0.2);
+        c.vertex3(36.0, 170.0, 0.0);
+        c.color3(0.2, 0.3, 1.0);
+        c.vertex3(36.0, 194.0, 0.8);
+        c.color3(1.0, 1.0, 0.3);
+        c.vertex3(4.0, 194.0, 0.0);
+        c.end();
+        c.color3(0.9, 0.9, 0.9);
+        c.rect(14.0, 176.0, 26.0, 188.0);
+        c.disable(gl::STENCIL_TEST);
+        c.disable(gl::DEPTH_TEST);
+        c.pixel_zoom(1.0, 1.0);
+        let read = |c: &mut Context, format: u32, kind: u32| {
+            c.read_pixels(4, 170, W, H, format, kind).unwrap()
+        };
+        let shorts = read(c, gl::RGB, gl::UNSIGNED_SHORT_5_6_5);
+        c.raster_pos4(44.0, 170.0, 0.0, 1.0);
+        c.draw_pixels(W, H, gl::RGB, gl::UNSIGNED_SHORT_5_6_5, shorts);
+        // Into a grey 40 × 40 store, 3 pixels and 2 rows in.
+        let mut ints = words32(&[0x8080_8080u32; 40 * 40]);
+        c.pixel_store(gl::PACK_ROW_LENGTH, 40);
+        c.pixel_store(gl::PACK_SKIP_PIXELS, 3);
+        c.pixel_store(gl::PACK_SKIP_ROWS, 2);
+        assert!(c.read_pixels_into(
+            4,
+            170,
+            W,
+            H,
+            gl::BGRA,
+            gl::UNSIGNED_INT_8_8_8_8_REV,
+            &mut ints
+        ));
+        c.pixel_store(gl::PACK_ROW_LENGTH, 0);
+        c.pixel_store(gl::PACK_SKIP_PIXELS, 0);
+        c.pixel_store(gl::PACK_SKIP_ROWS, 0);
+        c.raster_pos4(84.0, 166.0, 0.0, 1.0);
+        c.draw_pixels(40, 30, gl::BGRA, gl::UNSIGNED_INT_8_8_8_8_REV, ints);
+        let lum = read(c, gl::LUMINANCE, gl::FLOAT);
+        c.raster_pos4(130.0, 170.0, 0.0, 1.0);
+        c.draw_pixels(W, H, gl::LUMINANCE, gl::FLOAT, lum);
+        let depth = read(c, gl::DEPTH_COMPONENT, gl::UNSIGNED_SHORT);
+        c.raster_pos4(4.0, 130.0, 0.0, 1.0);
+        c.draw_pixels(W, H, gl::LUMINANCE, gl::UNSIGNED_SHORT, depth);
+        c.pixel_store(gl::PACK_ALIGNMENT, 1);
+        c.pixel_store(gl::UNPACK_ALIGNMENT, 1);
+        let stencil: Vec<u8> = read(c, gl::STENCIL_INDEX, gl::UNSIGNED_BYTE)
+            .iter()
+            .map(|&s| s.wrapping_mul(60))
+            .collect();
+        c.raster_pos4(44.0, 130.0, 0.0, 1.0);
+        c.draw_pixels(W, H, gl::LUMINANCE, gl::UNSIGNED_BYTE, stencil);
+        c.pixel_store(gl::PACK_ALIGNMENT, 4);
+        c.pixel_store(gl::UNPACK_ALIGNMENT, 4);
+    });
+}

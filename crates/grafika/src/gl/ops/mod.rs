@@ -261,7 +261,7 @@ gl_ops! {
     /// glPixelZoom(xfactor, yfactor).
     "glPixelZoom" => PixelZoom, pixel_zoom(x: f32, y: f32) => pixels::pixel_zoom [KEEPS_DERIVED];
     /// glPixelStorei(pname, param): every GL_UNPACK_* and GL_PACK_* parameter (alignment 1, 2,
-    /// 4 or 8; the counts not negative); glReadPixels honours GL_PACK_ALIGNMENT only so far.
+    /// 4 or 8; the counts not negative).
     "glPixelStore" => PixelStore, pixel_store(pname: u32, param: i32) => pixels::pixel_store [CLIENT KEEPS_DERIVED];
     /// glFogfv/glFogi(pname, params): GL_FOG_MODE (GL_LINEAR, GL_EXP, GL_EXP2 as a number),
     /// GL_FOG_DENSITY, GL_FOG_START, GL_FOG_END (`params[0]`) or GL_FOG_COLOR.

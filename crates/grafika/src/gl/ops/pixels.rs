@@ -133,21 +133,6 @@ pub(super) fn unpack_rows(c: &Context, op: &mut Op) {
     }
 }
 
-/// Bytes per row of `width` elements of `bytes_per_element`, padded to `alignment`.
-fn row_bytes(width: usize, bytes_per_element: usize, alignment: usize) -> usize {
-    (width * bytes_per_element).div_ceil(alignment) * alignment
-}
-
-/// Bytes per pixel of a GL_UNSIGNED_BYTE format this implementation reads and writes.
-fn format_bytes(format: u32) -> Option<usize> {
-    match format {
-        gl::RGB => Some(3),
-        gl::RGBA => Some(4),
-        gl::LUMINANCE => Some(1),
-        _ => None,
-    }
-}
-
 /// The largest rectangle glReadPixels and glCopyPixels will buffer (2²⁶ pixels, 256 MiB of
 /// RGBA); beyond it they set GL_OUT_OF_MEMORY instead of trying.
 const MAX_RECT_PIXELS: usize = 1 << 26;
@@ -178,12 +163,8 @@ impl Context {
         kind: u32,
         pack: bool,
     ) -> Option<usize> {
-        if pack {
-            let bpp = format_bytes(format).filter(|_| kind == gl::UNSIGNED_BYTE)?;
-            let (w, h) = (usize::try_from(width).ok()?, usize::try_from(height).ok()?);
-            return row_bytes(w, bpp, self.pack.alignment).checked_mul(h);
-        }
-        let layout = Layout::new(self.unpack, width, height, 1, format, kind).ok()?;
+        let store = if pack { self.pack } else { self.unpack };
+        let layout = Layout::new(store, width, height, 1, format, kind).ok()?;
         Some(layout.extent())
     }
 
@@ -358,7 +339,7 @@ impl Context {
         if w.saturating_mul(h) > MAX_RECT_PIXELS {
             return self.set_error(gl::OUT_OF_MEMORY);
         }
-        let data = self.read_rect(x, y, w, h, 4, w * 4);
+        let data = self.read_rect(x, y, w, h);
         self.draw_pixel_rect(width, height, gl::RGBA, gl::UNSIGNED_BYTE, &data);
     }
 
@@ -422,8 +403,9 @@ impl Context {
         }
     }
 
-    /// glReadPixels(x, y, width, height, format, GL_UNSIGNED_BYTE): the colour buffer's
-    /// rectangle, rows bottom first, each padded to GL_PACK_ALIGNMENT; pixels outside the
+    /// glReadPixels(x, y, width, height, format, type): the rectangle of the colour, depth or
+    /// stencil buffer packed as GL_PACK_* says ([`Layout::pack`]) into a buffer of
+    /// [`Layout::extent`] bytes (zero where the layout skips or pads); pixels outside the
     /// window read as zero. `None` (and the error flag) for bad arguments or inside
     /// glBegin/glEnd.
     pub fn read_pixels(
@@ -435,47 +417,97 @@ impl Context {
         format: u32,
         kind: u32,
     ) -> Option<Vec<u8>> {
-        if self.begin.is_some() {
-            self.set_error(gl::INVALID_OPERATION);
-            return None;
-        }
-        if width < 0 || height < 0 {
-            self.set_error(gl::INVALID_VALUE);
-            return None;
-        }
-        let (Some(bpp), true) = (format_bytes(format), kind == gl::UNSIGNED_BYTE) else {
-            self.set_error(gl::INVALID_ENUM);
-            return None;
-        };
-        let (w, h) = (width as usize, height as usize);
-        let stride = row_bytes(w, bpp, self.pack.alignment);
-        if stride.saturating_mul(h) > 4 * MAX_RECT_PIXELS {
+        let n = self
+            .image_bytes(width, height, format, kind, true)
+            .unwrap_or(0);
+        if n > 4 * MAX_RECT_PIXELS {
             self.set_error(gl::OUT_OF_MEMORY);
             return None;
         }
-        let out = self.read_rect(x, y, w, h, bpp, stride);
-        Some(out)
+        let mut out = vec![0u8; n];
+        self.read_pixels_into(x, y, width, height, format, kind, &mut out)
+            .then_some(out)
     }
 
-    /// The colour buffer's `w` × `h` rectangle at (x, y) as `bpp`-byte pixels (1: luminance,
-    /// 3: RGB, 4: RGBA), rows `stride` bytes apart, bottom first; zeros outside the window.
-    fn read_rect(&self, x: i32, y: i32, w: usize, h: usize, bpp: usize, stride: usize) -> Vec<u8> {
-        let mut out = vec![0u8; stride * h];
+    /// glReadPixels into client memory `out` (at least [`Context::image_bytes`] long, as the
+    /// C ABI provides it): the bytes the layout skips or pads keep their values. `false` (and
+    /// the error flag) for bad arguments.
+    #[allow(clippy::too_many_arguments)]
+    pub fn read_pixels_into(
+        &mut self,
+        x: i32,
+        y: i32,
+        width: i32,
+        height: i32,
+        format: u32,
+        kind: u32,
+        out: &mut [u8],
+    ) -> bool {
+        if self.begin.is_some() {
+            self.set_error(gl::INVALID_OPERATION);
+            return false;
+        }
+        let layout = match Layout::new(self.pack, width, height, 1, format, kind) {
+            Ok(l) => l,
+            Err(Refused::Enum) => {
+                self.set_error(gl::INVALID_ENUM);
+                return false;
+            }
+            Err(Refused::Operation) => {
+                self.set_error(gl::INVALID_OPERATION);
+                return false;
+            }
+            Err(Refused::Value) => {
+                self.set_error(gl::INVALID_VALUE);
+                return false;
+            }
+        };
+        // An RGBA framebuffer has no colour indices to read.
+        if format == gl::COLOR_INDEX {
+            self.set_error(gl::INVALID_OPERATION);
+            return false;
+        }
+        let (w, h) = (width as usize, height as usize);
+        if w.saturating_mul(h) > MAX_RECT_PIXELS {
+            self.set_error(gl::OUT_OF_MEMORY);
+            return false;
+        }
+        let fw = self.width;
+        let mut groups = Vec::with_capacity(w * h);
+        for j in 0..h {
+            for i in 0..w {
+                let (px, py) = (x.saturating_add(i as i32), y.saturating_add(j as i32));
+                let mut g = [0.0f64; 6];
+                if let Some(p) = self.fb.color.get(px, py) {
+                    let k = (py * fw + px) as usize;
+                    g = [
+                        f64::from(p.r) / 255.0,
+                        f64::from(p.g) / 255.0,
+                        f64::from(p.b) / 255.0,
+                        f64::from(p.a) / 255.0,
+                        f64::from(self.fb.depth[k]),
+                        f64::from(self.fb.stencil.get(k).copied().unwrap_or(0)),
+                    ];
+                }
+                groups.push(g);
+            }
+        }
+        if !layout.pack(&groups, out) {
+            self.set_error(gl::INVALID_VALUE);
+            return false;
+        }
+        true
+    }
+
+    /// The colour buffer's `w` × `h` rectangle at (x, y) as tight RGBA bytes, bottom row
+    /// first; zeros outside the window (what glCopyPixels draws again).
+    fn read_rect(&self, x: i32, y: i32, w: usize, h: usize) -> Vec<u8> {
+        let mut out = vec![0u8; 4 * w * h];
         for j in 0..h {
             for i in 0..w {
                 let at = (x.saturating_add(i as i32), y.saturating_add(j as i32));
-                let Some(p) = self.fb.color.get(at.0, at.1) else {
-                    continue;
-                };
-                let dst = &mut out[j * stride + i * bpp..][..bpp];
-                match bpp {
-                    1 => {
-                        // Luminance is R + G + B, clamped (§4.3.2).
-                        let l = u32::from(p.r) + u32::from(p.g) + u32::from(p.b);
-                        dst[0] = l.min(255) as u8;
-                    }
-                    3 => dst.copy_from_slice(&[p.r, p.g, p.b]),
-                    _ => dst.copy_from_slice(&[p.r, p.g, p.b, p.a]),
+                if let Some(p) = self.fb.color.get(at.0, at.1) {
+                    out[(j * w + i) * 4..][..4].copy_from_slice(&[p.r, p.g, p.b, p.a]);
                 }
             }
         }
