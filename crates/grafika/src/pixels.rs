@@ -297,15 +297,17 @@ impl Layout {
     /// Element `e` of the group at byte `at` written from an unsigned integer (swapped if
     /// asked).
     fn put_raw(&self, out: &mut [u8], at: usize, e: usize, v: u32) {
-        let mut bytes = match self.size {
-            1 => vec![v as u8],
-            2 => (v as u16).to_ne_bytes().to_vec(),
-            _ => v.to_ne_bytes().to_vec(),
-        };
+        let mut bytes = [0u8; 4];
+        match self.size {
+            1 => bytes[0] = v as u8,
+            2 => bytes[..2].copy_from_slice(&(v as u16).to_ne_bytes()),
+            _ => bytes = v.to_ne_bytes(),
+        }
+        let bytes = &mut bytes[..self.size];
         if self.store.swap_bytes {
             bytes.reverse();
         }
-        out[at + e * self.size..at + (e + 1) * self.size].copy_from_slice(&bytes);
+        out[at + e * self.size..at + (e + 1) * self.size].copy_from_slice(bytes);
     }
 
     /// Writes `groups` ([R, G, B, A, depth, index], row by row, slice by slice) into `out` as

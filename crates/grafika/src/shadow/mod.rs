@@ -190,16 +190,14 @@ pub fn points(
     out
 }
 
-/// A mask made by `s(point, light)` at every visible point.
+/// A mask made by `s(pixel, point, light)` at every visible point `pts` ([`points`]).
 fn mask_of(
     scene: &Scene,
-    surfaces: &[Surface],
     visibility: &Visibility,
+    pts: &[Option<shading::SurfacePoint>],
     mut s: impl FnMut(usize, &shading::SurfacePoint, usize) -> f32,
 ) -> Mask {
-    let view = scene.camera.view(visibility.width, visibility.height);
     let lights = scene.lights.len();
-    let pts = points(scene, surfaces, visibility, &view);
     let mut out = vec![1.0f32; pts.len() * lights];
     for (k, p) in pts.iter().enumerate() {
         if let Some(p) = p {
@@ -228,7 +226,9 @@ pub fn reference(scene: &Scene, surfaces: &[Surface], visibility: &Visibility) -
     let accel = crate::trace::Accel::new(surfaces);
     let opaque = vec![0.0; surfaces.len()];
     let eps = scene.render.shadow_epsilon;
-    mask_of(scene, surfaces, visibility, |_, p, l| {
+    let view = scene.camera.view(visibility.width, visibility.height);
+    let pts = points(scene, surfaces, visibility, &view);
+    mask_of(scene, visibility, &pts, |_, p, l| {
         let to = scene.lights[l].position - p.p;
         let dist = to.length();
         let ray = crate::scene::camera::Ray {
@@ -248,50 +248,41 @@ pub fn mask(
     options: &Options,
     stats: &mut Stats,
 ) -> Result<Mask> {
-    match method {
-        Method::None => Ok(mask_of(scene, surfaces, visibility, |_, _, _| 1.0)),
+    // The point seen at each pixel, found once for the method and the mask.
+    let view = scene.camera.view(visibility.width, visibility.height);
+    let pts = points(scene, surfaces, visibility, &view);
+    let dark = match method {
+        Method::None => return Ok(mask_of(scene, visibility, &pts, |_, _, _| 1.0)),
         Method::Map => {
             let maps = map::ShadowMaps::build(scene, surfaces, options, stats)?;
-            Ok(mask_of(scene, surfaces, visibility, |_, p, l| {
+            return Ok(mask_of(scene, visibility, &pts, |_, p, l| {
                 maps.lit(l, p, options)
-            }))
+            }));
         }
-        Method::Projected => Ok(dark_mask(
-            scene,
-            surfaces,
-            visibility,
-            &projected::shadowed(scene, surfaces, visibility, stats),
-        )),
-        Method::Scanline => Ok(dark_mask(
-            scene,
-            surfaces,
-            visibility,
-            &scanline::shadowed(scene, surfaces, visibility, stats)?,
-        )),
-        Method::TwoPass => Ok(dark_mask(
-            scene,
-            surfaces,
-            visibility,
-            &two_pass::shadowed(scene, surfaces, visibility, stats)?,
-        )),
+        Method::Projected => projected::shadowed(scene, surfaces, visibility, stats),
+        Method::Scanline => scanline::shadowed(scene, surfaces, visibility, stats)?,
+        Method::TwoPass => two_pass::shadowed(scene, surfaces, visibility, stats)?,
         Method::Volumes => {
-            let view = scene.camera.view(visibility.width, visibility.height);
-            let pts = points(scene, surfaces, visibility, &view);
-            let dark =
-                volumes::shadowed(scene, surfaces, visibility, &pts, options.counting, stats);
-            Ok(dark_mask(scene, surfaces, visibility, &dark))
+            volumes::shadowed(scene, surfaces, visibility, &pts, options.counting, stats)
         }
-    }
+    };
+    Ok(dark_mask(scene, surfaces, visibility, &pts, &dark))
 }
 
 /// The mask of a method that says per pixel and light whether it is dark; a point beyond one of
 /// the scene's planes from the light is dark too (the planes cast no shadow polygons).
-fn dark_mask(scene: &Scene, surfaces: &[Surface], visibility: &Visibility, dark: &[bool]) -> Mask {
+fn dark_mask(
+    scene: &Scene,
+    surfaces: &[Surface],
+    visibility: &Visibility,
+    pts: &[Option<shading::SurfacePoint>],
+    dark: &[bool],
+) -> Mask {
     let lights = scene.lights.len();
     let view = scene.camera.view(visibility.width, visibility.height);
     let gap = 1e-9 * crate::scene::tessellate::scene_scale(surfaces, view.eye);
     let planes = cast::planes(surfaces);
-    mask_of(scene, surfaces, visibility, |k, p, l| {
+    mask_of(scene, visibility, pts, |k, p, l| {
         let blocked = dark[k * lights + l]
             || cast::beyond_a_plane(&planes, p.p, scene.lights[l].position, gap);
         if blocked {
