@@ -1,7 +1,9 @@
 /* The issue-5 pipeline benchmark on Mesa, through OSMesa: the same three scenes as
  * crates/grafika/benches/pipeline.rs (same formulas, same LCG), 1024x768:
  *   (a) a lit, smooth-shaded, depth-tested sphere of 199,712 triangles (glDrawArrays),
- *   (b) 200 large overlapping smooth triangles, (c) 100,000 one-pixel lines.
+ *   (b) 200 large overlapping smooth triangles, (c) 100,000 one-pixel lines, (d) the sphere in
+ *   immediate mode, (e) from a display list, (f) the triangles of (b) with a 256 x 256
+ *   mipmapped texture, trilinear (GL_LINEAR_MIPMAP_LINEAR), modulating their colours.
  * Prints, per scene, the median of FRAMES frames (each ended by glFinish).
  * Run with GALLIUM_DRIVER=llvmpipe (LP_NUM_THREADS=1 or 2) or GALLIUM_DRIVER=softpipe;
  * benches/compare-mesa.sh does that next to grafika. */
@@ -83,8 +85,27 @@ int main(int argc, char **argv) {
     for (int v = 0; v < count; v++) { glColor4fv(&col[4 * v]); glNormal3fv(&pos[3 * v]); glVertex3fv(&pos[3 * v]); }
     glEnd();
     glEndList();
+    /* (f) the texture: every level of a 256 x 256 checkerboard of 8 x 8 cells, and the
+     * triangles' texture coordinates, their positions over 128 pixels */
+    GLuint tex;
+    glGenTextures(1, &tex);
+    glBindTexture(GL_TEXTURE_2D, tex);
+    float *texels = malloc(sizeof(float) * 4 * 256 * 256);
+    for (int level = 0, size = 256; size >= 1; level++, size /= 2) {
+        int cell = size / 8 > 1 ? size / 8 : 1;
+        for (int j = 0; j < size; j++)
+            for (int i = 0; i < size; i++) {
+                int on = ((i / cell) + (j / cell)) % 2;
+                float *t = &texels[4 * (j * size + i)];
+                t[0] = on ? 0.9f : 0.2f; t[1] = on ? 0.8f : 0.3f; t[2] = on ? 0.3f : 0.6f; t[3] = 1;
+            }
+        glTexImage2D(GL_TEXTURE_2D, level, GL_RGBA8, size, size, 0, GL_RGBA, GL_FLOAT, texels);
+    }
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    float bigt[200 * 3 * 2];
+    for (int v = 0; v < 600 * 2; v++) bigt[v] = big[v] / 128.0f;
     printf("scene  median ms  per second\n");
-    for (int scene = 0; scene < 5; scene++) {
+    for (int scene = 0; scene < 6; scene++) {
         double times[100];
         for (int f = 0; f < frames; f++) {
             glViewport(0, 0, W, H);
@@ -125,6 +146,12 @@ int main(int argc, char **argv) {
                 if (scene == 1) {
                     glVertexPointer(2, GL_FLOAT, 0, big); glColorPointer(3, GL_FLOAT, 0, bigc);
                     glDrawArrays(GL_TRIANGLES, 0, 600);
+                } else if (scene == 5) {
+                    glEnable(GL_TEXTURE_2D); glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+                    glVertexPointer(2, GL_FLOAT, 0, big); glColorPointer(3, GL_FLOAT, 0, bigc);
+                    glTexCoordPointer(2, GL_FLOAT, 0, bigt);
+                    glDrawArrays(GL_TRIANGLES, 0, 600);
+                    glDisable(GL_TEXTURE_2D); glDisableClientState(GL_TEXTURE_COORD_ARRAY);
                 } else {
                     glVertexPointer(2, GL_FLOAT, 0, lines); glColorPointer(3, GL_FLOAT, 0, linec);
                     glDrawArrays(GL_LINES, 0, 200000);
@@ -140,6 +167,7 @@ int main(int argc, char **argv) {
         if (scene == 2) printf("(c) 100,000 lines                  %9.2f  %.2f M lines/s\n", m * 1e3, 100000 / m / 1e6);
         if (scene == 3) printf("(d) 199,712 triangles, immediate  %9.2f  %.2f M triangles/s\n", m * 1e3, count / 3 / m / 1e6);
         if (scene == 4) printf("(e) 199,712 triangles, list       %9.2f  %.2f M triangles/s\n", m * 1e3, count / 3 / m / 1e6);
+        if (scene == 5) printf("(f) 200 textured triangles         %9.2f  %.1f Mpixels/s (%.1f M fragments)\n", m * 1e3, area / m / 1e6, area / 1e6);
     }
     OSMesaDestroyContext(ctx);
     return 0;

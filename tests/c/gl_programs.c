@@ -2,46 +2,14 @@
  * (OSMesa): the references for crates/grafika/tests/gl_programs.rs, which makes the same calls.
  * tests/images/gl/make_references.sh runs it.
  * Usage: gl_programs OUT_PREFIX   (writes OUT_PREFIX-NAME.ppm for each program) */
-#include <GL/osmesa.h>
-#include <GL/gl.h>
 #include <GL/glu.h>
 #include <math.h>
-#include <stdio.h>
-
-static GLubyte buffer[256 * 256 * 4];
-static int w, h;
-static OSMesaContext ctx;
+#include "osmesa_frame.h"
 
 static const float colours[8][3] = {
     {1.0f, 0.2f, 0.2f}, {0.2f, 1.0f, 0.2f}, {0.3f, 0.4f, 1.0f}, {1.0f, 1.0f, 0.2f},
     {0.2f, 1.0f, 1.0f}, {1.0f, 0.3f, 1.0f}, {1.0f, 1.0f, 1.0f}, {1.0f, 0.6f, 0.1f},
 };
-
-/* A fresh width × height drawable (24-bit depth, 8-bit stencil) in GL's initial state. */
-static int fresh_accum(int width, int height, int accum_bits) {
-    if (ctx) OSMesaDestroyContext(ctx);
-    ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, accum_bits, NULL);
-    w = width; h = height;
-    if (!ctx || !OSMesaMakeCurrent(ctx, buffer, GL_UNSIGNED_BYTE, w, h)) { fprintf(stderr, "OSMesa failed\n"); return 0; }
-    glViewport(0, 0, w, h);
-    return 1;
-}
-
-static int fresh(int width, int height) { return fresh_accum(width, height, 0); }
-
-static int save(const char *prefix, const char *name) {
-    char path[512];
-    glFinish();
-    if (glGetError() != GL_NO_ERROR) { fprintf(stderr, "%s: GL error\n", name); return 0; }
-    snprintf(path, sizeof path, "%s-%s.ppm", prefix, name);
-    FILE *f = fopen(path, "wb");
-    if (!f) return 0;
-    fprintf(f, "P6\n%d %d\n255\n", w, h);
-    for (int y = h - 1; y >= 0; y--)
-        for (int x = 0; x < w; x++) fwrite(&buffer[(y * w + x) * 4], 1, 3, f);
-    fclose(f);
-    return 1;
-}
 
 static void modes(void) {
     static const double zigzag[6][2] = {{1.0, 1.2}, {3.0, 8.7}, {5.1, 1.3}, {7.0, 8.8}, {8.9, 1.1}, {9.3, 8.1}};

@@ -16,7 +16,9 @@ use crate::types::*;
 use crate::{c_api, read, write};
 
 mod forms;
+mod texture;
 pub use forms::{GL_FORMS, GL_VECTOR_FORMS};
+pub use texture::{GL_TEXTURE, GL_TEXTURE_VECTORS};
 
 /// Runs `f` on the current context (nothing without one).
 #[inline]

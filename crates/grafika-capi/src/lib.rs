@@ -89,10 +89,12 @@ pub(crate) use c_api;
 
 /// Every prototype with its header: gl.h, glu.h, glut.h (freeglut's API), osmesa.h.
 pub fn all_prototypes() -> Vec<(&'static str, &'static Prototype)> {
-    let tables: [(&str, &[Prototype]); 6] = [
+    let tables: [(&str, &[Prototype]); 8] = [
         ("gl", gl::GL),
         ("gl", gl::GL_FORMS),
         ("gl", gl::GL_VECTOR_FORMS),
+        ("gl", gl::GL_TEXTURE),
+        ("gl", gl::GL_TEXTURE_VECTORS),
         ("glu", glu::GLU),
         ("glut", glut::GLUT),
         ("osmesa", osmesa::OSMESA),

@@ -21,6 +21,8 @@ pub fn entry_points() -> Vec<(&'static str, &'static str, &'static str)> {
 /// The op-table entry a C name issues: the family whose name the C name is, or is followed by
 /// a type suffix (glVertex3fv → glVertex, glLightfv → glLight).
 pub fn op_of(c_name: &str) -> Option<&'static OpInfo> {
+    // An ARB extension's alias issues the core call.
+    let c_name = c_name.strip_suffix("ARB").unwrap_or(c_name);
     TABLE
         .iter()
         .filter(|op| {
@@ -36,6 +38,9 @@ pub fn op_of(c_name: &str) -> Option<&'static OpInfo> {
 fn heading(api: &str, section: &str) -> String {
     match (api, section) {
         ("GL", "1.2-imaging") => "OpenGL 1.2, the ARB_imaging subset".into(),
+        ("GL", "ARB_multitexture") => {
+            "GL_ARB_multitexture (the aliases of OpenGL 1.3's calls Debian's libGL exports)".into()
+        }
         ("GL", s) => format!("OpenGL {s}"),
         ("GLU", s) => format!("GLU {s}"),
         (_, "GLUT") => "GLUT (freeglut_std.h)".into(),

@@ -217,6 +217,18 @@ const OSMESA_PROGRAMS: &[(&str, &str, &[&str])] = &[
             "client_arrays",
         ],
     ),
+    (
+        "gl_textures",
+        "gl",
+        &[
+            "tex_filters",
+            "tex_wrap",
+            "tex_env",
+            "tex_gen",
+            "tex_units",
+            "tex_copy",
+        ],
+    ),
     ("lit_scenes", "pipeline", &["gouraud", "flat", "spot"]),
 ];
 

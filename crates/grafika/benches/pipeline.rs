@@ -1,6 +1,7 @@
 //! The pipeline benchmark of issue 5, at 1024×768: (a) a lit, smooth-shaded, depth-tested
 //! sphere of 200,000 triangles, (b) 200 large overlapping smooth triangles, (c) 100,000
-//! one-pixel lines. The geometry is the same as benches/c/pipeline.c's (same formulas, same
+//! one-pixel lines, (f) the triangles of (b) textured: a 256 × 256 mipmapped texture, trilinear
+//! (LINEAR_MIPMAP_LINEAR), modulating the colours. The geometry is the same as benches/c/pipeline.c's (same formulas, same
 //! LCG), so benches/compare-mesa.sh can run both in one go. Prints the median of several frames
 //! for 1 and 2 threads (or the thread counts in GRAFIKA_BENCH_THREADS, e.g. "1,2").
 
@@ -10,8 +11,9 @@ use grafika::light::{Light, LightModel, Material};
 use grafika::math::{vec3, vec4};
 use grafika::pipeline::{
     draw_with_threads, Compare, Face, Framebuffer, LightingState, Mode, NormalFix, Shading, State,
-    Vertex,
+    TextureUnit, Vertex,
 };
+use grafika::texture::{Base, Dims, Filter, Image, Texture};
 use grafika::view::gl;
 
 const W: i32 = 1024;
@@ -128,7 +130,50 @@ fn scenes() -> Vec<Scene> {
         lines.push(Vertex::at(x, y, 0.0).with_color(c));
         lines.push(Vertex::at(x + dx, y + dy, 0.0).with_color(c));
     }
-    out.push(("c", "100,000 lines", st, Mode::Lines, lines, 100_000.0));
+    out.push((
+        "c",
+        "100,000 lines",
+        st.clone(),
+        Mode::Lines,
+        lines,
+        100_000.0,
+    ));
+    // (f) The triangles of (b), textured: each vertex's (s, t) its position over 128 pixels.
+    let mut texture = Texture::new(Dims::Two);
+    let mut size = 256u32;
+    while size >= 1 {
+        let texels = (0..size * size)
+            .map(|k| {
+                let (i, j) = (k % size, k / size);
+                let on = ((i * 8 / size.max(8)) + (j * 8 / size.max(8))) % 2 == 1;
+                if on {
+                    [0.9, 0.8, 0.3, 1.0]
+                } else {
+                    [0.2, 0.3, 0.6, 1.0]
+                }
+            })
+            .collect();
+        texture
+            .levels
+            .push(Some(Image::new(size, size, 1, Base::Rgba, texels).unwrap()));
+        size /= 2;
+    }
+    texture.params.min_filter = Filter::LinearMipmapLinear;
+    let mut textured = st;
+    textured.texture_units[0] = Some(TextureUnit::new(std::sync::Arc::new(texture)));
+    let big_textured: Vec<Vertex> = out[1]
+        .4
+        .iter()
+        .map(|v| v.with_tex_coord((v.position.x / 128.0) as f32, (v.position.y / 128.0) as f32))
+        .collect();
+    out.push((
+        "f",
+        "200 textured triangles",
+        textured,
+        Mode::Triangles,
+        big_textured,
+        area,
+    ));
     out
 }
 
@@ -157,7 +202,7 @@ fn main() {
             times.sort_by(f64::total_cmp);
             let median = times[times.len() / 2];
             let rate = match id {
-                "b" => format!(
+                "b" | "f" => format!(
                     "{:.1} Mpixels/s ({:.1} M fragments)",
                     count / median / 1e6,
                     count / 1e6

@@ -65,6 +65,17 @@ pub enum Refused {
     Value,
 }
 
+impl Refused {
+    /// The GL error code.
+    pub fn gl_error(self) -> u32 {
+        match self {
+            Refused::Enum => gl::INVALID_ENUM,
+            Refused::Operation => gl::INVALID_OPERATION,
+            Refused::Value => gl::INVALID_VALUE,
+        }
+    }
+}
+
 /// The format's components, in order, as indices into RGBA (4 = depth, 5 = stencil or index,
 /// 6 = luminance); `None` for an unknown format.
 fn components(format: u32) -> Option<&'static [usize]> {

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Regenerates this folder's references: tests/c/gl_exercises.c (the course's exercises) and
 # tests/c/gl_programs.c (small programs covering the GL interface) on OSMesa llvmpipe
-# (committed) and softpipe (compared, to bound each tolerance), and tests/c/glut_programs.c
+# (committed) and softpipe (compared, to bound each tolerance), tests/c/gl_textures.c
+# (texturing) the same way, and tests/c/glut_programs.c
 # (freeglut's objects) through freeglut and Mesa's GLX under Xvfb. Needs libosmesa6-dev,
 # libglu1-mesa-dev, freeglut3-dev, xvfb, gcc.
 set -euo pipefail
@@ -10,8 +11,9 @@ root="$(cd "$here/../../.." && pwd)"
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 exercises="gouraud_triangle three_points polygon line midpoint_circle stippled_pentagon die lit_die rainbow animation projected_shadow shadow_volume"
+textures="tex_filters tex_wrap tex_env tex_gen tex_units tex_copy"
 programs="modes polygon_modes depth_funcs sizes matrix_stack projections display_lists vertex_arrays blending two_sided pixels pixel_formats read_formats alpha_test copy_pixels fog clip_planes stencil accum polygon_offset quadrics edge_flags color_material fragment_ops quad_lists attrib_stack client_arrays"
-for src in gl_exercises gl_programs; do
+for src in gl_exercises gl_programs gl_textures; do
     cc -O1 -o "$tmp/$src" "$root/tests/c/$src.c" $(pkg-config --cflags --libs osmesa glu) -lGL -lm
     GALLIUM_DRIVER=llvmpipe "$tmp/$src" "$tmp/llvmpipe"
     GALLIUM_DRIVER=softpipe "$tmp/$src" "$tmp/softpipe"
@@ -22,7 +24,7 @@ for driver in llvmpipe softpipe; do
     GALLIUM_DRIVER=$driver LIBGL_ALWAYS_SOFTWARE=1 xvfb-run -a -s "-screen 0 640x480x24" \
         "$tmp/glut_programs" "$tmp/$driver"
 done
-for name in $exercises $programs $glut; do
+for name in $exercises $programs $textures $glut; do
     python3 "$here/../raster/ppm_to_png.py" "$tmp/llvmpipe-$name.ppm" "$here/$name.png"
     python3 "$here/../raster/ppm_to_png.py" "$tmp/softpipe-$name.ppm" "$tmp/softpipe-$name.png"
     echo "$name: softpipe vs llvmpipe: $(python3 "$here/../compare_png.py" "$here/$name.png" "$tmp/softpipe-$name.png" 1)"

@@ -104,6 +104,8 @@ pub struct ClientArrays<'a> {
     pub normal: Option<ClientArray<'a>>,
     /// GL_EDGE_FLAG_ARRAY (one GLboolean per element).
     pub edge_flag: Option<ClientArray<'a>>,
+    /// GL_TEXTURE_COORD_ARRAY: texture unit 0's coordinates (1–4 per element).
+    pub tex_coord: Option<ClientArray<'a>>,
 }
 
 /// The client arrays of the context's state.
@@ -117,7 +119,8 @@ pub enum Array {
     Color,
     /// GL_EDGE_FLAG_ARRAY.
     EdgeFlag,
-    /// GL_TEXTURE_COORD_ARRAY: recorded (and read back); there is no texturing to use it yet.
+    /// GL_TEXTURE_COORD_ARRAY (texture unit 0's; glClientActiveTexture's other units are not
+    /// read from arrays yet).
     TexCoord,
 }
 
@@ -286,6 +289,7 @@ impl Gathered {
             normal: array(1),
             color: array(2),
             edge_flag: array(3),
+            tex_coord: array(4),
         }
     }
 }

@@ -17,10 +17,11 @@ pub mod glu;
 pub mod ops;
 pub mod quadric;
 mod query;
+mod texturing;
 
 use std::collections::HashMap;
 
-pub use ops::{Op, OpInfo, TABLE};
+pub use ops::{Op, OpInfo, TexImage, TexSubImage, TABLE};
 
 use crate::light::{Light, LightModel, Material, Rgba};
 use crate::math::{vec3, Mat4, Vec3};
@@ -62,7 +63,7 @@ impl MatrixStack {
 
 /// A matrix stack: never empty, at most its maximum depth.
 #[derive(Clone, Debug, PartialEq)]
-struct Stack(Vec<Mat4>);
+struct Stack(pub(crate) Vec<Mat4>);
 /// How many lights there are (GL_MAX_LIGHTS).
 pub const LIGHTS: usize = 8;
 /// How many user clip planes there are (GL_MAX_CLIP_PLANES).
@@ -114,7 +115,8 @@ pub struct Context {
     width: i32,
     height: i32,
     caps: Caps,
-    stacks: [Stack; 3],
+    /// The modelview and projection stacks (each texture unit has its texture stack).
+    stacks: [Stack; 2],
     matrix_mode: MatrixStack,
     color: Rgba,
     normal: Vec3,
@@ -201,6 +203,8 @@ pub struct Context {
     client_attrib_stack: Vec<ops::attrib::SavedClient>,
     /// The client arrays (glVertexPointer, glEnableClientState …).
     client: arrays::ClientState,
+    /// Texture objects and units.
+    tex: texturing::Textures,
 }
 
 /// A valid raster position.
@@ -323,6 +327,7 @@ impl Context {
             attrib_stack: Vec::new(),
             client_attrib_stack: Vec::new(),
             client: arrays::ClientState::default(),
+            tex: texturing::Textures::default(),
         })
     }
 
@@ -370,14 +375,20 @@ impl Context {
         *self.stack(k).last().expect("a matrix stack is never empty")
     }
 
-    /// Matrix stack `k`.
+    /// Matrix stack `k` (the texture stack of the active texture unit).
     fn stack(&self, k: MatrixStack) -> &Vec<Mat4> {
-        &self.stacks[k as usize].0
+        match k {
+            MatrixStack::Texture => &self.tex.units[self.tex.active].stack.0,
+            _ => &self.stacks[k as usize].0,
+        }
     }
 
     /// Matrix stack `k`, to change.
     fn stack_mut(&mut self, k: MatrixStack) -> &mut Vec<Mat4> {
-        &mut self.stacks[k as usize].0
+        match k {
+            MatrixStack::Texture => &mut self.tex.units[self.tex.active].stack.0,
+            _ => &mut self.stacks[k as usize].0,
+        }
     }
 
     /// The derived state for the current GL state: the one kept since the last change, or
@@ -467,6 +478,7 @@ impl Context {
             } else {
                 pipeline::QuadSplit::V0V2
             },
+            texture_units: self.tex.pipeline_units(),
         }
     }
 

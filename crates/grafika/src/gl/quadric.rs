@@ -68,8 +68,9 @@ pub struct Quadric {
     pub normals: Normals,
     /// GLU_INSIDE when true: normals point inwards and the winding is reversed.
     pub inside: bool,
-    /// gluQuadricTexture: grafika has no texturing, but GLU draws a textured sphere's poles
-    /// as quad strips instead of fans, and so does this.
+    /// gluQuadricTexture: texture coordinates for filled spheres (GLU's s = 1 − i/slices,
+    /// t = 1 − j/stacks; the other quadrics and styles do not make them yet). GLU draws a
+    /// textured sphere's poles as quad strips instead of fans, and so does this.
     pub texture: bool,
     error: Option<u32>,
 }
@@ -245,14 +246,23 @@ impl Context {
                     } else {
                         ((sin2b[j], cos2b[j]), (sin2b[j + 1], cos2b[j + 1]))
                     };
+                    // GLU's texture coordinates: s = 1 − i/slices, t = 1 − j/stacks.
+                    let tex = |c: &mut Context, i: usize, j: usize| {
+                        if q.texture {
+                            let s = 1.0 - i as f32 / slices as f32;
+                            c.tex_coord2(s, 1.0 - j as f32 / stacks as f32);
+                        }
+                    };
                     self.begin(super::consts::QUAD_STRIP);
                     for i in 0..=ns {
                         if smooth {
                             self.n3(sin2a[i] * s3, cos2a[i] * s3, c3);
                         }
                         if outside {
+                            tex(self, i, j + 1);
                             self.v3(s2 * sin1a[i], s2 * cos1a[i], z_high);
                         } else {
+                            tex(self, i, j);
                             self.v3(s1 * sin1a[i], s1 * cos1a[i], z_low);
                         }
                         if smooth {
@@ -261,8 +271,10 @@ impl Context {
                             self.n3(sin3a[i] * s4, cos3a[i] * s4, c4);
                         }
                         if outside {
+                            tex(self, i, j);
                             self.v3(s1 * sin1a[i], s1 * cos1a[i], z_low);
                         } else {
+                            tex(self, i, j + 1);
                             self.v3(s2 * sin1a[i], s2 * cos1a[i], z_high);
                         }
                     }

@@ -176,6 +176,9 @@ impl Context {
                     consts::SMOOTH
                 },
             )],
+            other if self.texture_state(other).is_some() => {
+                self.texture_state(other).expect("checked")
+            }
             other => match self.cap_mut(other) {
                 Some(f) => flag(*f),
                 None => {

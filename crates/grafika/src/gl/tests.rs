@@ -563,3 +563,4 @@ fn bitmaps_and_draw_pixels_are_fogged_at_the_raster_distance() {
 
 mod random;
 mod state;
+mod texture;

@@ -59,6 +59,7 @@ impl Mesh {
             color: None,
             normal: Some(array(&self.normals)),
             edge_flag: None,
+            tex_coord: None,
         }
     }
 }

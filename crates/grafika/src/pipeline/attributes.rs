@@ -1,8 +1,9 @@
 //! The attributes a processed vertex carries through clipping to rasterization: its front and
 //! back colours (lit, or the vertex colour), its eye position (for the fog coordinate and Phong
-//! shading) and its eye normal (Phong shading). Stored as 14 floats so that clipping
-//! interpolates them all in one loop, in double precision, rounded once
-//! ([`crate::clip::homogeneous::Interpolate`]); read through the named accessors.
+//! shading) and its eye normal (Phong shading) — 14 floats — and, in a textured draw, the
+//! (s, t, r, q) of each of the `N` texture units. Clipping interpolates them all in double
+//! precision, rounded once ([`crate::clip::homogeneous::Interpolate`]); read through the named
+//! accessors. An untextured draw has `N` = 0: its vertices carry nothing more than before.
 
 use crate::clip::homogeneous::Interpolate;
 use crate::light::Rgba;
@@ -10,7 +11,11 @@ use crate::math::Vec3;
 
 /// A processed vertex's attributes.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub(super) struct Attrs([f32; 14]);
+pub(super) struct Attrs<const N: usize> {
+    base: [f32; 14],
+    /// Per texture unit, (s, t, r, q) after generation and the texture matrix.
+    pub(super) tex: [[f32; 4]; N],
+}
 
 /// Where each attribute starts.
 const FRONT: usize = 0;
@@ -18,45 +23,60 @@ const BACK: usize = 4;
 const EYE: usize = 8;
 const NORMAL: usize = 11;
 
-impl Attrs {
+impl<const N: usize> Attrs<N> {
     /// The attributes of a vertex with these colours, eye position and eye normal.
-    pub(super) fn new(front: Rgba, back: Rgba, eye: Vec3, normal: Vec3) -> Attrs {
+    pub(super) fn new(front: Rgba, back: Rgba, eye: Vec3, normal: Vec3) -> Attrs<N> {
         let mut a = [0.0; 14];
         a[FRONT..FRONT + 4].copy_from_slice(&front);
         a[BACK..BACK + 4].copy_from_slice(&back);
         a[EYE..EYE + 3].copy_from_slice(&[eye.x as f32, eye.y as f32, eye.z as f32]);
         a[NORMAL..NORMAL + 3].copy_from_slice(&[normal.x as f32, normal.y as f32, normal.z as f32]);
-        Attrs(a)
+        Attrs {
+            base: a,
+            tex: [[0.0, 0.0, 0.0, 1.0]; N],
+        }
     }
 
     /// The front colour, or the back colour of a back face under two-sided lighting.
     #[inline]
     pub(super) fn color(&self, back: bool) -> Rgba {
         let o = if back { BACK } else { FRONT };
-        [self.0[o], self.0[o + 1], self.0[o + 2], self.0[o + 3]]
+        [
+            self.base[o],
+            self.base[o + 1],
+            self.base[o + 2],
+            self.base[o + 3],
+        ]
     }
 
     /// The eye position.
     #[inline]
     pub(super) fn eye(&self) -> [f32; 3] {
-        [self.0[EYE], self.0[EYE + 1], self.0[EYE + 2]]
+        [self.base[EYE], self.base[EYE + 1], self.base[EYE + 2]]
     }
 
     /// The eye normal (not renormalized).
     #[inline]
     pub(super) fn normal(&self) -> [f32; 3] {
-        [self.0[NORMAL], self.0[NORMAL + 1], self.0[NORMAL + 2]]
+        [
+            self.base[NORMAL],
+            self.base[NORMAL + 1],
+            self.base[NORMAL + 2],
+        ]
     }
 
     /// The fog coordinate: |z_eye| (Mesa's default, GL_EYE_PLANE_ABSOLUTE_NV).
     #[inline]
     pub(super) fn fog_coordinate(&self) -> f32 {
-        self.0[EYE + 2].abs()
+        self.base[EYE + 2].abs()
     }
 }
 
-impl Interpolate for Attrs {
-    fn lerp(&self, other: &Attrs, t: f64) -> Attrs {
-        Attrs(self.0.lerp(&other.0, t))
+impl<const N: usize> Interpolate for Attrs<N> {
+    fn lerp(&self, other: &Attrs<N>, t: f64) -> Attrs<N> {
+        Attrs {
+            base: self.base.lerp(&other.base, t),
+            tex: std::array::from_fn(|k| self.tex[k].lerp(&other.tex[k], t)),
+        }
     }
 }

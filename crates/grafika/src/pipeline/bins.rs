@@ -7,9 +7,8 @@ use super::setup::Item;
 use super::State;
 
 /// A run of prepared items and, per band of rows, which of them reach it (in order).
-#[derive(Default)]
-pub(super) struct Chunk {
-    pub(super) items: Vec<Item>,
+pub(super) struct Chunk<const N: usize> {
+    pub(super) items: Vec<Item<N>>,
     pub(super) bins: Vec<Vec<u32>>,
 }
 
@@ -22,7 +21,16 @@ pub(super) struct Banding {
     pub(super) h: i32,
 }
 
-impl Chunk {
+impl<const N: usize> Default for Chunk<N> {
+    fn default() -> Self {
+        Chunk {
+            items: Vec::new(),
+            bins: Vec::new(),
+        }
+    }
+}
+
+impl<const N: usize> Chunk<N> {
     /// Bins the items by the bands their rows reach (one band holds them all).
     pub(super) fn bin(&mut self, state: &State, b: &Banding) {
         self.bins.resize_with(b.count, Vec::new);

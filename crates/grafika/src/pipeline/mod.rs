@@ -26,6 +26,7 @@ mod line;
 mod rasterize;
 mod setup;
 pub mod state;
+mod texturing;
 mod triangle;
 mod vertex;
 
@@ -36,6 +37,7 @@ pub use state::{
     Mode, NormalFix, PolygonMode, PolygonOffset, QuadSplit, Rect, Shading, State, Stencil,
     StencilOp, Winding, DEPTH_RESOLUTION,
 };
+pub use texturing::{TexEnv, TexGen, TextureUnit, DEFAULT_TEX_COORD, MAX_TEXTURE_UNITS};
 pub use triangle::SUBPIXEL_BITS;
 pub use vertex::{raster_color, raster_position};
 
@@ -57,6 +59,8 @@ pub struct Vertex {
     pub normal: Vec3,
     /// glEdgeFlag: whether the edge that starts here is a boundary edge.
     pub edge_flag: bool,
+    /// The texture coordinates (s, t, r, q) of each texture unit.
+    pub tex: [[f32; 4]; MAX_TEXTURE_UNITS],
 }
 
 impl Vertex {
@@ -67,12 +71,19 @@ impl Vertex {
             color: [1.0; 4],
             normal: vec3(0.0, 0.0, 1.0),
             edge_flag: true,
+            tex: [DEFAULT_TEX_COORD; MAX_TEXTURE_UNITS],
         }
     }
 
     /// The same vertex with another colour.
     pub fn with_color(mut self, c: Rgba) -> Vertex {
         self.color = c;
+        self
+    }
+
+    /// The same vertex with texture coordinates (s, t, 0, 1) for unit 0.
+    pub fn with_tex_coord(mut self, s: f32, t: f32) -> Vertex {
+        self.tex[0] = [s, t, 0.0, 1.0];
         self
     }
 
@@ -160,7 +171,13 @@ pub fn draw_derived(
     if vp.width <= 0 || vp.height <= 0 || vertices.is_empty() {
         return;
     }
-    SCRATCH.with_borrow_mut(|scratch| draw_scratch(fb, derived, mode, vertices, threads, scratch));
+    SCRATCH.with_borrow_mut(|scratch| {
+        if derived.units.is_empty() {
+            draw_scratch(fb, derived, mode, vertices, threads, &mut scratch.plain)
+        } else {
+            draw_scratch(fb, derived, mode, vertices, threads, &mut scratch.textured)
+        }
+    });
 }
 
 /// One band of rows for the rasterizer: its index and its colour, depth and stencil rows.
@@ -171,26 +188,43 @@ type Band<'a> = (
 
 /// Buffers reused from call to call (one set per thread), so a frame allocates nothing once
 /// the buffers have grown to its size.
-#[derive(Default)]
-struct Scratch {
-    processed: Vec<ClipVertex<Attrs>>,
+struct Scratch<const N: usize> {
+    processed: Vec<ClipVertex<Attrs<N>>>,
     primitives: Vec<assembly::Primitive>,
     /// The prepared items, in primitive order, in one or more consecutive chunks (one per
     /// thread that prepared them).
-    chunks: Vec<Chunk>,
+    chunks: Vec<Chunk<N>>,
+}
+
+impl<const N: usize> Default for Scratch<N> {
+    fn default() -> Self {
+        Scratch {
+            processed: Vec::new(),
+            primitives: Vec::new(),
+            chunks: Vec::new(),
+        }
+    }
+}
+
+/// The buffers of untextured draws and of textured ones (whose vertices and items carry the
+/// coordinates of every texture unit).
+#[derive(Default)]
+struct Scratches {
+    plain: Scratch<0>,
+    textured: Scratch<MAX_TEXTURE_UNITS>,
 }
 
 thread_local! {
-    static SCRATCH: std::cell::RefCell<Scratch> = std::cell::RefCell::new(Scratch::default());
+    static SCRATCH: std::cell::RefCell<Scratches> = std::cell::RefCell::new(Scratches::default());
 }
 
-fn draw_scratch(
+fn draw_scratch<const N: usize>(
     fb: &mut Framebuffer,
     setup: &Derived,
     mode: Mode,
     vertices: &[Vertex],
     threads: usize,
-    scratch: &mut Scratch,
+    scratch: &mut Scratch<N>,
 ) {
     let state = &setup.state;
     let Scratch {
@@ -272,10 +306,10 @@ fn draw_scratch(
                 .iter()
                 .flat_map(|c| c.bins[k].iter().map(|&i| &c.items[i as usize]));
             match (setup.depth, setup.blend) {
-                (false, false) => rasterize::raster::<false, false>(setup, items, &mut target),
-                (true, false) => rasterize::raster::<true, false>(setup, items, &mut target),
-                (false, true) => rasterize::raster::<false, true>(setup, items, &mut target),
-                (true, true) => rasterize::raster::<true, true>(setup, items, &mut target),
+                (false, false) => rasterize::raster::<N, false, false>(setup, items, &mut target),
+                (true, false) => rasterize::raster::<N, true, false>(setup, items, &mut target),
+                (false, true) => rasterize::raster::<N, false, true>(setup, items, &mut target),
+                (true, true) => rasterize::raster::<N, true, true>(setup, items, &mut target),
             }
         }
     };

@@ -7,6 +7,7 @@
 use super::fragment::{Ops, Target};
 use super::line;
 use super::setup::{Derived, Item, ShadeKind};
+use super::texturing::Textured;
 use super::triangle::{self, Flat, Fogged, Gouraud, Shade, WindowVertex};
 use crate::light::{Lighting, Rgba};
 use crate::math::{vec3, Vec3};
@@ -30,14 +31,28 @@ impl Shade for Phong<'_> {
     }
 }
 
-pub(super) fn raster<'a, const DEPTH: bool, const BLEND: bool>(
+pub(super) fn raster<'a, const N: usize, const DEPTH: bool, const BLEND: bool>(
     s: &Derived,
-    items: impl Iterator<Item = &'a Item>,
+    items: impl Iterator<Item = &'a Item<N>>,
     target: &mut Target,
 ) {
     let st = &s.state;
-    // A triangle's shade, with fog when it is on.
-    fn fill<S: Shade, const DEPTH: bool, const BLEND: bool>(
+    // A triangle's shade, textured in a textured draw, with fog when it is on.
+    fn fill<S: Shade, const N: usize, const DEPTH: bool, const BLEND: bool>(
+        v: [WindowVertex; 3],
+        tex: &[[[f32; 4]; 3]; N],
+        shade: &S,
+        s: &Derived,
+        target: &mut Target,
+    ) {
+        if N > 0 {
+            let textured = Textured::new(shade, &s.units, &v, tex);
+            fogged::<_, DEPTH, BLEND>(v, &textured, &s.ops, target)
+        } else {
+            fogged::<_, DEPTH, BLEND>(v, shade, &s.ops, target)
+        }
+    }
+    fn fogged<S: Shade, const DEPTH: bool, const BLEND: bool>(
         v: [WindowVertex; 3],
         shade: &S,
         ops: &Ops,
@@ -57,13 +72,13 @@ pub(super) fn raster<'a, const DEPTH: bool, const BLEND: bool>(
     }
     for item in items {
         match *item {
-            Item::Triangle(v, ShadeKind::Flat(c)) => {
-                fill::<_, DEPTH, BLEND>(v, &Flat(c), &s.ops, target)
+            Item::Triangle(v, ShadeKind::Flat(c), ref tex) => {
+                fill::<_, N, DEPTH, BLEND>(v, tex, &Flat(c), s, target)
             }
-            Item::Triangle(v, ShadeKind::Gouraud(c)) => {
-                fill::<_, DEPTH, BLEND>(v, &Gouraud::new(c), &s.ops, target)
+            Item::Triangle(v, ShadeKind::Gouraud(c), ref tex) => {
+                fill::<_, N, DEPTH, BLEND>(v, tex, &Gouraud::new(c), s, target)
             }
-            Item::Triangle(v, ShadeKind::Phong { eye, normal, back }) => {
+            Item::Triangle(v, ShadeKind::Phong { eye, normal, back }, ref tex) => {
                 let lighting = if back {
                     s.back_lighting.as_ref()
                 } else {
@@ -77,7 +92,7 @@ pub(super) fn raster<'a, const DEPTH: bool, const BLEND: bool>(
                         normal: normal.map(v3),
                         flip: back,
                     };
-                    fill::<_, DEPTH, BLEND>(v, &ph, &s.ops, target);
+                    fill::<_, N, DEPTH, BLEND>(v, tex, &ph, s, target);
                 }
             }
             Item::Line {

@@ -14,6 +14,7 @@ use super::fragment::Ops;
 use super::line::{self, LinePoint};
 #[cfg(feature = "parallel")]
 use super::pool;
+use super::texturing::{active_units, ActiveUnit};
 use super::triangle::{self, WindowVertex};
 use super::vertex::NormalTransform;
 use super::{Face, Mode, PolygonMode, Rect, Shading, State, Winding};
@@ -39,6 +40,9 @@ pub struct Derived {
     pub(super) normals: NormalTransform,
     pub(super) front_lighting: Option<Lighting>,
     pub(super) back_lighting: Option<Lighting>,
+    /// The texture units the draw samples (enabled, their texture complete), in unit order;
+    /// empty for an untextured draw.
+    pub(super) units: Vec<ActiveUnit>,
 }
 
 impl Derived {
@@ -62,6 +66,7 @@ impl Derived {
             normals: NormalTransform::new(&state),
             front_lighting,
             back_lighting,
+            units: active_units(&state.texture_units),
             state,
         }
     }
@@ -142,10 +147,11 @@ pub(super) enum ShadeKind {
     },
 }
 
-/// A primitive ready to rasterize: in window coordinates, culled, its shading decided.
+/// A primitive ready to rasterize: in window coordinates, culled, its shading decided; a
+/// triangle with its corners' texture coordinates for each of the `N` units of a textured draw.
 #[derive(Clone, Copy, Debug)]
-pub(super) enum Item {
-    Triangle([WindowVertex; 3], ShadeKind),
+pub(super) enum Item<const N: usize> {
+    Triangle([WindowVertex; 3], ShadeKind, [[[f32; 4]; 3]; N]),
     Line {
         a: LinePoint,
         b: LinePoint,
@@ -155,11 +161,11 @@ pub(super) enum Item {
     Point(LinePoint),
 }
 
-impl Item {
+impl<const N: usize> Item<N> {
     /// The window rows (as a y range, inclusive) the item can touch.
     pub(super) fn rows(&self, st: &State) -> (f64, f64) {
         let (lo, hi) = match self {
-            Item::Triangle(v, _) => (
+            Item::Triangle(v, ..) => (
                 v.iter().map(|p| p.y).fold(f64::INFINITY, f64::min),
                 v.iter().map(|p| p.y).fold(f64::NEG_INFINITY, f64::max),
             ),
@@ -172,7 +178,10 @@ impl Item {
 }
 
 impl Derived {
-    pub(super) fn to_window(&self, v: &ClipVertex<Attrs>) -> Option<WindowVertex> {
+    pub(super) fn to_window<const N: usize>(
+        &self,
+        v: &ClipVertex<Attrs<N>>,
+    ) -> Option<WindowVertex> {
         let c = v.position;
         if c.w <= 0.0 {
             return None;
@@ -188,7 +197,11 @@ impl Derived {
         })
     }
 
-    pub(super) fn line_point(&self, v: &ClipVertex<Attrs>, back: bool) -> Option<LinePoint> {
+    pub(super) fn line_point<const N: usize>(
+        &self,
+        v: &ClipVertex<Attrs<N>>,
+        back: bool,
+    ) -> Option<LinePoint> {
         let w = self.to_window(v)?;
         Some(LinePoint {
             x: w.x,
@@ -202,15 +215,15 @@ impl Derived {
 
     /// The clipped segment as a line item, its depth moved by `z_offset` (a polygon's edge
     /// under glPolygonOffset), its stipple counter advanced past its fragments.
-    pub(super) fn line_item(
+    pub(super) fn line_item<const N: usize>(
         &self,
-        a: &ClipVertex<Attrs>,
-        b: &ClipVertex<Attrs>,
+        a: &ClipVertex<Attrs<N>>,
+        b: &ClipVertex<Attrs<N>>,
         flat: Option<Rgba>,
         back: bool,
         z_offset: f64,
         counter: &mut u64,
-    ) -> Option<Item> {
+    ) -> Option<Item<N>> {
         let (p, q) = self.volume.clip_line(a, b)?;
         let (mut p, mut q) = (self.line_point(&p, back)?, self.line_point(&q, back)?);
         p.z += z_offset;
@@ -235,14 +248,14 @@ const MAX_CHUNKS: usize = 16;
 /// Prepares every primitive into `items`: one chunk, or with several threads and many
 /// primitives of a mode without lines (whose stipple counter runs from primitive to
 /// primitive), consecutive chunks prepared in parallel.
-pub(super) fn prepare_all(
+pub(super) fn prepare_all<const N: usize>(
     s: &Derived,
-    verts: &[ClipVertex<Attrs>],
+    verts: &[ClipVertex<Attrs<N>>],
     prims: &[Primitive],
     mode: Mode,
     threads: usize,
     banding: &Banding,
-    chunks: &mut Vec<Chunk>,
+    chunks: &mut Vec<Chunk<N>>,
 ) {
     let lines = matches!(mode, Mode::Lines | Mode::LineStrip | Mode::LineLoop);
     let parallel =
@@ -257,7 +270,7 @@ pub(super) fn prepare_all(
     chunks.resize_with(n, Chunk::default);
     chunks.truncate(n);
     let state = &s.state;
-    let run = |chunk: &mut Chunk, p: &[Primitive]| {
+    let run = |chunk: &mut Chunk<N>, p: &[Primitive]| {
         chunk.items.clear();
         prepare(s, verts, p, &mut chunk.items);
         chunk.bin(state, banding);
@@ -279,13 +292,18 @@ pub(super) fn prepare_all(
 /// From how many primitives preparation is split across threads.
 const PARALLEL_PRIMITIVES: usize = 2048;
 
-fn prepare(s: &Derived, verts: &[ClipVertex<Attrs>], prims: &[Primitive], items: &mut Vec<Item>) {
+fn prepare<const N: usize>(
+    s: &Derived,
+    verts: &[ClipVertex<Attrs<N>>],
+    prims: &[Primitive],
+    items: &mut Vec<Item<N>>,
+) {
     let state = &s.state;
     let volume = &s.volume;
     let flat = state.shading == Shading::Flat;
     let two_side = state.lighting.as_ref().is_some_and(|l| l.model.two_side);
     let mut counter = 0u64;
-    let mut polygon: Vec<ClipVertex<Attrs>> = Vec::with_capacity(12);
+    let mut polygon: Vec<ClipVertex<Attrs<N>>> = Vec::with_capacity(12);
     let mut win: Vec<WindowVertex> = Vec::with_capacity(12);
     for &prim in prims {
         match prim {
@@ -305,8 +323,8 @@ fn prepare(s: &Derived, verts: &[ClipVertex<Attrs>], prims: &[Primitive], items:
                 // Most triangles need no clipping: use their vertices where they are.
                 let inside = v.iter().all(|&i| volume.contains(verts[i].position));
                 let unclipped = v.map(|i| &verts[i]);
-                let clipped: Vec<&ClipVertex<Attrs>>;
-                let corners: &[&ClipVertex<Attrs>] = if inside {
+                let clipped: Vec<&ClipVertex<Attrs<N>>>;
+                let corners: &[&ClipVertex<Attrs<N>>] = if inside {
                     &unclipped
                 } else {
                     polygon.clear();
@@ -378,7 +396,8 @@ fn prepare(s: &Derived, verts: &[ClipVertex<Attrs>], prims: &[Primitive], items:
                                     p.z += dz;
                                 }
                             }
-                            items.push(Item::Triangle(tri, shade));
+                            let tex = std::array::from_fn(|u| at.map(|a| a.tex[u]));
+                            items.push(Item::Triangle(tri, shade, tex));
                         }
                     }
                     PolygonMode::Line => {

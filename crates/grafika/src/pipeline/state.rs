@@ -558,6 +558,8 @@ pub struct State {
     pub clip_planes: Vec<crate::math::Vec4>,
     /// How GL_QUADS are split.
     pub quad_split: QuadSplit,
+    /// The texture units: `None` where texturing is disabled.
+    pub texture_units: [Option<super::TextureUnit>; super::MAX_TEXTURE_UNITS],
 }
 
 impl State {
@@ -599,6 +601,7 @@ impl State {
             polygon_offset: None,
             clip_planes: Vec::new(),
             quad_split: QuadSplit::V0V2,
+            texture_units: Default::default(),
         }
     }
 }

@@ -36,6 +36,12 @@ pub(crate) trait Shade {
     /// Whether the colour is an affine function of the weights (then it can be stepped).
     const LINEAR: bool;
     fn color(&self, b: [f32; 3]) -> Rgba;
+    /// The colour at screen-linear weights `l` whose perspective-correct weights are `b` (a
+    /// texture's level of detail needs both); most shades need only `b`.
+    #[inline(always)]
+    fn color_at(&self, _l: [f32; 3], b: [f32; 3]) -> Rgba {
+        self.color(b)
+    }
     /// For a linear shade, the change of colour for a change `db` of the weights.
     fn delta(&self, _db: [f32; 3]) -> Rgba {
         [0.0; 4]
@@ -95,8 +101,12 @@ impl<S: Shade> Shade for Fogged<'_, S> {
     const LINEAR: bool = false;
     #[inline(always)]
     fn color(&self, b: [f32; 3]) -> Rgba {
+        self.color_at(b, b)
+    }
+    #[inline(always)]
+    fn color_at(&self, l: [f32; 3], b: [f32; 3]) -> Rgba {
         let c = b[0] * self.coord[0] + b[1] * self.coord[1] + b[2] * self.coord[2];
-        self.fog.apply(self.inner.color(b), c)
+        self.fog.apply(self.inner.color_at(l, b), c)
     }
 }
 
@@ -259,7 +269,7 @@ pub(crate) fn rasterize<S: Shade, const DEPTH: bool, const BLEND: bool>(
                         [q[0] * s, q[1] * s, q[2] * s]
                     };
                     if target.stipple.as_ref().is_none_or(|s| s.is_set(x, y)) {
-                        target.fragment::<DEPTH, BLEND>(ops, x, y, depth, shade.color(b));
+                        target.fragment::<DEPTH, BLEND>(ops, x, y, depth, shade.color_at(l, b));
                     }
                     for i in 0..3 {
                         e[i] += step_x[i];

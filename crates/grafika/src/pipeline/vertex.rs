@@ -118,11 +118,11 @@ pub fn raster_position(state: &State, p: Vec4) -> Option<(f64, f64, f64, f64)> {
 
 /// Processes `vertices` into `processed` (reused: it keeps its length from call to call when
 /// the count is unchanged) under the derived state `d`, on `threads` threads.
-pub(super) fn process_vertices(
+pub(super) fn process_vertices<const N: usize>(
     d: &Derived,
     vertices: &[Vertex],
     threads: usize,
-    processed: &mut Vec<ClipVertex<Attrs>>,
+    processed: &mut Vec<ClipVertex<Attrs<N>>>,
 ) {
     let state = &d.state;
     let lit = state.lighting.as_ref();
@@ -169,9 +169,17 @@ pub(super) fn process_vertices(
             }
             _ => (v.color, v.color),
         };
+        let mut attributes = Attrs::new(front, back, eye, normal);
+        if N > 0 {
+            for unit in &d.units {
+                let u = state.texture_units[unit.index].as_ref().expect("active");
+                attributes.tex[unit.index] =
+                    u.coordinates(v.tex[unit.index], v.position, eye4, normal);
+            }
+        }
         ClipVertex {
             position: clip,
-            attributes: Attrs::new(front, back, eye, normal),
+            attributes,
         }
     };
     // Vertices are independent: with more than one thread, chunks of them are processed in

@@ -115,7 +115,10 @@ impl Image {
             .iter()
             .map(|g| base.texel([g[0], g[1], g[2], g[3]], bits))
             .collect();
-        Image::new(sizes[0], sizes[1], sizes[2], base, texels).map_err(|_| gl::INVALID_VALUE)
+        let mut img = Image::new(sizes[0], sizes[1], sizes[2], base, texels)
+            .map_err(|_| gl::INVALID_VALUE)?;
+        img.internal_format = internal_format;
+        Ok(img)
     }
 }
 
@@ -183,6 +186,8 @@ pub struct Image {
     /// RGBA per texel, in [0, 1]; the components the base format lacks are 0 (colour) or 1
     /// (alpha).
     pub texels: Vec<[f32; 4]>,
+    /// The internal format it was specified with (GL_TEXTURE_INTERNAL_FORMAT).
+    pub internal_format: i32,
 }
 
 impl Image {
@@ -204,12 +209,22 @@ impl Image {
                 ),
             });
         }
+        use crate::gl::consts as gl;
+        let internal_format = match base {
+            Base::Alpha => gl::ALPHA,
+            Base::Luminance => gl::LUMINANCE,
+            Base::LuminanceAlpha => gl::LUMINANCE_ALPHA,
+            Base::Intensity => gl::INTENSITY,
+            Base::Rgb => gl::RGB,
+            Base::Rgba => gl::RGBA,
+        } as i32;
         Ok(Image {
             width,
             height,
             depth,
             base,
             texels,
+            internal_format,
         })
     }
 
@@ -273,6 +288,7 @@ pub struct Texture {
 
 /// The texel coordinate along one axis of `n` texels for coordinate `s` under `wrap`, before
 /// nearest or linear filtering picks texels: u = n·s after the wrap's clamping.
+#[inline(always)]
 fn wrapped_u(s: f32, n: u32, wrap: Wrap) -> f32 {
     let nf = n as f32;
     match wrap {
@@ -283,14 +299,33 @@ fn wrapped_u(s: f32, n: u32, wrap: Wrap) -> f32 {
     }
 }
 
+/// ⌊x⌋ for |x| up to 2⁴⁸ (beyond, x is clamped there; NaN gives 0), without a call to libm's
+/// floorf.
+#[inline(always)]
+fn floor_i(x: f32) -> i64 {
+    let x = x.clamp(-2.8e14, 2.8e14);
+    let i = x as i64;
+    i - i64::from((i as f32) > x)
+}
+
+/// `i` mod `n` in [0, n) (a mask for the power-of-two sizes OpenGL 1.3 has).
+#[inline(always)]
+fn modulo(i: i64, n: i64) -> i64 {
+    if n & (n - 1) == 0 {
+        i & (n - 1)
+    } else {
+        i.rem_euclid(n)
+    }
+}
+
 /// Texel index `i` along an axis of `n` under `wrap`: `None` for the border.
-#[inline]
+#[inline(always)]
 fn index(i: i64, n: u32, wrap: Wrap) -> Option<i64> {
     let n = i64::from(n);
     match wrap {
-        Wrap::Repeat => Some(i.rem_euclid(n)),
+        Wrap::Repeat => Some(modulo(i, n)),
         Wrap::MirroredRepeat => {
-            let m = i.rem_euclid(2 * n);
+            let m = modulo(i, 2 * n);
             Some(if m < n { m } else { 2 * n - 1 - m })
         }
         Wrap::ClampToEdge => Some(i.clamp(0, n - 1)),
@@ -306,6 +341,11 @@ impl Texture {
             levels: Vec::new(),
             params: Params::default(),
         }
+    }
+
+    /// The image of the base level (GL_TEXTURE_BASE_LEVEL), if it is specified.
+    pub fn base_image(&self) -> Option<&Image> {
+        self.levels.get(self.params.levels.0 as usize)?.as_ref()
     }
 
     /// The last level q that mipmapping may use: the base level plus log₂ of its largest side,
@@ -348,9 +388,13 @@ impl Texture {
     /// factor, before the LOD clamp). An incomplete texture samples as if texturing were off:
     /// `None`.
     pub fn sample(&self, str: [f32; 3], lambda: f32) -> Option<[f32; 4]> {
-        if !self.is_complete() {
-            return None;
-        }
+        self.is_complete()
+            .then(|| self.sample_complete(str, lambda))
+    }
+
+    /// [`Texture::sample`] of a texture known to be complete (the pipeline checks once per
+    /// draw, not per fragment).
+    pub(crate) fn sample_complete(&self, str: [f32; 3], lambda: f32) -> [f32; 4] {
         let p = &self.params;
         let lambda = lambda.clamp(p.lod.0, p.lod.1);
         let c = if p.mag_filter == Filter::Linear
@@ -365,18 +409,20 @@ impl Texture {
         let base = p.levels.0;
         let level = |d: u32| self.levels[d as usize].as_ref().expect("complete");
         if lambda <= c || lambda.is_nan() {
-            return Some(self.filtered(level(base), str, p.mag_filter));
+            return self.filtered(level(base), str, p.mag_filter);
         }
         let within = p.min_filter.within_level();
         let q = self.last_level();
         let at = base as f32 + lambda;
-        Some(match p.min_filter {
+        match p.min_filter {
             Filter::Nearest | Filter::Linear => self.filtered(level(base), str, p.min_filter),
             Filter::NearestMipmapNearest | Filter::LinearMipmapNearest => {
                 let d = if lambda <= 0.5 {
                     base
                 } else if at <= q as f32 + 0.5 {
-                    ((at + 0.5).ceil() as u32).saturating_sub(1).clamp(base, q)
+                    (-floor_i(-(at + 0.5)) as u32)
+                        .saturating_sub(1)
+                        .clamp(base, q)
                 } else {
                     q
                 };
@@ -386,18 +432,74 @@ impl Texture {
                 if at >= q as f32 {
                     self.filtered(level(q), str, within)
                 } else {
-                    let d1 = at.floor() as u32;
-                    let f = at - at.floor();
+                    let d1 = floor_i(at) as u32;
+                    let f = at - d1 as f32;
                     let t1 = self.filtered(level(d1), str, within);
                     let t2 = self.filtered(level(d1 + 1), str, within);
-                    [0, 1, 2, 3].map(|k| (1.0 - f) * t1[k] + f * t2[k])
+                    let mut out = [0.0f32; 4];
+                    for k in 0..4 {
+                        out[k] = (1.0 - f) * t1[k] + f * t2[k];
+                    }
+                    out
                 }
             }
-        })
+        }
     }
 
     /// `img` sampled at `str` by `filter` (Nearest or Linear).
+    #[inline]
     fn filtered(&self, img: &Image, str: [f32; 3], filter: Filter) -> [f32; 4] {
+        if self.dims == Dims::Two {
+            return self.filtered_2d(img, str[0], str[1], filter);
+        }
+        self.filtered_any(img, str, filter)
+    }
+
+    /// The texel of nearest filtering along an axis of `n` at texel coordinate `u`: ⌊u⌋,
+    /// except that u = n exactly under a clamping mode falls in the last texel.
+    #[inline(always)]
+    fn nearest(u: f32, n: u32, wrap: Wrap) -> i64 {
+        let i = floor_i(u);
+        let repeats = matches!(wrap, Wrap::Repeat | Wrap::MirroredRepeat);
+        if !repeats && i == i64::from(n) && u == n as f32 {
+            i - 1
+        } else {
+            i
+        }
+    }
+
+    /// [`Texture::filtered`] of a 2D texture: the same rules, without the loops over axes.
+    #[inline(always)]
+    fn filtered_2d(&self, img: &Image, s: f32, t: f32, filter: Filter) -> [f32; 4] {
+        let p = &self.params;
+        let (w, h) = (img.width, img.height);
+        let (u, v) = (wrapped_u(s, w, p.wrap[0]), wrapped_u(t, h, p.wrap[1]));
+        let row = i64::from(w);
+        let fetch = |i: Option<i64>, j: Option<i64>| match (i, j) {
+            (Some(i), Some(j)) => img.texels[(j * row + i) as usize],
+            _ => p.border,
+        };
+        if filter == Filter::Nearest {
+            let i = index(Self::nearest(u, w, p.wrap[0]), w, p.wrap[0]);
+            let j = index(Self::nearest(v, h, p.wrap[1]), h, p.wrap[1]);
+            return fetch(i, j);
+        }
+        let (x, y) = (u - 0.5, v - 0.5);
+        let (i0, j0) = (floor_i(x), floor_i(y));
+        let (a, b) = (x - i0 as f32, y - j0 as f32);
+        let (i0, i1) = (index(i0, w, p.wrap[0]), index(i0 + 1, w, p.wrap[0]));
+        let (j0, j1) = (index(j0, h, p.wrap[1]), index(j0 + 1, h, p.wrap[1]));
+        let (t00, t10, t01, t11) = (fetch(i0, j0), fetch(i1, j0), fetch(i0, j1), fetch(i1, j1));
+        let (w00, w10, w01, w11) = ((1.0 - a) * (1.0 - b), a * (1.0 - b), (1.0 - a) * b, a * b);
+        let mut out = [0.0f32; 4];
+        for k in 0..4 {
+            out[k] = w00 * t00[k] + w10 * t10[k] + w01 * t01[k] + w11 * t11[k];
+        }
+        out
+    }
+
+    /// [`Texture::filtered`] for any number of coordinates.
+    fn filtered_any(&self, img: &Image, str: [f32; 3], filter: Filter) -> [f32; 4] {
         let p = &self.params;
         let axes = match self.dims {
             Dims::One => 1,
@@ -426,15 +528,8 @@ impl Texture {
         if filter == Filter::Nearest {
             let mut ijk = [0i64; 3];
             for a in 0..axes {
-                let n = i64::from(sizes[a]);
-                let i = u[a].floor() as i64;
                 // s = 1 exactly, clamped, falls in the last texel (REPEAT wraps it to 0).
-                let repeats = matches!(p.wrap[a], Wrap::Repeat | Wrap::MirroredRepeat);
-                ijk[a] = if !repeats && i == n && u[a] == n as f32 {
-                    n - 1
-                } else {
-                    i
-                };
+                ijk[a] = Self::nearest(u[a], sizes[a], p.wrap[a]);
             }
             return fetch(ijk);
         }
@@ -443,8 +538,8 @@ impl Texture {
         let mut frac = [0.0f32; 3];
         for a in 0..axes {
             let x = u[a] - 0.5;
-            lo[a] = x.floor() as i64;
-            frac[a] = x - x.floor();
+            lo[a] = floor_i(x);
+            frac[a] = x - lo[a] as f32;
         }
         let mut out = [0.0f32; 4];
         let corners = 1usize << axes;

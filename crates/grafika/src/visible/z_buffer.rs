@@ -75,6 +75,7 @@ pub fn visibility(
             color,
             normal: vec3(0.0, 0.0, 1.0),
             edge_flag: true,
+            tex: [crate::pipeline::DEFAULT_TEX_COORD; crate::pipeline::MAX_TEXTURE_UNITS],
         };
         for t in 1..p.points.len() - 1 {
             vertices.extend([v(p.points[0]), v(p.points[t]), v(p.points[t + 1])]);

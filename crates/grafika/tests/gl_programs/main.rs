@@ -10,6 +10,7 @@ mod glut_and_glu;
 mod pixels;
 mod primitives;
 mod state;
+mod textures;
 
 pub(crate) use buffers::*;
 pub(crate) use primitives::*;

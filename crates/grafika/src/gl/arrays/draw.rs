@@ -48,6 +48,9 @@ impl Context {
     /// elements beyond an array's data are skipped.
     pub fn array_element_from(&mut self, i: usize, arrays: &ClientArrays) {
         let (e, c, n, v) = element(i, arrays);
+        if let Some(t) = arrays.tex_coord.and_then(|a| a.element::<false>(i)) {
+            self.tex_coord4(t[0] as f32, t[1] as f32, t[2] as f32, t[3] as f32);
+        }
         if let Some(e) = e {
             self.edge_flag(e);
         }
@@ -85,6 +88,9 @@ impl Context {
         } else {
             for i in indices {
                 let (e, c, n, v) = element(i, arrays);
+                if let Some(t) = arrays.tex_coord.and_then(|a| a.element::<false>(i)) {
+                    self.tex.units[0].current = t.map(|x| x as f32);
+                }
                 if let Some(e) = e {
                     self.edge_flag = e;
                 }
@@ -142,6 +148,7 @@ impl Context {
 /// The common case read without a per-element type dispatch: every enabled array holds GLfloat
 /// and there is no edge-flag array. Each array is (data, step, components).
 struct FloatArrays<'a> {
+    tex_coord: Option<(&'a [f32], usize, usize)>,
     color: Option<(&'a [f32], usize, usize)>,
     normal: Option<(&'a [f32], usize, usize)>,
     vertex: Option<(&'a [f32], usize, usize)>,
@@ -167,6 +174,7 @@ impl<'a> FloatArrays<'a> {
             }
         }
         Some(FloatArrays {
+            tex_coord: float(arrays.tex_coord)?,
             color: float(arrays.color)?,
             normal: float(arrays.normal)?,
             vertex: float(arrays.vertex)?,
@@ -185,6 +193,9 @@ impl<'a> FloatArrays<'a> {
             let mut out = [0.0, 0.0, 0.0, 1.0];
             out[..n].copy_from_slice(d);
             Some(out)
+        }
+        if let Some(t) = self.tex_coord.and_then(|a| get(a, i)) {
+            c.tex.units[0].current = t;
         }
         if let Some(col) = self.color.and_then(|a| get(a, i)) {
             c.set_color(col);

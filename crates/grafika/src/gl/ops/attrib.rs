@@ -1,7 +1,7 @@
 //! The attribute stacks (OpenGL 1.5 §6.1.14): glPushAttrib saves the groups of server state its
 //! mask names, glPopAttrib restores them; glPushClientAttrib and glPopClientAttrib do the same
 //! for client state. Each group is the state of the specification's table 6.x for it that
-//! grafika has (texturing, evaluators, accumulation and hints have none yet).
+//! grafika has (evaluators and hints have none yet).
 
 use crate::gl::consts as gl;
 use crate::gl::Context;
@@ -152,5 +152,11 @@ impl Context {
         if on(gl::SCISSOR_BIT) {
             copy!(d, s; caps.scissor, scissor_box);
         }
+        d.tex.restore(
+            &s.tex,
+            on(gl::CURRENT_BIT),
+            on(gl::ENABLE_BIT),
+            on(gl::TEXTURE_BIT),
+        );
     }
 }

@@ -31,6 +31,17 @@ fn set(c: &mut Context, cap: u32, on: bool) {
 impl Context {
     /// The flag of an enable-able capability.
     pub(in crate::gl) fn cap_mut(&mut self, cap: u32) -> Option<&mut bool> {
+        let unit = &mut self.tex.units[self.tex.active];
+        match cap {
+            gl::TEXTURE_1D => return Some(&mut unit.enabled[0]),
+            gl::TEXTURE_2D => return Some(&mut unit.enabled[1]),
+            gl::TEXTURE_3D => return Some(&mut unit.enabled[2]),
+            gl::TEXTURE_GEN_S => return Some(&mut unit.gen[0].enabled),
+            gl::TEXTURE_GEN_T => return Some(&mut unit.gen[1].enabled),
+            gl::TEXTURE_GEN_R => return Some(&mut unit.gen[2].enabled),
+            gl::TEXTURE_GEN_Q => return Some(&mut unit.gen[3].enabled),
+            _ => {}
+        }
         let c = &mut self.caps;
         Some(match cap {
             gl::DEPTH_TEST => &mut c.depth_test,

@@ -26,6 +26,7 @@ const PLACEHOLDER: Vertex = Vertex {
         z: 1.0,
     },
     edge_flag: true,
+    tex: [crate::pipeline::DEFAULT_TEX_COORD; crate::pipeline::MAX_TEXTURE_UNITS],
 };
 
 /// A compiled display list.
@@ -261,7 +262,10 @@ impl Context {
         // not set them yet: right as they are when the context's are those.
         let inherits = (p.inherit[0] > 0 && self.color != PLACEHOLDER.color)
             || (p.inherit[1] > 0 && self.normal != PLACEHOLDER.normal)
-            || (p.inherit[2] > 0 && self.edge_flag != PLACEHOLDER.edge_flag);
+            || (p.inherit[2] > 0 && self.edge_flag != PLACEHOLDER.edge_flag)
+            // A folded primitive has no glTexCoord (one stops the folding): every vertex takes
+            // the current texture coordinates.
+            || self.tex_coords() != PLACEHOLDER.tex;
         if self.begin.is_none() && !inherits {
             // The common case: the vertices are drawn where they are.
             super::vertex::begin(self, enums::mode_enum(p.mode));
@@ -280,8 +284,10 @@ impl Context {
             mode: enums::mode_enum(p.mode),
         });
         let (color, normal, edge_flag) = (self.color, self.normal, self.edge_flag);
+        let tex = self.tex_coords();
         self.vertices
             .extend(p.vertices.iter().enumerate().map(|(k, v)| Vertex {
+                tex,
                 color: if k < p.inherit[0] { color } else { v.color },
                 normal: if k < p.inherit[1] { normal } else { v.normal },
                 edge_flag: if k < p.inherit[2] {

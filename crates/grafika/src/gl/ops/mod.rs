@@ -28,7 +28,11 @@ pub(super) mod lists;
 pub(super) mod matrix;
 pub(super) mod pixels;
 pub(super) mod raster;
+pub(super) mod texture;
+pub(super) mod texture_image;
 pub(super) mod vertex;
+
+pub use texture_image::{TexImage, TexSubImage};
 
 use super::consts as gl;
 use super::Context;
@@ -322,6 +326,46 @@ gl_ops! {
     "glPushClientAttrib" => PushClientAttrib, push_client_attrib(mask: u32) => attrib::push_client_attrib [CLIENT KEEPS_DERIVED];
     /// glPopClientAttrib().
     "glPopClientAttrib" => PopClientAttrib, pop_client_attrib() => attrib::pop_client_attrib [CLIENT KEEPS_DERIVED];
+    /// glTexCoord{1234}{sifd}\[v\](s, t, r, q): texture unit 0's current coordinates.
+    "glTexCoord" => TexCoord, tex_coord4(s: f32, t: f32, r: f32, q: f32) => texture::tex_coord [IN_BEGIN KEEPS_DERIVED];
+    /// glMultiTexCoord{1234}{sifd}\[v\](target, s, t, r, q) (OpenGL 1.3).
+    "glMultiTexCoord" => MultiTexCoord, multi_tex_coord4(target: u32, s: f32, t: f32, r: f32, q: f32) => texture::multi_tex_coord [IN_BEGIN KEEPS_DERIVED];
+    /// glActiveTexture(texture): the unit texture state calls address (OpenGL 1.3).
+    "glActiveTexture" => ActiveTexture, active_texture(texture: u32) => texture::active_texture [KEEPS_DERIVED];
+    /// glClientActiveTexture(texture): the unit glTexCoordPointer addresses (OpenGL 1.3).
+    "glClientActiveTexture" => ClientActiveTexture, client_active_texture(texture: u32) => texture::client_active_texture [CLIENT KEEPS_DERIVED];
+    /// glBindTexture(target, texture).
+    "glBindTexture" => BindTexture, bind_texture(target: u32, texture: u32) => texture::bind_texture [];
+    /// glPrioritizeTextures(n, textures, priorities): accepted; every texture is resident.
+    "glPrioritizeTextures" => PrioritizeTextures, prioritize_textures(textures: Vec<u32>, priorities: Vec<u32>) => texture::prioritize_textures [KEEPS_DERIVED];
+    /// glTexImage1D(target, level, internalformat, width, border, format, type, pixels).
+    "glTexImage1D" => TexImage1D, tex_image_1d_call(a: TexImage as Box<TexImage>) => texture_image::tex_image_1d [UNPACK];
+    /// glTexImage2D(target, level, internalformat, width, height, border, format, type, pixels).
+    "glTexImage2D" => TexImage2D, tex_image_2d_call(a: TexImage as Box<TexImage>) => texture_image::tex_image_2d [UNPACK];
+    /// glTexImage3D(target, level, internalformat, width, height, depth, border, format, type, pixels).
+    "glTexImage3D" => TexImage3D, tex_image_3d_call(a: TexImage as Box<TexImage>) => texture_image::tex_image_3d [UNPACK];
+    /// glTexSubImage1D(target, level, xoffset, width, format, type, pixels).
+    "glTexSubImage1D" => TexSubImage1D, tex_sub_image_1d_call(a: TexSubImage as Box<TexSubImage>) => texture_image::tex_sub_image_1d [UNPACK];
+    /// glTexSubImage2D(target, level, xoffset, yoffset, width, height, format, type, pixels).
+    "glTexSubImage2D" => TexSubImage2D, tex_sub_image_2d_call(a: TexSubImage as Box<TexSubImage>) => texture_image::tex_sub_image_2d [UNPACK];
+    /// glTexSubImage3D(target, level, xoffset, yoffset, zoffset, width, height, depth, format, type, pixels).
+    "glTexSubImage3D" => TexSubImage3D, tex_sub_image_3d_call(a: TexSubImage as Box<TexSubImage>) => texture_image::tex_sub_image_3d [UNPACK];
+    /// glCopyTexImage1D(target, level, internalformat, x, y, width, border).
+    "glCopyTexImage1D" => CopyTexImage1D, copy_tex_image_1d(target: u32, level: i32, internal_format: i32, x: i32, y: i32, width: i32, border: i32) => texture_image::copy_tex_image_1d [];
+    /// glCopyTexImage2D(target, level, internalformat, x, y, width, height, border).
+    "glCopyTexImage2D" => CopyTexImage2D, copy_tex_image_2d(target: u32, level: i32, internal_format: i32, x: i32, y: i32, width: i32, height: i32, border: i32) => texture_image::copy_tex_image_2d [];
+    /// glCopyTexSubImage1D(target, level, xoffset, x, y, width).
+    "glCopyTexSubImage1D" => CopyTexSubImage1D, copy_tex_sub_image_1d(target: u32, level: i32, xoffset: i32, x: i32, y: i32, width: i32) => texture_image::copy_tex_sub_image_1d [];
+    /// glCopyTexSubImage2D(target, level, xoffset, yoffset, x, y, width, height).
+    "glCopyTexSubImage2D" => CopyTexSubImage2D, copy_tex_sub_image_2d(target: u32, level: i32, xoffset: i32, yoffset: i32, x: i32, y: i32, width: i32, height: i32) => texture_image::copy_tex_sub_image_2d [];
+    /// glCopyTexSubImage3D(target, level, xoffset, yoffset, zoffset, x, y, width, height).
+    "glCopyTexSubImage3D" => CopyTexSubImage3D, copy_tex_sub_image_3d(target: u32, level: i32, xoffset: i32, yoffset: i32, zoffset: i32, x: i32, y: i32, width: i32, height: i32) => texture_image::copy_tex_sub_image_3d [];
+    /// glTexParameter{if}\[v\](target, pname, params): enums as their values.
+    "glTexParameter" => TexParameter, tex_parameter(target: u32, pname: u32, params: [f32; 4]) => texture::tex_parameter [];
+    /// glTexEnv{if}\[v\](GL_TEXTURE_ENV, pname, params).
+    "glTexEnv" => TexEnv, tex_env(target: u32, pname: u32, params: [f32; 4]) => texture::tex_env [];
+    /// glTexGen{ifd}\[v\](coord, pname, params).
+    "glTexGen" => TexGen, tex_gen(coord: u32, pname: u32, params: [f64; 4]) => texture::tex_gen [];
     /// glFlush().
     "glFlush" => Flush, flush() => frame::flush [IMMEDIATE KEEPS_DERIVED];
     /// glFinish().
@@ -345,6 +389,7 @@ impl Context {
         // image), so execution always sees tightly packed rows.
         if info.unpacks() {
             pixels::unpack_rows(self, &mut op);
+            texture_image::unpack_op(self, &mut op);
         }
         if let (Some(c), true) = (&mut self.compiling, info.listable()) {
             c.ops.push(op.clone());
@@ -431,6 +476,35 @@ mod samples {
     impl SampleArg for Vec<u8> {
         fn sample(k: u64) -> Vec<u8> {
             vec![0xA5; (k as usize * 37) % 200]
+        }
+    }
+    impl SampleArg for super::TexImage {
+        fn sample(k: u64) -> super::TexImage {
+            let n = [0, 1, 4, 3, 64, -1, 8, 2][k as usize % 8];
+            super::TexImage {
+                target: [0x0DE0, 0x0DE1, 0x806F, 0x8064, 0][k as usize % 5],
+                level: i32::sample(k / 3),
+                internal_format: [4, 0x1908, 0x1907, 0x8040, 0, 7][k as usize % 6],
+                size: [n, n / 2 + 1, 1],
+                border: [0, 1, 2][k as usize % 3],
+                format: [0x1908, 0x1907, 0x1909, 0x1902, 0][k as usize % 5],
+                kind: [0x1401, 0x1406, 0x8033, 0][k as usize % 4],
+                data: (k % 4 != 3).then(|| Vec::<u8>::sample(k)),
+            }
+        }
+    }
+    impl SampleArg for super::TexSubImage {
+        fn sample(k: u64) -> super::TexSubImage {
+            let t = super::TexImage::sample(k);
+            super::TexSubImage {
+                target: t.target,
+                level: t.level,
+                offset: [i32::sample(k + 1), i32::sample(k + 2), 0],
+                size: t.size,
+                format: t.format,
+                kind: t.kind,
+                data: t.data.unwrap_or_default(),
+            }
         }
     }
     impl SampleArg for Vec<u32> {

@@ -6,7 +6,7 @@
 use crate::gl::consts as gl;
 use crate::gl::{Context, Op, RasterPos};
 use crate::math::vec4;
-use crate::pixels::{Layout, Refused, Store};
+use crate::pixels::{Layout, Store};
 
 /// glRasterPos.
 pub(super) fn raster_pos(c: &mut Context, x: f64, y: f64, z: f64, w: f64) {
@@ -168,6 +168,14 @@ impl Context {
         Some(layout.extent())
     }
 
+    /// How many bytes glTexImage and glTexSubImage read for a `size` (width, height, depth)
+    /// client image in `format` and `kind` under the GL_UNPACK_* settings; `None` for a
+    /// format, type or size the calls reject.
+    pub fn texture_image_bytes(&self, size: [i32; 3], format: u32, kind: u32) -> Option<usize> {
+        let layout = Layout::new(self.unpack, size[0], size[1], size[2], format, kind).ok()?;
+        Some(layout.extent())
+    }
+
     /// How many bytes glBitmap reads for a `width` × `height` bitmap under the GL_UNPACK_*
     /// settings; `None` for a negative size.
     pub fn bitmap_bytes(&self, width: i32, height: i32) -> Option<usize> {
@@ -256,9 +264,7 @@ impl Context {
         };
         let layout = match Layout::new(tight, width, height, 1, format, kind) {
             Ok(l) => l,
-            Err(Refused::Enum) => return self.set_error(gl::INVALID_ENUM),
-            Err(Refused::Operation) => return self.set_error(gl::INVALID_OPERATION),
-            Err(Refused::Value) => return self.set_error(gl::INVALID_VALUE),
+            Err(r) => return self.set_error(r.gl_error()),
         };
         let (w, h) = (width as usize, height as usize);
         if w == 0 || h == 0 {
@@ -449,16 +455,8 @@ impl Context {
         }
         let layout = match Layout::new(self.pack, width, height, 1, format, kind) {
             Ok(l) => l,
-            Err(Refused::Enum) => {
-                self.set_error(gl::INVALID_ENUM);
-                return false;
-            }
-            Err(Refused::Operation) => {
-                self.set_error(gl::INVALID_OPERATION);
-                return false;
-            }
-            Err(Refused::Value) => {
-                self.set_error(gl::INVALID_VALUE);
+            Err(r) => {
+                self.set_error(r.gl_error());
                 return false;
             }
         };

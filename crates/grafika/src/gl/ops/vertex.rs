@@ -69,6 +69,7 @@ pub(super) fn rect(c: &mut Context, x1: f64, y1: f64, x2: f64, y2: f64) {
             color: c.color,
             normal: c.normal,
             edge_flag: true,
+            tex: c.tex_coords(),
         })
         .collect();
     c.draw(Mode::Polygon, &vertices);
@@ -101,8 +102,15 @@ impl Context {
             color: self.color,
             normal: self.normal,
             edge_flag: self.edge_flag,
+            tex: self.tex_coords(),
         };
         self.vertices.push(v);
+    }
+
+    /// The current texture coordinates of every unit.
+    #[inline]
+    pub(in crate::gl) fn tex_coords(&self) -> [[f32; 4]; pipeline::MAX_TEXTURE_UNITS] {
+        std::array::from_fn(|u| self.tex.units[u].current)
     }
 
     /// Draws `vertices` as `m` under the current state.

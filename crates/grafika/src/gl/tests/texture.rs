@@ -1,0 +1,352 @@
+//! Texturing through the GL layer: the errors of bad images and parameters, incomplete
+//! textures, the attribute stack's texture group, display lists and arrays carrying texture
+//! coordinates.
+
+use super::*;
+
+/// The colour of pixel (x, y) as RGB.
+fn rgb(c: &Context, x: i32, y: i32) -> [u8; 3] {
+    let p = c.picture().get(x, y).unwrap();
+    [p.r, p.g, p.b]
+}
+
+/// A 2 × 2 RGB texture: red, green / blue, white.
+const TEXELS: [u8; 12] = [255, 0, 0, 0, 255, 0, 0, 0, 255, 255, 255, 255];
+
+fn image(c: &mut Context, w: i32, h: i32, data: Option<&[u8]>) {
+    c.tex_image_2d(
+        gl::TEXTURE_2D,
+        0,
+        gl::RGB as i32,
+        w,
+        h,
+        0,
+        gl::RGB,
+        gl::UNSIGNED_BYTE,
+        data,
+    );
+}
+
+/// A 32 × 32 window-filling quad with texture coordinates from (0, 0) to (1, 1).
+fn fill(c: &mut Context) {
+    c.matrix_mode(gl::PROJECTION);
+    c.load_identity();
+    c.ortho(0.0, 32.0, 0.0, 32.0, -1.0, 1.0);
+    c.begin(gl::QUADS);
+    for (s, t) in [(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)] {
+        c.tex_coord2(s, t);
+        c.vertex2(f64::from(s) * 32.0, f64::from(t) * 32.0);
+    }
+    c.end();
+}
+
+#[test]
+fn bad_images_set_the_specified_errors_and_change_nothing() {
+    let mut c = ctx();
+    c.pixel_store(gl::UNPACK_ALIGNMENT, 1);
+    image(&mut c, 2, 2, Some(&TEXELS));
+    assert_eq!(c.get_error(), gl::NO_ERROR);
+    // Not a power of two, a negative size, beyond the maximum, a bad level or border.
+    image(&mut c, 3, 2, Some(&[0; 18]));
+    assert_eq!(c.get_error(), gl::INVALID_VALUE);
+    image(&mut c, -2, 2, None);
+    assert_eq!(c.get_error(), gl::INVALID_VALUE);
+    image(&mut c, 1 << 20, 1, None);
+    assert_eq!(c.get_error(), gl::INVALID_VALUE);
+    for level in [-1, 12] {
+        c.tex_image_2d(
+            gl::TEXTURE_2D,
+            level,
+            3,
+            2,
+            2,
+            0,
+            gl::RGB,
+            gl::UNSIGNED_BYTE,
+            None,
+        );
+        assert_eq!(c.get_error(), gl::INVALID_VALUE, "level {level}");
+    }
+    c.tex_image_2d(
+        gl::TEXTURE_2D,
+        0,
+        3,
+        2,
+        2,
+        2,
+        gl::RGB,
+        gl::UNSIGNED_BYTE,
+        None,
+    );
+    assert_eq!(c.get_error(), gl::INVALID_VALUE);
+    // Wrong enums: the target, the internal format, the format, the type.
+    c.tex_image_2d(
+        gl::TEXTURE_1D,
+        0,
+        3,
+        2,
+        2,
+        0,
+        gl::RGB,
+        gl::UNSIGNED_BYTE,
+        None,
+    );
+    assert_eq!(c.get_error(), gl::INVALID_ENUM);
+    c.tex_image_2d(
+        gl::TEXTURE_2D,
+        0,
+        7,
+        2,
+        2,
+        0,
+        gl::RGB,
+        gl::UNSIGNED_BYTE,
+        None,
+    );
+    assert_eq!(c.get_error(), gl::INVALID_VALUE);
+    c.tex_image_2d(
+        gl::TEXTURE_2D,
+        0,
+        3,
+        2,
+        2,
+        0,
+        gl::DEPTH_COMPONENT,
+        gl::FLOAT,
+        None,
+    );
+    assert_eq!(c.get_error(), gl::INVALID_ENUM);
+    c.tex_image_2d(gl::TEXTURE_2D, 0, 3, 2, 2, 0, gl::RGB, 0x1234, None);
+    assert_eq!(c.get_error(), gl::INVALID_ENUM);
+    // Too little data.
+    image(&mut c, 2, 2, Some(&TEXELS[..5]));
+    assert_eq!(c.get_error(), gl::INVALID_OPERATION);
+    // Nothing changed: still the first image.
+    assert_eq!(
+        c.get_tex_level_parameteriv(gl::TEXTURE_2D, 0, gl::TEXTURE_WIDTH),
+        [2]
+    );
+    // A null image allocates the level.
+    image(&mut c, 8, 4, None);
+    assert_eq!(c.get_error(), gl::NO_ERROR);
+    assert_eq!(
+        c.get_tex_level_parameteriv(gl::TEXTURE_2D, 0, gl::TEXTURE_WIDTH),
+        [8]
+    );
+    assert_eq!(
+        c.get_tex_level_parameteriv(gl::TEXTURE_2D, 0, gl::TEXTURE_HEIGHT),
+        [4]
+    );
+    // Sub-images: outside the level, or of a level not specified.
+    c.tex_sub_image_2d(
+        gl::TEXTURE_2D,
+        0,
+        [7, 0],
+        [2, 2],
+        gl::RGB,
+        gl::UNSIGNED_BYTE,
+        &TEXELS,
+    );
+    assert_eq!(c.get_error(), gl::INVALID_VALUE);
+    c.tex_sub_image_2d(
+        gl::TEXTURE_2D,
+        3,
+        [0, 0],
+        [1, 1],
+        gl::RGB,
+        gl::UNSIGNED_BYTE,
+        &TEXELS,
+    );
+    assert_eq!(c.get_error(), gl::INVALID_OPERATION);
+    // A proxy answers the size query without an error, zeros for a size it cannot take.
+    c.tex_image_2d(
+        gl::PROXY_TEXTURE_2D,
+        0,
+        4,
+        64,
+        64,
+        0,
+        gl::RGBA,
+        gl::UNSIGNED_BYTE,
+        None,
+    );
+    assert_eq!(
+        c.get_tex_level_parameteriv(gl::PROXY_TEXTURE_2D, 0, gl::TEXTURE_WIDTH),
+        [64]
+    );
+    c.tex_image_2d(
+        gl::PROXY_TEXTURE_2D,
+        0,
+        4,
+        1 << 14,
+        64,
+        0,
+        gl::RGBA,
+        gl::UNSIGNED_BYTE,
+        None,
+    );
+    assert_eq!(c.get_error(), gl::NO_ERROR);
+    assert_eq!(
+        c.get_tex_level_parameteriv(gl::PROXY_TEXTURE_2D, 0, gl::TEXTURE_WIDTH),
+        [0]
+    );
+}
+
+#[test]
+fn bad_parameters_and_objects_set_errors() {
+    let mut c = ctx();
+    let names = c.gen_textures(2);
+    assert_eq!(names.len(), 2);
+    assert!(!c.is_texture(names[0]), "a name is a texture once bound");
+    c.bind_texture(gl::TEXTURE_2D, names[0]);
+    assert!(c.is_texture(names[0]));
+    c.bind_texture(gl::TEXTURE_1D, names[0]);
+    assert_eq!(c.get_error(), gl::INVALID_OPERATION);
+    c.bind_texture(gl::TEXTURE_2D, 0x1234_5678);
+    assert_eq!(c.get_error(), gl::NO_ERROR, "binding a new name makes it");
+    assert_eq!(c.get_integerv(gl::TEXTURE_BINDING_2D), [0x1234_5678]);
+    c.tex_parameteri(
+        gl::TEXTURE_2D,
+        gl::TEXTURE_MAG_FILTER,
+        gl::LINEAR_MIPMAP_LINEAR as i32,
+    );
+    assert_eq!(c.get_error(), gl::INVALID_ENUM);
+    c.tex_parameteri(gl::TEXTURE_2D, gl::TEXTURE_WRAP_S, gl::LINEAR as i32);
+    assert_eq!(c.get_error(), gl::INVALID_ENUM);
+    c.tex_parameter(gl::TEXTURE_2D, gl::TEXTURE_MIN_LOD, [f32::NAN; 4]);
+    assert_eq!(c.get_error(), gl::INVALID_VALUE);
+    c.tex_parameteri(gl::TEXTURE_2D, gl::TEXTURE_BASE_LEVEL, -1);
+    assert_eq!(c.get_error(), gl::INVALID_VALUE);
+    c.tex_envi(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::LINEAR as i32);
+    assert_eq!(c.get_error(), gl::INVALID_ENUM);
+    c.tex_gen(
+        gl::R,
+        gl::TEXTURE_GEN_MODE,
+        [f64::from(gl::SPHERE_MAP), 0.0, 0.0, 0.0],
+    );
+    assert_eq!(
+        c.get_error(),
+        gl::INVALID_ENUM,
+        "sphere maps make s and t only"
+    );
+    c.active_texture(gl::TEXTURE0 + 4);
+    assert_eq!(c.get_error(), gl::INVALID_ENUM);
+    c.multi_tex_coord4(gl::TEXTURE0 + 9, 1.0, 2.0, 3.0, 4.0);
+    assert_eq!(c.get_error(), gl::INVALID_ENUM);
+    assert_eq!(
+        c.get_tex_parameterfv(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER),
+        [gl::NEAREST_MIPMAP_LINEAR as f32]
+    );
+    // Deleting the bound texture binds the default one.
+    c.delete_textures(&[0x1234_5678]);
+    assert_eq!(c.get_integerv(gl::TEXTURE_BINDING_2D), [0]);
+    assert!(!c.is_texture(0x1234_5678));
+    assert!(!c.are_textures_resident(&[names[1]]));
+    assert_eq!(c.get_error(), gl::INVALID_VALUE);
+}
+
+#[test]
+fn an_incomplete_texture_draws_as_if_texturing_were_off() {
+    let mut c = ctx();
+    c.pixel_store(gl::UNPACK_ALIGNMENT, 1);
+    image(&mut c, 2, 2, Some(&TEXELS));
+    c.enable(gl::TEXTURE_2D);
+    c.color3(0.5, 0.5, 0.5);
+    // The initial minification filter needs mipmaps, which are missing.
+    fill(&mut c);
+    assert_eq!(rgb(&c, 4, 4), [128, 128, 128]);
+    // Complete without mipmaps: the quad is magnified by 16, nearest, modulating grey.
+    c.tex_parameteri(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, gl::NEAREST as i32);
+    c.tex_parameteri(gl::TEXTURE_2D, gl::TEXTURE_MAG_FILTER, gl::NEAREST as i32);
+    fill(&mut c);
+    assert_eq!(rgb(&c, 4, 4), [128, 0, 0]);
+    assert_eq!(rgb(&c, 28, 4), [0, 128, 0]);
+    assert_eq!(rgb(&c, 4, 28), [0, 0, 128]);
+    assert_eq!(rgb(&c, 28, 28), [128, 128, 128]);
+    // REPLACE ignores the fragment's colour.
+    c.tex_envi(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::REPLACE as i32);
+    fill(&mut c);
+    assert_eq!(rgb(&c, 4, 4), [255, 0, 0]);
+    assert_eq!(c.get_error(), gl::NO_ERROR);
+}
+
+#[test]
+fn the_texture_group_pushes_and_pops() {
+    let mut c = ctx();
+    let t = c.gen_textures(1)[0];
+    c.bind_texture(gl::TEXTURE_2D, t);
+    c.enable(gl::TEXTURE_2D);
+    c.tex_coord4(0.1, 0.2, 0.3, 0.4);
+    c.push_attrib(gl::TEXTURE_BIT | gl::CURRENT_BIT);
+    c.tex_parameteri(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, gl::LINEAR as i32);
+    c.tex_envi(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::DECAL as i32);
+    c.bind_texture(gl::TEXTURE_2D, 0);
+    c.disable(gl::TEXTURE_2D);
+    c.tex_coord2(5.0, 6.0);
+    c.active_texture(gl::TEXTURE2);
+    c.pop_attrib();
+    assert_eq!(c.get_error(), gl::NO_ERROR);
+    assert_eq!(c.get_integerv(gl::ACTIVE_TEXTURE), [gl::TEXTURE0 as i32]);
+    assert_eq!(c.get_integerv(gl::TEXTURE_BINDING_2D), [t as i32]);
+    assert!(c.is_enabled(gl::TEXTURE_2D));
+    assert_eq!(
+        c.get_tex_envfv(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE),
+        [gl::MODULATE as f32]
+    );
+    assert_eq!(
+        c.get_tex_parameterfv(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER),
+        [gl::NEAREST_MIPMAP_LINEAR as f32]
+    );
+    assert_eq!(
+        c.get_floatv(gl::CURRENT_TEXTURE_COORDS),
+        [0.1, 0.2, 0.3, 0.4]
+    );
+}
+
+#[test]
+fn lists_and_arrays_carry_texture_coordinates() {
+    let mut c = ctx();
+    c.pixel_store(gl::UNPACK_ALIGNMENT, 1);
+    image(&mut c, 2, 2, Some(&TEXELS));
+    c.tex_parameteri(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, gl::NEAREST as i32);
+    c.tex_parameteri(gl::TEXTURE_2D, gl::TEXTURE_MAG_FILTER, gl::NEAREST as i32);
+    c.tex_envi(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::REPLACE as i32);
+    c.enable(gl::TEXTURE_2D);
+    c.matrix_mode(gl::PROJECTION);
+    c.ortho(0.0, 32.0, 0.0, 32.0, -1.0, 1.0);
+    // A folded list primitive without glTexCoord takes the current coordinates when called.
+    let list = c.gen_lists(1);
+    c.new_list(list, gl::COMPILE);
+    c.rect(0.0, 0.0, 32.0, 32.0);
+    c.begin(gl::TRIANGLES);
+    c.vertex2(0.0, 0.0);
+    c.vertex2(32.0, 0.0);
+    c.vertex2(0.0, 32.0);
+    c.end();
+    c.end_list();
+    c.tex_coord2(0.75, 0.75);
+    c.call_list(list);
+    assert_eq!(rgb(&c, 4, 4), [255, 255, 255]);
+    c.tex_coord2(0.25, 0.75);
+    c.call_list(list);
+    assert_eq!(rgb(&c, 4, 4), [0, 0, 255]);
+    // A texture coordinate array (GL_FLOAT, 2 per element).
+    let coords: [f32; 6] = [0.75, 0.25, 0.75, 0.25, 0.75, 0.25];
+    let verts: [f32; 6] = [0.0, 0.0, 32.0, 0.0, 0.0, 32.0];
+    let arrays = crate::gl::arrays::ClientArrays {
+        vertex: Some(crate::gl::arrays::ClientArray {
+            size: 2,
+            stride: 0,
+            data: crate::gl::arrays::ArrayData::F32(&verts),
+        }),
+        tex_coord: Some(crate::gl::arrays::ClientArray {
+            size: 2,
+            stride: 0,
+            data: crate::gl::arrays::ArrayData::F32(&coords),
+        }),
+        ..Default::default()
+    };
+    c.draw_arrays_from(gl::TRIANGLES, 0, 3, &arrays);
+    assert_eq!(rgb(&c, 4, 4), [0, 255, 0]);
+    assert_eq!(c.get_error(), gl::NO_ERROR);
+}
