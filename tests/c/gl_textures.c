@@ -389,6 +389,167 @@ static void tex_copy(void) {
     glDeleteTextures(1, &tex);
 }
 
+/* GL_COMBINE: each function with its sources, operands and scales on a 4 x 4 texture over
+ * Gouraud-coloured quads; the last two cells chain two units. */
+static void set_combine(GLenum rgb, GLenum alpha, const GLenum src[3], const GLenum op[3], float scale) {
+    static const GLenum sources[3] = {GL_SOURCE0_RGB, GL_SOURCE1_RGB, GL_SOURCE2_RGB};
+    static const GLenum operands[3] = {GL_OPERAND0_RGB, GL_OPERAND1_RGB, GL_OPERAND2_RGB};
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_COMBINE);
+    glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_RGB, (GLint)rgb);
+    glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_ALPHA, (GLint)alpha);
+    for (int k = 0; k < 3; k++) {
+        glTexEnvi(GL_TEXTURE_ENV, sources[k], (GLint)src[k]);
+        glTexEnvi(GL_TEXTURE_ENV, operands[k], (GLint)op[k]);
+    }
+    glTexEnvf(GL_TEXTURE_ENV, GL_RGB_SCALE, scale);
+}
+
+static void tex_combine(void) {
+    static const GLfloat constant[4] = {0.9f, 0.5f, 0.2f, 0.3f}, light[4] = {0.8f, 0.7f, 0.9f, 1.0f};
+    static const GLenum tex_prim_const[3] = {GL_TEXTURE, GL_PRIMARY_COLOR, GL_CONSTANT};
+    static const GLenum tex_const_prim[3] = {GL_TEXTURE, GL_CONSTANT, GL_PRIMARY_COLOR};
+    static const GLenum prev_tex_prim[3] = {GL_PREVIOUS, GL_TEXTURE, GL_PRIMARY_COLOR};
+    static const GLenum colour_ops[3] = {GL_SRC_COLOR, GL_SRC_COLOR, GL_SRC_ALPHA};
+    static const GLenum minus_ops[3] = {GL_SRC_COLOR, GL_ONE_MINUS_SRC_COLOR, GL_SRC_ALPHA};
+    GLubyte texels[4 * 4 * 4];
+    GLuint tex[2];
+    for (int j = 0; j < 4; j++)
+        for (int i = 0; i < 4; i++) {
+            GLubyte *p = texels + 4 * (4 * j + i);
+            p[0] = (GLubyte)(30 + 70 * i); p[1] = (GLubyte)(230 - 60 * j); p[2] = (GLubyte)(100 + 40 * ((i + j) % 3));
+            p[3] = (GLubyte)(60 + 60 * ((i * j) % 4));
+        }
+    glClearColor(0.3f, 0.3f, 0.3f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glMatrixMode(GL_PROJECTION); glLoadIdentity(); glOrtho(0, 240, 0, 100, -1, 1);
+    glGenTextures(2, tex);
+    for (int u = 0; u < 2; u++) {
+        glActiveTexture(GL_TEXTURE0 + u);
+        glBindTexture(GL_TEXTURE_2D, tex[u]);
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, u ? GL_LINEAR : GL_NEAREST);
+        glTexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, u ? light : constant);
+    }
+    glActiveTexture(GL_TEXTURE0);
+    glEnable(GL_TEXTURE_2D);
+    for (int cell = 0; cell < 12; cell++) {
+        glActiveTexture(GL_TEXTURE1); glDisable(GL_TEXTURE_2D);
+        glActiveTexture(GL_TEXTURE0);
+        switch (cell) {
+        case 0: set_combine(GL_REPLACE, GL_REPLACE, tex_prim_const, colour_ops, 1); break;
+        case 1: set_combine(GL_MODULATE, GL_MODULATE, tex_prim_const, colour_ops, 2); break;
+        case 2: set_combine(GL_ADD, GL_ADD, tex_prim_const, colour_ops, 1); break;
+        case 3: set_combine(GL_ADD_SIGNED, GL_ADD_SIGNED, tex_prim_const, colour_ops, 2); break;
+        case 4: set_combine(GL_INTERPOLATE, GL_INTERPOLATE, tex_prim_const, colour_ops, 1); break;
+        case 5: set_combine(GL_SUBTRACT, GL_SUBTRACT, tex_prim_const, minus_ops, 1); break;
+        case 6: set_combine(GL_DOT3_RGB, GL_REPLACE, tex_const_prim, colour_ops, 1); break;
+        case 7: set_combine(GL_DOT3_RGBA, GL_REPLACE, tex_const_prim, colour_ops, 1); break;
+        case 8: set_combine(GL_INTERPOLATE, GL_MODULATE, tex_const_prim, minus_ops, 4);
+            glTexEnvi(GL_TEXTURE_ENV, GL_OPERAND2_RGB, GL_ONE_MINUS_SRC_ALPHA);
+            glTexEnvi(GL_TEXTURE_ENV, GL_OPERAND0_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+            glTexEnvf(GL_TEXTURE_ENV, GL_ALPHA_SCALE, 2); break;
+        case 9: set_combine(GL_MODULATE, GL_ADD, tex_prim_const, colour_ops, 1);
+            glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE1_ALPHA, GL_CONSTANT);
+            glTexEnvf(GL_TEXTURE_ENV, GL_ALPHA_SCALE, 1); break;
+        default:
+            /* Two units: unit 0 modulates, unit 1 interpolates the previous result and its
+             * texel by the primary alpha (cell 10) or adds them signed (cell 11). */
+            set_combine(GL_MODULATE, GL_MODULATE, tex_prim_const, colour_ops, 1);
+            glActiveTexture(GL_TEXTURE1); glEnable(GL_TEXTURE_2D);
+            if (cell == 10) set_combine(GL_INTERPOLATE, GL_REPLACE, prev_tex_prim, colour_ops, 1);
+            else set_combine(GL_ADD_SIGNED, GL_MODULATE, prev_tex_prim, colour_ops, 2);
+            glActiveTexture(GL_TEXTURE0);
+        }
+        /* A tenth of a pixel off the grid: no pixel centre on a texel boundary. */
+        double x = 2.1 + 40 * (cell % 6), y = 2.1 + 50 * (cell / 6);
+        glBegin(GL_QUADS);
+        glColor4f(1.0f, 0.9f, 0.2f, 1.0f); glMultiTexCoord2f(GL_TEXTURE0, 0, 0); glMultiTexCoord2f(GL_TEXTURE1, 0, 1); glVertex2d(x, y);
+        glColor4f(0.2f, 0.6f, 1.0f, 0.6f); glMultiTexCoord2f(GL_TEXTURE0, 1, 0); glMultiTexCoord2f(GL_TEXTURE1, 0, 0); glVertex2d(x + 36, y);
+        glColor4f(0.9f, 0.2f, 0.7f, 0.2f); glMultiTexCoord2f(GL_TEXTURE0, 1, 1); glMultiTexCoord2f(GL_TEXTURE1, 1, 0); glVertex2d(x + 36, y + 46);
+        glColor4f(0.3f, 1.0f, 0.4f, 0.8f); glMultiTexCoord2f(GL_TEXTURE0, 0, 1); glMultiTexCoord2f(GL_TEXTURE1, 1, 1); glVertex2d(x, y + 46);
+        glEnd();
+    }
+    glActiveTexture(GL_TEXTURE1); glDisable(GL_TEXTURE_2D);
+    glActiveTexture(GL_TEXTURE0); glDisable(GL_TEXTURE_2D);
+    glDeleteTextures(2, tex);
+}
+
+/* Cube maps: six 8 x 8 faces, each its own colour with a cross, looked up by explicit
+ * (s, t, r) on quads, by the reflection vector and by the normal on lit spheres. */
+static void tex_cube(void) {
+    static const GLubyte colour[6][3] = {{230, 60, 60}, {60, 230, 230}, {60, 230, 60},
+                                         {230, 60, 230}, {60, 60, 230}, {230, 230, 60}};
+    static const GLfloat light[4] = {0.3f, 0.5f, 1.0f, 0.0f};
+    GLubyte face[8 * 8 * 4];
+    GLuint tex;
+    GLUquadric *q = gluNewQuadric();
+    glGenTextures(1, &tex);
+    glBindTexture(GL_TEXTURE_CUBE_MAP, tex);
+    for (int f = 0; f < 6; f++) {
+        for (int j = 0; j < 8; j++)
+            for (int i = 0; i < 8; i++) {
+                GLubyte *p = face + 4 * (8 * j + i);
+                int cross = i == 1 || j == 2;
+                for (int c = 0; c < 3; c++) p[c] = cross ? (GLubyte)(colour[f][c] / 3) : colour[f][c];
+                p[3] = 255;
+            }
+        glTexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f, 0, GL_RGB, 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, face);
+    }
+    glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glClearColor(0.1f, 0.1f, 0.1f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_TEXTURE_CUBE_MAP);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+    glMatrixMode(GL_PROJECTION); glLoadIdentity(); glOrtho(-5, 5, -2, 2, -3, 3);
+    glMatrixMode(GL_MODELVIEW); glLoadIdentity();
+    /* Six quads, one per face, with directions sweeping across it (linear filtering on the
+     * last two). */
+    for (int f = 0; f < 6; f++) {
+        double x = -4.9 + 1.6 * f, y = 0.1;
+        float d[4][3];
+        for (int k = 0; k < 4; k++) {
+            float a = (k == 1 || k == 2) ? 0.9f : -0.9f, b = (k >= 2) ? 0.9f : -0.9f;
+            float v[3];
+            int axis = f / 2;
+            v[axis] = (f % 2) ? -1.0f : 1.0f;
+            v[(axis + 1) % 3] = a; v[(axis + 2) % 3] = b;
+            for (int c = 0; c < 3; c++) d[k][c] = v[c];
+        }
+        if (f == 4) glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        glBegin(GL_QUADS);
+        glColor3f(1, 1, 1);
+        glTexCoord3fv(d[0]); glVertex2d(x, y);
+        glTexCoord3fv(d[1]); glVertex2d(x + 1.5, y);
+        glTexCoord3fv(d[2]); glVertex2d(x + 1.5, y + 1.5);
+        glTexCoord3fv(d[3]); glVertex2d(x, y + 1.5);
+        glEnd();
+    }
+    glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    /* Lit spheres: the reflection map, then the normal map. */
+    glEnable(GL_DEPTH_TEST);
+    glEnable(GL_LIGHTING); glEnable(GL_LIGHT0);
+    glLightfv(GL_LIGHT0, GL_POSITION, light);
+    glEnable(GL_TEXTURE_GEN_S); glEnable(GL_TEXTURE_GEN_T); glEnable(GL_TEXTURE_GEN_R);
+    for (int k = 0; k < 2; k++) {
+        GLint mode = k ? GL_NORMAL_MAP : GL_REFLECTION_MAP;
+        glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, mode);
+        glTexGeni(GL_T, GL_TEXTURE_GEN_MODE, mode);
+        glTexGeni(GL_R, GL_TEXTURE_GEN_MODE, mode);
+        glPushMatrix(); glTranslated(-2.5 + 5 * k, -1.0, 0); glRotated(35, 1, 0.5, 0);
+        gluSphere(q, 0.95, 24, 16);
+        glPopMatrix();
+    }
+    glDisable(GL_TEXTURE_GEN_S); glDisable(GL_TEXTURE_GEN_T); glDisable(GL_TEXTURE_GEN_R);
+    glDisable(GL_LIGHTING); glDisable(GL_DEPTH_TEST);
+    glDisable(GL_TEXTURE_CUBE_MAP);
+    gluDeleteQuadric(q);
+    glDeleteTextures(1, &tex);
+}
+
 int main(int argc, char **argv) {
     if (argc != 2) { fprintf(stderr, "usage: %s OUT_PREFIX\n", argv[0]); return 2; }
     if (!fresh(256, 160)) return 1;
@@ -409,6 +570,12 @@ int main(int argc, char **argv) {
     if (!fresh(200, 100)) return 1;
     tex_copy();
     if (!save(argv[1], "tex_copy")) return 1;
+    if (!fresh(240, 100)) return 1;
+    tex_combine();
+    if (!save(argv[1], "tex_combine")) return 1;
+    if (!fresh(250, 100)) return 1;
+    tex_cube();
+    if (!save(argv[1], "tex_cube")) return 1;
     OSMesaDestroyContext(ctx);
     return 0;
 }

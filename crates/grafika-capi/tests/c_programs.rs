@@ -227,6 +227,8 @@ const OSMESA_PROGRAMS: &[(&str, &str, &[&str])] = &[
             "tex_gen",
             "tex_units",
             "tex_copy",
+            "tex_combine",
+            "tex_cube",
         ],
     ),
     ("lit_scenes", "pipeline", &["gouraud", "flat", "spot"]),

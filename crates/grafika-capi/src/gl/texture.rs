@@ -302,6 +302,19 @@ c_api! {
     fn glGetTexGeniv(coord: GLenum, pname: GLenum, params: *mut GLint) {
         on(|c| { let v: Vec<GLint> = c.get_tex_gendv(coord, pname).iter().map(|&x| x as GLint).collect(); unsafe { answer(params, &v) } })
     }
+    fn glGetTexImage(target: GLenum, level: GLint, format: GLenum, kind: GLenum, pixels: *mut GLvoid) {
+        on(|c| {
+            let n = c.tex_image_bytes(target, level, format, kind).unwrap_or(0);
+            if n > 0 && pixels.is_null() {
+                return c.set_error(gl::INVALID_VALUE);
+            }
+            // The bytes the layout skips keep their values: read, packed into, written.
+            let mut data = unsafe { bytes(pixels.cast_const(), n) };
+            if c.get_tex_image_into(target, level, format, kind, &mut data) && n > 0 {
+                unsafe { write(pixels.cast::<u8>(), &data) };
+            }
+        })
+    }
     fn glActiveTexture(texture: GLenum) { on(|c| c.active_texture(texture)) }
     fn glActiveTextureARB(texture: GLenum) { on(|c| c.active_texture(texture)) }
     fn glClientActiveTexture(texture: GLenum) { on(|c| c.client_active_texture(texture)) }

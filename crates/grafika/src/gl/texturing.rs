@@ -16,22 +16,44 @@ use crate::math::{vec4, Mat4, Vec4};
 use crate::pipeline::{TexEnv, TexGen, TextureUnit, DEFAULT_TEX_COORD, MAX_TEXTURE_UNITS};
 use crate::texture::{Dims, Texture};
 
-/// The index in [`TARGETS`] of a texture target (or of its proxy, `proxy` true).
+/// The texture targets of a unit by index, in precedence order from lowest: 1D, 2D, 3D, cube.
+pub(crate) const TARGETS: usize = 4;
+
+/// The index of a texture target (GL_TEXTURE_1D, 2D, 3D, CUBE_MAP), or of its proxy
+/// (`proxy` true): what glBindTexture, glTexParameter and glEnable take.
 pub(crate) fn target_index(target: u32) -> Option<(usize, bool)> {
     Some(match target {
         gl::TEXTURE_1D => (0, false),
         gl::TEXTURE_2D => (1, false),
         gl::TEXTURE_3D => (2, false),
+        gl::TEXTURE_CUBE_MAP => (3, false),
         gl::PROXY_TEXTURE_1D => (0, true),
         gl::PROXY_TEXTURE_2D => (1, true),
         gl::PROXY_TEXTURE_3D => (2, true),
+        gl::PROXY_TEXTURE_CUBE_MAP => (3, true),
         _ => return None,
     })
 }
 
+/// The target index, proxy flag and cube face of an image target (what glTexImage and the
+/// level queries take: a cube map's images are its faces, GL_TEXTURE_CUBE_MAP_POSITIVE_X …).
+pub(crate) fn image_target(target: u32) -> Option<(usize, bool, usize)> {
+    if (gl::TEXTURE_CUBE_MAP_POSITIVE_X..=gl::TEXTURE_CUBE_MAP_NEGATIVE_Z).contains(&target) {
+        return Some((
+            3,
+            false,
+            (target - gl::TEXTURE_CUBE_MAP_POSITIVE_X) as usize,
+        ));
+    }
+    match target_index(target)? {
+        (3, false) => None,
+        (k, proxy) => Some((k, proxy, 0)),
+    }
+}
+
 /// The dimensionality of target index `k`.
 pub(crate) fn dims_of(k: usize) -> Dims {
-    [Dims::One, Dims::Two, Dims::Three][k]
+    [Dims::One, Dims::Two, Dims::Three, Dims::Cube][k]
 }
 
 /// glTexGen's state of one coordinate.
@@ -50,10 +72,10 @@ pub(crate) struct GenCoord {
 /// One texture unit's state.
 #[derive(Clone, Debug, PartialEq)]
 pub(crate) struct Unit {
-    /// GL_TEXTURE_1D, 2D, 3D enabled.
-    pub(crate) enabled: [bool; 3],
+    /// GL_TEXTURE_1D, 2D, 3D, CUBE_MAP enabled.
+    pub(crate) enabled: [bool; TARGETS],
     /// The texture names bound to 1D, 2D, 3D.
-    pub(crate) bound: [u32; 3],
+    pub(crate) bound: [u32; TARGETS],
     pub(crate) env: TexEnv,
     pub(crate) gen: [GenCoord; 4],
     /// The current texture coordinates (glTexCoord, glMultiTexCoord).
@@ -72,8 +94,8 @@ impl Default for Unit {
             vec4(p[0], p[1], p[2], p[3])
         };
         Unit {
-            enabled: [false; 3],
-            bound: [0; 3],
+            enabled: [false; TARGETS],
+            bound: [0; TARGETS],
             env: TexEnv::default(),
             gen: std::array::from_fn(|k| GenCoord {
                 enabled: false,
@@ -95,9 +117,9 @@ pub(crate) struct Textures {
     /// Names glGenTextures gave out that are not bound yet.
     pub(crate) reserved: std::collections::HashSet<u32>,
     /// The default textures (name 0) of 1D, 2D, 3D.
-    pub(crate) defaults: [Arc<Texture>; 3],
+    pub(crate) defaults: [Arc<Texture>; TARGETS],
     /// The proxy textures of 1D, 2D, 3D: only their level sizes are kept.
-    pub(crate) proxies: [Texture; 3],
+    pub(crate) proxies: [Texture; TARGETS],
     pub(crate) units: [Unit; MAX_TEXTURE_UNITS],
     /// glActiveTexture's unit.
     pub(crate) active: usize,
@@ -170,7 +192,7 @@ impl Textures {
         if texture {
             self.active = s.active;
             for u in 0..MAX_TEXTURE_UNITS {
-                for k in 0..3 {
+                for k in 0..TARGETS {
                     let params = s.bound(u, k).params;
                     let name = self.units[u].bound[k];
                     let t = if name == 0 {
@@ -193,7 +215,7 @@ impl Textures {
     pub(crate) fn pipeline_units(&self) -> [Option<TextureUnit>; MAX_TEXTURE_UNITS] {
         std::array::from_fn(|u| {
             let unit = &self.units[u];
-            let k = (0..3).rev().find(|&k| unit.enabled[k])?;
+            let k = (0..TARGETS).rev().find(|&k| unit.enabled[k])?;
             let gen = std::array::from_fn(|c| {
                 let g = &unit.gen[c];
                 g.enabled.then_some(match g.mode {
@@ -241,6 +263,36 @@ fn wrap_enum(w: Wrap) -> u32 {
     }
 }
 
+/// A GL_COMBINE parameter of glGetTexEnv (`None` for another `pname`).
+fn combine_value(c: &crate::texture::combine::Combine, pname: u32) -> Option<f32> {
+    use crate::gl::ops::texture::{FUNCTIONS, OPERANDS, SOURCES};
+    fn find<T: PartialEq>(table: &[(u32, T)], v: &T) -> f32 {
+        table.iter().find(|p| &p.1 == v).map_or(0.0, |p| p.0 as f32)
+    }
+    Some(match pname {
+        gl::COMBINE_RGB => find(&FUNCTIONS, &c.rgb),
+        gl::COMBINE_ALPHA => find(&FUNCTIONS, &c.alpha),
+        gl::SOURCE0_RGB | gl::SOURCE1_RGB | gl::SOURCE2_RGB => {
+            find(&SOURCES, &c.rgb_sources[(pname - gl::SOURCE0_RGB) as usize])
+        }
+        gl::SOURCE0_ALPHA | gl::SOURCE1_ALPHA | gl::SOURCE2_ALPHA => find(
+            &SOURCES,
+            &c.alpha_sources[(pname - gl::SOURCE0_ALPHA) as usize],
+        ),
+        gl::OPERAND0_RGB | gl::OPERAND1_RGB | gl::OPERAND2_RGB => find(
+            &OPERANDS,
+            &c.rgb_operands[(pname - gl::OPERAND0_RGB) as usize],
+        ),
+        gl::OPERAND0_ALPHA | gl::OPERAND1_ALPHA | gl::OPERAND2_ALPHA => find(
+            &OPERANDS,
+            &c.alpha_operands[(pname - gl::OPERAND0_ALPHA) as usize],
+        ),
+        gl::RGB_SCALE => c.rgb_scale,
+        gl::ALPHA_SCALE => c.alpha_scale,
+        _ => return None,
+    })
+}
+
 impl Context {
     /// The texturing values of glGet (`None` for another `pname`).
     pub(crate) fn texture_state(&self, pname: u32) -> Option<Vec<f64>> {
@@ -250,6 +302,10 @@ impl Context {
             gl::TEXTURE_BINDING_1D => vec![f64::from(unit.bound[0])],
             gl::TEXTURE_BINDING_2D => vec![f64::from(unit.bound[1])],
             gl::TEXTURE_BINDING_3D => vec![f64::from(unit.bound[2])],
+            gl::TEXTURE_BINDING_CUBE_MAP => vec![f64::from(unit.bound[3])],
+            gl::MAX_CUBE_MAP_TEXTURE_SIZE => {
+                vec![f64::from(crate::gl::ops::texture_image::MAX_CUBE_SIZE)]
+            }
             gl::ACTIVE_TEXTURE => vec![f64::from(gl::TEXTURE0 + t.active as u32)],
             gl::CLIENT_ACTIVE_TEXTURE => vec![f64::from(gl::TEXTURE0 + t.client_active as u32)],
             gl::MAX_TEXTURE_UNITS => vec![MAX_TEXTURE_UNITS as f64],
@@ -291,7 +347,7 @@ impl Context {
     /// glGetTexLevelParameter{if}v(target, level, pname): the level's size, format and
     /// component sizes (zeros for a level not specified), or empty with the GL error.
     pub fn get_tex_level_parameteriv(&mut self, target: u32, level: i32, pname: u32) -> Vec<i32> {
-        let Some((k, proxy)) = target_index(target) else {
+        let Some((k, proxy, face)) = image_target(target) else {
             self.set_error(gl::INVALID_ENUM);
             return Vec::new();
         };
@@ -304,7 +360,7 @@ impl Context {
         } else {
             &**self.tex.bound(self.tex.active, k)
         };
-        let img = t.levels.get(level as usize).and_then(Option::as_ref);
+        let img = t.image(level as u32, if proxy { 0 } else { face });
         let bits = img.map_or(0, |i| {
             crate::texture::Base::of_internal_format(i.internal_format).map_or(8, |b| b.1 as i32)
         });
@@ -342,8 +398,12 @@ impl Context {
                 Mode::Blend => gl::BLEND,
                 Mode::Replace => gl::REPLACE,
                 Mode::Add => gl::ADD,
+                Mode::Combine => gl::COMBINE,
             } as f32],
             (gl::TEXTURE_ENV, gl::TEXTURE_ENV_COLOR) => env.color.to_vec(),
+            (gl::TEXTURE_ENV, p) if combine_value(&env.combine, p).is_some() => {
+                vec![combine_value(&env.combine, p).expect("checked")]
+            }
             _ => {
                 self.set_error(gl::INVALID_ENUM);
                 Vec::new()

@@ -20,6 +20,7 @@ use std::sync::Arc;
 use super::triangle::{Shade, WindowVertex};
 use crate::light::Rgba;
 use crate::math::{Mat4, Vec3, Vec4};
+use crate::texture::combine::{combine, Combine};
 use crate::texture::{env, Base, Texture};
 
 /// How many texture units there are (GL_MAX_TEXTURE_UNITS).
@@ -51,6 +52,8 @@ pub struct TexEnv {
     pub mode: env::Mode,
     /// GL_TEXTURE_ENV_COLOR, clamped to [0, 1].
     pub color: Rgba,
+    /// What GL_COMBINE computes.
+    pub combine: Combine,
 }
 
 impl Default for TexEnv {
@@ -58,6 +61,7 @@ impl Default for TexEnv {
         TexEnv {
             mode: env::Mode::Modulate,
             color: [0.0; 4],
+            combine: Combine::default(),
         }
     }
 }
@@ -173,14 +177,16 @@ pub(super) fn active_units(units: &[Option<TextureUnit>]) -> Vec<ActiveUnit> {
                 texture: t.clone(),
                 env: u.env,
                 base: img.base,
-                size: [img.width as f32, img.height as f32, img.depth as f32],
+                // A cube face's (s, t) changes by about half the direction's change over its
+                // major component (taken as 1, as for the unit vectors of REFLECTION_MAP).
+                size: if t.dims == crate::texture::Dims::Cube {
+                    [img.width as f32 / 2.0; 3]
+                } else {
+                    [img.width as f32, img.height as f32, img.depth as f32]
+                },
                 needs_lambda: t.params.min_filter.mipmapped()
                     || t.params.min_filter != t.params.mag_filter,
-                axes: match t.dims {
-                    crate::texture::Dims::One => 1,
-                    crate::texture::Dims::Two => 2,
-                    crate::texture::Dims::Three => 3,
-                },
+                axes: t.dims.coordinates(),
             })
         })
         .collect()
@@ -241,7 +247,8 @@ impl<S: Shade, const N: usize> Shade for Textured<'_, S, N> {
     }
 
     fn color_at(&self, l: [f32; 3], b: [f32; 3]) -> Rgba {
-        let mut cf = self.inner.color_at(l, b);
+        let primary = self.inner.color_at(l, b);
+        let mut cf = primary;
         for unit in self.units {
             let p = &self.p[unit.index];
             let q = l[0] * p[0][3] + l[1] * p[1][3] + l[2] * p[2][3];
@@ -267,7 +274,11 @@ impl<S: Shade, const N: usize> Shade for Textured<'_, S, N> {
                 0.0
             };
             let ct = unit.texture.sample_complete(str, lambda);
-            cf = env::apply(unit.env.mode, unit.base, cf, ct, unit.env.color);
+            cf = if unit.env.mode == env::Mode::Combine {
+                combine(&unit.env.combine, ct, primary, cf, unit.env.color)
+            } else {
+                env::apply(unit.env.mode, unit.base, cf, ct, unit.env.color)
+            };
         }
         cf
     }

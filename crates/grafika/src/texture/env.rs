@@ -31,10 +31,13 @@ pub enum Mode {
     Replace,
     /// GL_ADD.
     Add,
+    /// GL_COMBINE: computed by [`super::combine::combine`] from the unit's combine state.
+    Combine,
 }
 
 /// The fragment colour `cf` after texture function `mode` with texel `ct` of base format
-/// `base` and environment colour `cc`.
+/// `base` and environment colour `cc` (GL_COMBINE, which needs more, leaves `cf` as it is:
+/// see [`super::combine::combine`]).
 pub fn apply(mode: Mode, base: Base, cf: [f32; 4], ct: [f32; 4], cc: [f32; 4]) -> [f32; 4] {
     let rgb = |f: &dyn Fn(usize) -> f32| [f(0), f(1), f(2)];
     let with = |c: [f32; 3], a: f32| [c[0], c[1], c[2], a];
@@ -90,6 +93,7 @@ pub fn apply(mode: Mode, base: Base, cf: [f32; 4], ct: [f32; 4], cc: [f32; 4]) -
                 af
             },
         ),
+        Mode::Combine => cf,
         Mode::Add => with(
             if has_color {
                 rgb(&|k| add(fc[k], tc[k]))

@@ -21,6 +21,7 @@
 //!   up to q; `*_MIPMAP_LINEAR` blends levels ⌊base + λ⌋ and the next by the fraction of λ; q is
 //!   the smaller of the max level and the last level the base's size allows.
 
+pub mod combine;
 pub mod env;
 
 use crate::error::{Error, Result};
@@ -273,6 +274,49 @@ pub enum Dims {
     Two,
     /// s, t, r.
     Three,
+    /// A cube map (GL_TEXTURE_CUBE_MAP): six square 2D faces, in the order +X, −X, +Y, −Y,
+    /// +Z, −Z, the direction (s, t, r) choosing the face and the point on it; level `l` of
+    /// face `f` is `levels[6·l + f]`.
+    Cube,
+}
+
+impl Dims {
+    /// How many of s, t, r it uses.
+    pub fn coordinates(self) -> usize {
+        match self {
+            Dims::One => 1,
+            Dims::Two => 2,
+            Dims::Three | Dims::Cube => 3,
+        }
+    }
+}
+
+/// The cube face a direction points at and the face's (s, t) (OpenGL 1.3 table 3.19): the
+/// major axis (x before y before z on ties), s = (s_c/|m| + 1)/2, t = (t_c/|m| + 1)/2.
+pub fn cube_face(str: [f32; 3]) -> (usize, [f32; 2]) {
+    let [x, y, z] = str;
+    let (ax, ay, az) = (x.abs(), y.abs(), z.abs());
+    let (face, sc, tc, m) = if ax >= ay && ax >= az {
+        if x >= 0.0 {
+            (0, -z, -y, ax)
+        } else {
+            (1, z, -y, ax)
+        }
+    } else if ay >= az {
+        if y >= 0.0 {
+            (2, x, z, ay)
+        } else {
+            (3, x, -z, ay)
+        }
+    } else if z >= 0.0 {
+        (4, x, -y, az)
+    } else {
+        (5, -x, -y, az)
+    };
+    if m.is_nan() || m <= 0.0 || m.is_infinite() {
+        return (0, [0.5, 0.5]);
+    }
+    (face, [(sc / m + 1.0) / 2.0, (tc / m + 1.0) / 2.0])
 }
 
 /// A texture: its images by level and how it is sampled.
@@ -343,42 +387,69 @@ impl Texture {
         }
     }
 
-    /// The image of the base level (GL_TEXTURE_BASE_LEVEL), if it is specified.
+    /// How many images a level has: 6 for a cube map, else 1.
+    pub fn faces(&self) -> usize {
+        if self.dims == Dims::Cube {
+            6
+        } else {
+            1
+        }
+    }
+
+    /// The image of `level` (of cube face `face`), if it is specified.
+    pub fn image(&self, level: u32, face: usize) -> Option<&Image> {
+        let k = (level as usize)
+            .checked_mul(self.faces())?
+            .checked_add(face)?;
+        self.levels.get(k)?.as_ref()
+    }
+
+    /// The image of the base level (GL_TEXTURE_BASE_LEVEL; a cube map's +X face), if it is
+    /// specified.
     pub fn base_image(&self) -> Option<&Image> {
-        self.levels.get(self.params.levels.0 as usize)?.as_ref()
+        self.image(self.params.levels.0, 0)
     }
 
     /// The last level q that mipmapping may use: the base level plus log₂ of its largest side,
     /// no more than the max level.
     pub fn last_level(&self) -> u32 {
         let base = self.params.levels.0;
-        let Some(Some(img)) = self.levels.get(base as usize) else {
+        let Some(img) = self.base_image() else {
             return base;
         };
         let side = img.width.max(img.height).max(img.depth);
         (base + (31 - side.leading_zeros())).min(self.params.levels.1)
     }
 
-    /// Whether it can be sampled: its base level exists and, when the minification filter uses
-    /// mipmaps, every level from base to q exists with halved sizes (the spec's completeness).
+    /// Whether it can be sampled: its base level exists (for a cube map, six square faces of
+    /// one size and format) and, when the minification filter uses mipmaps, every level from
+    /// base to q exists with halved sizes (the spec's completeness).
     pub fn is_complete(&self) -> bool {
-        let base = self.params.levels.0 as usize;
-        let Some(Some(first)) = self.levels.get(base) else {
+        let base = self.params.levels.0;
+        let Some(first) = self.base_image() else {
             return false;
         };
-        if !self.params.min_filter.mipmapped() {
-            return true;
+        let cube = self.dims == Dims::Cube;
+        if cube && first.width != first.height {
+            return false;
         }
+        let same = |img: Option<&Image>, w: u32, h: u32, d: u32| {
+            img.is_some_and(|i| {
+                i.width == w && i.height == h && i.depth == d && i.base == first.base
+            })
+        };
         let (mut w, mut h, mut d) = (first.width, first.height, first.depth);
-        for level in base + 1..=self.last_level() as usize {
-            (w, h, d) = ((w / 2).max(1), (h / 2).max(1), (d / 2).max(1));
-            match self.levels.get(level) {
-                Some(Some(img))
-                    if img.width == w
-                        && img.height == h
-                        && img.depth == d
-                        && img.base == first.base => {}
-                _ => return false,
+        let last = if self.params.min_filter.mipmapped() {
+            self.last_level()
+        } else {
+            base
+        };
+        for level in base..=last {
+            if level > base {
+                (w, h, d) = ((w / 2).max(1), (h / 2).max(1), (d / 2).max(1));
+            }
+            if !(0..self.faces()).all(|f| same(self.image(level, f), w, h, d)) {
+                return false;
             }
         }
         true
@@ -395,6 +466,16 @@ impl Texture {
     /// [`Texture::sample`] of a texture known to be complete (the pipeline checks once per
     /// draw, not per fragment).
     pub(crate) fn sample_complete(&self, str: [f32; 3], lambda: f32) -> [f32; 4] {
+        if self.dims == Dims::Cube {
+            let (face, [s, t]) = cube_face(str);
+            return self.sample_images(Dims::Two, face, [s, t, 0.0], lambda);
+        }
+        self.sample_images(self.dims, 0, str, lambda)
+    }
+
+    /// Sampling of face `face`'s levels as a texture of `dims`.
+    #[inline(always)]
+    fn sample_images(&self, dims: Dims, face: usize, str: [f32; 3], lambda: f32) -> [f32; 4] {
         let p = &self.params;
         let lambda = lambda.clamp(p.lod.0, p.lod.1);
         let c = if p.mag_filter == Filter::Linear
@@ -407,15 +488,15 @@ impl Texture {
             0.0
         };
         let base = p.levels.0;
-        let level = |d: u32| self.levels[d as usize].as_ref().expect("complete");
+        let level = |d: u32| self.image(d, face).expect("complete");
         if lambda <= c || lambda.is_nan() {
-            return self.filtered(level(base), str, p.mag_filter);
+            return self.filtered(dims, level(base), str, p.mag_filter);
         }
         let within = p.min_filter.within_level();
         let q = self.last_level();
         let at = base as f32 + lambda;
         match p.min_filter {
-            Filter::Nearest | Filter::Linear => self.filtered(level(base), str, p.min_filter),
+            Filter::Nearest | Filter::Linear => self.filtered(dims, level(base), str, p.min_filter),
             Filter::NearestMipmapNearest | Filter::LinearMipmapNearest => {
                 let d = if lambda <= 0.5 {
                     base
@@ -426,16 +507,16 @@ impl Texture {
                 } else {
                     q
                 };
-                self.filtered(level(d), str, within)
+                self.filtered(dims, level(d), str, within)
             }
             Filter::NearestMipmapLinear | Filter::LinearMipmapLinear => {
                 if at >= q as f32 {
-                    self.filtered(level(q), str, within)
+                    self.filtered(dims, level(q), str, within)
                 } else {
                     let d1 = floor_i(at) as u32;
                     let f = at - d1 as f32;
-                    let t1 = self.filtered(level(d1), str, within);
-                    let t2 = self.filtered(level(d1 + 1), str, within);
+                    let t1 = self.filtered(dims, level(d1), str, within);
+                    let t2 = self.filtered(dims, level(d1 + 1), str, within);
                     let mut out = [0.0f32; 4];
                     for k in 0..4 {
                         out[k] = (1.0 - f) * t1[k] + f * t2[k];
@@ -446,13 +527,13 @@ impl Texture {
         }
     }
 
-    /// `img` sampled at `str` by `filter` (Nearest or Linear).
+    /// `img` sampled at `str` by `filter` (Nearest or Linear) as an image of `dims`.
     #[inline]
-    fn filtered(&self, img: &Image, str: [f32; 3], filter: Filter) -> [f32; 4] {
-        if self.dims == Dims::Two {
+    fn filtered(&self, dims: Dims, img: &Image, str: [f32; 3], filter: Filter) -> [f32; 4] {
+        if dims == Dims::Two {
             return self.filtered_2d(img, str[0], str[1], filter);
         }
-        self.filtered_any(img, str, filter)
+        self.filtered_any(dims, img, str, filter)
     }
 
     /// The texel of nearest filtering along an axis of `n` at texel coordinate `u`: ⌊u⌋,
@@ -499,13 +580,9 @@ impl Texture {
     }
 
     /// [`Texture::filtered`] for any number of coordinates.
-    fn filtered_any(&self, img: &Image, str: [f32; 3], filter: Filter) -> [f32; 4] {
+    fn filtered_any(&self, dims: Dims, img: &Image, str: [f32; 3], filter: Filter) -> [f32; 4] {
         let p = &self.params;
-        let axes = match self.dims {
-            Dims::One => 1,
-            Dims::Two => 2,
-            Dims::Three => 3,
-        };
+        let axes = dims.coordinates();
         let sizes = [img.width, img.height, img.depth];
         let mut u = [0.0f32; 3];
         for a in 0..axes {

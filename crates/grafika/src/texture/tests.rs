@@ -47,7 +47,7 @@ mod spec {
         match t.dims {
             Dims::One => 1,
             Dims::Two => 2,
-            Dims::Three => 3,
+            Dims::Three | Dims::Cube => 3,
         }
     }
 
@@ -204,7 +204,7 @@ fn texture(dims: Dims, log2: [u32; 3], seed: u64, pick: [usize; 6], lod: (f32, f
     let axes = match dims {
         Dims::One => 1,
         Dims::Two => 2,
-        Dims::Three => 3,
+        Dims::Three | Dims::Cube => 3,
     };
     let mut size = [1u32; 3];
     for a in 0..axes {
@@ -241,7 +241,7 @@ fn near_a_boundary(t: &Texture, s: [f32; 3]) -> bool {
     let axes = match t.dims {
         Dims::One => 1,
         Dims::Two => 2,
-        Dims::Three => 3,
+        Dims::Three | Dims::Cube => 3,
     };
     t.levels.iter().flatten().any(|img| {
         let sizes = [img.width, img.height, img.depth];

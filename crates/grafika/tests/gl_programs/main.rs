@@ -10,6 +10,7 @@ mod glut_and_glu;
 mod pixels;
 mod primitives;
 mod state;
+mod texture_units;
 mod textures;
 
 pub(crate) use buffers::*;

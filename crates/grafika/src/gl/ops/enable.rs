@@ -36,6 +36,7 @@ impl Context {
             gl::TEXTURE_1D => return Some(&mut unit.enabled[0]),
             gl::TEXTURE_2D => return Some(&mut unit.enabled[1]),
             gl::TEXTURE_3D => return Some(&mut unit.enabled[2]),
+            gl::TEXTURE_CUBE_MAP => return Some(&mut unit.enabled[3]),
             gl::TEXTURE_GEN_S => return Some(&mut unit.gen[0].enabled),
             gl::TEXTURE_GEN_T => return Some(&mut unit.gen[1].enabled),
             gl::TEXTURE_GEN_R => return Some(&mut unit.gen[2].enabled),

@@ -8,6 +8,7 @@ use crate::gl::texturing::{dims_of, target_index};
 use crate::gl::Context;
 use crate::math::vec4;
 use crate::pipeline::MAX_TEXTURE_UNITS;
+use crate::texture::combine::{Function, Operand, Source};
 use crate::texture::{env, Filter, Wrap};
 
 /// glBindTexture(target, texture): GL_INVALID_OPERATION when the name's texture has other
@@ -120,25 +121,107 @@ pub(super) fn tex_parameter(c: &mut Context, target: u32, pname: u32, params: [f
     }
 }
 
-/// glTexEnv{if}\[v\](GL_TEXTURE_ENV, pname, params).
+/// The GL_COMBINE function of an enum (the DOT3 ones only for colour).
+pub(crate) fn combine_function(e: u32, rgb: bool) -> Option<Function> {
+    Some(match e {
+        gl::REPLACE => Function::Replace,
+        gl::MODULATE => Function::Modulate,
+        gl::ADD => Function::Add,
+        gl::ADD_SIGNED => Function::AddSigned,
+        gl::INTERPOLATE => Function::Interpolate,
+        gl::SUBTRACT => Function::Subtract,
+        gl::DOT3_RGB if rgb => Function::Dot3Rgb,
+        gl::DOT3_RGBA if rgb => Function::Dot3Rgba,
+        _ => return None,
+    })
+}
+
+/// The pairs of (enum, value) glTexEnv's combine parameters take: the functions, sources and
+/// operands.
+pub(crate) const SOURCES: [(u32, Source); 4] = [
+    (gl::TEXTURE, Source::Texture),
+    (gl::CONSTANT, Source::Constant),
+    (gl::PRIMARY_COLOR, Source::PrimaryColor),
+    (gl::PREVIOUS, Source::Previous),
+];
+pub(crate) const OPERANDS: [(u32, Operand); 4] = [
+    (gl::SRC_COLOR, Operand::SrcColor),
+    (gl::ONE_MINUS_SRC_COLOR, Operand::OneMinusSrcColor),
+    (gl::SRC_ALPHA, Operand::SrcAlpha),
+    (gl::ONE_MINUS_SRC_ALPHA, Operand::OneMinusSrcAlpha),
+];
+pub(crate) const FUNCTIONS: [(u32, Function); 8] = [
+    (gl::REPLACE, Function::Replace),
+    (gl::MODULATE, Function::Modulate),
+    (gl::ADD, Function::Add),
+    (gl::ADD_SIGNED, Function::AddSigned),
+    (gl::INTERPOLATE, Function::Interpolate),
+    (gl::SUBTRACT, Function::Subtract),
+    (gl::DOT3_RGB, Function::Dot3Rgb),
+    (gl::DOT3_RGBA, Function::Dot3Rgba),
+];
+
+/// glTexEnv{if}\[v\](GL_TEXTURE_ENV, pname, params): the mode, the colour and GL_COMBINE's
+/// functions, sources, operands and scales.
 pub(super) fn tex_env(c: &mut Context, target: u32, pname: u32, params: [f32; 4]) {
     if target != gl::TEXTURE_ENV {
         return c.set_error(gl::INVALID_ENUM);
     }
+    let e = params[0] as u32;
+    let lookup = |table: &[(u32, Source)]| table.iter().find(|p| p.0 == e).map(|p| p.1);
+    let operand = OPERANDS.iter().find(|p| p.0 == e).map(|p| p.1);
     let unit = &mut c.tex.units[c.tex.active];
-    match pname {
+    let cm = &mut unit.env.combine;
+    let refused = match pname {
         gl::TEXTURE_ENV_MODE => {
-            unit.env.mode = match params[0] as u32 {
+            unit.env.mode = match e {
                 gl::MODULATE => env::Mode::Modulate,
                 gl::DECAL => env::Mode::Decal,
                 gl::BLEND => env::Mode::Blend,
                 gl::REPLACE => env::Mode::Replace,
                 gl::ADD => env::Mode::Add,
+                gl::COMBINE => env::Mode::Combine,
                 _ => return c.set_error(gl::INVALID_ENUM),
-            }
+            };
+            None
         }
-        gl::TEXTURE_ENV_COLOR => unit.env.color = Context::clamped_color(params),
-        _ => c.set_error(gl::INVALID_ENUM),
+        gl::TEXTURE_ENV_COLOR => {
+            unit.env.color = Context::clamped_color(params);
+            None
+        }
+        gl::COMBINE_RGB => combine_function(e, true).map(|f| cm.rgb = f).xor(Some(())),
+        gl::COMBINE_ALPHA => combine_function(e, false)
+            .map(|f| cm.alpha = f)
+            .xor(Some(())),
+        gl::SOURCE0_RGB | gl::SOURCE1_RGB | gl::SOURCE2_RGB => lookup(&SOURCES)
+            .map(|s| cm.rgb_sources[(pname - gl::SOURCE0_RGB) as usize] = s)
+            .xor(Some(())),
+        gl::SOURCE0_ALPHA | gl::SOURCE1_ALPHA | gl::SOURCE2_ALPHA => lookup(&SOURCES)
+            .map(|s| cm.alpha_sources[(pname - gl::SOURCE0_ALPHA) as usize] = s)
+            .xor(Some(())),
+        gl::OPERAND0_RGB | gl::OPERAND1_RGB | gl::OPERAND2_RGB => operand
+            .map(|o| cm.rgb_operands[(pname - gl::OPERAND0_RGB) as usize] = o)
+            .xor(Some(())),
+        gl::OPERAND0_ALPHA | gl::OPERAND1_ALPHA | gl::OPERAND2_ALPHA => operand
+            .filter(|o| matches!(o, Operand::SrcAlpha | Operand::OneMinusSrcAlpha))
+            .map(|o| cm.alpha_operands[(pname - gl::OPERAND0_ALPHA) as usize] = o)
+            .xor(Some(())),
+        gl::RGB_SCALE | gl::ALPHA_SCALE => {
+            let v = params[0];
+            if v != 1.0 && v != 2.0 && v != 4.0 {
+                return c.set_error(gl::INVALID_VALUE);
+            }
+            if pname == gl::RGB_SCALE {
+                cm.rgb_scale = v;
+            } else {
+                cm.alpha_scale = v;
+            }
+            None
+        }
+        _ => Some(()),
+    };
+    if refused.is_some() {
+        c.set_error(gl::INVALID_ENUM);
     }
 }
 

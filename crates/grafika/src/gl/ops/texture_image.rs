@@ -4,7 +4,7 @@
 //! internal format's components and precision ([`crate::texture::Base::texel`]).
 
 use crate::gl::consts as gl;
-use crate::gl::texturing::target_index;
+use crate::gl::texturing::image_target;
 use crate::gl::{Context, Op};
 use crate::pixels::{Layout, Store};
 use crate::texture::{Base, Image};
@@ -13,6 +13,14 @@ use crate::texture::{Base, Image};
 pub(crate) const MAX_SIZE: i32 = 2048;
 /// The largest 3D texture side (GL_MAX_3D_TEXTURE_SIZE).
 pub(crate) const MAX_3D_SIZE: i32 = 128;
+/// The largest cube map face (GL_MAX_CUBE_MAP_TEXTURE_SIZE).
+pub(crate) const MAX_CUBE_SIZE: i32 = 512;
+
+/// The target index, proxy flag and cube face of a glTexImage/glTexSubImage/glCopyTex* target
+/// of `dims` dimensions (a cube face takes the 2D calls).
+fn image_target_of(target: u32, dims: usize) -> Option<(usize, bool, usize)> {
+    image_target(target).filter(|&(k, _, _)| if k == 3 { dims == 2 } else { k + 1 == dims })
+}
 
 /// The arguments of glTexImage1D/2D/3D (one op, boxed: they are many).
 #[derive(Clone, Debug, PartialEq)]
@@ -117,10 +125,10 @@ fn groups(data: &[u8]) -> impl Iterator<Item = [f64; 4]> + '_ {
 
 /// The largest side of target index `k`.
 fn max_side(k: usize) -> i32 {
-    if k == 2 {
-        MAX_3D_SIZE
-    } else {
-        MAX_SIZE
+    match k {
+        2 => MAX_3D_SIZE,
+        3 => MAX_CUBE_SIZE,
+        _ => MAX_SIZE,
     }
 }
 
@@ -281,7 +289,7 @@ pub(super) fn copy_tex_sub_image_3d(
 impl Context {
     /// glTexImage of `dims` dimensions.
     fn tex_image(&mut self, dims: usize, a: TexImage) {
-        let Some((k, proxy)) = target_index(a.target).filter(|&(k, _)| k + 1 == dims) else {
+        let Some((k, proxy, face)) = image_target_of(a.target, dims) else {
             return self.set_error(gl::INVALID_ENUM);
         };
         let Some((base, bits)) = Base::of_internal_format(a.internal_format) else {
@@ -295,6 +303,7 @@ impl Context {
             || !valid_level(a.level, k)
             || a.size.iter().any(|&n| n < 0)
             || !inner.iter().take(dims).all(|&n| valid_side(n, k))
+            || (k == 3 && inner[0] != inner[1])
         {
             if proxy {
                 self.tex.proxies[k].levels.clear();
@@ -367,15 +376,16 @@ impl Context {
         } else {
             self.tex.bound_mut(k)
         };
-        if t.levels.len() <= level {
-            t.levels.resize(level + 1, None);
+        let slot = level * t.faces() + face;
+        if t.levels.len() <= slot {
+            t.levels.resize(slot + 1, None);
         }
-        t.levels[level] = image;
+        t.levels[slot] = image;
     }
 
     /// glTexSubImage of `dims` dimensions.
     fn tex_sub_image(&mut self, dims: usize, a: TexSubImage) {
-        let Some((k, false)) = target_index(a.target).filter(|&(k, _)| k + 1 == dims) else {
+        let Some((k, false, face)) = image_target_of(a.target, dims) else {
             return self.set_error(gl::INVALID_ENUM);
         };
         if matches!(
@@ -392,27 +402,23 @@ impl Context {
             return self.set_error(gl::INVALID_VALUE);
         }
         let data: Vec<[f64; 4]> = groups(&a.data).collect();
-        self.write_texels(k, a.level, a.offset, size, dims, |i| data.get(i).copied());
+        let at = (k, face, a.level);
+        self.write_texels(at, a.offset, size, dims, |i| data.get(i).copied());
     }
 
-    /// Writes the `size` block of level `level` of the bound texture of target index `k` at
-    /// `offset` from `texel(i)` (row by row, the i-th pixel group): GL_INVALID_OPERATION for a
-    /// level that is not specified, GL_INVALID_VALUE for a block outside it or missing data.
+    /// Writes the `size` block of the image `(k, face, level)` — the level of a face of the
+    /// bound texture of target index `k` — at `offset` from `texel(i)` (row by row, the i-th
+    /// pixel group): GL_INVALID_OPERATION for a level that is not specified, GL_INVALID_VALUE
+    /// for a block outside it or missing data.
     fn write_texels(
         &mut self,
-        k: usize,
-        level: i32,
+        (k, face, level): (usize, usize, i32),
         offset: [i32; 3],
         size: [i32; 3],
         dims: usize,
         texel: impl Fn(usize) -> Option<[f64; 4]>,
     ) {
-        let Some(Some(img)) = self
-            .tex
-            .bound(self.tex.active, k)
-            .levels
-            .get(level as usize)
-        else {
+        let Some(img) = self.tex.bound(self.tex.active, k).image(level as u32, face) else {
             return self.set_error(gl::INVALID_OPERATION);
         };
         let extent = [img.width, img.height, img.depth].map(i64::from);
@@ -431,9 +437,9 @@ impl Context {
         if texel(n[0] * n[1] * n[2] - 1).is_none() {
             return self.set_error(gl::INVALID_OPERATION);
         }
-        let img = self.tex.bound_mut(k).levels[level as usize]
-            .as_mut()
-            .expect("checked");
+        let t = self.tex.bound_mut(k);
+        let slot = level as usize * t.faces() + face;
+        let img = t.levels[slot].as_mut().expect("checked");
         let (base, bits) = Base::of_internal_format(img.internal_format).unwrap_or((img.base, 8));
         let (w, h) = (img.width as usize, img.height as usize);
         let o = offset.map(|v| v.max(0) as usize);
@@ -481,7 +487,7 @@ impl Context {
         size: [i32; 2],
         border: i32,
     ) {
-        if !matches!(target_index(target), Some((k, false)) if k + 1 == dims) {
+        if !matches!(image_target_of(target, dims), Some((_, false, _))) {
             return self.set_error(gl::INVALID_ENUM);
         }
         if size[0] < 0 || size[1] < 0 || size[0] > 4 * MAX_SIZE || size[1] > 4 * MAX_SIZE {
@@ -518,7 +524,7 @@ impl Context {
         at: [i32; 2],
         size: [i32; 2],
     ) {
-        let Some((k, false)) = target_index(target).filter(|&(k, _)| k + 1 == dims) else {
+        let Some((k, false, face)) = image_target_of(target, dims) else {
             return self.set_error(gl::INVALID_ENUM);
         };
         if !valid_level(level, k) || size[0] < 0 || size[1] < 0 {
@@ -527,7 +533,7 @@ impl Context {
         let (w, h) = (size[0] as usize, size[1].min(4 * MAX_SIZE) as usize);
         let w = w.min(4 * MAX_SIZE as usize);
         let groups = self.color_groups(at[0], at[1], w, h);
-        self.write_texels(k, level, offset, [size[0], size[1], 1], dims, |i| {
+        self.write_texels((k, face, level), offset, [size[0], size[1], 1], dims, |i| {
             groups.get(i).copied()
         });
     }
@@ -646,5 +652,104 @@ impl Context {
             kind,
             data: data.to_vec(),
         });
+    }
+}
+
+impl Context {
+    /// The level `level` of the texture bound to `target` as glGetTexImage sees it: its size
+    /// and its texels as RGBA per table 6.1 (L, I → R; alpha 1 where the format has none).
+    fn level_groups(&mut self, target: u32, level: i32) -> Option<([i32; 3], Vec<[f64; 6]>)> {
+        let Some((k, false, face)) = image_target(target) else {
+            self.set_error(gl::INVALID_ENUM);
+            return None;
+        };
+        if !valid_level(level, k) {
+            self.set_error(gl::INVALID_VALUE);
+            return None;
+        }
+        let t = self.tex.bound(self.tex.active, k);
+        let Some(img) = t.image(level as u32, face) else {
+            return Some(([0; 3], Vec::new()));
+        };
+        let groups = img
+            .texels
+            .iter()
+            .map(|t| {
+                let [r, g, b, a] = t.map(f64::from);
+                match img.base {
+                    Base::Alpha => [0.0, 0.0, 0.0, a, 0.0, 0.0],
+                    Base::Luminance | Base::Intensity => [r, 0.0, 0.0, 1.0, 0.0, 0.0],
+                    Base::LuminanceAlpha => [r, 0.0, 0.0, a, 0.0, 0.0],
+                    Base::Rgb => [r, g, b, 1.0, 0.0, 0.0],
+                    Base::Rgba => [r, g, b, a, 0.0, 0.0],
+                }
+            })
+            .collect();
+        let size = [img.width, img.height, img.depth].map(|v| v as i32);
+        Some((size, groups))
+    }
+
+    /// How many bytes glGetTexImage writes for this level in `format` and `kind` under the
+    /// GL_PACK_* settings (0 for a level not specified); `None` for arguments it refuses.
+    pub fn tex_image_bytes(
+        &self,
+        target: u32,
+        level: i32,
+        format: u32,
+        kind: u32,
+    ) -> Option<usize> {
+        let (k, _, face) = image_target(target)?;
+        let img = self
+            .tex
+            .bound(self.tex.active, k)
+            .image(u32::try_from(level).ok()?, face)?;
+        let size = [img.width, img.height, img.depth].map(|v| v as i32);
+        Layout::new(self.pack, size[0], size[1], size[2], format, kind)
+            .ok()
+            .map(|l| l.extent())
+    }
+
+    /// glGetTexImage(target, level, format, type) into client memory `out` (at least
+    /// [`Context::tex_image_bytes`] long): the level packed as glReadPixels packs (no pixel
+    /// transfer); the bytes the layout skips keep their values. `false` (and the error flag)
+    /// for bad arguments; nothing is written for a level not specified.
+    pub fn get_tex_image_into(
+        &mut self,
+        target: u32,
+        level: i32,
+        format: u32,
+        kind: u32,
+        out: &mut [u8],
+    ) -> bool {
+        if self.begin.is_some() {
+            self.set_error(gl::INVALID_OPERATION);
+            return false;
+        }
+        if matches!(
+            format,
+            gl::COLOR_INDEX | gl::STENCIL_INDEX | gl::DEPTH_COMPONENT
+        ) || kind == gl::BITMAP
+        {
+            self.set_error(gl::INVALID_ENUM);
+            return false;
+        }
+        let Some((size, groups)) = self.level_groups(target, level) else {
+            return false;
+        };
+        if groups.is_empty() {
+            return true;
+        }
+        let layout = match Layout::new(self.pack, size[0], size[1], size[2], format, kind) {
+            Ok(l) => l,
+            Err(r) => {
+                self.set_error(r.gl_error());
+                return false;
+            }
+        };
+        if !layout.pack(&groups, out) {
+            self.set_error(gl::INVALID_VALUE);
+            return false;
+        }
+        true
     }
 }

@@ -350,3 +350,139 @@ fn lists_and_arrays_carry_texture_coordinates() {
     assert_eq!(rgb(&c, 4, 4), [0, 255, 0]);
     assert_eq!(c.get_error(), gl::NO_ERROR);
 }
+
+#[test]
+fn get_tex_image_reads_levels_back() {
+    let mut c = ctx();
+    c.pixel_store(gl::UNPACK_ALIGNMENT, 1);
+    c.pixel_store(gl::PACK_ALIGNMENT, 1);
+    image(&mut c, 2, 2, Some(&TEXELS));
+    let n = c
+        .tex_image_bytes(gl::TEXTURE_2D, 0, gl::RGBA, gl::UNSIGNED_BYTE)
+        .unwrap();
+    assert_eq!(n, 16);
+    let mut out = vec![7u8; n];
+    assert!(c.get_tex_image_into(gl::TEXTURE_2D, 0, gl::RGBA, gl::UNSIGNED_BYTE, &mut out));
+    assert_eq!(
+        out,
+        [255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 255, 255]
+    );
+    // A luminance-alpha texture reads back as (L, 0, 0, A) (table 6.1).
+    c.tex_image_2d(
+        gl::TEXTURE_2D,
+        1,
+        gl::LUMINANCE_ALPHA as i32,
+        1,
+        1,
+        0,
+        gl::LUMINANCE_ALPHA,
+        gl::UNSIGNED_BYTE,
+        Some(&[200, 50]),
+    );
+    let mut out = [0u8; 4];
+    assert!(c.get_tex_image_into(gl::TEXTURE_2D, 1, gl::RGBA, gl::UNSIGNED_BYTE, &mut out));
+    assert_eq!(out, [200, 0, 0, 50]);
+    // A level not specified writes nothing; bad arguments set errors.
+    let mut untouched = [9u8; 4];
+    assert!(c.get_tex_image_into(
+        gl::TEXTURE_2D,
+        5,
+        gl::RGBA,
+        gl::UNSIGNED_BYTE,
+        &mut untouched
+    ));
+    assert_eq!(untouched, [9; 4]);
+    assert!(!c.get_tex_image_into(gl::TEXTURE_2D, 0, gl::DEPTH_COMPONENT, gl::FLOAT, &mut out));
+    assert_eq!(c.get_error(), gl::INVALID_ENUM);
+    assert!(!c.get_tex_image_into(gl::TEXTURE_2D, 99, gl::RGBA, gl::UNSIGNED_BYTE, &mut out));
+    assert_eq!(c.get_error(), gl::INVALID_VALUE);
+    assert!(!c.get_tex_image_into(0, 0, gl::RGBA, gl::UNSIGNED_BYTE, &mut out));
+    assert_eq!(c.get_error(), gl::INVALID_ENUM);
+}
+
+#[test]
+fn combine_and_cube_map_state_is_checked_and_reads_back() {
+    let mut c = ctx();
+    c.tex_envi(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::COMBINE as i32);
+    c.tex_envi(gl::TEXTURE_ENV, gl::COMBINE_RGB, gl::DOT3_RGBA as i32);
+    c.tex_envi(gl::TEXTURE_ENV, gl::SOURCE2_ALPHA, gl::PRIMARY_COLOR as i32);
+    c.tex_envi(
+        gl::TEXTURE_ENV,
+        gl::OPERAND1_RGB,
+        gl::ONE_MINUS_SRC_ALPHA as i32,
+    );
+    c.tex_env(gl::TEXTURE_ENV, gl::RGB_SCALE, [4.0; 4]);
+    assert_eq!(c.get_error(), gl::NO_ERROR);
+    let env = |c: &mut Context, p: u32| c.get_tex_envfv(gl::TEXTURE_ENV, p)[0] as u32;
+    assert_eq!(env(&mut c, gl::TEXTURE_ENV_MODE), gl::COMBINE);
+    assert_eq!(env(&mut c, gl::COMBINE_RGB), gl::DOT3_RGBA);
+    assert_eq!(env(&mut c, gl::COMBINE_ALPHA), gl::MODULATE);
+    assert_eq!(env(&mut c, gl::SOURCE2_ALPHA), gl::PRIMARY_COLOR);
+    assert_eq!(env(&mut c, gl::SOURCE0_RGB), gl::TEXTURE);
+    assert_eq!(env(&mut c, gl::OPERAND1_RGB), gl::ONE_MINUS_SRC_ALPHA);
+    assert_eq!(env(&mut c, gl::OPERAND2_RGB), gl::SRC_ALPHA);
+    assert_eq!(env(&mut c, gl::RGB_SCALE), 4);
+    // DOT3 is a colour function only; alpha operands take no colour; scales are 1, 2, 4.
+    c.tex_envi(gl::TEXTURE_ENV, gl::COMBINE_ALPHA, gl::DOT3_RGB as i32);
+    assert_eq!(c.get_error(), gl::INVALID_ENUM);
+    c.tex_envi(gl::TEXTURE_ENV, gl::OPERAND0_ALPHA, gl::SRC_COLOR as i32);
+    assert_eq!(c.get_error(), gl::INVALID_ENUM);
+    c.tex_env(gl::TEXTURE_ENV, gl::ALPHA_SCALE, [3.0; 4]);
+    assert_eq!(c.get_error(), gl::INVALID_VALUE);
+    c.tex_envi(gl::TEXTURE_ENV, gl::SOURCE1_RGB, gl::TEXTURE0 as i32);
+    assert_eq!(
+        c.get_error(),
+        gl::INVALID_ENUM,
+        "the crossbar is OpenGL 1.4"
+    );
+    // Cube maps: square faces through the face targets only.
+    let t = c.gen_textures(1)[0];
+    c.bind_texture(gl::TEXTURE_CUBE_MAP, t);
+    assert_eq!(c.get_integerv(gl::TEXTURE_BINDING_CUBE_MAP), [t as i32]);
+    let face = gl::TEXTURE_CUBE_MAP_POSITIVE_X + 3;
+    c.tex_image_2d(face, 0, 3, 8, 4, 0, gl::RGB, gl::UNSIGNED_BYTE, None);
+    assert_eq!(c.get_error(), gl::INVALID_VALUE);
+    c.tex_image_2d(
+        gl::TEXTURE_CUBE_MAP,
+        0,
+        3,
+        8,
+        8,
+        0,
+        gl::RGB,
+        gl::UNSIGNED_BYTE,
+        None,
+    );
+    assert_eq!(c.get_error(), gl::INVALID_ENUM);
+    c.tex_image_2d(face, 0, 3, 8, 8, 0, gl::RGB, gl::UNSIGNED_BYTE, None);
+    assert_eq!(c.get_error(), gl::NO_ERROR);
+    assert_eq!(c.get_tex_level_parameteriv(face, 0, gl::TEXTURE_WIDTH), [8]);
+    assert_eq!(
+        c.get_tex_level_parameteriv(face - 1, 0, gl::TEXTURE_WIDTH),
+        [0]
+    );
+    c.enable(gl::TEXTURE_CUBE_MAP);
+    assert!(c.is_enabled(gl::TEXTURE_CUBE_MAP));
+    // Five faces missing: incomplete, so drawing is untextured.
+    c.color3(0.5, 0.25, 1.0);
+    fill(&mut c);
+    assert_eq!(rgb(&c, 16, 16), [128, 64, 255]);
+    assert_eq!(c.get_error(), gl::NO_ERROR);
+}
+
+#[test]
+fn cube_faces_follow_the_major_axis() {
+    use crate::texture::cube_face;
+    // Table 3.19: the face and (s, t) of a direction.
+    assert_eq!(cube_face([1.0, 0.0, 0.0]), (0, [0.5, 0.5]));
+    assert_eq!(cube_face([-2.0, 1.0, 1.0]), (1, [0.75, 0.25]));
+    assert_eq!(cube_face([0.5, 1.0, -0.5]), (2, [0.75, 0.25]));
+    assert_eq!(cube_face([0.5, -1.0, -0.5]), (3, [0.75, 0.75]));
+    assert_eq!(cube_face([0.5, 0.5, 1.0]), (4, [0.75, 0.25]));
+    assert_eq!(cube_face([0.5, 0.5, -1.0]), (5, [0.25, 0.25]));
+    // Ties go to x, then y; a zero or non-finite direction samples the middle of +X.
+    assert_eq!(cube_face([1.0, 1.0, 1.0]).0, 0);
+    assert_eq!(cube_face([0.0, 1.0, 1.0]).0, 2);
+    assert_eq!(cube_face([0.0; 3]), (0, [0.5, 0.5]));
+    assert_eq!(cube_face([f32::NAN, 0.0, 0.0]), (0, [0.5, 0.5]));
+}
