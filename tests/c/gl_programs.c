@@ -1040,6 +1040,68 @@ static void client_arrays(void) {
     glDisableClientState(GL_VERTEX_ARRAY);
 }
 
+/* Evaluators: a cubic Bézier curve with a colour map drawn by glEvalMesh1 and its control
+ * points by glEvalCoord1, a lit bicubic patch with GL_AUTO_NORMAL by glEvalMesh2 (fill), and
+ * a coloured patch by glEvalMesh2 (line) and glEvalPoint2. */
+static void evaluators(void) {
+    static const GLfloat curve[4][3] = {{-4.5f, -1.5f, 0}, {-3.5f, 1.8f, 0}, {-1.5f, -1.8f, 0}, {-0.5f, 1.5f, 0}};
+    static const GLfloat curve_colour[2][4] = {{1, 0.2f, 0.2f, 1}, {0.2f, 0.4f, 1, 1}};
+    static const GLfloat light[4] = {0.3f, 0.6f, 1.0f, 0.0f};
+    static const GLfloat patch_colour[2][2][4] = {{{1, 1, 0, 1}, {0, 1, 1, 1}}, {{1, 0, 1, 1}, {1, 1, 1, 1}}};
+    GLfloat patch[4][4][3];
+    for (int i = 0; i < 4; i++)
+        for (int j = 0; j < 4; j++) {
+            patch[i][j][0] = -1.5f + i;
+            patch[i][j][1] = -1.5f + j;
+            patch[i][j][2] = ((i == 1 || i == 2) && (j == 1 || j == 2)) ? 2.0f : -0.5f * (i % 3);
+        }
+    glClearColor(0.05f, 0.05f, 0.1f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glMatrixMode(GL_PROJECTION); glLoadIdentity(); glOrtho(-5, 5, -2.5, 2.5, -5, 5);
+    glMatrixMode(GL_MODELVIEW); glLoadIdentity();
+    /* The curve: 30 segments, colour from red to blue; then its control points. */
+    glMap1f(GL_MAP1_VERTEX_3, 0, 1, 3, 4, &curve[0][0]);
+    glMap1f(GL_MAP1_COLOR_4, 0, 1, 4, 2, &curve_colour[0][0]);
+    glEnable(GL_MAP1_VERTEX_3); glEnable(GL_MAP1_COLOR_4);
+    glMapGrid1f(30, 0, 1);
+    glLineWidth(2);
+    glEvalMesh1(GL_LINE, 0, 30);
+    glPointSize(5);
+    glDisable(GL_MAP1_COLOR_4);
+    glColor3f(1, 1, 0.3f);
+    glBegin(GL_POINTS);
+    for (int i = 0; i <= 8; i++) glEvalCoord1f(i / 8.0f);
+    glEnd();
+    glDisable(GL_MAP1_VERTEX_3);
+    /* The lit patch, filled, its normals from the map. */
+    glEnable(GL_DEPTH_TEST);
+    glEnable(GL_LIGHTING); glEnable(GL_LIGHT0);
+    glLightfv(GL_LIGHT0, GL_POSITION, light);
+    glEnable(GL_AUTO_NORMAL); glEnable(GL_NORMALIZE);
+    glMap2f(GL_MAP2_VERTEX_3, 0, 1, 3, 4, 0, 1, 12, 4, &patch[0][0][0]);
+    glEnable(GL_MAP2_VERTEX_3);
+    glMapGrid2f(12, 0, 1, 10, 0, 1);
+    glPushMatrix(); glTranslated(1.2, 0, 0); glRotated(-130, 1, 0, 0); glRotated(20, 0, 0, 1); glScaled(0.7, 0.7, 0.7);
+    glEvalMesh2(GL_FILL, 0, 12, 0, 10);
+    glPopMatrix();
+    glDisable(GL_LIGHTING); glDisable(GL_AUTO_NORMAL);
+    /* The coloured patch as lines, and grid points on top. */
+    glMap2f(GL_MAP2_COLOR_4, 0, 1, 4, 2, 0, 1, 8, 2, &patch_colour[0][0][0]);
+    glEnable(GL_MAP2_COLOR_4);
+    glMapGrid2f(8, 0, 1, 6, 0, 1);
+    glLineWidth(1);
+    glPushMatrix(); glTranslated(3.8, 0, 0); glRotated(-40, 1, 0, 0); glScaled(0.45, 0.6, 0.6);
+    glEvalMesh2(GL_LINE, 0, 8, 0, 6);
+    glPointSize(3);
+    glBegin(GL_POINTS);
+    for (int j = 0; j <= 6; j += 2) for (int i = 0; i <= 8; i += 2) glEvalPoint2(i, j);
+    glEnd();
+    glPopMatrix();
+    glDisable(GL_MAP2_COLOR_4); glDisable(GL_MAP2_VERTEX_3);
+    glDisable(GL_DEPTH_TEST); glDisable(GL_NORMALIZE);
+    glLineWidth(1); glPointSize(1);
+}
+
 int main(int argc, char **argv) {
     if (argc != 2) { fprintf(stderr, "usage: %s OUT_PREFIX\n", argv[0]); return 2; }
     if (!fresh(250, 100)) return 1; modes(); if (!save(argv[1], "modes")) return 1;
@@ -1069,6 +1131,7 @@ int main(int argc, char **argv) {
     if (!fresh(100, 50)) return 1; quad_lists(); if (!save(argv[1], "quad_lists")) return 1;
     if (!fresh(200, 100)) return 1; attrib_stack(); if (!save(argv[1], "attrib_stack")) return 1;
     if (!fresh(100, 100)) return 1; client_arrays(); if (!save(argv[1], "client_arrays")) return 1;
+    if (!fresh(250, 125)) return 1; evaluators(); if (!save(argv[1], "evaluators")) return 1;
     OSMesaDestroyContext(ctx);
     return 0;
 }

@@ -15,8 +15,10 @@ use crate::current::with_gl;
 use crate::types::*;
 use crate::{c_api, read, write};
 
+mod eval;
 mod forms;
 mod texture;
+pub use eval::GL_EVAL;
 pub use forms::{GL_FORMS, GL_VECTOR_FORMS};
 pub use texture::{GL_TEXTURE, GL_TEXTURE_VECTORS};
 

@@ -215,6 +215,7 @@ const OSMESA_PROGRAMS: &[(&str, &str, &[&str])] = &[
             "quad_lists",
             "attrib_stack",
             "client_arrays",
+            "evaluators",
         ],
     ),
     (

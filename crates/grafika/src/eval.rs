@@ -1,6 +1,5 @@
 //! Evaluators (OpenGL 1.3 §5.1): Bézier curves and patches of any order up to
-//! [`MAX_ORDER`], as glMap1 and glMap2 define them (issue 17: not yet reachable through the GL
-//! calls).
+//! [`MAX_ORDER`], as glMap1 and glMap2 define them (the GL calls are in `gl/ops/eval.rs`).
 //!
 //! A one-dimensional map of order n + 1 over [u₁, u₂] takes the control points R₀ … Rₙ (each
 //! of k components) to p(u) = Σᵢ Bᵢⁿ(u′) Rᵢ, u′ = (u − u₁)/(u₂ − u₁), with the Bernstein

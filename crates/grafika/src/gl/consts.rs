@@ -570,3 +570,14 @@ pub const CURRENT_TEXTURE_COORDS: u32 = 0x0B03;
 pub const TEXTURE_COMPRESSED: u32 = 0x86A1;
 pub const TEXTURE_COMPRESSED_IMAGE_SIZE: u32 = 0x86A0;
 pub const ALPHA_SCALE: u32 = 0x0D1C;
+
+// Evaluators (OpenGL 1.3 §5.1).
+pub const AUTO_NORMAL: u32 = 0x0D80;
+pub const COEFF: u32 = 0x0A00;
+pub const ORDER: u32 = 0x0A01;
+pub const DOMAIN: u32 = 0x0A02;
+pub const MAP1_GRID_DOMAIN: u32 = 0x0DD0;
+pub const MAP1_GRID_SEGMENTS: u32 = 0x0DD1;
+pub const MAP2_GRID_DOMAIN: u32 = 0x0DD2;
+pub const MAP2_GRID_SEGMENTS: u32 = 0x0DD3;
+pub const MAX_EVAL_ORDER: u32 = 0x0D30;

@@ -21,7 +21,7 @@ mod texturing;
 
 use std::collections::HashMap;
 
-pub use ops::{Op, OpInfo, TexImage, TexSubImage, TABLE};
+pub use ops::{Map2Call, Op, OpInfo, TexImage, TexSubImage, TABLE};
 
 use crate::light::{Light, LightModel, Material, Rgba};
 use crate::math::{vec3, Mat4, Vec3};
@@ -205,6 +205,8 @@ pub struct Context {
     client: arrays::ClientState,
     /// Texture objects and units.
     tex: texturing::Textures,
+    /// The evaluators' maps, enables and grids.
+    eval: ops::eval::Evaluators,
 }
 
 /// A valid raster position.
@@ -328,6 +330,7 @@ impl Context {
             client_attrib_stack: Vec::new(),
             client: arrays::ClientState::default(),
             tex: texturing::Textures::default(),
+            eval: ops::eval::Evaluators::default(),
         })
     }
 

@@ -179,6 +179,7 @@ impl Context {
             other if self.texture_state(other).is_some() => {
                 self.texture_state(other).expect("checked")
             }
+            other if self.eval_state(other).is_some() => self.eval_state(other).expect("checked"),
             other => match self.cap_mut(other) {
                 Some(f) => flag(*f),
                 None => {

@@ -561,6 +561,7 @@ fn bitmaps_and_draw_pixels_are_fogged_at_the_raster_distance() {
     assert_eq!(c.get_booleanv(gl::CURRENT_RASTER_POSITION_VALID), [false]);
 }
 
+mod eval;
 mod random;
 mod state;
 mod texture;

@@ -6,6 +6,7 @@
 mod common;
 
 mod buffers;
+mod eval;
 mod glut_and_glu;
 mod pixels;
 mod primitives;

@@ -1,7 +1,8 @@
 //! The attribute stacks (OpenGL 1.5 §6.1.14): glPushAttrib saves the groups of server state its
 //! mask names, glPopAttrib restores them; glPushClientAttrib and glPopClientAttrib do the same
 //! for client state. Each group is the state of the specification's table 6.x for it that
-//! grafika has (evaluators and hints have none yet).
+//! grafika has (the hints have none yet; the evaluator group is its enables and grids, the
+//! maps themselves are not pushed, as Mesa does not push them).
 
 use crate::gl::consts as gl;
 use crate::gl::Context;
@@ -151,6 +152,12 @@ impl Context {
         }
         if on(gl::SCISSOR_BIT) {
             copy!(d, s; caps.scissor, scissor_box);
+        }
+        if on(gl::EVAL_BIT) || on(gl::ENABLE_BIT) {
+            copy!(d, s; eval.enabled1, eval.enabled2, eval.auto_normal);
+        }
+        if on(gl::EVAL_BIT) {
+            copy!(d, s; eval.grid1, eval.grid2);
         }
         d.tex.restore(
             &s.tex,

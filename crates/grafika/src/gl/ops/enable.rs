@@ -31,6 +31,9 @@ fn set(c: &mut Context, cap: u32, on: bool) {
 impl Context {
     /// The flag of an enable-able capability.
     pub(in crate::gl) fn cap_mut(&mut self, cap: u32) -> Option<&mut bool> {
+        if cap == gl::AUTO_NORMAL || super::eval::map_index(cap).is_some() {
+            return self.eval_cap_mut(cap);
+        }
         let unit = &mut self.tex.units[self.tex.active];
         match cap {
             gl::TEXTURE_1D => return Some(&mut unit.enabled[0]),

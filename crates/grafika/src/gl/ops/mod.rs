@@ -21,6 +21,7 @@
 pub(super) mod attrib;
 pub(super) mod enable;
 pub(super) mod enums;
+pub(super) mod eval;
 pub(super) mod fragment;
 pub(super) mod frame;
 pub(super) mod lighting;
@@ -32,6 +33,7 @@ pub(super) mod texture;
 pub(super) mod texture_image;
 pub(super) mod vertex;
 
+pub use eval::Map2Call;
 pub use texture_image::{TexImage, TexSubImage};
 
 use super::consts as gl;
@@ -366,6 +368,26 @@ gl_ops! {
     "glTexEnv" => TexEnv, tex_env(target: u32, pname: u32, params: [f32; 4]) => texture::tex_env [];
     /// glTexGen{ifd}\[v\](coord, pname, params).
     "glTexGen" => TexGen, tex_gen(coord: u32, pname: u32, params: [f64; 4]) => texture::tex_gen [];
+    /// glMap1{fd}(target, u1, u2, stride, order, points).
+    "glMap1" => Map1, map1(target: u32, u1: f64, u2: f64, stride: i32, order: i32, points: Vec<f64>) => eval::map1 [];
+    /// glMap2{fd}(target, u1, u2, ustride, uorder, v1, v2, vstride, vorder, points).
+    "glMap2" => Map2, map2_call(a: Map2Call as Box<Map2Call>) => eval::map2 [];
+    /// glMapGrid1{fd}(n, u1, u2).
+    "glMapGrid1" => MapGrid1, map_grid1(n: i32, u1: f32, u2: f32) => eval::map_grid1 [];
+    /// glMapGrid2{fd}(nu, u1, u2, nv, v1, v2).
+    "glMapGrid2" => MapGrid2, map_grid2(nu: i32, u1: f32, u2: f32, nv: i32, v1: f32, v2: f32) => eval::map_grid2 [];
+    /// glEvalCoord1{fd}\[v\](u): a vertex from the enabled one-dimensional maps.
+    "glEvalCoord1" => EvalCoord1, eval_coord1(u: f64) => eval::eval_coord1 [IN_BEGIN KEEPS_DERIVED];
+    /// glEvalCoord2{fd}\[v\](u, v): a vertex from the enabled two-dimensional maps.
+    "glEvalCoord2" => EvalCoord2, eval_coord2(u: f64, v: f64) => eval::eval_coord2 [IN_BEGIN KEEPS_DERIVED];
+    /// glEvalPoint1(i).
+    "glEvalPoint1" => EvalPoint1, eval_point1(i: i32) => eval::eval_point1 [IN_BEGIN KEEPS_DERIVED];
+    /// glEvalPoint2(i, j).
+    "glEvalPoint2" => EvalPoint2, eval_point2(i: i32, j: i32) => eval::eval_point2 [IN_BEGIN KEEPS_DERIVED];
+    /// glEvalMesh1(mode, i1, i2).
+    "glEvalMesh1" => EvalMesh1, eval_mesh1(mode: u32, i1: i32, i2: i32) => eval::eval_mesh1 [KEEPS_DERIVED];
+    /// glEvalMesh2(mode, i1, i2, j1, j2).
+    "glEvalMesh2" => EvalMesh2, eval_mesh2(mode: u32, i1: i32, i2: i32, j1: i32, j2: i32) => eval::eval_mesh2 [KEEPS_DERIVED];
     /// glFlush().
     "glFlush" => Flush, flush() => frame::flush [IMMEDIATE KEEPS_DERIVED];
     /// glFinish().
@@ -504,6 +526,25 @@ mod samples {
                 format: t.format,
                 kind: t.kind,
                 data: t.data.unwrap_or_default(),
+            }
+        }
+    }
+    impl SampleArg for Vec<f64> {
+        fn sample(k: u64) -> Vec<f64> {
+            (0..k as usize % 40)
+                .map(|i| f64::sample(k + i as u64))
+                .collect()
+        }
+    }
+    impl SampleArg for super::Map2Call {
+        fn sample(k: u64) -> super::Map2Call {
+            super::Map2Call {
+                target: [0x0DB7, 0x0DB0, 0x0D97, 0][k as usize % 4],
+                u: [f64::sample(k), f64::sample(k + 1)],
+                u_layout: [i32::sample(k), [3, 1, 4][k as usize % 3]],
+                v: [f64::sample(k + 2), f64::sample(k + 3)],
+                v_layout: [[12, 3, -1][k as usize % 3], i32::sample(k + 1)],
+                points: Vec::<f64>::sample(k),
             }
         }
     }
