@@ -17,9 +17,13 @@ use crate::{c_api, read, write};
 
 mod eval;
 mod forms;
+mod index;
+pub mod refused;
 mod texture;
 pub use eval::GL_EVAL;
 pub use forms::{GL_FORMS, GL_VECTOR_FORMS};
+pub use index::GL_INDEX;
+pub use refused::GL_REFUSED;
 pub use texture::{GL_TEXTURE, GL_TEXTURE_VECTORS};
 
 /// Runs `f` on the current context (nothing without one).

@@ -89,8 +89,10 @@ pub(crate) use c_api;
 
 /// Every prototype with its header: gl.h, glu.h, glut.h (freeglut's API), osmesa.h.
 pub fn all_prototypes() -> Vec<(&'static str, &'static Prototype)> {
-    let tables: [(&str, &[Prototype]); 9] = [
+    let tables: [(&str, &[Prototype]); 11] = [
         ("gl", gl::GL_EVAL),
+        ("gl", gl::GL_INDEX),
+        ("gl", gl::GL_REFUSED),
         ("gl", gl::GL),
         ("gl", gl::GL_FORMS),
         ("gl", gl::GL_VECTOR_FORMS),

@@ -98,6 +98,12 @@ struct Caps {
     color_logic_op: bool,
     /// GL_INDEX_LOGIC_OP: accepted, and without effect in RGBA mode.
     index_logic_op: bool,
+    /// GL_MULTISAMPLE (on initially), GL_SAMPLE_ALPHA_TO_COVERAGE, GL_SAMPLE_ALPHA_TO_ONE,
+    /// GL_SAMPLE_COVERAGE: accepted, and without effect (there are no sample buffers).
+    multisample: bool,
+    sample_alpha_to_coverage: bool,
+    sample_alpha_to_one: bool,
+    sample_coverage: bool,
 }
 
 /// A display list being compiled.
@@ -207,6 +213,12 @@ pub struct Context {
     tex: texturing::Textures,
     /// The evaluators' maps, enables and grids.
     eval: ops::eval::Evaluators,
+    /// glSampleCoverage (value, invert): kept for glGet; without sample buffers it does
+    /// nothing.
+    sample_coverage: (f32, bool),
+    /// glIndex and glClearIndex: colour-index state, kept for glGet (no effect in RGBA mode).
+    index: f32,
+    clear_index: f32,
 }
 
 /// A valid raster position.
@@ -232,6 +244,7 @@ impl Context {
             height: h,
             caps: Caps {
                 dither: true,
+                multisample: true,
                 ..Caps::default()
             },
             stacks: std::array::from_fn(|_| Stack(vec![Mat4::identity()])),
@@ -331,6 +344,9 @@ impl Context {
             client: arrays::ClientState::default(),
             tex: texturing::Textures::default(),
             eval: ops::eval::Evaluators::default(),
+            sample_coverage: (1.0, false),
+            index: 1.0,
+            clear_index: 0.0,
         })
     }
 

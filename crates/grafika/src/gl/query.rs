@@ -4,6 +4,15 @@
 
 use super::{arrays, consts, ops, Context, MatrixStack, CLIP_PLANES, LIGHTS};
 
+/// GL_EXTENSIONS: the extensions grafika implements in full — the ARB extensions OpenGL 1.3
+/// took into its core with their ARB-suffixed entry points and enums (the same values), and
+/// the older ones of the pixel and texture paths whose enums are the core ones.
+pub const EXTENSIONS: &str = "GL_ARB_multitexture GL_ARB_texture_cube_map \
+     GL_ARB_texture_env_add GL_ARB_texture_env_combine GL_ARB_texture_env_dot3 \
+     GL_ARB_texture_border_clamp GL_ARB_texture_mirrored_repeat GL_EXT_bgra \
+     GL_EXT_packed_pixels GL_EXT_rescale_normal GL_EXT_texture_edge_clamp \
+     GL_SGIS_texture_edge_clamp GL_SGIS_texture_lod";
+
 impl Context {
     /// glIsEnabled(cap); GL_INVALID_ENUM (and false) for an unknown one.
     pub fn is_enabled(&mut self, cap: u32) -> bool {
@@ -23,13 +32,14 @@ impl Context {
         }
     }
 
-    /// glGetString(name): vendor "grafika".
+    /// glGetString(name): vendor "grafika", version 1.3, and the extensions whose every entry
+    /// point and enum grafika has ([`EXTENSIONS`]).
     pub fn get_string(&mut self, name: u32) -> Option<&'static str> {
         match name {
             consts::VENDOR => Some("grafika"),
             consts::RENDERER => Some("grafika software rasterizer"),
-            consts::VERSION => Some("1.5 grafika"),
-            consts::EXTENSIONS => Some(""),
+            consts::VERSION => Some("1.3 grafika"),
+            consts::EXTENSIONS => Some(EXTENSIONS),
             _ => {
                 self.set_error(consts::INVALID_ENUM);
                 None
@@ -168,6 +178,11 @@ impl Context {
             consts::DEPTH_BITS => vec![24.0],
             consts::STENCIL_BITS => vec![8.0],
             consts::CURRENT_NORMAL => vec![self.normal.x, self.normal.y, self.normal.z],
+            consts::CURRENT_INDEX => vec![self.index.into()],
+            consts::INDEX_CLEAR_VALUE => vec![self.clear_index.into()],
+            consts::SAMPLE_COVERAGE_VALUE => vec![self.sample_coverage.0.into()],
+            consts::SAMPLE_COVERAGE_INVERT => flag(self.sample_coverage.1),
+            consts::SAMPLE_BUFFERS | consts::SAMPLES => vec![0.0],
             consts::DEPTH_FUNC => vec![f64::from(ops::enums::compare_enum(self.depth_func))],
             consts::SHADE_MODEL => vec![f64::from(
                 if self.shading == crate::pipeline::Shading::Flat {

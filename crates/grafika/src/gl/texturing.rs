@@ -312,6 +312,8 @@ impl Context {
             gl::MAX_TEXTURE_SIZE => vec![f64::from(MAX_SIZE)],
             gl::MAX_3D_TEXTURE_SIZE => vec![f64::from(MAX_3D_SIZE)],
             gl::CURRENT_TEXTURE_COORDS => unit.current.map(f64::from).to_vec(),
+            gl::NUM_COMPRESSED_TEXTURE_FORMATS => vec![0.0],
+            gl::COMPRESSED_TEXTURE_FORMATS => Vec::new(),
             _ => return None,
         })
     }

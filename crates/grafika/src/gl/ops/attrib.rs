@@ -153,6 +153,19 @@ impl Context {
         if on(gl::SCISSOR_BIT) {
             copy!(d, s; caps.scissor, scissor_box);
         }
+        if on(gl::MULTISAMPLE_BIT) || on(gl::ENABLE_BIT) {
+            copy!(d, s; caps.multisample, caps.sample_alpha_to_coverage,
+                caps.sample_alpha_to_one, caps.sample_coverage);
+        }
+        if on(gl::MULTISAMPLE_BIT) {
+            copy!(d, s; sample_coverage);
+        }
+        if on(gl::CURRENT_BIT) {
+            copy!(d, s; index);
+        }
+        if on(gl::COLOR_BUFFER_BIT) {
+            copy!(d, s; clear_index);
+        }
         if on(gl::EVAL_BIT) || on(gl::ENABLE_BIT) {
             copy!(d, s; eval.enabled1, eval.enabled2, eval.auto_normal);
         }

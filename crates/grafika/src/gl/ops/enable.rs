@@ -69,6 +69,10 @@ impl Context {
             gl::DITHER => &mut c.dither,
             gl::COLOR_LOGIC_OP => &mut c.color_logic_op,
             gl::INDEX_LOGIC_OP => &mut c.index_logic_op,
+            gl::MULTISAMPLE => &mut c.multisample,
+            gl::SAMPLE_ALPHA_TO_COVERAGE => &mut c.sample_alpha_to_coverage,
+            gl::SAMPLE_ALPHA_TO_ONE => &mut c.sample_alpha_to_one,
+            gl::SAMPLE_COVERAGE => &mut c.sample_coverage,
             p if enums::clip_plane_index(p).is_some() => {
                 &mut c.clip_planes[enums::clip_plane_index(p).expect("checked")]
             }

@@ -122,3 +122,14 @@ pub(super) fn blend_equation(c: &mut Context, mode: u32) {
         None => c.set_error(gl::INVALID_ENUM),
     }
 }
+
+/// glSampleCoverage(value, invert): the value clamped to [0, 1] and kept; without sample
+/// buffers (GL_SAMPLE_BUFFERS is 0) multisampling does nothing (OpenGL 1.3 §3.2.1).
+pub(super) fn sample_coverage(c: &mut Context, value: f32, invert: bool) {
+    let v = if value.is_nan() {
+        0.0
+    } else {
+        value.clamp(0.0, 1.0)
+    };
+    c.sample_coverage = (v, invert);
+}

@@ -212,3 +212,9 @@ impl Context {
         }
     }
 }
+
+/// glClearIndex: the colour index glClear would write in colour-index mode (no effect in RGBA
+/// mode; kept for glGet).
+pub(super) fn clear_index(c: &mut Context, index: f32) {
+    c.clear_index = index;
+}

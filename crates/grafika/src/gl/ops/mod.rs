@@ -388,6 +388,12 @@ gl_ops! {
     "glEvalMesh1" => EvalMesh1, eval_mesh1(mode: u32, i1: i32, i2: i32) => eval::eval_mesh1 [KEEPS_DERIVED];
     /// glEvalMesh2(mode, i1, i2, j1, j2).
     "glEvalMesh2" => EvalMesh2, eval_mesh2(mode: u32, i1: i32, i2: i32, j1: i32, j2: i32) => eval::eval_mesh2 [KEEPS_DERIVED];
+    /// glSampleCoverage(value, invert).
+    "glSampleCoverage" => SampleCoverage, sample_coverage(value: f32, invert: bool) => fragment::sample_coverage [];
+    /// glIndex{sifdub}\[v\](c): the current colour index (RGBA mode: kept, without effect).
+    "glIndex" => Index, index(c: f32) => vertex::index [IN_BEGIN KEEPS_DERIVED];
+    /// glClearIndex(c): RGBA mode: kept, without effect.
+    "glClearIndex" => ClearIndex, clear_index(c: f32) => frame::clear_index [KEEPS_DERIVED];
     /// glFlush().
     "glFlush" => Flush, flush() => frame::flush [IMMEDIATE KEEPS_DERIVED];
     /// glFinish().

@@ -54,6 +54,11 @@ pub(super) fn normal(c: &mut Context, x: f64, y: f64, z: f64) {
     c.normal = vec3(x, y, z);
 }
 
+/// glIndex: the current colour index (no effect in RGBA mode; kept for glGet).
+pub(super) fn index(c: &mut Context, index: f32) {
+    c.index = index;
+}
+
 /// glEdgeFlag.
 pub(super) fn edge_flag(c: &mut Context, flag: bool) {
     c.edge_flag = flag;

@@ -336,3 +336,27 @@ fn every_pixel_store_parameter_reads_back_and_bad_ones_are_refused() {
         Some(716)
     );
 }
+
+#[test]
+fn colour_index_and_multisample_state_is_kept_and_reads_back() {
+    let mut c = ctx();
+    assert!(c.is_enabled(gl::MULTISAMPLE), "on initially");
+    assert_eq!(c.get_integerv(gl::SAMPLE_BUFFERS), [0]);
+    c.sample_coverage(1.5, true);
+    assert_eq!(c.get_floatv(gl::SAMPLE_COVERAGE_VALUE), [1.0], "clamped");
+    assert_eq!(c.get_booleanv(gl::SAMPLE_COVERAGE_INVERT), [true]);
+    c.push_attrib(gl::MULTISAMPLE_BIT | gl::CURRENT_BIT);
+    c.disable(gl::MULTISAMPLE);
+    c.sample_coverage(0.25, false);
+    c.index(7.0);
+    c.pop_attrib();
+    assert!(c.is_enabled(gl::MULTISAMPLE));
+    assert_eq!(c.get_floatv(gl::SAMPLE_COVERAGE_VALUE), [1.0]);
+    assert_eq!(c.get_floatv(gl::CURRENT_INDEX), [1.0]);
+    c.index(3.0);
+    c.clear_index(2.0);
+    assert_eq!(c.get_floatv(gl::CURRENT_INDEX), [3.0]);
+    assert_eq!(c.get_floatv(gl::INDEX_CLEAR_VALUE), [2.0]);
+    assert_eq!(c.get_integerv(gl::NUM_COMPRESSED_TEXTURE_FORMATS), [0]);
+    assert_eq!(c.get_error(), gl::NO_ERROR);
+}

@@ -486,3 +486,18 @@ fn cube_faces_follow_the_major_axis() {
     assert_eq!(cube_face([0.0; 3]), (0, [0.5, 0.5]));
     assert_eq!(cube_face([f32::NAN, 0.0, 0.0]), (0, [0.5, 0.5]));
 }
+
+#[test]
+fn the_strings_name_version_1_3_and_the_texturing_extensions() {
+    let mut c = ctx();
+    assert_eq!(c.get_string(gl::VERSION), Some("1.3 grafika"));
+    let ext = c.get_string(gl::EXTENSIONS).unwrap();
+    for e in [
+        "GL_ARB_multitexture",
+        "GL_ARB_texture_cube_map",
+        "GL_ARB_texture_env_combine",
+    ] {
+        assert!(ext.split(' ').any(|x| x == e), "{e} in {ext:?}");
+    }
+    assert!(ext.split(' ').all(|x| x.starts_with("GL_")), "{ext:?}");
+}
