@@ -1102,6 +1102,66 @@ static void evaluators(void) {
     glLineWidth(1); glPointSize(1);
 }
 
+/* Selection: named objects (a quad, a triangle, a line, a point, a nested pair, a culled
+ * quad) selected in the whole window and picked through gluPickMatrix at two places; the hit
+ * records are printed to OUT_PREFIX-selection.txt and the scene drawn for the picture. */
+static void select_scene(void) {
+    glLoadName(1);
+    glBegin(GL_QUADS); glVertex3d(10, 10, -0.5); glVertex3d(60, 10, -0.5); glVertex3d(60, 60, 0.2); glVertex3d(10, 60, 0.2); glEnd();
+    glLoadName(2);
+    glBegin(GL_TRIANGLES); glVertex3d(40, 30, 0.6); glVertex3d(120, 40, -0.3); glVertex3d(70, 90, 0.1); glEnd();
+    glPushName(20);
+    glBegin(GL_LINES); glVertex3d(130, 10, 0.9); glVertex3d(190, 80, -0.9); glEnd();
+    glLoadName(21);
+    glBegin(GL_POINTS); glVertex3d(150, 70, 0.0); glEnd();
+    glPopName();
+    glLoadName(3);
+    glEnable(GL_CULL_FACE);
+    glBegin(GL_QUADS); glVertex3d(150, 20, 0); glVertex3d(150, 50, 0); glVertex3d(180, 50, 0); glVertex3d(180, 20, 0); glEnd();
+    glDisable(GL_CULL_FACE);
+    glLoadName(4);
+    glRectd(250, 10, 300, 50); /* outside the window */
+}
+
+static void selection(const char *prefix) {
+    static GLuint hits[256];
+    GLint viewport[4];
+    char path[512];
+    snprintf(path, sizeof path, "%s-selection.txt", prefix);
+    FILE *f = fopen(path, "w");
+    if (!f) return;
+    glGetIntegerv(GL_VIEWPORT, viewport);
+    for (int pick = 0; pick < 3; pick++) {
+        glSelectBuffer(256, hits);
+        glRenderMode(GL_SELECT);
+        glInitNames();
+        glPushName(0);
+        glMatrixMode(GL_PROJECTION); glLoadIdentity();
+        if (pick == 1) gluPickMatrix(50, 50, 6, 6, viewport);
+        if (pick == 2) gluPickMatrix(150, 70, 4, 4, viewport);
+        glOrtho(0, 200, 0, 100, -1, 1);
+        glMatrixMode(GL_MODELVIEW); glLoadIdentity();
+        select_scene();
+        GLint n = glRenderMode(GL_RENDER);
+        fprintf(f, "pick %d: %d hits\n", pick, n);
+        for (GLint h = 0, k = 0; h < n; h++) {
+            GLuint names = hits[k];
+            fprintf(f, "  %u names, z %u..%u:", names, hits[k + 1], hits[k + 2]);
+            for (GLuint i = 0; i < names; i++) fprintf(f, " %u", hits[k + 3 + i]);
+            fprintf(f, "\n");
+            k += 3 + names;
+        }
+    }
+    fclose(f);
+    glMatrixMode(GL_PROJECTION); glLoadIdentity(); glOrtho(0, 200, 0, 100, -1, 1);
+    glMatrixMode(GL_MODELVIEW); glLoadIdentity();
+    glClear(GL_COLOR_BUFFER_BIT);
+    glColor3f(0.9f, 0.8f, 0.3f);
+    glPointSize(3);
+    select_scene();
+    glPointSize(1);
+}
+
 int main(int argc, char **argv) {
     if (argc != 2) { fprintf(stderr, "usage: %s OUT_PREFIX\n", argv[0]); return 2; }
     if (!fresh(250, 100)) return 1; modes(); if (!save(argv[1], "modes")) return 1;
@@ -1132,6 +1192,7 @@ int main(int argc, char **argv) {
     if (!fresh(200, 100)) return 1; attrib_stack(); if (!save(argv[1], "attrib_stack")) return 1;
     if (!fresh(100, 100)) return 1; client_arrays(); if (!save(argv[1], "client_arrays")) return 1;
     if (!fresh(250, 125)) return 1; evaluators(); if (!save(argv[1], "evaluators")) return 1;
+    if (!fresh(200, 100)) return 1; selection(argv[1]); if (!save(argv[1], "selection")) return 1;
     OSMesaDestroyContext(ctx);
     return 0;
 }

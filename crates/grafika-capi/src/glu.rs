@@ -81,6 +81,13 @@ c_api! {
     fn gluOrtho2D(left: GLdouble, right: GLdouble, bottom: GLdouble, top: GLdouble) {
         with_gl((), |c| c.glu_ortho_2d(left, right, bottom, top))
     }
+    fn gluPickMatrix(x: GLdouble, y: GLdouble, delX: GLdouble, delY: GLdouble, viewport: *mut GLint) {
+        with_gl((), |c| {
+            if let Some(v) = unsafe { crate::read::<4, GLint>(viewport.cast_const()) } {
+                c.glu_pick_matrix(x, y, delX, delY, v)
+            }
+        })
+    }
     fn gluPerspective(fovy: GLdouble, aspect: GLdouble, z_near: GLdouble, z_far: GLdouble) {
         with_gl((), |c| c.glu_perspective(fovy, aspect, z_near, z_far))
     }

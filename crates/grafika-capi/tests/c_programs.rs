@@ -216,6 +216,7 @@ const OSMESA_PROGRAMS: &[(&str, &str, &[&str])] = &[
             "attrib_stack",
             "client_arrays",
             "evaluators",
+            "selection",
         ],
     ),
     (
@@ -278,6 +279,14 @@ fn suite(way: Way) {
         for name in *names {
             let ppm = PathBuf::from(format!("{}-{name}.ppm", prefix.display()));
             common::compare(area, name, &read_ppm(&ppm));
+            // A program that prints what it read back (selection's hit records) is checked
+            // against Mesa's text too.
+            let mesa = common::images(area).join(format!("{name}.txt"));
+            if mesa.exists() {
+                let ours = std::fs::read_to_string(format!("{}-{name}.txt", prefix.display()))
+                    .unwrap_or_else(|e| panic!("{program} wrote no {name}.txt: {e}"));
+                common::compare_hit_records(&ours, &std::fs::read_to_string(&mesa).unwrap());
+            }
         }
     }
     let exe = build(way, "glut_programs", &["glut_programs.c"], GLUT_LIBS);

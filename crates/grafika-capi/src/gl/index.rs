@@ -1,9 +1,11 @@
 //! Colour-index and multisample calls that RGBA mode without sample buffers keeps as state
-//! only (gl.h): glIndex, glClearIndex, glIndexPointer, glSampleCoverage.
+//! only (gl.h): glIndex, glClearIndex, glIndexPointer, glSampleCoverage; and selection:
+//! glSelectBuffer, glRenderMode (which copies the hit records into the program's array when
+//! selection mode ends), the name stack.
 
 use super::{on, on_array};
-use crate::c_api;
 use crate::types::*;
+use crate::{c_api, write};
 use grafika::gl::consts as gl;
 
 c_api! {
@@ -31,4 +33,33 @@ c_api! {
         })
     }
     fn glSampleCoverage(value: GLclampf, invert: GLboolean) { on(|x| x.sample_coverage(value, invert != 0)) }
+    fn glSelectBuffer(size: GLsizei, buffer: *mut GLuint) {
+        on(|x| {
+            if buffer.is_null() && size > 0 {
+                return x.set_error(gl::INVALID_VALUE);
+            }
+            // The call succeeds outside selection mode with a size of at least 0.
+            let ok = size >= 0 && x.get_integerv(gl::RENDER_MODE) != [gl::SELECT as GLint];
+            x.select_buffer(size);
+            if ok {
+                x.set_select_client(buffer as usize);
+            }
+        })
+    }
+    fn glRenderMode(mode: GLenum) -> GLint {
+        crate::current::with_gl(0, |x| {
+            let selecting = x.get_integerv(gl::RENDER_MODE) == [gl::SELECT as GLint];
+            let n = x.render_mode(mode);
+            if selecting && x.get_integerv(gl::RENDER_MODE) != [gl::SELECT as GLint] {
+                // The buffer has room for what the context kept (it kept at most its size).
+                let p = x.select_client() as *mut GLuint;
+                unsafe { write(p, x.select_records()) };
+            }
+            n
+        })
+    }
+    fn glInitNames() { on(|x| x.init_names()) }
+    fn glLoadName(name: GLuint) { on(|x| x.load_name(name)) }
+    fn glPushName(name: GLuint) { on(|x| x.push_name(name)) }
+    fn glPopName() { on(|x| x.pop_name()) }
 }

@@ -13,6 +13,22 @@ impl Context {
         self.ortho(l, r, b, t, -1.0, 1.0);
     }
 
+    /// gluPickMatrix(x, y, width, height, viewport): the projection that maps the
+    /// `width` × `height` window region centred at (x, y) onto the whole viewport (multiplied
+    /// onto the current matrix); nothing for a region that is not positive.
+    pub fn glu_pick_matrix(&mut self, x: f64, y: f64, width: f64, height: f64, viewport: [i32; 4]) {
+        if width.is_nan() || height.is_nan() || width <= 0.0 || height <= 0.0 {
+            return;
+        }
+        let [vx, vy, vw, vh] = viewport.map(f64::from);
+        self.translate(
+            (vw - 2.0 * (x - vx)) / width,
+            (vh - 2.0 * (y - vy)) / height,
+            0.0,
+        );
+        self.scale(vw / width, vh / height, 1.0);
+    }
+
     /// gluPerspective(fovy, aspect, near, far); does nothing for parameters GLU ignores.
     pub fn glu_perspective(&mut self, fovy: f64, aspect: f64, near: f64, far: f64) {
         if let Ok(m) = view::gl::perspective(fovy, aspect, near, far) {

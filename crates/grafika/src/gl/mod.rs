@@ -17,6 +17,7 @@ pub mod glu;
 pub mod ops;
 pub mod quadric;
 mod query;
+pub use query::EXTENSION_NAMES;
 mod texturing;
 
 use std::collections::HashMap;
@@ -219,6 +220,10 @@ pub struct Context {
     /// glIndex and glClearIndex: colour-index state, kept for glGet (no effect in RGBA mode).
     index: f32,
     clear_index: f32,
+    /// glRenderMode: GL_RENDER or GL_SELECT.
+    render_mode: u32,
+    /// Selection's buffer, name stack and pending hit.
+    select: ops::select::Selection,
 }
 
 /// A valid raster position.
@@ -347,6 +352,8 @@ impl Context {
             sample_coverage: (1.0, false),
             index: 1.0,
             clear_index: 0.0,
+            render_mode: consts::RENDER,
+            select: Default::default(),
         })
     }
 

@@ -7,7 +7,7 @@ use super::{arrays, consts, ops, Context, MatrixStack, CLIP_PLANES, LIGHTS};
 /// GL_EXTENSIONS: the extensions grafika implements in full — the ARB extensions OpenGL 1.3
 /// took into its core with their ARB-suffixed entry points and enums (the same values), and
 /// the older ones of the pixel and texture paths whose enums are the core ones.
-pub const EXTENSIONS: &str = "GL_ARB_multitexture GL_ARB_texture_cube_map \
+pub const EXTENSION_NAMES: &str = "GL_ARB_multitexture GL_ARB_texture_cube_map \
      GL_ARB_texture_env_add GL_ARB_texture_env_combine GL_ARB_texture_env_dot3 \
      GL_ARB_texture_border_clamp GL_ARB_texture_mirrored_repeat GL_EXT_bgra \
      GL_EXT_packed_pixels GL_EXT_rescale_normal GL_EXT_texture_edge_clamp \
@@ -33,13 +33,13 @@ impl Context {
     }
 
     /// glGetString(name): vendor "grafika", version 1.3, and the extensions whose every entry
-    /// point and enum grafika has ([`EXTENSIONS`]).
+    /// point and enum grafika has ([`EXTENSION_NAMES`]).
     pub fn get_string(&mut self, name: u32) -> Option<&'static str> {
         match name {
             consts::VENDOR => Some("grafika"),
             consts::RENDERER => Some("grafika software rasterizer"),
             consts::VERSION => Some("1.3 grafika"),
-            consts::EXTENSIONS => Some(EXTENSIONS),
+            consts::EXTENSIONS => Some(EXTENSION_NAMES),
             _ => {
                 self.set_error(consts::INVALID_ENUM);
                 None
@@ -195,6 +195,9 @@ impl Context {
                 self.texture_state(other).expect("checked")
             }
             other if self.eval_state(other).is_some() => self.eval_state(other).expect("checked"),
+            other if self.select_state(other).is_some() => {
+                self.select_state(other).expect("checked")
+            }
             other => match self.cap_mut(other) {
                 Some(f) => flag(*f),
                 None => {

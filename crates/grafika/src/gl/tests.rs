@@ -563,5 +563,6 @@ fn bitmaps_and_draw_pixels_are_fogged_at_the_raster_distance() {
 
 mod eval;
 mod random;
+mod select;
 mod state;
 mod texture;

@@ -180,6 +180,69 @@ pub fn draw_derived(
     });
 }
 
+/// The window depths the primitives `vertices` make as `mode` reach, after clipping and
+/// culling, as (min, max); `None` when no primitive survives (OpenGL 1.3 §5.2: selection's
+/// hits). Nothing is drawn.
+pub fn depth_extent(derived: &Derived, mode: Mode, vertices: &[Vertex]) -> Option<(f64, f64)> {
+    let vp = derived.state.viewport;
+    if vp.width <= 0 || vp.height <= 0 || vertices.is_empty() {
+        return None;
+    }
+    SCRATCH.with_borrow_mut(|scratch| {
+        if derived.units.is_empty() {
+            extent_scratch(derived, mode, vertices, &mut scratch.plain)
+        } else {
+            extent_scratch(derived, mode, vertices, &mut scratch.textured)
+        }
+    })
+}
+
+fn extent_scratch<const N: usize>(
+    setup: &Derived,
+    mode: Mode,
+    vertices: &[Vertex],
+    scratch: &mut Scratch<N>,
+) -> Option<(f64, f64)> {
+    let Scratch {
+        processed,
+        primitives,
+        chunks,
+    } = scratch;
+    vertex::process_vertices(setup, vertices, 1, processed);
+    primitives.clear();
+    assembly::assemble(
+        mode,
+        setup.state.quad_split,
+        vertices.len(),
+        |i| vertices[i].edge_flag,
+        primitives,
+    );
+    let banding = Banding {
+        rows: 1,
+        count: 1,
+        y0: 0,
+        y1: 1,
+        h: 1,
+    };
+    setup::prepare_all(setup, processed, primitives, mode, 1, &banding, chunks);
+    let mut extent: Option<(f64, f64)> = None;
+    let mut take = |z: f64| {
+        let z = z.clamp(0.0, 1.0);
+        extent = Some(extent.map_or((z, z), |(lo, hi)| (lo.min(z), hi.max(z))));
+    };
+    for item in chunks.iter().flat_map(|c| &c.items) {
+        match item {
+            setup::Item::Triangle(v, ..) => v.iter().for_each(|p| take(p.z)),
+            setup::Item::Line { a, b, .. } => {
+                take(a.z);
+                take(b.z);
+            }
+            setup::Item::Point(p) => take(p.z),
+        }
+    }
+    extent
+}
+
 /// One band of rows for the rasterizer: its index and its colour, depth and stencil rows.
 type Band<'a> = (
     usize,

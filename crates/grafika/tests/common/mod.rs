@@ -88,3 +88,30 @@ pub fn compare(area: &str, name: &str, ours: &grafika::Canvas) {
         );
     }
 }
+
+/// Selection hit records printed one per line ("N names, z LO..HI: names", as
+/// tests/c/gl_programs.c prints them) match Mesa's: the same records line for line, names and counts exactly, the scaled depths within 512 of
+/// 2³² − 1 (a depth of 1.2 × 10⁻⁷: Mesa computes window depths in single precision, grafika in
+/// double, and both round to the same 24-bit depth buffer value; one unit of that is 256).
+#[allow(dead_code)] // not every test file has selection records
+pub fn compare_hit_records(ours: &str, mesa: &str) {
+    let (a, b): (Vec<&str>, Vec<&str>) = (ours.lines().collect(), mesa.lines().collect());
+    assert_eq!(a.len(), b.len(), "ours:\n{ours}\nMesa:\n{mesa}");
+    for (x, y) in a.iter().zip(&b) {
+        let split = |l: &str| -> (String, Vec<u64>) {
+            match l.split_once(" z ") {
+                Some((head, rest)) => {
+                    let (range, names) = rest.split_once(':').expect("z lo..hi:");
+                    let z = range.split("..").map(|v| v.parse().unwrap()).collect();
+                    (format!("{head}:{names}"), z)
+                }
+                None => (l.to_string(), Vec::new()),
+            }
+        };
+        let ((hx, zx), (hy, zy)) = (split(x), split(y));
+        assert_eq!(hx, hy, "ours:\n{ours}\nMesa:\n{mesa}");
+        for (p, q) in zx.iter().zip(&zy) {
+            assert!(p.abs_diff(*q) <= 512, "{x} against Mesa's {y}");
+        }
+    }
+}

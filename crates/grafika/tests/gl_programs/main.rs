@@ -10,6 +10,7 @@ mod eval;
 mod glut_and_glu;
 mod pixels;
 mod primitives;
+mod selection;
 mod state;
 mod texture_units;
 mod textures;

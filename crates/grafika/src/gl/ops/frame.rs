@@ -14,6 +14,9 @@ pub(super) fn clear(c: &mut Context, mask: u32) {
     if mask & !known != 0 {
         return c.set_error(gl::INVALID_VALUE);
     }
+    if c.render_mode == gl::SELECT {
+        return; // selection draws nothing, glClear included (as Mesa does)
+    }
     if mask & gl::COLOR_BUFFER_BIT != 0 {
         let v = c.clear_color.map(crate::color::to_byte_f32);
         let color = Rgba8::new(v[0], v[1], v[2], v[3]);

@@ -29,6 +29,7 @@ pub(super) mod lists;
 pub(super) mod matrix;
 pub(super) mod pixels;
 pub(super) mod raster;
+pub(super) mod select;
 pub(super) mod texture;
 pub(super) mod texture_image;
 pub(super) mod vertex;
@@ -394,6 +395,16 @@ gl_ops! {
     "glIndex" => Index, index(c: f32) => vertex::index [IN_BEGIN KEEPS_DERIVED];
     /// glClearIndex(c): RGBA mode: kept, without effect.
     "glClearIndex" => ClearIndex, clear_index(c: f32) => frame::clear_index [KEEPS_DERIVED];
+    /// glSelectBuffer(size, buffer): the buffer itself is the C ABI's; here its size.
+    "glSelectBuffer" => SelectBuffer, select_buffer(size: i32) => select::select_buffer [IMMEDIATE KEEPS_DERIVED];
+    /// glInitNames().
+    "glInitNames" => InitNames, init_names() => select::init_names [KEEPS_DERIVED];
+    /// glPushName(name).
+    "glPushName" => PushName, push_name(name: u32) => select::push_name [KEEPS_DERIVED];
+    /// glPopName().
+    "glPopName" => PopName, pop_name() => select::pop_name [KEEPS_DERIVED];
+    /// glLoadName(name).
+    "glLoadName" => LoadName, load_name(name: u32) => select::load_name [KEEPS_DERIVED];
     /// glFlush().
     "glFlush" => Flush, flush() => frame::flush [IMMEDIATE KEEPS_DERIVED];
     /// glFinish().

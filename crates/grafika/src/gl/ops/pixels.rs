@@ -11,6 +11,8 @@ use crate::pixels::{Layout, Store};
 /// glRasterPos.
 pub(super) fn raster_pos(c: &mut Context, x: f64, y: f64, z: f64, w: f64) {
     c.set_raster_pos(x, y, z, w);
+    // In selection mode a valid raster position is a hit.
+    c.selecting_raster();
 }
 
 /// glBitmap.
@@ -37,11 +39,17 @@ pub(super) fn draw_pixels(
     kind: u32,
     data: Vec<u8>,
 ) {
+    if c.render_mode == gl::SELECT {
+        return; // selection draws nothing
+    }
     c.draw_pixel_rect(width, height, format, kind, &data);
 }
 
 /// glCopyPixels.
 pub(super) fn copy_pixels(c: &mut Context, x: i32, y: i32, width: i32, height: i32, kind: u32) {
+    if c.render_mode == gl::SELECT {
+        return; // selection draws nothing
+    }
     c.copy_pixel_rect(x, y, width, height, kind);
 }
 
@@ -232,6 +240,14 @@ impl Context {
         let x0 = (rp.x - f64::from(origin.0) + EDGE_EPSILON).floor() as i32;
         let y0 = (rp.y - f64::from(origin.1) + EDGE_EPSILON).floor() as i32;
         let st = self.pipeline_state();
+        if self.render_mode == gl::SELECT {
+            // Nothing is drawn; the raster position still moves.
+            if let Some(r) = self.raster.as_mut() {
+                r.x += f64::from(moves.0);
+                r.y += f64::from(moves.1);
+            }
+            return;
+        }
         let fog = self.raster_fog(&rp);
         let color = fogged(fog, rp.color);
         let fragments = (0..h).flat_map(|j| {

@@ -121,6 +121,14 @@ impl Context {
     /// Draws `vertices` as `m` under the current state.
     pub(in crate::gl) fn draw(&mut self, m: Mode, vertices: &[Vertex]) {
         let derived = self.derived();
+        if self.render_mode == gl::SELECT {
+            // Selection draws nothing: the primitives only make hits.
+            if let Some((lo, hi)) = pipeline::depth_extent(&derived, m, vertices) {
+                self.select_hit(lo, hi);
+            }
+            self.material_pending = [0; 2];
+            return;
+        }
         pipeline::draw_derived(&mut self.fb, &derived, m, vertices, pipeline::threads());
         self.material_pending = [0; 2];
     }
