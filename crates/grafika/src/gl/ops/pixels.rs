@@ -178,8 +178,12 @@ impl Context {
 
     /// How many bytes glTexImage and glTexSubImage read for a `size` (width, height, depth)
     /// client image in `format` and `kind` under the GL_UNPACK_* settings; `None` for a
-    /// format, type or size the calls reject.
+    /// format, type or size the calls reject (any side beyond the largest texture and its
+    /// border: the call refuses it, so the C ABI reads nothing).
     pub fn texture_image_bytes(&self, size: [i32; 3], format: u32, kind: u32) -> Option<usize> {
+        if size.iter().any(|&n| n > super::texture_image::MAX_SIZE + 2) {
+            return None;
+        }
         let layout = Layout::new(self.unpack, size[0], size[1], size[2], format, kind).ok()?;
         Some(layout.extent())
     }

@@ -487,10 +487,13 @@ impl Context {
         size: [i32; 2],
         border: i32,
     ) {
-        if !matches!(image_target_of(target, dims), Some((_, false, _))) {
+        let Some((k, false, _)) = image_target_of(target, dims) else {
             return self.set_error(gl::INVALID_ENUM);
-        }
-        if size[0] < 0 || size[1] < 0 || size[0] > 4 * MAX_SIZE || size[1] > 4 * MAX_SIZE {
+        };
+        // Sizes checked before the framebuffer is read (a huge one would allocate for
+        // nothing); glTexImage checks the rest.
+        let fits = |n: i32| n >= 0 && n.saturating_sub(2 * border) <= max_side(k);
+        if !(0..=1).contains(&border) || !fits(size[0]) || !fits(size[1]) {
             return self.set_error(gl::INVALID_VALUE);
         }
         let groups = self.color_groups(at[0], at[1], size[0] as usize, size[1] as usize);
@@ -527,12 +530,12 @@ impl Context {
         let Some((k, false, face)) = image_target_of(target, dims) else {
             return self.set_error(gl::INVALID_ENUM);
         };
-        if !valid_level(level, k) || size[0] < 0 || size[1] < 0 {
+        // A block larger than the largest level cannot fit: refused before reading.
+        let fits = |n: i32| (0..=max_side(k)).contains(&n);
+        if !valid_level(level, k) || !fits(size[0]) || !fits(size[1]) {
             return self.set_error(gl::INVALID_VALUE);
         }
-        let (w, h) = (size[0] as usize, size[1].min(4 * MAX_SIZE) as usize);
-        let w = w.min(4 * MAX_SIZE as usize);
-        let groups = self.color_groups(at[0], at[1], w, h);
+        let groups = self.color_groups(at[0], at[1], size[0] as usize, size[1] as usize);
         self.write_texels((k, face, level), offset, [size[0], size[1], 1], dims, |i| {
             groups.get(i).copied()
         });

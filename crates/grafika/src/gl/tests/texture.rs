@@ -501,3 +501,18 @@ fn the_strings_name_version_1_3_and_the_texturing_extensions() {
     }
     assert!(ext.split(' ').all(|x| x.starts_with("GL_")), "{ext:?}");
 }
+
+#[test]
+fn huge_copies_are_refused_before_the_framebuffer_is_read() {
+    let mut c = ctx();
+    c.copy_tex_image_2d(gl::TEXTURE_2D, 0, 3, 0, 0, i32::MAX, 4, 0);
+    assert_eq!(c.get_error(), gl::INVALID_VALUE);
+    c.copy_tex_image_2d(gl::TEXTURE_2D, 0, 3, 0, 0, 16, 16, 0);
+    assert_eq!(c.get_error(), gl::NO_ERROR);
+    c.copy_tex_sub_image_2d(gl::TEXTURE_2D, 0, 0, 0, 0, 0, 1 << 30, 1 << 30);
+    assert_eq!(c.get_error(), gl::INVALID_VALUE);
+    c.copy_tex_sub_image_2d(gl::TEXTURE_2D, 0, 8, 8, 0, 0, 16, 16);
+    assert_eq!(c.get_error(), gl::INVALID_VALUE, "outside the level");
+    c.copy_tex_sub_image_2d(gl::TEXTURE_2D, 0, 8, 8, 0, 0, 8, 8);
+    assert_eq!(c.get_error(), gl::NO_ERROR);
+}
