@@ -190,7 +190,11 @@ pub fn check_window(mut cmd: Command, title: &str, want: &grafika::Canvas) {
     let (w, h) = (want.width() as usize, want.height() as usize);
     let mut differing = usize::MAX;
     while start.elapsed() < Duration::from_secs(20) {
-        let file = std::env::temp_dir().join(format!("grafika-shot-{}.xwd", std::process::id()));
+        // One file per screenshot: tests in parallel threads of one process take theirs at once.
+        static SHOTS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+        let n = SHOTS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        let file =
+            std::env::temp_dir().join(format!("grafika-shot-{}-{n}.xwd", std::process::id()));
         let path = file.to_str().unwrap();
         x_tool(&display, "xwd", &["-root", "-silent", "-out", path]).expect("xwd works");
         let shot = std::fs::read(&file).unwrap();

@@ -31,6 +31,7 @@ pub(super) mod pixels;
 pub(super) mod raster;
 pub(super) mod select;
 pub(super) mod texture;
+pub(super) mod texture_copy;
 pub(super) mod texture_image;
 pub(super) mod vertex;
 
@@ -354,15 +355,15 @@ gl_ops! {
     /// glTexSubImage3D(target, level, xoffset, yoffset, zoffset, width, height, depth, format, type, pixels).
     "glTexSubImage3D" => TexSubImage3D, tex_sub_image_3d_call(a: TexSubImage as Box<TexSubImage>) => texture_image::tex_sub_image_3d [UNPACK];
     /// glCopyTexImage1D(target, level, internalformat, x, y, width, border).
-    "glCopyTexImage1D" => CopyTexImage1D, copy_tex_image_1d(target: u32, level: i32, internal_format: i32, x: i32, y: i32, width: i32, border: i32) => texture_image::copy_tex_image_1d [];
+    "glCopyTexImage1D" => CopyTexImage1D, copy_tex_image_1d(target: u32, level: i32, internal_format: i32, x: i32, y: i32, width: i32, border: i32) => texture_copy::copy_tex_image_1d [];
     /// glCopyTexImage2D(target, level, internalformat, x, y, width, height, border).
-    "glCopyTexImage2D" => CopyTexImage2D, copy_tex_image_2d(target: u32, level: i32, internal_format: i32, x: i32, y: i32, width: i32, height: i32, border: i32) => texture_image::copy_tex_image_2d [];
+    "glCopyTexImage2D" => CopyTexImage2D, copy_tex_image_2d(target: u32, level: i32, internal_format: i32, x: i32, y: i32, width: i32, height: i32, border: i32) => texture_copy::copy_tex_image_2d [];
     /// glCopyTexSubImage1D(target, level, xoffset, x, y, width).
-    "glCopyTexSubImage1D" => CopyTexSubImage1D, copy_tex_sub_image_1d(target: u32, level: i32, xoffset: i32, x: i32, y: i32, width: i32) => texture_image::copy_tex_sub_image_1d [];
+    "glCopyTexSubImage1D" => CopyTexSubImage1D, copy_tex_sub_image_1d(target: u32, level: i32, xoffset: i32, x: i32, y: i32, width: i32) => texture_copy::copy_tex_sub_image_1d [];
     /// glCopyTexSubImage2D(target, level, xoffset, yoffset, x, y, width, height).
-    "glCopyTexSubImage2D" => CopyTexSubImage2D, copy_tex_sub_image_2d(target: u32, level: i32, xoffset: i32, yoffset: i32, x: i32, y: i32, width: i32, height: i32) => texture_image::copy_tex_sub_image_2d [];
+    "glCopyTexSubImage2D" => CopyTexSubImage2D, copy_tex_sub_image_2d(target: u32, level: i32, xoffset: i32, yoffset: i32, x: i32, y: i32, width: i32, height: i32) => texture_copy::copy_tex_sub_image_2d [];
     /// glCopyTexSubImage3D(target, level, xoffset, yoffset, zoffset, x, y, width, height).
-    "glCopyTexSubImage3D" => CopyTexSubImage3D, copy_tex_sub_image_3d(target: u32, level: i32, xoffset: i32, yoffset: i32, zoffset: i32, x: i32, y: i32, width: i32, height: i32) => texture_image::copy_tex_sub_image_3d [];
+    "glCopyTexSubImage3D" => CopyTexSubImage3D, copy_tex_sub_image_3d(target: u32, level: i32, xoffset: i32, yoffset: i32, zoffset: i32, x: i32, y: i32, width: i32, height: i32) => texture_copy::copy_tex_sub_image_3d [];
     /// glTexParameter{if}\[v\](target, pname, params): enums as their values.
     "glTexParameter" => TexParameter, tex_parameter(target: u32, pname: u32, params: [f32; 4]) => texture::tex_parameter [];
     /// glTexEnv{if}\[v\](GL_TEXTURE_ENV, pname, params).

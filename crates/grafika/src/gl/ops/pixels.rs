@@ -473,13 +473,10 @@ impl Context {
             self.set_error(gl::INVALID_OPERATION);
             return false;
         }
-        let layout = match Layout::new(self.pack, width, height, 1, format, kind) {
-            Ok(l) => l,
-            Err(r) => {
-                self.set_error(r.gl_error());
-                return false;
-            }
-        };
+        if let Err(r) = Layout::new(self.pack, width, height, 1, format, kind) {
+            self.set_error(r.gl_error());
+            return false;
+        }
         // An RGBA framebuffer has no colour indices to read.
         if format == gl::COLOR_INDEX {
             self.set_error(gl::INVALID_OPERATION);
@@ -510,7 +507,28 @@ impl Context {
                 groups.push(g);
             }
         }
-        if !layout.pack(&groups, out) {
+        self.pack_groups([width, height, 1], format, kind, &groups, out)
+    }
+
+    /// Packs `groups` (a `size` image, row by row) into client memory `out` as `format` and
+    /// `kind` under the GL_PACK_* settings: what glReadPixels and glGetTexImage share. `false`
+    /// with the GL error for arguments refused or memory too short.
+    pub(in crate::gl) fn pack_groups(
+        &mut self,
+        size: [i32; 3],
+        format: u32,
+        kind: u32,
+        groups: &[[f64; 6]],
+        out: &mut [u8],
+    ) -> bool {
+        let layout = match Layout::new(self.pack, size[0], size[1], size[2], format, kind) {
+            Ok(l) => l,
+            Err(r) => {
+                self.set_error(r.gl_error());
+                return false;
+            }
+        };
+        if !layout.pack(groups, out) {
             self.set_error(gl::INVALID_VALUE);
             return false;
         }

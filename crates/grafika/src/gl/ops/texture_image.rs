@@ -1,7 +1,7 @@
-//! Texture images (OpenGL 1.3 §3.8.1–3.8.3): glTexImage1D/2D/3D with their proxies,
-//! glTexSubImage, glCopyTexImage and glCopyTexSubImage — the client image unpacked when the
-//! call is made, checked against the specification's sizes and levels, converted to the
-//! internal format's components and precision ([`crate::texture::Base::texel`]).
+//! Texture images (OpenGL 1.3 §3.8.1–3.8.3): glTexImage1D/2D/3D with their proxies and
+//! glTexSubImage — the client image unpacked when the call is made, checked against the specification's sizes and levels, converted to the
+//! internal format's components and precision ([`crate::texture::Base::texel`]). The copies
+//! from the framebuffer and glGetTexImage are in `texture_copy.rs`.
 
 use crate::gl::consts as gl;
 use crate::gl::texturing::image_target;
@@ -18,7 +18,7 @@ pub(crate) const MAX_CUBE_SIZE: i32 = 512;
 
 /// The target index, proxy flag and cube face of a glTexImage/glTexSubImage/glCopyTex* target
 /// of `dims` dimensions (a cube face takes the 2D calls).
-fn image_target_of(target: u32, dims: usize) -> Option<(usize, bool, usize)> {
+pub(super) fn image_target_of(target: u32, dims: usize) -> Option<(usize, bool, usize)> {
     image_target(target).filter(|&(k, _, _)| if k == 3 { dims == 2 } else { k + 1 == dims })
 }
 
@@ -110,7 +110,7 @@ pub(in crate::gl) fn unpack_image(
 }
 
 /// The canonical data's RGBA groups.
-fn groups(data: &[u8]) -> impl Iterator<Item = [f64; 4]> + '_ {
+pub(super) fn groups(data: &[u8]) -> impl Iterator<Item = [f64; 4]> + '_ {
     data.chunks_exact(16).map(|g| {
         std::array::from_fn(|k| {
             f64::from(f32::from_ne_bytes([
@@ -124,7 +124,7 @@ fn groups(data: &[u8]) -> impl Iterator<Item = [f64; 4]> + '_ {
 }
 
 /// The largest side of target index `k`.
-fn max_side(k: usize) -> i32 {
+pub(super) fn max_side(k: usize) -> i32 {
     match k {
         2 => MAX_3D_SIZE,
         3 => MAX_CUBE_SIZE,
@@ -139,7 +139,7 @@ fn valid_side(n: i32, k: usize) -> bool {
 }
 
 /// The levels a texture of target index `k` may have: 0 to log₂ of the largest side.
-fn valid_level(level: i32, k: usize) -> bool {
+pub(super) fn valid_level(level: i32, k: usize) -> bool {
     (0..=max_side(k).trailing_zeros() as i32).contains(&level)
 }
 
@@ -179,116 +179,9 @@ pub(super) fn tex_sub_image_3d(c: &mut Context, a: Box<TexSubImage>) {
     c.tex_sub_image(3, *a);
 }
 
-/// glCopyTexImage1D(target, level, internalformat, x, y, width, border).
-#[allow(clippy::too_many_arguments)]
-pub(super) fn copy_tex_image_1d(
-    c: &mut Context,
-    target: u32,
-    level: i32,
-    internal_format: i32,
-    x: i32,
-    y: i32,
-    width: i32,
-    border: i32,
-) {
-    c.copy_tex_image(
-        1,
-        target,
-        level,
-        internal_format,
-        [x, y],
-        [width, 1],
-        border,
-    );
-}
-
-/// glCopyTexImage2D(target, level, internalformat, x, y, width, height, border).
-#[allow(clippy::too_many_arguments)]
-pub(super) fn copy_tex_image_2d(
-    c: &mut Context,
-    target: u32,
-    level: i32,
-    internal_format: i32,
-    x: i32,
-    y: i32,
-    width: i32,
-    height: i32,
-    border: i32,
-) {
-    c.copy_tex_image(
-        2,
-        target,
-        level,
-        internal_format,
-        [x, y],
-        [width, height],
-        border,
-    );
-}
-
-/// glCopyTexSubImage1D(target, level, xoffset, x, y, width).
-pub(super) fn copy_tex_sub_image_1d(
-    c: &mut Context,
-    target: u32,
-    level: i32,
-    xoffset: i32,
-    x: i32,
-    y: i32,
-    width: i32,
-) {
-    c.copy_tex_sub_image(1, target, level, [xoffset, 0, 0], [x, y], [width, 1]);
-}
-
-/// glCopyTexSubImage2D(target, level, xoffset, yoffset, x, y, width, height).
-#[allow(clippy::too_many_arguments)]
-pub(super) fn copy_tex_sub_image_2d(
-    c: &mut Context,
-    target: u32,
-    level: i32,
-    xoffset: i32,
-    yoffset: i32,
-    x: i32,
-    y: i32,
-    width: i32,
-    height: i32,
-) {
-    c.copy_tex_sub_image(
-        2,
-        target,
-        level,
-        [xoffset, yoffset, 0],
-        [x, y],
-        [width, height],
-    );
-}
-
-/// glCopyTexSubImage3D(target, level, xoffset, yoffset, zoffset, x, y, width, height).
-#[allow(clippy::too_many_arguments)]
-pub(super) fn copy_tex_sub_image_3d(
-    c: &mut Context,
-    target: u32,
-    level: i32,
-    xoffset: i32,
-    yoffset: i32,
-    zoffset: i32,
-    x: i32,
-    y: i32,
-    width: i32,
-    height: i32,
-) {
-    c.copy_tex_sub_image(
-        3,
-        target,
-        level,
-        [xoffset, yoffset, zoffset],
-        [x, y],
-        [width, height],
-    );
-}
-
 impl Context {
     /// glTexImage of `dims` dimensions.
-    fn tex_image(&mut self, dims: usize, a: TexImage) {
+    pub(super) fn tex_image(&mut self, dims: usize, a: TexImage) {
         let Some((k, proxy, face)) = image_target_of(a.target, dims) else {
             return self.set_error(gl::INVALID_ENUM);
         };
@@ -410,7 +303,7 @@ impl Context {
     /// bound texture of target index `k` — at `offset` from `texel(i)` (row by row, the i-th
     /// pixel group): GL_INVALID_OPERATION for a level that is not specified, GL_INVALID_VALUE
     /// for a block outside it or missing data.
-    fn write_texels(
+    pub(super) fn write_texels(
         &mut self,
         (k, face, level): (usize, usize, i32),
         offset: [i32; 3],
@@ -458,87 +351,6 @@ impl Context {
                 }
             }
         }
-    }
-
-    /// The colour buffer's `w` × `h` rectangle at (x, y) as RGBA groups, bottom row first
-    /// (zeros outside the window).
-    fn color_groups(&self, x: i32, y: i32, w: usize, h: usize) -> Vec<[f64; 4]> {
-        let mut out = Vec::with_capacity(w * h);
-        for j in 0..h {
-            for i in 0..w {
-                let at = (x.saturating_add(i as i32), y.saturating_add(j as i32));
-                out.push(self.fb.color.get(at.0, at.1).map_or([0.0; 4], |p| {
-                    [p.r, p.g, p.b, p.a].map(|v| f64::from(v) / 255.0)
-                }));
-            }
-        }
-        out
-    }
-
-    /// glCopyTexImage of `dims` dimensions.
-    #[allow(clippy::too_many_arguments)]
-    fn copy_tex_image(
-        &mut self,
-        dims: usize,
-        target: u32,
-        level: i32,
-        internal_format: i32,
-        at: [i32; 2],
-        size: [i32; 2],
-        border: i32,
-    ) {
-        let Some((k, false, _)) = image_target_of(target, dims) else {
-            return self.set_error(gl::INVALID_ENUM);
-        };
-        // Sizes checked before the framebuffer is read (a huge one would allocate for
-        // nothing); glTexImage checks the rest.
-        let fits = |n: i32| n >= 0 && n.saturating_sub(2 * border) <= max_side(k);
-        if !(0..=1).contains(&border) || !fits(size[0]) || !fits(size[1]) {
-            return self.set_error(gl::INVALID_VALUE);
-        }
-        let groups = self.color_groups(at[0], at[1], size[0] as usize, size[1] as usize);
-        let data = groups
-            .iter()
-            .flat_map(|g| g.map(|v| (v as f32).to_ne_bytes()))
-            .flatten()
-            .collect();
-        self.tex_image(
-            dims,
-            TexImage {
-                target,
-                level,
-                internal_format,
-                size: [size[0], size[1], 1],
-                border,
-                format: gl::RGBA,
-                kind: gl::FLOAT,
-                data: Some(data),
-            },
-        );
-    }
-
-    /// glCopyTexSubImage of `dims` dimensions.
-    fn copy_tex_sub_image(
-        &mut self,
-        dims: usize,
-        target: u32,
-        level: i32,
-        offset: [i32; 3],
-        at: [i32; 2],
-        size: [i32; 2],
-    ) {
-        let Some((k, false, face)) = image_target_of(target, dims) else {
-            return self.set_error(gl::INVALID_ENUM);
-        };
-        // A block larger than the largest level cannot fit: refused before reading.
-        let fits = |n: i32| (0..=max_side(k)).contains(&n);
-        if !valid_level(level, k) || !fits(size[0]) || !fits(size[1]) {
-            return self.set_error(gl::INVALID_VALUE);
-        }
-        let groups = self.color_groups(at[0], at[1], size[0] as usize, size[1] as usize);
-        self.write_texels((k, face, level), offset, [size[0], size[1], 1], dims, |i| {
-            groups.get(i).copied()
-        });
     }
 }
 
@@ -655,104 +467,5 @@ impl Context {
             kind,
             data: data.to_vec(),
         });
-    }
-}
-
-impl Context {
-    /// The level `level` of the texture bound to `target` as glGetTexImage sees it: its size
-    /// and its texels as RGBA per table 6.1 (L, I → R; alpha 1 where the format has none).
-    fn level_groups(&mut self, target: u32, level: i32) -> Option<([i32; 3], Vec<[f64; 6]>)> {
-        let Some((k, false, face)) = image_target(target) else {
-            self.set_error(gl::INVALID_ENUM);
-            return None;
-        };
-        if !valid_level(level, k) {
-            self.set_error(gl::INVALID_VALUE);
-            return None;
-        }
-        let t = self.tex.bound(self.tex.active, k);
-        let Some(img) = t.image(level as u32, face) else {
-            return Some(([0; 3], Vec::new()));
-        };
-        let groups = img
-            .texels
-            .iter()
-            .map(|t| {
-                let [r, g, b, a] = t.map(f64::from);
-                match img.base {
-                    Base::Alpha => [0.0, 0.0, 0.0, a, 0.0, 0.0],
-                    Base::Luminance | Base::Intensity => [r, 0.0, 0.0, 1.0, 0.0, 0.0],
-                    Base::LuminanceAlpha => [r, 0.0, 0.0, a, 0.0, 0.0],
-                    Base::Rgb => [r, g, b, 1.0, 0.0, 0.0],
-                    Base::Rgba => [r, g, b, a, 0.0, 0.0],
-                }
-            })
-            .collect();
-        let size = [img.width, img.height, img.depth].map(|v| v as i32);
-        Some((size, groups))
-    }
-
-    /// How many bytes glGetTexImage writes for this level in `format` and `kind` under the
-    /// GL_PACK_* settings (0 for a level not specified); `None` for arguments it refuses.
-    pub fn tex_image_bytes(
-        &self,
-        target: u32,
-        level: i32,
-        format: u32,
-        kind: u32,
-    ) -> Option<usize> {
-        let (k, _, face) = image_target(target)?;
-        let img = self
-            .tex
-            .bound(self.tex.active, k)
-            .image(u32::try_from(level).ok()?, face)?;
-        let size = [img.width, img.height, img.depth].map(|v| v as i32);
-        Layout::new(self.pack, size[0], size[1], size[2], format, kind)
-            .ok()
-            .map(|l| l.extent())
-    }
-
-    /// glGetTexImage(target, level, format, type) into client memory `out` (at least
-    /// [`Context::tex_image_bytes`] long): the level packed as glReadPixels packs (no pixel
-    /// transfer); the bytes the layout skips keep their values. `false` (and the error flag)
-    /// for bad arguments; nothing is written for a level not specified.
-    pub fn get_tex_image_into(
-        &mut self,
-        target: u32,
-        level: i32,
-        format: u32,
-        kind: u32,
-        out: &mut [u8],
-    ) -> bool {
-        if self.begin.is_some() {
-            self.set_error(gl::INVALID_OPERATION);
-            return false;
-        }
-        if matches!(
-            format,
-            gl::COLOR_INDEX | gl::STENCIL_INDEX | gl::DEPTH_COMPONENT
-        ) || kind == gl::BITMAP
-        {
-            self.set_error(gl::INVALID_ENUM);
-            return false;
-        }
-        let Some((size, groups)) = self.level_groups(target, level) else {
-            return false;
-        };
-        if groups.is_empty() {
-            return true;
-        }
-        let layout = match Layout::new(self.pack, size[0], size[1], size[2], format, kind) {
-            Ok(l) => l,
-            Err(r) => {
-                self.set_error(r.gl_error());
-                return false;
-            }
-        };
-        if !layout.pack(&groups, out) {
-            self.set_error(gl::INVALID_VALUE);
-            return false;
-        }
-        true
     }
 }
