@@ -33,10 +33,11 @@ fn defines(source: &str, prefix: &str, only: Option<&str>) -> String {
         if !value.starts_with(|c: char| c.is_ascii_digit() || c == '-') {
             continue;
         }
-        // GL_2_BYTES and friends cannot be Rust names.
-        let name = match name.strip_prefix("BYTES_") {
-            Some(n) => format!("{n}_BYTES"),
-            None => name.to_string(),
+        // GL_2_BYTES and friends, GL_2D and friends cannot be Rust names: `BYTES_2`, `GL_2D`.
+        let name = match (name.strip_prefix("BYTES_"), name.strip_prefix("GL_")) {
+            (Some(n), _) => format!("{n}_BYTES"),
+            (_, Some(n)) => n.to_string(),
+            _ => name.to_string(),
         };
         // Rust's digit separators are not C's.
         let value = value.replace('_', "");

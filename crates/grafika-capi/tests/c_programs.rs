@@ -233,6 +233,7 @@ const OSMESA_PROGRAMS: &[(&str, &str, &[&str])] = &[
             "tex_cube",
         ],
     ),
+    ("gl_transfer", "gl", &["feedback"]),
     ("lit_scenes", "pipeline", &["gouraud", "flat", "spot"]),
 ];
 
@@ -279,13 +280,17 @@ fn suite(way: Way) {
         for name in *names {
             let ppm = PathBuf::from(format!("{}-{name}.ppm", prefix.display()));
             common::compare(area, name, &read_ppm(&ppm));
-            // A program that prints what it read back (selection's hit records) is checked
-            // against Mesa's text too.
+            // A program that prints what it read back (selection's hit records, feedback's
+            // buffer) is checked against Mesa's text too.
             let mesa = common::images(area).join(format!("{name}.txt"));
             if mesa.exists() {
                 let ours = std::fs::read_to_string(format!("{}-{name}.txt", prefix.display()))
                     .unwrap_or_else(|e| panic!("{program} wrote no {name}.txt: {e}"));
-                common::compare_hit_records(&ours, &std::fs::read_to_string(&mesa).unwrap());
+                let mesa = std::fs::read_to_string(&mesa).unwrap();
+                match *name {
+                    "selection" => common::compare_hit_records(&ours, &mesa),
+                    _ => common::compare_feedback(&ours, &mesa),
+                }
             }
         }
     }

@@ -2,7 +2,7 @@
 # Regenerates this folder's references: tests/c/gl_exercises.c (the course's exercises) and
 # tests/c/gl_programs.c (small programs covering the GL interface) on OSMesa llvmpipe
 # (committed) and softpipe (compared, to bound each tolerance), tests/c/gl_textures.c
-# (texturing) the same way, and tests/c/glut_programs.c
+# (texturing) and tests/c/gl_transfer.c (feedback, pixel transfer) the same way, and tests/c/glut_programs.c
 # (freeglut's objects) through freeglut and Mesa's GLX under Xvfb. Needs libosmesa6-dev,
 # libglu1-mesa-dev, freeglut3-dev, xvfb, gcc.
 set -euo pipefail
@@ -11,12 +11,13 @@ root="$(cd "$here/../../.." && pwd)"
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 exercises="gouraud_triangle three_points polygon line midpoint_circle stippled_pentagon die lit_die rainbow animation projected_shadow shadow_volume"
+transfer="feedback"
 textures="tex_filters tex_wrap tex_env tex_gen tex_units tex_copy tex_combine tex_cube"
 programs="modes polygon_modes depth_funcs sizes matrix_stack projections display_lists vertex_arrays blending two_sided pixels pixel_formats read_formats alpha_test copy_pixels fog clip_planes stencil accum polygon_offset quadrics edge_flags color_material fragment_ops quad_lists attrib_stack client_arrays evaluators selection"
-for src in gl_exercises gl_programs gl_textures; do
+for src in gl_exercises gl_programs gl_textures gl_transfer; do
     cc -O1 -o "$tmp/$src" "$root/tests/c/$src.c" $(pkg-config --cflags --libs osmesa glu) -lGL -lm
     GALLIUM_DRIVER=llvmpipe "$tmp/$src" "$tmp/llvmpipe"
-    GALLIUM_DRIVER=softpipe "$tmp/$src" "$tmp/softpipe"
+    GALLIUM_DRIVER=softpipe "$tmp/$src" "$tmp/softpipe" || echo "$src: softpipe failed (its pictures are not compared)"
 done
 glut="glut_solids glut_wires lighting glut_teapot bitmap_text stroke_text"
 cc -O1 -o "$tmp/glut_programs" "$root/tests/c/glut_programs.c" -lglut -lGLU -lGL -lm
@@ -27,8 +28,12 @@ done
 # Selection's hit records, printed by gl_programs (compared as text, depths within 512).
 cp "$tmp/llvmpipe-selection.txt" "$here/selection.txt"
 echo "selection records: softpipe vs llvmpipe: $(cmp -s "$tmp/llvmpipe-selection.txt" "$tmp/softpipe-selection.txt" && echo identical || echo differ)"
-for name in $exercises $programs $textures $glut; do
+# Feedback's buffer, printed by gl_transfer (compared as text, numbers within 0.002). softpipe
+# (Mesa 22.3.6) crashes in feedback mode: only llvmpipe's is taken.
+cp "$tmp/llvmpipe-feedback.txt" "$here/feedback.txt"
+for name in $exercises $programs $textures $transfer $glut; do
     python3 "$here/../raster/ppm_to_png.py" "$tmp/llvmpipe-$name.ppm" "$here/$name.png"
+    [ -f "$tmp/softpipe-$name.ppm" ] || continue
     python3 "$here/../raster/ppm_to_png.py" "$tmp/softpipe-$name.ppm" "$tmp/softpipe-$name.png"
     echo "$name: softpipe vs llvmpipe: $(python3 "$here/../compare_png.py" "$here/$name.png" "$tmp/softpipe-$name.png" 1)"
 done

@@ -1,7 +1,8 @@
 //! Colour-index and multisample calls that RGBA mode without sample buffers keeps as state
 //! only (gl.h): glIndex, glClearIndex, glIndexPointer, glSampleCoverage; and selection:
-//! glSelectBuffer, glRenderMode (which copies the hit records into the program's array when
-//! selection mode ends), the name stack.
+//! glSelectBuffer, glRenderMode (which copies the hit records or the feedback values into the
+//! program's array when selection or feedback mode ends), the name stack; and feedback:
+//! glFeedbackBuffer, glPassThrough.
 
 use super::{on, on_array};
 use crate::types::*;
@@ -46,14 +47,33 @@ c_api! {
             }
         })
     }
+    fn glFeedbackBuffer(size: GLsizei, kind: GLenum, buffer: *mut GLfloat) {
+        on(|x| {
+            if buffer.is_null() && size > 0 {
+                return x.set_error(gl::INVALID_VALUE);
+            }
+            // The call succeeds outside feedback mode with a size of at least 0 and a type.
+            let ok = size >= 0
+                && (gl::GL_2D..=gl::GL_4D_COLOR_TEXTURE).contains(&kind)
+                && x.get_integerv(gl::RENDER_MODE) != [gl::FEEDBACK as GLint];
+            x.feedback_buffer(size, kind);
+            if ok {
+                x.set_feedback_client(buffer as usize);
+            }
+        })
+    }
+    fn glPassThrough(token: GLfloat) { on(|x| x.pass_through(token)) }
     fn glRenderMode(mode: GLenum) -> GLint {
         crate::current::with_gl(0, |x| {
-            let selecting = x.get_integerv(gl::RENDER_MODE) == [gl::SELECT as GLint];
+            let old = x.get_integerv(gl::RENDER_MODE)[0] as GLenum;
             let n = x.render_mode(mode);
-            if selecting && x.get_integerv(gl::RENDER_MODE) != [gl::SELECT as GLint] {
+            if x.get_integerv(gl::RENDER_MODE)[0] as GLenum != old {
                 // The buffer has room for what the context kept (it kept at most its size).
-                let p = x.select_client() as *mut GLuint;
-                unsafe { write(p, x.select_records()) };
+                if old == gl::SELECT {
+                    unsafe { write(x.select_client() as *mut GLuint, x.select_records()) };
+                } else if old == gl::FEEDBACK {
+                    unsafe { write(x.feedback_client() as *mut GLfloat, x.feedback_values()) };
+                }
             }
             n
         })

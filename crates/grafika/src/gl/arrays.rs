@@ -470,6 +470,8 @@ impl Context {
             gl::COLOR_ARRAY_POINTER => Array::Color,
             gl::EDGE_FLAG_ARRAY_POINTER => Array::EdgeFlag,
             gl::TEXTURE_COORD_ARRAY_POINTER => Array::TexCoord,
+            gl::FEEDBACK_BUFFER_POINTER => return Some(self.feedback_client() as *const u8),
+            gl::SELECTION_BUFFER_POINTER => return Some(self.select_client() as *const u8),
             _ => {
                 self.set_error(gl::INVALID_ENUM);
                 return None;

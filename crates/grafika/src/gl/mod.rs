@@ -224,6 +224,7 @@ pub struct Context {
     render_mode: u32,
     /// Selection's buffer, name stack and pending hit.
     select: ops::select::Selection,
+    feedback: ops::feedback::Feedback,
 }
 
 /// A valid raster position.
@@ -233,6 +234,8 @@ struct RasterPos {
     y: f64,
     z: f64,
     color: [f32; 4],
+    /// GL_CURRENT_RASTER_TEXTURE_COORDS: unit 0's coordinates.
+    tex: [f32; 4],
     /// GL_CURRENT_RASTER_DISTANCE: the fog coordinate of the fragments drawn from here.
     distance: f64,
 }
@@ -317,6 +320,7 @@ impl Context {
                 y: 0.0,
                 z: 0.0,
                 color: [1.0; 4],
+                tex: crate::pipeline::DEFAULT_TEX_COORD,
                 distance: 0.0,
             }),
             zoom: (1.0, 1.0),
@@ -354,6 +358,7 @@ impl Context {
             clear_index: 0.0,
             render_mode: consts::RENDER,
             select: Default::default(),
+            feedback: Default::default(),
         })
     }
 

@@ -195,6 +195,15 @@ impl Context {
                 self.texture_state(other).expect("checked")
             }
             other if self.eval_state(other).is_some() => self.eval_state(other).expect("checked"),
+            consts::CURRENT_RASTER_TEXTURE_COORDS => self
+                .raster
+                .map_or(crate::pipeline::DEFAULT_TEX_COORD, |r| r.tex)
+                .iter()
+                .map(|&v| f64::from(v))
+                .collect(),
+            other if self.feedback_state(other).is_some() => {
+                self.feedback_state(other).expect("checked")
+            }
             other if self.select_state(other).is_some() => {
                 self.select_state(other).expect("checked")
             }

@@ -562,6 +562,7 @@ fn bitmaps_and_draw_pixels_are_fogged_at_the_raster_distance() {
 }
 
 mod eval;
+mod feedback;
 mod random;
 mod select;
 mod state;

@@ -214,25 +214,37 @@ impl Textures {
     /// target, with its function, generation and matrix.
     pub(crate) fn pipeline_units(&self) -> [Option<TextureUnit>; MAX_TEXTURE_UNITS] {
         std::array::from_fn(|u| {
-            let unit = &self.units[u];
-            let k = (0..TARGETS).rev().find(|&k| unit.enabled[k])?;
-            let gen = std::array::from_fn(|c| {
-                let g = &unit.gen[c];
-                g.enabled.then_some(match g.mode {
-                    gl::OBJECT_LINEAR => TexGen::ObjectLinear(g.object_plane),
-                    gl::SPHERE_MAP => TexGen::SphereMap,
-                    gl::REFLECTION_MAP => TexGen::ReflectionMap,
-                    gl::NORMAL_MAP => TexGen::NormalMap,
-                    _ => TexGen::EyeLinear(g.eye_plane),
-                })
-            });
-            Some(TextureUnit {
-                texture: self.bound(u, k).clone(),
-                env: unit.env,
-                gen,
-                matrix: *unit.stack.0.last().expect("a matrix stack is never empty"),
-            })
+            let k = (0..TARGETS).rev().find(|&k| self.units[u].enabled[k])?;
+            Some(self.unit_for(u, k))
         })
+    }
+
+    /// Unit `u` as it makes texture coordinates (its generation and matrix; the 2D texture
+    /// bound to it), whether or not a target is enabled: what feedback and the raster position
+    /// report.
+    pub(crate) fn coordinate_unit(&self, u: usize) -> TextureUnit {
+        self.unit_for(u, 1)
+    }
+
+    /// Unit `u` sampling its texture of target index `k`.
+    fn unit_for(&self, u: usize, k: usize) -> TextureUnit {
+        let unit = &self.units[u];
+        let gen = std::array::from_fn(|c| {
+            let g = &unit.gen[c];
+            g.enabled.then_some(match g.mode {
+                gl::OBJECT_LINEAR => TexGen::ObjectLinear(g.object_plane),
+                gl::SPHERE_MAP => TexGen::SphereMap,
+                gl::REFLECTION_MAP => TexGen::ReflectionMap,
+                gl::NORMAL_MAP => TexGen::NormalMap,
+                _ => TexGen::EyeLinear(g.eye_plane),
+            })
+        });
+        TextureUnit {
+            texture: self.bound(u, k).clone(),
+            env: unit.env,
+            gen,
+            matrix: *unit.stack.0.last().expect("a matrix stack is never empty"),
+        }
     }
 }
 

@@ -20,6 +20,7 @@
 mod assembly;
 mod attributes;
 mod bins;
+mod feedback;
 mod fragment;
 pub mod framebuffer;
 mod line;
@@ -30,6 +31,7 @@ mod texturing;
 mod triangle;
 mod vertex;
 
+pub use feedback::{feedback, FeedbackPrimitive, FeedbackVertex};
 pub use framebuffer::Framebuffer;
 pub use setup::{clip_volume, window_from_ndc, writable_rect, Derived};
 pub use state::{
@@ -39,7 +41,7 @@ pub use state::{
 };
 pub use texturing::{TexEnv, TexGen, TextureUnit, DEFAULT_TEX_COORD, MAX_TEXTURE_UNITS};
 pub use triangle::SUBPIXEL_BITS;
-pub use vertex::{raster_color, raster_position};
+pub use vertex::{raster_color, raster_position, tex_coords};
 
 use crate::clip::homogeneous::ClipVertex;
 use crate::light::Rgba;

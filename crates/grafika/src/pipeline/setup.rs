@@ -242,6 +242,24 @@ impl Derived {
     }
 }
 
+/// Facing (stage 5): whether the (clipped) polygon `win` is front-facing, from its winding in
+/// window coordinates; `None` when it is degenerate or culled.
+pub(super) fn facing(state: &State, win: &[WindowVertex]) -> Option<bool> {
+    let area: f64 = (1..win.len() - 1)
+        .map(|k| triangle::signed_area(&[win[0], win[k], win[k + 1]]))
+        .sum();
+    if area == 0.0 || !area.is_finite() {
+        return None;
+    }
+    let front = (area > 0.0) == (state.front_face == Winding::CounterClockwise);
+    match state.cull {
+        Some(Face::FrontAndBack) => None,
+        Some(Face::Front) if front => None,
+        Some(Face::Back) if !front => None,
+        _ => Some(front),
+    }
+}
+
 /// The most chunks [`prepare_all`] splits the primitives into.
 const MAX_CHUNKS: usize = 16;
 
@@ -346,20 +364,9 @@ fn prepare<const N: usize>(
                 if win.len() != corners.len() {
                     continue;
                 }
-                // 5. Facing: the winding of the (clipped) polygon in window coordinates.
-                let area: f64 = (1..win.len() - 1)
-                    .map(|k| triangle::signed_area(&[win[0], win[k], win[k + 1]]))
-                    .sum();
-                if area == 0.0 || !area.is_finite() {
+                let Some(front) = facing(state, &win) else {
                     continue;
-                }
-                let front = (area > 0.0) == (state.front_face == Winding::CounterClockwise);
-                match state.cull {
-                    Some(Face::FrontAndBack) => continue,
-                    Some(Face::Front) if front => continue,
-                    Some(Face::Back) if !front => continue,
-                    _ => {}
-                }
+                };
                 let back = !front && two_side;
                 let provoking_color = verts[provoking].attributes.color(back);
                 let polygon_mode = state.polygon_mode[usize::from(!front)];

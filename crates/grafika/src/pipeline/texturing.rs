@@ -95,7 +95,7 @@ impl TextureUnit {
     /// The unit's texture coordinates of a vertex: `given` with the generated ones replaced
     /// (object position `object`, eye position `eye`, eye normal `normal`), through the
     /// texture matrix.
-    pub(super) fn coordinates(
+    pub(crate) fn coordinates(
         &self,
         given: [f32; 4],
         object: Vec4,

@@ -10,6 +10,7 @@ use super::attributes::Attrs;
 #[cfg(feature = "parallel")]
 use super::pool;
 use super::setup::{window_from_ndc, Derived};
+use super::texturing::TextureUnit;
 use super::{ColorMaterial, NormalFix, Shading, State, Vertex};
 use crate::clip::homogeneous::ClipVertex;
 use crate::light::{Lighting, Material, Rgba};
@@ -53,7 +54,7 @@ impl NormalTransform {
         }
     }
 
-    fn apply(&self, n: Vec3) -> Vec3 {
+    pub(super) fn apply(&self, n: Vec3) -> Vec3 {
         let n = self.matrix.transform_direction(n);
         match self.fix {
             NormalFix::None => n,
@@ -92,6 +93,20 @@ pub fn raster_color(state: &State, p: Vec4, normal: Vec3, color: Rgba) -> Rgba {
     let material = material_for(&l.front, l.color_material_for(false), color);
     Lighting::new(&material, &l.lights, &l.model)
         .shade(eye, NormalTransform::new(state).apply(normal))
+}
+
+/// The texture coordinates `unit` gives a vertex at `p` with `normal` and the coordinates
+/// `given` (generated where the unit generates them, through its texture matrix): the raster
+/// position's (GL_CURRENT_RASTER_TEXTURE_COORDS), and feedback's for any vertex.
+pub fn tex_coords(
+    state: &State,
+    unit: &TextureUnit,
+    p: Vec4,
+    normal: Vec3,
+    given: [f32; 4],
+) -> [f32; 4] {
+    let eye4 = state.modelview * p;
+    unit.coordinates(given, p, eye4, NormalTransform::new(state).apply(normal))
 }
 
 /// glRasterPos (OpenGL 1.5 §2.13): `p` in object coordinates through the modelview and

@@ -14,6 +14,7 @@ mod selection;
 mod state;
 mod texture_units;
 mod textures;
+mod transfer;
 
 pub(crate) use buffers::*;
 pub(crate) use primitives::*;

@@ -14,8 +14,8 @@ pub(super) fn clear(c: &mut Context, mask: u32) {
     if mask & !known != 0 {
         return c.set_error(gl::INVALID_VALUE);
     }
-    if c.render_mode == gl::SELECT {
-        return; // selection draws nothing, glClear included (as Mesa does)
+    if c.render_mode != gl::RENDER {
+        return; // selection and feedback draw nothing, glClear included (as Mesa does)
     }
     if mask & gl::COLOR_BUFFER_BIT != 0 {
         let v = c.clear_color.map(crate::color::to_byte_f32);

@@ -22,6 +22,7 @@ pub(super) mod attrib;
 pub(super) mod enable;
 pub(super) mod enums;
 pub(super) mod eval;
+pub(super) mod feedback;
 pub(super) mod fragment;
 pub(super) mod frame;
 pub(super) mod lighting;
@@ -398,6 +399,11 @@ gl_ops! {
     "glClearIndex" => ClearIndex, clear_index(c: f32) => frame::clear_index [KEEPS_DERIVED];
     /// glSelectBuffer(size, buffer): the buffer itself is the C ABI's; here its size.
     "glSelectBuffer" => SelectBuffer, select_buffer(size: i32) => select::select_buffer [IMMEDIATE KEEPS_DERIVED];
+    /// glFeedbackBuffer(size, type, buffer): the buffer itself is the C ABI's; here its size
+    /// and type.
+    "glFeedbackBuffer" => FeedbackBuffer, feedback_buffer(size: i32, kind: u32) => feedback::feedback_buffer [IMMEDIATE KEEPS_DERIVED];
+    /// glPassThrough(token).
+    "glPassThrough" => PassThrough, pass_through(token: f32) => feedback::pass_through [KEEPS_DERIVED];
     /// glInitNames().
     "glInitNames" => InitNames, init_names() => select::init_names [KEEPS_DERIVED];
     /// glPushName(name).

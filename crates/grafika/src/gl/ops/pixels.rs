@@ -39,16 +39,16 @@ pub(super) fn draw_pixels(
     kind: u32,
     data: Vec<u8>,
 ) {
-    if c.render_mode == gl::SELECT {
-        return; // selection draws nothing
+    if c.render_mode == gl::SELECT || c.feedback_raster(gl::DRAW_PIXEL_TOKEN) {
+        return; // selection and feedback draw nothing
     }
     c.draw_pixel_rect(width, height, format, kind, &data);
 }
 
 /// glCopyPixels.
 pub(super) fn copy_pixels(c: &mut Context, x: i32, y: i32, width: i32, height: i32, kind: u32) {
-    if c.render_mode == gl::SELECT {
-        return; // selection draws nothing
+    if c.render_mode == gl::SELECT || c.feedback_raster(gl::COPY_PIXEL_TOKEN) {
+        return; // selection and feedback draw nothing
     }
     c.copy_pixel_rect(x, y, width, height, kind);
 }
@@ -209,12 +209,16 @@ impl Context {
         let st = self.pipeline_state();
         let p = vec4(x, y, z, w);
         let color = crate::pipeline::raster_color(&st, p, self.normal, self.color);
+        let unit = self.tex.coordinate_unit(0);
+        let tex =
+            crate::pipeline::tex_coords(&st, &unit, p, self.normal, self.tex.units[0].current);
         self.raster =
             crate::pipeline::raster_position(&st, p).map(|(x, y, z, distance)| RasterPos {
                 x,
                 y,
                 z,
                 color,
+                tex,
                 distance,
             });
     }
@@ -244,7 +248,7 @@ impl Context {
         let x0 = (rp.x - f64::from(origin.0) + EDGE_EPSILON).floor() as i32;
         let y0 = (rp.y - f64::from(origin.1) + EDGE_EPSILON).floor() as i32;
         let st = self.pipeline_state();
-        if self.render_mode == gl::SELECT {
+        if self.render_mode == gl::SELECT || self.feedback_raster(gl::BITMAP_TOKEN) {
             // Nothing is drawn; the raster position still moves.
             if let Some(r) = self.raster.as_mut() {
                 r.x += f64::from(moves.0);

@@ -3,9 +3,8 @@
 //! glDrawPixels and glCopyPixels) sets the hit flag and widens the hit's window-depth range;
 //! a change of the name stack (glInitNames, glPushName, glPopName, glLoadName) or leaving
 //! selection mode writes the hit record — the stack's depth, the minimum and maximum depth
-//! scaled to 2³² − 1, the names — into the buffer glSelectBuffer gave. Feedback mode is not
-//! built: glRenderMode(GL_FEEDBACK) reports GL_INVALID_OPERATION, as it does without a
-//! feedback buffer.
+//! scaled to 2³² − 1, the names — into the buffer glSelectBuffer gave. glRenderMode, which
+//! switches among rendering, selection and feedback (`feedback.rs`), is here.
 
 use crate::gl::consts as gl;
 use crate::gl::Context;
@@ -113,9 +112,10 @@ pub(super) fn select_buffer(c: &mut Context, size: i32) {
 }
 
 impl Context {
-    /// glRenderMode(mode): the number of hit records when leaving selection mode (−1 if the
-    /// buffer overflowed), 0 otherwise; GL_INVALID_OPERATION entering selection without a
-    /// buffer, or feedback (not built), or between glBegin and glEnd.
+    /// glRenderMode(mode): the number of hit records when leaving selection mode, of values
+    /// when leaving feedback mode (−1 if the buffer overflowed), 0 otherwise;
+    /// GL_INVALID_OPERATION entering selection or feedback without its buffer, or between
+    /// glBegin and glEnd.
     pub fn render_mode(&mut self, mode: u32) -> i32 {
         if self.begin.is_some() {
             self.set_error(gl::INVALID_OPERATION);
@@ -125,7 +125,9 @@ impl Context {
             self.set_error(gl::INVALID_ENUM);
             return 0;
         }
-        if mode == gl::FEEDBACK || (mode == gl::SELECT && self.select.size.is_none()) {
+        if (mode == gl::FEEDBACK && !self.has_feedback_buffer())
+            || (mode == gl::SELECT && self.select.size.is_none())
+        {
             self.set_error(gl::INVALID_OPERATION);
             return 0;
         }
@@ -140,11 +142,16 @@ impl Context {
             self.select.overflow = false;
             self.select.names.clear();
             n
+        } else if self.render_mode == gl::FEEDBACK {
+            self.end_feedback()
         } else {
             0
         };
         if mode == gl::SELECT {
             self.select.records.clear();
+        }
+        if mode == gl::FEEDBACK {
+            self.begin_feedback();
         }
         self.render_mode = mode;
         self.derived = None;

@@ -129,6 +129,14 @@ impl Context {
             self.material_pending = [0; 2];
             return;
         }
+        if self.render_mode == gl::FEEDBACK {
+            let mut out = Vec::new();
+            let unit = self.tex.coordinate_unit(0);
+            pipeline::feedback(&derived, m, vertices, &unit, &mut out);
+            self.feedback_primitives(&out);
+            self.material_pending = [0; 2];
+            return;
+        }
         pipeline::draw_derived(&mut self.fb, &derived, m, vertices, pipeline::threads());
         self.material_pending = [0; 2];
     }

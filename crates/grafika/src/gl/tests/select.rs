@@ -12,7 +12,7 @@ fn selection_errors_overflow_and_draws_nothing() {
     assert_eq!(
         c.get_error(),
         gl::INVALID_OPERATION,
-        "feedback is not built"
+        "no feedback buffer yet"
     );
     assert_eq!(c.render_mode(0x1234), 0);
     assert_eq!(c.get_error(), gl::INVALID_ENUM);
