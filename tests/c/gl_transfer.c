@@ -177,11 +177,151 @@ static void feedback(const char *prefix) {
     glDisable(GL_CULL_FACE);
 }
 
+/* Pixel transfer as llvmpipe does it as the specification says: scale and bias on
+ * glDrawPixels, glCopyPixels and glReadPixels, colour maps on glTexImage2D, colour indices
+ * drawn through the I_TO_* maps; stencil indices drawn and depth copied as they are; the maps
+ * read back (also as integers) printed to OUT_PREFIX-pixel_transfer.txt. */
+static void pixel_transfer(const char *prefix) {
+    static GLubyte ramp[32 * 16 * 3], index[16 * 16], stencil[16 * 16], back[24 * 24 * 4];
+    for (int j = 0; j < 16; j++)
+        for (int i = 0; i < 32; i++) {
+            GLubyte *p = ramp + 3 * (j * 32 + i);
+            p[0] = (GLubyte)(i * 8); p[1] = (GLubyte)(j * 16); p[2] = (GLubyte)(255 - i * 8);
+        }
+    for (int j = 0; j < 16; j++)
+        for (int i = 0; i < 16; i++) {
+            index[j * 16 + i] = (GLubyte)((i / 4 + j / 4) % 4);
+            stencil[j * 16 + i] = (GLubyte)((i + j) / 8);
+        }
+    glClearColor(0.1f, 0.1f, 0.15f, 1);
+    glClearStencil(0);
+    glClearDepth(1);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    glMatrixMode(GL_PROJECTION); glLoadIdentity(); glOrtho(0, 200, 0, 100, -1, 1);
+    glMatrixMode(GL_MODELVIEW); glLoadIdentity();
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    /* 1. The ramp as it is, then scaled and biased. */
+    glRasterPos2i(4, 80); glDrawPixels(32, 16, GL_RGB, GL_UNSIGNED_BYTE, ramp);
+    glPixelTransferf(GL_RED_SCALE, 0.5f); glPixelTransferf(GL_GREEN_BIAS, 0.25f);
+    glPixelTransferf(GL_BLUE_SCALE, 2); glPixelTransferf(GL_BLUE_BIAS, -0.5f);
+    glRasterPos2i(40, 80); glDrawPixels(32, 16, GL_RGB, GL_UNSIGNED_BYTE, ramp);
+    glPixelTransferf(GL_RED_SCALE, 1); glPixelTransferf(GL_GREEN_BIAS, 0);
+    glPixelTransferf(GL_BLUE_SCALE, 1); glPixelTransferf(GL_BLUE_BIAS, 0);
+    /* 2, 3. A texture made under colour maps — red reversed in 8 steps, green in 2, blue a
+     * 256-entry ramp — and drawn without them. (The maps apply to glDrawPixels too, but
+     * llvmpipe looks them up there in a 32-texel resampling that is not the specification's
+     * entry round(c · (size − 1)), and not for blue: unit-tested, not compared. Its texture
+     * uploads look them up exactly.) */
+    GLfloat red[8], green[2] = {0.2f, 0.9f}, blue[256];
+    for (int i = 0; i < 8; i++) red[i] = 1.0f - i / 7.0f;
+    for (int i = 0; i < 256; i++) blue[i] = i / 255.0f;
+    glPixelMapfv(GL_PIXEL_MAP_R_TO_R, 8, red);
+    glPixelMapfv(GL_PIXEL_MAP_G_TO_G, 2, green);
+    glPixelMapfv(GL_PIXEL_MAP_B_TO_B, 256, blue);
+    glPixelTransferi(GL_MAP_COLOR, GL_TRUE);
+    GLuint tex;
+    glGenTextures(1, &tex);
+    glBindTexture(GL_TEXTURE_2D, tex);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 32, 16, 0, GL_RGB, GL_UNSIGNED_BYTE, ramp);
+    glPixelTransferi(GL_MAP_COLOR, GL_FALSE);
+    glEnable(GL_TEXTURE_2D);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+    glBegin(GL_QUADS);
+    glTexCoord2f(0, 0); glVertex2f(112.1f, 80.1f);
+    glTexCoord2f(1, 0); glVertex2f(144.1f, 80.1f);
+    glTexCoord2f(1, 1); glVertex2f(144.1f, 96.1f);
+    glTexCoord2f(0, 1); glVertex2f(112.1f, 96.1f);
+    glEnd();
+    glDisable(GL_TEXTURE_2D);
+    /* 4. Colour indices through a four-colour palette. (GL_INDEX_SHIFT and _OFFSET apply to
+     * them too, but llvmpipe's glDrawPixels ignores them: unit-tested, not compared.) */
+    GLfloat ir[4] = {1, 0, 0, 1}, ig[4] = {0, 1, 0, 1}, ib[4] = {0, 0, 1, 0}, ia[4] = {1, 1, 1, 1};
+    glPixelMapfv(GL_PIXEL_MAP_I_TO_R, 4, ir);
+    glPixelMapfv(GL_PIXEL_MAP_I_TO_G, 4, ig);
+    glPixelMapfv(GL_PIXEL_MAP_I_TO_B, 4, ib);
+    glPixelMapfv(GL_PIXEL_MAP_I_TO_A, 4, ia);
+    glRasterPos2i(150, 80); glDrawPixels(16, 16, GL_COLOR_INDEX, GL_UNSIGNED_BYTE, index);
+    /* 5. Stencil indices (0 to 3), then a quad where the stencil is 3. (The shift, offset and
+     * GL_MAP_STENCIL apply to them too, but Mesa's llvmpipe ignores them for glDrawPixels: that
+     * is unit-tested, not compared.) */
+    GLuint s_to_s[8] = {0, 3, 0, 3, 1, 1, 1, 1};
+    glPixelMapuiv(GL_PIXEL_MAP_S_TO_S, 8, s_to_s);
+    glRasterPos2i(4, 50); glDrawPixels(16, 16, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, stencil);
+    glEnable(GL_STENCIL_TEST);
+    glStencilFunc(GL_EQUAL, 3, 0xff);
+    glColor3f(1, 0.8f, 0.2f);
+    glRecti(0, 45, 30, 70);
+    glDisable(GL_STENCIL_TEST);
+    /* 6. glCopyPixels of the first ramp with a red scale. */
+    glPixelTransferf(GL_RED_SCALE, 3);
+    glRasterPos2i(40, 50); glCopyPixels(4, 80, 32, 16, GL_COLOR);
+    glPixelTransferf(GL_RED_SCALE, 1);
+    /* 7. glReadPixels of the second ramp with a green scale, drawn back as it was read. */
+    glPixelTransferf(GL_GREEN_SCALE, 0);
+    glPixelTransferf(GL_ALPHA_BIAS, -0.5f);
+    glReadPixels(40, 80, 24, 24, GL_RGBA, GL_UNSIGNED_BYTE, back);
+    glPixelTransferf(GL_GREEN_SCALE, 1);
+    glPixelTransferf(GL_ALPHA_BIAS, 0);
+    glEnable(GL_BLEND); glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glRasterPos2i(76, 45); glDrawPixels(24, 24, GL_RGBA, GL_UNSIGNED_BYTE, back);
+    glDisable(GL_BLEND);
+    /* 8. glCopyPixels of depth: a triangle's depths copied through the depth test (what is
+     * nearer than the cleared 1 shows in the raster colour). (GL_DEPTH_SCALE and _BIAS apply
+     * to the copy too, but Mesa's llvmpipe ignores them there: unit-tested, not compared.) */
+    glEnable(GL_DEPTH_TEST);
+    glColor3f(0.3f, 0.3f, 0.8f);
+    glBegin(GL_TRIANGLES); glVertex3f(110, 10, 0.5f); glVertex3f(150, 10, -0.5f); glVertex3f(130, 40, 0); glEnd();
+    glColor3f(0.9f, 0.3f, 0.6f);
+    glRasterPos2i(155, 10); glCopyPixels(110, 10, 40, 32, GL_DEPTH);
+    glDisable(GL_DEPTH_TEST);
+
+    char path[512];
+    snprintf(path, sizeof path, "%s-pixel_transfer.txt", prefix);
+    FILE *f = fopen(path, "w");
+    if (!f) return;
+    GLuint ui[8]; GLushort us[8]; GLfloat fv[8];
+    GLint size;
+    glGetIntegerv(GL_PIXEL_MAP_R_TO_R_SIZE, &size);
+    glGetPixelMapuiv(GL_PIXEL_MAP_R_TO_R, ui);
+    glGetPixelMapusv(GL_PIXEL_MAP_R_TO_R, us);
+    fprintf(f, "R_TO_R %d:", size);
+    for (int i = 0; i < size; i++) fprintf(f, " %u/%u", ui[i], (unsigned)us[i]);
+    glGetIntegerv(GL_PIXEL_MAP_S_TO_S_SIZE, &size);
+    glGetPixelMapfv(GL_PIXEL_MAP_S_TO_S, fv);
+    glGetPixelMapusv(GL_PIXEL_MAP_S_TO_S, us);
+    fprintf(f, "\nS_TO_S %d:", size);
+    for (int i = 0; i < size; i++) fprintf(f, " %.3f/%u", fv[i], (unsigned)us[i]);
+    GLushort half[2] = {0, 32768};
+    glPixelMapusv(GL_PIXEL_MAP_A_TO_A, 2, half);
+    glGetPixelMapfv(GL_PIXEL_MAP_A_TO_A, fv);
+    fprintf(f, "\nA_TO_A from ushorts: %.4f %.4f\n", fv[0], fv[1]);
+    GLint max; glGetIntegerv(GL_MAX_PIXEL_MAP_TABLE, &max);
+    GLfloat scale; glGetFloatv(GL_RED_SCALE, &scale);
+    fprintf(f, "max %d, red scale %.3f\n", max, scale);
+    /* Errors: a size not a power of two for an index map, a size of 0, a bad map, a bad
+     * transfer parameter. */
+    glPixelMapfv(GL_PIXEL_MAP_I_TO_R, 3, ir);
+    fprintf(f, "errors: %#x", glGetError());
+    glPixelMapfv(GL_PIXEL_MAP_R_TO_R, 0, red);
+    fprintf(f, " %#x", glGetError());
+    glPixelMapfv(GL_PIXEL_MAP_R_TO_R + 4, 1, red);
+    fprintf(f, " %#x", glGetError());
+    glPixelTransferi(GL_ZOOM_X, 1);
+    fprintf(f, " %#x\n", glGetError());
+    fclose(f);
+}
+
 int main(int argc, char **argv) {
     if (argc != 2) { fprintf(stderr, "usage: %s OUT_PREFIX\n", argv[0]); return 2; }
     if (!fresh(200, 100)) return 1;
     feedback(argv[1]);
     if (!save(argv[1], "feedback")) return 1;
+    if (!fresh(200, 100)) return 1;
+    pixel_transfer(argv[1]);
+    if (!save(argv[1], "pixel_transfer")) return 1;
     OSMesaDestroyContext(ctx);
     return 0;
 }

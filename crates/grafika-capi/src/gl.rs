@@ -20,11 +20,13 @@ mod forms;
 mod index;
 pub mod refused;
 mod texture;
+mod transfer;
 pub use eval::GL_EVAL;
 pub use forms::{GL_FORMS, GL_VECTOR_FORMS};
 pub use index::GL_INDEX;
 pub use refused::GL_REFUSED;
 pub use texture::{GL_TEXTURE, GL_TEXTURE_VECTORS};
+pub use transfer::GL_TRANSFER;
 
 /// Runs `f` on the current context (nothing without one).
 #[inline]

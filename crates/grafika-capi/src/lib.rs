@@ -89,7 +89,7 @@ pub(crate) use c_api;
 
 /// Every prototype with its header: gl.h, glu.h, glut.h (freeglut's API), osmesa.h.
 pub fn all_prototypes() -> Vec<(&'static str, &'static Prototype)> {
-    let tables: [(&str, &[Prototype]); 11] = [
+    let tables: [(&str, &[Prototype]); 12] = [
         ("gl", gl::GL_EVAL),
         ("gl", gl::GL_INDEX),
         ("gl", gl::GL_REFUSED),
@@ -98,6 +98,7 @@ pub fn all_prototypes() -> Vec<(&'static str, &'static Prototype)> {
         ("gl", gl::GL_VECTOR_FORMS),
         ("gl", gl::GL_TEXTURE),
         ("gl", gl::GL_TEXTURE_VECTORS),
+        ("gl", gl::GL_TRANSFER),
         ("glu", glu::GLU),
         ("glut", glut::GLUT),
         ("osmesa", osmesa::OSMESA),

@@ -233,7 +233,7 @@ const OSMESA_PROGRAMS: &[(&str, &str, &[&str])] = &[
             "tex_cube",
         ],
     ),
-    ("gl_transfer", "gl", &["feedback"]),
+    ("gl_transfer", "gl", &["feedback", "pixel_transfer"]),
     ("lit_scenes", "pipeline", &["gouraud", "flat", "spot"]),
 ];
 
@@ -289,7 +289,7 @@ fn suite(way: Way) {
                 let mesa = std::fs::read_to_string(&mesa).unwrap();
                 match *name {
                     "selection" => common::compare_hit_records(&ours, &mesa),
-                    _ => common::compare_feedback(&ours, &mesa),
+                    _ => common::compare_printed(&ours, &mesa),
                 }
             }
         }

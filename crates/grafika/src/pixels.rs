@@ -17,6 +17,9 @@
 
 use crate::gl::consts as gl;
 
+mod transfer;
+pub use transfer::{is_index_map, map_slot, Groups, Transfer, MAX_PIXEL_MAP};
+
 /// glPixelStore's unpacking (or packing) settings.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Store {

@@ -11,13 +11,16 @@ root="$(cd "$here/../../.." && pwd)"
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 exercises="gouraud_triangle three_points polygon line midpoint_circle stippled_pentagon die lit_die rainbow animation projected_shadow shadow_volume"
-transfer="feedback"
+transfer="feedback pixel_transfer"
 textures="tex_filters tex_wrap tex_env tex_gen tex_units tex_copy tex_combine tex_cube"
 programs="modes polygon_modes depth_funcs sizes matrix_stack projections display_lists vertex_arrays blending two_sided pixels pixel_formats read_formats alpha_test copy_pixels fog clip_planes stencil accum polygon_offset quadrics edge_flags color_material fragment_ops quad_lists attrib_stack client_arrays evaluators selection"
 for src in gl_exercises gl_programs gl_textures gl_transfer; do
     cc -O1 -o "$tmp/$src" "$root/tests/c/$src.c" $(pkg-config --cflags --libs osmesa glu) -lGL -lm
     GALLIUM_DRIVER=llvmpipe "$tmp/$src" "$tmp/llvmpipe"
-    GALLIUM_DRIVER=softpipe "$tmp/$src" "$tmp/softpipe" || echo "$src: softpipe failed (its pictures are not compared)"
+    # softpipe (Mesa 22.3.6) crashes in gl_transfer's feedback mode and hangs in its pixel
+    # transfer: it is not run on it.
+    [ "$src" = gl_transfer ] && continue
+    GALLIUM_DRIVER=softpipe "$tmp/$src" "$tmp/softpipe"
 done
 glut="glut_solids glut_wires lighting glut_teapot bitmap_text stroke_text"
 cc -O1 -o "$tmp/glut_programs" "$root/tests/c/glut_programs.c" -lglut -lGLU -lGL -lm
@@ -31,6 +34,8 @@ echo "selection records: softpipe vs llvmpipe: $(cmp -s "$tmp/llvmpipe-selection
 # Feedback's buffer, printed by gl_transfer (compared as text, numbers within 0.002). softpipe
 # (Mesa 22.3.6) crashes in feedback mode: only llvmpipe's is taken.
 cp "$tmp/llvmpipe-feedback.txt" "$here/feedback.txt"
+# The pixel maps gl_transfer reads back (compared as text). softpipe hangs on gl_transfer.
+cp "$tmp/llvmpipe-pixel_transfer.txt" "$here/pixel_transfer.txt"
 for name in $exercises $programs $textures $transfer $glut; do
     python3 "$here/../raster/ppm_to_png.py" "$tmp/llvmpipe-$name.ppm" "$here/$name.png"
     [ -f "$tmp/softpipe-$name.ppm" ] || continue

@@ -189,6 +189,8 @@ pub struct Context {
     raster: Option<RasterPos>,
     list_base: u32,
     zoom: (f32, f32),
+    /// glPixelTransfer and glPixelMap.
+    transfer: crate::pixels::Transfer,
     /// glPixelStore's unpacking settings (GL_UNPACK_*).
     unpack: crate::pixels::Store,
     /// glPixelStore's packing settings (GL_PACK_*; glReadPixels honours the alignment).
@@ -324,6 +326,7 @@ impl Context {
                 distance: 0.0,
             }),
             zoom: (1.0, 1.0),
+            transfer: Default::default(),
             list_base: 0,
             unpack: crate::pixels::Store::default(),
             pack: crate::pixels::Store::default(),

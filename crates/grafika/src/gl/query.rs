@@ -123,6 +123,9 @@ impl Context {
             consts::ALPHA_TEST_FUNC => vec![f64::from(ops::enums::compare_enum(self.alpha_func.0))],
             consts::ALPHA_TEST_REF => vec![self.alpha_func.1.into()],
             consts::LIST_BASE => vec![f64::from(self.list_base)],
+            other if self.transfer_state(other).is_some() => {
+                self.transfer_state(other).expect("checked")
+            }
             consts::ZOOM_X => vec![self.zoom.0.into()],
             consts::ZOOM_Y => vec![self.zoom.1.into()],
             consts::UNPACK_ALIGNMENT => vec![self.unpack.alignment as f64],

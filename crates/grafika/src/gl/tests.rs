@@ -567,3 +567,4 @@ mod random;
 mod select;
 mod state;
 mod texture;
+mod transfer;

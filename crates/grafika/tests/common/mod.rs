@@ -89,19 +89,22 @@ pub fn compare(area: &str, name: &str, ours: &grafika::Canvas) {
     }
 }
 
-/// Feedback buffers printed one primitive a line (as tests/c/gl_transfer.c prints them) match
-/// Mesa's: the same lines with the same words, every number within 0.002 (they are printed with
-/// three decimals; Mesa computes in single precision, grafika in double). Mesa's gallium
+/// Values a program printed (feedback buffers one primitive a line, pixel maps, as
+/// tests/c/gl_transfer.c prints them) match Mesa's: the same lines with the same words (split
+/// at spaces and slashes), every
+/// number within 0.002 or 10⁻⁷ of its size (they are printed with three decimals, or as 32-bit
+/// integers; Mesa computes in single precision, grafika in double). Mesa's gallium
 /// drivers report every line segment as GL_LINE_TOKEN; grafika reports GL_LINE_RESET_TOKEN
 /// where the stipple restarts, as the specification says (§5.3), so "line-reset" reads as
 /// "line".
 #[allow(dead_code)] // not every test file has feedback text
-pub fn compare_feedback(ours: &str, mesa: &str) {
+pub fn compare_printed(ours: &str, mesa: &str) {
     let (a, b): (Vec<&str>, Vec<&str>) = (ours.lines().collect(), mesa.lines().collect());
     assert_eq!(a.len(), b.len(), "ours:\n{ours}\nMesa:\n{mesa}");
     for (x, y) in a.iter().zip(&b) {
         let words = |l: &str| -> Vec<String> {
-            l.split_whitespace()
+            l.split(|c: char| c.is_whitespace() || c == '/')
+                .filter(|w| !w.is_empty())
                 .map(|w| if w == "line-reset" { "line" } else { w }.to_string())
                 .collect()
         };
@@ -109,7 +112,10 @@ pub fn compare_feedback(ours: &str, mesa: &str) {
         assert_eq!(wx.len(), wy.len(), "{x}\nagainst Mesa's\n{y}");
         for (p, q) in wx.iter().zip(&wy) {
             match (p.parse::<f64>(), q.parse::<f64>()) {
-                (Ok(u), Ok(v)) => assert!((u - v).abs() <= 0.002, "{x}\nagainst Mesa's\n{y}"),
+                (Ok(u), Ok(v)) => assert!(
+                    (u - v).abs() <= 0.002f64.max(v.abs() * 1e-7),
+                    "{x}\nagainst Mesa's\n{y}"
+                ),
                 _ => assert_eq!(p, q, "{x}\nagainst Mesa's\n{y}"),
             }
         }

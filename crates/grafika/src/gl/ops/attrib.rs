@@ -114,7 +114,7 @@ impl Context {
             copy!(d, s; polygon_stipple);
         }
         if on(gl::PIXEL_MODE_BIT) {
-            copy!(d, s; zoom);
+            copy!(d, s; zoom, transfer);
         }
         if on(gl::LIGHTING_BIT) {
             copy!(d, s; caps.color_material, color_material_mode, color_material_face,

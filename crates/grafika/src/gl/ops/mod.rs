@@ -268,6 +268,11 @@ gl_ops! {
     /// copies are not implemented: GL_INVALID_ENUM).
     "glCopyPixels" => CopyPixels, copy_pixels(x: i32, y: i32, width: i32, height: i32, kind: u32) => pixels::copy_pixels [KEEPS_DERIVED];
     /// glPixelZoom(xfactor, yfactor).
+    "glPixelTransfer" => PixelTransfer, pixel_transfer(pname: u32, param: f64) => pixels::pixel_transfer [KEEPS_DERIVED];
+    /// glPixelMap{fv,uiv,usv}(map, size, values): `values` as floats (the C ABI converts the
+    /// integer forms).
+    "glPixelMap" => PixelMap, pixel_map(map: u32, values: Vec<f64>) => pixels::pixel_map [KEEPS_DERIVED];
+    /// glPixelZoom(x, y).
     "glPixelZoom" => PixelZoom, pixel_zoom(x: f32, y: f32) => pixels::pixel_zoom [KEEPS_DERIVED];
     /// glPixelStorei(pname, param): every GL_UNPACK_* and GL_PACK_* parameter (alignment 1, 2,
     /// 4 or 8; the counts not negative).

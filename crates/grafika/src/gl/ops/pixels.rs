@@ -53,6 +53,36 @@ pub(super) fn copy_pixels(c: &mut Context, x: i32, y: i32, width: i32, height: i
     c.copy_pixel_rect(x, y, width, height, kind);
 }
 
+/// glPixelTransfer(pname, param).
+pub(super) fn pixel_transfer(c: &mut Context, pname: u32, param: f64) {
+    let t = &mut c.transfer;
+    let v = if param.is_nan() { 0.0 } else { param };
+    match pname {
+        gl::MAP_COLOR => t.map_color = v != 0.0,
+        gl::MAP_STENCIL => t.map_stencil = v != 0.0,
+        gl::INDEX_SHIFT => t.index_shift = v.round() as i32,
+        gl::INDEX_OFFSET => t.index_offset = v.round() as i32,
+        gl::RED_SCALE => t.scale[0] = v,
+        gl::GREEN_SCALE => t.scale[1] = v,
+        gl::BLUE_SCALE => t.scale[2] = v,
+        gl::ALPHA_SCALE => t.scale[3] = v,
+        gl::RED_BIAS => t.bias[0] = v,
+        gl::GREEN_BIAS => t.bias[1] = v,
+        gl::BLUE_BIAS => t.bias[2] = v,
+        gl::ALPHA_BIAS => t.bias[3] = v,
+        gl::DEPTH_SCALE => t.depth.0 = v,
+        gl::DEPTH_BIAS => t.depth.1 = v,
+        _ => c.set_error(gl::INVALID_ENUM),
+    }
+}
+
+/// glPixelMap(map, values).
+pub(super) fn pixel_map(c: &mut Context, map: u32, values: Vec<f64>) {
+    if let Err(e) = c.transfer.set_map(map, &values) {
+        c.set_error(e);
+    }
+}
+
 /// glPixelZoom: non-finite factors are ignored.
 pub(super) fn pixel_zoom(c: &mut Context, x: f32, y: f32) {
     if x.is_finite() && y.is_finite() {
@@ -294,12 +324,16 @@ impl Context {
         if w == 0 || h == 0 {
             return;
         }
-        let Some(groups) = layout.unpack(data) else {
+        let Some(mut groups) = layout.unpack(data) else {
             return self.set_error(gl::INVALID_VALUE);
         };
         let Some(rp) = self.raster else {
             return;
         };
+        // Pixel transfer, under the state of the time of drawing (a display list keeps the
+        // unpacked image, not the transferred one).
+        self.transfer
+            .apply_all(crate::pixels::Groups::of_format(format), &mut groups);
         let (zx, zy) = (f64::from(self.zoom.0), f64::from(self.zoom.1));
         let (fw, fh) = (self.width, self.height);
         // The window pixels each image pixel covers, zoomed.
@@ -333,8 +367,8 @@ impl Context {
             match format {
                 // Depth from the image, the colour the raster position's.
                 gl::DEPTH_COMPONENT => (g[4].clamp(0.0, 1.0) as f32, fogged(fog, rp.color)),
-                // The default index-to-RGBA maps (one entry, 0): transparent black.
-                gl::COLOR_INDEX => (rp.z as f32, fogged(fog, [0.0; 4])),
+                // The index became RGBA through the GL_PIXEL_MAP_I_TO_* maps (whose default,
+                // one entry 0, gives transparent black).
                 _ => (
                     rp.z as f32,
                     fogged(
@@ -354,10 +388,14 @@ impl Context {
         crate::pipeline::draw_fragments(&mut self.fb, &st, fragments);
     }
 
-    /// glCopyPixels for GL_COLOR: the rectangle as it is now, drawn as glDrawPixels would.
+    /// glCopyPixels: the rectangle of the colour, depth or stencil buffer as it is now, drawn
+    /// as glDrawPixels would draw it (pixel transfer applied once).
     fn copy_pixel_rect(&mut self, x: i32, y: i32, width: i32, height: i32, kind: u32) {
-        if kind != gl::COLOR {
+        if !matches!(kind, gl::COLOR | gl::DEPTH | gl::STENCIL) {
             return self.set_error(gl::INVALID_ENUM);
+        }
+        if kind == gl::STENCIL && self.fb.stencil.is_empty() {
+            return self.set_error(gl::INVALID_OPERATION);
         }
         if width < 0 || height < 0 {
             return self.set_error(gl::INVALID_VALUE);
@@ -369,8 +407,79 @@ impl Context {
         if w.saturating_mul(h) > MAX_RECT_PIXELS {
             return self.set_error(gl::OUT_OF_MEMORY);
         }
-        let data = self.read_rect(x, y, w, h);
-        self.draw_pixel_rect(width, height, gl::RGBA, gl::UNSIGNED_BYTE, &data);
+        let (format, kind, data) = match kind {
+            gl::COLOR => (gl::RGBA, gl::UNSIGNED_BYTE, self.read_rect(x, y, w, h)),
+            gl::DEPTH => {
+                let depths = self.read_buffer_rect(x, y, w, h, |fb, k| fb.depth[k]);
+                let bytes = depths.iter().flat_map(|d| d.to_ne_bytes()).collect();
+                (gl::DEPTH_COMPONENT, gl::FLOAT, bytes)
+            }
+            _ => {
+                let stencil = self.read_buffer_rect(x, y, w, h, |fb, k| fb.stencil[k]);
+                (gl::STENCIL_INDEX, gl::UNSIGNED_BYTE, stencil)
+            }
+        };
+        self.draw_pixel_rect(width, height, format, kind, &data);
+    }
+
+    /// The values `at(framebuffer, index)` of the `w` × `h` rectangle at (x, y), bottom row
+    /// first; the default outside the window.
+    fn read_buffer_rect<T: Copy + Default>(
+        &self,
+        x: i32,
+        y: i32,
+        w: usize,
+        h: usize,
+        at: impl Fn(&crate::pipeline::Framebuffer, usize) -> T,
+    ) -> Vec<T> {
+        let mut out = vec![T::default(); w * h];
+        for j in 0..h {
+            for i in 0..w {
+                let (px, py) = (x.saturating_add(i as i32), y.saturating_add(j as i32));
+                if (0..self.width).contains(&px) && (0..self.height).contains(&py) {
+                    out[j * w + i] = at(&self.fb, (py * self.width + px) as usize);
+                }
+            }
+        }
+        out
+    }
+
+    /// glGetPixelMap(map): the map's entries; `None` and GL_INVALID_ENUM for another enum.
+    pub fn get_pixel_map(&mut self, map: u32) -> Option<Vec<f64>> {
+        match crate::pixels::map_slot(map) {
+            Some(k) => Some(self.transfer.maps[k].clone()),
+            None => {
+                self.set_error(gl::INVALID_ENUM);
+                None
+            }
+        }
+    }
+
+    /// The pixel transfer values of glGet (`None` for another `pname`).
+    pub(crate) fn transfer_state(&self, pname: u32) -> Option<Vec<f64>> {
+        let t = &self.transfer;
+        let flag = |b: bool| vec![if b { 1.0 } else { 0.0 }];
+        Some(match pname {
+            gl::MAP_COLOR => flag(t.map_color),
+            gl::MAP_STENCIL => flag(t.map_stencil),
+            gl::INDEX_SHIFT => vec![f64::from(t.index_shift)],
+            gl::INDEX_OFFSET => vec![f64::from(t.index_offset)],
+            gl::RED_SCALE => vec![t.scale[0]],
+            gl::GREEN_SCALE => vec![t.scale[1]],
+            gl::BLUE_SCALE => vec![t.scale[2]],
+            gl::ALPHA_SCALE => vec![t.scale[3]],
+            gl::RED_BIAS => vec![t.bias[0]],
+            gl::GREEN_BIAS => vec![t.bias[1]],
+            gl::BLUE_BIAS => vec![t.bias[2]],
+            gl::ALPHA_BIAS => vec![t.bias[3]],
+            gl::DEPTH_SCALE => vec![t.depth.0],
+            gl::DEPTH_BIAS => vec![t.depth.1],
+            gl::MAX_PIXEL_MAP_TABLE => vec![crate::pixels::MAX_PIXEL_MAP as f64],
+            p if (gl::PIXEL_MAP_I_TO_I_SIZE..=gl::PIXEL_MAP_A_TO_A_SIZE).contains(&p) => {
+                vec![t.maps[(p - gl::PIXEL_MAP_I_TO_I_SIZE) as usize].len() as f64]
+            }
+            _ => return None,
+        })
     }
 
     /// glPixelStorei for the row alignments.
@@ -511,6 +620,8 @@ impl Context {
                 groups.push(g);
             }
         }
+        self.transfer
+            .apply_all(crate::pixels::Groups::of_format(format), &mut groups);
         self.pack_groups([width, height, 1], format, kind, &groups, out)
     }
 
@@ -541,17 +652,11 @@ impl Context {
 
     /// The colour buffer's `w` × `h` rectangle at (x, y) as tight RGBA bytes, bottom row
     /// first; zeros outside the window (what glCopyPixels draws again).
-    fn read_rect(&self, x: i32, y: i32, w: usize, h: usize) -> Vec<u8> {
-        let mut out = vec![0u8; 4 * w * h];
-        for j in 0..h {
-            for i in 0..w {
-                let at = (x.saturating_add(i as i32), y.saturating_add(j as i32));
-                if let Some(p) = self.fb.color.get(at.0, at.1) {
-                    out[(j * w + i) * 4..][..4].copy_from_slice(&[p.r, p.g, p.b, p.a]);
-                }
-            }
-        }
-        out
+    pub(super) fn read_rect(&self, x: i32, y: i32, w: usize, h: usize) -> Vec<u8> {
+        self.read_buffer_rect(x, y, w, h, |fb, k| fb.color.pixels()[k])
+            .iter()
+            .flat_map(|p| [p.r, p.g, p.b, p.a])
+            .collect()
     }
 }
 

@@ -117,19 +117,16 @@ pub(super) fn copy_tex_sub_image_3d(
 }
 
 impl Context {
-    /// The colour buffer's `w` × `h` rectangle at (x, y) as RGBA groups, bottom row first
-    /// (zeros outside the window).
+    /// The colour buffer's `w` × `h` rectangle at (x, y) as RGBA groups after pixel transfer,
+    /// bottom row first (zeros outside the window).
     fn color_groups(&self, x: i32, y: i32, w: usize, h: usize) -> Vec<[f64; 4]> {
-        let mut out = Vec::with_capacity(w * h);
-        for j in 0..h {
-            for i in 0..w {
-                let at = (x.saturating_add(i as i32), y.saturating_add(j as i32));
-                out.push(self.fb.color.get(at.0, at.1).map_or([0.0; 4], |p| {
-                    [p.r, p.g, p.b, p.a].map(|v| f64::from(v) / 255.0)
-                }));
-            }
-        }
-        out
+        self.read_rect(x, y, w, h)
+            .chunks_exact(4)
+            .map(|p| {
+                let c = [p[0], p[1], p[2], p[3]].map(|v| f64::from(v) / 255.0);
+                self.transfer.color(c)
+            })
+            .collect()
     }
 
     /// glCopyTexImage of `dims` dimensions.

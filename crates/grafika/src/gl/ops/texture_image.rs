@@ -77,7 +77,8 @@ fn canonical(size: [i32; 3]) -> Option<Layout> {
 }
 
 /// Unpacks a texture image op's data under glPixelStore's GL_UNPACK_* settings when the call is
-/// made: into tight RGBA floats (a display list keeps the image as it was read). Colour formats
+/// made: into tight RGBA floats (a display list keeps the image as it was read; pixel transfer
+/// applies when the call executes). Colour formats
 /// only; anything else is left for the call to refuse.
 pub(in crate::gl) fn unpack_image(
     unpack: Store,
@@ -231,7 +232,7 @@ impl Context {
                     if data.len() < layout.extent() {
                         return self.set_error(gl::INVALID_OPERATION);
                     }
-                    let all: Vec<[f64; 4]> = groups(data).collect();
+                    let all: Vec<[f64; 4]> = groups(data).map(|g| self.transfer.color(g)).collect();
                     // The border texels are dropped (as Mesa drops them).
                     let (fw, fh) = (full[0] as usize, full[1] as usize);
                     let b = border as usize;
@@ -294,7 +295,7 @@ impl Context {
         if !valid_level(a.level, k) {
             return self.set_error(gl::INVALID_VALUE);
         }
-        let data: Vec<[f64; 4]> = groups(&a.data).collect();
+        let data: Vec<[f64; 4]> = groups(&a.data).map(|g| self.transfer.color(g)).collect();
         let at = (k, face, a.level);
         self.write_texels(at, a.offset, size, dims, |i| data.get(i).copied());
     }
