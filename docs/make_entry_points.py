@@ -1,8 +1,10 @@
 #!/usr/bin/env python3
 """Writes entry-points.txt: every entry point of OpenGL 1.0-1.3 (core; the ARB_imaging subset of
-1.2 marked as such), GLU 1.3, GLUT (freeglut_std.h) and freeglut's extensions (freeglut_ext.h),
-one "API SECTION NAME" line each, from Debian's headers (libgl-dev's gl.h, libglu1-mesa-dev's
-glu.h, freeglut3-dev's freeglut_std.h and freeglut_ext.h). Only the names are taken. The
+1.2 marked as such; the GL_ARB_multitexture aliases Debian's libGL exports), GLU 1.3, GLUT
+(freeglut_std.h), freeglut's extensions (freeglut_ext.h) and its user-data callbacks
+(freeglut_ucall.h), one "API SECTION NAME" line each, from Debian's headers (libgl-dev's gl.h,
+libglu1-mesa-dev's glu.h, freeglut3-dev's freeglut_*.h), and the glut* functions Debian's
+libglut.so exports that no header declares (its joystick calls). Only the names are taken. The
 support matrix (docs/gl-support.md) is generated from this list and grafika's C ABI.
 Usage: python3 docs/make_entry_points.py [INCLUDE_DIR] (default /usr/include/GL)."""
 import os
@@ -21,8 +23,16 @@ glPolygonOffset glPopClientAttrib glPrioritizeTextures glPushClientAttrib glTexC
 glTexSubImage1D glTexSubImage2D glVertexPointer""".split())
 
 out = []
+arb = []
 section = "1.0"
 for line in open(os.path.join(inc, "gl.h")):
+    if section == "ARB_multitexture":
+        if line.startswith("#endif /* GL_ARB_multitexture */"):
+            break
+        m = re.match(r"GLAPI\s.*?\b(gl[A-Z]\w*ARB)\s*\(", line)
+        if m:
+            arb.append(("GL", "ARB_multitexture", m.group(1)))
+        continue
     if re.match(r"\s*\*\s*OpenGL 1\.2\b", line):
         section = "1.2"
     elif re.match(r"\s*\*\s*GL_ARB_imaging\b", line):
@@ -30,7 +40,8 @@ for line in open(os.path.join(inc, "gl.h")):
     elif re.match(r"\s*\*\s*OpenGL 1\.3\b", line):
         section = "1.3"
     elif re.match(r"\s*\*\s*GL_ARB_multitexture\b", line):
-        break  # extensions from here on
+        section = "ARB_multitexture"  # only its aliases from here on
+        continue
     m = re.match(r"GLAPI\s.*?\b(gl[A-Z]\w*)\s*\(", line)
     if m:
         name = m.group(1)
@@ -40,13 +51,32 @@ for line in open(os.path.join(inc, "glu.h")):
     m = re.match(r"GLAPI\s.*?\b(glu[A-Z]\w*)\s*\(", line)
     if m:
         out.append(("GLU", "1.3", m.group(1)))
-for header, section in (("freeglut_std.h", "GLUT"), ("freeglut_ext.h", "freeglut")):
+for header, section in (
+    ("freeglut_std.h", "GLUT"),
+    ("freeglut_ext.h", "freeglut"),
+    ("freeglut_ucall.h", "freeglut-ucall"),
+):
     for line in open(os.path.join(inc, header)):
         m = re.match(r"FGAPI\s.*?\b(glut[A-Z]\w*)\s*\(", line)
         if m:
             out.append(("GLUT", section, m.group(1)))
+# What libglut exports beyond its headers (a program may still have linked against it).
+libglut = "/usr/lib/x86_64-linux-gnu/libglut.so"
+if os.path.exists(libglut):
+    import subprocess
+
+    listed = {name for _, _, name in out}
+    nm = subprocess.run(
+        ["nm", "-D", "--defined-only", libglut], capture_output=True, text=True, check=True
+    ).stdout
+    # Functions only (the font variables are data, declared by the headers' font macros).
+    symbols = [f[2] for f in (line.split() for line in nm.splitlines()) if len(f) == 3 and f[1] == "T"]
+    for name in sorted(set(symbols)):
+        if re.fullmatch(r"glut[A-Z]\w*", name) and name not in listed:
+            out.append(("GLUT", "freeglut-undeclared", name))
 seen, lines = set(), []
-for api, s, name in out:
+# The aliases come last, after GLUT, as the support matrix lists them.
+for api, s, name in out + arb:
     if name not in seen:
         seen.add(name)
         lines.append(f"{api} {s} {name}")

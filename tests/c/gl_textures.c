@@ -550,6 +550,100 @@ static void tex_cube(void) {
     glDeleteTextures(1, &tex);
 }
 
+/* GLU's mipmaps: a 40 x 24 image (not a power of two) through gluBuild2DMipmaps (resized to
+ * 32 x 32 by SGI's box filter, then halved level by level) drawn trilinearly on quads from
+ * 64 to 4 pixels; a 5 x 3 image enlarged and shrunk by gluScaleImage, drawn with glDrawPixels;
+ * gluBuild2DMipmapLevels for levels 1-3 of a 8 x 8 image. */
+static void tex_mipmaps(void) {
+    static GLubyte img[40 * 24 * 3], small[5 * 3 * 3], big[30 * 20 * 3], tiny[2 * 1 * 3];
+    for (int j = 0; j < 24; j++)
+        for (int i = 0; i < 40; i++) {
+            GLubyte *p = img + 3 * (j * 40 + i);
+            p[0] = (GLubyte)(((i / 5) % 2) ? 230 : 40);
+            p[1] = (GLubyte)(j * 10);
+            p[2] = (GLubyte)((i * 6 + j * 3) % 256);
+        }
+    for (int i = 0; i < 45; i++) small[i] = (GLubyte)((i * 37 + 11) % 256);
+    glClearColor(0.1f, 0.1f, 0.15f, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glMatrixMode(GL_PROJECTION); glLoadIdentity(); glOrtho(0, 240, 0, 100, -1, 1);
+    glMatrixMode(GL_MODELVIEW); glLoadIdentity();
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    GLuint tex[2];
+    glGenTextures(2, tex);
+    glBindTexture(GL_TEXTURE_2D, tex[0]);
+    gluBuild2DMipmaps(GL_TEXTURE_2D, GL_RGB, 40, 24, GL_RGB, GL_UNSIGNED_BYTE, img);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+    glEnable(GL_TEXTURE_2D);
+    double x = 2.1;
+    for (int size = 64; size >= 4; size /= 2) {
+        quad(x, 30.1, x + size, 30.1 + size, 0, 0, 1, 1);
+        x += size + 4;
+    }
+    /* Levels 1 to 3 only, of an 8 x 8 checkerboard given as level 1 (level 0 is 16 x 16). */
+    static GLubyte check[16 * 16 * 4];
+    checker(check, 8, 2);
+    glBindTexture(GL_TEXTURE_2D, tex[1]);
+    checker(check + 0, 16, 0);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 16, 16, 0, GL_RGBA, GL_UNSIGNED_BYTE, check);
+    checker(check, 8, 2);
+    gluBuild2DMipmapLevels(GL_TEXTURE_2D, GL_RGBA, 8, 8, GL_RGBA, GL_UNSIGNED_BYTE, 1, 1, 4, check);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST_MIPMAP_NEAREST);
+    quad(200.1, 70.1, 216.1, 86.1, 0, 0, 1, 1);
+    quad(220.1, 70.1, 228.1, 78.1, 0, 0, 1, 1);
+    quad(230.1, 70.1, 234.1, 74.1, 0, 0, 1, 1);
+    glDisable(GL_TEXTURE_2D);
+    /* gluScaleImage up and down. */
+    gluScaleImage(GL_RGB, 5, 3, GL_UNSIGNED_BYTE, small, 30, 20, GL_UNSIGNED_BYTE, big);
+    glRasterPos2i(150, 2);
+    glDrawPixels(30, 20, GL_RGB, GL_UNSIGNED_BYTE, big);
+    gluScaleImage(GL_RGB, 5, 3, GL_UNSIGNED_BYTE, small, 2, 1, GL_UNSIGNED_BYTE, tiny);
+    glRasterPos2i(190, 2);
+    glPixelZoom(10, 10);
+    glDrawPixels(2, 1, GL_RGB, GL_UNSIGNED_BYTE, tiny);
+    glPixelZoom(1, 1);
+}
+
+/* gluQuadricTexture on the other quadrics: a textured cylinder (outside and inside), a disk
+ * with a hole and a partial disk, a checkerboard on each (GL_REPLACE), in perspective. */
+static void tex_quadrics(void) {
+    static GLubyte texels[16 * 16 * 4];
+    checker(texels, 16, 4);
+    glClearColor(0.1f, 0.1f, 0.15f, 1);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    GLuint tex;
+    glGenTextures(1, &tex);
+    glBindTexture(GL_TEXTURE_2D, tex);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 16, 16, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+    glEnable(GL_TEXTURE_2D);
+    glMatrixMode(GL_PROJECTION); glLoadIdentity(); gluPerspective(40, 2.4, 1, 20);
+    glMatrixMode(GL_MODELVIEW);
+    GLUquadric *q = gluNewQuadric();
+    gluQuadricTexture(q, GL_TRUE);
+    for (int k = 0; k < 4; k++) {
+        glLoadIdentity();
+        glTranslated(-3.3 + 2.2 * k, 0, -7);
+        glRotated(-60, 1, 0, 0);
+        glRotated(20, 0, 0, 1);
+        switch (k) {
+        case 0: glTranslated(0, 0, -0.8); gluCylinder(q, 0.8, 0.5, 1.6, 12, 3); break;
+        case 1: gluQuadricOrientation(q, GLU_INSIDE); glTranslated(0, 0, -0.8);
+                gluCylinder(q, 0.9, 0.9, 1.6, 10, 2); gluQuadricOrientation(q, GLU_OUTSIDE); break;
+        case 2: gluDisk(q, 0.3, 1.0, 16, 3); break;
+        case 3: gluDisk(q, 0.0, 1.0, 12, 2); glTranslated(0, 0, 0.3); gluPartialDisk(q, 0.2, 0.7, 10, 2, 30, 200); break;
+        }
+    }
+    gluDeleteQuadric(q);
+    glDisable(GL_TEXTURE_2D);
+}
+
 int main(int argc, char **argv) {
     if (argc != 2) { fprintf(stderr, "usage: %s OUT_PREFIX\n", argv[0]); return 2; }
     if (!fresh(256, 160)) return 1;
@@ -576,6 +670,12 @@ int main(int argc, char **argv) {
     if (!fresh(250, 100)) return 1;
     tex_cube();
     if (!save(argv[1], "tex_cube")) return 1;
+    if (!fresh(240, 100)) return 1;
+    tex_mipmaps();
+    if (!save(argv[1], "tex_mipmaps")) return 1;
+    if (!fresh(240, 100)) return 1;
+    tex_quadrics();
+    if (!save(argv[1], "tex_quadrics")) return 1;
     OSMesaDestroyContext(ctx);
     return 0;
 }

@@ -203,6 +203,35 @@ static void glut_teapot(void) {
     glutWireTeapot(0.8);
 }
 
+/* freeglut's other objects in 80 × 80 viewports, lit on top and as wires below: the teacup,
+ * the teaspoon, the rhombic dodecahedron and a Sierpinski sponge of three levels. */
+static void glut_teaset(void) {
+    static double offset[3] = {0, 0, 0};
+    glClearColor(0.1f, 0.1f, 0.15f, 1);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    projection();
+    light_scene();
+    for (int k = 0; k < 8; k++) {
+        int wire = k >= 4;
+        if (wire) glDisable(GL_LIGHTING); else glEnable(GL_LIGHTING);
+        glColor3f(0.9f, 0.9f, 0.5f);
+        glViewport(80 * (k % 4), wire ? 0 : 80, 80, 80);
+        glMatrixMode(GL_MODELVIEW);
+        glLoadIdentity();
+        glTranslated(0, 0, -4);
+        glRotated(25, 1, 0, 0);
+        glRotated(-35, 0, 1, 0);
+        switch (k % 4) {
+        case 0: if (wire) glutWireTeacup(1.6); else glutSolidTeacup(1.6); break;
+        case 1: if (wire) glutWireTeaspoon(2.2); else glutSolidTeaspoon(2.2); break;
+        case 2: if (wire) glutWireRhombicDodecahedron(); else glutSolidRhombicDodecahedron(); break;
+        case 3: if (wire) glutWireSierpinskiSponge(3, offset, 1.2);
+                else glutSolidSierpinskiSponge(3, offset, 1.2); break;
+        }
+    }
+}
+
 /* The seven GLUT bitmap fonts: a line each by glutBitmapString, one two-line string, and a
  * coloured run of glutBitmapCharacter calls, in a 320 x 200 window. */
 static void bitmap_text(void) {
@@ -274,6 +303,7 @@ int main(int argc, char **argv) {
     fresh(240, 240); glut_wires(); if (!save(argv[1], "glut_wires")) return 1;
     fresh(160, 160); lighting(); if (!save(argv[1], "lighting")) return 1;
     fresh(240, 120); glut_teapot(); if (!save(argv[1], "glut_teapot")) return 1;
+    fresh(320, 160); glut_teaset(); if (!save(argv[1], "glut_teaset")) return 1;
     fresh(320, 200); bitmap_text(); if (!save(argv[1], "bitmap_text")) return 1;
     fresh(320, 200); stroke_text(); if (!save(argv[1], "stroke_text")) return 1;
     return 0;

@@ -321,17 +321,21 @@ c_api! {
         *window.menus() = state(|s| std::mem::take(&mut *s.pending_menus.borrow_mut()));
         let p = Box::into_raw(window);
         current::set(Current::Glut(p));
-        state(|s| {
+        let id = state(|s| {
             s.window.set(p);
             s.window_id.set(s.window_id.get() + 1);
             s.window_id.get()
-        })
+        });
+        ext::context_made();
+        id
     }
     fn glutDestroyWindow(window: c_int) {
         let (id, looping) = state(|s| (s.window_id.get(), s.looping.get()));
         if window != id {
             return;
         }
+        // glutCloseFunc's callback (it makes the window current itself).
+        with_window(|w| w.closing());
         if looping {
             state(|s| s.destroy_after_loop.set(true));
             with_window(|w| w.leave_main_loop());
@@ -413,9 +417,21 @@ c_api! {
         if let Err(e) = result {
             fatal(&e.to_string());
         }
-        if g::Headless::from_env().is_some() || state(|s| s.action.get()) == g::GLUT_ACTION_EXIT {
+        // Headless, the run ends with its frames — unless the program left the loop itself
+        // (glutLeaveMainLoop) and asked to go on after it.
+        let action = state(|s| s.action.get());
+        let left = state(|s| s.window.get()) == p && unsafe { &*p }.left_main_loop();
+        if action == g::GLUT_ACTION_EXIT || (g::Headless::from_env().is_some() && !left) {
             std::process::exit(0);
         }
+        // As freeglut, the end of the loop ends the session: the window is destroyed (its close
+        // callback called) and GLUT wants glutInit again.
+        with_window(|w| w.closing());
+        destroy_window();
+        state(|s| {
+            s.initialized.set(false);
+            s.action.set(g::GLUT_ACTION_EXIT);
+        });
     }
     fn glutLeaveMainLoop() { with_window(|w| w.leave_main_loop()); }
     fn glutSetOption(what: GLenum, value: c_int) {
@@ -510,7 +526,10 @@ c_api! {
         }));
         menus("glutCreateMenu", |m| m.create(callback))
     }
-    fn glutDestroyMenu(menu: c_int) { menus("glutDestroyMenu", |m| m.destroy(menu)) }
+    fn glutDestroyMenu(menu: c_int) {
+        menus("glutDestroyMenu", |m| m.destroy(menu));
+        ext::menu_destroyed(menu);
+    }
     fn glutGetMenu() -> c_int { menus("glutGetMenu", |m| m.current()) }
     fn glutSetMenu(menu: c_int) { menus("glutSetMenu", |m| m.set_current(menu)) }
     fn glutAddMenuEntry(label: *const c_char, value: c_int) {
@@ -570,3 +589,7 @@ c_api! {
 fn shape(f: impl FnOnce(&mut grafika::gl::Context)) {
     current::with_gl((), f)
 }
+
+// After the macros it uses.
+mod ext;
+pub use ext::{GLUT_EXT, TYPEDEFS as EXT_TYPEDEFS};

@@ -8,7 +8,7 @@ use crate::{all_prototypes, Prototype};
 /// grafika's constant sources: (file text, the prefix its names take in C).
 const GL_CONSTS: &str = include_str!("../../grafika/src/gl/consts.rs");
 const GLU_CONSTS: &str = include_str!("../../grafika/src/gl/quadric.rs");
-const GLUT_CONSTS: &str = include_str!("../../grafika/src/glut.rs");
+const GLUT_CONSTS: &str = include_str!("../../grafika/src/glut/consts.rs");
 const OSMESA_CONSTS: &str = include_str!("osmesa.rs");
 
 /// `#define`s for the `pub const NAME: T = VALUE;` lines of `source` (names starting with
@@ -172,7 +172,7 @@ pub fn glu_h() -> String {
 /// glutSetOption, the cylinder).
 pub fn glut_h() -> String {
     let mut s = notice("GLUT (freeglut's API)");
-    s.push_str("#ifndef __GLUT_H__\n#define __GLUT_H__\n#define __FREEGLUT_STD_H__\n#define __FREEGLUT_EXT_H__\n\n#include <GL/gl.h>\n#include <GL/glu.h>\n\n");
+    s.push_str("#ifndef __GLUT_H__\n#define __GLUT_H__\n#define __FREEGLUT_STD_H__\n#define __FREEGLUT_EXT_H__\n\n#include <stdarg.h>\n#include <GL/gl.h>\n#include <GL/glu.h>\n\n");
     s.push_str(
         "#define FREEGLUT 1\n#define GLUT_API_VERSION 4\n#define GLUT_XLIB_IMPLEMENTATION 13\n\n",
     );
@@ -182,8 +182,10 @@ pub fn glut_h() -> String {
          typedef void (*GlutKeyboardFunc)(unsigned char, int, int);\ntypedef void (*GlutSpecialFunc)(int, int, int);\n\
          typedef void (*GlutMouseFunc)(int, int, int, int);\ntypedef void (*GlutMotionFunc)(int, int);\n\
          typedef void (*GlutTimerFunc)(int);\ntypedef void (*GlutMenuFunc)(int);\n\
-         typedef void (*GlutMenuStatusFunc)(int, int, int);\ntypedef void (*GlutMenuStateFunc)(int);\n\n",
+         typedef void (*GlutMenuStatusFunc)(int, int, int);\ntypedef void (*GlutMenuStateFunc)(int);\n",
     );
+    s.push_str(crate::glut::EXT_TYPEDEFS);
+    s.push('\n');
     s.push_str(BEGIN_C);
     // The bitmap fonts are addresses of variables, as in freeglut.
     for (var, constant) in crate::glut::font_constants() {

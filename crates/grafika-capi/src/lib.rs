@@ -24,6 +24,7 @@
 mod current;
 pub mod gl;
 pub mod glu;
+pub mod glu_image;
 pub mod glut;
 pub mod headers;
 pub mod layout;
@@ -61,7 +62,12 @@ pub struct Prototype {
     pub ret: &'static str,
     /// (name, type) of each argument.
     pub args: &'static [(&'static str, &'static str)],
+    /// The function's address (what glutGetProcAddress and glXGetProcAddress return).
+    pub address: *const std::ffi::c_void,
 }
+
+// SAFETY: the address is a function's, never written through.
+unsafe impl Sync for Prototype {}
 
 /// Defines C entry points and the table of their prototypes: `c_api! { TABLE; fn glFoo(a:
 /// GLint) { … } … }` makes each `#[no_mangle] unsafe extern "C" fn` and `pub const TABLE:
@@ -81,15 +87,32 @@ macro_rules! c_api {
                 name: stringify!($name),
                 ret: stringify!($($ret)?),
                 args: &[ $( (stringify!($arg), stringify!($ty)) ),* ],
+                address: $name as *const std::ffi::c_void,
             } ),*
         ];
     };
 }
 pub(crate) use c_api;
 
+/// The address of the entry point `name` grafika exports (GL, GLU, GLUT or OSMesa, and the
+/// ARB_multitexture aliases); null for a name it does not have.
+pub fn proc_address(name: &str) -> *const std::ffi::c_void {
+    static TABLE: std::sync::OnceLock<std::collections::HashMap<&'static str, usize>> =
+        std::sync::OnceLock::new();
+    let table = TABLE.get_or_init(|| {
+        all_prototypes()
+            .into_iter()
+            .map(|(_, p)| (p.name, p.address as usize))
+            .collect()
+    });
+    table
+        .get(name)
+        .map_or(std::ptr::null(), |&a| a as *const std::ffi::c_void)
+}
+
 /// Every prototype with its header: gl.h, glu.h, glut.h (freeglut's API), osmesa.h.
 pub fn all_prototypes() -> Vec<(&'static str, &'static Prototype)> {
-    let tables: [(&str, &[Prototype]); 12] = [
+    let tables: [(&str, &[Prototype]); 14] = [
         ("gl", gl::GL_EVAL),
         ("gl", gl::GL_INDEX),
         ("gl", gl::GL_REFUSED),
@@ -100,7 +123,9 @@ pub fn all_prototypes() -> Vec<(&'static str, &'static Prototype)> {
         ("gl", gl::GL_TEXTURE_VECTORS),
         ("gl", gl::GL_TRANSFER),
         ("glu", glu::GLU),
+        ("glu", glu_image::GLU_IMAGE),
         ("glut", glut::GLUT),
+        ("glut", glut::GLUT_EXT),
         ("osmesa", osmesa::OSMESA),
     ];
     tables

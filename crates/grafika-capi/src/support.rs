@@ -44,6 +44,10 @@ fn heading(api: &str, section: &str) -> String {
         ("GL", s) => format!("OpenGL {s}"),
         ("GLU", s) => format!("GLU {s}"),
         (_, "GLUT") => "GLUT (freeglut_std.h)".into(),
+        (_, "freeglut-ucall") => "freeglut's user-data callbacks (freeglut_ucall.h)".into(),
+        (_, "freeglut-undeclared") => {
+            "freeglut's functions no header declares (Debian's libglut.so)".into()
+        }
         _ => "freeglut's extensions (freeglut_ext.h)".into(),
     }
 }

@@ -231,6 +231,8 @@ const OSMESA_PROGRAMS: &[(&str, &str, &[&str])] = &[
             "tex_copy",
             "tex_combine",
             "tex_cube",
+            "tex_mipmaps",
+            "tex_quadrics",
         ],
     ),
     ("gl_transfer", "gl", &["feedback", "pixel_transfer"]),
@@ -243,6 +245,7 @@ const GLUT_PROGRAMS: &[&str] = &[
     "glut_wires",
     "lighting",
     "glut_teapot",
+    "glut_teaset",
     "bitmap_text",
     "stroke_text",
 ];
@@ -318,6 +321,26 @@ fn suite(way: Way) {
     assert!(
         String::from_utf8_lossy(&out.stdout) == expected,
         "glut_metrics ({way:?}) differs"
+    );
+    // freeglut's extensions, as tests/c/glut_freeglut.c prints what happens: the same
+    // transcript as Debian's freeglut on Mesa under Xvfb (headless here; GRAFIKA_FRAMES high
+    // enough that the program's own loop, not its frames, ends the run).
+    let expected = std::fs::read_to_string(root().join("tests/data/glut_freeglut.txt")).unwrap();
+    let exe = build(way, "glut_freeglut", &["glut_freeglut.c"], GLUT_LIBS);
+    let png = dir.join("glut_freeglut.png");
+    let out = run(
+        &exe,
+        &[],
+        &[
+            ("GRAFIKA_OUTPUT", png.to_str().unwrap()),
+            ("GRAFIKA_FRAMES", "50"),
+        ],
+    );
+    check_ok("glut_freeglut", &out);
+    assert_eq!(
+        String::from_utf8_lossy(&out.stdout),
+        expected,
+        "glut_freeglut ({way:?}) differs from freeglut's transcript"
     );
     for (name, frame) in EXERCISES {
         let exe = build(way, name, &[&format!("exercises/{name}.c")], GLUT_LIBS);
@@ -603,4 +626,110 @@ fn a_menu_pops_up_in_a_real_window_and_its_item_is_chosen() {
     std::io::Read::read_to_string(program.0.stdout.as_mut().unwrap(), &mut out).unwrap();
     assert!(status.success(), "{status}");
     assert_eq!(out, "in use at 20 20\nnot in use at 140 64\nchose 8\n");
+}
+
+/// GLU's tessellator and NURBS renderer: not built yet (issue 17), so the only functions of
+/// Debian's libraries grafika does not export.
+const GLU_NOT_YET: &[&str] = &[
+    "gluBeginCurve",
+    "gluBeginPolygon",
+    "gluBeginSurface",
+    "gluBeginTrim",
+    "gluDeleteNurbsRenderer",
+    "gluDeleteTess",
+    "gluEndCurve",
+    "gluEndPolygon",
+    "gluEndSurface",
+    "gluEndTrim",
+    "gluGetNurbsProperty",
+    "gluGetTessProperty",
+    "gluLoadSamplingMatrices",
+    "gluNewNurbsRenderer",
+    "gluNewTess",
+    "gluNextContour",
+    "gluNurbsCallback",
+    "gluNurbsCallbackData",
+    "gluNurbsCallbackDataEXT",
+    "gluNurbsCurve",
+    "gluNurbsProperty",
+    "gluNurbsSurface",
+    "gluPwlCurve",
+    "gluTessBeginContour",
+    "gluTessBeginPolygon",
+    "gluTessCallback",
+    "gluTessEndContour",
+    "gluTessEndPolygon",
+    "gluTessNormal",
+    "gluTessProperty",
+    "gluTessVertex",
+];
+
+/// The functions a shared library defines (`nm -D --defined-only`, code only).
+fn exported_functions(library: &Path) -> std::collections::BTreeSet<String> {
+    require("/usr/bin/nm", "binutils");
+    let out = Command::new("nm")
+        .args(["-D", "--defined-only"])
+        .arg(library)
+        .output()
+        .expect("running nm");
+    assert!(out.status.success(), "nm {}", library.display());
+    String::from_utf8_lossy(&out.stdout)
+        .lines()
+        .filter_map(|l| match l.split_whitespace().collect::<Vec<_>>()[..] {
+            [_, "T", name] => Some(name.to_string()),
+            _ => None,
+        })
+        .collect()
+}
+
+/// No program linked against Debian's libraries stops on a missing symbol: grafika's library
+/// exports every OpenGL 1.0–1.3 core function of Debian's gl.h (up to its extensions), every
+/// function Debian's libGLU.so.1 and libglut.so export — but the GLU functions not built yet
+/// ([`GLU_NOT_YET`], which this test also keeps honest: each must really be missing).
+#[test]
+fn every_function_debian_s_gl_glu_and_glut_export_is_exported() {
+    require("/usr/include/GL/gl.h", "libgl-dev");
+    require("/usr/lib/x86_64-linux-gnu/libGLU.so.1", "libglu1-mesa");
+    require("/usr/lib/x86_64-linux-gnu/libglut.so", "freeglut3-dev");
+    let ours = exported_functions(&profile_dir().join("deps/libgrafika_capi.so"));
+    let mut wanted: Vec<String> = Vec::new();
+    let gl_h = std::fs::read_to_string("/usr/include/GL/gl.h").unwrap();
+    for line in gl_h.lines() {
+        if line.contains("GL_ARB_multitexture") {
+            break;
+        }
+        if let Some(rest) = line.strip_prefix("GLAPI ") {
+            if let Some(name) = rest
+                .split(|c: char| !c.is_ascii_alphanumeric() && c != '_')
+                .find(|w| w.starts_with("gl") && w.len() > 2)
+            {
+                wanted.push(name.to_string());
+            }
+        }
+    }
+    assert!(
+        wanted.len() > 330,
+        "{} core functions in gl.h",
+        wanted.len()
+    );
+    for (lib, prefix) in [
+        ("/usr/lib/x86_64-linux-gnu/libGLU.so.1", "glu"),
+        ("/usr/lib/x86_64-linux-gnu/libglut.so", "glut"),
+    ] {
+        wanted.extend(exported_functions(Path::new(lib)).into_iter().filter(|n| {
+            n.starts_with(prefix) && n[prefix.len()..].starts_with(char::is_uppercase)
+        }));
+    }
+    let missing: Vec<&String> = wanted.iter().filter(|n| !ours.contains(*n)).collect();
+    let unexpected: Vec<&&String> = missing
+        .iter()
+        .filter(|n| !GLU_NOT_YET.contains(&n.as_str()))
+        .collect();
+    assert!(unexpected.is_empty(), "not exported: {unexpected:?}");
+    for name in GLU_NOT_YET {
+        assert!(
+            !ours.contains(*name),
+            "{name} is exported now: remove it from GLU_NOT_YET"
+        );
+    }
 }

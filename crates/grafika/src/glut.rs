@@ -21,149 +21,20 @@ use std::path::PathBuf;
 use crate::error::{Error, Result};
 use crate::gl::Context;
 
+pub use consts::*;
+#[cfg(feature = "window")]
+pub(crate) use events::WindowRequest;
+pub use events::{device_get, layer_get};
 pub use menu::{MenuCallback, MenuEntry, MenuStatusCallback, Menus, Popup};
 
+mod consts;
+mod events;
 mod menu;
 mod shapes;
 mod teapot_data;
 mod text;
 #[cfg(feature = "window")]
 mod window;
-
-/// glutInitDisplayMode bits.
-pub const GLUT_RGB: u32 = 0;
-/// GLUT_RGBA (the same as GLUT_RGB).
-pub const GLUT_RGBA: u32 = 0;
-/// A destination alpha channel: without it the window has none, and the PNG written headless is
-/// opaque whatever alpha the clear colour and fragments had.
-pub const GLUT_ALPHA: u32 = 8;
-/// Single buffering (the default).
-pub const GLUT_SINGLE: u32 = 0;
-/// Double buffering: frames are presented by glutSwapBuffers.
-pub const GLUT_DOUBLE: u32 = 2;
-/// A depth buffer.
-pub const GLUT_DEPTH: u32 = 16;
-/// A stencil buffer (8 bits).
-pub const GLUT_STENCIL: u32 = 32;
-/// An accumulation buffer (16 bits a component; every window has one, made at its first use).
-pub const GLUT_ACCUM: u32 = 4;
-/// glutGet: the window's position.
-pub const GLUT_WINDOW_X: u32 = 100;
-/// glutGet: the window's position.
-pub const GLUT_WINDOW_Y: u32 = 101;
-/// glutGet: bits per pixel of the colour buffer.
-pub const GLUT_WINDOW_BUFFER_SIZE: u32 = 104;
-/// glutGet: stencil bits.
-pub const GLUT_WINDOW_STENCIL_SIZE: u32 = 105;
-/// glutGet: depth bits.
-pub const GLUT_WINDOW_DEPTH_SIZE: u32 = 106;
-/// glutGet: accumulation-buffer bits of red, green, blue and alpha.
-pub const GLUT_WINDOW_ACCUM_RED_SIZE: u32 = 0x6F;
-/// glutGet: accumulation green bits.
-pub const GLUT_WINDOW_ACCUM_GREEN_SIZE: u32 = 0x70;
-/// glutGet: accumulation blue bits.
-pub const GLUT_WINDOW_ACCUM_BLUE_SIZE: u32 = 0x71;
-/// glutGet: accumulation alpha bits.
-pub const GLUT_WINDOW_ACCUM_ALPHA_SIZE: u32 = 0x72;
-/// glutGet: red bits.
-pub const GLUT_WINDOW_RED_SIZE: u32 = 107;
-/// glutGet: green bits.
-pub const GLUT_WINDOW_GREEN_SIZE: u32 = 108;
-/// glutGet: blue bits.
-pub const GLUT_WINDOW_BLUE_SIZE: u32 = 109;
-/// glutGet: alpha bits.
-pub const GLUT_WINDOW_ALPHA_SIZE: u32 = 110;
-/// glutGet: whether the window is double-buffered.
-pub const GLUT_WINDOW_DOUBLEBUFFER: u32 = 115;
-/// glutGet: whether the window is RGBA.
-pub const GLUT_WINDOW_RGBA: u32 = 116;
-/// glutGet: the screen's size.
-pub const GLUT_SCREEN_WIDTH: u32 = 200;
-/// glutGet: the screen's size.
-pub const GLUT_SCREEN_HEIGHT: u32 = 201;
-/// glutGet: glutInitWindowPosition's x.
-pub const GLUT_INIT_WINDOW_X: u32 = 500;
-/// glutGet: glutInitWindowPosition's y.
-pub const GLUT_INIT_WINDOW_Y: u32 = 501;
-/// glutGet: glutInitWindowSize's width.
-pub const GLUT_INIT_WINDOW_WIDTH: u32 = 502;
-/// glutGet: glutInitWindowSize's height.
-pub const GLUT_INIT_WINDOW_HEIGHT: u32 = 503;
-/// glutGet: glutInitDisplayMode's mode.
-pub const GLUT_INIT_DISPLAY_MODE: u32 = 504;
-/// glutGet: whether the display mode can be had (always, here).
-pub const GLUT_DISPLAY_MODE_POSSIBLE: u32 = 400;
-/// Special keys (glutSpecialFunc).
-pub const GLUT_KEY_F1: i32 = 1;
-/// F2.
-pub const GLUT_KEY_F2: i32 = 2;
-/// F3.
-pub const GLUT_KEY_F3: i32 = 3;
-/// F4.
-pub const GLUT_KEY_F4: i32 = 4;
-/// F5.
-pub const GLUT_KEY_F5: i32 = 5;
-/// F6.
-pub const GLUT_KEY_F6: i32 = 6;
-/// F7.
-pub const GLUT_KEY_F7: i32 = 7;
-/// F8.
-pub const GLUT_KEY_F8: i32 = 8;
-/// F9.
-pub const GLUT_KEY_F9: i32 = 9;
-/// F10.
-pub const GLUT_KEY_F10: i32 = 10;
-/// F11.
-pub const GLUT_KEY_F11: i32 = 11;
-/// F12.
-pub const GLUT_KEY_F12: i32 = 12;
-/// Arrow left.
-pub const GLUT_KEY_LEFT: i32 = 100;
-/// Arrow up.
-pub const GLUT_KEY_UP: i32 = 101;
-/// Arrow right.
-pub const GLUT_KEY_RIGHT: i32 = 102;
-/// Arrow down.
-pub const GLUT_KEY_DOWN: i32 = 103;
-/// Page up.
-pub const GLUT_KEY_PAGE_UP: i32 = 104;
-/// Page down.
-pub const GLUT_KEY_PAGE_DOWN: i32 = 105;
-/// Home.
-pub const GLUT_KEY_HOME: i32 = 106;
-/// End.
-pub const GLUT_KEY_END: i32 = 107;
-/// Insert.
-pub const GLUT_KEY_INSERT: i32 = 108;
-/// Mouse buttons (glutMouseFunc); the wheel is buttons 3 (up) and 4 (down), as in freeglut.
-pub const GLUT_LEFT_BUTTON: i32 = 0;
-/// The middle button.
-pub const GLUT_MIDDLE_BUTTON: i32 = 1;
-/// The right button.
-pub const GLUT_RIGHT_BUTTON: i32 = 2;
-/// A button went down.
-pub const GLUT_DOWN: i32 = 0;
-/// A button went up.
-pub const GLUT_UP: i32 = 1;
-/// glutGet: milliseconds since glutInit (virtual time when headless).
-pub const GLUT_ELAPSED_TIME: u32 = 700;
-/// glutGet: the window's width.
-pub const GLUT_WINDOW_WIDTH: u32 = 102;
-/// glutGet: the window's height.
-pub const GLUT_WINDOW_HEIGHT: u32 = 103;
-/// freeglut's glutSetOption/glutGet: what closing the window (or glutLeaveMainLoop) does.
-pub const GLUT_ACTION_ON_WINDOW_CLOSE: u32 = 0x01F9;
-/// GLUT_ACTION_ON_WINDOW_CLOSE: the program exits with status 0 (the default).
-pub const GLUT_ACTION_EXIT: i32 = 0;
-/// GLUT_ACTION_ON_WINDOW_CLOSE: glutMainLoop returns.
-pub const GLUT_ACTION_GLUTMAINLOOP_RETURNS: i32 = 1;
-/// GLUT_ACTION_ON_WINDOW_CLOSE: glutMainLoop returns (one window, so the same here).
-pub const GLUT_ACTION_CONTINUE_EXECUTION: i32 = 2;
-
-/// glutMenuStatusFunc's status: a pop-up opened.
-pub const GLUT_MENU_IN_USE: i32 = 1;
-/// glutMenuStatusFunc's status: the pop-up closed.
-pub const GLUT_MENU_NOT_IN_USE: i32 = 0;
 
 /// The callbacks a program can unregister by passing NULL (glutIdleFunc(NULL) …).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -184,6 +55,22 @@ pub enum CallbackKind {
     PassiveMotion,
     /// glutIdleFunc.
     Idle,
+    /// glutKeyboardUpFunc.
+    KeyboardUp,
+    /// glutSpecialUpFunc.
+    SpecialUp,
+    /// glutEntryFunc.
+    Entry,
+    /// glutVisibilityFunc.
+    Visibility,
+    /// glutWindowStatusFunc.
+    WindowStatus,
+    /// glutMouseWheelFunc.
+    MouseWheel,
+    /// glutCloseFunc, glutWMCloseFunc.
+    Close,
+    /// glutPositionFunc.
+    Position,
 }
 
 type Callback = Box<dyn FnMut(&mut Glut)>;
@@ -251,6 +138,12 @@ pub struct Glut {
     written: u64,
     menus: Menus,
     menu_status: Option<MenuStatusCallback>,
+    /// freeglut's further callbacks and window state (`events.rs`).
+    ext: events::Extra,
+    /// Whether a real window shows it (requests then go to the window system).
+    windowed: bool,
+    /// Whether the loop has begun (the window reshaped and shown).
+    started: bool,
 }
 
 impl Glut {
@@ -296,6 +189,9 @@ impl Glut {
             written: 0,
             menus: Menus::default(),
             menu_status: None,
+            ext: events::Extra::default(),
+            windowed: false,
+            started: false,
         })
     }
 
@@ -446,6 +342,9 @@ impl Glut {
             CallbackKind::Motion => self.motion = None,
             CallbackKind::PassiveMotion => self.passive_motion = None,
             CallbackKind::Idle => self.idle = None,
+            other => {
+                self.unset_extra(other);
+            }
         }
     }
 
@@ -517,7 +416,7 @@ impl Glut {
             GLUT_INIT_WINDOW_WIDTH => self.init_size.0 as i32,
             GLUT_INIT_WINDOW_HEIGHT => self.init_size.1 as i32,
             GLUT_INIT_DISPLAY_MODE => self.mode as i32,
-            _ => 0,
+            other => self.get_extra(other).unwrap_or(0),
         }
     }
 
@@ -561,15 +460,25 @@ impl Glut {
         Ok(done)
     }
 
-    /// What glutMainLoop does first: reshape with the window size (or the default viewport).
+    /// What glutMainLoop (or the first glutMainLoopEvent) does first: reshape with the window
+    /// size (or the default viewport), then show the window.
     fn start(&mut self) {
+        if std::mem::replace(&mut self.started, true) {
+            return; // glutMainLoopEvent began the loop
+        }
         self.apply_pending_size();
         self.reshape_now();
+        self.map();
     }
 
     /// One turn of the main loop: a pending redisplay, else the next timer (advancing virtual
     /// time to it), else the idle callback (1 ms). False when there is nothing to do.
     fn step(&mut self) -> bool {
+        self.step_with(true)
+    }
+
+    /// [`Glut::step`], with the idle callback or without (glutMainLoopEvent never calls it).
+    fn step_with(&mut self, idle: bool) -> bool {
         if self.leave {
             return false;
         }
@@ -584,7 +493,7 @@ impl Glut {
             let (mut f, value) = self.timers.remove(&key).expect("present");
             self.now_ms = self.now_ms.max(key.0);
             f(self, value);
-        } else if let Some(mut f) = self.idle.take() {
+        } else if let Some(mut f) = self.idle.take().filter(|_| idle) {
             self.now_ms += 1;
             f(self);
             self.idle.get_or_insert(f);
@@ -613,6 +522,24 @@ impl Glut {
         Ok(self.presented())
     }
 
+    /// Whether glutLeaveMainLoop was called (the loop ended for that, not for its frames).
+    pub fn left_main_loop(&self) -> bool {
+        self.leave
+    }
+
+    /// glutMainLoopEvent: one turn of the loop without the idle callback, which only
+    /// glutMainLoop calls (the first turn also reshapes and shows the window);
+    /// headless (`h`), the frames presented so far are written. `true` once the last frame
+    /// `h` asks for has been.
+    pub fn main_loop_event(&mut self, h: Option<&Headless>) -> Result<bool> {
+        self.start();
+        self.step_with(false);
+        match h {
+            Some(h) => self.write_frame(h, false),
+            None => Ok(false),
+        }
+    }
+
     /// Runs the main loop in memory until frame `n` (at least 1) is presented or nothing is left
     /// to do, and returns that frame's picture as the window shows it.
     pub fn render_frame(&mut self, n: u64) -> crate::Canvas {
@@ -628,6 +555,7 @@ impl Glut {
     /// glutMainLoop: headless with `GRAFIKA_OUTPUT`, in a real window otherwise (until the
     /// window closes or glutLeaveMainLoop). Returns the number of frames presented.
     pub fn main_loop(&mut self) -> Result<u64> {
+        self.leave = false;
         match Headless::from_env() {
             Some(h) => self.main_loop_headless(&h),
             None => self.main_loop_window(),

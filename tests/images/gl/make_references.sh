@@ -12,7 +12,7 @@ tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 exercises="gouraud_triangle three_points polygon line midpoint_circle stippled_pentagon die lit_die rainbow animation projected_shadow shadow_volume"
 transfer="feedback pixel_transfer"
-textures="tex_filters tex_wrap tex_env tex_gen tex_units tex_copy tex_combine tex_cube"
+textures="tex_filters tex_wrap tex_env tex_gen tex_units tex_copy tex_combine tex_cube tex_mipmaps tex_quadrics"
 programs="modes polygon_modes depth_funcs sizes matrix_stack projections display_lists vertex_arrays blending two_sided pixels pixel_formats read_formats alpha_test copy_pixels fog clip_planes stencil accum polygon_offset quadrics edge_flags color_material fragment_ops quad_lists attrib_stack client_arrays evaluators selection"
 for src in gl_exercises gl_programs gl_textures gl_transfer; do
     cc -O1 -o "$tmp/$src" "$root/tests/c/$src.c" $(pkg-config --cflags --libs osmesa glu) -lGL -lm
@@ -22,7 +22,7 @@ for src in gl_exercises gl_programs gl_textures gl_transfer; do
     [ "$src" = gl_transfer ] && continue
     GALLIUM_DRIVER=softpipe "$tmp/$src" "$tmp/softpipe"
 done
-glut="glut_solids glut_wires lighting glut_teapot bitmap_text stroke_text"
+glut="glut_solids glut_wires lighting glut_teapot glut_teaset bitmap_text stroke_text"
 cc -O1 -o "$tmp/glut_programs" "$root/tests/c/glut_programs.c" -lglut -lGLU -lGL -lm
 for driver in llvmpipe softpipe; do
     GALLIUM_DRIVER=$driver LIBGL_ALWAYS_SOFTWARE=1 xvfb-run -a -s "-screen 0 640x480x24" \

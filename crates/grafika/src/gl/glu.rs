@@ -89,6 +89,41 @@ pub fn un_project(
     (inv * ndc).project()
 }
 
+/// gluUnProject4: the window point (x, y, z) with clip coordinate w `clip_w` back to object
+/// coordinates (x, y, z, w), the depth range [`near`, `far`] undone; `None` for a singular
+/// matrix or an empty viewport.
+pub fn un_project4(
+    win: Vec3,
+    clip_w: f64,
+    modelview: &Mat4,
+    projection: &Mat4,
+    viewport: [i32; 4],
+    near: f64,
+    far: f64,
+) -> Option<crate::math::Vec4> {
+    if viewport[2] == 0 || viewport[3] == 0 || near == far {
+        return None;
+    }
+    let inv = (*projection * *modelview).inverse()?;
+    let ndc = vec4(
+        (win.x - f64::from(viewport[0])) / f64::from(viewport[2]) * 2.0 - 1.0,
+        (win.y - f64::from(viewport[1])) / f64::from(viewport[3]) * 2.0 - 1.0,
+        (win.z - near) / (far - near) * 2.0 - 1.0,
+        clip_w,
+    );
+    let o = inv * ndc;
+    [o.x, o.y, o.z, o.w]
+        .iter()
+        .all(|v| v.is_finite())
+        .then_some(o)
+}
+
+/// gluCheckExtension(name, extensions): whether `name` is one of the space-separated words of
+/// `extensions`.
+pub fn check_extension(name: &str, extensions: &str) -> bool {
+    !name.is_empty() && extensions.split(' ').any(|e| e == name)
+}
+
 /// gluErrorString for the GL errors.
 pub fn error_string(code: u32) -> Option<&'static str> {
     Some(match code {

@@ -14,6 +14,7 @@ pub mod arrays;
 pub mod consts;
 pub mod forms;
 pub mod glu;
+mod glu_mipmap;
 pub mod ops;
 pub mod quadric;
 mod query;

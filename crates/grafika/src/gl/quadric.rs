@@ -26,6 +26,7 @@ pub mod consts {
     pub const GLU_INVALID_ENUM: u32 = 100900;
     pub const GLU_INVALID_VALUE: u32 = 100901;
     pub const GLU_OUT_OF_MEMORY: u32 = 100902;
+    pub const GLU_INVALID_OPERATION: u32 = 100904;
     pub const GLU_ERROR: u32 = 100103;
     pub const GLU_VERSION: u32 = 100800;
     pub const GLU_EXTENSIONS: u32 = 100801;
@@ -69,8 +70,9 @@ pub struct Quadric {
     /// GLU_INSIDE when true: normals point inwards and the winding is reversed.
     pub inside: bool,
     /// gluQuadricTexture: texture coordinates for filled spheres (GLU's s = 1 − i/slices,
-    /// t = 1 − j/stacks; the other quadrics and styles do not make them yet). GLU draws a
-    /// textured sphere's poles as quad strips instead of fans, and so does this.
+    /// t = 1 − j/stacks), cylinders (s = 1 − i/slices, t = j/stacks) and disks (the disk's
+    /// plane mapped onto the unit square); the line and point styles do not make them yet.
+    /// GLU draws a textured sphere's poles as quad strips instead of fans, and so does this.
     pub texture: bool,
     error: Option<u32>,
 }
@@ -388,14 +390,22 @@ impl Context {
                 for j in 0..stacks {
                     let (z_low, z_high) = (z_at(j), z_at(j + 1));
                     let (r_low, r_high) = (r_at(j), r_at(j + 1));
+                    // GLU's texture coordinates: s = 1 − i/slices, t = j/stacks.
+                    let (t_low, t_high) =
+                        (j as f32 / stacks as f32, (j + 1) as f32 / stacks as f32);
                     self.begin(super::consts::QUAD_STRIP);
                     for i in 0..=ns {
                         normal(self, i);
-                        let low = [r_low * sin[i], r_low * cos[i], z_low];
-                        let high = [r_high * sin[i], r_high * cos[i], z_high];
+                        let low = ([r_low * sin[i], r_low * cos[i], z_low], t_low);
+                        let high = ([r_high * sin[i], r_high * cos[i], z_high], t_high);
                         let (a, b) = if q.inside { (high, low) } else { (low, high) };
-                        self.v3(a[0], a[1], a[2]);
-                        self.v3(b[0], b[1], b[2]);
+                        let s = 1.0 - i as f32 / slices as f32;
+                        for (v, t) in [a, b] {
+                            if q.texture {
+                                self.tex_coord2(s, t);
+                            }
+                            self.v3(v[0], v[1], v[2]);
+                        }
                     }
                     self.end();
                 }
@@ -512,14 +522,27 @@ impl Context {
         };
         match q.draw_style {
             DrawStyle::Fill => {
+                // GLU's texture coordinates: the point at radius r and angle a maps to
+                // (0.5 + r/2R · sin a, 0.5 + r/2R · cos a), R the outer radius.
+                let outer_f = outer as f32;
+                let point = |c: &mut Context, r: f32, i: usize| {
+                    if q.texture {
+                        let k = r / outer_f / 2.0;
+                        c.tex_coord2(k * sin[i] + 0.5, k * cos[i] + 0.5);
+                    }
+                    c.v3(r * sin[i], r * cos[i], 0.0);
+                };
                 let finish = if inner == 0.0 {
                     // The innermost ring as a fan about the centre.
                     let r = r_at(loops - 1);
                     self.begin(super::consts::TRIANGLE_FAN);
+                    if q.texture {
+                        self.tex_coord2(0.5, 0.5);
+                    }
                     self.v3(0.0, 0.0, 0.0);
                     for step in 0..=ns {
                         let i = if q.inside { step } else { ns - step };
-                        self.v3(r * sin[i], r * cos[i], 0.0);
+                        point(self, r, i);
                     }
                     self.end();
                     loops - 1
@@ -535,8 +558,8 @@ impl Context {
                         } else {
                             (r_low, r_high)
                         };
-                        self.v3(a * sin[i], a * cos[i], 0.0);
-                        self.v3(b * sin[i], b * cos[i], 0.0);
+                        point(self, a, i);
+                        point(self, b, i);
                     }
                     self.end();
                 }

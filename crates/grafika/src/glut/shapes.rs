@@ -8,9 +8,9 @@
 //! - the sphere, cone, cylinder and torus are triangle strips, one per stack (side), and their
 //!   wires are line strips or loops along both subdivisions.
 //!
-//! The teapot is freeglut's: the Utah teapot's Bézier patches ([`super::teapot_data`]) evaluated
-//! on an 8 × 8 (solid) or 10 × 10 (wire) grid per patch, normals from the cross product of
-//! the two partial derivatives.
+//! The teapot, teacup and teaspoon are freeglut's (`teaset.rs`): Newell's Bézier patches
+//! ([`super::teapot_data`]) evaluated on an 8 × 8 (solid) or 10 × 10 (wire) grid per patch,
+//! normals from the cross product of the two partial derivatives.
 //!
 //! Sizes: the cube has edge `size`; the tetrahedron, octahedron and icosahedron have
 //! circumradius 1, the dodecahedron √3 (its vertices include (±1, ±1, ±1)).
@@ -27,10 +27,12 @@ fn bounded(a: i32, b: i32) -> bool {
     (a.max(0) as u64) * (b.max(0) as u64 + 3) <= MAX_VERTICES
 }
 
-/// Positions and normals, three floats per vertex.
+/// Positions and normals, three floats per vertex (and texture coordinates, two a vertex,
+/// where the shape has them).
 struct Mesh {
     vertices: Vec<f32>,
     normals: Vec<f32>,
+    tex_coords: Vec<f32>,
 }
 
 impl Mesh {
@@ -38,6 +40,7 @@ impl Mesh {
         Mesh {
             vertices: Vec::with_capacity(3 * n),
             normals: Vec::with_capacity(3 * n),
+            tex_coords: Vec::new(),
         }
     }
 
@@ -47,19 +50,19 @@ impl Mesh {
     }
 
     fn arrays(&self) -> ClientArrays<'_> {
-        fn array(data: &[f32]) -> ClientArray<'_> {
+        fn array(data: &[f32], size: usize) -> ClientArray<'_> {
             ClientArray {
-                size: 3,
+                size,
                 stride: 0,
                 data: ArrayData::F32(data),
             }
         }
         ClientArrays {
-            vertex: Some(array(&self.vertices)),
+            vertex: Some(array(&self.vertices, 3)),
             color: None,
-            normal: Some(array(&self.normals)),
+            normal: Some(array(&self.normals, 3)),
             edge_flag: None,
-            tex_coord: None,
+            tex_coord: (!self.tex_coords.is_empty()).then(|| array(&self.tex_coords, 2)),
         }
     }
 }
@@ -206,121 +209,6 @@ fn closed_strip(n: usize, a: impl Fn(usize) -> u32, b: impl Fn(usize) -> u32, ou
     }
 }
 
-/// The cubic Bernstein polynomial `i` and its derivative at `x`, in freeglut's single-precision
-/// operation order.
-fn bernstein3(i: usize, x: f32) -> (f32, f32) {
-    let inv = 1.0 - x;
-    match i {
-        0 => {
-            let t = inv * inv;
-            (inv * t, -3.0 * t)
-        }
-        1 => {
-            let t = inv * inv;
-            (3.0 * x * t, 3.0 * t - 6.0 * x * inv)
-        }
-        2 => {
-            let t = x * x;
-            (3.0 * t * inv, 6.0 * x * inv - 3.0 * t)
-        }
-        _ => {
-            let t = x * x;
-            (x * t, 3.0 * t)
-        }
-    }
-}
-
-/// The teapot's vertices and normals: each input patch evaluated on an n × n grid, then turned
-/// to the other three quadrants (the first six patches) or mirrored in z (the other four).
-fn teapot(scale: f32, n: usize) -> Mesh {
-    use super::teapot_data::{PATCHES, POINTS};
-    let mut b0 = vec![[0.0f32; 4]; n];
-    let mut b1 = vec![[0.0f32; 4]; n];
-    for s in 0..n {
-        let x = s as f32 / (n as f32 - 1.0);
-        for i in 0..4 {
-            (b0[s][i], b1[s][i]) = bernstein3(i, x);
-        }
-    }
-    let mut m = Mesh::with_capacity(n * n * 32);
-    for (p, patch) in PATCHES.iter().enumerate() {
-        // The original's glRotated(270, 1, 0, 0), glScaled(scale/2) and translation by −1.575
-        // along z, folded into the control points.
-        let mut cp = [[[0.0f32; 3]; 4]; 4];
-        for (k, &index) in patch.iter().enumerate() {
-            let q = POINTS[usize::from(index)];
-            cp[k / 4][k % 4] = [
-                q[0] * scale / 2.0,
-                (q[2] - 1.575) * scale / 2.0,
-                -q[1] * scale / 2.0,
-            ];
-        }
-        let start = m.vertices.len();
-        for u in 0..n {
-            for v in 0..n {
-                let (mut pos, mut t1, mut t2) = ([0.0f32; 3], [0.0f32; 3], [0.0f32; 3]);
-                for (i, row) in cp.iter().enumerate() {
-                    let (mut p0, mut p1) = ([0.0f32; 3], [0.0f32; 3]);
-                    for (j, c) in row.iter().enumerate() {
-                        for k in 0..3 {
-                            p0[k] += b0[v][j] * c[k];
-                            p1[k] += b1[v][j] * c[k];
-                        }
-                    }
-                    for k in 0..3 {
-                        pos[k] += b0[u][i] * p0[k];
-                        t1[k] += b0[u][i] * p1[k];
-                        t2[k] += b1[u][i] * p0[k];
-                    }
-                }
-                let mut nrm = [
-                    t1[1] * t2[2] - t1[2] * t2[1],
-                    t1[2] * t2[0] - t1[0] * t2[2],
-                    t1[0] * t2[1] - t1[1] * t2[0],
-                ];
-                let len =
-                    f64::from(nrm[0] * nrm[0] + nrm[1] * nrm[1] + nrm[2] * nrm[2]).sqrt() as f32;
-                for c in &mut nrm {
-                    *c /= len;
-                }
-                // The first row of the lid's top (patch 3) and of the bottom's centre (patch 5)
-                // is degenerate: freeglut sets its normals straight up or down.
-                if u == 0 && (p == 3 || p == 5) {
-                    nrm = [0.0, if p == 3 { 1.0 } else { -1.0 }, 0.0];
-                }
-                m.push(pos, nrm);
-            }
-        }
-        let end = m.vertices.len();
-        if p < 6 {
-            // 90°, 180° and 270° about the y axis.
-            for turn in 0..3 {
-                for o in (start..end).step_by(3) {
-                    let (v, nv) = (&m.vertices[o..o + 3], &m.normals[o..o + 3]);
-                    let rot = |a: &[f32]| match turn {
-                        0 => [a[2], a[1], -a[0]],
-                        1 => [-a[0], a[1], -a[2]],
-                        _ => [-a[2], a[1], a[0]],
-                    };
-                    let (rv, rn) = (rot(v), rot(nv));
-                    m.push(rv, rn);
-                }
-            }
-        } else {
-            // Mirrored in z, rows in reverse order to keep the winding.
-            for u in 0..n {
-                let row = start + (n - u - 1) * n * 3;
-                for o in (row..row + n * 3).step_by(3) {
-                    let (v, nv) = (&m.vertices[o..o + 3], &m.normals[o..o + 3]);
-                    let (rv, rn) = ([v[0], v[1], -v[2]], [nv[0], nv[1], -nv[2]]);
-                    m.push(rv, rn);
-                }
-            }
-        }
-    }
-    m
-}
-
 /// The GLUT objects (freeglut's geometry), drawn into the current context.
 impl Context {
     /// glutSolidCube(size).
@@ -371,6 +259,31 @@ impl Context {
     /// glutWireIcosahedron().
     pub fn glut_wire_icosahedron(&mut self) {
         icosahedron().draw(self, true, 1.0);
+    }
+
+    /// glutSolidRhombicDodecahedron() (freeglut).
+    pub fn glut_solid_rhombic_dodecahedron(&mut self) {
+        rhombic_dodecahedron().draw(self, false, 1.0);
+    }
+
+    /// glutWireRhombicDodecahedron() (freeglut).
+    pub fn glut_wire_rhombic_dodecahedron(&mut self) {
+        rhombic_dodecahedron().draw(self, true, 1.0);
+    }
+
+    /// glutSolidSierpinskiSponge(levels, offset, scale) (freeglut): 4^levels tetrahedra;
+    /// nothing for a negative level or more than 10.
+    pub fn glut_solid_sierpinski_sponge(&mut self, levels: i32, offset: [f64; 3], scale: f64) {
+        if let Some(s) = sierpinski_sponge(levels, offset, scale as f32) {
+            s.draw(self, false, 1.0);
+        }
+    }
+
+    /// glutWireSierpinskiSponge(levels, offset, scale) (freeglut).
+    pub fn glut_wire_sierpinski_sponge(&mut self, levels: i32, offset: [f64; 3], scale: f64) {
+        if let Some(s) = sierpinski_sponge(levels, offset, scale as f32) {
+            s.draw(self, true, 1.0);
+        }
     }
 
     /// glutSolidSphere(radius, slices, stacks): one triangle strip per stack, from +z down.
@@ -533,41 +446,6 @@ impl Context {
         );
     }
 
-    /// glutSolidTeapot(size): two triangles per grid square of each of the 32 patches.
-    pub fn glut_solid_teapot(&mut self, size: f64) {
-        const N: u32 = 8;
-        let m = teapot(size as f32, N as usize);
-        let patches = m.vertices.len() as u32 / 3 / (N * N);
-        let mut idx = Vec::with_capacity((patches * (N - 1) * (N - 1) * 6) as usize);
-        for p in 0..patches {
-            for r in 0..N - 1 {
-                for c in 0..N - 1 {
-                    let a = p * N * N + r * N + c;
-                    let b = a + N;
-                    idx.extend_from_slice(&[a, b, b + 1, a, b + 1, a + 1]);
-                }
-            }
-        }
-        self.draw_elements_from(gl::TRIANGLES, &idx, &m.arrays());
-    }
-
-    /// glutWireTeapot(size): line strips along both parameters of each patch.
-    pub fn glut_wire_teapot(&mut self, size: f64) {
-        const N: u32 = 10;
-        let m = teapot(size as f32, N as usize);
-        let patches = m.vertices.len() as u32 / 3 / (N * N);
-        let mut idx = Vec::with_capacity((patches * N * N * 2) as usize);
-        for p in 0..patches {
-            for c in 0..N {
-                idx.extend((0..N).map(|r| p * N * N + r * N + c));
-            }
-        }
-        for p in 0..patches {
-            idx.extend((0..N * N).map(|k| p * N * N + k));
-        }
-        draw_parts(self, gl::LINE_STRIP, &idx, N as usize, &m.arrays());
-    }
-
     /// glutWireTorus(inner, outer, sides, rings): a loop per ring, then a loop per side.
     pub fn glut_wire_torus(&mut self, inner: f64, outer: f64, sides: i32, rings: i32) {
         let Some(m) = torus(inner as f32, outer as f32, sides, rings) else {
@@ -585,7 +463,11 @@ impl Context {
 }
 
 mod polyhedra;
-use polyhedra::{cube, dodecahedron, icosahedron, octahedron, tetrahedron};
+mod teaset;
+use polyhedra::{
+    cube, dodecahedron, icosahedron, octahedron, rhombic_dodecahedron, sierpinski_sponge,
+    tetrahedron,
+};
 
 #[cfg(test)]
 mod tests;

@@ -171,3 +171,64 @@ fn input_callbacks_receive_glut_s_arguments() {
     g.init_window_position(30, 40);
     assert_eq!((g.get(GLUT_INIT_WINDOW_X), g.get(GLUT_WINDOW_Y)), (30, 40));
 }
+
+/// freeglut's further callbacks, headless: the window is shown after its first reshape
+/// (glutVisibilityFunc and glutWindowStatusFunc each take the other's place), hiding and
+/// iconifying tell them, glutPositionWindow tells glutPositionFunc's, the wheel goes to
+/// glutMouseWheelFunc's or else to buttons 3 and 4, and glutMainLoopEvent never runs the idle
+/// callback.
+#[test]
+fn freeglut_callbacks_headless() {
+    use std::cell::RefCell;
+    use std::rc::Rc;
+    let log = Rc::new(RefCell::new(Vec::<String>::new()));
+    let mut g = Glut::offscreen("t", GLUT_DOUBLE, 20, 10).unwrap();
+    let l = log.clone();
+    g.reshape_func(move |_, w, h| l.borrow_mut().push(format!("reshape {w} {h}")));
+    let l = log.clone();
+    g.window_status_func(move |_, s| l.borrow_mut().push(format!("status {s}")));
+    let l = log.clone();
+    g.visibility_func(move |_, v| l.borrow_mut().push(format!("visibility {v}")));
+    let l = log.clone();
+    g.display_func(move |g| {
+        l.borrow_mut().push("display".into());
+        g.swap_buffers();
+    });
+    let l = log.clone();
+    g.idle_func(move |_| l.borrow_mut().push("idle".into()));
+    let l = log.clone();
+    g.position_func(move |_, x, y| l.borrow_mut().push(format!("position {x} {y}")));
+    let l = log.clone();
+    g.mouse_func(move |_, b, s, _, _| l.borrow_mut().push(format!("button {b} {s}")));
+    for _ in 0..3 {
+        assert!(!g.main_loop_event(None).unwrap());
+    }
+    g.iconify_window();
+    g.show_window(true);
+    g.position_window(5, 6);
+    assert_eq!((g.get(GLUT_WINDOW_X), g.get(GLUT_WINDOW_Y)), (5, 6));
+    g.wheel(1, 0, 0);
+    let l = log.clone();
+    g.mouse_wheel_func(move |_, w, d, _, _| l.borrow_mut().push(format!("wheel {w} {d}")));
+    g.wheel(-1, 0, 0);
+    g.full_screen_toggle();
+    g.full_screen_toggle();
+    g.set_cursor(GLUT_CURSOR_CROSSHAIR);
+    assert_eq!(g.get(GLUT_WINDOW_CURSOR), GLUT_CURSOR_CROSSHAIR);
+    assert_eq!(
+        *log.borrow(),
+        [
+            "reshape 20 10",
+            "visibility 1",
+            "display",
+            "visibility 0",
+            "visibility 1",
+            "position 5 6",
+            "button 3 0",
+            "button 3 1",
+            "wheel 0 -1",
+        ]
+    );
+    assert_eq!(device_get(GLUT_NUM_MOUSE_BUTTONS, false, 0), 3);
+    assert_eq!(layer_get(GLUT_OVERLAY_POSSIBLE), 0);
+}

@@ -7,7 +7,9 @@
 //! editing keys, mouse, motion and passive-motion callbacks, positions in window pixels from
 //! the top left; timers in real time (GLUT_ELAPSED_TIME is real milliseconds here); the idle
 //! callback whenever there is nothing else to do. Closing the window or glutLeaveMainLoop ends
-//! the loop.
+//! the loop. freeglut's further events (key releases, the pointer entering and leaving, the
+//! window hidden or shown, moved, closed, the wheel) reach their callbacks, and what the program
+//! asks of its window (`WindowRequest`) is carried out between events.
 
 use std::num::NonZeroU32;
 use std::rc::Rc;
@@ -17,8 +19,9 @@ use winit::application::ApplicationHandler;
 use winit::dpi::{PhysicalPosition, PhysicalSize};
 use winit::event::{ElementState, MouseButton, MouseScrollDelta, WindowEvent};
 use winit::event_loop::{ActiveEventLoop, ControlFlow, EventLoop};
+use winit::keyboard::ModifiersState;
 use winit::keyboard::{Key, NamedKey};
-use winit::window::{Window, WindowId};
+use winit::window::{CursorIcon, Fullscreen, Window, WindowId};
 
 use super::*;
 
@@ -155,6 +158,33 @@ impl App<'_> {
         self.shown = self.glut.presented();
     }
 
+    /// Carries out what the program asked of its window since the last turn.
+    fn carry_out_requests(&mut self) {
+        let Some(window) = &self.window else {
+            return;
+        };
+        for r in std::mem::take(&mut self.glut.ext.requests) {
+            match r {
+                WindowRequest::Visible(v) => window.set_visible(v),
+                WindowRequest::Iconify => window.set_minimized(true),
+                WindowRequest::Position(x, y) => {
+                    window.set_outer_position(PhysicalPosition::new(x, y))
+                }
+                WindowRequest::FullScreen(on) => {
+                    window.set_fullscreen(on.then_some(Fullscreen::Borderless(None)))
+                }
+                WindowRequest::Cursor(c) => {
+                    window.set_cursor_visible(c != GLUT_CURSOR_NONE);
+                    window.set_cursor(cursor_icon(c));
+                }
+                WindowRequest::Warp(x, y) => {
+                    let _ = window.set_cursor_position(PhysicalPosition::new(x, y));
+                }
+                WindowRequest::IconTitle(_) => {} // winit has no icon title
+            }
+        }
+    }
+
     /// Shows a frame the program presented outside its display callback (in a timer or idle).
     fn present_if_new(&mut self) {
         if self.glut.presented() != self.shown {
@@ -188,6 +218,7 @@ impl ApplicationHandler for App<'_> {
         let size = window.inner_size();
         self.window = Some(window);
         self.now();
+        self.glut.map();
         // Reshape with the size the window got, before the first display.
         self.glut.resized(size.width, size.height);
     }
@@ -196,9 +227,16 @@ impl ApplicationHandler for App<'_> {
         self.now();
         let (x, y) = self.cursor;
         match event {
-            WindowEvent::CloseRequested => el.exit(),
+            WindowEvent::CloseRequested => {
+                self.glut.closing();
+                el.exit()
+            }
             WindowEvent::Resized(size) => self.glut.resized(size.width, size.height),
-            WindowEvent::Moved(p) => self.glut.position = (p.x, p.y),
+            WindowEvent::Moved(p) => self.glut.moved(p.x, p.y),
+            WindowEvent::Occluded(hidden) => self.glut.shown(!hidden),
+            WindowEvent::CursorEntered { .. } => self.glut.entered(true),
+            WindowEvent::CursorLeft { .. } => self.glut.entered(false),
+            WindowEvent::ModifiersChanged(m) => self.glut.ext.modifiers = glut_modifiers(m.state()),
             WindowEvent::RedrawRequested => {
                 self.glut.redisplay = false;
                 if let Some(mut f) = self.glut.display.take() {
@@ -207,11 +245,17 @@ impl ApplicationHandler for App<'_> {
                 }
                 self.present();
             }
-            WindowEvent::KeyboardInput { event, .. } if event.state == ElementState::Pressed => {
-                match glut_key(&event.logical_key, event.text.as_deref()) {
-                    Some(GlutKey::Ascii(k)) => self.glut.key_down(k, x, y),
-                    Some(GlutKey::Special(k)) => self.glut.special_down(k, x, y),
-                    None => {}
+            WindowEvent::KeyboardInput { event, .. } => {
+                if event.repeat && self.glut.ext.ignore_key_repeat {
+                    return;
+                }
+                let down = event.state == ElementState::Pressed;
+                match (glut_key(&event.logical_key, event.text.as_deref()), down) {
+                    (Some(GlutKey::Ascii(k)), true) => self.glut.key_down(k, x, y),
+                    (Some(GlutKey::Special(k)), true) => self.glut.special_down(k, x, y),
+                    (Some(GlutKey::Ascii(k)), false) => self.glut.key_up(k, x, y),
+                    (Some(GlutKey::Special(k)), false) => self.glut.special_up(k, x, y),
+                    (None, _) => {}
                 }
             }
             WindowEvent::CursorMoved { position, .. } => {
@@ -249,9 +293,7 @@ impl ApplicationHandler for App<'_> {
                     MouseScrollDelta::LineDelta(_, dy) => dy > 0.0,
                     MouseScrollDelta::PixelDelta(p) => p.y > 0.0,
                 };
-                let b = if up { 3 } else { 4 };
-                self.glut.mouse_button(b, GLUT_DOWN, x, y);
-                self.glut.mouse_button(b, GLUT_UP, x, y);
+                self.glut.wheel(if up { 1 } else { -1 }, x, y);
             }
             _ => {}
         }
@@ -273,6 +315,7 @@ impl ApplicationHandler for App<'_> {
                 let _ = window.request_inner_size(PhysicalSize::new(w, h));
             }
         }
+        self.carry_out_requests();
         let idle = !self.glut.redisplay && !self.glut.leave && self.glut.idle.is_some();
         if idle {
             if let Some(mut f) = self.glut.idle.take() {
@@ -300,6 +343,43 @@ impl ApplicationHandler for App<'_> {
     }
 }
 
+/// The GLUT_ACTIVE_* bits of winit's modifier keys.
+fn glut_modifiers(m: ModifiersState) -> i32 {
+    [
+        (m.shift_key(), GLUT_ACTIVE_SHIFT),
+        (m.control_key(), GLUT_ACTIVE_CTRL),
+        (m.alt_key(), GLUT_ACTIVE_ALT),
+        (m.super_key(), GLUT_ACTIVE_SUPER),
+    ]
+    .iter()
+    .filter(|(on, _)| *on)
+    .fold(0, |bits, (_, bit)| bits | bit)
+}
+
+/// The nearest winit cursor to a GLUT_CURSOR_*.
+fn cursor_icon(c: i32) -> CursorIcon {
+    match c {
+        GLUT_CURSOR_INFO => CursorIcon::Pointer,
+        GLUT_CURSOR_DESTROY => CursorIcon::NotAllowed,
+        GLUT_CURSOR_HELP => CursorIcon::Help,
+        GLUT_CURSOR_CYCLE => CursorIcon::Progress,
+        GLUT_CURSOR_WAIT => CursorIcon::Wait,
+        GLUT_CURSOR_TEXT => CursorIcon::Text,
+        GLUT_CURSOR_CROSSHAIR | GLUT_CURSOR_FULL_CROSSHAIR => CursorIcon::Crosshair,
+        GLUT_CURSOR_UP_DOWN => CursorIcon::NsResize,
+        GLUT_CURSOR_LEFT_RIGHT => CursorIcon::EwResize,
+        GLUT_CURSOR_TOP_SIDE => CursorIcon::NResize,
+        GLUT_CURSOR_BOTTOM_SIDE => CursorIcon::SResize,
+        GLUT_CURSOR_LEFT_SIDE => CursorIcon::WResize,
+        GLUT_CURSOR_RIGHT_SIDE => CursorIcon::EResize,
+        GLUT_CURSOR_TOP_LEFT_CORNER => CursorIcon::NwResize,
+        GLUT_CURSOR_TOP_RIGHT_CORNER => CursorIcon::NeResize,
+        GLUT_CURSOR_BOTTOM_RIGHT_CORNER => CursorIcon::SeResize,
+        GLUT_CURSOR_BOTTOM_LEFT_CORNER => CursorIcon::SwResize,
+        _ => CursorIcon::Default,
+    }
+}
+
 fn window_error(e: impl std::fmt::Display) -> Error {
     Error::Invalid {
         what: "window",
@@ -310,6 +390,7 @@ fn window_error(e: impl std::fmt::Display) -> Error {
 /// glutMainLoop in a real window.
 pub(super) fn run(glut: &mut Glut) -> Result<u64> {
     let event_loop = EventLoop::new().map_err(window_error)?;
+    glut.windowed = true;
     let mut app = App {
         glut,
         start: Instant::now(),

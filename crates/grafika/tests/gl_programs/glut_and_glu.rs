@@ -112,25 +112,31 @@ fn lighting_variants_match_mesa() {
     });
 }
 
+/// What tests/c/glut_programs.c's teapot and tea-set programs start with: a cleared window with
+/// depth, gluPerspective(40, 1, 1, 10), and light_scene()'s light and material.
+fn lit_perspective_scene(c: &mut Context) {
+    c.clear_color(0.1, 0.1, 0.15, 1.0);
+    c.clear(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT);
+    c.enable(gl::DEPTH_TEST);
+    perspective_40(c);
+    c.matrix_mode(gl::MODELVIEW);
+    c.load_identity();
+    let white = [1.0; 4];
+    c.enable(gl::LIGHTING);
+    c.enable(gl::LIGHT0);
+    c.light(gl::LIGHT0, gl::POSITION, [-2.0, 3.0, 4.0, 0.0]);
+    c.light(gl::LIGHT0, gl::SPECULAR, white);
+    c.material(gl::FRONT, gl::DIFFUSE, [0.8, 0.55, 0.3, 1.0]);
+    c.material(gl::FRONT, gl::AMBIENT, [0.25, 0.2, 0.15, 1.0]);
+    c.material(gl::FRONT, gl::SPECULAR, white);
+    c.material(gl::FRONT, gl::SHININESS, one(40.0));
+}
+
 /// freeglut's teapot, solid and lit (the grid scene's light and material), then as a wire.
 #[test]
 pub(crate) fn glut_teapot_matches_freeglut() {
     run("glut_teapot", 240, 120, |c| {
-        c.clear_color(0.1, 0.1, 0.15, 1.0);
-        c.clear(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT);
-        c.enable(gl::DEPTH_TEST);
-        perspective_40(c);
-        c.matrix_mode(gl::MODELVIEW);
-        c.load_identity();
-        let white = [1.0; 4];
-        c.enable(gl::LIGHTING);
-        c.enable(gl::LIGHT0);
-        c.light(gl::LIGHT0, gl::POSITION, [-2.0, 3.0, 4.0, 0.0]);
-        c.light(gl::LIGHT0, gl::SPECULAR, white);
-        c.material(gl::FRONT, gl::DIFFUSE, [0.8, 0.55, 0.3, 1.0]);
-        c.material(gl::FRONT, gl::AMBIENT, [0.25, 0.2, 0.15, 1.0]);
-        c.material(gl::FRONT, gl::SPECULAR, white);
-        c.material(gl::FRONT, gl::SHININESS, one(40.0));
+        lit_perspective_scene(c);
         c.viewport(0, 0, 120, 120);
         c.translate(0.0, 0.0, -4.0);
         c.rotate(20.0, 1.0, 0.0, 0.0);
@@ -140,6 +146,40 @@ pub(crate) fn glut_teapot_matches_freeglut() {
         c.viewport(120, 0, 120, 120);
         c.color3(0.9, 0.9, 0.5);
         c.glut_wire_teapot(0.8);
+    });
+}
+
+/// freeglut's other objects (tests/c/glut_programs.c "glut_teaset"): the teacup, teaspoon,
+/// rhombic dodecahedron and a three-level Sierpinski sponge, lit and as wires.
+#[test]
+pub(crate) fn glut_teaset_matches_freeglut() {
+    run("glut_teaset", 320, 160, |c| {
+        lit_perspective_scene(c);
+        for k in 0..8 {
+            let wire = k >= 4;
+            if wire {
+                c.disable(gl::LIGHTING);
+            } else {
+                c.enable(gl::LIGHTING);
+            }
+            c.color3(0.9, 0.9, 0.5);
+            c.viewport(80 * (k % 4), if wire { 0 } else { 80 }, 80, 80);
+            c.matrix_mode(gl::MODELVIEW);
+            c.load_identity();
+            c.translate(0.0, 0.0, -4.0);
+            c.rotate(25.0, 1.0, 0.0, 0.0);
+            c.rotate(-35.0, 0.0, 1.0, 0.0);
+            match (k % 4, wire) {
+                (0, false) => c.glut_solid_teacup(1.6),
+                (0, true) => c.glut_wire_teacup(1.6),
+                (1, false) => c.glut_solid_teaspoon(2.2),
+                (1, true) => c.glut_wire_teaspoon(2.2),
+                (2, false) => c.glut_solid_rhombic_dodecahedron(),
+                (2, true) => c.glut_wire_rhombic_dodecahedron(),
+                (_, false) => c.glut_solid_sierpinski_sponge(3, [0.0; 3], 1.2),
+                (_, true) => c.glut_wire_sierpinski_sponge(3, [0.0; 3], 1.2),
+            }
+        }
     });
 }
 

@@ -7,6 +7,7 @@ mod common;
 
 mod buffers;
 mod eval;
+mod glu_mipmaps;
 mod glut_and_glu;
 mod pixels;
 mod primitives;

@@ -4,7 +4,7 @@ use super::*;
 use grafika::gl::quadric::Quadric;
 
 /// The texels of a `size` × `size` checkerboard of 4-texel cells tinted by `level`.
-fn checker(size: usize, level: usize) -> Vec<u8> {
+pub(crate) fn checker(size: usize, level: usize) -> Vec<u8> {
     const TINT: [[u8; 3]; 7] = [
         [255, 255, 255],
         [255, 80, 80],
@@ -30,7 +30,17 @@ fn checker(size: usize, level: usize) -> Vec<u8> {
 
 /// A quad from (x0, y0) to (x1, y1) with texture coordinates from (s0, t0) to (s1, t1).
 #[allow(clippy::too_many_arguments)]
-fn quad(c: &mut Context, x0: f64, y0: f64, x1: f64, y1: f64, s0: f32, t0: f32, s1: f32, t1: f32) {
+pub(crate) fn quad(
+    c: &mut Context,
+    x0: f64,
+    y0: f64,
+    x1: f64,
+    y1: f64,
+    s0: f32,
+    t0: f32,
+    s1: f32,
+    t1: f32,
+) {
     c.begin(gl::QUADS);
     c.tex_coord2(s0, t0);
     c.vertex2(x0, y0);

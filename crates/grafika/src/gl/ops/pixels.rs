@@ -411,7 +411,10 @@ impl Context {
             gl::COLOR => (gl::RGBA, gl::UNSIGNED_BYTE, self.read_rect(x, y, w, h)),
             gl::DEPTH => {
                 let depths = self.read_buffer_rect(x, y, w, h, |fb, k| fb.depth[k]);
-                let bytes = depths.iter().flat_map(|d| d.to_ne_bytes()).collect();
+                let mut bytes = Vec::with_capacity(4 * depths.len());
+                for d in depths {
+                    bytes.extend_from_slice(&d.to_ne_bytes());
+                }
                 (gl::DEPTH_COMPONENT, gl::FLOAT, bytes)
             }
             _ => {
@@ -653,10 +656,12 @@ impl Context {
     /// The colour buffer's `w` × `h` rectangle at (x, y) as tight RGBA bytes, bottom row
     /// first; zeros outside the window (what glCopyPixels draws again).
     pub(super) fn read_rect(&self, x: i32, y: i32, w: usize, h: usize) -> Vec<u8> {
-        self.read_buffer_rect(x, y, w, h, |fb, k| fb.color.pixels()[k])
-            .iter()
-            .flat_map(|p| [p.r, p.g, p.b, p.a])
-            .collect()
+        let pixels = self.read_buffer_rect(x, y, w, h, |fb, k| fb.color.pixels()[k]);
+        let mut out = Vec::with_capacity(4 * pixels.len());
+        for p in pixels {
+            out.extend_from_slice(&[p.r, p.g, p.b, p.a]);
+        }
+        out
     }
 }
 

@@ -17,7 +17,8 @@ fn pixel_ctx() -> Context {
 }
 
 fn red_at(c: &mut Context, x: i32, y: i32) -> u8 {
-    c.read_pixels(x, y, 1, 1, gl::RGBA, gl::UNSIGNED_BYTE).unwrap()[0]
+    c.read_pixels(x, y, 1, 1, gl::RGBA, gl::UNSIGNED_BYTE)
+        .unwrap()[0]
 }
 
 /// GL_MAP_COLOR on glDrawPixels: each red c becomes R_TO_R[round(c · (size − 1))].

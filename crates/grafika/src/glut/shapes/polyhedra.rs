@@ -226,3 +226,99 @@ pub(super) fn icosahedron() -> Polyhedron {
     // freeglut's icosahedron normals are the edge cross products, not unit length.
     polyhedron(v, faces, |v, f| to_f32(cross(v[f[0]], v[f[1]], v[f[2]])))
 }
+
+/// freeglut's rhombic dodecahedron: 14 vertices at distance 1 (the axis ones) or √2/2 · √2
+/// from the centre, 12 rhombi with freeglut's (not unit-length) face normals.
+pub(super) fn rhombic_dodecahedron() -> Polyhedron {
+    let r = std::f64::consts::FRAC_1_SQRT_2;
+    let v = vec![
+        [0.0, 0.0, 1.0],
+        [r, 0.0, 0.5],
+        [0.0, r, 0.5],
+        [-r, 0.0, 0.5],
+        [0.0, -r, 0.5],
+        [r, r, 0.0],
+        [-r, r, 0.0],
+        [-r, -r, 0.0],
+        [r, -r, 0.0],
+        [r, 0.0, -0.5],
+        [0.0, r, -0.5],
+        [-r, 0.0, -0.5],
+        [0.0, -r, -0.5],
+        [0.0, 0.0, -1.0],
+    ];
+    let faces: &[&[usize]] = &[
+        &[0, 1, 5, 2],
+        &[0, 2, 6, 3],
+        &[0, 3, 7, 4],
+        &[0, 4, 8, 1],
+        &[5, 10, 6, 2],
+        &[6, 11, 7, 3],
+        &[7, 12, 8, 4],
+        &[8, 9, 5, 1],
+        &[5, 9, 13, 10],
+        &[6, 10, 13, 11],
+        &[7, 11, 13, 12],
+        &[8, 12, 13, 9],
+    ];
+    // The normal of each rhombus's plane scaled as freeglut's table has it: (±√2/4, ±√2/4,
+    // ±1/2) for the eight slanted faces, unit axes for the four upright ones.
+    let q = std::f64::consts::SQRT_2 / 4.0;
+    let normals: [[f64; 3]; 12] = [
+        [q, q, 0.5],
+        [-q, q, 0.5],
+        [-q, -q, 0.5],
+        [q, -q, 0.5],
+        [0.0, 1.0, 0.0],
+        [-1.0, 0.0, 0.0],
+        [0.0, -1.0, 0.0],
+        [1.0, 0.0, 0.0],
+        [q, q, -0.5],
+        [-q, q, -0.5],
+        [-q, -q, -0.5],
+        [q, -q, -0.5],
+    ];
+    Polyhedron {
+        normals: normals.into_iter().map(to_f32).collect(),
+        faces: faces.iter().map(|f| f.to_vec()).collect(),
+        vertices: v.into_iter().map(to_f32).collect(),
+    }
+}
+
+/// freeglut's Sierpinski sponge of `levels` levels: 4^levels tetrahedra (circumradius `scale`
+/// / 2^levels) around `offset`, each at the corners of its parent scaled by half; `None` for a
+/// negative level or one beyond [`MAX_VERTICES`].
+pub(super) fn sierpinski_sponge(levels: i32, offset: [f64; 3], scale: f32) -> Option<Polyhedron> {
+    let t = tetrahedron();
+    if !(0..=10).contains(&levels) || 12u64 << (2 * levels) > MAX_VERTICES {
+        return None;
+    }
+    let mut sponge = Polyhedron {
+        vertices: Vec::new(),
+        faces: Vec::new(),
+        normals: Vec::new(),
+    };
+    fn place(t: &Polyhedron, levels: i32, offset: [f64; 3], scale: f32, out: &mut Polyhedron) {
+        if levels == 0 {
+            for (face, n) in t.faces.iter().zip(&t.normals) {
+                let base = out.vertices.len();
+                for &k in face {
+                    let v = t.vertices[k];
+                    out.vertices
+                        .push(std::array::from_fn(|i| offset[i] as f32 + scale * v[i]));
+                }
+                out.faces.push((base..base + face.len()).collect());
+                out.normals.push(*n);
+            }
+            return;
+        }
+        // As freeglut: the half scale in single precision, the offsets in double.
+        let half = scale / 2.0;
+        for v in &t.vertices {
+            let o = std::array::from_fn(|i| offset[i] + f64::from(half * v[i]));
+            place(t, levels - 1, o, half, out);
+        }
+    }
+    place(&t, levels, offset, scale, &mut sponge);
+    Some(sponge)
+}
