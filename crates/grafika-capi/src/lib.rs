@@ -25,6 +25,7 @@ mod current;
 pub mod gl;
 pub mod glu;
 pub mod glu_image;
+pub mod glu_tess;
 pub mod glut;
 pub mod headers;
 pub mod layout;
@@ -112,7 +113,7 @@ pub fn proc_address(name: &str) -> *const std::ffi::c_void {
 
 /// Every prototype with its header: gl.h, glu.h, glut.h (freeglut's API), osmesa.h.
 pub fn all_prototypes() -> Vec<(&'static str, &'static Prototype)> {
-    let tables: [(&str, &[Prototype]); 14] = [
+    let tables: [(&str, &[Prototype]); 15] = [
         ("gl", gl::GL_EVAL),
         ("gl", gl::GL_INDEX),
         ("gl", gl::GL_REFUSED),
@@ -124,6 +125,7 @@ pub fn all_prototypes() -> Vec<(&'static str, &'static Prototype)> {
         ("gl", gl::GL_TRANSFER),
         ("glu", glu::GLU),
         ("glu", glu_image::GLU_IMAGE),
+        ("glu", glu_tess::GLU_TESS),
         ("glut", glut::GLUT),
         ("glut", glut::GLUT_EXT),
         ("osmesa", osmesa::OSMESA),

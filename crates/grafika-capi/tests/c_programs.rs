@@ -236,6 +236,7 @@ const OSMESA_PROGRAMS: &[(&str, &str, &[&str])] = &[
         ],
     ),
     ("gl_transfer", "gl", &["feedback", "pixel_transfer"]),
+    ("glu_programs", "gl", &["tess_star"]),
     ("lit_scenes", "pipeline", &["gouraud", "flat", "spot"]),
 ];
 
@@ -628,25 +629,19 @@ fn a_menu_pops_up_in_a_real_window_and_its_item_is_chosen() {
     assert_eq!(out, "in use at 20 20\nnot in use at 140 64\nchose 8\n");
 }
 
-/// GLU's tessellator and NURBS renderer: not built yet (issue 17), so the only functions of
-/// Debian's libraries grafika does not export.
+/// GLU's NURBS renderer: not built yet (issue 17), so the only functions of Debian's libraries
+/// grafika does not export.
 const GLU_NOT_YET: &[&str] = &[
     "gluBeginCurve",
-    "gluBeginPolygon",
     "gluBeginSurface",
     "gluBeginTrim",
     "gluDeleteNurbsRenderer",
-    "gluDeleteTess",
     "gluEndCurve",
-    "gluEndPolygon",
     "gluEndSurface",
     "gluEndTrim",
     "gluGetNurbsProperty",
-    "gluGetTessProperty",
     "gluLoadSamplingMatrices",
     "gluNewNurbsRenderer",
-    "gluNewTess",
-    "gluNextContour",
     "gluNurbsCallback",
     "gluNurbsCallbackData",
     "gluNurbsCallbackDataEXT",
@@ -654,14 +649,6 @@ const GLU_NOT_YET: &[&str] = &[
     "gluNurbsProperty",
     "gluNurbsSurface",
     "gluPwlCurve",
-    "gluTessBeginContour",
-    "gluTessBeginPolygon",
-    "gluTessCallback",
-    "gluTessEndContour",
-    "gluTessEndPolygon",
-    "gluTessNormal",
-    "gluTessProperty",
-    "gluTessVertex",
 ];
 
 /// The functions a shared library defines (`nm -D --defined-only`, code only).

@@ -2,7 +2,8 @@
 # Regenerates this folder's references: tests/c/gl_exercises.c (the course's exercises) and
 # tests/c/gl_programs.c (small programs covering the GL interface) on OSMesa llvmpipe
 # (committed) and softpipe (compared, to bound each tolerance), tests/c/gl_textures.c
-# (texturing) and tests/c/gl_transfer.c (feedback, pixel transfer) the same way, and tests/c/glut_programs.c
+# (texturing), tests/c/gl_transfer.c (feedback, pixel transfer) and tests/c/glu_programs.c
+# (GLU's tessellator) the same way, and tests/c/glut_programs.c
 # (freeglut's objects) through freeglut and Mesa's GLX under Xvfb. Needs libosmesa6-dev,
 # libglu1-mesa-dev, freeglut3-dev, xvfb, gcc.
 set -euo pipefail
@@ -12,9 +13,10 @@ tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 exercises="gouraud_triangle three_points polygon line midpoint_circle stippled_pentagon die lit_die rainbow animation projected_shadow shadow_volume"
 transfer="feedback pixel_transfer"
+glu="tess_star"
 textures="tex_filters tex_wrap tex_env tex_gen tex_units tex_copy tex_combine tex_cube tex_mipmaps tex_quadrics"
 programs="modes polygon_modes depth_funcs sizes matrix_stack projections display_lists vertex_arrays blending two_sided pixels pixel_formats read_formats alpha_test copy_pixels fog clip_planes stencil accum polygon_offset quadrics edge_flags color_material fragment_ops quad_lists attrib_stack client_arrays evaluators selection"
-for src in gl_exercises gl_programs gl_textures gl_transfer; do
+for src in gl_exercises gl_programs gl_textures gl_transfer glu_programs; do
     cc -O1 -o "$tmp/$src" "$root/tests/c/$src.c" $(pkg-config --cflags --libs osmesa glu) -lGL -lm
     GALLIUM_DRIVER=llvmpipe "$tmp/$src" "$tmp/llvmpipe"
     # softpipe (Mesa 22.3.6) crashes in gl_transfer's feedback mode and hangs in its pixel
@@ -36,7 +38,7 @@ echo "selection records: softpipe vs llvmpipe: $(cmp -s "$tmp/llvmpipe-selection
 cp "$tmp/llvmpipe-feedback.txt" "$here/feedback.txt"
 # The pixel maps gl_transfer reads back (compared as text). softpipe hangs on gl_transfer.
 cp "$tmp/llvmpipe-pixel_transfer.txt" "$here/pixel_transfer.txt"
-for name in $exercises $programs $textures $transfer $glut; do
+for name in $exercises $programs $textures $transfer $glu $glut; do
     python3 "$here/../raster/ppm_to_png.py" "$tmp/llvmpipe-$name.ppm" "$here/$name.png"
     [ -f "$tmp/softpipe-$name.ppm" ] || continue
     python3 "$here/../raster/ppm_to_png.py" "$tmp/softpipe-$name.ppm" "$tmp/softpipe-$name.png"

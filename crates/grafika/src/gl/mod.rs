@@ -18,6 +18,7 @@ mod glu_mipmap;
 pub mod ops;
 pub mod quadric;
 mod query;
+pub mod tess;
 pub use query::EXTENSION_NAMES;
 mod texturing;
 
