@@ -105,7 +105,12 @@ proptest! {
                 prop_assert!((vec2(b.position.x, b.position.y) - d).length() < 1e-12);
             }
             (None, None) => {}
-            (h, l) => prop_assert!(false, "{:?} vs {:?}", h, l),
+            // A segment touching the square at a corner: one clipper keeps the single point,
+            // the other nothing — both right.
+            (None, Some((c, d))) => prop_assert!((d - c).length() < 1e-9, "{:?} vs {:?}", c, d),
+            (Some((a, b)), None) => prop_assert!(
+                (vec2(a.position.x, a.position.y) - vec2(b.position.x, b.position.y)).length() < 1e-9
+            ),
         }
     }
 }
