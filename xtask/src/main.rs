@@ -17,6 +17,7 @@ const PROGRAMS: &[(&str, &str)] = &[
     ("xdotool", "xdotool"),
     ("xwd", "x11-apps"),
     ("cc", "gcc"),
+    ("nm", "binutils"),
     ("pkg-config", "pkg-config"),
     ("valgrind", "valgrind"),
 ];

@@ -7,7 +7,7 @@ use crate::{all_prototypes, Prototype};
 
 /// grafika's constant sources: (file text, the prefix its names take in C).
 const GL_CONSTS: &str = include_str!("../../grafika/src/gl/consts.rs");
-const GLU_CONSTS: &str = include_str!("../../grafika/src/gl/quadric.rs");
+const GLU_CONSTS: &str = include_str!("../../grafika/src/gl/glu_consts.rs");
 const GLUT_CONSTS: &str = include_str!("../../grafika/src/glut/consts.rs");
 const OSMESA_CONSTS: &str = include_str!("osmesa.rs");
 

@@ -14,6 +14,7 @@ pub mod arrays;
 pub mod consts;
 pub mod forms;
 pub mod glu;
+pub mod glu_consts;
 mod glu_mipmap;
 pub mod ops;
 pub mod quadric;

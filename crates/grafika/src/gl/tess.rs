@@ -157,7 +157,6 @@ struct Graph {
     eps: f64,
     p2: Vec<P2>,
     p3: Vec<[f64; 3]>,
-    inputs: usize,
     combined: Vec<Combined>,
 }
 
@@ -215,7 +214,6 @@ pub fn tessellate(
         eps: extent * 1e-12,
         p2: Vec::with_capacity(vertices.len()),
         p3: Vec::with_capacity(vertices.len()),
-        inputs: vertices.len(),
         combined: Vec::new(),
     };
     // Input vertices keep their indices; a later one at an earlier one's place maps to it.
@@ -423,8 +421,7 @@ fn faces_and_output(
     // winding number around the piece, against the other pieces' edges.
     let winding_at = |p: P2, skip: usize| -> i64 {
         let mut w = 0;
-        for (h, &((u, v), m)) in pairs.iter().enumerate() {
-            let _ = h;
+        for &((u, v), m) in &pairs {
             if piece[u] == skip {
                 continue;
             }
@@ -522,7 +519,6 @@ fn faces_and_output(
         combined: g.combined.clone(),
         ..Output::default()
     };
-    let _ = g.inputs;
     if settings.boundary_only {
         // The boundary loops: the half-edges with the inside on their left.
         let mut used = vec![false; nh];

@@ -10,7 +10,7 @@ use super::attributes::Attrs;
 #[cfg(feature = "parallel")]
 use super::pool;
 use super::setup::{window_from_ndc, Derived};
-use super::texturing::TextureUnit;
+use super::texturing::{TexGen, TextureUnit};
 use super::{ColorMaterial, NormalFix, Shading, State, Vertex};
 use crate::clip::homogeneous::ClipVertex;
 use crate::light::{Lighting, Material, Rgba};
@@ -106,7 +106,19 @@ pub fn tex_coords(
     given: [f32; 4],
 ) -> [f32; 4] {
     let eye4 = state.modelview * p;
-    unit.coordinates(given, p, eye4, NormalTransform::new(state).apply(normal))
+    // The eye normal (a matrix inverse) only for the modes that read it.
+    let needs_normal = unit.gen.iter().any(|g| {
+        matches!(
+            g,
+            Some(TexGen::SphereMap | TexGen::ReflectionMap | TexGen::NormalMap)
+        )
+    });
+    let normal = if needs_normal {
+        NormalTransform::new(state).apply(normal)
+    } else {
+        normal
+    };
+    unit.coordinates(given, p, eye4, normal)
 }
 
 /// glRasterPos (OpenGL 1.5 §2.13): `p` in object coordinates through the modelview and

@@ -8,22 +8,8 @@ use super::*;
 #[test]
 fn glut_solids_match_freeglut() {
     run("glut_solids", 240, 240, |c| {
-        c.clear_color(0.1, 0.1, 0.15, 1.0);
-        c.clear(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT);
-        c.enable(gl::DEPTH_TEST);
+        lit_perspective_scene(c);
         c.enable(gl::CULL_FACE);
-        perspective_40(c);
-        c.matrix_mode(gl::MODELVIEW);
-        c.load_identity();
-        let white = [1.0; 4];
-        c.enable(gl::LIGHTING);
-        c.enable(gl::LIGHT0);
-        c.light(gl::LIGHT0, gl::POSITION, [-2.0, 3.0, 4.0, 0.0]);
-        c.light(gl::LIGHT0, gl::SPECULAR, white);
-        c.material(gl::FRONT, gl::DIFFUSE, [0.8, 0.55, 0.3, 1.0]);
-        c.material(gl::FRONT, gl::AMBIENT, [0.25, 0.2, 0.15, 1.0]);
-        c.material(gl::FRONT, gl::SPECULAR, white);
-        c.material(gl::FRONT, gl::SHININESS, one(40.0));
         glut_grid(c, false);
     });
 }
@@ -112,7 +98,7 @@ fn lighting_variants_match_mesa() {
     });
 }
 
-/// What tests/c/glut_programs.c's teapot and tea-set programs start with: a cleared window with
+/// What tests/c/glut_programs.c's solids, teapot and tea-set programs start with: a cleared window with
 /// depth, gluPerspective(40, 1, 1, 10), and light_scene()'s light and material.
 fn lit_perspective_scene(c: &mut Context) {
     c.clear_color(0.1, 0.1, 0.15, 1.0);
