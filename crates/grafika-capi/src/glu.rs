@@ -127,6 +127,14 @@ c_api! {
             glu::GLU_INVALID_ENUM => Some("invalid enumerant"),
             glu::GLU_INVALID_VALUE => Some("invalid value"),
             glu::GLU_OUT_OF_MEMORY => Some("out of memory"),
+            glu::GLU_INCOMPATIBLE_GL_VERSION => Some("incompatible gl version"),
+            glu::GLU_INVALID_OPERATION => Some("invalid operation"),
+            glu::GLU_TESS_MISSING_BEGIN_POLYGON..=glu::GLU_TESS_NEED_COMBINE_CALLBACK => {
+                grafika::gl::tess::error_string(error)
+            }
+            glu::GLU_NURBS_ERROR1..=glu::GLU_NURBS_ERROR37 => {
+                grafika::gl::nurbs::nurbs_error_string(error)
+            }
             e => grafika::glu::error_string(e),
         };
         s.map_or(std::ptr::null(), c_string)

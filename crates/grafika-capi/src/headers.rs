@@ -160,7 +160,7 @@ pub fn glu_h() -> String {
     s.push_str("#ifndef __glu_h__\n#define __glu_h__\n\n#include <GL/gl.h>\n\n");
     s.push_str("#define GLU_VERSION_1_1 1\n#define GLU_VERSION_1_2 1\n#define GLU_VERSION_1_3 1\n#define GLU_FALSE 0\n#define GLU_TRUE 1\n");
     s.push_str(&defines(GLU_CONSTS, "", Some("GLU_")));
-    s.push_str("\ntypedef struct GLUquadric GLUquadric;\ntypedef GLUquadric GLUquadricObj;\ntypedef struct GLUtesselator GLUtesselator;\ntypedef GLUtesselator GLUtesselatorObj;\ntypedef GLUtesselator GLUtriangulatorObj;\ntypedef void (*_GLUfuncptr)(void);\ntypedef _GLUfuncptr GluErrorCallback;\ntypedef _GLUfuncptr GluTessFunc;\n#define GLU_TESS_MAX_COORD 1.0e150\n\n");
+    s.push_str("\ntypedef struct GLUquadric GLUquadric;\ntypedef GLUquadric GLUquadricObj;\ntypedef struct GLUtesselator GLUtesselator;\ntypedef GLUtesselator GLUtesselatorObj;\ntypedef GLUtesselator GLUtriangulatorObj;\ntypedef struct GLUnurbs GLUnurbs;\ntypedef GLUnurbs GLUnurbsObj;\ntypedef void (*_GLUfuncptr)(void);\ntypedef _GLUfuncptr GluErrorCallback;\ntypedef _GLUfuncptr GluTessFunc;\n#define GLU_TESS_MAX_COORD 1.0e150\n\n");
     s.push_str(BEGIN_C);
     s.push_str(&declarations("glu"));
     s.push_str(END_C);

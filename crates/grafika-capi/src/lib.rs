@@ -25,6 +25,7 @@ mod current;
 pub mod gl;
 pub mod glu;
 pub mod glu_image;
+pub mod glu_nurbs;
 pub mod glu_tess;
 pub mod glut;
 pub mod headers;
@@ -113,7 +114,7 @@ pub fn proc_address(name: &str) -> *const std::ffi::c_void {
 
 /// Every prototype with its header: gl.h, glu.h, glut.h (freeglut's API), osmesa.h.
 pub fn all_prototypes() -> Vec<(&'static str, &'static Prototype)> {
-    let tables: [(&str, &[Prototype]); 15] = [
+    let tables: [(&str, &[Prototype]); 16] = [
         ("gl", gl::GL_EVAL),
         ("gl", gl::GL_INDEX),
         ("gl", gl::GL_REFUSED),
@@ -126,6 +127,7 @@ pub fn all_prototypes() -> Vec<(&'static str, &'static Prototype)> {
         ("glu", glu::GLU),
         ("glu", glu_image::GLU_IMAGE),
         ("glu", glu_tess::GLU_TESS),
+        ("glu", glu_nurbs::GLU_NURBS),
         ("glut", glut::GLUT),
         ("glut", glut::GLUT_EXT),
         ("osmesa", osmesa::OSMESA),

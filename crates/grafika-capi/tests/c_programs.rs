@@ -236,7 +236,11 @@ const OSMESA_PROGRAMS: &[(&str, &str, &[&str])] = &[
         ],
     ),
     ("gl_transfer", "gl", &["feedback", "pixel_transfer"]),
-    ("glu_programs", "gl", &["tess_star"]),
+    (
+        "glu_programs",
+        "gl",
+        &["tess_star", "nurbs_surface", "nurbs_sheet", "nurbs_curves"],
+    ),
     ("lit_scenes", "pipeline", &["gouraud", "flat", "spot"]),
 ];
 
@@ -629,28 +633,6 @@ fn a_menu_pops_up_in_a_real_window_and_its_item_is_chosen() {
     assert_eq!(out, "in use at 20 20\nnot in use at 140 64\nchose 8\n");
 }
 
-/// GLU's NURBS renderer: not built yet (issue 17), so the only functions of Debian's libraries
-/// grafika does not export.
-const GLU_NOT_YET: &[&str] = &[
-    "gluBeginCurve",
-    "gluBeginSurface",
-    "gluBeginTrim",
-    "gluDeleteNurbsRenderer",
-    "gluEndCurve",
-    "gluEndSurface",
-    "gluEndTrim",
-    "gluGetNurbsProperty",
-    "gluLoadSamplingMatrices",
-    "gluNewNurbsRenderer",
-    "gluNurbsCallback",
-    "gluNurbsCallbackData",
-    "gluNurbsCallbackDataEXT",
-    "gluNurbsCurve",
-    "gluNurbsProperty",
-    "gluNurbsSurface",
-    "gluPwlCurve",
-];
-
 /// The functions a shared library defines (`nm -D --defined-only`, code only).
 fn exported_functions(library: &Path) -> std::collections::BTreeSet<String> {
     require("/usr/bin/nm", "binutils");
@@ -671,8 +653,7 @@ fn exported_functions(library: &Path) -> std::collections::BTreeSet<String> {
 
 /// No program linked against Debian's libraries stops on a missing symbol: grafika's library
 /// exports every OpenGL 1.0–1.3 core function of Debian's gl.h (up to its extensions), every
-/// function Debian's libGLU.so.1 and libglut.so export — but the GLU functions not built yet
-/// ([`GLU_NOT_YET`], which this test also keeps honest: each must really be missing).
+/// function Debian's libGLU.so.1 and libglut.so export.
 #[test]
 fn every_function_debian_s_gl_glu_and_glut_export_is_exported() {
     require("/usr/include/GL/gl.h", "libgl-dev");
@@ -708,15 +689,5 @@ fn every_function_debian_s_gl_glu_and_glut_export_is_exported() {
         }));
     }
     let missing: Vec<&String> = wanted.iter().filter(|n| !ours.contains(*n)).collect();
-    let unexpected: Vec<&&String> = missing
-        .iter()
-        .filter(|n| !GLU_NOT_YET.contains(&n.as_str()))
-        .collect();
-    assert!(unexpected.is_empty(), "not exported: {unexpected:?}");
-    for name in GLU_NOT_YET {
-        assert!(
-            !ours.contains(*name),
-            "{name} is exported now: remove it from GLU_NOT_YET"
-        );
-    }
+    assert!(missing.is_empty(), "not exported: {missing:?}");
 }

@@ -49,6 +49,7 @@ pub mod glut;
 pub mod hidden;
 pub mod light;
 pub mod math;
+pub mod nurbs;
 pub mod pipeline;
 pub mod pixels;
 pub mod plot;

@@ -3,7 +3,7 @@
 # tests/c/gl_programs.c (small programs covering the GL interface) on OSMesa llvmpipe
 # (committed) and softpipe (compared, to bound each tolerance), tests/c/gl_textures.c
 # (texturing), tests/c/gl_transfer.c (feedback, pixel transfer) and tests/c/glu_programs.c
-# (GLU's tessellator) the same way, and tests/c/glut_programs.c
+# (GLU's tessellator and NURBS renderer) the same way, and tests/c/glut_programs.c
 # (freeglut's objects) through freeglut and Mesa's GLX under Xvfb. Needs libosmesa6-dev,
 # libglu1-mesa-dev, freeglut3-dev, xvfb, gcc.
 set -euo pipefail
@@ -13,7 +13,7 @@ tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 exercises="gouraud_triangle three_points polygon line midpoint_circle stippled_pentagon die lit_die rainbow animation projected_shadow shadow_volume"
 transfer="feedback pixel_transfer"
-glu="tess_star"
+glu="tess_star nurbs_surface nurbs_sheet nurbs_curves"
 textures="tex_filters tex_wrap tex_env tex_gen tex_units tex_copy tex_combine tex_cube tex_mipmaps tex_quadrics"
 programs="modes polygon_modes depth_funcs sizes matrix_stack projections display_lists vertex_arrays blending two_sided pixels pixel_formats read_formats alpha_test copy_pixels fog clip_planes stencil accum polygon_offset quadrics edge_flags color_material fragment_ops quad_lists attrib_stack client_arrays evaluators selection"
 for src in gl_exercises gl_programs gl_textures gl_transfer glu_programs; do

@@ -16,6 +16,7 @@ pub mod forms;
 pub mod glu;
 pub mod glu_consts;
 mod glu_mipmap;
+pub mod nurbs;
 pub mod ops;
 pub mod quadric;
 mod query;

@@ -19,6 +19,21 @@
 //!    triangles by ear clipping; an edge between inside and outside is a boundary edge (its edge
 //!    flag is set). With BOUNDARY_ONLY the boundary loops are returned instead.
 
+/// gluErrorString's text of the tessellator's errors GLU_TESS_MISSING_BEGIN_POLYGON …
+/// GLU_TESS_NEED_COMBINE_CALLBACK (GLU_TESS_ERROR1 … 6, GLU's words).
+pub fn error_string(code: u32) -> Option<&'static str> {
+    const TEXT: [&str; 6] = [
+        "gluTessBeginPolygon() must precede a gluTessEndPolygon()",
+        "gluTessBeginContour() must precede a gluTessEndContour()",
+        "gluTessEndPolygon() must follow a gluTessBeginPolygon()",
+        "gluTessEndContour() must follow a gluTessBeginContour()",
+        "a coordinate is too large",
+        "need combine callback",
+    ];
+    let n = code.checked_sub(super::glu_consts::GLU_TESS_MISSING_BEGIN_POLYGON)? as usize;
+    TEXT.get(n).copied()
+}
+
 /// GLU_TESS_WINDING_* rules.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Winding {
@@ -551,29 +566,41 @@ fn faces_and_output(
         // The face's polygon (counter-clockwise) with its holes bridged in; each corner
         // carries whether the edge starting there is a boundary edge.
         let mut poly: Vec<(usize, bool)> = cycle.iter().map(|&h| (he(h).0, boundary(h))).collect();
-        for &hf in &holes[f] {
-            let hole: Vec<(usize, bool)> =
-                faces[hf].iter().map(|&h| (he(h).0, boundary(h))).collect();
-            poly = bridge(g, &poly, &hole);
+        let hole_polys: Vec<Vec<(usize, bool)>> = holes[f]
+            .iter()
+            .map(|&hf| faces[hf].iter().map(|&h| (he(h).0, boundary(h))).collect())
+            .collect();
+        for hole in &hole_polys {
+            poly = bridge(g, &poly, hole, &hole_polys);
         }
         ear_clip(g, &poly, &mut output.triangles);
     }
     output
 }
 
-/// `outer` with `hole` joined in through a bridge from the hole's rightmost point to a visible
-/// point of `outer` (the bridge's two edges are not boundary edges).
-fn bridge(g: &Graph, outer: &[(usize, bool)], hole: &[(usize, bool)]) -> Vec<(usize, bool)> {
+/// `outer` with `hole` joined in through a bridge from the hole's rightmost point to the
+/// nearest point of `outer` that the bridge reaches without crossing an edge of `outer` or of
+/// any of the face's `holes` (the bridge's two edges are not boundary edges).
+fn bridge(
+    g: &Graph,
+    outer: &[(usize, bool)],
+    hole: &[(usize, bool)],
+    holes: &[Vec<(usize, bool)>],
+) -> Vec<(usize, bool)> {
     let hk = (0..hole.len())
         .max_by(|&a, &b| g.p2[hole[a].0][0].total_cmp(&g.p2[hole[b].0][0]))
         .expect("a hole has points");
     let m = g.p2[hole[hk].0];
     // The nearest outer point to the right of m that no outer edge blocks.
+    let mut edges: Vec<(usize, usize)> = Vec::new();
+    for ring in std::iter::once(outer).chain(holes.iter().map(|h| h.as_slice())) {
+        edges.extend((0..ring.len()).map(|e| (ring[e].0, ring[(e + 1) % ring.len()].0)));
+    }
     let visible = |k: usize| -> bool {
         let p = g.p2[outer[k].0];
-        (0..outer.len()).all(|e| {
-            let (a, b) = (outer[e].0, outer[(e + 1) % outer.len()].0);
-            if a == outer[k].0 || b == outer[k].0 {
+        edges.iter().all(|&(a, b)| {
+            let ends = [outer[k].0, hole[hk].0];
+            if ends.contains(&a) || ends.contains(&b) {
                 return true;
             }
             let (pa, pb) = (g.p2[a], g.p2[b]);

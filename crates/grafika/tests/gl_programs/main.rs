@@ -8,6 +8,7 @@ mod common;
 mod buffers;
 mod eval;
 mod glu_mipmaps;
+mod glu_nurbs;
 mod glu_tess;
 mod glut_and_glu;
 mod pixels;

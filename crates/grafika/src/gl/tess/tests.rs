@@ -117,6 +117,33 @@ fn a_square_with_a_hole_and_the_boundary() {
     assert!(out.loops.iter().all(|l| l.len() == 4));
 }
 
+/// A hole whose nearest outer corner lies beyond the hole itself: the bridge must not cross
+/// the hole (it once did, and the face lost all but one triangle).
+#[test]
+fn a_hole_is_bridged_around_itself() {
+    let mut v: Vec<[f64; 3]> = vec![
+        [2.0, 4.0, 0.0],
+        [2.0, 0.0, 0.0],
+        [4.0, 0.0, 0.0],
+        [4.0, 4.0, 0.0],
+    ];
+    v.extend((0..5).map(|k| {
+        let a = -f64::from(k) * std::f64::consts::TAU / 5.0;
+        [2.48 + 0.1 * a.cos(), 0.8 + 0.1 * a.sin(), 0.0]
+    }));
+    let s = Settings {
+        winding: Winding::Positive,
+        ..Settings::default()
+    };
+    let out = tessellate(&v, &[vec![0, 1, 2, 3], vec![4, 5, 6, 7, 8]], &s, true).unwrap();
+    let hole = 5.0 / 2.0 * 0.01 * (std::f64::consts::TAU / 5.0).sin();
+    assert!(
+        (area_of(&v, &out) - (8.0 - hole)).abs() < 1e-12,
+        "{}",
+        area_of(&v, &out)
+    );
+}
+
 #[test]
 fn degenerate_input_gives_nothing() {
     let v = vec![[0.0, 0.0, 0.0], [1.0, 1.0, 1.0], [2.0, 2.0, 2.0]];
