@@ -17,6 +17,7 @@ use std::sync::Arc;
 use super::consts as gl;
 use super::forms::Component;
 use super::Context;
+use crate::pipeline::MAX_TEXTURE_UNITS;
 
 /// One array's data, as the GL types glVertexPointer and friends accept.
 #[derive(Clone, Copy, Debug)]
@@ -104,8 +105,8 @@ pub struct ClientArrays<'a> {
     pub normal: Option<ClientArray<'a>>,
     /// GL_EDGE_FLAG_ARRAY (one GLboolean per element).
     pub edge_flag: Option<ClientArray<'a>>,
-    /// GL_TEXTURE_COORD_ARRAY: texture unit 0's coordinates (1–4 per element).
-    pub tex_coord: Option<ClientArray<'a>>,
+    /// GL_TEXTURE_COORD_ARRAY of each texture unit (1–4 per element).
+    pub tex_coords: [Option<ClientArray<'a>>; MAX_TEXTURE_UNITS],
 }
 
 /// The client arrays of the context's state.
@@ -119,8 +120,7 @@ pub enum Array {
     Color,
     /// GL_EDGE_FLAG_ARRAY.
     EdgeFlag,
-    /// GL_TEXTURE_COORD_ARRAY (texture unit 0's; glClientActiveTexture's other units are not
-    /// read from arrays yet).
+    /// GL_TEXTURE_COORD_ARRAY of glClientActiveTexture's unit.
     TexCoord,
 }
 
@@ -234,11 +234,18 @@ pub struct ArrayPointer {
     pub source: ArraySource,
 }
 
+/// The arrays of the client state: vertex, normal, colour, edge flag, then each texture unit's
+/// coordinates.
+const SLOTS: usize = 4 + MAX_TEXTURE_UNITS;
+
+/// The slot of texture unit 0's coordinates.
+const TEX_SLOT: usize = Array::TexCoord as usize;
+
 /// The client-array state: each array's pointer and whether it is enabled.
 #[derive(Clone, Debug, Default)]
 pub(crate) struct ClientState {
-    pointers: [Option<ArrayPointer>; 5],
-    enabled: [bool; 5],
+    pointers: [Option<ArrayPointer>; SLOTS],
+    enabled: [bool; SLOTS],
 }
 
 /// Bytes of one component of `kind`.
@@ -255,7 +262,7 @@ fn type_size(kind: u32) -> Option<usize> {
 /// The enabled arrays' elements `0..end` as borrowed typed slices, or converted copies where
 /// the data is not aligned for its type.
 struct Gathered {
-    arrays: [Option<(usize, usize, Held)>; 5],
+    arrays: [Option<(usize, usize, Held)>; SLOTS],
 }
 
 /// An array's data for one draw.
@@ -289,7 +296,7 @@ impl Gathered {
             normal: array(1),
             color: array(2),
             edge_flag: array(3),
-            tex_coord: array(4),
+            tex_coords: std::array::from_fn(|u| array(TEX_SLOT + u)),
         }
     }
 }
@@ -404,6 +411,15 @@ impl ClientState {
 }
 
 impl Context {
+    /// The slot of `array` in the client state: GL_TEXTURE_COORD_ARRAY is glClientActiveTexture's
+    /// unit's.
+    fn slot(&self, array: Array) -> usize {
+        match array {
+            Array::TexCoord => TEX_SLOT + self.tex.client_active,
+            a => a as usize,
+        }
+    }
+
     /// glVertexPointer, glNormalPointer, glColorPointer, glEdgeFlagPointer and
     /// glTexCoordPointer: where `array` is (`stride` in bytes, 0: tightly packed).
     /// GL_INVALID_VALUE for a size the array does not take or a negative stride,
@@ -429,7 +445,8 @@ impl Context {
         } else {
             stride as usize
         };
-        self.client.pointers[array as usize] = Some(ArrayPointer {
+        let slot = self.slot(array);
+        self.client.pointers[slot] = Some(ArrayPointer {
             size,
             kind,
             stride,
@@ -441,7 +458,10 @@ impl Context {
     /// that is no array.
     pub fn client_state(&mut self, array: u32, on: bool) {
         match Array::from_gl(array) {
-            Some(a) => self.client.enabled[a as usize] = on,
+            Some(a) => {
+                let slot = self.slot(a);
+                self.client.enabled[slot] = on
+            }
             None => self.set_error(gl::INVALID_ENUM),
         }
     }
@@ -458,7 +478,7 @@ impl Context {
 
     /// Whether client array `array` is enabled (glIsEnabled of an array name).
     pub fn client_state_enabled(&self, array: Array) -> bool {
-        self.client.enabled[array as usize]
+        self.client.enabled[self.slot(array)]
     }
 
     /// glGetPointerv(pname): the address an array pointer call gave (null when unset);
@@ -478,7 +498,7 @@ impl Context {
             }
         };
         Some(
-            self.client.pointers[array as usize]
+            self.client.pointers[self.slot(array)]
                 .as_ref()
                 .map_or(std::ptr::null(), |p| p.source.address()),
         )
@@ -525,24 +545,26 @@ impl Context {
             // The offset stays inside the program's block, which the caller vouched for.
             ArraySource::Raw(a) => ArraySource::Raw(RawAddress(a.0.wrapping_add(offset))),
         };
-        let set = |s: &mut ClientState, a: Array, size: usize, kind: u32, offset: Option<usize>| {
-            s.enabled[a as usize] = offset.is_some();
-            if let Some(o) = offset {
-                s.pointers[a as usize] = Some(ArrayPointer {
-                    size,
-                    kind,
-                    stride,
-                    source: at(o),
-                });
-            }
-        };
+        let tex_slot = self.slot(Array::TexCoord);
+        let set =
+            |s: &mut ClientState, slot: usize, size: usize, kind: u32, offset: Option<usize>| {
+                s.enabled[slot] = offset.is_some();
+                if let Some(o) = offset {
+                    s.pointers[slot] = Some(ArrayPointer {
+                        size,
+                        kind,
+                        stride,
+                        source: at(o),
+                    });
+                }
+            };
         let s = &mut self.client;
         s.enabled[Array::EdgeFlag as usize] = false;
-        set(s, Array::TexCoord, t, gl::FLOAT, (t > 0).then_some(0));
+        set(s, tex_slot, t, gl::FLOAT, (t > 0).then_some(0));
         let (cs, ct) = c.unwrap_or((4, gl::FLOAT));
-        set(s, Array::Color, cs, ct, c.map(|_| pc));
-        set(s, Array::Normal, 3, gl::FLOAT, n.then_some(pn));
-        set(s, Array::Vertex, v, gl::FLOAT, Some(pv));
+        set(s, Array::Color as usize, cs, ct, c.map(|_| pc));
+        set(s, Array::Normal as usize, 3, gl::FLOAT, n.then_some(pn));
+        set(s, Array::Vertex as usize, v, gl::FLOAT, Some(pv));
     }
 
     /// The client state for glPushClientAttrib.

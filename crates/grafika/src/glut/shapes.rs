@@ -62,7 +62,12 @@ impl Mesh {
             color: None,
             normal: Some(array(&self.normals, 3)),
             edge_flag: None,
-            tex_coord: (!self.tex_coords.is_empty()).then(|| array(&self.tex_coords, 2)),
+            tex_coords: [
+                (!self.tex_coords.is_empty()).then(|| array(&self.tex_coords, 2)),
+                None,
+                None,
+                None,
+            ],
         }
     }
 }

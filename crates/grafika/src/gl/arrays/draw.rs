@@ -1,11 +1,12 @@
 //! Drawing from the client arrays: glArrayElement, glDrawArrays, glDrawElements and
-//! glDrawRangeElements, each element taking effect as glEdgeFlag, glColor, glNormal and
-//! glVertex would between glBegin and glEnd (or recorded as those calls while a display list is
+//! glDrawRangeElements, each element taking effect as glMultiTexCoord (each unit's array),
+//! glEdgeFlag, glColor, glNormal and glVertex would between glBegin and glEnd (or recorded as those calls while a display list is
 //! compiled), with a fast path for arrays of GLfloat.
 
 use super::{ArrayData, ClientArray, ClientArrays};
 use crate::gl::consts as gl;
 use crate::gl::Context;
+use crate::pipeline::MAX_TEXTURE_UNITS;
 
 impl Context {
     /// glArrayElement(i) from the enabled client arrays.
@@ -48,8 +49,11 @@ impl Context {
     /// elements beyond an array's data are skipped.
     pub fn array_element_from(&mut self, i: usize, arrays: &ClientArrays) {
         let (e, c, n, v) = element(i, arrays);
-        if let Some(t) = arrays.tex_coord.and_then(|a| a.element::<false>(i)) {
-            self.tex_coord4(t[0] as f32, t[1] as f32, t[2] as f32, t[3] as f32);
+        for (u, a) in arrays.tex_coords.iter().enumerate() {
+            if let Some(t) = a.and_then(|a| a.element::<false>(i)) {
+                let unit = gl::TEXTURE0 + u as u32;
+                self.multi_tex_coord4(unit, t[0] as f32, t[1] as f32, t[2] as f32, t[3] as f32);
+            }
         }
         if let Some(e) = e {
             self.edge_flag(e);
@@ -88,8 +92,10 @@ impl Context {
         } else {
             for i in indices {
                 let (e, c, n, v) = element(i, arrays);
-                if let Some(t) = arrays.tex_coord.and_then(|a| a.element::<false>(i)) {
-                    self.tex.units[0].current = t.map(|x| x as f32);
+                for (u, a) in arrays.tex_coords.iter().enumerate() {
+                    if let Some(t) = a.and_then(|a| a.element::<false>(i)) {
+                        self.tex.units[u].current = t.map(|x| x as f32);
+                    }
                 }
                 if let Some(e) = e {
                     self.edge_flag = e;
@@ -148,7 +154,7 @@ impl Context {
 /// The common case read without a per-element type dispatch: every enabled array holds GLfloat
 /// and there is no edge-flag array. Each array is (data, step, components).
 struct FloatArrays<'a> {
-    tex_coord: Option<(&'a [f32], usize, usize)>,
+    tex_coords: [Option<(&'a [f32], usize, usize)>; MAX_TEXTURE_UNITS],
     color: Option<(&'a [f32], usize, usize)>,
     normal: Option<(&'a [f32], usize, usize)>,
     vertex: Option<(&'a [f32], usize, usize)>,
@@ -173,8 +179,9 @@ impl<'a> FloatArrays<'a> {
                 Some(_) => None,
             }
         }
+        let t = &arrays.tex_coords;
         Some(FloatArrays {
-            tex_coord: float(arrays.tex_coord)?,
+            tex_coords: [float(t[0])?, float(t[1])?, float(t[2])?, float(t[3])?],
             color: float(arrays.color)?,
             normal: float(arrays.normal)?,
             vertex: float(arrays.vertex)?,
@@ -194,8 +201,10 @@ impl<'a> FloatArrays<'a> {
             out[..n].copy_from_slice(d);
             Some(out)
         }
-        if let Some(t) = self.tex_coord.and_then(|a| get(a, i)) {
-            c.tex.units[0].current = t;
+        for (u, a) in self.tex_coords.iter().enumerate() {
+            if let Some(t) = a.and_then(|a| get(a, i)) {
+                c.tex.units[u].current = t;
+            }
         }
         if let Some(col) = self.color.and_then(|a| get(a, i)) {
             c.set_color(col);

@@ -22,7 +22,7 @@ fn arrays_draw_like_immediate_mode() {
         }),
         normal: None,
         edge_flag: None,
-        tex_coord: None,
+        tex_coords: [None; 4],
     };
     let mut a = Context::new(16, 16).unwrap();
     setup(&mut a);
@@ -171,7 +171,7 @@ fn float_arrays_read_as_the_general_path_reads_them() {
                 data: normals,
             }),
             edge_flag: None,
-            tex_coord: None,
+            tex_coords: [None; 4],
         };
         c.draw_arrays_from(gl::TRIANGLE_FAN, 0, n, &arrays);
         assert_eq!(c.get_error(), gl::NO_ERROR);

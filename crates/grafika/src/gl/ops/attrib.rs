@@ -25,6 +25,8 @@ pub(in crate::gl) struct SavedClient {
     unpack: crate::pixels::Store,
     pack: crate::pixels::Store,
     arrays: crate::gl::arrays::ClientState,
+    /// glClientActiveTexture's unit (vertex-array state, OpenGL 1.3 table 6.6).
+    client_active: usize,
 }
 
 /// glPushAttrib(mask): GL_STACK_OVERFLOW when the stack is full.
@@ -54,6 +56,7 @@ pub(super) fn push_client_attrib(c: &mut Context, mask: u32) {
         unpack: c.unpack,
         pack: c.pack,
         arrays: c.client_arrays().clone(),
+        client_active: c.tex.client_active,
     });
 }
 
@@ -68,6 +71,7 @@ pub(super) fn pop_client_attrib(c: &mut Context) {
     }
     if s.mask & gl::CLIENT_VERTEX_ARRAY_BIT != 0 {
         c.set_client_arrays(s.arrays);
+        c.tex.client_active = s.client_active;
     }
 }
 

@@ -339,11 +339,16 @@ fn lists_and_arrays_carry_texture_coordinates() {
             stride: 0,
             data: crate::gl::arrays::ArrayData::F32(&verts),
         }),
-        tex_coord: Some(crate::gl::arrays::ClientArray {
-            size: 2,
-            stride: 0,
-            data: crate::gl::arrays::ArrayData::F32(&coords),
-        }),
+        tex_coords: [
+            Some(crate::gl::arrays::ClientArray {
+                size: 2,
+                stride: 0,
+                data: crate::gl::arrays::ArrayData::F32(&coords),
+            }),
+            None,
+            None,
+            None,
+        ],
         ..Default::default()
     };
     c.draw_arrays_from(gl::TRIANGLES, 0, 3, &arrays);
