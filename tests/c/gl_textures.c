@@ -644,6 +644,59 @@ static void tex_quadrics(void) {
     glDisable(GL_TEXTURE_2D);
 }
 
+/* GL_LIGHT_MODEL_COLOR_CONTROL: lit, textured (GL_MODULATE) spheres with a white highlight —
+ * single colour (the highlight modulated by the texture), separate specular colour (the
+ * highlight added after texturing), the same two-sided on a cut sphere seen from inside, and
+ * separate specular untextured; flat-shaded and smooth. */
+static void separate_specular(void) {
+    static GLubyte texels[16 * 16 * 4];
+    static const GLfloat white[4] = {1, 1, 1, 1}, light[4] = {-1, 1, 2, 0};
+    static const GLdouble cut[4] = {0, 0, -1, -6.6}; /* in the eye: the sphere's front cap off */
+    checker(texels, 16, 3);
+    glClearColor(0.1f, 0.1f, 0.15f, 1);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glEnable(GL_LIGHTING); glEnable(GL_LIGHT0);
+    glLightfv(GL_LIGHT0, GL_POSITION, light);
+    glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, white);
+    glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 20);
+    GLuint tex;
+    glGenTextures(1, &tex);
+    glBindTexture(GL_TEXTURE_2D, tex);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 16, 16, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+    glMatrixMode(GL_PROJECTION); glLoadIdentity(); gluPerspective(40, 2.5, 1, 20);
+    glMatrixMode(GL_MODELVIEW);
+    GLUquadric *q = gluNewQuadric();
+    gluQuadricTexture(q, GL_TRUE);
+    for (int k = 0; k < 5; k++) {
+        glLoadIdentity();
+        if (k == 3) {
+            glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
+            glClipPlane(GL_CLIP_PLANE0, cut);
+            glEnable(GL_CLIP_PLANE0);
+        }
+        glTranslated(-4.4 + 2.2 * k, 0, -7);
+        glRotated(-70, 1, 0, 0);
+        glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, k == 0 ? GL_SINGLE_COLOR : GL_SEPARATE_SPECULAR_COLOR);
+        glShadeModel(k == 2 ? GL_FLAT : GL_SMOOTH);
+        if (k == 4) glDisable(GL_TEXTURE_2D); else glEnable(GL_TEXTURE_2D);
+        gluSphere(q, 0.9, 16, 10);
+        glDisable(GL_CLIP_PLANE0);
+        glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_FALSE);
+    }
+    GLint control = 0;
+    glGetIntegerv(GL_LIGHT_MODEL_COLOR_CONTROL, &control);
+    if (control != GL_SEPARATE_SPECULAR_COLOR) fprintf(stderr, "colour control %x\n", control);
+    gluDeleteQuadric(q);
+    glDisable(GL_TEXTURE_2D);
+    glDisable(GL_LIGHTING);
+    glShadeModel(GL_SMOOTH);
+    glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SINGLE_COLOR);
+}
+
 int main(int argc, char **argv) {
     if (argc != 2) { fprintf(stderr, "usage: %s OUT_PREFIX\n", argv[0]); return 2; }
     if (!fresh(256, 160)) return 1;
@@ -676,6 +729,9 @@ int main(int argc, char **argv) {
     if (!fresh(240, 100)) return 1;
     tex_quadrics();
     if (!save(argv[1], "tex_quadrics")) return 1;
+    if (!fresh(250, 100)) return 1;
+    separate_specular();
+    if (!save(argv[1], "separate_specular")) return 1;
     OSMesaDestroyContext(ctx);
     return 0;
 }

@@ -233,6 +233,7 @@ const OSMESA_PROGRAMS: &[(&str, &str, &[&str])] = &[
             "tex_cube",
             "tex_mipmaps",
             "tex_quadrics",
+            "separate_specular",
         ],
     ),
     ("gl_transfer", "gl", &["feedback", "pixel_transfer"]),

@@ -129,7 +129,7 @@ proptest! {
             ambient: rgba(&mut next), diffuse: rgba(&mut next), specular: rgba(&mut next), emission: rgba(&mut next),
             shininess: (next() * 128.0) as f32,
         };
-        let model = LightModel { ambient: rgba(&mut next), local_viewer: local, two_side: false };
+        let model = LightModel { ambient: rgba(&mut next), local_viewer: local, two_side: false, separate_specular: false };
         let mut lights = Vec::new();
         for i in 0..n_lights {
             let mut l = Light::gl_default(i);

@@ -14,7 +14,7 @@ trap 'rm -rf "$tmp"' EXIT
 exercises="gouraud_triangle three_points polygon line midpoint_circle stippled_pentagon die lit_die rainbow animation projected_shadow shadow_volume"
 transfer="feedback pixel_transfer"
 glu="tess_star nurbs_surface nurbs_sheet nurbs_curves"
-textures="tex_filters tex_wrap tex_env tex_gen tex_units tex_copy tex_combine tex_cube tex_mipmaps tex_quadrics"
+textures="tex_filters tex_wrap tex_env tex_gen tex_units tex_copy tex_combine tex_cube tex_mipmaps tex_quadrics separate_specular"
 programs="modes polygon_modes depth_funcs sizes matrix_stack projections display_lists vertex_arrays blending two_sided pixels pixel_formats read_formats alpha_test copy_pixels fog clip_planes stencil accum polygon_offset quadrics edge_flags color_material fragment_ops quad_lists attrib_stack client_arrays evaluators selection"
 for src in gl_exercises gl_programs gl_textures gl_transfer glu_programs; do
     cc -O1 -o "$tmp/$src" "$root/tests/c/$src.c" $(pkg-config --cflags --libs osmesa glu) -lGL -lm

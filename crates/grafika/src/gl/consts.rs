@@ -85,6 +85,9 @@ pub const AMBIENT_AND_DIFFUSE: u32 = 0x1602;
 pub const LIGHT_MODEL_LOCAL_VIEWER: u32 = 0x0B51;
 pub const LIGHT_MODEL_TWO_SIDE: u32 = 0x0B52;
 pub const LIGHT_MODEL_AMBIENT: u32 = 0x0B53;
+pub const LIGHT_MODEL_COLOR_CONTROL: u32 = 0x81F8;
+pub const SINGLE_COLOR: u32 = 0x81F9;
+pub const SEPARATE_SPECULAR_COLOR: u32 = 0x81FA;
 
 // Blend factors.
 pub const ZERO: u32 = 0;

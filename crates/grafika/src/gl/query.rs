@@ -100,6 +100,16 @@ impl Context {
             }
             consts::TEXTURE_STACK_DEPTH => vec![self.stack(MatrixStack::Texture).len() as f64],
             consts::MAX_LIGHTS => vec![LIGHTS as f64],
+            consts::LIGHT_MODEL_AMBIENT => self.light_model.ambient.map(f64::from).to_vec(),
+            consts::LIGHT_MODEL_LOCAL_VIEWER => flag(self.light_model.local_viewer),
+            consts::LIGHT_MODEL_TWO_SIDE => flag(self.light_model.two_side),
+            consts::LIGHT_MODEL_COLOR_CONTROL => {
+                vec![f64::from(if self.light_model.separate_specular {
+                    consts::SEPARATE_SPECULAR_COLOR
+                } else {
+                    consts::SINGLE_COLOR
+                })]
+            }
             consts::POINT_SIZE_RANGE => vec![1.0, 255.0],
             consts::POINT_SIZE_GRANULARITY => vec![1.0],
             consts::LINE_WIDTH_RANGE => vec![1.0, 255.0],

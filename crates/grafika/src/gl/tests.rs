@@ -567,4 +567,5 @@ mod random;
 mod select;
 mod state;
 mod texture;
+mod texture_arrays;
 mod transfer;

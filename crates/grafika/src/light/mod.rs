@@ -104,6 +104,9 @@ pub struct LightModel {
     pub local_viewer: bool,
     /// GL_LIGHT_MODEL_TWO_SIDE.
     pub two_side: bool,
+    /// GL_LIGHT_MODEL_COLOR_CONTROL = GL_SEPARATE_SPECULAR_COLOR (OpenGL 1.2): the specular
+    /// terms make a secondary colour, added after texturing.
+    pub separate_specular: bool,
 }
 
 impl Default for LightModel {
@@ -112,6 +115,7 @@ impl Default for LightModel {
             ambient: [0.2, 0.2, 0.2, 1.0],
             local_viewer: false,
             two_side: false,
+            separate_specular: false,
         }
     }
 }
@@ -142,6 +146,7 @@ pub struct Lighting {
     alpha: f32,
     shininess: f32,
     local_viewer: bool,
+    separate_specular: bool,
     lights: Vec<Prepared>,
 }
 
@@ -162,6 +167,7 @@ impl Lighting {
             alpha: material.diffuse[3],
             shininess: material.shininess,
             local_viewer: model.local_viewer,
+            separate_specular: model.separate_specular,
             lights: lights
                 .iter()
                 .map(|l| {
@@ -191,9 +197,48 @@ impl Lighting {
         }
     }
 
-    /// The lit colour of a vertex at eye position `v` with unit normal `n`.
+    /// The lit colour of a vertex at eye position `v` with unit normal `n`. Under
+    /// GL_SEPARATE_SPECULAR_COLOR it is the sum of [`Lighting::shade_split`]'s two colours,
+    /// each clamped first (the colour sum of OpenGL 1.3 §3.9 without a texture between them).
     pub fn shade(&self, v: Vec3, n: Vec3) -> Rgba {
+        if self.separate_specular {
+            let (p, s) = self.shade_split(v, n);
+            return [
+                (p[0] + s[0]).min(1.0),
+                (p[1] + s[1]).min(1.0),
+                (p[2] + s[2]).min(1.0),
+                p[3],
+            ];
+        }
+        self.clamped(self.terms::<false>(v, n).0)
+    }
+
+    /// The primary and secondary colours of a vertex (OpenGL 1.3 §2.13.1), each clamped to
+    /// [0, 1]: under GL_SEPARATE_SPECULAR_COLOR the specular terms are the secondary colour;
+    /// otherwise they are in the primary one and the secondary is black.
+    pub fn shade_split(&self, v: Vec3, n: Vec3) -> (Rgba, [f32; 3]) {
+        if !self.separate_specular {
+            return (self.shade(v, n), [0.0; 3]);
+        }
+        let (c, spec) = self.terms::<true>(v, n);
+        (self.clamped(c), spec.map(|x| x.clamp(0.0, 1.0)))
+    }
+
+    /// The colour `c` clamped, with the material's alpha.
+    fn clamped(&self, c: [f32; 3]) -> Rgba {
+        [
+            c[0].clamp(0.0, 1.0),
+            c[1].clamp(0.0, 1.0),
+            c[2].clamp(0.0, 1.0),
+            self.alpha.clamp(0.0, 1.0),
+        ]
+    }
+
+    /// The lighting equation's sum, unclamped: with `SPLIT` the specular terms apart.
+    #[inline]
+    fn terms<const SPLIT: bool>(&self, v: Vec3, n: Vec3) -> ([f32; 3], [f32; 3]) {
         let mut c = self.base;
+        let mut spec = [0.0f32; 3];
         let eye_dir = if self.local_viewer {
             (-v).normalized().unwrap_or(vec3(0.0, 0.0, 1.0))
         } else {
@@ -245,19 +290,23 @@ impl Lighting {
             } else {
                 0.0
             };
-            for (i, ci) in c.iter_mut().enumerate() {
-                let term = f64::from(l.ambient[i])
-                    + diffuse * f64::from(l.diffuse[i])
-                    + specular * f64::from(l.specular[i]);
-                *ci += (k * term) as f32;
+            for i in 0..3 {
+                let term = f64::from(l.ambient[i]) + diffuse * f64::from(l.diffuse[i]);
+                let highlight = specular * f64::from(l.specular[i]);
+                if SPLIT {
+                    c[i] += (k * term) as f32;
+                    spec[i] += (k * highlight) as f32;
+                } else {
+                    c[i] += (k * (term + highlight)) as f32;
+                }
             }
         }
-        [
-            c[0].clamp(0.0, 1.0),
-            c[1].clamp(0.0, 1.0),
-            c[2].clamp(0.0, 1.0),
-            self.alpha.clamp(0.0, 1.0),
-        ]
+        (c, spec)
+    }
+
+    /// Whether the specular terms make a separate secondary colour.
+    pub fn separate_specular(&self) -> bool {
+        self.separate_specular
     }
 }
 
@@ -265,6 +314,40 @@ impl Lighting {
 mod tests {
     use super::*;
     use crate::math::vec4;
+
+    #[test]
+    fn separate_specular_moves_the_highlight_to_the_secondary_colour() {
+        let material = Material {
+            specular: [1.0, 1.0, 1.0, 1.0],
+            shininess: 10.0,
+            ..Material::default()
+        };
+        let light = Light {
+            specular: [0.5, 0.5, 0.5, 1.0],
+            ..Light::gl_default(0)
+        };
+        let single = Lighting::new(&material, &[light], &LightModel::default());
+        let model = LightModel {
+            separate_specular: true,
+            ..LightModel::default()
+        };
+        let separate = Lighting::new(&material, &[light], &model);
+        let (v, n) = (vec3(0.0, 0.0, -5.0), vec3(0.0, 0.6, 0.8));
+        let (p, s) = separate.shade_split(v, n);
+        let (p1, s1) = single.shade_split(v, n);
+        assert_eq!(s1, [0.0; 3]);
+        // the highlight: 0.5 · (n·h)^10 with h = z (infinite viewer, light along z)
+        let h = 0.5 * 0.8f32.powf(10.0);
+        for i in 0..3 {
+            assert!((s[i] - h).abs() < 1e-6, "{s:?}");
+            assert!(
+                (p[i] + s[i] - p1[i]).abs() < 1e-6,
+                "{p:?} + {s:?} against {p1:?}"
+            );
+        }
+        // unsaturated, the sum is the single colour
+        assert!((0..4).all(|i| (separate.shade(v, n)[i] - p1[i]).abs() < 1e-6));
+    }
 
     #[test]
     fn the_default_light_on_the_default_material() {

@@ -3,7 +3,10 @@
 //! shading) and its eye normal (Phong shading) — 14 floats — and, in a textured draw, the
 //! (s, t, r, q) of each of the `N` texture units. Clipping interpolates them all in double
 //! precision, rounded once ([`crate::clip::homogeneous::Interpolate`]); read through the named
-//! accessors. An untextured draw has `N` = 0: its vertices carry nothing more than before.
+//! accessors. An untextured draw has `N` = 0: its vertices carry nothing more than before. A
+//! textured draw has [`TEXTURED_SLOTS`]: one per texture unit, then the front and back
+//! secondary colours of GL_SEPARATE_SPECULAR_COLOR (r, g, b, 1), which are interpolated as the
+//! coordinates are and added after texturing.
 
 use crate::clip::homogeneous::Interpolate;
 use crate::light::Rgba;
@@ -16,6 +19,12 @@ pub(super) struct Attrs<const N: usize> {
     /// Per texture unit, (s, t, r, q) after generation and the texture matrix.
     pub(super) tex: [[f32; 4]; N],
 }
+
+/// The slot of a textured draw's front secondary colour (the back one is the next).
+pub(super) const SECONDARY: usize = super::MAX_TEXTURE_UNITS;
+
+/// The coordinate slots of a textured draw's vertices.
+pub(super) const TEXTURED_SLOTS: usize = SECONDARY + 2;
 
 /// Where each attribute starts.
 const FRONT: usize = 0;

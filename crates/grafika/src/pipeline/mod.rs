@@ -174,7 +174,7 @@ pub fn draw_derived(
         return;
     }
     SCRATCH.with_borrow_mut(|scratch| {
-        if derived.units.is_empty() {
+        if derived.units.is_empty() && !derived.secondary {
             draw_scratch(fb, derived, mode, vertices, threads, &mut scratch.plain)
         } else {
             draw_scratch(fb, derived, mode, vertices, threads, &mut scratch.textured)
@@ -191,7 +191,7 @@ pub fn depth_extent(derived: &Derived, mode: Mode, vertices: &[Vertex]) -> Optio
         return None;
     }
     SCRATCH.with_borrow_mut(|scratch| {
-        if derived.units.is_empty() {
+        if derived.units.is_empty() && !derived.secondary {
             extent_scratch(derived, mode, vertices, &mut scratch.plain)
         } else {
             extent_scratch(derived, mode, vertices, &mut scratch.textured)
@@ -276,7 +276,7 @@ impl<const N: usize> Default for Scratch<N> {
 #[derive(Default)]
 struct Scratches {
     plain: Scratch<0>,
-    textured: Scratch<MAX_TEXTURE_UNITS>,
+    textured: Scratch<{ attributes::TEXTURED_SLOTS }>,
 }
 
 thread_local! {

@@ -45,8 +45,11 @@ pub(super) fn raster<'a, const N: usize, const DEPTH: bool, const BLEND: bool>(
         s: &Derived,
         target: &mut Target,
     ) {
-        if N > 0 {
-            let textured = Textured::new(shade, &s.units, &v, tex);
+        if N > 0 && s.secondary {
+            let textured = Textured::<_, N, true>::new(shade, &s.units, &v, tex);
+            fogged::<_, DEPTH, BLEND>(v, &textured, &s.ops, target)
+        } else if N > 0 {
+            let textured = Textured::<_, N, false>::new(shade, &s.units, &v, tex);
             fogged::<_, DEPTH, BLEND>(v, &textured, &s.ops, target)
         } else {
             fogged::<_, DEPTH, BLEND>(v, shade, &s.ops, target)

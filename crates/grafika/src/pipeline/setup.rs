@@ -8,7 +8,7 @@
 //! rectangle).
 
 use super::assembly::Primitive;
-use super::attributes::Attrs;
+use super::attributes::{Attrs, SECONDARY, TEXTURED_SLOTS};
 use super::bins::{Banding, Chunk};
 use super::fragment::Ops;
 use super::line::{self, LinePoint};
@@ -43,6 +43,9 @@ pub struct Derived {
     /// The texture units the draw samples (enabled, their texture complete), in unit order;
     /// empty for an untextured draw.
     pub(super) units: Vec<ActiveUnit>,
+    /// Whether a textured draw adds a secondary colour after texturing (lighting with
+    /// GL_SEPARATE_SPECULAR_COLOR, Gouraud or flat shading).
+    pub(super) secondary: bool,
 }
 
 impl Derived {
@@ -67,6 +70,8 @@ impl Derived {
             front_lighting,
             back_lighting,
             units: active_units(&state.texture_units),
+            secondary: lit.is_some_and(|l| l.model.separate_specular)
+                && state.shading != Shading::Phong,
             state,
         }
     }
@@ -403,7 +408,17 @@ fn prepare<const N: usize>(
                                     p.z += dz;
                                 }
                             }
-                            let tex = std::array::from_fn(|u| at.map(|a| a.tex[u]));
+                            let mut tex = std::array::from_fn(|u| at.map(|a| a.tex[u]));
+                            if N >= TEXTURED_SLOTS {
+                                // the secondary colour of the face's side (the provoking
+                                // vertex's under flat shading)
+                                let side = SECONDARY + usize::from(back);
+                                tex[SECONDARY] = if state.shading == Shading::Flat {
+                                    [verts[provoking].attributes.tex[side]; 3]
+                                } else {
+                                    at.map(|a| a.tex[side])
+                                };
+                            }
                             items.push(Item::Triangle(tri, shade, tex));
                         }
                     }

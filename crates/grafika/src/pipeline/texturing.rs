@@ -17,6 +17,7 @@
 
 use std::sync::Arc;
 
+use super::attributes::SECONDARY;
 use super::triangle::{Shade, WindowVertex};
 use crate::light::Rgba;
 use crate::math::{Mat4, Vec3, Vec4};
@@ -194,15 +195,20 @@ pub(super) fn active_units(units: &[Option<TextureUnit>]) -> Vec<ActiveUnit> {
 
 /// A shade with the textures of the active units applied to its colours. `p[u][i]` is unit
 /// `u`'s (s, t, r, q) at corner `i` divided by that corner's w; `dl` the weights' derivatives
-/// along x and y.
-pub(super) struct Textured<'a, S, const N: usize> {
+/// along x and y. With `SECONDARY` (monomorphized: a draw without it pays nothing) the
+/// secondary colour is added after the units.
+pub(super) struct Textured<'a, S, const N: usize, const SECONDARY_COLOR: bool> {
     pub(super) inner: &'a S,
     pub(super) units: &'a [ActiveUnit],
-    p: [[[f32; 4]; 3]; N],
+    /// The secondary colour at each corner divided by its w (slot [`SECONDARY`] of a textured
+    /// draw; zero unless `SECONDARY_COLOR`).
+    secondary: [[f32; 4]; 3],
+    p: [[[f32; 4]; 3]; MAX_TEXTURE_UNITS],
     dl: [[f32; 3]; 2],
+    slots: std::marker::PhantomData<[(); N]>,
 }
 
-impl<'a, S, const N: usize> Textured<'a, S, N> {
+impl<'a, S, const N: usize, const SECONDARY_COLOR: bool> Textured<'a, S, N, SECONDARY_COLOR> {
     /// The textured shade of the triangle `v` whose corners have texture coordinates `tex`
     /// (per unit, per corner).
     pub(super) fn new(
@@ -211,9 +217,15 @@ impl<'a, S, const N: usize> Textured<'a, S, N> {
         v: &[WindowVertex; 3],
         tex: &[[[f32; 4]; 3]; N],
     ) -> Self {
-        let p = std::array::from_fn(|u| {
+        let divided = |u: usize| -> [[f32; 4]; 3] {
             std::array::from_fn(|i| tex[u][i].map(|c| c * v[i].inv_w as f32))
-        });
+        };
+        let p = std::array::from_fn(|u| if u < N { divided(u) } else { [[0.0; 4]; 3] });
+        let secondary = if SECONDARY_COLOR && N > SECONDARY {
+            divided(SECONDARY)
+        } else {
+            [[0.0; 4]; 3]
+        };
         // λᵢ = Eᵢ/A with Eᵢ the edge function of the edge opposite corner i.
         let a = super::triangle::signed_area(v);
         let dl = if a == 0.0 || !a.is_finite() {
@@ -232,13 +244,17 @@ impl<'a, S, const N: usize> Textured<'a, S, N> {
         Textured {
             inner,
             units,
+            secondary,
             p,
             dl,
+            slots: std::marker::PhantomData,
         }
     }
 }
 
-impl<S: Shade, const N: usize> Shade for Textured<'_, S, N> {
+impl<S: Shade, const N: usize, const SECONDARY_COLOR: bool> Shade
+    for Textured<'_, S, N, SECONDARY_COLOR>
+{
     const LINEAR: bool = false;
 
     #[inline]
@@ -279,6 +295,15 @@ impl<S: Shade, const N: usize> Shade for Textured<'_, S, N> {
             } else {
                 env::apply(unit.env.mode, unit.base, cf, ct, unit.env.color)
             };
+        }
+        if SECONDARY_COLOR {
+            // the colour sum (OpenGL 1.3 §3.9), the secondary colour perspective-correct
+            let p = &self.secondary;
+            let inv_q = 1.0 / (l[0] * p[0][3] + l[1] * p[1][3] + l[2] * p[2][3]);
+            for (a, c) in cf.iter_mut().enumerate().take(3) {
+                let s = (l[0] * p[0][a] + l[1] * p[1][a] + l[2] * p[2][a]) * inv_q;
+                *c = (*c + s).min(1.0);
+            }
         }
         cf
     }

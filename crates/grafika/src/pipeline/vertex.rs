@@ -6,7 +6,7 @@
 //! [`Attrs`], in the same order. Independent per vertex, so large batches run in parallel
 //! chunks. Also the raster position (§2.13), which is a vertex processed alone.
 
-use super::attributes::Attrs;
+use super::attributes::{Attrs, SECONDARY, TEXTURED_SLOTS};
 #[cfg(feature = "parallel")]
 use super::pool;
 use super::setup::{window_from_ndc, Derived};
@@ -156,7 +156,11 @@ pub(super) fn process_vertices<const N: usize>(
     let uses_color_material = lit.is_some_and(|l| l.color_material.is_some());
     let eye_from_object = state.modelview;
     let normals = &d.normals;
+    // A textured draw carries GL_SEPARATE_SPECULAR_COLOR's secondary colours to add after
+    // texturing (an untextured one adds them at once: there is nothing between).
+    let split = N >= TEXTURED_SLOTS && lit.is_some_and(|l| l.model.separate_specular);
     let process = |v: &Vertex| {
+        let mut secondary = [[0.0f32; 3]; 2];
         let eye4 = eye_from_object * v.position;
         let clip = state.projection * eye4;
         let eye = eye4.project().unwrap_or(eye4.xyz());
@@ -186,17 +190,33 @@ pub(super) fn process_vertices<const N: usize>(
                         d.back_lighting.as_ref().unwrap(),
                     )
                 };
-                let front = fl.shade(eye, normal);
-                let back = if l.model.two_side {
-                    bl.shade(eye, -normal)
+                if split {
+                    let front = fl.shade_split(eye, normal);
+                    let back = if l.model.two_side {
+                        bl.shade_split(eye, -normal)
+                    } else {
+                        front
+                    };
+                    secondary = [front.1, back.1];
+                    (front.0, back.0)
                 } else {
-                    front
-                };
-                (front, back)
+                    let front = fl.shade(eye, normal);
+                    let back = if l.model.two_side {
+                        bl.shade(eye, -normal)
+                    } else {
+                        front
+                    };
+                    (front, back)
+                }
             }
             _ => (v.color, v.color),
         };
         let mut attributes = Attrs::new(front, back, eye, normal);
+        if split {
+            for (k, c) in secondary.iter().enumerate() {
+                attributes.tex[SECONDARY + k] = [c[0], c[1], c[2], 1.0];
+            }
+        }
         if N > 0 {
             for unit in &d.units {
                 let u = state.texture_units[unit.index].as_ref().expect("active");

@@ -14,6 +14,7 @@ mod glut_and_glu;
 mod pixels;
 mod primitives;
 mod selection;
+mod separate_specular;
 mod state;
 mod texture_units;
 mod textures;

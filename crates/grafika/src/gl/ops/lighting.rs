@@ -44,6 +44,11 @@ pub(super) fn light_model(c: &mut Context, pname: u32, params: [f32; 4]) {
         gl::LIGHT_MODEL_AMBIENT => c.light_model.ambient = params,
         gl::LIGHT_MODEL_LOCAL_VIEWER => c.light_model.local_viewer = params[0] != 0.0,
         gl::LIGHT_MODEL_TWO_SIDE => c.light_model.two_side = params[0] != 0.0,
+        gl::LIGHT_MODEL_COLOR_CONTROL => match params[0] {
+            v if v == gl::SINGLE_COLOR as f32 => c.light_model.separate_specular = false,
+            v if v == gl::SEPARATE_SPECULAR_COLOR as f32 => c.light_model.separate_specular = true,
+            _ => c.set_error(gl::INVALID_ENUM),
+        },
         _ => c.set_error(gl::INVALID_ENUM),
     }
 }
