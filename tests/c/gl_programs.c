@@ -633,6 +633,60 @@ static void accum(void) {
     glDisable(GL_SCISSOR_TEST);
 }
 
+/* Depth of field through the accumulation buffer: five lit boxes along the view, drawn eight
+ * times from eyes jittered on a small disc about the axis, each frustum sheared so that the
+ * plane at the focal distance (the middle box) stays put, accumulated with weight 1/8: the
+ * middle box sharp, the nearer and farther ones blurred. */
+static void depth_of_field(void) {
+    static const double eyes[8][2] = {
+        {-0.334818, 0.435331}, {0.286438, -0.393495}, {0.459462, 0.141540}, {-0.414498, -0.192829},
+        {-0.183790, 0.082102}, {-0.079263, -0.317383}, {0.102254, 0.299133}, {0.164216, -0.054399},
+    };
+    static const GLfloat light[4] = {0.4f, 1.0f, 1.0f, 0.0f};
+    static const GLfloat colours[5][4] = {{1, 0.3f, 0.3f, 1}, {1, 0.8f, 0.2f, 1}, {0.3f, 1, 0.4f, 1},
+                                          {0.3f, 0.6f, 1, 1}, {0.9f, 0.4f, 1, 1}};
+    const double near = 1, far = 30, focus = 6, aperture = 0.18, fovy = 0.5;
+    glClearAccum(0, 0, 0, 0);
+    glClear(GL_ACCUM_BUFFER_BIT);
+    glClearColor(0.1f, 0.1f, 0.15f, 1);
+    glEnable(GL_DEPTH_TEST); glEnable(GL_LIGHTING); glEnable(GL_LIGHT0);
+    glEnable(GL_COLOR_MATERIAL); glEnable(GL_NORMALIZE);
+    for (int k = 0; k < 8; k++) {
+        double ex = aperture * eyes[k][0], ey = aperture * eyes[k][1];
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        glMatrixMode(GL_PROJECTION); glLoadIdentity();
+        double top = near * fovy, right = top * 2;
+        /* shift the window so the focal plane projects where it does from the centre eye */
+        double dx = -ex * near / focus, dy = -ey * near / focus;
+        glFrustum(-right + dx, right + dx, -top + dy, top + dy, near, far);
+        glMatrixMode(GL_MODELVIEW); glLoadIdentity();
+        glTranslated(-ex, -ey, 0);
+        glLightfv(GL_LIGHT0, GL_POSITION, light);
+        for (int b = 0; b < 5; b++) {
+            glPushMatrix();
+            glTranslated(-2.4 + 1.2 * b, -0.2 + 0.1 * b, -3.0 - 1.5 * b);
+            glRotated(30 + 15 * b, 0.3, 1, 0.2);
+            glColor4fv(colours[b]);
+            glBegin(GL_QUADS);
+            static const int faces[6][4] = {{0, 1, 3, 2}, {4, 6, 7, 5}, {0, 4, 5, 1}, {2, 3, 7, 6}, {0, 2, 6, 4}, {1, 5, 7, 3}};
+            static const double normals[6][3] = {{-1, 0, 0}, {1, 0, 0}, {0, -1, 0}, {0, 1, 0}, {0, 0, -1}, {0, 0, 1}};
+            for (int f = 0; f < 6; f++) {
+                glNormal3dv(normals[f]);
+                for (int v = 0; v < 4; v++) {
+                    int c = faces[f][v];
+                    glVertex3d(c & 4 ? 0.4 : -0.4, c & 2 ? 0.4 : -0.4, c & 1 ? 0.4 : -0.4);
+                }
+            }
+            glEnd();
+            glPopMatrix();
+        }
+        glAccum(GL_ACCUM, 0.125f);
+    }
+    glAccum(GL_RETURN, 1.0f);
+    glDisable(GL_DEPTH_TEST); glDisable(GL_LIGHTING); glDisable(GL_LIGHT0);
+    glDisable(GL_COLOR_MATERIAL); glDisable(GL_NORMALIZE);
+}
+
 static void stencil(void) {
     glClearStencil(0);
     glClear(GL_COLOR_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -1183,6 +1237,7 @@ int main(int argc, char **argv) {
     if (!fresh(200, 200)) return 1; clip_planes(); if (!save(argv[1], "clip_planes")) return 1;
     if (!fresh(200, 200)) return 1; stencil(); if (!save(argv[1], "stencil")) return 1;
     if (!fresh_accum(200, 100, 16)) return 1; accum(); if (!save(argv[1], "accum")) return 1;
+    if (!fresh_accum(200, 100, 16)) return 1; depth_of_field(); if (!save(argv[1], "depth_of_field")) return 1;
     if (!fresh(200, 100)) return 1; polygon_offset(); if (!save(argv[1], "polygon_offset")) return 1;
     if (!fresh(240, 240)) return 1; quadrics(); if (!save(argv[1], "quadrics")) return 1;
     if (!fresh(200, 100)) return 1; edge_flags(); if (!save(argv[1], "edge_flags")) return 1;

@@ -697,6 +697,74 @@ static void separate_specular(void) {
     glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SINGLE_COLOR);
 }
 
+/* Textured lines and points: a 16 × 16 checker (NEAREST, repeating) on lines of width 1 and 3
+ * modulating their colours, points of size 1 and 5, the edges of a triangle in GL_LINE polygon
+ * mode, and a 1D ramp (LINEAR) along lines receding in perspective. */
+static void tex_lines(void) {
+    static GLubyte texels[16 * 16 * 4], ramp[8 * 3];
+    checker(texels, 16, 5);
+    for (int i = 0; i < 8; i++) { ramp[3 * i] = (GLubyte)(i * 36); ramp[3 * i + 1] = 255 - (GLubyte)(i * 30); ramp[3 * i + 2] = 90; }
+    glClearColor(0.1f, 0.1f, 0.15f, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    GLuint tex[2];
+    glGenTextures(2, tex);
+    glBindTexture(GL_TEXTURE_2D, tex[0]);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 16, 16, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+    glEnable(GL_TEXTURE_2D);
+    glMatrixMode(GL_PROJECTION); glLoadIdentity(); glOrtho(0, 250, 0, 100, -1, 1);
+    glMatrixMode(GL_MODELVIEW); glLoadIdentity();
+    glBegin(GL_LINES);
+    glColor3f(1, 1, 1); glTexCoord2f(0.01f, 0.1f); glVertex2f(5.5f, 90.5f);
+    glColor3f(1, 1, 0); glTexCoord2f(3.01f, 0.1f); glVertex2f(95.5f, 90.5f);
+    glColor3f(1, 1, 1); glTexCoord2f(0, 0); glVertex2f(5.3f, 10.2f);
+    glColor3f(0, 1, 1); glTexCoord2f(2, 2); glVertex2f(80.7f, 80.1f);
+    glEnd();
+    glLineWidth(3);
+    glBegin(GL_LINE_STRIP);
+    glColor3f(1, 1, 1);
+    glTexCoord2f(0, 0.5f); glVertex2f(20, 20);
+    glTexCoord2f(1.5f, 0.7f); glVertex2f(95, 30);
+    glTexCoord2f(2.5f, 2.0f); glVertex2f(90, 70);
+    glEnd();
+    glLineWidth(1);
+    glPointSize(5);
+    glBegin(GL_POINTS);
+    for (int k = 0; k < 8; k++) { glTexCoord2f(k / 8.0f + 0.03f, 0.1f); glVertex2f(110.5f + 8 * k, 90.5f); }
+    glEnd();
+    glPointSize(1);
+    glBegin(GL_POINTS);
+    for (int k = 0; k < 32; k++) { glTexCoord2f(k / 16.0f, k / 32.0f); glVertex2f(110.5f + 2 * k, 80.5f); }
+    glEnd();
+    glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+    glBegin(GL_TRIANGLES);
+    glTexCoord2f(0, 0); glVertex2f(110, 10);
+    glTexCoord2f(2, 0); glVertex2f(180, 15);
+    glTexCoord2f(1, 2); glVertex2f(140, 70);
+    glEnd();
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    glDisable(GL_TEXTURE_2D);
+    glBindTexture(GL_TEXTURE_1D, tex[1]);
+    glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexImage1D(GL_TEXTURE_1D, 0, GL_RGB, 8, 0, GL_RGB, GL_UNSIGNED_BYTE, ramp);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+    glEnable(GL_TEXTURE_1D);
+    glViewport(190, 0, 60, 100);
+    glMatrixMode(GL_PROJECTION); glLoadIdentity(); glFrustum(-0.3, 0.3, -0.5, 0.5, 1, 20);
+    glBegin(GL_LINES);
+    for (int k = 0; k < 5; k++) {
+        glTexCoord1f(0); glVertex3f(-0.25f + 0.12f * k, -0.45f, -1.05f);
+        glTexCoord1f(1); glVertex3f(-2.5f + 1.2f * k, 6, -15);
+    }
+    glEnd();
+    glDisable(GL_TEXTURE_1D);
+    glDeleteTextures(2, tex);
+}
+
 int main(int argc, char **argv) {
     if (argc != 2) { fprintf(stderr, "usage: %s OUT_PREFIX\n", argv[0]); return 2; }
     if (!fresh(256, 160)) return 1;
@@ -732,6 +800,9 @@ int main(int argc, char **argv) {
     if (!fresh(250, 100)) return 1;
     separate_specular();
     if (!save(argv[1], "separate_specular")) return 1;
+    if (!fresh(250, 100)) return 1;
+    tex_lines();
+    if (!save(argv[1], "tex_lines")) return 1;
     OSMesaDestroyContext(ctx);
     return 0;
 }

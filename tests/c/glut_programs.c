@@ -203,6 +203,52 @@ static void glut_teapot(void) {
     glutWireTeapot(0.8);
 }
 
+/* Sphere-mapped teapots: glTexGen(GL_SPHERE_MAP) from freeglut's normals on a 32 × 32
+ * environment texture (a gradient under a checker), replacing the colour on the left and
+ * modulating the lit colour on the right. */
+static void teapot_sphere_map(void) {
+    static GLubyte env[32 * 32 * 3];
+    for (int j = 0; j < 32; j++)
+        for (int i = 0; i < 32; i++) {
+            GLubyte *p = env + 3 * (32 * j + i);
+            int on = (i / 4 + j / 4) % 2;
+            p[0] = (GLubyte)(i * 8); p[1] = (GLubyte)(j * 8); p[2] = on ? 255 : 60;
+        }
+    glClearColor(0.1f, 0.1f, 0.15f, 1);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    projection();
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    GLuint tex;
+    glGenTextures(1, &tex);
+    glBindTexture(GL_TEXTURE_2D, tex);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 32, 32, 0, GL_RGB, GL_UNSIGNED_BYTE, env);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_SPHERE_MAP);
+    glTexGeni(GL_T, GL_TEXTURE_GEN_MODE, GL_SPHERE_MAP);
+    glEnable(GL_TEXTURE_GEN_S);
+    glEnable(GL_TEXTURE_GEN_T);
+    glEnable(GL_TEXTURE_2D);
+    for (int k = 0; k < 2; k++) {
+        glViewport(120 * k, 0, 120, 120);
+        glLoadIdentity();
+        if (k) light_scene();
+        glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, k ? GL_MODULATE : GL_REPLACE);
+        glTranslated(0, 0, -4);
+        glRotated(20, 1, 0, 0);
+        glRotated(-30 + 60 * k, 0, 1, 0);
+        glutSolidTeapot(0.8);
+    }
+    glDisable(GL_TEXTURE_2D);
+    glDisable(GL_TEXTURE_GEN_S);
+    glDisable(GL_TEXTURE_GEN_T);
+    glDisable(GL_LIGHTING);
+    glDeleteTextures(1, &tex);
+}
+
 /* freeglut's other objects in 80 × 80 viewports, lit on top and as wires below: the teacup,
  * the teaspoon, the rhombic dodecahedron and a Sierpinski sponge of three levels. */
 static void glut_teaset(void) {
@@ -304,6 +350,7 @@ int main(int argc, char **argv) {
     fresh(160, 160); lighting(); if (!save(argv[1], "lighting")) return 1;
     fresh(240, 120); glut_teapot(); if (!save(argv[1], "glut_teapot")) return 1;
     fresh(320, 160); glut_teaset(); if (!save(argv[1], "glut_teaset")) return 1;
+    fresh(240, 120); teapot_sphere_map(); if (!save(argv[1], "teapot_sphere_map")) return 1;
     fresh(320, 200); bitmap_text(); if (!save(argv[1], "bitmap_text")) return 1;
     fresh(320, 200); stroke_text(); if (!save(argv[1], "stroke_text")) return 1;
     return 0;

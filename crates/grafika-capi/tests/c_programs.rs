@@ -207,6 +207,7 @@ const OSMESA_PROGRAMS: &[(&str, &str, &[&str])] = &[
             "clip_planes",
             "stencil",
             "accum",
+            "depth_of_field",
             "polygon_offset",
             "quadrics",
             "edge_flags",
@@ -234,6 +235,7 @@ const OSMESA_PROGRAMS: &[(&str, &str, &[&str])] = &[
             "tex_mipmaps",
             "tex_quadrics",
             "separate_specular",
+            "tex_lines",
         ],
     ),
     ("gl_transfer", "gl", &["feedback", "pixel_transfer"]),
@@ -252,6 +254,7 @@ const GLUT_PROGRAMS: &[&str] = &[
     "lighting",
     "glut_teapot",
     "glut_teaset",
+    "teapot_sphere_map",
     "bitmap_text",
     "stroke_text",
 ];

@@ -14,8 +14,8 @@ trap 'rm -rf "$tmp"' EXIT
 exercises="gouraud_triangle three_points polygon line midpoint_circle stippled_pentagon die lit_die rainbow animation projected_shadow shadow_volume"
 transfer="feedback pixel_transfer"
 glu="tess_star nurbs_surface nurbs_sheet nurbs_curves"
-textures="tex_filters tex_wrap tex_env tex_gen tex_units tex_copy tex_combine tex_cube tex_mipmaps tex_quadrics separate_specular"
-programs="modes polygon_modes depth_funcs sizes matrix_stack projections display_lists vertex_arrays blending two_sided pixels pixel_formats read_formats alpha_test copy_pixels fog clip_planes stencil accum polygon_offset quadrics edge_flags color_material fragment_ops quad_lists attrib_stack client_arrays evaluators selection"
+textures="tex_filters tex_wrap tex_env tex_gen tex_units tex_copy tex_combine tex_cube tex_mipmaps tex_quadrics separate_specular tex_lines"
+programs="modes polygon_modes depth_funcs sizes matrix_stack projections display_lists vertex_arrays blending two_sided pixels pixel_formats read_formats alpha_test copy_pixels fog clip_planes stencil accum depth_of_field polygon_offset quadrics edge_flags color_material fragment_ops quad_lists attrib_stack client_arrays evaluators selection"
 for src in gl_exercises gl_programs gl_textures gl_transfer glu_programs; do
     cc -O1 -o "$tmp/$src" "$root/tests/c/$src.c" $(pkg-config --cflags --libs osmesa glu) -lGL -lm
     GALLIUM_DRIVER=llvmpipe "$tmp/$src" "$tmp/llvmpipe"
@@ -24,7 +24,7 @@ for src in gl_exercises gl_programs gl_textures gl_transfer glu_programs; do
     [ "$src" = gl_transfer ] && continue
     GALLIUM_DRIVER=softpipe "$tmp/$src" "$tmp/softpipe"
 done
-glut="glut_solids glut_wires lighting glut_teapot glut_teaset bitmap_text stroke_text"
+glut="glut_solids glut_wires lighting glut_teapot glut_teaset teapot_sphere_map bitmap_text stroke_text"
 cc -O1 -o "$tmp/glut_programs" "$root/tests/c/glut_programs.c" -lglut -lGLU -lGL -lm
 for driver in llvmpipe softpipe; do
     GALLIUM_DRIVER=$driver LIBGL_ALWAYS_SOFTWARE=1 xvfb-run -a -s "-screen 0 640x480x24" \

@@ -230,6 +230,8 @@ pub struct ArrayPointer {
     pub kind: u32,
     /// Bytes from one element to the next.
     pub stride: usize,
+    /// The stride as the pointer call gave it (0: tightly packed), which glGet reports.
+    pub given_stride: usize,
     /// The data.
     pub source: ArraySource,
 }
@@ -440,6 +442,7 @@ impl Context {
             return self.set_error(gl::INVALID_ENUM);
         }
         let size = size as usize;
+        let given_stride = stride as usize;
         let stride = if stride == 0 {
             size * type_size(kind).unwrap_or(1)
         } else {
@@ -450,6 +453,7 @@ impl Context {
             size,
             kind,
             stride,
+            given_stride,
             source,
         });
     }
@@ -504,6 +508,41 @@ impl Context {
         )
     }
 
+    /// The vertex-array state glGet reports (OpenGL 1.3 table 6.6): each array's enable,
+    /// size, type and stride (the texture coordinates' of glClientActiveTexture's unit); the
+    /// defaults (4, GL_FLOAT, 0) for an array never pointed; `None` for another name.
+    pub(crate) fn array_state(&self, pname: u32) -> Option<Vec<f64>> {
+        let pointer = |a: Array| self.client.pointers[self.slot(a)].as_ref();
+        let size = |a: Array| pointer(a).map_or(4.0, |p| p.size as f64);
+        let kind = |a: Array| f64::from(pointer(a).map_or(gl::FLOAT, |p| p.kind));
+        let stride = |a: Array| pointer(a).map_or(0.0, |p| p.given_stride as f64);
+        Some(vec![match pname {
+            gl::VERTEX_ARRAY
+            | gl::NORMAL_ARRAY
+            | gl::COLOR_ARRAY
+            | gl::EDGE_FLAG_ARRAY
+            | gl::TEXTURE_COORD_ARRAY => {
+                f64::from(u8::from(self.client_state_enabled(Array::from_gl(pname)?)))
+            }
+            gl::VERTEX_ARRAY_SIZE => size(Array::Vertex),
+            gl::VERTEX_ARRAY_TYPE => kind(Array::Vertex),
+            gl::VERTEX_ARRAY_STRIDE => stride(Array::Vertex),
+            gl::NORMAL_ARRAY_TYPE => kind(Array::Normal),
+            gl::NORMAL_ARRAY_STRIDE => stride(Array::Normal),
+            gl::COLOR_ARRAY_SIZE => size(Array::Color),
+            gl::COLOR_ARRAY_TYPE => kind(Array::Color),
+            gl::COLOR_ARRAY_STRIDE => stride(Array::Color),
+            gl::TEXTURE_COORD_ARRAY_SIZE => size(Array::TexCoord),
+            gl::TEXTURE_COORD_ARRAY_TYPE => kind(Array::TexCoord),
+            gl::TEXTURE_COORD_ARRAY_STRIDE => stride(Array::TexCoord),
+            gl::EDGE_FLAG_ARRAY_STRIDE => stride(Array::EdgeFlag),
+            // RGBA mode keeps no colour-index array
+            gl::INDEX_ARRAY_TYPE => f64::from(gl::FLOAT),
+            gl::INDEX_ARRAY_STRIDE => 0.0,
+            _ => return None,
+        }])
+    }
+
     /// glInterleavedArrays(format, stride, pointer): the arrays of one of the 14 interleaved
     /// formats set from one block and enabled, the others disabled (OpenGL 1.5 §2.8, table
     /// 2.5). GL_INVALID_ENUM for another format, GL_INVALID_VALUE for a negative stride.
@@ -554,6 +593,8 @@ impl Context {
                         size,
                         kind,
                         stride,
+                        // glInterleavedArrays passes the stride it computed (§2.8)
+                        given_stride: stride,
                         source: at(o),
                     });
                 }

@@ -236,6 +236,20 @@ pub const DOUBLE: u32 = 0x140A;
 
 // Client arrays.
 pub const VERTEX_ARRAY: u32 = 0x8074;
+pub const VERTEX_ARRAY_SIZE: u32 = 0x807A;
+pub const VERTEX_ARRAY_TYPE: u32 = 0x807B;
+pub const VERTEX_ARRAY_STRIDE: u32 = 0x807C;
+pub const NORMAL_ARRAY_TYPE: u32 = 0x807E;
+pub const NORMAL_ARRAY_STRIDE: u32 = 0x807F;
+pub const COLOR_ARRAY_SIZE: u32 = 0x8081;
+pub const COLOR_ARRAY_TYPE: u32 = 0x8082;
+pub const COLOR_ARRAY_STRIDE: u32 = 0x8083;
+pub const INDEX_ARRAY_TYPE: u32 = 0x8085;
+pub const INDEX_ARRAY_STRIDE: u32 = 0x8086;
+pub const TEXTURE_COORD_ARRAY_SIZE: u32 = 0x8088;
+pub const TEXTURE_COORD_ARRAY_TYPE: u32 = 0x8089;
+pub const TEXTURE_COORD_ARRAY_STRIDE: u32 = 0x808A;
+pub const EDGE_FLAG_ARRAY_STRIDE: u32 = 0x808C;
 pub const NORMAL_ARRAY: u32 = 0x8075;
 pub const COLOR_ARRAY: u32 = 0x8076;
 

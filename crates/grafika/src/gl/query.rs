@@ -220,6 +220,7 @@ impl Context {
             other if self.select_state(other).is_some() => {
                 self.select_state(other).expect("checked")
             }
+            other if self.array_state(other).is_some() => self.array_state(other).expect("checked"),
             other => match self.cap_mut(other) {
                 Some(f) => flag(*f),
                 None => {

@@ -136,12 +136,15 @@ pub(crate) fn fragment_count(a: &LinePoint, b: &LinePoint, width: f32) -> u64 {
     Span::new(a, b, width.round().max(1.0) as i32).n as u64
 }
 
-/// Draws a line segment; `counter` is the stipple counter, carried across a strip's segments.
+/// Draws a line segment; `counter` is the stipple counter, carried across a strip's segments;
+/// `texture(t, colour)` is the texturing at the window parameter t (before fog; the identity
+/// for an untextured draw).
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn line<const DEPTH: bool, const BLEND: bool>(
     a: LinePoint,
     b: LinePoint,
     flat: Option<Rgba>,
+    texture: impl Fn(f32, Rgba) -> Rgba,
     width: f32,
     smooth: bool,
     stipple: Option<LineStipple>,
@@ -168,7 +171,10 @@ pub(crate) fn line<const DEPTH: bool, const BLEND: bool>(
     };
     // The fragment colour at t, fogged when fog is on.
     let color_at = |t: f32| {
-        let c = flat.unwrap_or_else(|| mix(a.color, b.color, perspective(t)));
+        let c = texture(
+            t,
+            flat.unwrap_or_else(|| mix(a.color, b.color, perspective(t))),
+        );
         match &ops.fog {
             None => c,
             Some(f) => f.apply(c, a.fog + (b.fog - a.fog) * perspective(t)),
@@ -203,7 +209,7 @@ pub(crate) fn line<const DEPTH: bool, const BLEND: bool>(
     let z = (a.z, b.z);
     if wa == wb && ops.fog.is_none() {
         // The common case (no perspective, no fog): colours linear in t.
-        let linear = |t: f32| flat.unwrap_or_else(|| mix(a.color, b.color, t));
+        let linear = |t: f32| texture(t, flat.unwrap_or_else(|| mix(a.color, b.color, t)));
         fragments::<DEPTH, BLEND>(&span, w, z, linear, stipple, counter, ops, target);
     } else {
         fragments::<DEPTH, BLEND>(&span, w, z, color_at, stipple, counter, ops, target);
@@ -246,9 +252,10 @@ fn fragments<const DEPTH: bool, const BLEND: bool>(
     }
 }
 
-/// Draws a point of `size` pixels.
+/// Draws a point of `size` pixels, its colour textured by `texture` (before fog).
 pub(crate) fn point<const DEPTH: bool, const BLEND: bool>(
     p: LinePoint,
+    texture: impl Fn(Rgba) -> Rgba,
     size: f32,
     smooth: bool,
     ops: &Ops,
@@ -258,7 +265,7 @@ pub(crate) fn point<const DEPTH: bool, const BLEND: bool>(
         return;
     }
     let z = (p.z as f32).clamp(0.0, 1.0);
-    let color = ops.fogged(p.color, p.fog);
+    let color = ops.fogged(texture(p.color), p.fog);
     if smooth {
         let r = f64::from(size.max(0.01)) / 2.0;
         for y in (p.y - r - 1.0).floor() as i32..=(p.y + r + 1.0).ceil() as i32 {

@@ -239,7 +239,7 @@ fn extent_scratch<const N: usize>(
                 take(a.z);
                 take(b.z);
             }
-            setup::Item::Point(p) => take(p.z),
+            setup::Item::Point(p, _) => take(p.z),
         }
     }
     extent

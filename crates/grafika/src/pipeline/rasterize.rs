@@ -7,7 +7,7 @@
 use super::fragment::{Ops, Target};
 use super::line;
 use super::setup::{Derived, Item, ShadeKind};
-use super::texturing::Textured;
+use super::texturing::{LineTexture, Textured};
 use super::triangle::{self, Flat, Fogged, Gouraud, Shade, WindowVertex};
 use crate::light::{Lighting, Rgba};
 use crate::math::{vec3, Vec3};
@@ -103,22 +103,39 @@ pub(super) fn raster<'a, const N: usize, const DEPTH: bool, const BLEND: bool>(
                 b,
                 flat,
                 counter,
+                ref tex,
             } => {
                 let mut c = counter;
-                line::line::<DEPTH, BLEND>(
-                    a,
-                    b,
-                    flat,
-                    st.line_width,
-                    st.line_smooth,
-                    st.line_stipple,
-                    &mut c,
-                    &s.ops,
-                    target,
-                );
+                let (w, smooth, stipple) = (st.line_width, st.line_smooth, st.line_stipple);
+                if N > 0 {
+                    let lt = LineTexture::new(&s.units, s.secondary, &a, &b, tex);
+                    let texture = |t: f32, col: Rgba| lt.color(t, col);
+                    line::line::<DEPTH, BLEND>(
+                        a, b, flat, texture, w, smooth, stipple, &mut c, &s.ops, target,
+                    );
+                } else {
+                    let texture = |_: f32, col: Rgba| col;
+                    line::line::<DEPTH, BLEND>(
+                        a, b, flat, texture, w, smooth, stipple, &mut c, &s.ops, target,
+                    );
+                }
             }
-            Item::Point(p) => {
-                line::point::<DEPTH, BLEND>(p, st.point_size, st.point_smooth, &s.ops, target)
+            Item::Point(p, ref tex) => {
+                let (size, smooth) = (st.point_size, st.point_smooth);
+                if N > 0 {
+                    let ends: [[[f32; 4]; 2]; N] = std::array::from_fn(|u| [tex[u]; 2]);
+                    let lt = LineTexture::new(&s.units, s.secondary, &p, &p, &ends);
+                    line::point::<DEPTH, BLEND>(
+                        p,
+                        |col| lt.color(0.0, col),
+                        size,
+                        smooth,
+                        &s.ops,
+                        target,
+                    )
+                } else {
+                    line::point::<DEPTH, BLEND>(p, |col| col, size, smooth, &s.ops, target)
+                }
             }
         }
     }

@@ -162,8 +162,10 @@ pub(super) enum Item<const N: usize> {
         b: LinePoint,
         flat: Option<Rgba>,
         counter: u64,
+        /// The ends' texture coordinates (and secondary colour) of a textured draw.
+        tex: [[[f32; 4]; 2]; N],
     },
-    Point(LinePoint),
+    Point(LinePoint, [[f32; 4]; N]),
 }
 
 impl<const N: usize> Item<N> {
@@ -175,7 +177,7 @@ impl<const N: usize> Item<N> {
                 v.iter().map(|p| p.y).fold(f64::NEG_INFINITY, f64::max),
             ),
             Item::Line { a, b, .. } => (a.y.min(b.y), a.y.max(b.y)),
-            Item::Point(p) => (p.y, p.y),
+            Item::Point(p, _) => (p.y, p.y),
         };
         let pad = 2.0 + f64::from(st.line_width.max(st.point_size));
         (lo - pad, hi + pad)
@@ -218,19 +220,55 @@ impl Derived {
         })
     }
 
+    /// A textured draw's coordinate slots of a vertex: the secondary colour of the side
+    /// `back` in slot [`SECONDARY`] (or `secondary`'s, the provoking vertex's under flat
+    /// shading).
+    fn slots<const N: usize>(
+        v: &Attrs<N>,
+        back: bool,
+        secondary: Option<[f32; 4]>,
+    ) -> [[f32; 4]; N] {
+        let mut t = v.tex;
+        if N >= TEXTURED_SLOTS {
+            t[SECONDARY] = secondary.unwrap_or(v.tex[SECONDARY + usize::from(back)]);
+        }
+        t
+    }
+
+    /// A point item (moved by `z_offset` in depth), with its coordinates in a textured draw.
+    pub(super) fn point_item<const N: usize>(
+        &self,
+        v: &ClipVertex<Attrs<N>>,
+        back: bool,
+        z_offset: f64,
+    ) -> Option<Item<N>> {
+        let mut p = self.line_point(v, back)?;
+        p.z += z_offset;
+        Some(Item::Point(p, Self::slots(&v.attributes, back, None)))
+    }
+
     /// The clipped segment as a line item, its depth moved by `z_offset` (a polygon's edge
-    /// under glPolygonOffset), its stipple counter advanced past its fragments.
+    /// under glPolygonOffset), its stipple counter advanced past its fragments; under flat
+    /// shading `provoking` is the provoking vertex (whose secondary colour both ends take).
     pub(super) fn line_item<const N: usize>(
         &self,
         a: &ClipVertex<Attrs<N>>,
         b: &ClipVertex<Attrs<N>>,
-        flat: Option<Rgba>,
+        flat: Option<(Rgba, &Attrs<N>)>,
         back: bool,
         z_offset: f64,
         counter: &mut u64,
     ) -> Option<Item<N>> {
-        let (p, q) = self.volume.clip_line(a, b)?;
-        let (mut p, mut q) = (self.line_point(&p, back)?, self.line_point(&q, back)?);
+        let (ca, cb) = self.volume.clip_line(a, b)?;
+        let secondary = flat
+            .filter(|_| N >= TEXTURED_SLOTS)
+            .map(|(_, v)| v.tex[SECONDARY + usize::from(back)]);
+        let tex = [
+            Self::slots(&ca.attributes, back, secondary),
+            Self::slots(&cb.attributes, back, secondary),
+        ];
+        let flat = flat.map(|(c, _)| c);
+        let (mut p, mut q) = (self.line_point(&ca, back)?, self.line_point(&cb, back)?);
         p.z += z_offset;
         q.z += z_offset;
         let start = *counter;
@@ -243,6 +281,7 @@ impl Derived {
             b: q,
             flat,
             counter: start,
+            tex: std::array::from_fn(|u| [tex[0][u], tex[1][u]]),
         })
     }
 }
@@ -332,14 +371,15 @@ fn prepare<const N: usize>(
         match prim {
             Primitive::Point(i) => {
                 if volume.contains(verts[i].position) {
-                    items.extend(s.line_point(&verts[i], false).map(Item::Point));
+                    items.extend(s.point_item(&verts[i], false, 0.0));
                 }
             }
             Primitive::Line(a, b, provoking, first) => {
                 if first {
                     counter = 0;
                 }
-                let flat = flat.then(|| verts[provoking].attributes.color(false));
+                let pv = &verts[provoking].attributes;
+                let flat = flat.then(|| (pv.color(false), pv));
                 items.extend(s.line_item(&verts[a], &verts[b], flat, false, 0.0, &mut counter));
             }
             Primitive::Triangle(v, provoking, flags) => {
@@ -430,7 +470,7 @@ fn prepare<const N: usize>(
                                 items.extend(s.line_item(
                                     &verts[v[e]],
                                     &verts[v[(e + 1) % 3]],
-                                    flat.then_some(provoking_color),
+                                    flat.then_some((provoking_color, &verts[provoking].attributes)),
                                     back,
                                     edge_offset,
                                     &mut c,
@@ -441,10 +481,7 @@ fn prepare<const N: usize>(
                     PolygonMode::Point => {
                         for (e, &i) in v.iter().enumerate() {
                             if flags[e] && volume.contains(verts[i].position) {
-                                items.extend(s.line_point(&verts[i], back).map(|mut p| {
-                                    p.z += edge_offset;
-                                    Item::Point(p)
-                                }));
+                                items.extend(s.point_item(&verts[i], back, edge_offset));
                             }
                         }
                     }

@@ -161,6 +161,20 @@ pub(super) struct ActiveUnit {
     needs_lambda: bool,
 }
 
+impl ActiveUnit {
+    /// The unit's texture function applied to the colour `cf` so far (the fragment's primary
+    /// colour `primary` for GL_COMBINE) with the texel at `str` and level of detail `lambda`.
+    #[inline]
+    fn apply(&self, primary: Rgba, cf: Rgba, str: [f32; 3], lambda: f32) -> Rgba {
+        let ct = self.texture.sample_complete(str, lambda);
+        if self.env.mode == env::Mode::Combine {
+            combine(&self.env.combine, ct, primary, cf, self.env.color)
+        } else {
+            env::apply(self.env.mode, self.base, cf, ct, self.env.color)
+        }
+    }
+}
+
 /// The units a draw samples, in unit order: the enabled ones whose texture is complete.
 pub(super) fn active_units(units: &[Option<TextureUnit>]) -> Vec<ActiveUnit> {
     units
@@ -289,12 +303,7 @@ impl<S: Shade, const N: usize, const SECONDARY_COLOR: bool> Shade
             } else {
                 0.0
             };
-            let ct = unit.texture.sample_complete(str, lambda);
-            cf = if unit.env.mode == env::Mode::Combine {
-                combine(&unit.env.combine, ct, primary, cf, unit.env.color)
-            } else {
-                env::apply(unit.env.mode, unit.base, cf, ct, unit.env.color)
-            };
+            cf = unit.apply(primary, cf, str, lambda);
         }
         if SECONDARY_COLOR {
             // the colour sum (OpenGL 1.3 §3.9), the secondary colour perspective-correct
@@ -306,5 +315,98 @@ impl<S: Shade, const N: usize, const SECONDARY_COLOR: bool> Shade
             }
         }
         cf
+    }
+}
+
+/// The texturing of a line or a point: each unit's (s, t, r, q) and the secondary colour at its
+/// ends, interpolated perspective-correctly in the segment's window parameter; the level of
+/// detail from the coordinates' change over one fragment along the major axis.
+pub(super) struct LineTexture<'a, const N: usize> {
+    units: &'a [ActiveUnit],
+    secondary: bool,
+    /// Per slot, the ends' values divided by their w.
+    p: [[[f32; 4]; 2]; N],
+    /// The ends' 1/w.
+    w: [f32; 2],
+    /// The window parameter's change over one fragment.
+    dt: f32,
+}
+
+impl<'a, const N: usize> LineTexture<'a, N> {
+    /// The texturing of the segment `a`–`b` (a point when they are equal) whose ends have the
+    /// slots `tex`.
+    pub(super) fn new(
+        units: &'a [ActiveUnit],
+        secondary: bool,
+        a: &super::line::LinePoint,
+        b: &super::line::LinePoint,
+        tex: &[[[f32; 4]; 2]; N],
+    ) -> Self {
+        let w = [a.inv_w as f32, b.inv_w as f32];
+        let major = (b.x - a.x).abs().max((b.y - a.y).abs());
+        LineTexture {
+            units,
+            secondary: secondary && N > SECONDARY,
+            p: std::array::from_fn(|u| [tex[u][0].map(|c| c * w[0]), tex[u][1].map(|c| c * w[1])]),
+            w,
+            dt: if major > 0.0 {
+                (1.0 / major) as f32
+            } else {
+                0.0
+            },
+        }
+    }
+
+    /// The fragment colour at window parameter t: the units applied to `primary`, then the
+    /// secondary colour added.
+    pub(super) fn color(&self, t: f32, primary: Rgba) -> Rgba {
+        let mut cf = primary;
+        for unit in self.units {
+            let coords = |t: f32| -> [f32; 3] {
+                let c = self.coords(unit.index, t);
+                let q = if c[3] != 0.0 { c[3] } else { 1.0 };
+                [c[0] / q, c[1] / q, c[2] / q]
+            };
+            let str = coords(t);
+            let lambda = if unit.needs_lambda {
+                let next = coords(t + self.dt);
+                let rho = (0..unit.axes)
+                    .map(|a| ((next[a] - str[a]) * unit.size[a]).abs())
+                    .fold(0.0f32, f32::max);
+                if rho > 0.0 {
+                    rho.log2()
+                } else {
+                    0.0
+                }
+            } else {
+                0.0
+            };
+            cf = unit.apply(primary, cf, str, lambda);
+        }
+        if self.secondary {
+            let s = self.coords(SECONDARY, t);
+            for (c, v) in cf.iter_mut().zip(s).take(3) {
+                *c = (*c + v).min(1.0);
+            }
+        }
+        cf
+    }
+
+    /// Slot `k`'s (s, t, r, q) at window parameter t, perspective-correct: the ends' values
+    /// over w interpolated linearly, divided by the interpolated 1/w.
+    #[inline]
+    fn coords(&self, k: usize, t: f32) -> [f32; 4] {
+        let (wa, wb) = ((1.0 - t) * self.w[0], t * self.w[1]);
+        let den = wa + wb;
+        let p = &self.p[k];
+        let (la, lb) = ((1.0 - t), t);
+        std::array::from_fn(|c| {
+            let num = la * p[0][c] + lb * p[1][c];
+            if den > 0.0 {
+                num / den
+            } else {
+                num
+            }
+        })
     }
 }

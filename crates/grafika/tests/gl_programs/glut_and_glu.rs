@@ -312,3 +312,77 @@ pub(crate) fn glut_stroke_text_matches_freeglut() {
         c.pop_matrix();
     });
 }
+
+/// Sphere-mapped teapots (tests/c/glut_programs.c "teapot_sphere_map"): glTexGen(GL_SPHERE_MAP)
+/// from freeglut's normals on an environment texture, replacing the colour, then modulating
+/// the lit colour.
+#[test]
+pub(crate) fn a_sphere_mapped_teapot_matches_freeglut() {
+    run("teapot_sphere_map", 240, 120, |c| {
+        let mut env = Vec::with_capacity(32 * 32 * 3);
+        for j in 0..32u8 {
+            for i in 0..32u8 {
+                let on = (i / 4 + j / 4) % 2 == 1;
+                env.extend([i * 8, j * 8, if on { 255 } else { 60 }]);
+            }
+        }
+        c.clear_color(0.1, 0.1, 0.15, 1.0);
+        c.clear(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT);
+        c.enable(gl::DEPTH_TEST);
+        perspective_40(c);
+        c.matrix_mode(gl::MODELVIEW);
+        c.load_identity();
+        let tex = c.gen_textures(1);
+        c.bind_texture(gl::TEXTURE_2D, tex[0]);
+        c.pixel_store(gl::UNPACK_ALIGNMENT, 1);
+        let rgb = gl::RGB as i32;
+        c.tex_image_2d(
+            gl::TEXTURE_2D,
+            0,
+            rgb,
+            32,
+            32,
+            0,
+            gl::RGB,
+            gl::UNSIGNED_BYTE,
+            Some(&env),
+        );
+        c.tex_parameteri(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, gl::LINEAR as i32);
+        c.tex_parameteri(gl::TEXTURE_2D, gl::TEXTURE_MAG_FILTER, gl::LINEAR as i32);
+        for coord in [gl::S, gl::T] {
+            c.tex_gen(
+                coord,
+                gl::TEXTURE_GEN_MODE,
+                [f64::from(gl::SPHERE_MAP), 0.0, 0.0, 0.0],
+            );
+        }
+        c.enable(gl::TEXTURE_GEN_S);
+        c.enable(gl::TEXTURE_GEN_T);
+        c.enable(gl::TEXTURE_2D);
+        for k in 0..2 {
+            c.viewport(120 * k, 0, 120, 120);
+            c.load_identity();
+            if k == 1 {
+                let white = [1.0; 4];
+                c.enable(gl::LIGHTING);
+                c.enable(gl::LIGHT0);
+                c.light(gl::LIGHT0, gl::POSITION, [-2.0, 3.0, 4.0, 0.0]);
+                c.light(gl::LIGHT0, gl::SPECULAR, white);
+                c.material(gl::FRONT, gl::DIFFUSE, [0.8, 0.55, 0.3, 1.0]);
+                c.material(gl::FRONT, gl::AMBIENT, [0.25, 0.2, 0.15, 1.0]);
+                c.material(gl::FRONT, gl::SPECULAR, white);
+                c.material(gl::FRONT, gl::SHININESS, one(40.0));
+            }
+            let mode = if k == 1 { gl::MODULATE } else { gl::REPLACE };
+            c.tex_envi(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, mode as i32);
+            c.translate(0.0, 0.0, -4.0);
+            c.rotate(20.0, 1.0, 0.0, 0.0);
+            c.rotate(-30.0 + 60.0 * f64::from(k), 0.0, 1.0, 0.0);
+            c.glut_solid_teapot(0.8);
+        }
+        c.disable(gl::TEXTURE_2D);
+        c.disable(gl::TEXTURE_GEN_S);
+        c.disable(gl::TEXTURE_GEN_T);
+        c.disable(gl::LIGHTING);
+    });
+}

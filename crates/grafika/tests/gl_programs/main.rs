@@ -6,6 +6,7 @@
 mod common;
 
 mod buffers;
+mod depth_of_field;
 mod eval;
 mod glu_mipmaps;
 mod glu_nurbs;
@@ -16,6 +17,7 @@ mod primitives;
 mod selection;
 mod separate_specular;
 mod state;
+mod tex_lines;
 mod texture_units;
 mod textures;
 mod transfer;

@@ -178,3 +178,100 @@ fn interleaved_arrays_set_the_client_active_unit() {
     assert_eq!(c.tex.units[2].current, [0.5, 0.5, 0.0, 1.0]);
     assert_eq!(c.tex.units[0].current, [0.0, 0.0, 0.0, 1.0]);
 }
+
+/// A line's level of detail follows its coordinates' change per fragment: s running over four
+/// texels a pixel samples level 2 of a mipmapped texture whose levels have colours of their
+/// own; a point samples the base level.
+#[test]
+fn lines_pick_the_mipmap_level_of_their_texel_rate() {
+    let mut c = Context::new(64, 8).unwrap();
+    c.viewport(0, 0, 64, 8);
+    c.matrix_mode(gl::PROJECTION);
+    c.ortho(0.0, 64.0, 0.0, 8.0, -1.0, 1.0);
+    c.matrix_mode(gl::MODELVIEW);
+    let tex = c.gen_textures(1);
+    c.bind_texture(gl::TEXTURE_1D, tex[0]);
+    let colours = [
+        [255u8, 0, 0],
+        [0, 255, 0],
+        [0, 0, 255],
+        [255, 255, 0],
+        [0, 255, 255],
+        [255, 0, 255],
+        [255, 255, 255],
+        [9, 9, 9],
+        [90, 90, 90],
+    ];
+    for (level, size) in (0..9).map(|l| (l, 256 >> l)) {
+        let texels: Vec<u8> = (0..size).flat_map(|_| colours[level as usize]).collect();
+        c.pixel_store(gl::UNPACK_ALIGNMENT, 1);
+        c.tex_image_1d(
+            gl::TEXTURE_1D,
+            level,
+            gl::RGB as i32,
+            size,
+            0,
+            gl::RGB,
+            gl::UNSIGNED_BYTE,
+            Some(&texels),
+        );
+    }
+    c.tex_parameteri(
+        gl::TEXTURE_1D,
+        gl::TEXTURE_MIN_FILTER,
+        gl::NEAREST_MIPMAP_NEAREST as i32,
+    );
+    c.tex_parameteri(gl::TEXTURE_1D, gl::TEXTURE_MAG_FILTER, gl::NEAREST as i32);
+    c.tex_envi(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::REPLACE as i32);
+    c.enable(gl::TEXTURE_1D);
+    c.begin(gl::LINES);
+    c.tex_coord2(0.0, 0.0);
+    c.vertex2(0.0, 2.5);
+    c.tex_coord2(1.0, 0.0); // 256 texels over 64 pixels: ρ = 4, λ = 2
+    c.vertex2(64.0, 2.5);
+    c.end();
+    c.begin(gl::POINTS);
+    c.tex_coord2(0.5, 0.0);
+    c.vertex2(10.5, 6.5);
+    c.end();
+    c.finish();
+    assert_eq!(c.get_error(), gl::NO_ERROR);
+    let at = |x: i32, y: i32| {
+        let p = c.picture().get(x, y).unwrap();
+        [p.r, p.g, p.b]
+    };
+    assert_eq!(at(32, 2), colours[2]);
+    assert_eq!(at(10, 6), colours[0]);
+}
+
+/// glGet reports each array's enable, size, type and stride as the pointer call gave them
+/// (OpenGL 1.3 table 6.6), the texture coordinates' of the client active unit.
+#[test]
+fn array_state_reads_back() {
+    let mut c = Context::new(8, 8).unwrap();
+    assert_eq!(c.get_integerv(gl::VERTEX_ARRAY_SIZE), [4]);
+    assert_eq!(c.get_integerv(gl::COLOR_ARRAY_TYPE), [gl::FLOAT as i32]);
+    assert_eq!(c.get_integerv(gl::TEXTURE_COORD_ARRAY_STRIDE), [0]);
+    let data = [0i16; 12];
+    c.array_pointer(Array::Vertex, 3, gl::SHORT, 8, ArraySource::from(&data[..]));
+    c.enable_client_state(gl::VERTEX_ARRAY);
+    c.client_active_texture(gl::TEXTURE1);
+    c.array_pointer(
+        Array::TexCoord,
+        2,
+        gl::SHORT,
+        0,
+        ArraySource::from(&data[..]),
+    );
+    assert_eq!(c.get_integerv(gl::VERTEX_ARRAY_SIZE), [3]);
+    assert_eq!(c.get_integerv(gl::VERTEX_ARRAY_TYPE), [gl::SHORT as i32]);
+    assert_eq!(c.get_integerv(gl::VERTEX_ARRAY_STRIDE), [8]);
+    assert_eq!(c.get_integerv(gl::VERTEX_ARRAY), [1]);
+    assert_eq!(c.get_integerv(gl::TEXTURE_COORD_ARRAY_SIZE), [2]);
+    c.client_active_texture(gl::TEXTURE0);
+    assert_eq!(c.get_integerv(gl::TEXTURE_COORD_ARRAY_SIZE), [4]);
+    let block = [0.0f32; 10];
+    c.interleaved_arrays(gl::T2F_V3F, 0, ArraySource::from(&block[..]));
+    assert_eq!(c.get_integerv(gl::VERTEX_ARRAY_STRIDE), [20]);
+    assert_eq!(c.get_error(), gl::NO_ERROR);
+}
