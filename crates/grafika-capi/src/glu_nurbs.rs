@@ -347,6 +347,55 @@ mod tests {
             gluDeleteNurbsRenderer(n);
             gluDeleteNurbsRenderer(std::ptr::null_mut());
             gluEndCurve(std::ptr::null_mut());
+            // null objects and arrays: nothing happens, or GLU's errors
+            gluNurbsCurve(
+                std::ptr::null_mut(),
+                4,
+                knots.as_mut_ptr(),
+                3,
+                square.as_mut_ptr(),
+                2,
+                grafika::gl::consts::MAP1_VERTEX_3,
+            );
+            let m = gluNewNurbsRenderer();
+            gluNurbsCallback(
+                m,
+                glu::GLU_NURBS_ERROR,
+                cb(on_error as unsafe extern "C" fn(GLenum)),
+            );
+            gluBeginCurve(m);
+            gluNurbsCurve(
+                m,
+                4,
+                std::ptr::null_mut(),
+                3,
+                square.as_mut_ptr(),
+                2,
+                grafika::gl::consts::MAP1_VERTEX_3,
+            );
+            gluNurbsCurve(
+                m,
+                4,
+                knots.as_mut_ptr(),
+                3,
+                std::ptr::null_mut(),
+                2,
+                grafika::gl::consts::MAP1_VERTEX_3,
+            );
+            gluNurbsCurve(
+                m,
+                -4,
+                knots.as_mut_ptr(),
+                i32::MAX,
+                square.as_mut_ptr(),
+                2,
+                grafika::gl::consts::MAP1_VERTEX_3,
+            );
+            gluEndCurve(m);
+            gluPwlCurve(m, 3, std::ptr::null_mut(), 2, glu::GLU_MAP1_TRIM_2);
+            gluLoadSamplingMatrices(m, std::ptr::null(), std::ptr::null(), std::ptr::null());
+            gluGetNurbsProperty(m, glu::GLU_U_STEP, std::ptr::null_mut());
+            gluDeleteNurbsRenderer(m);
             assert_eq!(value, 1.0);
             let log = LOG.with(|l| std::mem::take(&mut *l.borrow_mut()));
             let normal = "normal 0 0 1 7".to_string();
@@ -365,6 +414,10 @@ mod tests {
                     "end",
                     &format!("error {}", glu::GLU_INVALID_ENUM),
                     &format!("error {}", glu::GLU_NURBS_ERROR7),
+                    &format!("error {}", glu::GLU_NURBS_ERROR2),
+                    &format!("error {}", glu::GLU_NURBS_ERROR36),
+                    &format!("error {}", glu::GLU_NURBS_ERROR2),
+                    &format!("error {}", glu::GLU_NURBS_ERROR19),
                 ]
             );
         }
