@@ -38,6 +38,8 @@ const LIBRARIES: &[&str] = &[
     "libglu1-mesa-dev",
     "freeglut3-dev",
     "libosmesa6-dev",
+    // Xlib's headers, for the GLX test program.
+    "libx11-dev",
 ];
 
 /// Whether dpkg knows the package as installed.

@@ -1,7 +1,8 @@
 //! The current context of each thread.
 //!
 //! A GLUT window lives in a `Box<Glut>` that [`crate::glut`] owns; an OSMesa context in a
-//! `Box<OsMesa>` that the program holds as its `OSMesaContext`. The thread-local pointer says
+//! `Box<OsMesa>` that the program holds as its `OSMesaContext`, a GLX one in a `Box<GlxContext>`
+//! held as its `GLXContext`. The thread-local pointer says
 //! which one GL calls go to. While glutMainLoop runs, each callback gets the `&mut Glut` of the
 //! loop, and the pointer is set from that reference for the callback's duration, so GL calls
 //! made in the callback reach the context through it (and nothing else touches the window
@@ -12,6 +13,7 @@ use std::cell::Cell;
 use grafika::gl::Context;
 use grafika::glut::Glut;
 
+use crate::glx::GlxContext;
 use crate::osmesa::OsMesa;
 
 /// What GL calls on this thread go to.
@@ -24,6 +26,8 @@ pub(crate) enum Current {
     Glut(*mut Glut),
     /// An OSMesa context.
     OsMesa(*mut OsMesa),
+    /// A GLX context.
+    Glx(*mut GlxContext),
 }
 
 thread_local! {
@@ -49,6 +53,10 @@ pub(crate) fn with_gl<R>(none: R, f: impl FnOnce(&mut Context) -> R) -> R {
         Current::None => none,
         Current::Glut(g) => f(unsafe { &mut (*g).gl }),
         Current::OsMesa(o) => match unsafe { (*o).context.as_mut() } {
+            Some(c) => f(c),
+            None => none,
+        },
+        Current::Glx(g) => match unsafe { (*g).context.as_mut() } {
             Some(c) => f(c),
             None => none,
         },

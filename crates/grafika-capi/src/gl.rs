@@ -165,9 +165,10 @@ fn boolean(b: bool) -> GLboolean {
 }
 
 /// What glFlush and glFinish do besides: an OSMesa context copies its picture to the user's
-/// buffer.
+/// buffer; a single-buffered GLX context (or one drawing to the front) shows it in its window.
 fn presented() {
     crate::osmesa::copy_out();
+    crate::glx::flushed();
 }
 
 c_api! {

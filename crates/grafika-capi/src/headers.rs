@@ -260,7 +260,8 @@ mod tests {
     #[test]
     fn headers_declare_every_entry_point_and_the_constants() {
         let all: String = all().into_iter().map(|(_, h)| h).collect();
-        for (_, p) in all_prototypes() {
+        // GLX programs compile against the system's GL/glx.h (grafika writes no glx.h yet)
+        for (_, p) in all_prototypes().into_iter().filter(|(h, _)| *h != "glx") {
             assert!(
                 all.contains(&format!(" {}(", p.name)),
                 "{} is not declared",

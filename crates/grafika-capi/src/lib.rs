@@ -28,6 +28,7 @@ pub mod glu_image;
 pub mod glu_nurbs;
 pub mod glu_tess;
 pub mod glut;
+pub mod glx;
 pub mod headers;
 pub mod layout;
 pub mod osmesa;
@@ -114,7 +115,7 @@ pub fn proc_address(name: &str) -> *const std::ffi::c_void {
 
 /// Every prototype with its header: gl.h, glu.h, glut.h (freeglut's API), osmesa.h.
 pub fn all_prototypes() -> Vec<(&'static str, &'static Prototype)> {
-    let tables: [(&str, &[Prototype]); 16] = [
+    let tables: [(&str, &[Prototype]); 17] = [
         ("gl", gl::GL_EVAL),
         ("gl", gl::GL_INDEX),
         ("gl", gl::GL_REFUSED),
@@ -131,6 +132,7 @@ pub fn all_prototypes() -> Vec<(&'static str, &'static Prototype)> {
         ("glut", glut::GLUT),
         ("glut", glut::GLUT_EXT),
         ("osmesa", osmesa::OSMESA),
+        ("glx", glx::GLX),
     ];
     tables
         .into_iter()

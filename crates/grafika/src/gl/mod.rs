@@ -167,6 +167,9 @@ pub struct Context {
     color_material_face: crate::pipeline::Face,
     /// glLogicOp's operation.
     logic_op: crate::pipeline::LogicOp,
+    /// glDrawBuffer's buffer (there is one colour buffer; a window system presents it at once
+    /// when the front one is drawn to).
+    draw_buffer: u32,
     /// glIndexMask (no effect in RGBA mode; kept for glGet).
     index_mask: u32,
     /// Whether glColor was called since glBegin: only then does colour material follow the
@@ -309,6 +312,7 @@ impl Context {
             color_material_mode: crate::pipeline::ColorMaterial::AmbientAndDiffuse,
             color_material_face: crate::pipeline::Face::FrontAndBack,
             logic_op: crate::pipeline::LogicOp::Copy,
+            draw_buffer: consts::BACK,
             index_mask: u32::MAX,
             color_in_begin: false,
             material_pending: [0; 2],

@@ -100,6 +100,7 @@ impl Context {
             }
             consts::TEXTURE_STACK_DEPTH => vec![self.stack(MatrixStack::Texture).len() as f64],
             consts::MAX_LIGHTS => vec![LIGHTS as f64],
+            consts::DRAW_BUFFER => vec![f64::from(self.draw_buffer)],
             consts::LIGHT_MODEL_AMBIENT => self.light_model.ambient.map(f64::from).to_vec(),
             consts::LIGHT_MODEL_LOCAL_VIEWER => flag(self.light_model.local_viewer),
             consts::LIGHT_MODEL_TWO_SIDE => flag(self.light_model.two_side),

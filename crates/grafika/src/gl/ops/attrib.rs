@@ -83,6 +83,21 @@ macro_rules! copy {
 }
 
 impl Context {
+    /// glXCopyContext: the groups of `mask` (glPushAttrib's bits) copied from `src`.
+    pub fn copy_attribs_from(&mut self, src: &Context, mask: u32) {
+        self.restore(mask, src);
+        self.derived = None;
+    }
+
+    /// Whether glDrawBuffer names the front buffer (GL_FRONT, GL_FRONT_LEFT, GL_LEFT or
+    /// GL_FRONT_AND_BACK).
+    pub fn draws_to_front(&self) -> bool {
+        matches!(
+            self.draw_buffer,
+            gl::FRONT | gl::FRONT_LEFT | gl::LEFT | gl::FRONT_AND_BACK
+        )
+    }
+
     /// A copy of the state without the buffers, lists and stacks (which no group holds).
     fn snapshot(&mut self) -> Box<Context> {
         let fb = std::mem::replace(&mut self.fb, Framebuffer::new(1, 1).expect("1 × 1"));
@@ -149,7 +164,7 @@ impl Context {
         if on(gl::COLOR_BUFFER_BIT) {
             copy!(d, s; caps.alpha_test, alpha_func, caps.blend, blend_func,
                 blend_equation, blend_color, caps.dither, caps.color_logic_op,
-                caps.index_logic_op, logic_op, clear_color, color_mask, index_mask);
+                caps.index_logic_op, logic_op, clear_color, color_mask, index_mask, draw_buffer);
         }
         if on(gl::LIST_BIT) {
             copy!(d, s; list_base);

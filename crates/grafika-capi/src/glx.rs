@@ -1,0 +1,766 @@
+//! GLX 1.4 (glx.h) over grafika's contexts: any X11 program that renders through GLX runs on
+//! grafika. Nothing goes through the X server's GLX extension: grafika draws into its own
+//! colour, depth, stencil and accumulation buffers and puts the picture into the X window with
+//! XPutImage — on glXSwapBuffers, and on glFlush and glFinish when the context is
+//! single-buffered or draws to the front buffer. The drawable's size is read when a context is
+//! made current and at each swap, and the buffers follow it.
+//!
+//! Configurations (GLXFBConfig, and the visuals glXChooseVisual picks): for every 24-bit
+//! TrueColor visual of the screen, a double-buffered and a single-buffered one, each with 8
+//! bits of red, green, blue and alpha, a 24-bit depth buffer (never 32: a 32-bit first config
+//! makes polygon offset tests fail, see piglit-notes), an 8-bit stencil buffer and a 16-bit
+//! accumulation buffer, no multisampling. Xlib is reached through `x11-dl` (the program's own
+//! libX11, opened at the first GLX call).
+
+use std::collections::HashMap;
+use std::ffi::{c_char, c_int, c_uint, c_ulong, CStr};
+use std::sync::{Mutex, OnceLock};
+
+use grafika::gl::Context;
+use x11_dl::xlib::{self, Display, XVisualInfo, Xlib};
+
+use crate::c_api;
+use crate::current::{self, Current};
+use crate::types::*;
+
+/// glx.h's enumerants this file answers.
+#[allow(missing_docs)]
+pub mod consts {
+    pub const GLX_USE_GL: i32 = 1;
+    pub const GLX_BUFFER_SIZE: i32 = 2;
+    pub const GLX_LEVEL: i32 = 3;
+    pub const GLX_RGBA: i32 = 4;
+    pub const GLX_DOUBLEBUFFER: i32 = 5;
+    pub const GLX_STEREO: i32 = 6;
+    pub const GLX_AUX_BUFFERS: i32 = 7;
+    pub const GLX_RED_SIZE: i32 = 8;
+    pub const GLX_GREEN_SIZE: i32 = 9;
+    pub const GLX_BLUE_SIZE: i32 = 10;
+    pub const GLX_ALPHA_SIZE: i32 = 11;
+    pub const GLX_DEPTH_SIZE: i32 = 12;
+    pub const GLX_STENCIL_SIZE: i32 = 13;
+    pub const GLX_ACCUM_RED_SIZE: i32 = 14;
+    pub const GLX_ACCUM_GREEN_SIZE: i32 = 15;
+    pub const GLX_ACCUM_BLUE_SIZE: i32 = 16;
+    pub const GLX_ACCUM_ALPHA_SIZE: i32 = 17;
+    pub const GLX_BAD_SCREEN: i32 = 1;
+    pub const GLX_BAD_ATTRIBUTE: i32 = 2;
+    pub const GLX_BAD_VISUAL: i32 = 4;
+    pub const GLX_VENDOR: i32 = 1;
+    pub const GLX_VERSION: i32 = 2;
+    pub const GLX_EXTENSIONS: i32 = 3;
+    pub const GLX_CONFIG_CAVEAT: i32 = 0x20;
+    pub const GLX_DONT_CARE: i32 = -1;
+    pub const GLX_X_VISUAL_TYPE: i32 = 0x22;
+    pub const GLX_TRANSPARENT_TYPE: i32 = 0x23;
+    pub const GLX_WINDOW_BIT: i32 = 1;
+    pub const GLX_PIXMAP_BIT: i32 = 2;
+    pub const GLX_PBUFFER_BIT: i32 = 4;
+    pub const GLX_NONE: i32 = 0x8000;
+    pub const GLX_TRUE_COLOR: i32 = 0x8002;
+    pub const GLX_VISUAL_ID: i32 = 0x800B;
+    pub const GLX_SCREEN: i32 = 0x800C;
+    pub const GLX_DRAWABLE_TYPE: i32 = 0x8010;
+    pub const GLX_RENDER_TYPE: i32 = 0x8011;
+    pub const GLX_X_RENDERABLE: i32 = 0x8012;
+    pub const GLX_FBCONFIG_ID: i32 = 0x8013;
+    pub const GLX_RGBA_TYPE: i32 = 0x8014;
+    pub const GLX_MAX_PBUFFER_WIDTH: i32 = 0x8016;
+    pub const GLX_MAX_PBUFFER_HEIGHT: i32 = 0x8017;
+    pub const GLX_MAX_PBUFFER_PIXELS: i32 = 0x8018;
+    pub const GLX_PRESERVED_CONTENTS: i32 = 0x801B;
+    pub const GLX_LARGEST_PBUFFER: i32 = 0x801C;
+    pub const GLX_WIDTH: i32 = 0x801D;
+    pub const GLX_HEIGHT: i32 = 0x801E;
+    pub const GLX_EVENT_MASK: i32 = 0x801F;
+    pub const GLX_PBUFFER_HEIGHT: i32 = 0x8040;
+    pub const GLX_PBUFFER_WIDTH: i32 = 0x8041;
+    pub const GLX_RGBA_BIT: i32 = 1;
+    pub const GLX_SAMPLE_BUFFERS: i32 = 100000;
+    pub const GLX_SAMPLES: i32 = 100001;
+}
+use consts::*;
+
+/// The largest drawable side (as OSMesa's).
+const MAX_SIDE: u32 = 16384;
+
+/// The program's libX11.
+struct X(Xlib);
+
+// SAFETY: Xlib's function table is read-only after opening; thread safety of each call is the
+// program's (as with Xlib itself).
+unsafe impl Send for X {}
+unsafe impl Sync for X {}
+
+fn x() -> Option<&'static Xlib> {
+    static X11: OnceLock<Option<X>> = OnceLock::new();
+    X11.get_or_init(|| Xlib::open().ok().map(X))
+        .as_ref()
+        .map(|x| &x.0)
+}
+
+/// A framebuffer configuration (`GLXFBConfig` points to one; they live for the process).
+#[derive(Debug)]
+pub struct FbConfig {
+    id: i32,
+    screen: i32,
+    visual: c_ulong,
+    double: bool,
+}
+
+/// `GLXFBConfig`.
+pub type GLXFBConfig = *const FbConfig;
+
+/// The configurations of each (display, screen).
+type ConfigTable = HashMap<(usize, c_int), Vec<&'static FbConfig>>;
+
+/// The configurations made so far, by (display, screen): leaked, so their addresses stay.
+fn configs(dpy: *mut Display, screen: c_int) -> Vec<&'static FbConfig> {
+    static ALL: OnceLock<Mutex<ConfigTable>> = OnceLock::new();
+    static NEXT_ID: Mutex<i32> = Mutex::new(1);
+    let Some(x) = x() else {
+        return Vec::new();
+    };
+    if dpy.is_null() {
+        return Vec::new();
+    }
+    let mut all = ALL
+        .get_or_init(Default::default)
+        .lock()
+        .unwrap_or_else(|e| e.into_inner());
+    all.entry((dpy as usize, screen))
+        .or_insert_with(|| {
+            let mut template: XVisualInfo = unsafe { std::mem::zeroed() };
+            template.screen = screen;
+            template.depth = 24;
+            template.class = xlib::TrueColor;
+            let mut n = 0;
+            let mask = xlib::VisualScreenMask | xlib::VisualDepthMask | xlib::VisualClassMask;
+            // SAFETY: a live display from the program; the list is freed below.
+            let list = unsafe { (x.XGetVisualInfo)(dpy, mask, &mut template, &mut n) };
+            if list.is_null() {
+                return Vec::new();
+            }
+            let visuals: Vec<c_ulong> =
+                unsafe { std::slice::from_raw_parts(list, n.max(0) as usize) }
+                    .iter()
+                    .map(|v| v.visualid)
+                    .collect();
+            unsafe { (x.XFree)(list.cast()) };
+            let mut id = NEXT_ID.lock().unwrap_or_else(|e| e.into_inner());
+            let mut out = Vec::new();
+            for double in [true, false] {
+                for &visual in &visuals {
+                    out.push(&*Box::leak(Box::new(FbConfig {
+                        id: *id,
+                        screen,
+                        visual,
+                        double,
+                    })));
+                    *id += 1;
+                }
+            }
+            out
+        })
+        .clone()
+}
+
+/// The visuals glXChooseVisual answered with a double-buffering request (a context made from
+/// such a visual is double-buffered).
+fn single_buffered_visuals() -> &'static Mutex<HashMap<c_ulong, bool>> {
+    static V: OnceLock<Mutex<HashMap<c_ulong, bool>>> = OnceLock::new();
+    V.get_or_init(Default::default)
+}
+
+/// A configuration's attribute (`None` for one GLX does not define).
+fn attribute(c: &FbConfig, attribute: c_int) -> Option<c_int> {
+    Some(match attribute {
+        GLX_USE_GL | GLX_RGBA | GLX_X_RENDERABLE => 1,
+        GLX_BUFFER_SIZE => 32,
+        GLX_LEVEL | GLX_STEREO | GLX_AUX_BUFFERS | GLX_SAMPLE_BUFFERS | GLX_SAMPLES => 0,
+        GLX_DOUBLEBUFFER => c_int::from(c.double),
+        GLX_RED_SIZE | GLX_GREEN_SIZE | GLX_BLUE_SIZE | GLX_ALPHA_SIZE | GLX_STENCIL_SIZE => 8,
+        GLX_DEPTH_SIZE => 24,
+        GLX_ACCUM_RED_SIZE | GLX_ACCUM_GREEN_SIZE | GLX_ACCUM_BLUE_SIZE | GLX_ACCUM_ALPHA_SIZE => {
+            16
+        }
+        GLX_CONFIG_CAVEAT | GLX_TRANSPARENT_TYPE => GLX_NONE,
+        GLX_X_VISUAL_TYPE => GLX_TRUE_COLOR,
+        GLX_VISUAL_ID => c.visual as c_int,
+        GLX_SCREEN => c.screen,
+        GLX_DRAWABLE_TYPE => GLX_WINDOW_BIT | GLX_PIXMAP_BIT | GLX_PBUFFER_BIT,
+        GLX_RENDER_TYPE => GLX_RGBA_BIT,
+        GLX_FBCONFIG_ID => c.id,
+        GLX_MAX_PBUFFER_WIDTH | GLX_MAX_PBUFFER_HEIGHT => MAX_SIDE as c_int,
+        GLX_MAX_PBUFFER_PIXELS => (MAX_SIDE * MAX_SIDE) as c_int,
+        _ => return None,
+    })
+}
+
+/// The (attribute, value) pairs of a None-terminated list (at most 256).
+///
+/// # Safety
+/// A non-null `list` must be None-terminated.
+unsafe fn pairs(list: *const c_int, boolean_flags: bool) -> Vec<(c_int, c_int)> {
+    let mut out = Vec::new();
+    if list.is_null() {
+        return out;
+    }
+    let mut k = 0;
+    while k < 512 {
+        let a = unsafe { *list.add(k) };
+        if a == 0 {
+            break;
+        }
+        // glXChooseVisual's booleans (GLX_RGBA, GLX_DOUBLEBUFFER, GLX_STEREO) take no value
+        if boolean_flags && matches!(a, GLX_USE_GL | GLX_RGBA | GLX_DOUBLEBUFFER | GLX_STEREO) {
+            out.push((a, 1));
+            k += 1;
+        } else {
+            out.push((a, unsafe { *list.add(k + 1) }));
+            k += 2;
+        }
+    }
+    out
+}
+
+/// Whether `c` meets the requested attributes (sizes as minimums, GLX_DONT_CARE anything).
+fn matches(c: &FbConfig, wanted: &[(c_int, c_int)], choose_visual: bool) -> bool {
+    wanted.iter().all(|&(a, v)| {
+        if v == GLX_DONT_CARE {
+            return true;
+        }
+        let have = attribute(c, a);
+        match a {
+            GLX_DOUBLEBUFFER => {
+                choose_visual && v != 0 && c.double || !choose_visual && (v != 0) == c.double
+            }
+            GLX_DRAWABLE_TYPE | GLX_RENDER_TYPE => have.is_some_and(|h| h & v == v),
+            GLX_FBCONFIG_ID => have == Some(v),
+            GLX_X_VISUAL_TYPE => v == GLX_TRUE_COLOR,
+            GLX_CONFIG_CAVEAT | GLX_TRANSPARENT_TYPE => v == GLX_NONE,
+            GLX_LEVEL | GLX_STEREO | GLX_SAMPLE_BUFFERS | GLX_SAMPLES | GLX_AUX_BUFFERS => {
+                have.is_some_and(|h| h >= v)
+            }
+            GLX_X_RENDERABLE | GLX_RGBA | GLX_USE_GL => v == 0 || have == Some(1),
+            _ => have.is_none_or(|h| h >= v),
+        }
+    })
+}
+
+/// A copy of `items` in memory from malloc (the program frees it with XFree).
+fn malloc_array<T: Copy>(items: &[T]) -> *mut T {
+    if items.is_empty() {
+        return std::ptr::null_mut();
+    }
+    // SAFETY: room for the items; XFree is free().
+    unsafe {
+        let p = libc::malloc(std::mem::size_of_val(items)).cast::<T>();
+        if !p.is_null() {
+            std::ptr::copy_nonoverlapping(items.as_ptr(), p, items.len());
+        }
+        p
+    }
+}
+
+/// The visual `id` of the screen as a fresh XVisualInfo from Xlib (XFree frees it).
+fn visual_info(dpy: *mut Display, screen: c_int, id: c_ulong) -> *mut XVisualInfo {
+    let Some(x) = x() else {
+        return std::ptr::null_mut();
+    };
+    let mut template: XVisualInfo = unsafe { std::mem::zeroed() };
+    template.visualid = id;
+    template.screen = screen;
+    let mut n = 0;
+    // SAFETY: a live display.
+    unsafe {
+        (x.XGetVisualInfo)(
+            dpy,
+            xlib::VisualIDMask | xlib::VisualScreenMask,
+            &mut template,
+            &mut n,
+        )
+    }
+}
+
+/// A GLX context (`GLXContext` points to one).
+pub struct GlxContext {
+    pub(crate) context: Option<Context>,
+    double: bool,
+    display: *mut Display,
+    drawable: c_ulong,
+    read: c_ulong,
+    visual: c_ulong,
+}
+
+/// `GLXContext`.
+pub type GLXContext = *mut GlxContext;
+
+/// Pbuffers: their sizes by XID (ids from the top of the XID space, which X never gives out).
+fn pbuffers() -> &'static Mutex<HashMap<c_ulong, (u32, u32)>> {
+    static P: OnceLock<Mutex<HashMap<c_ulong, (u32, u32)>>> = OnceLock::new();
+    P.get_or_init(Default::default)
+}
+
+/// The drawable's size: a pbuffer's, or the X drawable's geometry.
+fn drawable_size(dpy: *mut Display, d: c_ulong) -> Option<(u32, u32)> {
+    if let Some(&s) = pbuffers().lock().unwrap_or_else(|e| e.into_inner()).get(&d) {
+        return Some(s);
+    }
+    let x = x()?;
+    let (mut root, mut px, mut py, mut w, mut h, mut border, mut depth) = (0, 0, 0, 0, 0, 0, 0);
+    // SAFETY: a live display; a bad drawable is an X error the program's handler sees.
+    let ok = unsafe {
+        (x.XGetGeometry)(
+            dpy,
+            d,
+            &mut root,
+            &mut px,
+            &mut py,
+            &mut w,
+            &mut h,
+            &mut border,
+            &mut depth,
+        )
+    };
+    (ok != 0 && w > 0 && h > 0).then_some((w.min(MAX_SIDE), h.min(MAX_SIDE)))
+}
+
+/// Puts the context's picture into its drawable (nothing for a pbuffer).
+fn present(g: &GlxContext) {
+    let (Some(x), Some(c)) = (x(), g.context.as_ref()) else {
+        return;
+    };
+    if g.drawable == 0
+        || pbuffers()
+            .lock()
+            .unwrap_or_else(|e| e.into_inner())
+            .contains_key(&g.drawable)
+    {
+        return;
+    }
+    let picture = c.picture();
+    let (w, h) = (picture.width() as usize, picture.height() as usize);
+    let vi = visual_info(g.display, 0, g.visual);
+    let (masks, visual) = if vi.is_null() {
+        ([0xff0000, 0xff00, 0xff], std::ptr::null_mut())
+    } else {
+        // SAFETY: Xlib's answer; freed here.
+        let v = unsafe { *vi };
+        unsafe { (x.XFree)(vi.cast()) };
+        ([v.red_mask, v.green_mask, v.blue_mask], v.visual)
+    };
+    let shift = |m: c_ulong| m.trailing_zeros();
+    let pixels = picture.pixels();
+    // SAFETY: Xlib lays the image out (bits per pixel and row length of the server's format for
+    // depth 24); its data is `data`, cleared again before XDestroyImage so that Xlib frees only
+    // the structure.
+    unsafe {
+        let img = (x.XCreateImage)(
+            g.display,
+            visual,
+            24,
+            xlib::ZPixmap,
+            0,
+            std::ptr::null_mut(),
+            w as c_uint,
+            h as c_uint,
+            32,
+            0,
+        );
+        if img.is_null() {
+            return;
+        }
+        let (bpl, bytes, lsb) = (
+            (*img).bytes_per_line as usize,
+            ((*img).bits_per_pixel as usize).div_ceil(8).clamp(1, 4),
+            (*img).byte_order == xlib::LSBFirst,
+        );
+        let mut data = vec![0u8; bpl * h];
+        for (y, out) in data.chunks_exact_mut(bpl).enumerate() {
+            // X's rows run down from the top; the picture's run up from the bottom
+            let row = &pixels[(h - 1 - y) * w..(h - y) * w];
+            for (p, o) in row.iter().zip(out.chunks_exact_mut(bytes)) {
+                let v = (u32::from(p.r) << shift(masks[0]))
+                    | (u32::from(p.g) << shift(masks[1]))
+                    | (u32::from(p.b) << shift(masks[2]));
+                if lsb {
+                    o.copy_from_slice(&v.to_le_bytes()[..bytes]);
+                } else {
+                    o.copy_from_slice(&v.to_be_bytes()[4 - bytes..]);
+                }
+            }
+        }
+        (*img).data = data.as_mut_ptr().cast();
+        let gc = (x.XCreateGC)(g.display, g.drawable, 0, std::ptr::null_mut());
+        (x.XPutImage)(
+            g.display,
+            g.drawable,
+            gc,
+            img,
+            0,
+            0,
+            0,
+            0,
+            w as c_uint,
+            h as c_uint,
+        );
+        (x.XFreeGC)(g.display, gc);
+        (*img).data = std::ptr::null_mut();
+        (x.XDestroyImage)(img);
+        (x.XFlush)(g.display);
+    }
+}
+
+/// What glFlush and glFinish do for a GLX context: a single-buffered one (or one drawing to the
+/// front buffer) shows its picture.
+pub(crate) fn flushed() {
+    if let Current::Glx(p) = current::get() {
+        // SAFETY: the current pointer is live.
+        let g = unsafe { &*p };
+        let front = g.context.as_ref().is_some_and(|c| c.draws_to_front());
+        if !g.double || front {
+            present(g);
+        }
+    }
+}
+
+/// Makes `ctx` current on `draw` (and `read`), sizing its buffers to the drawable.
+fn make_current(dpy: *mut Display, draw: c_ulong, read: c_ulong, ctx: GLXContext) -> c_int {
+    if ctx.is_null() {
+        if let Current::Glx(_) = current::get() {
+            current::set(Current::None);
+        }
+        return 1;
+    }
+    let g = unsafe { &mut *ctx };
+    let Some((w, h)) = drawable_size(dpy, draw) else {
+        return 0;
+    };
+    match g.context.as_mut() {
+        None => match Context::new(w, h) {
+            Ok(mut c) => {
+                // the viewport and scissor start as the drawable (OpenGL 1.3 §2.11.1)
+                c.viewport(0, 0, w as i32, h as i32);
+                c.scissor(0, 0, w as i32, h as i32);
+                g.context = Some(c);
+            }
+            Err(_) => return 0,
+        },
+        Some(c) => {
+            let p = c.picture();
+            if (p.width(), p.height()) != (w, h) && c.resize(w, h).is_err() {
+                return 0;
+            }
+        }
+    }
+    (g.display, g.drawable, g.read) = (dpy, draw, read);
+    current::set(Current::Glx(ctx));
+    1
+}
+
+fn current_glx() -> Option<&'static mut GlxContext> {
+    match current::get() {
+        // SAFETY: the current pointer is live while current.
+        Current::Glx(p) => Some(unsafe { &mut *p }),
+        _ => None,
+    }
+}
+
+fn create(dpy: *mut Display, visual: c_ulong, double: bool) -> GLXContext {
+    if dpy.is_null() {
+        return std::ptr::null_mut();
+    }
+    Box::into_raw(Box::new(GlxContext {
+        context: None,
+        double,
+        display: dpy,
+        drawable: 0,
+        read: 0,
+        visual,
+    }))
+}
+
+/// A static C string.
+fn c_str(s: &'static CStr) -> *const c_char {
+    s.as_ptr()
+}
+
+c_api! {
+    GLX;
+    fn glXQueryExtension(dpy: *mut Display, errorBase: *mut c_int, eventBase: *mut c_int) -> c_int {
+        unsafe { crate::write(errorBase, &[0]); crate::write(eventBase, &[0]); }
+        c_int::from(!dpy.is_null() && x().is_some())
+    }
+    fn glXQueryVersion(dpy: *mut Display, major: *mut c_int, minor: *mut c_int) -> c_int {
+        unsafe { crate::write(major, &[1]); crate::write(minor, &[4]); }
+        c_int::from(!dpy.is_null())
+    }
+    fn glXQueryExtensionsString(dpy: *mut Display, screen: c_int) -> *const c_char {
+        let _ = (dpy, screen);
+        c_str(c"GLX_ARB_get_proc_address")
+    }
+    fn glXGetClientString(dpy: *mut Display, name: c_int) -> *const c_char {
+        let _ = dpy;
+        match name {
+            GLX_VENDOR => c_str(c"grafika"),
+            GLX_VERSION => c_str(c"1.4"),
+            GLX_EXTENSIONS => c_str(c"GLX_ARB_get_proc_address"),
+            _ => std::ptr::null(),
+        }
+    }
+    fn glXQueryServerString(dpy: *mut Display, screen: c_int, name: c_int) -> *const c_char {
+        let _ = screen;
+        unsafe { glXGetClientString(dpy, name) }
+    }
+    fn glXChooseVisual(dpy: *mut Display, screen: c_int, attribList: *mut c_int) -> *mut XVisualInfo {
+        let wanted = unsafe { pairs(attribList, true) };
+        // GLX 1.2: without GLX_RGBA a colour-index visual is asked for, which grafika has not
+        if !wanted.iter().any(|&(a, _)| a == GLX_RGBA) {
+            return std::ptr::null_mut();
+        }
+        let double = wanted.iter().any(|&(a, v)| a == GLX_DOUBLEBUFFER && v != 0);
+        let Some(c) = configs(dpy, screen).into_iter().find(|c| c.double == double && matches(c, &wanted, true)) else {
+            return std::ptr::null_mut();
+        };
+        single_buffered_visuals().lock().unwrap_or_else(|e| e.into_inner()).insert(c.visual, double);
+        visual_info(dpy, screen, c.visual)
+    }
+    fn glXGetConfig(dpy: *mut Display, visual: *mut XVisualInfo, attrib: c_int, value: *mut c_int) -> c_int {
+        let Some(v) = (unsafe { visual.as_ref() }) else {
+            return GLX_BAD_VISUAL;
+        };
+        let double = single_buffered_visuals().lock().unwrap_or_else(|e| e.into_inner()).get(&v.visualid).copied().unwrap_or(true);
+        let Some(c) = configs(dpy, v.screen).into_iter().find(|c| c.visual == v.visualid && c.double == double) else {
+            // a visual grafika does not render to: only GLX_USE_GL answers (false)
+            if attrib == GLX_USE_GL {
+                unsafe { crate::write(value, &[0]) };
+                return 0;
+            }
+            return GLX_BAD_VISUAL;
+        };
+        match attribute(c, attrib) {
+            Some(a) => {
+                unsafe { crate::write(value, &[a]) };
+                0
+            }
+            None => GLX_BAD_ATTRIBUTE,
+        }
+    }
+    fn glXChooseFBConfig(dpy: *mut Display, screen: c_int, attribList: *const c_int, nitems: *mut c_int) -> *mut GLXFBConfig {
+        let mut wanted = unsafe { pairs(attribList, false) };
+        // GLX 1.3's defaults: window drawables, RGBA, double-buffering "don't care"
+        if !wanted.iter().any(|&(a, _)| a == GLX_DOUBLEBUFFER) {
+            wanted.push((GLX_DOUBLEBUFFER, GLX_DONT_CARE));
+        }
+        let found: Vec<GLXFBConfig> = configs(dpy, screen)
+            .into_iter()
+            .filter(|c| matches(c, &wanted, false))
+            .map(|c| c as GLXFBConfig)
+            .collect();
+        unsafe { crate::write(nitems, &[found.len() as c_int]) };
+        malloc_array(&found)
+    }
+    fn glXGetFBConfigs(dpy: *mut Display, screen: c_int, nelements: *mut c_int) -> *mut GLXFBConfig {
+        let all: Vec<GLXFBConfig> = configs(dpy, screen).into_iter().map(|c| c as GLXFBConfig).collect();
+        unsafe { crate::write(nelements, &[all.len() as c_int]) };
+        malloc_array(&all)
+    }
+    fn glXGetFBConfigAttrib(dpy: *mut Display, config: GLXFBConfig, attribute_: c_int, value: *mut c_int) -> c_int {
+        let _ = dpy;
+        let Some(c) = (unsafe { config.as_ref() }) else {
+            return GLX_BAD_ATTRIBUTE;
+        };
+        match attribute(c, attribute_) {
+            Some(a) => {
+                unsafe { crate::write(value, &[a]) };
+                0
+            }
+            None => GLX_BAD_ATTRIBUTE,
+        }
+    }
+    fn glXGetVisualFromFBConfig(dpy: *mut Display, config: GLXFBConfig) -> *mut XVisualInfo {
+        match unsafe { config.as_ref() } {
+            Some(c) => visual_info(dpy, c.screen, c.visual),
+            None => std::ptr::null_mut(),
+        }
+    }
+    fn glXCreateContext(dpy: *mut Display, vis: *mut XVisualInfo, shareList: GLXContext, direct: c_int) -> GLXContext {
+        let _ = (shareList, direct);
+        let Some(v) = (unsafe { vis.as_ref() }) else {
+            return std::ptr::null_mut();
+        };
+        let double = single_buffered_visuals().lock().unwrap_or_else(|e| e.into_inner()).get(&v.visualid).copied().unwrap_or(true);
+        create(dpy, v.visualid, double)
+    }
+    fn glXCreateNewContext(dpy: *mut Display, config: GLXFBConfig, renderType: c_int, shareList: GLXContext, direct: c_int) -> GLXContext {
+        let _ = (shareList, direct);
+        match unsafe { config.as_ref() } {
+            Some(c) if renderType == GLX_RGBA_TYPE => create(dpy, c.visual, c.double),
+            _ => std::ptr::null_mut(),
+        }
+    }
+    fn glXDestroyContext(dpy: *mut Display, ctx: GLXContext) {
+        let _ = dpy;
+        if ctx.is_null() {
+            return;
+        }
+        if current::get() == Current::Glx(ctx) {
+            current::set(Current::None);
+        }
+        // SAFETY: from glXCreate(New)Context, destroyed once.
+        drop(unsafe { Box::from_raw(ctx) });
+    }
+    fn glXMakeCurrent(dpy: *mut Display, drawable: c_ulong, ctx: GLXContext) -> c_int {
+        make_current(dpy, drawable, drawable, ctx)
+    }
+    fn glXMakeContextCurrent(dpy: *mut Display, draw: c_ulong, read: c_ulong, ctx: GLXContext) -> c_int {
+        make_current(dpy, draw, read, ctx)
+    }
+    fn glXGetCurrentContext() -> GLXContext {
+        match current::get() {
+            Current::Glx(p) => p,
+            _ => std::ptr::null_mut(),
+        }
+    }
+    fn glXGetCurrentDrawable() -> c_ulong {
+        current_glx().map_or(0, |g| g.drawable)
+    }
+    fn glXGetCurrentReadDrawable() -> c_ulong {
+        current_glx().map_or(0, |g| g.read)
+    }
+    fn glXGetCurrentDisplay() -> *mut Display {
+        current_glx().map_or(std::ptr::null_mut(), |g| g.display)
+    }
+    fn glXSwapBuffers(dpy: *mut Display, drawable: c_ulong) {
+        let Some(g) = current_glx() else {
+            return;
+        };
+        if g.drawable != drawable {
+            return;
+        }
+        if let Some(c) = g.context.as_mut() {
+            c.finish();
+        }
+        present(g);
+        // the window may have changed size: the buffers follow it
+        if let (Some((w, h)), Some(c)) = (drawable_size(dpy, drawable), g.context.as_mut()) {
+            let p = c.picture();
+            if (p.width(), p.height()) != (w, h) {
+                let _ = c.resize(w, h);
+            }
+        }
+    }
+    fn glXWaitGL() {
+        if let Some(g) = current_glx() {
+            if let Some(c) = g.context.as_mut() {
+                c.finish();
+            }
+        }
+        flushed();
+    }
+    fn glXWaitX() {
+        if let (Some(g), Some(x)) = (current_glx(), x()) {
+            unsafe { (x.XSync)(g.display, 0) };
+        }
+    }
+    fn glXIsDirect(dpy: *mut Display, ctx: GLXContext) -> c_int {
+        let _ = dpy;
+        c_int::from(!ctx.is_null())
+    }
+    fn glXCreateWindow(dpy: *mut Display, config: GLXFBConfig, win: c_ulong, attribList: *const c_int) -> c_ulong {
+        let _ = (dpy, config, attribList);
+        win
+    }
+    fn glXDestroyWindow(dpy: *mut Display, win: c_ulong) {
+        let _ = (dpy, win);
+    }
+    fn glXCreatePixmap(dpy: *mut Display, config: GLXFBConfig, pixmap: c_ulong, attribList: *const c_int) -> c_ulong {
+        let _ = (dpy, config, attribList);
+        pixmap
+    }
+    fn glXDestroyPixmap(dpy: *mut Display, pixmap: c_ulong) {
+        let _ = (dpy, pixmap);
+    }
+    fn glXCreateGLXPixmap(dpy: *mut Display, visual: *mut XVisualInfo, pixmap: c_ulong) -> c_ulong {
+        let _ = (dpy, visual);
+        pixmap
+    }
+    fn glXDestroyGLXPixmap(dpy: *mut Display, pixmap: c_ulong) {
+        let _ = (dpy, pixmap);
+    }
+    fn glXCreatePbuffer(dpy: *mut Display, config: GLXFBConfig, attribList: *const c_int) -> c_ulong {
+        static NEXT: Mutex<c_ulong> = Mutex::new(0xFFFF_0000);
+        let _ = (dpy, config);
+        let wanted = unsafe { pairs(attribList, false) };
+        let size = |a: c_int| wanted.iter().find(|p| p.0 == a).map_or(0, |p| p.1.clamp(0, MAX_SIDE as c_int) as u32);
+        let (w, h) = (size(GLX_PBUFFER_WIDTH).max(1), size(GLX_PBUFFER_HEIGHT).max(1));
+        let mut next = NEXT.lock().unwrap_or_else(|e| e.into_inner());
+        *next += 1;
+        pbuffers().lock().unwrap_or_else(|e| e.into_inner()).insert(*next, (w, h));
+        *next
+    }
+    fn glXDestroyPbuffer(dpy: *mut Display, pbuf: c_ulong) {
+        let _ = dpy;
+        pbuffers().lock().unwrap_or_else(|e| e.into_inner()).remove(&pbuf);
+    }
+    fn glXQueryDrawable(dpy: *mut Display, draw: c_ulong, attribute_: c_int, value: *mut c_uint) {
+        let v = match attribute_ {
+            GLX_WIDTH => drawable_size(dpy, draw).map_or(0, |s| s.0),
+            GLX_HEIGHT => drawable_size(dpy, draw).map_or(0, |s| s.1),
+            GLX_PRESERVED_CONTENTS | GLX_LARGEST_PBUFFER => 0,
+            GLX_FBCONFIG_ID => configs(dpy, 0).first().map_or(0, |c| c.id as c_uint),
+            _ => return,
+        };
+        unsafe { crate::write(value, &[v]) };
+    }
+    fn glXSelectEvent(dpy: *mut Display, draw: c_ulong, event_mask: c_ulong) {
+        let _ = (dpy, draw, event_mask);
+    }
+    fn glXGetSelectedEvent(dpy: *mut Display, draw: c_ulong, event_mask: *mut c_ulong) {
+        let _ = (dpy, draw);
+        unsafe { crate::write(event_mask, &[0]) };
+    }
+    fn glXQueryContext(dpy: *mut Display, ctx: GLXContext, attribute_: c_int, value: *mut c_int) -> c_int {
+        let Some(g) = (unsafe { ctx.as_ref() }) else {
+            return GLX_BAD_ATTRIBUTE;
+        };
+        let config = configs(dpy, 0).into_iter().find(|c| c.visual == g.visual && c.double == g.double);
+        let v = match attribute_ {
+            GLX_FBCONFIG_ID => config.map_or(0, |c| c.id),
+            GLX_RENDER_TYPE => GLX_RGBA_TYPE,
+            GLX_SCREEN => 0,
+            _ => return GLX_BAD_ATTRIBUTE,
+        };
+        unsafe { crate::write(value, &[v]) };
+        0
+    }
+    fn glXCopyContext(dpy: *mut Display, src: GLXContext, dst: GLXContext, mask: c_ulong) {
+        let _ = dpy;
+        if let (Some(s), Some(d)) = (unsafe { src.as_ref() }, unsafe { dst.as_mut() }) {
+            if let (Some(sc), Some(dc)) = (s.context.as_ref(), d.context.as_mut()) {
+                dc.copy_attribs_from(sc, mask as u32);
+            }
+        }
+    }
+    fn glXGetProcAddress(procName: *const GLubyte) -> Option<unsafe extern "C" fn()> {
+        proc_address(procName)
+    }
+    fn glXGetProcAddressARB(procName: *const GLubyte) -> Option<unsafe extern "C" fn()> {
+        proc_address(procName)
+    }
+}
+
+/// glXGetProcAddress: every entry point grafika exports, null for the rest.
+fn proc_address(name: *const GLubyte) -> Option<unsafe extern "C" fn()> {
+    if name.is_null() {
+        return None;
+    }
+    // SAFETY: a NUL-terminated name from the program.
+    let name = unsafe { CStr::from_ptr(name.cast()) }.to_str().ok()?;
+    let p = crate::proc_address(name);
+    // SAFETY: the address of an `extern "C"` function grafika defines.
+    (!p.is_null()).then(|| unsafe {
+        std::mem::transmute::<*const std::ffi::c_void, unsafe extern "C" fn()>(p)
+    })
+}
