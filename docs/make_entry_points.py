@@ -2,7 +2,8 @@
 """Writes entry-points.txt: every entry point of OpenGL 1.0-1.3 (core; the ARB_imaging subset of
 1.2 marked as such; the GL_ARB_multitexture aliases Debian's libGL exports), GLU 1.3, GLUT
 (freeglut_std.h), freeglut's extensions (freeglut_ext.h) and its user-data callbacks
-(freeglut_ucall.h), one "API SECTION NAME" line each, from Debian's headers (libgl-dev's gl.h,
+(freeglut_ucall.h), GLX 1.0-1.4 (glx.h, up to its extensions, and GLX_ARB_get_proc_address),
+one "API SECTION NAME" line each, from Debian's headers (libgl-dev's gl.h and glx.h,
 libglu1-mesa-dev's glu.h, freeglut3-dev's freeglut_*.h), and the glut* functions Debian's
 libglut.so exports that no header declares (its joystick calls). Only the names are taken. The
 support matrix (docs/gl-support.md) is generated from this list and grafika's C ABI.
@@ -74,6 +75,22 @@ if os.path.exists(libglut):
     for name in sorted(set(symbols)):
         if re.fullmatch(r"glut[A-Z]\w*", name) and name not in listed:
             out.append(("GLUT", "freeglut-undeclared", name))
+# GLX: its core versions, and GLX_ARB_get_proc_address (what glx.h declares before its
+# extensions).
+glx_section, declared = "1.0", False
+for line in open(os.path.join(inc, "glx.h")):
+    if line.startswith("#ifndef GLX_GLXEXT_LEGACY"):
+        break
+    # the version comments before the first function head the types' blocks
+    m = re.match(r"/\*\s*GLX (1\.\d) and later", line)
+    if m and declared:
+        glx_section = m.group(1)
+    if "GLX_ARB_get_proc_address" in line:
+        glx_section = "ARB_get_proc_address"
+    m = re.match(r"extern\s.*?\b(glX[A-Z]\w*)\s*\(", line)
+    if m:
+        declared = True
+        out.append(("GLX", glx_section, m.group(1)))
 seen, lines = set(), []
 # The aliases come last, after GLUT, as the support matrix lists them.
 for api, s, name in out + arb:

@@ -79,8 +79,34 @@ int main(void) {
     glXSwapBuffers(dpy, win);
     XSync(dpy, False);
     probe(win, 76, 56, "grown bottom-right");
+    /* glXUseXFont: "Hi!" in the server's "fixed" font, white on black; its lit pixels */
+    Font font = XLoadFont(dpy, "fixed");
+    GLuint base = glGenLists(128);
+    glXUseXFont(font, 0, 128, base);
+    glClearColor(0, 0, 0, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glMatrixMode(GL_PROJECTION); glLoadIdentity(); glOrtho(0, 80, 0, 60, -1, 1);
+    glColor3f(1, 1, 1);
+    glRasterPos2i(4, 20);
+    glListBase(base);
+    glCallLists(3, GL_UNSIGNED_BYTE, "Hi!");
+    GLfloat raster[4];
+    glGetFloatv(GL_CURRENT_RASTER_POSITION, raster);
+    static GLubyte text[80 * 60 * 3];
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, 80, 60, GL_RGB, GL_UNSIGNED_BYTE, text);
+    int lit = 0, top = -1, bottom = 99;
+    for (int y = 0; y < 60; y++)
+        for (int x = 0; x < 80; x++)
+            if (text[3 * (y * 80 + x)] > 128) { lit++; if (y > top) top = y; if (y < bottom) bottom = y; }
+    printf("text lit %d rows %d..%d advance %g\n", lit, bottom, top, raster[0] - 4);
+    glDeleteLists(base, 128);
+    XUnloadFont(dpy, font);
     glXMakeCurrent(dpy, None, NULL);
     printf("released %d\n", glXGetCurrentContext() == NULL);
+    glXDestroyContext(dpy, ctx);
+    /* a destroyed context is refused (GLXBadContext), destroying it again does nothing */
+    printf("destroyed %d\n", glXMakeCurrent(dpy, win, ctx));
     glXDestroyContext(dpy, ctx);
     XFree(vi);
 

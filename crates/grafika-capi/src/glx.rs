@@ -433,6 +433,10 @@ fn make_current(dpy: *mut Display, draw: c_ulong, read: c_ulong, ctx: GLXContext
         }
         return 1;
     }
+    if !is_live(ctx) {
+        return 0; // GLXBadContext
+    }
+    // SAFETY: a live context from glXCreate(New)Context.
     let g = unsafe { &mut *ctx };
     let Some((w, h)) = drawable_size(dpy, draw) else {
         return 0;
@@ -467,18 +471,37 @@ fn current_glx() -> Option<&'static mut GlxContext> {
     }
 }
 
+/// The contexts alive (made and not destroyed), by address: a destroyed or invented
+/// `GLXContext` is refused instead of followed.
+fn live() -> &'static Mutex<std::collections::HashSet<usize>> {
+    static L: OnceLock<Mutex<std::collections::HashSet<usize>>> = OnceLock::new();
+    L.get_or_init(Default::default)
+}
+
+fn is_live(ctx: GLXContext) -> bool {
+    live()
+        .lock()
+        .unwrap_or_else(|e| e.into_inner())
+        .contains(&(ctx as usize))
+}
+
 fn create(dpy: *mut Display, visual: c_ulong, double: bool) -> GLXContext {
     if dpy.is_null() {
         return std::ptr::null_mut();
     }
-    Box::into_raw(Box::new(GlxContext {
+    let ctx = Box::into_raw(Box::new(GlxContext {
         context: None,
         double,
         display: dpy,
         drawable: 0,
         read: 0,
         visual,
-    }))
+    }));
+    live()
+        .lock()
+        .unwrap_or_else(|e| e.into_inner())
+        .insert(ctx as usize);
+    ctx
 }
 
 /// A static C string.
@@ -602,13 +625,13 @@ c_api! {
     }
     fn glXDestroyContext(dpy: *mut Display, ctx: GLXContext) {
         let _ = dpy;
-        if ctx.is_null() {
-            return;
+        if !live().lock().unwrap_or_else(|e| e.into_inner()).remove(&(ctx as usize)) {
+            return; // not a context, or destroyed already
         }
         if current::get() == Current::Glx(ctx) {
             current::set(Current::None);
         }
-        // SAFETY: from glXCreate(New)Context, destroyed once.
+        // SAFETY: from glXCreate(New)Context, destroyed once (it has left the live set).
         drop(unsafe { Box::from_raw(ctx) });
     }
     fn glXMakeCurrent(dpy: *mut Display, drawable: c_ulong, ctx: GLXContext) -> c_int {
@@ -666,7 +689,7 @@ c_api! {
     }
     fn glXIsDirect(dpy: *mut Display, ctx: GLXContext) -> c_int {
         let _ = dpy;
-        c_int::from(!ctx.is_null())
+        c_int::from(is_live(ctx))
     }
     fn glXCreateWindow(dpy: *mut Display, config: GLXFBConfig, win: c_ulong, attribList: *const c_int) -> c_ulong {
         let _ = (dpy, config, attribList);
@@ -722,6 +745,9 @@ c_api! {
         unsafe { crate::write(event_mask, &[0]) };
     }
     fn glXQueryContext(dpy: *mut Display, ctx: GLXContext, attribute_: c_int, value: *mut c_int) -> c_int {
+        if !is_live(ctx) {
+            return 5; // GLX_BAD_CONTEXT
+        }
         let Some(g) = (unsafe { ctx.as_ref() }) else {
             return GLX_BAD_ATTRIBUTE;
         };
@@ -737,9 +763,21 @@ c_api! {
     }
     fn glXCopyContext(dpy: *mut Display, src: GLXContext, dst: GLXContext, mask: c_ulong) {
         let _ = dpy;
+        if !is_live(src) || !is_live(dst) || src == dst {
+            return;
+        }
         if let (Some(s), Some(d)) = (unsafe { src.as_ref() }, unsafe { dst.as_mut() }) {
             if let (Some(sc), Some(dc)) = (s.context.as_ref(), d.context.as_mut()) {
                 dc.copy_attribs_from(sc, mask as u32);
+            }
+        }
+    }
+    fn glXUseXFont(font: c_ulong, first: c_int, count: c_int, listBase: c_int) {
+        if let (Some(g), Some(x)) = (current_glx(), x()) {
+            let display = g.display;
+            if let Some(c) = g.context.as_mut() {
+                // SAFETY: the current context's display is live.
+                unsafe { crate::glx_font::use_x_font(x, display, c, font, first, count, listBase) };
             }
         }
     }

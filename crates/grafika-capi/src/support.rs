@@ -43,6 +43,8 @@ fn heading(api: &str, section: &str) -> String {
         }
         ("GL", s) => format!("OpenGL {s}"),
         ("GLU", s) => format!("GLU {s}"),
+        ("GLX", "ARB_get_proc_address") => "GLX_ARB_get_proc_address".into(),
+        ("GLX", s) => format!("GLX {s}"),
         (_, "GLUT") => "GLUT (freeglut_std.h)".into(),
         (_, "freeglut-ucall") => "freeglut's user-data callbacks (freeglut_ucall.h)".into(),
         (_, "freeglut-undeclared") => {
@@ -82,7 +84,7 @@ pub fn support_matrix() -> String {
     }
     let mut out = String::from(
         "# OpenGL, GLU and GLUT support\n\n\
-         Every entry point of OpenGL 1.0–1.3 (core), GLU 1.3, GLUT and freeglut, as Debian's \
+         Every entry point of OpenGL 1.0–1.3 (core), GLU 1.3, GLUT, freeglut and GLX 1.4, as Debian's \
          headers declare them (`docs/entry-points.txt`, listed by `docs/make_entry_points.py`), \
          and whether grafika's C ABI (`crates/grafika-capi`) exports it. GL calls that are \
          op-table entries name their handler in `crates/grafika/src/gl/ops/` and the `Context` \

@@ -26,8 +26,7 @@ fn every_export_is_a_listed_entry_point_and_every_op_is_exported() {
     let listed: Vec<&str> = support::entry_points().iter().map(|p| p.2).collect();
     assert!(listed.len() > 600, "{}", listed.len());
     for (header, p) in all_prototypes() {
-        // OSMesa and GLX are not in docs/entry-points.txt (GLX: issue 18 is adding it)
-        if header != "osmesa" && header != "glx" {
+        if header != "osmesa" {
             assert!(listed.contains(&p.name), "{} is not an entry point", p.name);
         }
     }
