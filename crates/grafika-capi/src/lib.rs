@@ -29,7 +29,6 @@ pub mod glu_nurbs;
 pub mod glu_tess;
 pub mod glut;
 pub mod glx;
-mod glx_font;
 pub mod headers;
 pub mod layout;
 pub mod osmesa;

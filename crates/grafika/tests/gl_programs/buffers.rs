@@ -123,21 +123,23 @@ pub(crate) fn quad_at(c: &mut Context, x0: f64, y0: f64, x1: f64, y1: f64, z: f6
     c.end();
 }
 
+/// Eight sub-pixel jitters (tests/c/gl_programs.c's accum and depth_of_field).
+pub(crate) const JITTER: [(f64, f64); 8] = [
+    (-0.334818, 0.435331),
+    (0.286438, -0.393495),
+    (0.459462, 0.141540),
+    (-0.414498, -0.192829),
+    (-0.183790, 0.082102),
+    (-0.079263, -0.317383),
+    (0.102254, 0.299133),
+    (0.164216, -0.054399),
+];
+
 /// The accumulation buffer: a triangle at eight sub-pixel jitters of the projection, each
 /// frame added with weight 1/8 and returned (antialiasing); a square loaded, multiplied by ½,
 /// ¼ added and returned inside a scissor box.
 #[test]
 pub(crate) fn accumulation_matches_mesa() {
-    const JITTER: [(f64, f64); 8] = [
-        (-0.334818, 0.435331),
-        (0.286438, -0.393495),
-        (0.459462, 0.141540),
-        (-0.414498, -0.192829),
-        (-0.183790, 0.082102),
-        (-0.079263, -0.317383),
-        (0.102254, 0.299133),
-        (0.164216, -0.054399),
-    ];
     run("accum", 200, 100, |c| {
         c.clear_accum(0.0, 0.0, 0.0, 0.0);
         c.clear(gl::ACCUM_BUFFER_BIT);

@@ -6,16 +6,6 @@ use super::*;
 
 #[test]
 fn depth_of_field_matches_mesa() {
-    const EYES: [(f64, f64); 8] = [
-        (-0.334818, 0.435331),
-        (0.286438, -0.393495),
-        (0.459462, 0.141540),
-        (-0.414498, -0.192829),
-        (-0.183790, 0.082102),
-        (-0.079263, -0.317383),
-        (0.102254, 0.299133),
-        (0.164216, -0.054399),
-    ];
     const COLOURS: [[f32; 4]; 5] = [
         [1.0, 0.3, 0.3, 1.0],
         [1.0, 0.8, 0.2, 1.0],
@@ -53,7 +43,7 @@ fn depth_of_field_matches_mesa() {
         ] {
             c.enable(cap);
         }
-        for (jx, jy) in EYES {
+        for (jx, jy) in JITTER {
             let (ex, ey) = (aperture * jx, aperture * jy);
             c.clear(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT);
             c.matrix_mode(gl::PROJECTION);

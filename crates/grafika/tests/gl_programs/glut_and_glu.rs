@@ -107,6 +107,12 @@ fn lit_perspective_scene(c: &mut Context) {
     perspective_40(c);
     c.matrix_mode(gl::MODELVIEW);
     c.load_identity();
+    light_scene(c);
+}
+
+/// tests/c/glut_programs.c's light_scene(): one light from the upper left front, white
+/// specular, a material with shininess 40.
+fn light_scene(c: &mut Context) {
     let white = [1.0; 4];
     c.enable(gl::LIGHTING);
     c.enable(gl::LIGHT0);
@@ -363,15 +369,7 @@ pub(crate) fn a_sphere_mapped_teapot_matches_freeglut() {
             c.viewport(120 * k, 0, 120, 120);
             c.load_identity();
             if k == 1 {
-                let white = [1.0; 4];
-                c.enable(gl::LIGHTING);
-                c.enable(gl::LIGHT0);
-                c.light(gl::LIGHT0, gl::POSITION, [-2.0, 3.0, 4.0, 0.0]);
-                c.light(gl::LIGHT0, gl::SPECULAR, white);
-                c.material(gl::FRONT, gl::DIFFUSE, [0.8, 0.55, 0.3, 1.0]);
-                c.material(gl::FRONT, gl::AMBIENT, [0.25, 0.2, 0.15, 1.0]);
-                c.material(gl::FRONT, gl::SPECULAR, white);
-                c.material(gl::FRONT, gl::SHININESS, one(40.0));
+                light_scene(c);
             }
             let mode = if k == 1 { gl::MODULATE } else { gl::REPLACE };
             c.tex_envi(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, mode as i32);

@@ -151,29 +151,15 @@ pub(super) fn stencil_mask(c: &mut Context, mask: u32) {
 /// glutSwapBuffers), so every valid mode draws into it; the mode is kept (glGet, and a GLX
 /// window shows a picture drawn to the front at glFlush).
 pub(super) fn draw_buffer(c: &mut Context, mode: u32) {
-    if matches!(
-        mode,
+    match mode {
         gl::NONE
-            | gl::FRONT
-            | gl::BACK
-            | gl::LEFT
-            | gl::FRONT_LEFT
-            | gl::BACK_LEFT
-            | gl::FRONT_AND_BACK
-    ) {
-        c.draw_buffer = mode;
-    }
-    if !matches!(
-        mode,
-        gl::NONE
-            | gl::FRONT
-            | gl::BACK
-            | gl::LEFT
-            | gl::FRONT_LEFT
-            | gl::BACK_LEFT
-            | gl::FRONT_AND_BACK
-    ) {
-        c.set_error(gl::INVALID_ENUM);
+        | gl::FRONT
+        | gl::BACK
+        | gl::LEFT
+        | gl::FRONT_LEFT
+        | gl::BACK_LEFT
+        | gl::FRONT_AND_BACK => c.draw_buffer = mode,
+        _ => c.set_error(gl::INVALID_ENUM),
     }
 }
 
