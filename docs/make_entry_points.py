@@ -2,7 +2,7 @@
 """Writes entry-points.txt: every entry point of OpenGL 1.0-1.3 (core; the ARB_imaging subset of
 1.2 marked as such; the GL_ARB_multitexture aliases Debian's libGL exports), GLU 1.3, GLUT
 (freeglut_std.h), freeglut's extensions (freeglut_ext.h) and its user-data callbacks
-(freeglut_ucall.h), GLX 1.0-1.4 (glx.h, up to its extensions, and GLX_ARB_get_proc_address),
+(freeglut_ucall.h), the extensions of EXTENSIONS below (glext.h), GLX 1.0-1.4 (glx.h, up to its extensions, and GLX_ARB_get_proc_address),
 one "API SECTION NAME" line each, from Debian's headers (libgl-dev's gl.h and glx.h,
 libglu1-mesa-dev's glu.h, freeglut3-dev's freeglut_*.h), and the glut* functions Debian's
 libglut.so exports that no header declares (its joystick calls). Only the names are taken. The
@@ -91,9 +91,27 @@ for line in open(os.path.join(inc, "glx.h")):
     if m:
         declared = True
         out.append(("GLX", glx_section, m.group(1)))
+# The extensions grafika advertises beyond OpenGL 1.3's ARB ones (glext.h).
+EXTENSIONS = [
+    "GL_ARB_window_pos",
+    "GL_EXT_vertex_array",
+    "GL_EXT_texture3D",
+    "GL_ARB_vertex_buffer_object",
+]
+ext = []
+current = None
+for line in open(os.path.join(inc, "glext.h")):
+    m = re.match(r"#ifndef (GL_\w+)$", line.strip())
+    if m and m.group(1) in EXTENSIONS:
+        current = m.group(1)[3:]
+    elif current and line.startswith(f"#endif /* GL_{current} */"):
+        current = None
+    m = re.match(r"GLAPI\s.*?\b(gl[A-Z]\w*)\s*\(", line)
+    if current and m:
+        ext.append(("GL", current, m.group(1)))
 seen, lines = set(), []
 # The aliases come last, after GLUT, as the support matrix lists them.
-for api, s, name in out + arb:
+for api, s, name in out + arb + ext:
     if name not in seen:
         seen.add(name)
         lines.append(f"{api} {s} {name}")

@@ -118,9 +118,13 @@ static int gl_errors(void) {
     glDrawRangeElements(GL_TRIANGLES, 5, 2, 0, GL_UNSIGNED_INT, f); expect("glDrawRangeElements(end < start)", GL_INVALID_VALUE);
     /* glBegin/glEnd rules. */
     glEnd(); expect("glEnd without glBegin", GL_INVALID_OPERATION);
-    glBegin(GL_POINTS); glBegin(GL_POINTS); expect("glBegin in glBegin", GL_INVALID_OPERATION);
-    glGetFloatv(GL_CURRENT_COLOR, f); expect("glGet in glBegin", GL_INVALID_OPERATION);
-    glEnd(); expect("glEnd", GL_NO_ERROR);
+    /* glGetError itself is refused between glBegin and glEnd: it answers GL_NO_ERROR and
+     * leaves GL_INVALID_OPERATION, read after glEnd. */
+    glBegin(GL_POINTS); glBegin(GL_POINTS); glEnd(); expect("glBegin in glBegin", GL_INVALID_OPERATION);
+    glBegin(GL_POINTS); glGetFloatv(GL_CURRENT_COLOR, f); glEnd(); expect("glGet in glBegin", GL_INVALID_OPERATION);
+    glBegin(GL_POINTS); expect("glGetError in glBegin", GL_NO_ERROR); glEnd();
+    expect("after glGetError in glBegin", GL_INVALID_OPERATION);
+    glBegin(GL_POINTS); glEnd(); expect("glEnd", GL_NO_ERROR);
     /* Stacks. */
     glMatrixMode(GL_PROJECTION);
     glPushMatrix(); glPushMatrix(); expect("projection push beyond 2", GL_STACK_OVERFLOW);

@@ -1,8 +1,13 @@
 //! `cargo xtask test [ARGS]`: installs the system packages the tests need when they are
-//! missing (Xvfb, xdotool and xwd for the real-window test, the X client libraries a winit
-//! window loads at run time, and gcc with Debian's Mesa, GLU, freeglut and OSMesa development
+//! missing (Xvfb, xdotool and xwd for the real-window tests, glxgears, the X client libraries
+//! a winit window loads at run time, and gcc with Debian's Mesa, GLU, freeglut and OSMesa development
 //! packages for the C programs built the drop-in way, through apt-get), then runs `cargo test
 //! --workspace --release [ARGS]` (the C tests lay out their own copy of target/gl).
+//!
+//! `cargo xtask piglit`: installs Debian's piglit (and Xvfb) when missing, lays out
+//! `target/gl`, and runs piglit's OpenGL 1.0–1.3 tests on grafika's libGL.so.1 against the
+//! expected results `tests/piglit/expected.txt` (`tests/piglit/run.py --check`): any change —
+//! a new failure, or a listed one that now passes — fails it.
 //!
 //! `cargo xtask gl`: builds grafika-capi in release mode and lays out `target/gl/` —
 //! `libGL.so.1`, `libGLU.so.1`, `libglut.so.3` (and `.3.12`), `libOSMesa.so.8`, the unversioned
@@ -16,6 +21,7 @@ const PROGRAMS: &[(&str, &str)] = &[
     ("Xvfb", "xvfb"),
     ("xdotool", "xdotool"),
     ("xwd", "x11-apps"),
+    ("glxgears", "mesa-utils"),
     ("cc", "gcc"),
     ("nm", "binutils"),
     ("pkg-config", "pkg-config"),
@@ -65,7 +71,7 @@ fn run(cmd: &mut Command) -> Result<(), String> {
     }
 }
 
-/// Installs the missing packages with apt-get (as root, or through sudo).
+/// Installs the missing packages the tests need with apt-get (as root, or through sudo).
 fn install_missing() -> Result<(), String> {
     let dpkg = on_path("dpkg-query");
     let missing: Vec<&str> = PROGRAMS
@@ -79,6 +85,11 @@ fn install_missing() -> Result<(), String> {
                 .filter(|package| dpkg && !installed(package)),
         )
         .collect();
+    install(missing)
+}
+
+/// Installs `missing` with apt-get (as root, or through sudo); nothing when it is empty.
+fn install(missing: Vec<&str>) -> Result<(), String> {
     if missing.is_empty() {
         return Ok(());
     }
@@ -142,8 +153,11 @@ fn main() -> ExitCode {
                 .args(&args[1..]))
         }),
         Some("gl") => gl().map(|dir| eprintln!("xtask: grafika's GL is in {}", dir.display())),
+        Some("piglit") => piglit(&args[1..]),
         _ => {
-            eprintln!("usage: cargo xtask test [ARGS for cargo test] | cargo xtask gl");
+            eprintln!(
+                "usage: cargo xtask test [ARGS for cargo test] | cargo xtask gl | cargo xtask piglit"
+            );
             return ExitCode::from(2);
         }
     };
@@ -154,4 +168,25 @@ fn main() -> ExitCode {
             ExitCode::FAILURE
         }
     }
+}
+
+/// `cargo xtask piglit [ARGS for run.py]`: piglit's OpenGL 1.0–1.3 tests on grafika, checked
+/// against `tests/piglit/expected.txt`.
+fn piglit(args: &[String]) -> Result<(), String> {
+    let missing = [
+        ("/usr/lib/x86_64-linux-gnu/piglit/bin/glinfo", "piglit"),
+        ("/usr/bin/xvfb-run", "xvfb"),
+    ]
+    .into_iter()
+    .filter(|(path, _)| !Path::new(path).exists())
+    .map(|(_, package)| package)
+    .collect();
+    install(missing)?;
+    gl()?;
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    run(Command::new("python3")
+        .arg(root.join("tests/piglit/run.py"))
+        .args(["--grafika-only", "--check"])
+        .arg(root.join("tests/piglit/expected.txt"))
+        .args(args))
 }

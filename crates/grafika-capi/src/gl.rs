@@ -16,12 +16,14 @@ use crate::types::*;
 use crate::{c_api, read, write};
 
 mod eval;
+mod ext;
 mod forms;
 mod index;
 pub mod refused;
 mod texture;
 mod transfer;
 pub use eval::GL_EVAL;
+pub use ext::GL_EXT;
 pub use forms::{GL_FORMS, GL_VECTOR_FORMS};
 pub use index::GL_INDEX;
 pub use refused::GL_REFUSED;
@@ -445,10 +447,16 @@ unsafe fn draw_elements(
         gl::UNSIGNED_INT => 4,
         _ => return c.set_error(gl::INVALID_ENUM),
     };
-    if n > 0 && indices.is_null() {
+    let Some(len) = n.checked_mul(size) else {
         return c.set_error(gl::INVALID_VALUE);
-    }
-    let raw = unsafe { bytes(indices, n * size) };
+    };
+    // With a buffer bound to GL_ELEMENT_ARRAY_BUFFER the pointer is an offset into it.
+    let raw = match c.element_buffer_bytes(indices as usize, len) {
+        Some(Some(b)) => b,
+        Some(None) => return, // mapped, or out of the buffer: the error is set
+        None if n > 0 && indices.is_null() => return c.set_error(gl::INVALID_VALUE),
+        None => unsafe { bytes(indices, len) },
+    };
     let index: Vec<u32> = raw
         .chunks_exact(size)
         .map(|b| match size {

@@ -7,6 +7,7 @@ use crate::{all_prototypes, Prototype};
 
 /// grafika's constant sources: (file text, the prefix its names take in C).
 const GL_CONSTS: &str = include_str!("../../grafika/src/gl/consts.rs");
+const GL_EXT_CONSTS: &str = include_str!("../../grafika/src/gl/consts/ext.rs");
 const GLU_CONSTS: &str = include_str!("../../grafika/src/gl/glu_consts.rs");
 const GLUT_CONSTS: &str = include_str!("../../grafika/src/glut/consts.rs");
 const OSMESA_CONSTS: &str = include_str!("osmesa.rs");
@@ -135,7 +136,7 @@ fn notice(what: &str) -> String {
 /// `GL/gl.h`.
 pub fn gl_h() -> String {
     let mut s = notice("OpenGL 1.x");
-    s.push_str("#ifndef __gl_h_\n#define __gl_h_\n#define __GL_H__\n\n");
+    s.push_str("#ifndef __gl_h_\n#define __gl_h_\n#define __GL_H__\n\n#include <stddef.h>\n\n");
     s.push_str("#ifndef GLAPI\n#define GLAPI extern\n#endif\n#ifndef APIENTRY\n#define APIENTRY\n#endif\n#ifndef APIENTRYP\n#define APIENTRYP APIENTRY *\n#endif\n#ifndef GLAPIENTRY\n#define GLAPIENTRY APIENTRY\n#endif\n\n");
     s.push_str("#define GL_VERSION_1_1 1\n\n");
     s.push_str(
@@ -143,9 +144,11 @@ pub fn gl_h() -> String {
          typedef void GLvoid;\ntypedef signed char GLbyte;\ntypedef short GLshort;\ntypedef int GLint;\n\
          typedef int GLsizei;\ntypedef unsigned char GLubyte;\ntypedef unsigned short GLushort;\n\
          typedef unsigned int GLuint;\ntypedef float GLfloat;\ntypedef float GLclampf;\n\
-         typedef double GLdouble;\ntypedef double GLclampd;\n\n",
+         typedef double GLdouble;\ntypedef double GLclampd;\n\
+         typedef ptrdiff_t GLsizeiptrARB;\ntypedef ptrdiff_t GLintptrARB;\n\n",
     );
     s.push_str(&defines(GL_CONSTS, "GL_", None));
+    s.push_str(&defines(GL_EXT_CONSTS, "GL_", None));
     s.push('\n');
     s.push_str(BEGIN_C);
     s.push_str(&declarations("gl"));

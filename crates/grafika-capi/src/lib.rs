@@ -52,6 +52,8 @@ pub mod types {
     pub type GLdouble = f64;
     pub type GLclampd = f64;
     pub type GLvoid = std::ffi::c_void;
+    pub type GLsizeiptrARB = isize;
+    pub type GLintptrARB = isize;
     pub use std::ffi::{c_char, c_int, c_uint, c_void};
 }
 
@@ -115,7 +117,7 @@ pub fn proc_address(name: &str) -> *const std::ffi::c_void {
 
 /// Every prototype with its header: gl.h, glu.h, glut.h (freeglut's API), osmesa.h.
 pub fn all_prototypes() -> Vec<(&'static str, &'static Prototype)> {
-    let tables: [(&str, &[Prototype]); 17] = [
+    let tables: [(&str, &[Prototype]); 18] = [
         ("gl", gl::GL_EVAL),
         ("gl", gl::GL_INDEX),
         ("gl", gl::GL_REFUSED),
@@ -125,6 +127,7 @@ pub fn all_prototypes() -> Vec<(&'static str, &'static Prototype)> {
         ("gl", gl::GL_TEXTURE),
         ("gl", gl::GL_TEXTURE_VECTORS),
         ("gl", gl::GL_TRANSFER),
+        ("gl", gl::GL_EXT),
         ("glu", glu::GLU),
         ("glu", glu_image::GLU_IMAGE),
         ("glu", glu_tess::GLU_TESS),
@@ -177,6 +180,8 @@ mod tests {
         let c: Vec<&str> = all_prototypes().iter().map(|(_, p)| p.name).collect();
         for op in grafika::gl::TABLE.iter().map(|o| o.name) {
             let reached = c.iter().any(|n| {
+                // An extension's entry points carry its suffix (glWindowPos2fARB).
+                let n = n.strip_suffix("ARB").unwrap_or(n);
                 n.strip_prefix(op).is_some_and(|rest| {
                     rest.chars()
                         .all(|ch| ch.is_ascii_digit() || "bsifdvu".contains(ch))

@@ -41,6 +41,7 @@ fn heading(api: &str, section: &str) -> String {
         ("GL", "ARB_multitexture") => {
             "GL_ARB_multitexture (the aliases of OpenGL 1.3's calls Debian's libGL exports)".into()
         }
+        ("GL", s) if s.contains('_') => format!("GL_{s}"),
         ("GL", s) => format!("OpenGL {s}"),
         ("GLU", s) => format!("GLU {s}"),
         ("GLX", "ARB_get_proc_address") => "GLX_ARB_get_proc_address".into(),
@@ -84,7 +85,7 @@ pub fn support_matrix() -> String {
     }
     let mut out = String::from(
         "# OpenGL, GLU and GLUT support\n\n\
-         Every entry point of OpenGL 1.0–1.3 (core), GLU 1.3, GLUT, freeglut and GLX 1.4, as Debian's \
+         Every entry point of OpenGL 1.0–1.3 (core), GLU 1.3, GLUT, freeglut, GLX 1.4 and the 1.x-era extensions grafika advertises (glext.h), as Debian's \
          headers declare them (`docs/entry-points.txt`, listed by `docs/make_entry_points.py`), \
          and whether grafika's C ABI (`crates/grafika-capi`) exports it. GL calls that are \
          op-table entries name their handler in `crates/grafika/src/gl/ops/` and the `Context` \

@@ -14,6 +14,9 @@ mod common;
 #[path = "../../grafika/tests/common/window.rs"]
 mod window;
 
+#[path = "c_programs/glx.rs"]
+mod glx;
+
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 use std::sync::OnceLock;
@@ -567,32 +570,6 @@ fn a_c_program_opens_a_real_window_both_ways() {
             .env_remove("GRAFIKA_FRAMES");
         window::check_window(cmd, "rainbow", &want);
     }
-}
-
-/// GLX: a program built against Debian's libGL and libX11 runs on grafika's libGL.so.1 under
-/// Xvfb — windows from glXChooseVisual and glXChooseFBConfig drawn, swapped and read back from
-/// the X server, a single-buffered one shown at glFlush, a resized window followed, a pbuffer,
-/// glXGetProcAddress and the queries (tests/c/glx_basic.c; its transcript
-/// tests/data/glx_basic.txt).
-#[test]
-fn a_glx_program_draws_into_its_x_windows() {
-    require("/usr/bin/xvfb-run", "xvfb");
-    require("/usr/include/X11/Xlib.h", "libx11-dev");
-    let exe = build(
-        Way::DropIn,
-        "glx_basic",
-        &["glx_basic.c"],
-        &["-lGL", "-lX11"],
-    );
-    let out = Command::new("xvfb-run")
-        .args(["-a", "-s", "-screen 0 320x240x24"])
-        .arg(&exe)
-        .env("LD_LIBRARY_PATH", gl_dir())
-        .output()
-        .expect("running xvfb-run");
-    check_ok("glx_basic", &out);
-    let want = std::fs::read_to_string(root().join("tests/data/glx_basic.txt")).unwrap();
-    assert_eq!(String::from_utf8_lossy(&out.stdout), want);
 }
 
 /// A path in the compiled-against-grafika folder.

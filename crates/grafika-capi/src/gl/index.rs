@@ -26,6 +26,9 @@ c_api! {
     fn glIndexPointer(kind: GLenum, stride: GLsizei, ptr: *const GLvoid) {
         let _ = ptr; // no colour indices are read in RGBA mode
         on(|x| {
+            if x.refused_in_begin() {
+                return;
+            }
             if !matches!(kind, gl::UNSIGNED_BYTE | gl::SHORT | gl::INT | gl::FLOAT | gl::DOUBLE) {
                 x.set_error(gl::INVALID_ENUM)
             } else if stride < 0 {
@@ -40,7 +43,7 @@ c_api! {
                 return x.set_error(gl::INVALID_VALUE);
             }
             // The call succeeds outside selection mode with a size of at least 0.
-            let ok = size >= 0 && x.get_integerv(gl::RENDER_MODE) != [gl::SELECT as GLint];
+            let ok = size >= 0 && x.current_render_mode() != gl::SELECT;
             x.select_buffer(size);
             if ok {
                 x.set_select_client(buffer as usize);
@@ -55,7 +58,7 @@ c_api! {
             // The call succeeds outside feedback mode with a size of at least 0 and a type.
             let ok = size >= 0
                 && (gl::GL_2D..=gl::GL_4D_COLOR_TEXTURE).contains(&kind)
-                && x.get_integerv(gl::RENDER_MODE) != [gl::FEEDBACK as GLint];
+                && x.current_render_mode() != gl::FEEDBACK;
             x.feedback_buffer(size, kind);
             if ok {
                 x.set_feedback_client(buffer as usize);
@@ -65,9 +68,9 @@ c_api! {
     fn glPassThrough(token: GLfloat) { on(|x| x.pass_through(token)) }
     fn glRenderMode(mode: GLenum) -> GLint {
         crate::current::with_gl(0, |x| {
-            let old = x.get_integerv(gl::RENDER_MODE)[0] as GLenum;
+            let old = x.current_render_mode();
             let n = x.render_mode(mode);
-            if x.get_integerv(gl::RENDER_MODE)[0] as GLenum != old {
+            if x.current_render_mode() != old {
                 // The buffer has room for what the context kept (it kept at most its size).
                 if old == gl::SELECT {
                     unsafe { write(x.select_client() as *mut GLuint, x.select_records()) };

@@ -112,10 +112,8 @@ fn tex_sub_image(
     kind: GLenum,
     pixels: *const GLvoid,
 ) {
+    // A null pointer is checked as the call and writes nothing (as Mesa does).
     let n = c.texture_image_bytes(size, format, kind).unwrap_or(0);
-    if n > 0 && pixels.is_null() {
-        return c.set_error(gl::INVALID_VALUE);
-    }
     let data = unsafe { bytes(pixels, n) };
     let a = TexSubImage {
         target,

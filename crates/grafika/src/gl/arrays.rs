@@ -14,6 +14,7 @@
 
 use std::sync::Arc;
 
+use super::buffers::Buffers;
 use super::consts as gl;
 use super::forms::Component;
 use super::Context;
@@ -178,6 +179,13 @@ pub enum ArraySource {
     Shared(Arc<[u8]>),
     /// A program's own memory, at this address (see [`ArraySource::raw`]).
     Raw(RawAddress),
+    /// This many bytes into the buffer bound to GL_ARRAY_BUFFER when the pointer call is
+    /// made: what a C program's pointer means while a buffer is bound; the call records it
+    /// as [`ArraySource::Buffer`].
+    Offset(usize),
+    /// Buffer object `.0` from byte `.1` on ([`crate::gl::Context::bind_buffer`]), read as
+    /// the buffer is at draw time.
+    Buffer(u32, usize),
 }
 
 /// A raw address a C program gave as an array pointer.
@@ -200,11 +208,38 @@ impl ArraySource {
         ArraySource::Raw(RawAddress(p))
     }
 
-    /// The address of the first byte (what glGetPointerv returns).
+    /// The address of the first byte (what glGetPointerv returns): the offset for a buffer's.
     pub fn address(&self) -> *const u8 {
         match self {
             ArraySource::Shared(b) => b.as_ptr(),
             ArraySource::Raw(a) => a.0,
+            ArraySource::Offset(o) | ArraySource::Buffer(_, o) => *o as *const u8,
+        }
+    }
+
+    /// This source as a pointer call made while buffer `bound` is bound to GL_ARRAY_BUFFER
+    /// records it: an address or offset becomes an offset into that buffer (a Rust program's
+    /// shared data stays its own).
+    fn bound_to(self, bound: u32) -> ArraySource {
+        match self {
+            ArraySource::Raw(a) if bound != 0 => ArraySource::Buffer(bound, a.0 as usize),
+            ArraySource::Offset(o) if bound != 0 => ArraySource::Buffer(bound, o),
+            // An offset with no buffer bound is an address of nothing: null.
+            ArraySource::Offset(_) => ArraySource::Raw(RawAddress(std::ptr::null())),
+            other => other,
+        }
+    }
+
+    /// The source `offset` bytes further on.
+    fn advanced(&self, offset: usize) -> ArraySource {
+        match self {
+            ArraySource::Shared(b) => {
+                ArraySource::Shared(b.get(offset.min(b.len())..).unwrap_or(&[]).into())
+            }
+            // The offset stays inside the program's block, which the caller vouched for.
+            ArraySource::Raw(a) => ArraySource::Raw(RawAddress(a.0.wrapping_add(offset))),
+            ArraySource::Offset(o) => ArraySource::Offset(o.saturating_add(offset)),
+            ArraySource::Buffer(n, o) => ArraySource::Buffer(*n, o.saturating_add(offset)),
         }
     }
 }
@@ -248,6 +283,10 @@ const TEX_SLOT: usize = Array::TexCoord as usize;
 pub(crate) struct ClientState {
     pointers: [Option<ArrayPointer>; SLOTS],
     enabled: [bool; SLOTS],
+    /// GL_ARRAY_BUFFER_BINDING.
+    pub(crate) array_buffer: u32,
+    /// GL_ELEMENT_ARRAY_BUFFER_BINDING.
+    pub(crate) element_buffer: u32,
 }
 
 /// Bytes of one component of `kind`.
@@ -360,12 +399,36 @@ unsafe fn component_at(
 }
 
 impl ClientState {
-    /// The enabled arrays' elements `0..end`, `None` where an array is off or (shared) too
-    /// short for them.
-    fn gather(&self, end: usize) -> Gathered {
+    /// Forgets deleted buffer `name`: the arrays that read it read nothing now.
+    pub(crate) fn forget_buffer(&mut self, name: u32) {
+        for p in self.pointers.iter_mut().flatten() {
+            if matches!(p.source, ArraySource::Buffer(n, _) if n == name) {
+                p.source = ArraySource::Raw(RawAddress(std::ptr::null()));
+            }
+        }
+    }
+
+    /// Whether an enabled array reads a buffer that is mapped now.
+    fn reads_mapped(&self, buffers: &Buffers) -> bool {
+        (0..SLOTS).any(|k| {
+            self.enabled[k]
+                && self.pointers[k].as_ref().is_some_and(
+                    |p| matches!(p.source, ArraySource::Buffer(n, _) if buffers.is_mapped(n)),
+                )
+        })
+    }
+
+    /// The enabled arrays' elements `0..end`, `None` where an array is off or (shared or in a
+    /// buffer) too short for them.
+    fn gather(&self, end: usize, buffers: &Buffers) -> Gathered {
         let arrays = std::array::from_fn(|k| {
             let p = self.pointers[k].as_ref().filter(|_| self.enabled[k])?;
-            let base = p.source.address();
+            // A buffer's array: its store from the offset on, checked as shared data is.
+            let in_buffer = match p.source {
+                ArraySource::Buffer(name, offset) => Some(buffers.get(name)?.data.get(offset..)?),
+                _ => None,
+            };
+            let base = in_buffer.map_or_else(|| p.source.address(), <[u8]>::as_ptr);
             if base.is_null() {
                 return None;
             }
@@ -378,10 +441,12 @@ impl ClientState {
                     .checked_mul(p.stride)?
                     .checked_add(p.size * component)?
             };
-            if let ArraySource::Shared(b) = &p.source {
-                if bytes > b.len() {
-                    return None;
-                }
+            let checked_len = match &p.source {
+                ArraySource::Shared(b) => Some(b.len()),
+                _ => in_buffer.map(<[u8]>::len),
+            };
+            if checked_len.is_some_and(|len| bytes > len) {
+                return None;
             }
             let aligned = p.stride % component == 0 && (base as usize) % component == 0;
             let stride = p.stride / component;
@@ -434,6 +499,9 @@ impl Context {
         stride: i32,
         source: ArraySource,
     ) {
+        if self.refused_in_begin() {
+            return;
+        }
         let (size_ok, kind_ok) = array.accepts(size, kind);
         if !size_ok || stride < 0 {
             return self.set_error(gl::INVALID_VALUE);
@@ -449,6 +517,7 @@ impl Context {
             stride as usize
         };
         let slot = self.slot(array);
+        let source = source.bound_to(self.client.array_buffer);
         self.client.pointers[slot] = Some(ArrayPointer {
             size,
             kind,
@@ -461,6 +530,9 @@ impl Context {
     /// glEnableClientState(array) / glDisableClientState(array); GL_INVALID_ENUM for a name
     /// that is no array.
     pub fn client_state(&mut self, array: u32, on: bool) {
+        if self.refused_in_begin() {
+            return;
+        }
         match Array::from_gl(array) {
             Some(a) => {
                 let slot = self.slot(a);
@@ -488,6 +560,9 @@ impl Context {
     /// glGetPointerv(pname): the address an array pointer call gave (null when unset);
     /// GL_INVALID_ENUM for a name that is no pointer.
     pub fn get_pointer(&mut self, pname: u32) -> Option<*const u8> {
+        if self.refused_in_begin() {
+            return None;
+        }
         let array = match pname {
             gl::VERTEX_ARRAY_POINTER => Array::Vertex,
             gl::NORMAL_ARRAY_POINTER => Array::Normal,
@@ -516,6 +591,10 @@ impl Context {
         let size = |a: Array| pointer(a).map_or(4.0, |p| p.size as f64);
         let kind = |a: Array| f64::from(pointer(a).map_or(gl::FLOAT, |p| p.kind));
         let stride = |a: Array| pointer(a).map_or(0.0, |p| p.given_stride as f64);
+        let buffer = |a: Array| match pointer(a).map(|p| &p.source) {
+            Some(ArraySource::Buffer(n, _)) => f64::from(*n),
+            _ => 0.0,
+        };
         Some(vec![match pname {
             gl::VERTEX_ARRAY
             | gl::NORMAL_ARRAY
@@ -536,6 +615,14 @@ impl Context {
             gl::TEXTURE_COORD_ARRAY_TYPE => kind(Array::TexCoord),
             gl::TEXTURE_COORD_ARRAY_STRIDE => stride(Array::TexCoord),
             gl::EDGE_FLAG_ARRAY_STRIDE => stride(Array::EdgeFlag),
+            gl::ARRAY_BUFFER_BINDING => f64::from(self.client.array_buffer),
+            gl::ELEMENT_ARRAY_BUFFER_BINDING => f64::from(self.client.element_buffer),
+            gl::VERTEX_ARRAY_BUFFER_BINDING => buffer(Array::Vertex),
+            gl::NORMAL_ARRAY_BUFFER_BINDING => buffer(Array::Normal),
+            gl::COLOR_ARRAY_BUFFER_BINDING => buffer(Array::Color),
+            gl::EDGE_FLAG_ARRAY_BUFFER_BINDING => buffer(Array::EdgeFlag),
+            gl::TEXTURE_COORD_ARRAY_BUFFER_BINDING => buffer(Array::TexCoord),
+            gl::INDEX_ARRAY_BUFFER_BINDING => 0.0,
             // RGBA mode keeps no colour-index array
             gl::INDEX_ARRAY_TYPE => f64::from(gl::FLOAT),
             gl::INDEX_ARRAY_STRIDE => 0.0,
@@ -547,6 +634,9 @@ impl Context {
     /// formats set from one block and enabled, the others disabled (OpenGL 1.5 §2.8, table
     /// 2.5). GL_INVALID_ENUM for another format, GL_INVALID_VALUE for a negative stride.
     pub fn interleaved_arrays(&mut self, format: u32, stride: i32, source: ArraySource) {
+        if self.refused_in_begin() {
+            return;
+        }
         // (texture coordinates, colour components and type, normal, vertex components).
         let (t, c, n, v): (usize, Option<(usize, u32)>, bool, usize) = match format {
             gl::V2F => (0, None, false, 2),
@@ -577,13 +667,8 @@ impl Context {
         } else {
             stride as usize
         };
-        let at = |offset: usize| match &source {
-            ArraySource::Shared(b) => {
-                ArraySource::Shared(b.get(offset.min(b.len())..).unwrap_or(&[]).into())
-            }
-            // The offset stays inside the program's block, which the caller vouched for.
-            ArraySource::Raw(a) => ArraySource::Raw(RawAddress(a.0.wrapping_add(offset))),
-        };
+        let source = source.bound_to(self.client.array_buffer);
+        let at = |offset: usize| source.advanced(offset);
         let tex_slot = self.slot(Array::TexCoord);
         let set =
             |s: &mut ClientState, slot: usize, size: usize, kind: u32, offset: Option<usize>| {

@@ -672,3 +672,6 @@ pub const PIXEL_MAP_R_TO_R: u32 = 0x0C76;
 pub const PIXEL_MAP_G_TO_G: u32 = 0x0C77;
 pub const PIXEL_MAP_B_TO_B: u32 = 0x0C78;
 pub const PIXEL_MAP_A_TO_A: u32 = 0x0C79;
+
+mod ext;
+pub use ext::*;

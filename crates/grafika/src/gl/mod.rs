@@ -11,6 +11,7 @@
 //! is kept until [`Context::get_error`] returns it.
 
 pub mod arrays;
+mod buffers;
 pub mod consts;
 pub mod forms;
 pub mod glu;
@@ -117,6 +118,9 @@ struct Compiling {
     list: u32,
     execute: bool,
     ops: Vec<Op>,
+    /// The ranges of `ops` that glDrawArrays and glDrawElements recorded (each glBegin, the
+    /// elements, glEnd): called inside glBegin/glEnd such a draw is refused as a whole.
+    draws: Vec<std::ops::Range<usize>>,
 }
 
 /// An OpenGL context with its framebuffer.
@@ -219,6 +223,8 @@ pub struct Context {
     client_attrib_stack: Vec<ops::attrib::SavedClient>,
     /// The client arrays (glVertexPointer, glEnableClientState …).
     client: arrays::ClientState,
+    /// The buffer objects (GL_ARB_vertex_buffer_object).
+    buffers: buffers::Buffers,
     /// Texture objects and units.
     tex: texturing::Textures,
     /// The evaluators' maps, enables and grids.
@@ -243,8 +249,8 @@ struct RasterPos {
     y: f64,
     z: f64,
     color: [f32; 4],
-    /// GL_CURRENT_RASTER_TEXTURE_COORDS: unit 0's coordinates.
-    tex: [f32; 4],
+    /// GL_CURRENT_RASTER_TEXTURE_COORDS: each texture unit's coordinates.
+    tex: [[f32; 4]; pipeline::MAX_TEXTURE_UNITS],
     /// GL_CURRENT_RASTER_DISTANCE: the fog coordinate of the fragments drawn from here.
     distance: f64,
 }
@@ -330,7 +336,7 @@ impl Context {
                 y: 0.0,
                 z: 0.0,
                 color: [1.0; 4],
-                tex: crate::pipeline::DEFAULT_TEX_COORD,
+                tex: [crate::pipeline::DEFAULT_TEX_COORD; pipeline::MAX_TEXTURE_UNITS],
                 distance: 0.0,
             }),
             zoom: (1.0, 1.0),
@@ -361,6 +367,7 @@ impl Context {
             accum: Vec::new(),
             attrib_stack: Vec::new(),
             client_attrib_stack: Vec::new(),
+            buffers: Default::default(),
             client: arrays::ClientState::default(),
             tex: texturing::Textures::default(),
             eval: ops::eval::Evaluators::default(),
@@ -407,8 +414,24 @@ impl Context {
         }
     }
 
-    /// glGetError: the pending error, cleared.
+    /// GL_INVALID_OPERATION (and `true`) between glBegin and glEnd, where only the calls that
+    /// specify vertices may stand (OpenGL 1.5 §2.6.3): what the calls outside the op table
+    /// (queries, client state) check first.
+    pub fn refused_in_begin(&mut self) -> bool {
+        let inside = self.begin.is_some();
+        if inside {
+            self.set_error(consts::INVALID_OPERATION);
+        }
+        inside
+    }
+
+    /// glGetError: the pending error, cleared. Between glBegin and glEnd it is itself an error
+    /// (OpenGL 1.5 §2.5): it answers GL_NO_ERROR and leaves GL_INVALID_OPERATION pending, as
+    /// Mesa does.
     pub fn get_error(&mut self) -> u32 {
+        if self.refused_in_begin() {
+            return consts::NO_ERROR;
+        }
         std::mem::replace(&mut self.error, consts::NO_ERROR)
     }
 

@@ -6,18 +6,20 @@ use super::{arrays, consts, ops, Context, MatrixStack, CLIP_PLANES, LIGHTS};
 
 /// GL_EXTENSIONS: the extensions grafika implements in full — the ARB extensions OpenGL 1.3
 /// took into its core with their ARB-suffixed entry points and enums (the same values), and
-/// the older ones of the pixel and texture paths whose enums are the core ones.
+/// the older ones of the pixel and texture paths whose enums are the core ones, and the 1.x-era
+/// extensions of `grafika-capi`'s glext entry points (3D textures, window positions, counted
+/// vertex arrays, buffer objects).
 pub const EXTENSION_NAMES: &str = "GL_ARB_multitexture GL_ARB_texture_cube_map \
      GL_ARB_texture_env_add GL_ARB_texture_env_combine GL_ARB_texture_env_dot3 \
      GL_ARB_texture_border_clamp GL_ARB_texture_mirrored_repeat GL_EXT_bgra \
      GL_EXT_packed_pixels GL_EXT_rescale_normal GL_EXT_texture_edge_clamp \
-     GL_SGIS_texture_edge_clamp GL_SGIS_texture_lod";
+     GL_SGIS_texture_edge_clamp GL_SGIS_texture_lod GL_EXT_texture3D GL_ARB_window_pos \
+     GL_EXT_vertex_array GL_ARB_vertex_buffer_object";
 
 impl Context {
     /// glIsEnabled(cap); GL_INVALID_ENUM (and false) for an unknown one.
     pub fn is_enabled(&mut self, cap: u32) -> bool {
-        if self.begin.is_some() {
-            self.set_error(consts::INVALID_OPERATION);
+        if self.refused_in_begin() {
             return false;
         }
         if let Some(a) = arrays::Array::from_gl(cap) {
@@ -35,6 +37,9 @@ impl Context {
     /// glGetString(name): vendor "grafika", version 1.3, and the extensions whose every entry
     /// point and enum grafika has ([`EXTENSION_NAMES`]).
     pub fn get_string(&mut self, name: u32) -> Option<&'static str> {
+        if self.refused_in_begin() {
+            return None;
+        }
         match name {
             consts::VENDOR => Some("grafika"),
             consts::RENDERER => Some("grafika software rasterizer"),
@@ -50,8 +55,7 @@ impl Context {
     /// glGetDoublev(pname): the values, or empty with GL_INVALID_ENUM (GL_INVALID_OPERATION
     /// between glBegin and glEnd).
     pub fn get_doublev(&mut self, pname: u32) -> Vec<f64> {
-        if self.begin.is_some() {
-            self.set_error(consts::INVALID_OPERATION);
+        if self.refused_in_begin() {
             return Vec::new();
         }
         let flag = |b: bool| vec![f64::from(u8::from(b))];
@@ -211,7 +215,9 @@ impl Context {
             other if self.eval_state(other).is_some() => self.eval_state(other).expect("checked"),
             consts::CURRENT_RASTER_TEXTURE_COORDS => self
                 .raster
-                .map_or(crate::pipeline::DEFAULT_TEX_COORD, |r| r.tex)
+                .map_or(crate::pipeline::DEFAULT_TEX_COORD, |r| {
+                    r.tex[self.tex.active]
+                })
                 .iter()
                 .map(|&v| f64::from(v))
                 .collect(),
@@ -261,8 +267,7 @@ impl Context {
     /// glGetClipPlane(plane): the plane in eye coordinates; `None` with GL_INVALID_ENUM for a
     /// bad plane (GL_INVALID_OPERATION between glBegin and glEnd).
     pub fn get_clip_plane(&mut self, plane: u32) -> Option<[f64; 4]> {
-        if self.begin.is_some() {
-            self.set_error(consts::INVALID_OPERATION);
+        if self.refused_in_begin() {
             return None;
         }
         match ops::enums::clip_plane_index(plane) {
@@ -280,8 +285,7 @@ impl Context {
     /// glGetMaterialfv(face, pname): GL_FRONT or GL_BACK; four values for colours, one for
     /// GL_SHININESS; `None` with GL_INVALID_ENUM for anything else.
     pub fn get_material(&mut self, face: u32, pname: u32) -> Option<Vec<f32>> {
-        if self.begin.is_some() {
-            self.set_error(consts::INVALID_OPERATION);
+        if self.refused_in_begin() {
             return None;
         }
         let k = match face {
@@ -309,8 +313,7 @@ impl Context {
     /// glGetLightfv(light, pname): the values as glLight set them, positions and directions
     /// in eye coordinates; `None` with GL_INVALID_ENUM for a bad light or name.
     pub fn get_light(&mut self, light: u32, pname: u32) -> Option<Vec<f32>> {
-        if self.begin.is_some() {
-            self.set_error(consts::INVALID_OPERATION);
+        if self.refused_in_begin() {
             return None;
         }
         let Some(l) = light
@@ -342,8 +345,7 @@ impl Context {
 
     /// glGetPolygonStipple: the 128 bytes, bottom row first, most significant bit leftmost.
     pub fn get_polygon_stipple(&mut self) -> Option<[u8; 128]> {
-        if self.begin.is_some() {
-            self.set_error(consts::INVALID_OPERATION);
+        if self.refused_in_begin() {
             return None;
         }
         Some(self.polygon_stipple.to_gl_bytes())

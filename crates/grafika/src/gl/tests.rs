@@ -254,9 +254,14 @@ fn errors_follow_the_specification() {
         let mut c = ctx();
         let before_mv = c.get_doublev(gl::MODELVIEW_MATRIX);
         call(&mut c);
+        // glGetError itself is refused inside glBegin/glEnd: read after glEnd.
+        let began = c.begin.is_some();
+        if began {
+            c.end();
+        }
         assert_eq!(c.get_error(), *want, "{name}");
         assert_eq!(c.get_error(), gl::NO_ERROR, "{name}: the error is cleared");
-        if c.begin.is_none() {
+        if !began {
             assert_eq!(
                 c.get_doublev(gl::MODELVIEW_MATRIX),
                 before_mv,
@@ -434,6 +439,16 @@ fn stencil_fog_clip_planes_and_offset_state() {
 }
 
 #[test]
+fn get_error_inside_begin_answers_no_error_and_is_itself_an_error() {
+    let mut c = ctx();
+    c.begin(gl::POINTS);
+    assert_eq!(c.get_error(), gl::NO_ERROR);
+    c.end();
+    assert_eq!(c.get_error(), gl::INVALID_OPERATION);
+    assert_eq!(c.get_error(), gl::NO_ERROR);
+}
+
+#[test]
 fn raster_position_bitmap_draw_and_read_pixels() {
     let mut c = Context::new(16, 8).unwrap();
     c.matrix_mode(gl::PROJECTION);
@@ -562,6 +577,7 @@ fn bitmaps_and_draw_pixels_are_fogged_at_the_raster_distance() {
 }
 
 mod eval;
+mod extensions;
 mod feedback;
 mod random;
 mod select;

@@ -333,6 +333,9 @@ impl Context {
     /// glGetTexParameter{if}v(target, pname): the bound texture's parameter, or empty with
     /// GL_INVALID_ENUM.
     pub fn get_tex_parameterfv(&mut self, target: u32, pname: u32) -> Vec<f32> {
+        if self.refused_in_begin() {
+            return Vec::new();
+        }
         let Some((k, false)) = target_index(target) else {
             self.set_error(gl::INVALID_ENUM);
             return Vec::new();
@@ -361,6 +364,9 @@ impl Context {
     /// glGetTexLevelParameter{if}v(target, level, pname): the level's size, format and
     /// component sizes (zeros for a level not specified), or empty with the GL error.
     pub fn get_tex_level_parameteriv(&mut self, target: u32, level: i32, pname: u32) -> Vec<i32> {
+        if self.refused_in_begin() {
+            return Vec::new();
+        }
         let Some((k, proxy, face)) = image_target(target) else {
             self.set_error(gl::INVALID_ENUM);
             return Vec::new();
@@ -395,6 +401,9 @@ impl Context {
             gl::TEXTURE_LUMINANCE_SIZE => has(|b| matches!(b, B::Luminance | B::LuminanceAlpha)),
             gl::TEXTURE_INTENSITY_SIZE => has(|b| b == B::Intensity),
             gl::TEXTURE_COMPRESSED => vec![0],
+            // No texture holds depth or stencil (the queries of GL_ARB_depth_texture and
+            // GL_EXT_packed_depth_stencil, which Mesa answers in every context).
+            gl::TEXTURE_DEPTH_SIZE | gl::TEXTURE_STENCIL_SIZE => vec![0],
             _ => {
                 self.set_error(gl::INVALID_ENUM);
                 Vec::new()
@@ -404,6 +413,9 @@ impl Context {
 
     /// glGetTexEnv{if}v(GL_TEXTURE_ENV, pname).
     pub fn get_tex_envfv(&mut self, target: u32, pname: u32) -> Vec<f32> {
+        if self.refused_in_begin() {
+            return Vec::new();
+        }
         let env = self.tex.units[self.tex.active].env;
         match (target, pname) {
             (gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE) => vec![match env.mode {
@@ -427,6 +439,9 @@ impl Context {
 
     /// glGetTexGen{ifd}v(coord, pname).
     pub fn get_tex_gendv(&mut self, coord: u32, pname: u32) -> Vec<f64> {
+        if self.refused_in_begin() {
+            return Vec::new();
+        }
         let k = match coord {
             gl::S => 0,
             gl::T => 1,

@@ -122,7 +122,10 @@ pub fn feedback(
                 else {
                     continue;
                 };
-                let Some(front) = facing(state, &win) else {
+                // A polygon of no area is not rasterized, but with culling off feedback still
+                // reports it (as front-facing), as Mesa does.
+                let Some(front) = facing(state, &win).or(state.cull.is_none().then_some(true))
+                else {
                     continue;
                 };
                 let back = !front && two_side;

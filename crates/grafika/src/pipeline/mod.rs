@@ -39,7 +39,9 @@ pub use state::{
     Mode, NormalFix, PolygonMode, PolygonOffset, QuadSplit, Rect, Shading, State, Stencil,
     StencilOp, Winding, DEPTH_RESOLUTION,
 };
-pub use texturing::{TexEnv, TexGen, TextureUnit, DEFAULT_TEX_COORD, MAX_TEXTURE_UNITS};
+pub use texturing::{
+    raster_texturing, TexEnv, TexGen, TextureUnit, DEFAULT_TEX_COORD, MAX_TEXTURE_UNITS,
+};
 pub use triangle::SUBPIXEL_BITS;
 pub use vertex::{raster_color, raster_position, tex_coords};
 

@@ -207,6 +207,34 @@ pub(super) fn active_units(units: &[Option<TextureUnit>]) -> Vec<ActiveUnit> {
         .collect()
 }
 
+/// The texturing of fragments that all have the texture coordinates `tex` (per unit): those of
+/// glBitmap and glDrawPixels, which take the raster position's (OpenGL 1.5 §3.6.5, §3.7).
+/// Each enabled unit with a complete texture applies its function to the fragment colour with
+/// the texel at the coordinates (level of detail 0); `None` when no unit is active.
+pub fn raster_texturing(
+    units: &[Option<TextureUnit>],
+    tex: &[[f32; 4]; MAX_TEXTURE_UNITS],
+) -> Option<impl Fn(Rgba) -> Rgba> {
+    let active = active_units(units);
+    if active.is_empty() {
+        return None;
+    }
+    let str: Vec<[f32; 3]> = active
+        .iter()
+        .map(|u| {
+            let c = tex[u.index];
+            let q = if c[3] != 0.0 { c[3] } else { 1.0 };
+            [c[0] / q, c[1] / q, c[2] / q]
+        })
+        .collect();
+    Some(move |primary: Rgba| {
+        active
+            .iter()
+            .zip(&str)
+            .fold(primary, |cf, (u, &str)| u.apply(primary, cf, str, 0.0))
+    })
+}
+
 /// A shade with the textures of the active units applied to its colours. `p[u][i]` is unit
 /// `u`'s (s, t, r, q) at corner `i` divided by that corner's w; `dl` the weights' derivatives
 /// along x and y. With `SECONDARY` (monomorphized: a draw without it pays nothing) the

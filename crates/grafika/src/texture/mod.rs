@@ -44,6 +44,22 @@ pub enum Base {
 }
 
 impl Base {
+    /// The border colour `c` as a texel of this base format (OpenGL 1.3 §3.8.5: the border
+    /// colour is taken as the internal format takes an image's colours — R as luminance or
+    /// intensity, the missing components 0 or, for alpha, 1).
+    #[inline]
+    pub fn border(self, c: [f32; 4]) -> [f32; 4] {
+        let [r, g, b, a] = c;
+        match self {
+            Base::Alpha => [0.0, 0.0, 0.0, a],
+            Base::Luminance => [r, r, r, 1.0],
+            Base::LuminanceAlpha => [r, r, r, a],
+            Base::Intensity => [r; 4],
+            Base::Rgb => [r, g, b, 1.0],
+            Base::Rgba => c,
+        }
+    }
+
     /// The base format of a texture internal format of OpenGL 1.3's table 3.16 (also the
     /// legacy 1, 2, 3, 4), and the bits it keeps per component: 8 for the sized formats of at
     /// most 8 bits and the unsized ones, 16 for the larger (kept as 16-bit values); `None`
@@ -54,6 +70,14 @@ impl Base {
             return None;
         };
         Some(match f {
+            // The generic compressed formats (OpenGL 1.3 §3.8.3) are kept uncompressed, as
+            // their base formats: an implementation may choose not to compress.
+            gl::COMPRESSED_ALPHA => (Base::Alpha, 8),
+            gl::COMPRESSED_LUMINANCE => (Base::Luminance, 8),
+            gl::COMPRESSED_LUMINANCE_ALPHA => (Base::LuminanceAlpha, 8),
+            gl::COMPRESSED_INTENSITY => (Base::Intensity, 8),
+            gl::COMPRESSED_RGB => (Base::Rgb, 8),
+            gl::COMPRESSED_RGBA => (Base::Rgba, 8),
             1 | gl::LUMINANCE | gl::LUMINANCE4 | gl::LUMINANCE8 => (Base::Luminance, 8),
             gl::LUMINANCE12 | gl::LUMINANCE16 => (Base::Luminance, 16),
             2
@@ -556,9 +580,10 @@ impl Texture {
         let (w, h) = (img.width, img.height);
         let (u, v) = (wrapped_u(s, w, p.wrap[0]), wrapped_u(t, h, p.wrap[1]));
         let row = i64::from(w);
+        let border = img.base.border(p.border);
         let fetch = |i: Option<i64>, j: Option<i64>| match (i, j) {
             (Some(i), Some(j)) => img.texels[(j * row + i) as usize],
-            _ => p.border,
+            _ => border,
         };
         if filter == Filter::Nearest {
             let i = index(Self::nearest(u, w, p.wrap[0]), w, p.wrap[0]);
@@ -588,6 +613,7 @@ impl Texture {
         for a in 0..axes {
             u[a] = wrapped_u(str[a], sizes[a], p.wrap[a]);
         }
+        let border = img.base.border(p.border);
         let fetch = |ijk: [i64; 3]| -> [f32; 4] {
             let mut at = [0i64; 3];
             for a in 0..3 {
@@ -597,7 +623,7 @@ impl Texture {
                 }
                 match index(ijk[a], sizes[a], p.wrap[a]) {
                     Some(i) => at[a] = i,
-                    None => return p.border,
+                    None => return border,
                 }
             }
             img.texel(at[0], at[1], at[2])

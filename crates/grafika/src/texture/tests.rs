@@ -57,7 +57,7 @@ mod spec {
         for a in 0..axes {
             match slot(x[a], sizes[a], p.wrap[a]) {
                 Some(i) => at[a] = i,
-                None => return p.border.map(f64::from),
+                None => return img.base.border(p.border).map(f64::from),
             }
         }
         let k = ((at[2] * i64::from(img.height) + at[1]) * i64::from(img.width) + at[0]) as usize;
@@ -345,6 +345,36 @@ fn a_checkerboard_magnified_by_hand() {
     );
 }
 
+/// The border colour is taken in the texture's base format: piglit's texwrap formats
+/// bordercolor found the RGBA border returned as it is for an intensity texture.
+#[test]
+fn the_border_colour_takes_the_base_format() {
+    let border = [0.1, 0.9, 0.5, 0.8];
+    for (base, want) in [
+        (Base::Intensity, [0.1; 4]),
+        (Base::Luminance, [0.1, 0.1, 0.1, 1.0]),
+        (Base::LuminanceAlpha, [0.1, 0.1, 0.1, 0.8]),
+        (Base::Alpha, [0.0, 0.0, 0.0, 0.8]),
+        (Base::Rgb, [0.1, 0.9, 0.5, 1.0]),
+        (Base::Rgba, border),
+    ] {
+        for dims in [Dims::One, Dims::Two, Dims::Three] {
+            let mut t = Texture::new(dims);
+            t.levels.push(Some(
+                Image::new(1, 1, 1, base, vec![[0.0, 0.0, 0.0, 1.0]]).unwrap(),
+            ));
+            t.params.min_filter = Filter::Nearest;
+            t.params.wrap = [Wrap::ClampToBorder; 3];
+            t.params.border = border;
+            assert_eq!(
+                t.sample([-1.0, -1.0, -1.0], -2.0),
+                Some(want),
+                "{base:?} {dims:?}"
+            );
+        }
+    }
+}
+
 #[test]
 fn lambda_is_log2_of_the_longer_derivative() {
     assert_eq!(lambda([2.0, 0.0, 0.0], [0.0, 1.0, 0.0]), 1.0);
@@ -375,6 +405,13 @@ fn client_images_become_texels_of_their_internal_format() {
     assert_eq!(tex(gl::INTENSITY).texels[1], [0.2; 4]);
     assert_eq!(tex(3).texels[1], [0.2, 0.4, 0.6, 1.0]);
     assert_eq!(tex(gl::RGBA8).base, Base::Rgba);
+    // OpenGL 1.3's generic compressed formats are kept as their base formats.
+    assert_eq!(tex(gl::COMPRESSED_RGB).texels[1], [0.2, 0.4, 0.6, 1.0]);
+    assert_eq!(tex(gl::COMPRESSED_INTENSITY).texels[1], [0.2; 4]);
+    assert_eq!(
+        tex(gl::COMPRESSED_LUMINANCE_ALPHA).base,
+        Base::LuminanceAlpha
+    );
     // Errors: a size not a power of two, an unknown internal format, too little data.
     let three = Layout::new(store, 3, 1, 1, gl::RGB, gl::UNSIGNED_BYTE).unwrap();
     assert_eq!(

@@ -130,17 +130,28 @@ pub fn x_tool(display: &str, program: &str, args: &[&str]) -> Option<Vec<u8>> {
     }
 }
 
-/// The pixel rows of an XWD screenshot (ZPixmap, 32 bits per pixel), top row first, as RGB.
+/// The pixel rows of an XWD screenshot (ZPixmap, 32 or 24 bits per pixel: xwd reports 24
+/// when a window of another visual is on the screen), top row first, as RGB.
 pub fn parse_xwd(d: &[u8]) -> (usize, usize, Vec<[u8; 3]>) {
     let word = |i: usize| u32::from_be_bytes(d[4 * i..4 * i + 4].try_into().unwrap()) as usize;
     let (header, width, height) = (word(0), word(4), word(5));
     let (byte_order, bits, line, colours) = (word(7), word(11), word(12), word(19));
-    assert_eq!(bits, 32, "a 24-bit Xvfb screen has 32-bit pixels");
+    assert!(
+        bits == 32 || bits == 24,
+        "a 24-bit Xvfb screen: {bits} bits per pixel"
+    );
+    let bytes = bits / 8;
     let start = header + 12 * colours;
     let mut pixels = Vec::with_capacity(width * height);
     for y in 0..height {
         for x in 0..width {
-            let p: [u8; 4] = d[start + y * line + 4 * x..][..4].try_into().unwrap();
+            let mut p = [0u8; 4];
+            let at = start + y * line + bytes * x;
+            if byte_order == 0 {
+                p[..bytes].copy_from_slice(&d[at..at + bytes]);
+            } else {
+                p[4 - bytes..].copy_from_slice(&d[at..at + bytes]);
+            }
             let v = if byte_order == 0 {
                 u32::from_le_bytes(p)
             } else {

@@ -14,7 +14,10 @@ impl Context {
         let Ok(i) = usize::try_from(i) else {
             return;
         };
-        let g = self.client.gather(i + 1);
+        if self.drawing_from_mapped() {
+            return;
+        }
+        let g = self.client.gather(i + 1, &self.buffers);
         self.array_element_from(i, &g.borrowed());
     }
 
@@ -23,14 +26,22 @@ impl Context {
         if first < 0 || count < 0 {
             return self.draw_arrays_from(mode, first, count, &ClientArrays::default());
         }
-        let g = self.client.gather(first as usize + count as usize);
+        if self.drawing_from_mapped() {
+            return;
+        }
+        let g = self
+            .client
+            .gather(first as usize + count as usize, &self.buffers);
         self.draw_arrays_from(mode, first, count, &g.borrowed());
     }
 
     /// glDrawElements(mode, indices) from the enabled client arrays.
     pub fn draw_elements(&mut self, mode: u32, indices: &[u32]) {
+        if self.drawing_from_mapped() {
+            return;
+        }
         let end = indices.iter().max().map_or(0, |&i| i as usize + 1);
-        let g = self.client.gather(end);
+        let g = self.client.gather(end, &self.buffers);
         self.draw_elements_from(mode, indices, &g.borrowed());
     }
 
@@ -43,6 +54,15 @@ impl Context {
             return self.set_error(gl::INVALID_VALUE);
         }
         self.draw_elements(mode, indices);
+    }
+
+    /// GL_INVALID_OPERATION (and `true`) when an enabled array reads a mapped buffer.
+    fn drawing_from_mapped(&mut self) -> bool {
+        let mapped = self.client.reads_mapped(&self.buffers);
+        if mapped {
+            self.set_error(gl::INVALID_OPERATION);
+        }
+        mapped
     }
 
     /// glArrayElement(i) from `arrays`: the element's edge flag, colour, normal and vertex;
@@ -79,12 +99,30 @@ impl Context {
         indices: impl Iterator<Item = usize>,
         arrays: &ClientArrays,
     ) {
-        self.begin(mode);
         if self.compiling.is_some() {
-            for i in indices {
-                self.array_element_from(i, arrays);
+            // Recorded as one draw (refused as a whole when the list is called inside
+            // glBegin/glEnd), then run now under GL_COMPILE_AND_EXECUTE.
+            let indices: Vec<usize> = indices.collect();
+            self.record_draw(|c| {
+                c.begin(mode);
+                for &i in &indices {
+                    c.array_element_from(i, arrays);
+                }
+                c.end();
+            });
+            if self.compiling.as_ref().is_some_and(|c| c.execute) {
+                let compiling = self.compiling.take();
+                if self.begin.is_some() {
+                    self.set_error(gl::INVALID_OPERATION);
+                } else {
+                    self.draw_indices(mode, indices.into_iter(), arrays);
+                }
+                self.compiling = compiling;
             }
-        } else if let Some(fast) = FloatArrays::new(arrays) {
+            return;
+        }
+        self.begin(mode);
+        if let Some(fast) = FloatArrays::new(arrays) {
             self.vertices.reserve(indices.size_hint().0);
             for i in indices {
                 fast.element(self, i);
@@ -123,7 +161,9 @@ impl Context {
             self.set_error(gl::INVALID_VALUE);
             return false;
         }
-        if self.begin.is_some() {
+        // While a list is compiled the draw is recorded; inside glBegin/glEnd it is refused
+        // when it runs.
+        if self.begin.is_some() && self.compiling.is_none() {
             self.set_error(gl::INVALID_OPERATION);
             return false;
         }

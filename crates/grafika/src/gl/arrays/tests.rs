@@ -182,3 +182,67 @@ fn float_arrays_read_as_the_general_path_reads_them() {
     assert_eq!(fast, general);
     assert!(fast.0.get(8, 8).unwrap().g > 0, "the fan was drawn");
 }
+
+/// A draw compiled into a list is refused as a whole when the list is called inside
+/// glBegin/glEnd (piglit's dlist-beginend and beginend-coverage): an error, and none of its
+/// vertices join the primitive under way.
+#[test]
+fn a_listed_array_draw_inside_begin_is_refused_as_a_whole() {
+    let pos: [f32; 8] = [1.0, 1.0, 15.0, 1.0, 15.0, 15.0, 1.0, 15.0];
+    let arrays = ClientArrays {
+        vertex: Some(ClientArray {
+            size: 2,
+            stride: 0,
+            data: ArrayData::F32(&pos),
+        }),
+        ..Default::default()
+    };
+    let lit = |c: &mut Context| {
+        let px = c
+            .read_pixels(0, 0, 16, 16, gl::RED, gl::UNSIGNED_BYTE)
+            .unwrap();
+        px.iter().filter(|&&v| v > 0).count()
+    };
+    let mut c = Context::new(16, 16).unwrap();
+    setup(&mut c);
+    c.new_list(1, gl::COMPILE);
+    c.draw_arrays_from(gl::QUADS, 0, 4, &arrays);
+    c.end_list();
+    assert_eq!(c.get_error(), gl::NO_ERROR);
+    c.call_list(1);
+    assert_eq!(lit(&mut c), 196, "called outside glBegin it draws");
+    c.clear(gl::COLOR_BUFFER_BIT);
+    c.begin(gl::QUADS);
+    c.call_list(1);
+    c.end();
+    assert_eq!(c.get_error(), gl::INVALID_OPERATION);
+    assert_eq!(lit(&mut c), 0);
+    // Compiled and executed inside glBegin/glEnd: refused now and when called.
+    c.new_list(2, gl::COMPILE_AND_EXECUTE);
+    c.begin(gl::POINTS);
+    c.draw_arrays_from(gl::QUADS, 0, 4, &arrays);
+    c.end();
+    c.end_list();
+    assert_eq!(c.get_error(), gl::INVALID_OPERATION);
+    c.call_list(2);
+    assert_eq!(c.get_error(), gl::INVALID_OPERATION);
+    assert_eq!(lit(&mut c), 0);
+    // Under GL_COMPILE_AND_EXECUTE outside glBegin it draws at once.
+    c.new_list(3, gl::COMPILE_AND_EXECUTE);
+    c.draw_arrays_from(gl::QUADS, 0, 4, &arrays);
+    c.end_list();
+    assert_eq!(c.get_error(), gl::NO_ERROR);
+    assert_eq!(lit(&mut c), 196);
+}
+
+/// glEnable and glDisable switch the client arrays too, as Mesa lets them (piglit's
+/// color-material-array enables its arrays so).
+#[test]
+fn gl_enable_switches_a_client_array_as_mesa_does() {
+    let mut c = Context::new(4, 4).unwrap();
+    c.enable(gl::COLOR_ARRAY);
+    assert_eq!(c.get_error(), gl::NO_ERROR);
+    assert!(c.is_enabled(gl::COLOR_ARRAY));
+    c.disable(gl::COLOR_ARRAY);
+    assert!(!c.is_enabled(gl::COLOR_ARRAY));
+}

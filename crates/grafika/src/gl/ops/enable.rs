@@ -15,6 +15,11 @@ pub(super) fn disable(c: &mut Context, cap: u32) {
 }
 
 fn set(c: &mut Context, cap: u32, on: bool) {
+    // The client arrays through glEnable/glDisable, as Mesa takes them (OpenGL 1.1 names
+    // them client state; programs written against Mesa, piglit's among them, enable them so).
+    if crate::gl::arrays::Array::from_gl(cap).is_some() {
+        return c.client_state(cap, on);
+    }
     match c.cap_mut(cap) {
         Some(flag) => {
             let was = std::mem::replace(flag, on);

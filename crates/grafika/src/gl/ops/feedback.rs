@@ -162,7 +162,7 @@ impl Context {
             self.feedback.write_vertex(&FeedbackVertex {
                 position: [r.x, r.y, r.z, 1.0],
                 color: r.color,
-                tex: r.tex,
+                tex: r.tex[0],
             });
         }
         true

@@ -42,6 +42,9 @@ enum Item {
     Op(Op),
     /// A glBegin … glEnd folded into its vertices.
     Primitive(Primitive),
+    /// What a glDrawArrays or glDrawElements recorded: GL_INVALID_OPERATION, and nothing
+    /// drawn, when the list is called between glBegin and glEnd.
+    Draw(Vec<Item>),
 }
 
 /// A primitive compiled from glBegin(mode), its vertices and glEnd. Attributes the list set
@@ -127,8 +130,22 @@ impl Primitive {
 }
 
 impl List {
-    /// The list of the recorded `ops`, each complete glBegin … glEnd of vertex calls folded.
-    fn compile(mut ops: Vec<Op>) -> List {
+    /// The list of the recorded `ops`, each complete glBegin … glEnd of vertex calls folded,
+    /// the array draws' ranges `draws` (in order) kept as [`Item::Draw`]s.
+    fn compile(mut ops: Vec<Op>, draws: &[std::ops::Range<usize>]) -> List {
+        let mut items = Vec::new();
+        let mut at = 0;
+        for d in draws {
+            items.extend(Self::items(&mut ops[at..d.start]));
+            items.push(Item::Draw(Self::items(&mut ops[d.clone()])));
+            at = d.end;
+        }
+        items.extend(Self::items(&mut ops[at..]));
+        List { items }
+    }
+
+    /// The items of `ops`, each complete glBegin … glEnd of vertex calls folded.
+    fn items(ops: &mut [Op]) -> Vec<Item> {
         let mut items = Vec::new();
         let mut i = 0;
         while i < ops.len() {
@@ -144,7 +161,7 @@ impl List {
             items.push(Item::Op(std::mem::replace(&mut ops[i], Op::Flush {})));
             i += 1;
         }
-        List { items }
+        items
     }
 }
 
@@ -156,12 +173,7 @@ pub(super) fn call_list(c: &mut Context, list: u32) {
     }
     if let Some(l) = c.lists.get(&list).cloned() {
         c.list_depth += 1;
-        for item in &l.items {
-            match item {
-                Item::Op(op) => c.execute(op.clone()),
-                Item::Primitive(p) => c.replay(p),
-            }
-        }
+        c.run_items(&l.items);
         c.list_depth -= 1;
     }
 }
@@ -181,10 +193,36 @@ pub(super) fn list_base(c: &mut Context, base: u32) {
 }
 
 impl Context {
+    /// Runs a list's items.
+    fn run_items(&mut self, items: &[Item]) {
+        for item in items {
+            match item {
+                Item::Op(op) => self.execute(op.clone()),
+                Item::Primitive(p) => self.replay(p),
+                Item::Draw(_) if self.begin.is_some() => self.set_error(gl::INVALID_OPERATION),
+                Item::Draw(items) => self.run_items(items),
+            }
+        }
+    }
+
+    /// Records an array draw into the list being compiled: `record` makes its calls (glBegin,
+    /// the elements, glEnd), which are kept as one [`Item::Draw`] and not executed here.
+    pub(crate) fn record_draw(&mut self, record: impl FnOnce(&mut Context)) {
+        let Some(c) = self.compiling.as_mut() else {
+            return;
+        };
+        let (start, execute) = (c.ops.len(), std::mem::replace(&mut c.execute, false));
+        record(self);
+        if let Some(c) = self.compiling.as_mut() {
+            c.execute = execute;
+            let end = c.ops.len();
+            c.draws.push(start..end);
+        }
+    }
+
     /// glGenLists(range): the first of `range` fresh list names (0 for range 0 or no space).
     pub fn gen_lists(&mut self, range: i32) -> u32 {
-        if self.begin.is_some() {
-            self.set_error(gl::INVALID_OPERATION);
+        if self.refused_in_begin() {
             return 0;
         }
         if range < 0 {
@@ -223,6 +261,7 @@ impl Context {
             list,
             execute,
             ops: Vec::new(),
+            draws: Vec::new(),
         });
     }
 
@@ -231,7 +270,7 @@ impl Context {
         match (self.begin, self.compiling.take()) {
             (None, Some(c)) => {
                 self.lists
-                    .insert(c.list, std::sync::Arc::new(List::compile(c.ops)));
+                    .insert(c.list, std::sync::Arc::new(List::compile(c.ops, &c.draws)));
                 self.next_list = self.next_list.max(c.list.saturating_add(1));
             }
             (_, c) => {
@@ -243,6 +282,9 @@ impl Context {
 
     /// glDeleteLists(list, range).
     pub fn delete_lists(&mut self, list: u32, range: i32) {
+        if self.refused_in_begin() {
+            return;
+        }
         if range < 0 {
             return self.set_error(gl::INVALID_VALUE);
         }
@@ -252,7 +294,10 @@ impl Context {
     }
 
     /// glIsList(list).
-    pub fn is_list(&self, list: u32) -> bool {
+    pub fn is_list(&mut self, list: u32) -> bool {
+        if self.refused_in_begin() {
+            return false;
+        }
         self.lists.contains_key(&list)
     }
 

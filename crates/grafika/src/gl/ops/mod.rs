@@ -255,6 +255,10 @@ gl_ops! {
     "glBlendFunc" => BlendFunc, blend_func(src: u32, dst: u32) => fragment::blend_func [];
     /// glRasterPos4f/d (all glRasterPos forms come here, z = 0 and w = 1 filled in).
     "glRasterPos" => RasterPos, raster_pos4(x: f64, y: f64, z: f64, w: f64) => pixels::raster_pos [KEEPS_DERIVED];
+    /// glWindowPos3d (GL_ARB_window_pos; all glWindowPos*ARB forms come here, z = 0 filled
+    /// in): the raster position in window coordinates, always valid, z mapped into the depth
+    /// range, the current colour and texture coordinates taken as they are.
+    "glWindowPos" => WindowPos, window_pos3(x: f64, y: f64, z: f64) => pixels::window_pos [KEEPS_DERIVED];
     /// glBitmap(width, height, xorig, yorig, xmove, ymove, bitmap): rows bottom first, read
     /// under glPixelStore's GL_UNPACK_* settings (most significant bit leftmost unless
     /// GL_UNPACK_LSB_FIRST). The list keeps the bits as they were read.
@@ -354,7 +358,8 @@ gl_ops! {
     "glTexImage2D" => TexImage2D, tex_image_2d_call(a: TexImage as Box<TexImage>) => texture_image::tex_image_2d [UNPACK];
     /// glTexImage3D(target, level, internalformat, width, height, depth, border, format, type, pixels).
     "glTexImage3D" => TexImage3D, tex_image_3d_call(a: TexImage as Box<TexImage>) => texture_image::tex_image_3d [UNPACK];
-    /// glTexSubImage1D(target, level, xoffset, width, format, type, pixels).
+    /// glTexSubImage1D(target, level, xoffset, width, format, type, pixels). For each
+    /// glTexSubImage, empty data (a C null pointer) is checked as the call and writes nothing.
     "glTexSubImage1D" => TexSubImage1D, tex_sub_image_1d_call(a: TexSubImage as Box<TexSubImage>) => texture_image::tex_sub_image_1d [UNPACK];
     /// glTexSubImage2D(target, level, xoffset, yoffset, width, height, format, type, pixels).
     "glTexSubImage2D" => TexSubImage2D, tex_sub_image_2d_call(a: TexSubImage as Box<TexSubImage>) => texture_image::tex_sub_image_2d [UNPACK];

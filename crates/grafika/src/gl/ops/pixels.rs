@@ -15,6 +15,29 @@ pub(super) fn raster_pos(c: &mut Context, x: f64, y: f64, z: f64, w: f64) {
     c.selecting_raster();
 }
 
+/// glWindowPos (GL_ARB_window_pos, OpenGL 1.4 §2.13): (x, y) as they are, z clamped to [0, 1]
+/// and mapped into the depth range; the raster colour and texture coordinates are the current
+/// ones, unlit and untransformed; the raster distance 0 (no fog coordinate).
+pub(super) fn window_pos(c: &mut Context, x: f64, y: f64, z: f64) {
+    let (near, far) = c.depth_range;
+    let depth = if z.is_nan() || z <= 0.0 {
+        near
+    } else if z >= 1.0 {
+        far
+    } else {
+        near + z * (far - near)
+    };
+    c.raster = Some(RasterPos {
+        x,
+        y,
+        z: depth,
+        color: c.color,
+        tex: std::array::from_fn(|u| c.tex.units[u].current),
+        distance: 0.0,
+    });
+    c.selecting_raster();
+}
+
 /// glBitmap.
 #[allow(clippy::too_many_arguments)]
 pub(super) fn bitmap(
@@ -239,9 +262,10 @@ impl Context {
         let st = self.pipeline_state();
         let p = vec4(x, y, z, w);
         let color = crate::pipeline::raster_color(&st, p, self.normal, self.color);
-        let unit = self.tex.coordinate_unit(0);
-        let tex =
-            crate::pipeline::tex_coords(&st, &unit, p, self.normal, self.tex.units[0].current);
+        let tex = std::array::from_fn(|u| {
+            let unit = self.tex.coordinate_unit(u);
+            crate::pipeline::tex_coords(&st, &unit, p, self.normal, self.tex.units[u].current)
+        });
         self.raster =
             crate::pipeline::raster_position(&st, p).map(|(x, y, z, distance)| RasterPos {
                 x,
@@ -287,7 +311,8 @@ impl Context {
             return;
         }
         let fog = self.raster_fog(&rp);
-        let color = fogged(fog, rp.color);
+        let texturing = crate::pipeline::raster_texturing(&self.tex.pipeline_units(), &rp.tex);
+        let color = fogged(fog, texturing.map_or(rp.color, |t| t(rp.color)));
         let fragments = (0..h).flat_map(|j| {
             (0..w).filter_map(move |i| {
                 let byte = bits[j * stride + i / 8];
@@ -363,18 +388,18 @@ impl Context {
         }
         let st = self.pipeline_state();
         let fog = self.raster_fog(&rp);
+        // Texturing with the raster position's coordinates, then fog.
+        let texturing = crate::pipeline::raster_texturing(&self.tex.pipeline_units(), &rp.tex);
+        let shade = |c: [f32; 4]| fogged(fog, texturing.as_ref().map_or(c, |t| t(c)));
         let fragment = move |g: &[f64; 6]| -> (f32, [f32; 4]) {
             match format {
                 // Depth from the image, the colour the raster position's.
-                gl::DEPTH_COMPONENT => (g[4].clamp(0.0, 1.0) as f32, fogged(fog, rp.color)),
+                gl::DEPTH_COMPONENT => (g[4].clamp(0.0, 1.0) as f32, shade(rp.color)),
                 // The index became RGBA through the GL_PIXEL_MAP_I_TO_* maps (whose default,
                 // one entry 0, gives transparent black).
                 _ => (
                     rp.z as f32,
-                    fogged(
-                        fog,
-                        [g[0], g[1], g[2], g[3]].map(|v| v.clamp(0.0, 1.0) as f32),
-                    ),
+                    shade([g[0], g[1], g[2], g[3]].map(|v| v.clamp(0.0, 1.0) as f32)),
                 ),
             }
         };
@@ -449,6 +474,9 @@ impl Context {
 
     /// glGetPixelMap(map): the map's entries; `None` and GL_INVALID_ENUM for another enum.
     pub fn get_pixel_map(&mut self, map: u32) -> Option<Vec<f64>> {
+        if self.refused_in_begin() {
+            return None;
+        }
         match crate::pixels::map_slot(map) {
             Some(k) => Some(self.transfer.maps[k].clone()),
             None => {
@@ -585,8 +613,7 @@ impl Context {
         kind: u32,
         out: &mut [u8],
     ) -> bool {
-        if self.begin.is_some() {
-            self.set_error(gl::INVALID_OPERATION);
+        if self.refused_in_begin() {
             return false;
         }
         if let Err(r) = Layout::new(self.pack, width, height, 1, format, kind) {

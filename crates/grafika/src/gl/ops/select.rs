@@ -112,13 +112,18 @@ pub(super) fn select_buffer(c: &mut Context, size: i32) {
 }
 
 impl Context {
+    /// The render mode now (GL_RENDER, GL_SELECT or GL_FEEDBACK), at any time — glGet of
+    /// GL_RENDER_MODE is refused between glBegin and glEnd.
+    pub fn current_render_mode(&self) -> u32 {
+        self.render_mode
+    }
+
     /// glRenderMode(mode): the number of hit records when leaving selection mode, of values
     /// when leaving feedback mode (−1 if the buffer overflowed), 0 otherwise;
     /// GL_INVALID_OPERATION entering selection or feedback without its buffer, or between
     /// glBegin and glEnd.
     pub fn render_mode(&mut self, mode: u32) -> i32 {
-        if self.begin.is_some() {
-            self.set_error(gl::INVALID_OPERATION);
+        if self.refused_in_begin() {
             return 0;
         }
         if !matches!(mode, gl::RENDER | gl::SELECT | gl::FEEDBACK) {

@@ -299,8 +299,7 @@ fn unit_index(texture: u32) -> Option<usize> {
 impl Context {
     /// glGenTextures(n): `n` names not in use.
     pub fn gen_textures(&mut self, n: i32) -> Vec<u32> {
-        if self.begin.is_some() {
-            self.set_error(gl::INVALID_OPERATION);
+        if self.refused_in_begin() {
             return Vec::new();
         }
         if n < 0 {
@@ -324,8 +323,8 @@ impl Context {
 
     /// glDeleteTextures(names): units that had one bound fall back to the default texture.
     pub fn delete_textures(&mut self, names: &[u32]) {
-        if self.begin.is_some() {
-            return self.set_error(gl::INVALID_OPERATION);
+        if self.refused_in_begin() {
+            return;
         }
         self.derived = None;
         let t = &mut self.tex;
@@ -348,8 +347,7 @@ impl Context {
 
     /// glIsTexture(name): whether it names a texture that has been bound.
     pub fn is_texture(&mut self, name: u32) -> bool {
-        if self.begin.is_some() {
-            self.set_error(gl::INVALID_OPERATION);
+        if self.refused_in_begin() {
             return false;
         }
         name != 0 && self.tex.objects.contains_key(&name)

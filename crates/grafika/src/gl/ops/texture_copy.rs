@@ -262,8 +262,7 @@ impl Context {
         kind: u32,
         out: &mut [u8],
     ) -> bool {
-        if self.begin.is_some() {
-            self.set_error(gl::INVALID_OPERATION);
+        if self.refused_in_begin() {
             return false;
         }
         if matches!(
@@ -274,11 +273,18 @@ impl Context {
             self.set_error(gl::INVALID_ENUM);
             return false;
         }
-        let Some((size, groups)) = self.level_groups(target, level) else {
+        let Some((size, mut groups)) = self.level_groups(target, level) else {
             return false;
         };
         if groups.is_empty() {
             return true;
+        }
+        // A texture's luminance is its red component (OpenGL 1.5 §6.1.4, table 6.1), not
+        // glReadPixels' R + G + B.
+        if matches!(format, gl::LUMINANCE | gl::LUMINANCE_ALPHA) {
+            for g in &mut groups {
+                (g[1], g[2]) = (0.0, 0.0);
+            }
         }
         self.pack_groups(size, format, kind, &groups, out)
     }

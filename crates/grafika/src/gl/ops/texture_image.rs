@@ -6,7 +6,7 @@
 use crate::gl::consts as gl;
 use crate::gl::texturing::image_target;
 use crate::gl::{Context, Op};
-use crate::pixels::{Layout, Store};
+use crate::pixels::{Groups, Layout, Store};
 use crate::texture::{Base, Image};
 
 /// The largest 1D and 2D texture side (GL_MAX_TEXTURE_SIZE).
@@ -87,11 +87,7 @@ pub(in crate::gl) fn unpack_image(
     kind: &mut u32,
     data: &mut Vec<u8>,
 ) {
-    if matches!(
-        *format,
-        gl::DEPTH_COMPONENT | gl::STENCIL_INDEX | gl::COLOR_INDEX
-    ) || size.iter().any(|&n| n <= 0)
-    {
+    if matches!(*format, gl::DEPTH_COMPONENT | gl::STENCIL_INDEX) || size.iter().any(|&n| n <= 0) {
         return;
     }
     let Ok(layout) = Layout::new(unpack, size[0], size[1], size[2], *format, *kind) else {
@@ -101,6 +97,15 @@ pub(in crate::gl) fn unpack_image(
         data.clear(); // too short: the call says GL_INVALID_OPERATION
         return;
     };
+    if *format == gl::COLOR_INDEX {
+        // The indices as floats: the maps that make them RGBA apply when the call executes.
+        *data = groups
+            .iter()
+            .flat_map(|g| (g[5] as f32).to_ne_bytes())
+            .collect();
+        *kind = gl::FLOAT;
+        return;
+    }
     *data = groups
         .iter()
         .flat_map(|g| [g[0], g[1], g[2], g[3]].map(|v| (v as f32).to_ne_bytes()))
@@ -133,10 +138,12 @@ pub(super) fn max_side(k: usize) -> i32 {
     }
 }
 
-/// Whether `n` (border excluded) is a valid texture side of target index `k`: 0 or a power of
-/// two up to the maximum.
-fn valid_side(n: i32, k: usize) -> bool {
-    n == 0 || (n > 0 && n <= max_side(k) && (n as u32).is_power_of_two())
+/// Whether `n` (border excluded) is a valid side of level `level` of target index `k`: 0 or
+/// a power of two up to the maximum halved once per level (§3.8.1: a level-l image is at
+/// most 2^(k−l) wide).
+fn valid_side(n: i32, k: usize, level: i32) -> bool {
+    let most = max_side(k) >> level.clamp(0, 31);
+    n == 0 || (n > 0 && n <= most && (n as u32).is_power_of_two())
 }
 
 /// The levels a texture of target index `k` may have: 0 to log₂ of the largest side.
@@ -193,10 +200,20 @@ impl Context {
         let inner: Vec<i32> = (0..3)
             .map(|i| if i < dims { a.size[i] - 2 * border } else { 1 })
             .collect();
-        if !(0..=1).contains(&border)
-            || !valid_level(a.level, k)
-            || a.size.iter().any(|&n| n < 0)
-            || !inner.iter().take(dims).all(|&n| valid_side(n, k))
+        // Bad arguments are errors for a proxy too; a size the GL cannot have (not a power of
+        // two, too large for the level) only empties the proxy (§3.8.1).
+        if !(0..=1).contains(&border) || !valid_level(a.level, k) || a.size.iter().any(|&n| n < 0) {
+            return self.set_error(gl::INVALID_VALUE);
+        }
+        let full = [a.size[0], a.size[1].max(1), a.size[2].max(1)];
+        let (format, kind) = (a.format, a.kind);
+        if let Err(r) = Layout::new(self.unpack, full[0], full[1], full[2], format, kind) {
+            return self.set_error(r.gl_error());
+        }
+        if matches!(format, gl::DEPTH_COMPONENT | gl::STENCIL_INDEX) {
+            return self.set_error(gl::INVALID_ENUM);
+        }
+        if !inner.iter().take(dims).all(|&n| valid_side(n, k, a.level))
             || (k == 3 && inner[0] != inner[1])
         {
             if proxy {
@@ -204,17 +221,6 @@ impl Context {
                 return;
             }
             return self.set_error(gl::INVALID_VALUE);
-        }
-        let full = [a.size[0], a.size[1].max(1), a.size[2].max(1)];
-        let (format, kind) = (a.format, a.kind);
-        if matches!(
-            format,
-            gl::DEPTH_COMPONENT | gl::STENCIL_INDEX | gl::COLOR_INDEX
-        ) {
-            return self.set_error(gl::INVALID_ENUM);
-        }
-        if let Err(r) = Layout::new(self.unpack, full[0], full[1], full[2], format, kind) {
-            return self.set_error(r.gl_error());
         }
         let empty = inner.iter().take(dims).any(|&n| n == 0);
         let level = a.level as usize;
@@ -229,10 +235,25 @@ impl Context {
                     let Some(layout) = canonical(full) else {
                         return self.set_error(gl::INVALID_VALUE);
                     };
-                    if data.len() < layout.extent() {
-                        return self.set_error(gl::INVALID_OPERATION);
-                    }
-                    let all: Vec<[f64; 4]> = groups(data).map(|g| self.transfer.color(g)).collect();
+                    let all: Vec<[f64; 4]> = if format == gl::COLOR_INDEX {
+                        // Colour indices, made RGBA by the GL_PIXEL_MAP_I_TO_* maps.
+                        if data.len() < layout.extent() / 4 {
+                            return self.set_error(gl::INVALID_OPERATION);
+                        }
+                        data.chunks_exact(4)
+                            .map(|b| {
+                                let mut g = [0.0; 6];
+                                g[5] = f64::from(f32::from_ne_bytes([b[0], b[1], b[2], b[3]]));
+                                self.transfer.apply(Groups::Index, &mut g);
+                                [g[0], g[1], g[2], g[3]]
+                            })
+                            .collect()
+                    } else {
+                        if data.len() < layout.extent() {
+                            return self.set_error(gl::INVALID_OPERATION);
+                        }
+                        groups(data).map(|g| self.transfer.color(g)).collect()
+                    };
                     // The border texels are dropped (as Mesa drops them).
                     let (fw, fh) = (full[0] as usize, full[1] as usize);
                     let b = border as usize;
@@ -295,9 +316,41 @@ impl Context {
         if !valid_level(a.level, k) {
             return self.set_error(gl::INVALID_VALUE);
         }
-        let data: Vec<[f64; 4]> = groups(&a.data).map(|g| self.transfer.color(g)).collect();
         let at = (k, face, a.level);
+        if a.data.is_empty() {
+            // No pixels (a C null pointer): checked as the call would be, nothing written, as
+            // Mesa does.
+            self.texel_block_ok(at, a.offset, size, dims);
+            return;
+        }
+        let data: Vec<[f64; 4]> = groups(&a.data).map(|g| self.transfer.color(g)).collect();
         self.write_texels(at, a.offset, size, dims, |i| data.get(i).copied());
+    }
+
+    /// Whether the `size` block at `offset` lies in the image `(k, face, level)` of the bound
+    /// texture: GL_INVALID_OPERATION (and `false`) for a level not specified, GL_INVALID_VALUE
+    /// for a block outside it.
+    fn texel_block_ok(
+        &mut self,
+        (k, face, level): (usize, usize, i32),
+        offset: [i32; 3],
+        size: [i32; 3],
+        dims: usize,
+    ) -> bool {
+        let Some(img) = self.tex.bound(self.tex.active, k).image(level as u32, face) else {
+            self.set_error(gl::INVALID_OPERATION);
+            return false;
+        };
+        let extent = [img.width, img.height, img.depth].map(i64::from);
+        let inside = (0..3).all(|i| {
+            let (o, n) = (i64::from(offset[i]), i64::from(size[i]));
+            let (o, n) = if i < dims { (o, n) } else { (0, 1) };
+            o >= 0 && n >= 0 && o + n <= extent[i]
+        });
+        if !inside {
+            self.set_error(gl::INVALID_VALUE);
+        }
+        inside
     }
 
     /// Writes the `size` block of the image `(k, face, level)` — the level of a face of the
@@ -312,17 +365,8 @@ impl Context {
         dims: usize,
         texel: impl Fn(usize) -> Option<[f64; 4]>,
     ) {
-        let Some(img) = self.tex.bound(self.tex.active, k).image(level as u32, face) else {
-            return self.set_error(gl::INVALID_OPERATION);
-        };
-        let extent = [img.width, img.height, img.depth].map(i64::from);
-        let inside = (0..3).all(|i| {
-            let (o, n) = (i64::from(offset[i]), i64::from(size[i]));
-            let (o, n) = if i < dims { (o, n) } else { (0, 1) };
-            o >= 0 && n >= 0 && o + n <= extent[i]
-        });
-        if !inside {
-            return self.set_error(gl::INVALID_VALUE);
+        if !self.texel_block_ok((k, face, level), offset, size, dims) {
+            return;
         }
         let n = size.map(|v| v as usize);
         if n.iter().product::<usize>() == 0 {

@@ -32,8 +32,8 @@ fn feedback_errors_and_state() {
     assert_eq!(c.get_error(), gl::INVALID_OPERATION, "in feedback mode");
     c.begin(gl::POINTS);
     c.pass_through(1.0);
-    assert_eq!(c.get_error(), gl::INVALID_OPERATION, "inside glBegin");
     c.end();
+    assert_eq!(c.get_error(), gl::INVALID_OPERATION, "inside glBegin");
     // Nothing is drawn, glClear included.
     c.clear_color(1.0, 0.0, 0.0, 1.0);
     c.clear(gl::COLOR_BUFFER_BIT);
@@ -175,4 +175,29 @@ fn raster_tokens_and_raster_texture_coordinates() {
     assert_eq!(v[0], gl::COPY_PIXEL_TOKEN as f32);
     assert_eq!(v[1..3], [4.0, 5.0]);
     assert_eq!(v[8..], [0.5, 1.5, 0.0, 1.0]);
+}
+
+/// A triangle of no area is reported while culling is off (piglit's rendermode-feedback draws
+/// one), and not once culling is on.
+#[test]
+fn a_triangle_of_no_area_is_reported_unless_culled() {
+    for cull in [false, true] {
+        let mut c = feedback_ctx(gl::GL_2D);
+        if cull {
+            c.enable(gl::CULL_FACE);
+        }
+        c.begin(gl::TRIANGLES);
+        for (x, y) in [(1.0, 2.0), (3.0, 4.0), (5.0, 6.0)] {
+            c.vertex2(x, y);
+        }
+        c.end();
+        let n = c.render_mode(gl::RENDER);
+        assert_eq!(n, if cull { 0 } else { 2 + 3 * 2 }, "cull {cull}");
+        if !cull {
+            assert_eq!(
+                c.feedback_values()[..8],
+                [gl::POLYGON_TOKEN as f32, 3.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0]
+            );
+        }
+    }
 }

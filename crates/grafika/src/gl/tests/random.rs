@@ -272,6 +272,9 @@ fn every_table_entry_is_called() {
                     _ => {}
                 }
                 c.call(op.clone());
+                if c.begin.is_some() {
+                    c.end(); // glGetError is refused inside glBegin/glEnd
+                }
                 let e = c.get_error();
                 assert!(
                     [

@@ -142,8 +142,8 @@ fn attribute_stacks_overflow_underflow_and_restore_only_their_groups() {
     // Not between glBegin and glEnd.
     c.begin(gl::POINTS);
     c.push_attrib(gl::ALL_ATTRIB_BITS);
-    assert_eq!(c.get_error(), gl::INVALID_OPERATION);
     c.end();
+    assert_eq!(c.get_error(), gl::INVALID_OPERATION);
     assert_eq!(c.get_integerv(gl::ATTRIB_STACK_DEPTH), [0]);
 }
 

@@ -372,6 +372,17 @@ fn get_tex_image_reads_levels_back() {
         out,
         [255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 255, 255]
     );
+    // Read as luminance, an RGBA texture gives its red (not R + G + B as glReadPixels;
+    // piglit's getteximage-luminance).
+    let mut lum = [7u8; 4];
+    assert!(c.get_tex_image_into(
+        gl::TEXTURE_2D,
+        0,
+        gl::LUMINANCE,
+        gl::UNSIGNED_BYTE,
+        &mut lum
+    ));
+    assert_eq!(lum, [255, 0, 0, 255]);
     // A luminance-alpha texture reads back as (L, 0, 0, A) (table 6.1).
     c.tex_image_2d(
         gl::TEXTURE_2D,
@@ -520,4 +531,151 @@ fn huge_copies_are_refused_before_the_framebuffer_is_read() {
     assert_eq!(c.get_error(), gl::INVALID_VALUE, "outside the level");
     c.copy_tex_sub_image_2d(gl::TEXTURE_2D, 0, 8, 8, 0, 0, 8, 8);
     assert_eq!(c.get_error(), gl::NO_ERROR);
+}
+
+/// A level-l image is at most GL_MAX_TEXTURE_SIZE / 2^l on a side (piglit's
+/// max-texture-size-level).
+#[test]
+fn each_level_halves_the_largest_side() {
+    let mut c = ctx();
+    let max = c.get_integerv(gl::MAX_TEXTURE_SIZE)[0];
+    for (level, w, h, want) in [
+        (0, max, 1, gl::NO_ERROR),
+        (0, 1, max, gl::NO_ERROR),
+        (1, max, 1, gl::INVALID_VALUE),
+        (1, max / 2, 1, gl::NO_ERROR),
+        (2, 1, max / 2, gl::INVALID_VALUE),
+        (11, 1, 1, gl::NO_ERROR),
+    ] {
+        c.tex_image_2d(
+            gl::TEXTURE_2D,
+            level,
+            4,
+            w,
+            h,
+            0,
+            gl::RGBA,
+            gl::UNSIGNED_BYTE,
+            None,
+        );
+        assert_eq!(c.get_error(), want, "level {level}, {w} × {h}");
+    }
+}
+
+/// A proxy answers bad arguments with the error and keeps its image; only a size the GL
+/// cannot have empties it (piglit's proxy-texture).
+#[test]
+fn proxies_keep_their_image_on_errors() {
+    let mut c = ctx();
+    let proxy_width = |c: &mut Context| {
+        c.get_tex_level_parameteriv(gl::PROXY_TEXTURE_2D, 0, gl::TEXTURE_WIDTH)[0]
+    };
+    let proxy = |c: &mut Context, level: i32, w: i32, border: i32, format: u32, kind: u32| {
+        c.tex_image_2d(
+            gl::PROXY_TEXTURE_2D,
+            level,
+            4,
+            w,
+            8,
+            border,
+            format,
+            kind,
+            None,
+        );
+        c.get_error()
+    };
+    assert_eq!(proxy(&mut c, 0, 8, 0, gl::RGBA, gl::FLOAT), gl::NO_ERROR);
+    assert_eq!(proxy_width(&mut c), 8);
+    for (level, w, border, format, kind, want) in [
+        (5555, 8, 0, gl::RGBA, gl::FLOAT, gl::INVALID_VALUE),
+        (0, -8, 0, gl::RGBA, gl::FLOAT, gl::INVALID_VALUE),
+        (0, 8, 2, gl::RGBA, gl::FLOAT, gl::INVALID_VALUE),
+        (
+            0,
+            8,
+            0,
+            gl::DEPTH_COMPONENT,
+            gl::UNSIGNED_INT_8_8_8_8,
+            gl::INVALID_OPERATION,
+        ),
+    ] {
+        assert_eq!(proxy(&mut c, level, w, border, format, kind), want);
+        assert_eq!(
+            proxy_width(&mut c),
+            8,
+            "level {level}, width {w}, border {border}"
+        );
+    }
+    assert_eq!(
+        proxy(&mut c, 0, 1 << 20, 0, gl::RGBA, gl::FLOAT),
+        gl::NO_ERROR
+    );
+    assert_eq!(proxy_width(&mut c), 0, "too large: emptied");
+}
+
+/// glTexSubImage without pixels (a C null pointer) is checked as the call and writes nothing;
+/// a level never specified is GL_INVALID_OPERATION (piglit's teximage-errors).
+#[test]
+fn sub_images_without_pixels_are_only_checked() {
+    let mut c = ctx();
+    c.tex_image_2d(gl::TEXTURE_2D, 0, 4, 16, 16, 0, gl::RGBA, gl::FLOAT, None);
+    let sub = |c: &mut Context, level: i32, at: i32, n: i32| {
+        c.tex_sub_image_2d_call(TexSubImage {
+            target: gl::TEXTURE_2D,
+            level,
+            offset: [at, at, 0],
+            size: [n, n, 1],
+            format: gl::RGBA,
+            kind: gl::FLOAT,
+            data: Vec::new(),
+        });
+        c.get_error()
+    };
+    assert_eq!(sub(&mut c, 0, 0, 8), gl::NO_ERROR);
+    assert_eq!(sub(&mut c, 0, 6, 100), gl::INVALID_VALUE);
+    assert_eq!(
+        sub(&mut c, 1, 0, 8),
+        gl::INVALID_OPERATION,
+        "level 1 was never specified"
+    );
+}
+
+/// glDrawPixels' and glBitmap's fragments are textured with the raster position's
+/// coordinates (piglit's draw-pixel-with-texture): a red texture modulating the image.
+#[test]
+fn pixel_rectangles_and_bitmaps_are_textured() {
+    let mut c = ctx();
+    c.pixel_store(gl::UNPACK_ALIGNMENT, 1);
+    let red: Vec<u8> = [1.0f32, 0.0, 0.0, 1.0]
+        .repeat(4)
+        .iter()
+        .flat_map(|v| v.to_ne_bytes())
+        .collect();
+    c.tex_image_2d(
+        gl::TEXTURE_2D,
+        0,
+        4,
+        2,
+        2,
+        0,
+        gl::RGBA,
+        gl::FLOAT,
+        Some(&red),
+    );
+    c.tex_parameteri(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, gl::NEAREST as i32);
+    c.enable(gl::TEXTURE_2D);
+    c.window_pos3(0.0, 0.0, 0.0);
+    c.draw_pixels(1, 1, gl::RGBA, gl::UNSIGNED_BYTE, vec![51, 255, 0, 255]);
+    assert_eq!(
+        c.read_pixels(0, 0, 1, 1, gl::RGBA, gl::UNSIGNED_BYTE),
+        Some(vec![51, 0, 0, 255])
+    );
+    c.color3(0.0, 1.0, 1.0);
+    c.window_pos3(2.0, 0.0, 0.0);
+    c.bitmap(1, 1, 0.0, 0.0, 0.0, 0.0, vec![0x80]);
+    assert_eq!(
+        c.read_pixels(2, 0, 1, 1, gl::RGBA, gl::UNSIGNED_BYTE),
+        Some(vec![0, 0, 0, 255]),
+        "cyan modulated by red"
+    );
 }

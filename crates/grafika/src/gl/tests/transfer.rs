@@ -126,3 +126,37 @@ fn lists_and_the_attribute_stack() {
     assert_eq!(c.get_integerv(gl::PIXEL_MAP_R_TO_R_SIZE), [1]);
     assert_eq!(c.get_booleanv(gl::MAP_COLOR), [false]);
 }
+
+/// A texture image of colour indices (piglit's read-pixels-after-display-list: a GL_BITMAP of
+/// GL_COLOR_INDEX) becomes RGBA through the GL_PIXEL_MAP_I_TO_* maps when the call executes —
+/// a list keeps the indices, so a map changed before glCallList applies.
+#[test]
+fn colour_index_textures_go_through_the_index_maps() {
+    let mut c = pixel_ctx();
+    c.pixel_map(gl::PIXEL_MAP_I_TO_R, vec![0.0, 1.0]);
+    c.pixel_map(gl::PIXEL_MAP_I_TO_B, vec![1.0, 0.0]);
+    let red_of = |c: &mut Context| {
+        let mut out = vec![0u8; 8];
+        assert!(c.get_tex_image_into(gl::TEXTURE_2D, 0, gl::RGBA, gl::UNSIGNED_BYTE, &mut out));
+        [out[0], out[2], out[4], out[6]]
+    };
+    // One row of a bitmap: bits 1, 0 (most significant first).
+    c.new_list(1, gl::COMPILE_AND_EXECUTE);
+    c.tex_image_2d(
+        gl::TEXTURE_2D,
+        0,
+        gl::RGBA as i32,
+        2,
+        1,
+        0,
+        gl::COLOR_INDEX,
+        gl::BITMAP,
+        Some(&[0b1000_0000]),
+    );
+    c.end_list();
+    assert_eq!(c.get_error(), gl::NO_ERROR);
+    assert_eq!(red_of(&mut c), [255, 0, 0, 255], "(r, b) of each texel");
+    c.pixel_map(gl::PIXEL_MAP_I_TO_R, vec![0.0, 0.0]);
+    c.call_list(1);
+    assert_eq!(red_of(&mut c), [0, 0, 0, 255]);
+}

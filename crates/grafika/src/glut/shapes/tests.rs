@@ -73,5 +73,6 @@ fn bad_sizes_draw_nothing_in_bounded_time() {
     // Inside glBegin/glEnd a shape's draw calls are errors, as freeglut's would be.
     c.begin(gl::TRIANGLES);
     c.glut_solid_octahedron();
+    c.end();
     assert_eq!(c.get_error(), gl::INVALID_OPERATION);
 }

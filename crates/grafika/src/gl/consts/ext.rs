@@ -1,0 +1,45 @@
+//! The enumerants of the extensions beyond OpenGL 1.3's that grafika advertises, as glext.h
+//! defines them (the values of their later core forms).
+#![allow(missing_docs)]
+
+// GL_ARB_vertex_buffer_object (core in OpenGL 1.5).
+pub const ARRAY_BUFFER: u32 = 0x8892;
+pub const ELEMENT_ARRAY_BUFFER: u32 = 0x8893;
+pub const ARRAY_BUFFER_BINDING: u32 = 0x8894;
+pub const ELEMENT_ARRAY_BUFFER_BINDING: u32 = 0x8895;
+pub const VERTEX_ARRAY_BUFFER_BINDING: u32 = 0x8896;
+pub const NORMAL_ARRAY_BUFFER_BINDING: u32 = 0x8897;
+pub const COLOR_ARRAY_BUFFER_BINDING: u32 = 0x8898;
+pub const INDEX_ARRAY_BUFFER_BINDING: u32 = 0x8899;
+pub const TEXTURE_COORD_ARRAY_BUFFER_BINDING: u32 = 0x889A;
+pub const EDGE_FLAG_ARRAY_BUFFER_BINDING: u32 = 0x889B;
+pub const BUFFER_SIZE: u32 = 0x8764;
+pub const BUFFER_USAGE: u32 = 0x8765;
+pub const READ_ONLY: u32 = 0x88B8;
+pub const WRITE_ONLY: u32 = 0x88B9;
+pub const READ_WRITE: u32 = 0x88BA;
+pub const BUFFER_ACCESS: u32 = 0x88BB;
+pub const BUFFER_MAPPED: u32 = 0x88BC;
+pub const BUFFER_MAP_POINTER: u32 = 0x88BD;
+pub const STREAM_DRAW: u32 = 0x88E0;
+pub const STREAM_READ: u32 = 0x88E1;
+pub const STREAM_COPY: u32 = 0x88E2;
+pub const STATIC_DRAW: u32 = 0x88E4;
+pub const STATIC_READ: u32 = 0x88E5;
+pub const STATIC_COPY: u32 = 0x88E6;
+pub const DYNAMIC_DRAW: u32 = 0x88E8;
+pub const DYNAMIC_READ: u32 = 0x88E9;
+pub const DYNAMIC_COPY: u32 = 0x88EA;
+
+// The texture level queries of GL_ARB_depth_texture and GL_EXT_packed_depth_stencil.
+pub const TEXTURE_DEPTH_SIZE: u32 = 0x884A;
+pub const TEXTURE_STENCIL_SIZE: u32 = 0x88F1;
+
+// OpenGL 1.3's generic compressed internal formats (ARB_texture_compression), which grafika
+// stores uncompressed as the specification allows.
+pub const COMPRESSED_ALPHA: u32 = 0x84E9;
+pub const COMPRESSED_LUMINANCE: u32 = 0x84EA;
+pub const COMPRESSED_LUMINANCE_ALPHA: u32 = 0x84EB;
+pub const COMPRESSED_INTENSITY: u32 = 0x84EC;
+pub const COMPRESSED_RGB: u32 = 0x84ED;
+pub const COMPRESSED_RGBA: u32 = 0x84EE;
