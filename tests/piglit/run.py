@@ -7,7 +7,8 @@ per test for both, and the totals. Needs piglit, xvfb and `cargo xtask gl` (run 
 
 With --check FILE (what `cargo xtask piglit` and CI run): grafika only, each result compared
 with FILE, the expected results — every test FILE does not list must pass, every listed one
-must give its listed result; any change is printed and the exit status is 1. With
+must give its listed result (one listed as timing out may pass on a faster machine); any
+change is printed and the exit status is 1. With
 --write-expected FILE the list is written from a run (the reasons of the tests already listed
 kept, a skip's reason taken from what piglit printed, a new failure's marked "reason?").
 
@@ -19,6 +20,7 @@ import concurrent.futures
 import gzip
 import os
 import re
+import signal
 import subprocess
 import sys
 import xml.etree.ElementTree as ET
@@ -59,15 +61,21 @@ def run_one(argv, grafika):
     if not os.path.exists(exe):
         return "missing", ""
     cmd = ["xvfb-run", "-a", "-s", "-screen 0 1024x768x24", exe] + argv[1:] + ["-auto"]
+    # Its own session, so that a test that times out is killed with its X server (killing
+    # xvfb-run alone leaves the test binary running).
+    p = subprocess.Popen(cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                         text=True, start_new_session=True)
     try:
-        p = subprocess.run(cmd, env=env, capture_output=True, text=True, timeout=60)
+        stdout, stderr = p.communicate(timeout=60)
     except subprocess.TimeoutExpired:
+        os.killpg(p.pid, signal.SIGKILL)
+        p.communicate()
         return "timeout", "runs longer than 60 s"
-    text = p.stdout + p.stderr
+    text = stdout + stderr
     lines = [l.strip() for l in text.splitlines() if l.strip() and "PIGLIT:" not in l]
     why = [l for l in lines if re.search(r"requires|Requested|not supported|Failed to create", l)]
     note = (why or lines or [""])[-1]
-    results = re.findall(r'PIGLIT: \{"result": "(\w+)"', p.stdout)
+    results = re.findall(r'PIGLIT: \{"result": "(\w+)"', stdout)
     if results:
         return results[-1], note
     result = "crash" if p.returncode not in (0, 1) else ("fail" if p.returncode == 1 else "skip")
@@ -168,7 +176,8 @@ def main():
         changes = []
         for n, (r, note) in sorted(zip(names, ours)):
             want = expected.get(n, ("pass", ""))[0]
-            if r != want:
+            # A test listed as timing out may finish in time on a faster machine.
+            if r != want and not (want == "timeout" and r == "pass"):
                 changes.append(f"{n}: {r} (expected {want}){': ' + note if note else ''}")
         passed = sum(1 for r, _ in ours if r == "pass")
         print(f"piglit on grafika: {passed} of {len(ours)} pass; {len(changes)} change(s) from "
