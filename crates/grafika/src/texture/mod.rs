@@ -580,10 +580,10 @@ impl Texture {
         let (w, h) = (img.width, img.height);
         let (u, v) = (wrapped_u(s, w, p.wrap[0]), wrapped_u(t, h, p.wrap[1]));
         let row = i64::from(w);
-        let border = img.base.border(p.border);
+        // The border colour only where a texel lies beyond the image: no work per sample.
         let fetch = |i: Option<i64>, j: Option<i64>| match (i, j) {
             (Some(i), Some(j)) => img.texels[(j * row + i) as usize],
-            _ => border,
+            _ => img.base.border(p.border),
         };
         if filter == Filter::Nearest {
             let i = index(Self::nearest(u, w, p.wrap[0]), w, p.wrap[0]);
@@ -613,7 +613,6 @@ impl Texture {
         for a in 0..axes {
             u[a] = wrapped_u(str[a], sizes[a], p.wrap[a]);
         }
-        let border = img.base.border(p.border);
         let fetch = |ijk: [i64; 3]| -> [f32; 4] {
             let mut at = [0i64; 3];
             for a in 0..3 {
@@ -623,7 +622,7 @@ impl Texture {
                 }
                 match index(ijk[a], sizes[a], p.wrap[a]) {
                     Some(i) => at[a] = i,
-                    None => return border,
+                    None => return img.base.border(p.border),
                 }
             }
             img.texel(at[0], at[1], at[2])

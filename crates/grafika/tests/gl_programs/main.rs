@@ -51,6 +51,26 @@ pub(crate) const COMPARISONS: [u32; 8] = [
     gl::ALWAYS,
 ];
 
+/// A 16 × 16 RGBA byte image bound as texture `name` (GL_TEXTURE_2D), both filters `filter`:
+/// glBindTexture, glTexParameteri ×2, glTexImage2D — as the C programs write it.
+pub(crate) fn rgba_texture_16(c: &mut Context, name: u32, filter: u32, texels: &[u8]) {
+    c.bind_texture(gl::TEXTURE_2D, name);
+    c.tex_parameteri(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, filter as i32);
+    c.tex_parameteri(gl::TEXTURE_2D, gl::TEXTURE_MAG_FILTER, filter as i32);
+    let rgba = gl::RGBA as i32;
+    c.tex_image_2d(
+        gl::TEXTURE_2D,
+        0,
+        rgba,
+        16,
+        16,
+        0,
+        gl::RGBA,
+        gl::UNSIGNED_BYTE,
+        Some(texels),
+    );
+}
+
 /// glMatrixMode(GL_PROJECTION); glLoadIdentity(); gluOrtho2D(l, r, b, t).
 pub(crate) fn project_2d(c: &mut Context, l: f64, r: f64, b: f64, t: f64) {
     c.matrix_mode(gl::PROJECTION);

@@ -19,21 +19,7 @@ fn separate_specular_colour_matches_mesa() {
         c.material(gl::FRONT_AND_BACK, gl::SPECULAR, [1.0; 4]);
         c.material(gl::FRONT_AND_BACK, gl::SHININESS, [20.0, 0.0, 0.0, 0.0]);
         let tex = c.gen_textures(1);
-        c.bind_texture(gl::TEXTURE_2D, tex[0]);
-        c.tex_parameteri(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, gl::LINEAR as i32);
-        c.tex_parameteri(gl::TEXTURE_2D, gl::TEXTURE_MAG_FILTER, gl::LINEAR as i32);
-        let rgba = gl::RGBA as i32;
-        c.tex_image_2d(
-            gl::TEXTURE_2D,
-            0,
-            rgba,
-            16,
-            16,
-            0,
-            gl::RGBA,
-            gl::UNSIGNED_BYTE,
-            Some(&texels),
-        );
+        rgba_texture_16(c, tex[0], gl::LINEAR, &texels);
         c.tex_envi(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::MODULATE as i32);
         c.matrix_mode(gl::PROJECTION);
         c.load_identity();

@@ -13,21 +13,7 @@ fn textured_lines_and_points_match_mesa() {
         c.clear_color(0.1, 0.1, 0.15, 1.0);
         c.clear(gl::COLOR_BUFFER_BIT);
         let tex = c.gen_textures(2);
-        c.bind_texture(gl::TEXTURE_2D, tex[0]);
-        c.tex_parameteri(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, gl::NEAREST as i32);
-        c.tex_parameteri(gl::TEXTURE_2D, gl::TEXTURE_MAG_FILTER, gl::NEAREST as i32);
-        let rgba = gl::RGBA as i32;
-        c.tex_image_2d(
-            gl::TEXTURE_2D,
-            0,
-            rgba,
-            16,
-            16,
-            0,
-            gl::RGBA,
-            gl::UNSIGNED_BYTE,
-            Some(&texels),
-        );
+        rgba_texture_16(c, tex[0], gl::NEAREST, &texels);
         c.tex_envi(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::MODULATE as i32);
         c.enable(gl::TEXTURE_2D);
         project_2d(c, 0.0, 250.0, 0.0, 100.0);

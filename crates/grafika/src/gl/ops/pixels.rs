@@ -8,6 +8,8 @@ use crate::gl::{Context, Op, RasterPos};
 use crate::math::vec4;
 use crate::pixels::{Layout, Store};
 
+mod read;
+
 /// glRasterPos.
 pub(super) fn raster_pos(c: &mut Context, x: f64, y: f64, z: f64, w: f64) {
     c.set_raster_pos(x, y, z, w);
@@ -196,7 +198,7 @@ pub(super) fn unpack_rows(c: &Context, op: &mut Op) {
 
 /// The largest rectangle glReadPixels and glCopyPixels will buffer (2²⁶ pixels, 256 MiB of
 /// RGBA); beyond it they set GL_OUT_OF_MEMORY instead of trying.
-const MAX_RECT_PIXELS: usize = 1 << 26;
+pub(super) const MAX_RECT_PIXELS: usize = 1 << 26;
 
 /// Mesa's tolerance for a raster position a rounding error below a pixel edge.
 const EDGE_EPSILON: f64 = 1e-4;
@@ -452,7 +454,7 @@ impl Context {
 
     /// The values `at(framebuffer, index)` of the `w` × `h` rectangle at (x, y), bottom row
     /// first; the default outside the window.
-    fn read_buffer_rect<T: Copy + Default>(
+    pub(super) fn read_buffer_rect<T: Copy + Default>(
         &self,
         x: i32,
         y: i32,
@@ -571,113 +573,6 @@ impl Context {
         if !ok {
             self.set_error(gl::INVALID_VALUE);
         }
-    }
-
-    /// glReadPixels(x, y, width, height, format, type): the rectangle of the colour, depth or
-    /// stencil buffer packed as GL_PACK_* says ([`Layout::pack`]) into a buffer of
-    /// [`Layout::extent`] bytes (zero where the layout skips or pads); pixels outside the
-    /// window read as zero. `None` (and the error flag) for bad arguments or inside
-    /// glBegin/glEnd.
-    pub fn read_pixels(
-        &mut self,
-        x: i32,
-        y: i32,
-        width: i32,
-        height: i32,
-        format: u32,
-        kind: u32,
-    ) -> Option<Vec<u8>> {
-        let n = self
-            .image_bytes(width, height, format, kind, true)
-            .unwrap_or(0);
-        if n > 4 * MAX_RECT_PIXELS {
-            self.set_error(gl::OUT_OF_MEMORY);
-            return None;
-        }
-        let mut out = vec![0u8; n];
-        self.read_pixels_into(x, y, width, height, format, kind, &mut out)
-            .then_some(out)
-    }
-
-    /// glReadPixels into client memory `out` (at least [`Context::image_bytes`] long, as the
-    /// C ABI provides it): the bytes the layout skips or pads keep their values. `false` (and
-    /// the error flag) for bad arguments.
-    #[allow(clippy::too_many_arguments)]
-    pub fn read_pixels_into(
-        &mut self,
-        x: i32,
-        y: i32,
-        width: i32,
-        height: i32,
-        format: u32,
-        kind: u32,
-        out: &mut [u8],
-    ) -> bool {
-        if self.refused_in_begin() {
-            return false;
-        }
-        if let Err(r) = Layout::new(self.pack, width, height, 1, format, kind) {
-            self.set_error(r.gl_error());
-            return false;
-        }
-        // An RGBA framebuffer has no colour indices to read.
-        if format == gl::COLOR_INDEX {
-            self.set_error(gl::INVALID_OPERATION);
-            return false;
-        }
-        let (w, h) = (width as usize, height as usize);
-        if w.saturating_mul(h) > MAX_RECT_PIXELS {
-            self.set_error(gl::OUT_OF_MEMORY);
-            return false;
-        }
-        let fw = self.width;
-        let mut groups = Vec::with_capacity(w * h);
-        for j in 0..h {
-            for i in 0..w {
-                let (px, py) = (x.saturating_add(i as i32), y.saturating_add(j as i32));
-                let mut g = [0.0f64; 6];
-                if let Some(p) = self.fb.color.get(px, py) {
-                    let k = (py * fw + px) as usize;
-                    g = [
-                        f64::from(p.r) / 255.0,
-                        f64::from(p.g) / 255.0,
-                        f64::from(p.b) / 255.0,
-                        f64::from(p.a) / 255.0,
-                        f64::from(self.fb.depth[k]),
-                        f64::from(self.fb.stencil.get(k).copied().unwrap_or(0)),
-                    ];
-                }
-                groups.push(g);
-            }
-        }
-        self.transfer
-            .apply_all(crate::pixels::Groups::of_format(format), &mut groups);
-        self.pack_groups([width, height, 1], format, kind, &groups, out)
-    }
-
-    /// Packs `groups` (a `size` image, row by row) into client memory `out` as `format` and
-    /// `kind` under the GL_PACK_* settings: what glReadPixels and glGetTexImage share. `false`
-    /// with the GL error for arguments refused or memory too short.
-    pub(in crate::gl) fn pack_groups(
-        &mut self,
-        size: [i32; 3],
-        format: u32,
-        kind: u32,
-        groups: &[[f64; 6]],
-        out: &mut [u8],
-    ) -> bool {
-        let layout = match Layout::new(self.pack, size[0], size[1], size[2], format, kind) {
-            Ok(l) => l,
-            Err(r) => {
-                self.set_error(r.gl_error());
-                return false;
-            }
-        };
-        if !layout.pack(groups, out) {
-            self.set_error(gl::INVALID_VALUE);
-            return false;
-        }
-        true
     }
 
     /// The colour buffer's `w` × `h` rectangle at (x, y) as tight RGBA bytes, bottom row
