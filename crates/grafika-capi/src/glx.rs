@@ -91,9 +91,9 @@ fn drawable_size(dpy: *mut Display, d: c_ulong) -> Option<(u32, u32)> {
     (ok != 0 && w > 0 && h > 0).then_some((w.min(MAX_SIDE), h.min(MAX_SIDE)))
 }
 
-/// Puts the context's picture into its drawable (nothing for a pbuffer).
-fn present(g: &GlxContext) {
-    let (Some(x), Some(c)) = (x(), g.context.as_ref()) else {
+/// Puts the context's front buffer into its drawable (nothing for a pbuffer).
+fn present(g: &mut GlxContext) {
+    let (Some(x), Some(c)) = (x(), g.context.as_mut()) else {
         return;
     };
     if g.drawable == 0
@@ -104,7 +104,7 @@ fn present(g: &GlxContext) {
     {
         return;
     }
-    let picture = c.picture();
+    let picture = c.front_buffer();
     let (w, h) = (picture.width() as usize, picture.height() as usize);
     let vi = visual_info(g.display, 0, g.visual);
     let (masks, visual) = if vi.is_null() {
@@ -182,7 +182,7 @@ fn present(g: &GlxContext) {
 pub(crate) fn flushed() {
     if let Current::Glx(p) = current::get() {
         // SAFETY: the current pointer is live.
-        let g = unsafe { &*p };
+        let g = unsafe { &mut *p };
         let front = g.context.as_ref().is_some_and(|c| c.draws_to_front());
         if !g.double || front {
             present(g);
@@ -209,6 +209,7 @@ fn make_current(dpy: *mut Display, draw: c_ulong, read: c_ulong, ctx: GLXContext
     match g.context.as_mut() {
         None => match Context::new(w, h) {
             Ok(mut c) => {
+                c.set_double_buffered(g.double);
                 // the viewport and scissor start as the drawable (OpenGL 1.3 §2.11.1)
                 c.viewport(0, 0, w as i32, h as i32);
                 c.scissor(0, 0, w as i32, h as i32);
@@ -429,6 +430,7 @@ c_api! {
         }
         if let Some(c) = g.context.as_mut() {
             c.finish();
+            c.swap_buffers();
         }
         present(g);
         // the window may have changed size: the buffers follow it

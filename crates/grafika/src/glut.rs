@@ -162,7 +162,8 @@ impl Glut {
     /// The same window state without a window system: for rendering in memory
     /// ([`Glut::render_frame`], [`Glut::main_loop_headless`]), whatever the environment says.
     pub fn offscreen(title: &str, mode: u32, width: u32, height: u32) -> Result<Glut> {
-        let gl = Context::new(width.max(1), height.max(1))?;
+        let mut gl = Context::new(width.max(1), height.max(1))?;
+        gl.set_double_buffered(mode & GLUT_DOUBLE != 0);
         Ok(Glut {
             gl,
             mode,
@@ -367,9 +368,11 @@ impl Glut {
         self.redisplay = true;
     }
 
-    /// glutSwapBuffers: presents the frame of a double-buffered window.
+    /// glutSwapBuffers: presents the frame of a double-buffered window (the back buffer
+    /// copied to the front one).
     pub fn swap_buffers(&mut self) {
         if self.mode & GLUT_DOUBLE != 0 {
+            self.gl.swap_buffers();
             self.swapped += 1;
         }
     }
@@ -429,9 +432,15 @@ impl Glut {
         }
     }
 
-    /// The window's picture as a screenshot shows it: alpha only with GLUT_ALPHA.
-    fn frame_image(&self) -> crate::Canvas {
-        let mut image = self.gl.framebuffer().color.clone();
+    /// The window's picture as a screenshot shows it: the front buffer (for a double-buffered
+    /// window never swapped, whose front buffer holds nothing yet, what was drawn); alpha only
+    /// with GLUT_ALPHA.
+    fn frame_image(&mut self) -> crate::Canvas {
+        let mut image = if self.mode & GLUT_DOUBLE != 0 && self.swapped == 0 {
+            self.gl.picture().clone()
+        } else {
+            self.gl.front_buffer().clone()
+        };
         if self.mode & GLUT_ALPHA == 0 {
             image.make_opaque();
         }

@@ -95,8 +95,18 @@ fn components(format: u32) -> Option<&'static [usize]> {
         gl::LUMINANCE_ALPHA => &[6, 3],
         gl::DEPTH_COMPONENT => &[4],
         gl::STENCIL_INDEX | gl::COLOR_INDEX => &[5],
+        gl::DEPTH_STENCIL => &[4, 5],
         _ => return None,
     })
+}
+
+/// Whether `format` holds depth or stencil values (GL_DEPTH_COMPONENT, GL_STENCIL_INDEX,
+/// GL_DEPTH_STENCIL): pixel rectangles only, never a colour texture's image.
+pub fn is_depth_or_stencil(format: u32) -> bool {
+    matches!(
+        format,
+        gl::DEPTH_COMPONENT | gl::STENCIL_INDEX | gl::DEPTH_STENCIL
+    )
 }
 
 /// A packed type's bit fields, first component first: (shift, bits).
@@ -114,6 +124,8 @@ fn fields(kind: u32) -> Option<&'static [(u32, u32)]> {
         gl::UNSIGNED_INT_8_8_8_8_REV => &[(0, 8), (8, 8), (16, 8), (24, 8)],
         gl::UNSIGNED_INT_10_10_10_2 => &[(22, 10), (12, 10), (2, 10), (0, 2)],
         gl::UNSIGNED_INT_2_10_10_10_REV => &[(0, 10), (10, 10), (20, 10), (30, 2)],
+        // GL_EXT_packed_depth_stencil: depth in the high 24 bits, the stencil index below.
+        gl::UNSIGNED_INT_24_8 => &[(8, 24), (0, 8)],
         _ => return None,
     })
 }
@@ -137,7 +149,8 @@ fn element_bytes(kind: u32) -> Option<usize> {
         | gl::UNSIGNED_INT_8_8_8_8
         | gl::UNSIGNED_INT_8_8_8_8_REV
         | gl::UNSIGNED_INT_10_10_10_2
-        | gl::UNSIGNED_INT_2_10_10_10_REV => 4,
+        | gl::UNSIGNED_INT_2_10_10_10_REV
+        | gl::UNSIGNED_INT_24_8 => 4,
         _ => return None,
     })
 }
@@ -169,15 +182,22 @@ impl Layout {
         format: u32,
         kind: u32,
     ) -> Result<Layout, Refused> {
-        let comps = components(format).ok_or(Refused::Enum)?;
         let size = element_bytes(kind).ok_or(Refused::Enum)?;
         let packed = fields(kind);
-        // The three-field packed types go with RGB only, the four-field ones with RGBA or BGRA.
+        // The three-field packed types go with RGB only, the four-field ones with RGBA or BGRA,
+        // GL_UNSIGNED_INT_24_8 with GL_DEPTH_STENCIL — whatever the format is (as Mesa checks:
+        // a format grafika does not know with a packed type is a mismatch, not an unknown enum).
         if packed.is_some_and(|f| match f.len() {
+            2 => format != gl::DEPTH_STENCIL,
             3 => format != gl::RGB,
             _ => format != gl::RGBA && format != gl::BGRA,
         }) {
             return Err(Refused::Operation);
+        }
+        let comps = components(format).ok_or(Refused::Enum)?;
+        // GL_DEPTH_STENCIL comes only packed.
+        if format == gl::DEPTH_STENCIL && packed.is_none() {
+            return Err(Refused::Enum);
         }
         if kind == gl::BITMAP && comps != [5] {
             return Err(Refused::Operation);
@@ -283,7 +303,16 @@ impl Layout {
             let word = self.raw(data, at, 0);
             for (&c, &(shift, bits)) in self.comps.iter().zip(f) {
                 let max = (1u32 << bits) - 1;
-                put(c, f64::from((word >> shift) & max) / f64::from(max));
+                let field = f64::from((word >> shift) & max);
+                // A stencil index stays an integer.
+                put(
+                    c,
+                    if c == 5 {
+                        field
+                    } else {
+                        field / f64::from(max)
+                    },
+                );
             }
             return v;
         }
@@ -361,8 +390,13 @@ impl Layout {
                     if let Some(f) = fields(self.kind) {
                         let mut word = 0u32;
                         for (&c, &(shift, bits)) in self.comps.iter().zip(f) {
-                            let max = f64::from((1u32 << bits) - 1);
-                            word |= ((value(g, c) * max).round() as u32) << shift;
+                            let max = (1u32 << bits) - 1;
+                            let field = if c == 5 {
+                                value(g, c) as i64 as u32 & max
+                            } else {
+                                (value(g, c) * f64::from(max)).round() as u32
+                            };
+                            word |= field << shift;
                         }
                         self.put_raw(out, at, 0, word);
                         continue;
@@ -390,6 +424,57 @@ impl Layout {
             }
         }
         true
+    }
+
+    /// For a colour format in GL_UNSIGNED_BYTE: every group of the image as tight RGBA bytes
+    /// (row by row, slice by slice; luminance in R, G and B, the missing colour components 0
+    /// and alpha 255) — what [`Layout::unpack`] gives times 255, without the floats. `None`
+    /// for another format or type, or when `data` is shorter than [`Layout::extent`].
+    pub fn unpack_rgba8(&self, data: &[u8]) -> Option<Vec<[u8; 4]>> {
+        if self.kind != gl::UNSIGNED_BYTE || self.comps.contains(&5) || self.comps.contains(&4) {
+            return None;
+        }
+        if data.len() < self.extent() {
+            return None;
+        }
+        // Where each of R, G, B, A comes from: an element of the group (0–3), or 4 (the
+        // constant 0) or 5 (the constant 255).
+        let mut from = [4u8, 4, 4, 5];
+        for (e, &c) in self.comps.iter().enumerate() {
+            if c == 6 {
+                from[..3].fill(e as u8);
+            } else {
+                from[c] = e as u8;
+            }
+        }
+        match self.per_group {
+            1 => Some(self.rows_rgba8::<1>(data, from)),
+            2 => Some(self.rows_rgba8::<2>(data, from)),
+            3 => Some(self.rows_rgba8::<3>(data, from)),
+            _ => Some(self.rows_rgba8::<4>(data, from)),
+        }
+    }
+
+    /// [`Layout::unpack_rgba8`] for groups of `N` bytes, each output component taken as
+    /// `from` says.
+    fn rows_rgba8<const N: usize>(&self, data: &[u8], from: [u8; 4]) -> Vec<[u8; 4]> {
+        let mut out = Vec::with_capacity(self.width * self.height * self.depth);
+        if self.width == 0 {
+            return out;
+        }
+        let from = from.map(usize::from);
+        for k in 0..self.depth {
+            for j in 0..self.height {
+                let (start, _) = self.at(0, j, k);
+                let row = &data[start..start + self.width * N];
+                out.extend(row.chunks_exact(N).map(|g| {
+                    let mut e = [0u8, 0, 0, 0, 0, 255];
+                    e[..N].copy_from_slice(g);
+                    [e[from[0]], e[from[1]], e[from[2]], e[from[3]]]
+                }));
+            }
+        }
+        out
     }
 
     /// Every group of the image, row by row from the first, slice by slice: [R, G, B, A,

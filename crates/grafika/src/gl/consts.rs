@@ -87,6 +87,8 @@ pub const LIGHT_MODEL_TWO_SIDE: u32 = 0x0B52;
 pub const LIGHT_MODEL_AMBIENT: u32 = 0x0B53;
 pub const LIGHT_MODEL_COLOR_CONTROL: u32 = 0x81F8;
 pub const DRAW_BUFFER: u32 = 0x0C01;
+pub const READ_BUFFER: u32 = 0x0C02;
+pub const DOUBLEBUFFER: u32 = 0x0C32;
 pub const SINGLE_COLOR: u32 = 0x81F9;
 pub const SEPARATE_SPECULAR_COLOR: u32 = 0x81FA;
 

@@ -12,6 +12,7 @@
 
 pub mod arrays;
 mod buffers;
+mod color_buffers;
 pub mod consts;
 pub mod forms;
 pub mod glu;
@@ -127,6 +128,8 @@ struct Compiling {
 #[derive(Clone, Debug)]
 pub struct Context {
     fb: Framebuffer,
+    /// The colour buffer beside `fb.color` of a double-buffered context, and glReadBuffer.
+    colors: color_buffers::ColorBuffers,
     width: i32,
     height: i32,
     caps: Caps,
@@ -171,8 +174,7 @@ pub struct Context {
     color_material_face: crate::pipeline::Face,
     /// glLogicOp's operation.
     logic_op: crate::pipeline::LogicOp,
-    /// glDrawBuffer's buffer (there is one colour buffer; a window system presents it at once
-    /// when the front one is drawn to).
+    /// glDrawBuffer's buffer (`color_buffers` places it in `fb.color`).
     draw_buffer: u32,
     /// glIndexMask (no effect in RGBA mode; kept for glGet).
     index_mask: u32,
@@ -263,6 +265,7 @@ impl Context {
         let (w, h) = (width as i32, height as i32);
         Ok(Context {
             fb,
+            colors: color_buffers::ColorBuffers::new(false),
             width: w,
             height: h,
             caps: Caps {
@@ -318,7 +321,7 @@ impl Context {
             color_material_mode: crate::pipeline::ColorMaterial::AmbientAndDiffuse,
             color_material_face: crate::pipeline::Face::FrontAndBack,
             logic_op: crate::pipeline::LogicOp::Copy,
-            draw_buffer: consts::BACK,
+            draw_buffer: consts::FRONT,
             index_mask: u32::MAX,
             color_in_begin: false,
             material_pending: [0; 2],
@@ -385,6 +388,7 @@ impl Context {
     /// reshape callback usually sets. Errors for an empty or huge size, leaving all as it was.
     pub fn resize(&mut self, width: u32, height: u32) -> crate::Result<()> {
         self.fb = Framebuffer::new(width, height)?;
+        self.resize_color_buffers();
         self.accum = Vec::new();
         self.derived = None;
         (self.width, self.height) = (width as i32, height as i32);
@@ -396,7 +400,9 @@ impl Context {
         &self.fb
     }
 
-    /// The picture drawn so far: the colour buffer (`picture().write_png(path)` saves it).
+    /// The picture drawn so far: the colour buffer being drawn into (`picture().write_png(path)`
+    /// saves it) — the back buffer of a double-buffered context unless glDrawBuffer chose the
+    /// front one; [`Context::front_buffer`] is what a window shows.
     pub fn picture(&self) -> &crate::Canvas {
         &self.fb.color
     }
@@ -516,7 +522,12 @@ impl Context {
             blend_equation: self.blend_equation,
             blend_color: self.blend_color,
             logic_op: c.color_logic_op.then_some(self.logic_op),
-            color_mask: self.color_mask,
+            // GL_NONE draws into no colour buffer.
+            color_mask: if self.draw_buffer == consts::NONE {
+                [false; 4]
+            } else {
+                self.color_mask
+            },
             line_width: self.line_width,
             point_size: self.point_size,
             line_stipple: c.line_stipple.then_some(self.stipple),

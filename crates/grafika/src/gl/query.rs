@@ -14,7 +14,7 @@ pub const EXTENSION_NAMES: &str = "GL_ARB_multitexture GL_ARB_texture_cube_map \
      GL_ARB_texture_border_clamp GL_ARB_texture_mirrored_repeat GL_EXT_bgra \
      GL_EXT_packed_pixels GL_EXT_rescale_normal GL_EXT_texture_edge_clamp \
      GL_SGIS_texture_edge_clamp GL_SGIS_texture_lod GL_EXT_texture3D GL_ARB_window_pos \
-     GL_EXT_vertex_array GL_ARB_vertex_buffer_object";
+     GL_EXT_vertex_array GL_ARB_vertex_buffer_object GL_EXT_packed_depth_stencil GL_SGIS_generate_mipmap";
 
 impl Context {
     /// glIsEnabled(cap); GL_INVALID_ENUM (and false) for an unknown one.
@@ -105,6 +105,8 @@ impl Context {
             consts::TEXTURE_STACK_DEPTH => vec![self.stack(MatrixStack::Texture).len() as f64],
             consts::MAX_LIGHTS => vec![LIGHTS as f64],
             consts::DRAW_BUFFER => vec![f64::from(self.draw_buffer)],
+            consts::READ_BUFFER => vec![f64::from(self.colors.read)],
+            consts::DOUBLEBUFFER => vec![f64::from(u8::from(self.colors.double))],
             consts::LIGHT_MODEL_AMBIENT => self.light_model.ambient.map(f64::from).to_vec(),
             consts::LIGHT_MODEL_LOCAL_VIEWER => flag(self.light_model.local_viewer),
             consts::LIGHT_MODEL_TWO_SIDE => flag(self.light_model.two_side),

@@ -576,6 +576,7 @@ fn bitmaps_and_draw_pixels_are_fogged_at_the_raster_distance() {
     assert_eq!(c.get_booleanv(gl::CURRENT_RASTER_POSITION_VALID), [false]);
 }
 
+mod color_buffers;
 mod eval;
 mod extensions;
 mod feedback;
@@ -584,4 +585,5 @@ mod select;
 mod state;
 mod texture;
 mod texture_arrays;
+mod texture_upload;
 mod transfer;

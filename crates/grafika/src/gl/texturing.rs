@@ -353,6 +353,7 @@ impl Context {
             gl::TEXTURE_MAX_LOD => vec![p.lod.1],
             gl::TEXTURE_BASE_LEVEL => vec![p.levels.0 as f32],
             gl::TEXTURE_MAX_LEVEL => vec![p.levels.1 as f32],
+            gl::GENERATE_MIPMAP => vec![f32::from(u8::from(p.generate_mipmap))],
             gl::TEXTURE_PRIORITY | gl::TEXTURE_RESIDENT => vec![1.0],
             _ => {
                 self.set_error(gl::INVALID_ENUM);

@@ -27,6 +27,8 @@ pub enum Groups {
     Depth,
     /// A stencil index.
     Stencil,
+    /// A depth component and a stencil index (GL_DEPTH_STENCIL), each transferred as alone.
+    DepthStencil,
     /// A colour index, converted to RGBA.
     Index,
 }
@@ -37,6 +39,7 @@ impl Groups {
         match format {
             gl::DEPTH_COMPONENT => Groups::Depth,
             gl::STENCIL_INDEX => Groups::Stencil,
+            gl::DEPTH_STENCIL => Groups::DepthStencil,
             gl::COLOR_INDEX => Groups::Index,
             _ => Groups::Color,
         }
@@ -104,6 +107,9 @@ impl Transfer {
             Groups::Color => !self.map_color && self.scale == [1.0; 4] && self.bias == [0.0; 4],
             Groups::Depth => self.depth == (1.0, 0.0),
             Groups::Stencil => !self.map_stencil && self.index_shift == 0 && self.index_offset == 0,
+            Groups::DepthStencil => {
+                self.is_identity(Groups::Depth) && self.is_identity(Groups::Stencil)
+            }
             Groups::Index => false,
         }
     }
@@ -167,6 +173,10 @@ impl Transfer {
             Groups::Depth => {
                 let z = g[4] * self.depth.0 + self.depth.1;
                 g[4] = if z.is_nan() { 0.0 } else { z.clamp(0.0, 1.0) };
+            }
+            Groups::DepthStencil => {
+                self.apply(Groups::Depth, g);
+                self.apply(Groups::Stencil, g);
             }
             Groups::Stencil => {
                 let i = self.shifted(g[5]);

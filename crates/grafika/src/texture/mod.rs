@@ -23,6 +23,7 @@
 
 pub mod combine;
 pub mod env;
+mod mipmap;
 
 use crate::error::{Error, Result};
 
@@ -104,18 +105,29 @@ impl Base {
     /// luminance already in R): the format's components kept, clamped to [0, 1] and rounded to
     /// `bits`; the others 0 (colour) and 1 (alpha). L and I are taken from R (table 3.15).
     pub fn texel(self, rgba: [f64; 4], bits: u32) -> [f32; 4] {
-        let max = f64::from((1u32 << bits) - 1);
-        let q = |v: f64| ((v.clamp(0.0, 1.0) * max).round() / max) as f32;
-        let [r, g, b, a] = rgba;
+        self.select(rgba.map(|v| quantized(v, bits)))
+    }
+
+    /// The texel of quantized RGBA components: the ones the base format keeps, the others 0
+    /// (colour) or 1 (alpha) — luminance and intensity taken from red.
+    #[inline]
+    pub fn select(self, [r, g, b, a]: [f32; 4]) -> [f32; 4] {
         match self {
-            Base::Alpha => [0.0, 0.0, 0.0, q(a)],
-            Base::Luminance => [q(r), q(r), q(r), 1.0],
-            Base::LuminanceAlpha => [q(r), q(r), q(r), q(a)],
-            Base::Intensity => [q(r); 4],
-            Base::Rgb => [q(r), q(g), q(b), 1.0],
-            Base::Rgba => [q(r), q(g), q(b), q(a)],
+            Base::Alpha => [0.0, 0.0, 0.0, a],
+            Base::Luminance => [r, r, r, 1.0],
+            Base::LuminanceAlpha => [r, r, r, a],
+            Base::Intensity => [r; 4],
+            Base::Rgb => [r, g, b, 1.0],
+            Base::Rgba => [r, g, b, a],
         }
     }
+}
+
+/// `v` clamped to [0, 1] and rounded to the nearest of the 2^bits levels a component of that
+/// many bits holds.
+pub fn quantized(v: f64, bits: u32) -> f32 {
+    let max = f64::from((1u32 << bits) - 1);
+    ((v.clamp(0.0, 1.0) * max).round() / max) as f32
 }
 
 impl Image {
@@ -274,6 +286,9 @@ pub struct Params {
     pub lod: (f32, f32),
     /// GL_TEXTURE_BASE_LEVEL and MAX_LEVEL (initially 0 and 1000).
     pub levels: (u32, u32),
+    /// GL_GENERATE_MIPMAP (initially false): a change to the base level derives the levels
+    /// above it ([`Texture::generate_mipmaps`]).
+    pub generate_mipmap: bool,
 }
 
 impl Default for Params {
@@ -285,6 +300,7 @@ impl Default for Params {
             border: [0.0; 4],
             lod: (-1000.0, 1000.0),
             levels: (0, 1000),
+            generate_mipmap: false,
         }
     }
 }

@@ -230,6 +230,7 @@ fn texture(dims: Dims, log2: [u32; 3], seed: u64, pick: [usize; 6], lod: (f32, f
         border: [next(), next(), next(), next()],
         lod,
         levels: (0, [top, 1000, top.saturating_sub(1)][pick[5] % 3]),
+        generate_mipmap: false,
     };
     t
 }

@@ -35,6 +35,15 @@ pub const DYNAMIC_COPY: u32 = 0x88EA;
 pub const TEXTURE_DEPTH_SIZE: u32 = 0x884A;
 pub const TEXTURE_STENCIL_SIZE: u32 = 0x88F1;
 
+// GL_SGIS_generate_mipmap (core in OpenGL 1.4).
+pub const GENERATE_MIPMAP: u32 = 0x8191;
+pub const GENERATE_MIPMAP_HINT: u32 = 0x8192;
+
+// GL_EXT_packed_depth_stencil (core in OpenGL 3.0): depth and stencil in one pixel group.
+pub const DEPTH_STENCIL: u32 = 0x84F9;
+pub const UNSIGNED_INT_24_8: u32 = 0x84FA;
+pub const DEPTH24_STENCIL8: u32 = 0x88F0;
+
 // OpenGL 1.3's generic compressed internal formats (ARB_texture_compression), which grafika
 // stores uncompressed as the specification allows.
 pub const COMPRESSED_ALPHA: u32 = 0x84E9;

@@ -105,7 +105,9 @@ impl Context {
         let vertices = std::mem::take(&mut self.vertices);
         let compiling = self.compiling.take();
         let stack = std::mem::take(&mut self.attrib_stack);
+        let buffers = self.take_color_buffers();
         let copy = Box::new(self.clone());
+        self.put_color_buffers(buffers);
         (self.fb, self.lists, self.vertices) = (fb, lists, vertices);
         (self.compiling, self.attrib_stack) = (compiling, stack);
         copy
@@ -134,6 +136,7 @@ impl Context {
         }
         if on(gl::PIXEL_MODE_BIT) {
             copy!(d, s; zoom, transfer);
+            d.colors.read = s.colors.read;
         }
         if on(gl::LIGHTING_BIT) {
             copy!(d, s; caps.color_material, color_material_mode, color_material_face,
@@ -165,6 +168,7 @@ impl Context {
             copy!(d, s; caps.alpha_test, alpha_func, caps.blend, blend_func,
                 blend_equation, blend_color, caps.dither, caps.color_logic_op,
                 caps.index_logic_op, logic_op, clear_color, color_mask, index_mask, draw_buffer);
+            d.place_draw_buffer();
         }
         if on(gl::LIST_BIT) {
             copy!(d, s; list_base);

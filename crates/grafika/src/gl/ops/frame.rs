@@ -17,24 +17,26 @@ pub(super) fn clear(c: &mut Context, mask: u32) {
     if c.render_mode != gl::RENDER {
         return; // selection and feedback draw nothing, glClear included (as Mesa does)
     }
-    if mask & gl::COLOR_BUFFER_BIT != 0 {
+    if mask & gl::COLOR_BUFFER_BIT != 0 && c.draw_buffer != gl::NONE {
         let v = c.clear_color.map(crate::color::to_byte_f32);
         let color = Rgba8::new(v[0], v[1], v[2], v[3]);
         let m = c.color_mask;
-        if m == [true; 4] {
-            c.clear_region(|fb, i| fb.color.pixels_mut()[i] = color);
-        } else {
-            // glColorMask applies to glClear too (§4.2.3).
-            c.clear_region(|fb, i| {
-                let p = &mut fb.color.pixels_mut()[i];
-                *p = Rgba8::new(
-                    if m[0] { color.r } else { p.r },
-                    if m[1] { color.g } else { p.g },
-                    if m[2] { color.b } else { p.b },
-                    if m[3] { color.a } else { p.a },
-                );
-            });
-        }
+        c.clear_both(|c| {
+            if m == [true; 4] {
+                c.clear_region(|fb, i| fb.color.pixels_mut()[i] = color);
+            } else {
+                // glColorMask applies to glClear too (§4.2.3).
+                c.clear_region(|fb, i| {
+                    let p = &mut fb.color.pixels_mut()[i];
+                    *p = Rgba8::new(
+                        if m[0] { color.r } else { p.r },
+                        if m[1] { color.g } else { p.g },
+                        if m[2] { color.b } else { p.b },
+                        if m[3] { color.a } else { p.a },
+                    );
+                });
+            }
+        });
     }
     if mask & gl::DEPTH_BUFFER_BIT != 0 && c.depth_write {
         let d = c.clear_depth as f32;
@@ -147,9 +149,9 @@ pub(super) fn stencil_mask(c: &mut Context, mask: u32) {
     c.stencil.write_mask = (mask & 0xFF) as u8;
 }
 
-/// glDrawBuffer: there is one colour buffer (a double-buffered GLUT window presents it at
-/// glutSwapBuffers), so every valid mode draws into it; the mode is kept (glGet, and a GLX
-/// window shows a picture drawn to the front at glFlush).
+/// glDrawBuffer: the front buffer, the back one, both (GL_FRONT_AND_BACK, GL_LEFT) or none
+/// ([`crate::gl::Context::set_double_buffered`]; a single-buffered context draws every mode but
+/// GL_NONE into its one buffer). A GLX window shows a picture drawn to the front at glFlush.
 pub(super) fn draw_buffer(c: &mut Context, mode: u32) {
     match mode {
         gl::NONE
@@ -158,17 +160,22 @@ pub(super) fn draw_buffer(c: &mut Context, mode: u32) {
         | gl::LEFT
         | gl::FRONT_LEFT
         | gl::BACK_LEFT
-        | gl::FRONT_AND_BACK => c.draw_buffer = mode,
+        | gl::FRONT_AND_BACK => {
+            c.draw_buffer = mode;
+            c.place_draw_buffer();
+        }
         _ => c.set_error(gl::INVALID_ENUM),
     }
 }
 
-/// glReadBuffer: every valid mode reads the one colour buffer.
+/// glReadBuffer: the buffer glReadPixels, glCopyPixels and glCopyTexImage read.
 pub(super) fn read_buffer(c: &mut Context, mode: u32) {
-    if !matches!(
+    if matches!(
         mode,
         gl::FRONT | gl::BACK | gl::LEFT | gl::FRONT_LEFT | gl::BACK_LEFT
     ) {
+        c.colors.read = mode;
+    } else {
         c.set_error(gl::INVALID_ENUM);
     }
 }

@@ -311,7 +311,7 @@ gl_ops! {
     /// glDrawBuffer(mode): GL_FRONT, GL_BACK, GL_LEFT, GL_FRONT_LEFT, GL_BACK_LEFT,
     /// GL_FRONT_AND_BACK or GL_NONE. There is one colour buffer (a double-buffered GLUT window
     /// presents it at glutSwapBuffers), so every mode draws into it.
-    "glDrawBuffer" => DrawBuffer, draw_buffer(mode: u32) => frame::draw_buffer [KEEPS_DERIVED];
+    "glDrawBuffer" => DrawBuffer, draw_buffer(mode: u32) => frame::draw_buffer [];
     /// glReadBuffer(mode): GL_FRONT, GL_BACK, GL_LEFT, GL_FRONT_LEFT or GL_BACK_LEFT, all the one
     /// colour buffer.
     "glReadBuffer" => ReadBuffer, read_buffer(mode: u32) => frame::read_buffer [KEEPS_DERIVED];

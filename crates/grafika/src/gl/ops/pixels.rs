@@ -179,6 +179,15 @@ pub(super) fn unpack_rows(c: &Context, op: &mut Op) {
                     gl::UNSIGNED_INT,
                     groups.iter().map(|g| g[5] as i64 as u32).collect(),
                 ),
+                // Already 24 + 8 bits: kept exactly.
+                gl::DEPTH_STENCIL => (
+                    gl::DEPTH_STENCIL,
+                    gl::UNSIGNED_INT_24_8,
+                    groups
+                        .iter()
+                        .map(|g| depth_stencil_word(g[4], g[5] as i64 as u8))
+                        .collect(),
+                ),
                 _ => (
                     gl::RGBA,
                     gl::FLOAT,
@@ -335,8 +344,10 @@ impl Context {
         }
     }
 
-    /// glDrawPixels for GL_UNSIGNED_BYTE data: pixel (i, j) becomes the fragments whose centres
-    /// lie in its zoomed rectangle from the raster position, at the raster depth.
+    /// glDrawPixels: pixel (i, j) becomes the fragments whose centres lie in its zoomed
+    /// rectangle from the raster position, at the raster depth (a colour or index image), at
+    /// its own depth in the raster colour (GL_DEPTH_COMPONENT); a stencil image is written
+    /// straight into the stencil buffer; GL_DEPTH_STENCIL is both, depth first.
     fn draw_pixel_rect(&mut self, width: i32, height: i32, format: u32, kind: u32, data: &[u8]) {
         // The data is tight here (`unpack_rows` made it so, or glCopyPixels's own rows).
         let tight = Store {
@@ -354,6 +365,10 @@ impl Context {
         let Some(mut groups) = layout.unpack(data) else {
             return self.set_error(gl::INVALID_VALUE);
         };
+        let stencil = matches!(format, gl::STENCIL_INDEX | gl::DEPTH_STENCIL);
+        if stencil && self.fb.stencil.is_empty() {
+            return self.set_error(gl::INVALID_OPERATION);
+        }
         let Some(rp) = self.raster else {
             return;
         };
@@ -369,7 +384,10 @@ impl Context {
             let cols = covered(rp.x + zx * i as f64, rp.x + zx * (i + 1) as f64, fw);
             rows.flat_map(move |y| cols.clone().map(move |x| (x, y)))
         };
-        if format == gl::STENCIL_INDEX {
+        if format != gl::STENCIL_INDEX {
+            self.draw_pixel_fragments(rp, w, h, format, &groups, &cells);
+        }
+        if stencil {
             // Straight into the stencil buffer through the write mask, inside the window and
             // the scissor box.
             let mask = self.stencil.write_mask;
@@ -386,8 +404,25 @@ impl Context {
                     }
                 }
             }
-            return;
         }
+    }
+
+    /// The fragments of glDrawPixels's `w` × `h` `groups` (transferred) through the pipeline,
+    /// each over the window pixels `cells(i, j)` covers: at the image's depth in the raster
+    /// colour for GL_DEPTH_COMPONENT and GL_DEPTH_STENCIL, else at the raster depth in the
+    /// image's colour.
+    fn draw_pixel_fragments<C, I>(
+        &mut self,
+        rp: RasterPos,
+        w: usize,
+        h: usize,
+        format: u32,
+        groups: &[[f64; 6]],
+        cells: &C,
+    ) where
+        C: Fn(usize, usize) -> I,
+        I: Iterator<Item = (i32, i32)>,
+    {
         let st = self.pipeline_state();
         let fog = self.raster_fog(&rp);
         // Texturing with the raster position's coordinates, then fog.
@@ -396,7 +431,9 @@ impl Context {
         let fragment = move |g: &[f64; 6]| -> (f32, [f32; 4]) {
             match format {
                 // Depth from the image, the colour the raster position's.
-                gl::DEPTH_COMPONENT => (g[4].clamp(0.0, 1.0) as f32, shade(rp.color)),
+                gl::DEPTH_COMPONENT | gl::DEPTH_STENCIL => {
+                    (g[4].clamp(0.0, 1.0) as f32, shade(rp.color))
+                }
                 // The index became RGBA through the GL_PIXEL_MAP_I_TO_* maps (whose default,
                 // one entry 0, gives transparent black).
                 _ => (
@@ -405,7 +442,6 @@ impl Context {
                 ),
             }
         };
-        let groups = &groups;
         let fragments = (0..h).flat_map(move |j| {
             (0..w).flat_map(move |i| {
                 let (z, color) = fragment(&groups[j * w + i]);
@@ -415,13 +451,17 @@ impl Context {
         crate::pipeline::draw_fragments(&mut self.fb, &st, fragments);
     }
 
-    /// glCopyPixels: the rectangle of the colour, depth or stencil buffer as it is now, drawn
-    /// as glDrawPixels would draw it (pixel transfer applied once).
+    /// glCopyPixels: the rectangle of the colour, depth or stencil buffer (or, with
+    /// GL_DEPTH_STENCIL, of both) as it is now, drawn as glDrawPixels would draw it (pixel
+    /// transfer applied once).
     fn copy_pixel_rect(&mut self, x: i32, y: i32, width: i32, height: i32, kind: u32) {
-        if !matches!(kind, gl::COLOR | gl::DEPTH | gl::STENCIL) {
+        if !matches!(
+            kind,
+            gl::COLOR | gl::DEPTH | gl::STENCIL | gl::DEPTH_STENCIL
+        ) {
             return self.set_error(gl::INVALID_ENUM);
         }
-        if kind == gl::STENCIL && self.fb.stencil.is_empty() {
+        if matches!(kind, gl::STENCIL | gl::DEPTH_STENCIL) && self.fb.stencil.is_empty() {
             return self.set_error(gl::INVALID_OPERATION);
         }
         if width < 0 || height < 0 {
@@ -434,6 +474,7 @@ impl Context {
         if w.saturating_mul(h) > MAX_RECT_PIXELS {
             return self.set_error(gl::OUT_OF_MEMORY);
         }
+        self.sync_color_buffers();
         let (format, kind, data) = match kind {
             gl::COLOR => (gl::RGBA, gl::UNSIGNED_BYTE, self.read_rect(x, y, w, h)),
             gl::DEPTH => {
@@ -443,6 +484,14 @@ impl Context {
                     bytes.extend_from_slice(&d.to_ne_bytes());
                 }
                 (gl::DEPTH_COMPONENT, gl::FLOAT, bytes)
+            }
+            gl::DEPTH_STENCIL => {
+                // 24 bits of depth (the depth buffer's own precision) and 8 of stencil.
+                let words = self.read_buffer_rect(x, y, w, h, |fb, k| {
+                    depth_stencil_word(f64::from(fb.depth[k]), fb.stencil[k])
+                });
+                let bytes = words.iter().flat_map(|v| v.to_ne_bytes()).collect();
+                (gl::DEPTH_STENCIL, gl::UNSIGNED_INT_24_8, bytes)
             }
             _ => {
                 let stencil = self.read_buffer_rect(x, y, w, h, |fb, k| fb.stencil[k]);
@@ -578,13 +627,21 @@ impl Context {
     /// The colour buffer's `w` × `h` rectangle at (x, y) as tight RGBA bytes, bottom row
     /// first; zeros outside the window (what glCopyPixels draws again).
     pub(super) fn read_rect(&self, x: i32, y: i32, w: usize, h: usize) -> Vec<u8> {
-        let pixels = self.read_buffer_rect(x, y, w, h, |fb, k| fb.color.pixels()[k]);
+        let color = self.read_color().pixels();
+        let pixels = self.read_buffer_rect(x, y, w, h, |_, k| color[k]);
         let mut out = Vec::with_capacity(4 * pixels.len());
         for p in pixels {
             out.extend_from_slice(&[p.r, p.g, p.b, p.a]);
         }
         out
     }
+}
+
+/// A depth in [0, 1] and a stencil index as one GL_UNSIGNED_INT_24_8 word: depth in the high
+/// 24 bits.
+fn depth_stencil_word(depth: f64, stencil: u8) -> u32 {
+    let d = (depth.clamp(0.0, 1.0) * f64::from(0xFF_FFFFu32)).round() as u32;
+    (d << 8) | u32::from(stencil)
 }
 
 /// `color` mixed with the fog colour by the fog factor when fog is on (OpenGL 1.5 §3.10: the

@@ -82,6 +82,7 @@ pub(super) fn hint(c: &mut Context, target: u32, mode: u32) {
         gl::LINE_SMOOTH_HINT,
         gl::POLYGON_SMOOTH_HINT,
         gl::FOG_HINT,
+        gl::GENERATE_MIPMAP_HINT,
     ];
     if !targets.contains(&target) || !matches!(mode, gl::DONT_CARE | gl::FASTEST | gl::NICEST) {
         c.set_error(gl::INVALID_ENUM);

@@ -79,6 +79,7 @@ pub(super) fn tex_parameter(c: &mut Context, target: u32, pname: u32, params: [f
         MaxLod(f32),
         Base(u32),
         MaxLevel(u32),
+        Generate(bool),
         Priority,
     }
     let set = match pname {
@@ -102,6 +103,7 @@ pub(super) fn tex_parameter(c: &mut Context, target: u32, pname: u32, params: [f
         }
         gl::TEXTURE_BASE_LEVEL => Some(Set::Base(v.min(1e6) as u32)),
         gl::TEXTURE_MAX_LEVEL => Some(Set::MaxLevel(v.min(1e6) as u32)),
+        gl::GENERATE_MIPMAP => Some(Set::Generate(v != 0.0)),
         _ => None,
     };
     let Some(set) = set else {
@@ -117,6 +119,7 @@ pub(super) fn tex_parameter(c: &mut Context, target: u32, pname: u32, params: [f
         Set::MaxLod(v) => p.lod.1 = v,
         Set::Base(v) => p.levels.0 = v,
         Set::MaxLevel(v) => p.levels.1 = v,
+        Set::Generate(v) => p.generate_mipmap = v,
         Set::Priority => {}
     }
 }

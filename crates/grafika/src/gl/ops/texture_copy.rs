@@ -144,12 +144,17 @@ impl Context {
         let Some((k, false, _)) = image_target_of(target, dims) else {
             return self.set_error(gl::INVALID_ENUM);
         };
+        // OpenGL 1.1 §3.8: "internalformat may not be specified as 1, 2, 3, or 4".
+        if (1..=4).contains(&internal_format) {
+            return self.set_error(gl::INVALID_ENUM);
+        }
         // Sizes checked before the framebuffer is read (a huge one would allocate for
         // nothing); glTexImage checks the rest.
         let fits = |n: i32| n >= 0 && n.saturating_sub(2 * border) <= max_side(k);
         if !(0..=1).contains(&border) || !fits(size[0]) || !fits(size[1]) {
             return self.set_error(gl::INVALID_VALUE);
         }
+        self.sync_color_buffers();
         let groups = self.color_groups(at[0], at[1], size[0] as usize, size[1] as usize);
         let data = groups
             .iter()
@@ -189,6 +194,7 @@ impl Context {
         if !valid_level(level, k) || !fits(size[0]) || !fits(size[1]) {
             return self.set_error(gl::INVALID_VALUE);
         }
+        self.sync_color_buffers();
         let groups = self.color_groups(at[0], at[1], size[0] as usize, size[1] as usize);
         self.write_texels((k, face, level), offset, [size[0], size[1], 1], dims, |i| {
             groups.get(i).copied()
@@ -265,10 +271,9 @@ impl Context {
         if self.refused_in_begin() {
             return false;
         }
-        if matches!(
-            format,
-            gl::COLOR_INDEX | gl::STENCIL_INDEX | gl::DEPTH_COMPONENT
-        ) || kind == gl::BITMAP
+        if format == gl::COLOR_INDEX
+            || crate::pixels::is_depth_or_stencil(format)
+            || kind == gl::BITMAP
         {
             self.set_error(gl::INVALID_ENUM);
             return false;

@@ -63,23 +63,21 @@ pub struct TexSubImage {
     pub data: Vec<u8>,
 }
 
-/// The layout tight RGBA floats have: what [`unpack_image`] leaves in a texture op.
-fn canonical(size: [i32; 3]) -> Option<Layout> {
-    Layout::new(
-        Store::default(),
-        size[0],
-        size[1],
-        size[2],
-        gl::RGBA,
-        gl::FLOAT,
-    )
-    .ok()
+/// Bytes per texel of the tight RGBA data [`unpack_image`] leaves in a texture op of `kind`:
+/// GL_UNSIGNED_BYTE or GL_FLOAT.
+fn canonical_bytes(kind: u32) -> usize {
+    if kind == gl::UNSIGNED_BYTE {
+        4
+    } else {
+        16
+    }
 }
 
 /// Unpacks a texture image op's data under glPixelStore's GL_UNPACK_* settings when the call is
-/// made: into tight RGBA floats (a display list keeps the image as it was read; pixel transfer
-/// applies when the call executes). Colour formats
-/// only; anything else is left for the call to refuse.
+/// made: into tight RGBA — bytes (GL_UNSIGNED_BYTE) when the client's components are bytes,
+/// floats (GL_FLOAT) otherwise — or colour indices as floats (a display list keeps the image
+/// as it was read; pixel transfer applies when the call executes). Colour formats only;
+/// anything else is left for the call to refuse.
 pub(in crate::gl) fn unpack_image(
     unpack: Store,
     size: [i32; 3],
@@ -87,12 +85,20 @@ pub(in crate::gl) fn unpack_image(
     kind: &mut u32,
     data: &mut Vec<u8>,
 ) {
-    if matches!(*format, gl::DEPTH_COMPONENT | gl::STENCIL_INDEX) || size.iter().any(|&n| n <= 0) {
+    if crate::pixels::is_depth_or_stencil(*format) || size.iter().any(|&n| n <= 0) {
         return;
     }
     let Ok(layout) = Layout::new(unpack, size[0], size[1], size[2], *format, *kind) else {
         return;
     };
+    if *kind == gl::UNSIGNED_BYTE && *format != gl::COLOR_INDEX {
+        match layout.unpack_rgba8(data) {
+            Some(pixels) => *data = pixels.into_flattened(),
+            None => data.clear(), // too short: the call says GL_INVALID_OPERATION
+        }
+        *format = gl::RGBA;
+        return;
+    }
     let Some(groups) = layout.unpack(data) else {
         data.clear(); // too short: the call says GL_INVALID_OPERATION
         return;
@@ -115,16 +121,21 @@ pub(in crate::gl) fn unpack_image(
     *kind = gl::FLOAT;
 }
 
-/// The canonical data's RGBA groups.
-pub(super) fn groups(data: &[u8]) -> impl Iterator<Item = [f64; 4]> + '_ {
-    data.chunks_exact(16).map(|g| {
+/// The RGBA groups of tight RGBA data of `kind` ([`canonical_bytes`]).
+fn groups(data: &[u8], kind: u32) -> impl Iterator<Item = [f64; 4]> + '_ {
+    let bytes = kind == gl::UNSIGNED_BYTE;
+    data.chunks_exact(canonical_bytes(kind)).map(move |g| {
         std::array::from_fn(|k| {
-            f64::from(f32::from_ne_bytes([
-                g[4 * k],
-                g[4 * k + 1],
-                g[4 * k + 2],
-                g[4 * k + 3],
-            ]))
+            if bytes {
+                f64::from(g[k]) / 255.0
+            } else {
+                f64::from(f32::from_ne_bytes([
+                    g[4 * k],
+                    g[4 * k + 1],
+                    g[4 * k + 2],
+                    g[4 * k + 3],
+                ]))
+            }
         })
     })
 }
@@ -210,7 +221,7 @@ impl Context {
         if let Err(r) = Layout::new(self.unpack, full[0], full[1], full[2], format, kind) {
             return self.set_error(r.gl_error());
         }
-        if matches!(format, gl::DEPTH_COMPONENT | gl::STENCIL_INDEX) {
+        if crate::pixels::is_depth_or_stencil(format) {
             return self.set_error(gl::INVALID_ENUM);
         }
         if !inner.iter().take(dims).all(|&n| valid_side(n, k, a.level))
@@ -232,42 +243,28 @@ impl Context {
                 _ if proxy => Vec::new(),
                 None => vec![[0.0; 4]; (n(0) * n(1) * n(2)) as usize],
                 Some(data) => {
-                    let Some(layout) = canonical(full) else {
-                        return self.set_error(gl::INVALID_VALUE);
+                    let count = full.iter().map(|&v| v as usize).product();
+                    let Some(all) = self.canonical_texels(format, kind, data, count, base, bits)
+                    else {
+                        return self.set_error(gl::INVALID_OPERATION);
                     };
-                    let all: Vec<[f64; 4]> = if format == gl::COLOR_INDEX {
-                        // Colour indices, made RGBA by the GL_PIXEL_MAP_I_TO_* maps.
-                        if data.len() < layout.extent() / 4 {
-                            return self.set_error(gl::INVALID_OPERATION);
-                        }
-                        data.chunks_exact(4)
-                            .map(|b| {
-                                let mut g = [0.0; 6];
-                                g[5] = f64::from(f32::from_ne_bytes([b[0], b[1], b[2], b[3]]));
-                                self.transfer.apply(Groups::Index, &mut g);
-                                [g[0], g[1], g[2], g[3]]
-                            })
-                            .collect()
+                    if border == 0 {
+                        all
                     } else {
-                        if data.len() < layout.extent() {
-                            return self.set_error(gl::INVALID_OPERATION);
-                        }
-                        groups(data).map(|g| self.transfer.color(g)).collect()
-                    };
-                    // The border texels are dropped (as Mesa drops them).
-                    let (fw, fh) = (full[0] as usize, full[1] as usize);
-                    let b = border as usize;
-                    let (bz, by) = (if dims == 3 { b } else { 0 }, if dims >= 2 { b } else { 0 });
-                    let mut out = Vec::with_capacity((n(0) * n(1) * n(2)) as usize);
-                    for z in 0..n(2) as usize {
-                        for y in 0..n(1) as usize {
-                            for x in 0..n(0) as usize {
-                                let g = all[((z + bz) * fh + y + by) * fw + x + b];
-                                out.push(base.texel(g, bits));
+                        // The border texels are dropped (as Mesa drops them).
+                        let (fw, fh) = (full[0] as usize, full[1] as usize);
+                        let b = border as usize;
+                        let (bz, by) =
+                            (if dims == 3 { b } else { 0 }, if dims >= 2 { b } else { 0 });
+                        let mut out = Vec::with_capacity((n(0) * n(1) * n(2)) as usize);
+                        for z in 0..n(2) as usize {
+                            for y in 0..n(1) as usize {
+                                let row = ((z + bz) * fh + y + by) * fw + b;
+                                out.extend_from_slice(&all[row..row + n(0) as usize]);
                             }
                         }
+                        out
                     }
-                    out
                 }
             };
             if proxy {
@@ -296,6 +293,63 @@ impl Context {
             t.levels.resize(slot + 1, None);
         }
         t.levels[slot] = image;
+        if !proxy {
+            self.base_level_changed(k, face, a.level);
+        }
+    }
+
+    /// GL_GENERATE_MIPMAP: after a change to level `level` of face `face` of the texture bound
+    /// to target index `k`, the levels above the base level are derived again when it is the
+    /// base level and the texture asks for it.
+    fn base_level_changed(&mut self, k: usize, face: usize, level: i32) {
+        let t = self.tex.bound_mut(k);
+        if t.params.generate_mipmap && level as u32 == t.params.levels.0 {
+            t.generate_mipmaps(face);
+        }
+    }
+
+    /// The `count` texels of an op's image as [`unpack_image`] left it (tight RGBA floats,
+    /// tight RGBA bytes, or colour indices as floats) through pixel transfer, in `base` at
+    /// `bits` bits; `None` when the data is short.
+    fn canonical_texels(
+        &self,
+        format: u32,
+        kind: u32,
+        data: &[u8],
+        count: usize,
+        base: Base,
+        bits: u32,
+    ) -> Option<Vec<[f32; 4]>> {
+        if format == gl::COLOR_INDEX {
+            // Colour indices, made RGBA by the GL_PIXEL_MAP_I_TO_* maps.
+            let data = data.get(..4 * count)?;
+            return Some(
+                data.chunks_exact(4)
+                    .map(|b| {
+                        let mut g = [0.0; 6];
+                        g[5] = f64::from(f32::from_ne_bytes([b[0], b[1], b[2], b[3]]));
+                        self.transfer.apply(Groups::Index, &mut g);
+                        base.texel([g[0], g[1], g[2], g[3]], bits)
+                    })
+                    .collect(),
+            );
+        }
+        let data = data.get(..canonical_bytes(kind) * count)?;
+        if kind == gl::UNSIGNED_BYTE && self.transfer.is_identity(Groups::Color) {
+            // The fast path: each byte value's quantized component looked up.
+            let lut: [f32; 256] =
+                std::array::from_fn(|v| crate::texture::quantized(v as f64 / 255.0, bits));
+            return Some(
+                data.chunks_exact(4)
+                    .map(|p| base.select([p[0], p[1], p[2], p[3]].map(|v| lut[usize::from(v)])))
+                    .collect(),
+            );
+        }
+        Some(
+            groups(data, kind)
+                .map(|g| base.texel(self.transfer.color(g), bits))
+                .collect(),
+        )
     }
 
     /// glTexSubImage of `dims` dimensions.
@@ -303,10 +357,7 @@ impl Context {
         let Some((k, false, face)) = image_target_of(a.target, dims) else {
             return self.set_error(gl::INVALID_ENUM);
         };
-        if matches!(
-            a.format,
-            gl::DEPTH_COMPONENT | gl::STENCIL_INDEX | gl::COLOR_INDEX
-        ) {
+        if a.format == gl::COLOR_INDEX || crate::pixels::is_depth_or_stencil(a.format) {
             return self.set_error(gl::INVALID_ENUM);
         }
         let size = [a.size[0], a.size[1].max(1), a.size[2].max(1)];
@@ -323,7 +374,9 @@ impl Context {
             self.texel_block_ok(at, a.offset, size, dims);
             return;
         }
-        let data: Vec<[f64; 4]> = groups(&a.data).map(|g| self.transfer.color(g)).collect();
+        let data: Vec<[f64; 4]> = groups(&a.data, a.kind)
+            .map(|g| self.transfer.color(g))
+            .collect();
         self.write_texels(at, a.offset, size, dims, |i| data.get(i).copied());
     }
 
@@ -396,6 +449,7 @@ impl Context {
                 }
             }
         }
+        self.base_level_changed(k, face, level);
     }
 }
 

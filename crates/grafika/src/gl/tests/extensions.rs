@@ -1,4 +1,5 @@
-//! The 1.x-era extensions beyond OpenGL 1.3's: GL_ARB_window_pos and GL_ARB_vertex_buffer_object.
+//! The 1.x-era extensions beyond OpenGL 1.3's: GL_ARB_window_pos, GL_ARB_vertex_buffer_object,
+//! GL_EXT_packed_depth_stencil and GL_SGIS_generate_mipmap.
 
 use super::*;
 
@@ -223,4 +224,246 @@ fn buffer_calls_check_their_arguments() {
     c.bind_buffer(gl::ARRAY_BUFFER, 0);
     c.pop_client_attrib();
     assert_eq!(c.get_integerv(gl::ARRAY_BUFFER_BINDING), [1]);
+}
+
+/// A GL_UNSIGNED_INT_24_8 image of `n` pixels: depth i/n in the high 24 bits, stencil 3i + 1.
+fn depth_stencil_words(n: u32) -> Vec<u32> {
+    (0..n)
+        .map(|i| ((i * 0xFF_FFFF / n) << 8) | (3 * i + 1))
+        .collect()
+}
+
+fn bytes_of(words: &[u32]) -> Vec<u8> {
+    words.iter().flat_map(|w| w.to_ne_bytes()).collect()
+}
+
+fn words_of(bytes: &[u8]) -> Vec<u32> {
+    bytes
+        .chunks_exact(4)
+        .map(|b| u32::from_ne_bytes([b[0], b[1], b[2], b[3]]))
+        .collect()
+}
+
+#[test]
+fn depth_and_stencil_travel_packed_through_draw_read_and_copy() {
+    let mut c = ctx();
+    c.enable(gl::DEPTH_TEST);
+    c.depth_func(gl::ALWAYS);
+    c.window_pos3(0.0, 0.0, 0.0);
+    let image = depth_stencil_words(32);
+    c.draw_pixels(
+        32,
+        1,
+        gl::DEPTH_STENCIL,
+        gl::UNSIGNED_INT_24_8,
+        bytes_of(&image),
+    );
+    assert_eq!(c.get_error(), gl::NO_ERROR);
+    let read = c.read_pixels(0, 0, 32, 1, gl::DEPTH_STENCIL, gl::UNSIGNED_INT_24_8);
+    // The depth buffer's f32 keeps 24 bits: the words come back as they went.
+    assert_eq!(words_of(&read.unwrap()), image);
+    // The same pixels read apart: depth as a float, stencil as an index.
+    let depth = c
+        .read_pixels(0, 0, 32, 1, gl::DEPTH_COMPONENT, gl::FLOAT)
+        .unwrap();
+    let stencil = c.read_pixels(0, 0, 32, 1, gl::STENCIL_INDEX, gl::UNSIGNED_BYTE);
+    for (i, w) in image.iter().enumerate() {
+        let d = f32::from_bits(words_of(&depth[4 * i..4 * i + 4])[0]);
+        assert!((f64::from(d) - f64::from(w >> 8) / 16_777_215.0).abs() < 1e-7);
+        assert_eq!(u32::from(stencil.as_ref().unwrap()[i]), w & 0xFF);
+    }
+    // glCopyPixels(GL_DEPTH_STENCIL) copies both, row 0 to row 5.
+    c.window_pos3(0.0, 5.0, 0.0);
+    c.copy_pixels(0, 0, 32, 1, gl::DEPTH_STENCIL);
+    let copied = c.read_pixels(0, 5, 32, 1, gl::DEPTH_STENCIL, gl::UNSIGNED_INT_24_8);
+    assert_eq!(words_of(&copied.unwrap()), image);
+    assert_eq!(c.get_error(), gl::NO_ERROR);
+}
+
+#[test]
+fn packed_depth_stencil_takes_pixel_transfer_and_lists_keep_it_exactly() {
+    let mut c = ctx();
+    c.enable(gl::DEPTH_TEST);
+    c.depth_func(gl::ALWAYS);
+    let image = depth_stencil_words(8);
+    c.new_list(1, gl::COMPILE);
+    c.window_pos3(0.0, 0.0, 0.0);
+    c.draw_pixels(
+        8,
+        1,
+        gl::DEPTH_STENCIL,
+        gl::UNSIGNED_INT_24_8,
+        bytes_of(&image),
+    );
+    c.end_list();
+    c.call_list(1);
+    let read = c.read_pixels(0, 0, 8, 1, gl::DEPTH_STENCIL, gl::UNSIGNED_INT_24_8);
+    assert_eq!(words_of(&read.unwrap()), image);
+    // Depth scale and bias act on the depth, the index shift and offset on the stencil.
+    c.pixel_transfer(gl::DEPTH_SCALE, 0.5);
+    c.pixel_transfer(gl::DEPTH_BIAS, 0.25);
+    c.pixel_transfer(gl::INDEX_OFFSET, 2.0);
+    c.call_list(1);
+    c.pixel_transfer(gl::DEPTH_SCALE, 1.0);
+    c.pixel_transfer(gl::DEPTH_BIAS, 0.0);
+    c.pixel_transfer(gl::INDEX_OFFSET, 0.0);
+    let read = words_of(
+        &c.read_pixels(0, 0, 8, 1, gl::DEPTH_STENCIL, gl::UNSIGNED_INT_24_8)
+            .unwrap(),
+    );
+    for (w, r) in image.iter().zip(&read) {
+        let d = f64::from(w >> 8) / 16_777_215.0 * 0.5 + 0.25;
+        assert!((f64::from(r >> 8) / 16_777_215.0 - d).abs() < 1e-6);
+        assert_eq!(r & 0xFF, (w & 0xFF) + 2);
+    }
+}
+
+#[test]
+fn packed_depth_stencil_refuses_other_pairs() {
+    let mut c = ctx();
+    let four = vec![0u8; 4];
+    // GL_DEPTH_STENCIL only with GL_UNSIGNED_INT_24_8; that type only with that format.
+    c.draw_pixels(1, 1, gl::DEPTH_STENCIL, gl::FLOAT, four.clone());
+    assert_eq!(c.get_error(), gl::INVALID_ENUM);
+    c.draw_pixels(
+        1,
+        1,
+        gl::DEPTH_COMPONENT,
+        gl::UNSIGNED_INT_24_8,
+        four.clone(),
+    );
+    assert_eq!(c.get_error(), gl::INVALID_OPERATION);
+    assert!(c
+        .read_pixels(0, 0, 1, 1, gl::RGBA, gl::UNSIGNED_INT_24_8)
+        .is_none());
+    assert_eq!(c.get_error(), gl::INVALID_OPERATION);
+    // A packed type with a format grafika lacks (GL_RG) is a mismatch, as Mesa says.
+    c.draw_pixels(1, 1, 0x8227, gl::UNSIGNED_BYTE_3_3_2, four.clone());
+    assert_eq!(c.get_error(), gl::INVALID_OPERATION);
+    c.draw_pixels(1, 1, 0x8227, gl::UNSIGNED_BYTE, four.clone());
+    assert_eq!(c.get_error(), gl::INVALID_ENUM);
+    // Not a texture format (no depth textures).
+    c.tex_image_2d(
+        gl::TEXTURE_2D,
+        0,
+        gl::RGBA as i32,
+        1,
+        1,
+        0,
+        gl::DEPTH_STENCIL,
+        gl::UNSIGNED_INT_24_8,
+        Some(&four),
+    );
+    assert_eq!(c.get_error(), gl::INVALID_ENUM);
+    c.copy_pixels(0, 0, 1, 1, gl::DEPTH_STENCIL + 1);
+    assert_eq!(c.get_error(), gl::INVALID_ENUM);
+}
+
+/// Level `level` of the bound 2D texture as RGBA bytes.
+fn level_bytes(c: &mut Context, level: i32) -> Vec<u8> {
+    let n = c
+        .tex_image_bytes(gl::TEXTURE_2D, level, gl::RGBA, gl::UNSIGNED_BYTE)
+        .unwrap();
+    let mut out = vec![0u8; n];
+    assert!(c.get_tex_image_into(gl::TEXTURE_2D, level, gl::RGBA, gl::UNSIGNED_BYTE, &mut out));
+    out
+}
+
+#[test]
+fn generate_mipmap_derives_every_level_by_a_box_filter() {
+    let mut c = ctx();
+    c.pixel_store(gl::UNPACK_ALIGNMENT, 1);
+    assert_eq!(
+        c.get_tex_parameterfv(gl::TEXTURE_2D, gl::GENERATE_MIPMAP),
+        [0.0]
+    );
+    c.tex_parameteri(gl::TEXTURE_2D, gl::GENERATE_MIPMAP, 1);
+    assert_eq!(
+        c.get_tex_parameterfv(gl::TEXTURE_2D, gl::GENERATE_MIPMAP),
+        [1.0]
+    );
+    // 4 × 2 texels: red 0, 40, 80, … along the rows; the 2 × 1 level averages 2 × 2 blocks.
+    let reds: [u8; 8] = [0, 40, 80, 120, 160, 200, 240, 250];
+    let image: Vec<u8> = reds.iter().flat_map(|&r| [r, 255 - r, 7, 255]).collect();
+    c.tex_image_2d(
+        gl::TEXTURE_2D,
+        0,
+        gl::RGBA as i32,
+        4,
+        2,
+        0,
+        gl::RGBA,
+        gl::UNSIGNED_BYTE,
+        Some(&image),
+    );
+    assert_eq!(c.get_error(), gl::NO_ERROR);
+    let mean = |v: [u8; 4]| (v.iter().map(|&x| f64::from(x)).sum::<f64>() / 4.0).round() as u8;
+    let l1 = level_bytes(&mut c, 1);
+    assert_eq!(l1.len(), 2 * 4);
+    assert_eq!(l1[0], mean([0, 40, 160, 200]));
+    assert_eq!(l1[4], mean([80, 120, 240, 250]));
+    assert_eq!(l1[1], 255 - l1[0]);
+    assert_eq!(l1[2], 7);
+    let l2 = level_bytes(&mut c, 2);
+    let all = reds.iter().map(|&x| f64::from(x)).sum::<f64>() / 8.0;
+    assert!((f64::from(l2[0]) - all).abs() <= 1.0, "{l2:?}");
+    assert_eq!(
+        c.tex_image_bytes(gl::TEXTURE_2D, 3, gl::RGBA, gl::UNSIGNED_BYTE),
+        None
+    );
+    // A change to the base level by glTexSubImage derives the levels again.
+    c.tex_sub_image_2d(
+        gl::TEXTURE_2D,
+        0,
+        [0, 0],
+        [4, 2],
+        gl::RGBA,
+        gl::UNSIGNED_BYTE,
+        &[255; 32],
+    );
+    assert_eq!(level_bytes(&mut c, 2), [255; 4]);
+    // A change to another level does not; GL_TEXTURE_MAX_LEVEL bounds the levels made.
+    c.tex_sub_image_2d(
+        gl::TEXTURE_2D,
+        1,
+        [0, 0],
+        [1, 1],
+        gl::RGBA,
+        gl::UNSIGNED_BYTE,
+        &[0; 4],
+    );
+    assert_eq!(level_bytes(&mut c, 2), [255; 4]);
+    c.tex_parameteri(gl::TEXTURE_2D, gl::TEXTURE_MAX_LEVEL, 1);
+    c.tex_image_2d(
+        gl::TEXTURE_2D,
+        0,
+        gl::RGBA as i32,
+        8,
+        8,
+        0,
+        gl::RGBA,
+        gl::UNSIGNED_BYTE,
+        None,
+    );
+    assert!(c.tex_image_bytes(gl::TEXTURE_2D, 1, gl::RGBA, gl::UNSIGNED_BYTE) == Some(4 * 4 * 4));
+    // The 4 × 2 level 2 from before is left as it was.
+    assert_eq!(level_bytes(&mut c, 2), [255; 4]);
+    c.hint(gl::GENERATE_MIPMAP_HINT, gl::NICEST);
+    assert_eq!(c.get_error(), gl::NO_ERROR);
+}
+
+#[test]
+fn copy_tex_image_refuses_the_one_to_four_component_counts() {
+    let mut c = ctx();
+    for n in 1..=4 {
+        c.copy_tex_image_2d(gl::TEXTURE_2D, 0, n, 0, 0, 4, 4, 0);
+        assert_eq!(c.get_error(), gl::INVALID_ENUM, "{n}");
+        c.copy_tex_image_1d(gl::TEXTURE_1D, 0, n, 0, 0, 4, 0);
+        assert_eq!(c.get_error(), gl::INVALID_ENUM, "{n}");
+    }
+    // Generated levels follow glCopyTexImage too.
+    c.tex_parameteri(gl::TEXTURE_2D, gl::GENERATE_MIPMAP, 1);
+    c.copy_tex_image_2d(gl::TEXTURE_2D, 0, gl::RGB as i32, 0, 0, 4, 4, 0);
+    assert_eq!(c.get_error(), gl::NO_ERROR);
+    assert_eq!(level_bytes(&mut c, 2).len(), 4);
 }

@@ -521,9 +521,9 @@ fn the_strings_name_version_1_3_and_the_texturing_extensions() {
 #[test]
 fn huge_copies_are_refused_before_the_framebuffer_is_read() {
     let mut c = ctx();
-    c.copy_tex_image_2d(gl::TEXTURE_2D, 0, 3, 0, 0, i32::MAX, 4, 0);
+    c.copy_tex_image_2d(gl::TEXTURE_2D, 0, gl::RGB as i32, 0, 0, i32::MAX, 4, 0);
     assert_eq!(c.get_error(), gl::INVALID_VALUE);
-    c.copy_tex_image_2d(gl::TEXTURE_2D, 0, 3, 0, 0, 16, 16, 0);
+    c.copy_tex_image_2d(gl::TEXTURE_2D, 0, gl::RGB as i32, 0, 0, 16, 16, 0);
     assert_eq!(c.get_error(), gl::NO_ERROR);
     c.copy_tex_sub_image_2d(gl::TEXTURE_2D, 0, 0, 0, 0, 0, 1 << 30, 1 << 30);
     assert_eq!(c.get_error(), gl::INVALID_VALUE);

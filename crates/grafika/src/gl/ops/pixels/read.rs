@@ -55,8 +55,11 @@ impl Context {
             self.set_error(r.gl_error());
             return false;
         }
-        // An RGBA framebuffer has no colour indices to read.
-        if format == gl::COLOR_INDEX {
+        // An RGBA framebuffer has no colour indices to read, nor a framebuffer without one
+        // stencil values.
+        let no_stencil =
+            matches!(format, gl::STENCIL_INDEX | gl::DEPTH_STENCIL) && self.fb.stencil.is_empty();
+        if format == gl::COLOR_INDEX || no_stencil {
             self.set_error(gl::INVALID_OPERATION);
             return false;
         }
@@ -66,12 +69,14 @@ impl Context {
             return false;
         }
         let fw = self.width;
+        self.sync_color_buffers();
+        let color = self.read_color();
         let mut groups = Vec::with_capacity(w * h);
         for j in 0..h {
             for i in 0..w {
                 let (px, py) = (x.saturating_add(i as i32), y.saturating_add(j as i32));
                 let mut g = [0.0f64; 6];
-                if let Some(p) = self.fb.color.get(px, py) {
+                if let Some(p) = color.get(px, py) {
                     let k = (py * fw + px) as usize;
                     g = [
                         f64::from(p.r) / 255.0,
