@@ -187,6 +187,10 @@ pub struct Context {
     /// Whether the primitive being specified was begun by a display list (its quads are then
     /// split as Mesa splits the quads it compiled).
     begun_in_list: bool,
+    /// The materials of the primitive being specified when glMaterial changed them between
+    /// glBegin and glEnd: (the first vertex they light, front and back), the ones of glBegin
+    /// first; empty when nothing changed.
+    begin_materials: Vec<(usize, [Material; 2])>,
     /// The pipeline's derived state for the current GL state and the (colour in glBegin, begun
     /// in a list) flags it was made with; discarded by every call that changes the state.
     derived: Option<((bool, bool), std::sync::Arc<pipeline::Derived>)>,
@@ -326,6 +330,7 @@ impl Context {
             color_in_begin: false,
             material_pending: [0; 2],
             begun_in_list: false,
+            begin_materials: Vec::new(),
             derived: None,
             #[cfg(test)]
             derive_every_draw: false,

@@ -175,11 +175,46 @@ pub fn draw_derived(
     if vp.width <= 0 || vp.height <= 0 || vertices.is_empty() {
         return;
     }
+    draw_derived_lit(fb, derived, &[], mode, vertices, threads);
+}
+
+/// [`draw_derived`] for a primitive whose vertices are lit under different states (glMaterial
+/// between glBegin and glEnd): vertex `i` is processed under the last of `lit` that starts at
+/// or before it (`derived` before the first); everything after vertex processing (assembly,
+/// clipping, rasterization, fragments) under `derived`.
+pub fn draw_derived_lit(
+    fb: &mut Framebuffer,
+    derived: &Derived,
+    lit: &[(usize, Derived)],
+    mode: Mode,
+    vertices: &[Vertex],
+    threads: usize,
+) {
+    let vp = derived.state.viewport;
+    if vp.width <= 0 || vp.height <= 0 || vertices.is_empty() {
+        return;
+    }
     SCRATCH.with_borrow_mut(|scratch| {
         if derived.units.is_empty() && !derived.secondary {
-            draw_scratch(fb, derived, mode, vertices, threads, &mut scratch.plain)
+            draw_scratch(
+                fb,
+                derived,
+                lit,
+                mode,
+                vertices,
+                threads,
+                &mut scratch.plain,
+            )
         } else {
-            draw_scratch(fb, derived, mode, vertices, threads, &mut scratch.textured)
+            draw_scratch(
+                fb,
+                derived,
+                lit,
+                mode,
+                vertices,
+                threads,
+                &mut scratch.textured,
+            )
         }
     });
 }
@@ -288,6 +323,7 @@ thread_local! {
 fn draw_scratch<const N: usize>(
     fb: &mut Framebuffer,
     setup: &Derived,
+    lit: &[(usize, Derived)],
     mode: Mode,
     vertices: &[Vertex],
     threads: usize,
@@ -301,6 +337,17 @@ fn draw_scratch<const N: usize>(
     } = scratch;
     // 1. Vertex processing.
     vertex::process_vertices(setup, vertices, threads, processed);
+    for (k, (start, d)) in lit.iter().enumerate() {
+        let end = lit
+            .get(k + 1)
+            .map_or(vertices.len(), |n| n.0)
+            .min(vertices.len());
+        if *start < end {
+            let mut run = Vec::new();
+            vertex::process_vertices(d, &vertices[*start..end], 1, &mut run);
+            processed[*start..end].clone_from_slice(&run);
+        }
+    }
     // 2. Assembly.
     primitives.clear();
     assembly::assemble(

@@ -101,6 +101,9 @@ pub(super) fn material(c: &mut Context, face: u32, pname: u32, params: [f32; 4])
         gl::SHININESS => 0,
         _ => return c.set_error(gl::INVALID_ENUM),
     };
+    if c.begin.is_some() && c.begin_materials.is_empty() {
+        c.begin_materials.push((0, c.materials));
+    }
     let tracked = c.tracked_material_bits();
     for &k in faces(face) {
         let bits = bits & !tracked[k];
@@ -121,6 +124,14 @@ pub(super) fn material(c: &mut Context, face: u32, pname: u32, params: [f32; 4])
             m.emission = params;
         }
         c.material_pending[k] |= bits;
+    }
+    // Between glBegin and glEnd the new material lights the vertices from the next one on.
+    if c.begin.is_some() {
+        let at = c.vertices.len();
+        match c.begin_materials.last_mut() {
+            Some(last) if last.0 == at => last.1 = c.materials,
+            _ => c.begin_materials.push((at, c.materials)),
+        }
     }
 }
 

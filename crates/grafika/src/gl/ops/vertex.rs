@@ -13,6 +13,7 @@ pub(super) fn begin(c: &mut Context, mode: u32) {
         None => c.set_error(gl::INVALID_ENUM),
         Some(m) => {
             c.vertices.clear();
+            c.begin_materials.clear();
             c.begin = Some(m);
             c.color_in_begin = false;
             c.begun_in_list = c.list_depth > 0;
@@ -137,7 +138,33 @@ impl Context {
             self.material_pending = [0; 2];
             return;
         }
-        pipeline::draw_derived(&mut self.fb, &derived, m, vertices, pipeline::threads());
+        if self.begin_materials.len() > 1 {
+            // glMaterial between glBegin and glEnd: each run of vertices lit by its material.
+            let last = self.materials;
+            let has_stencil = !self.fb.stencil.is_empty();
+            let runs: Vec<(usize, pipeline::Derived)> = std::mem::take(&mut self.begin_materials)
+                .into_iter()
+                .map(|(at, materials)| {
+                    self.materials = materials;
+                    (
+                        at,
+                        pipeline::Derived::new(self.pipeline_state(), has_stencil),
+                    )
+                })
+                .collect();
+            self.materials = last;
+            pipeline::draw_derived_lit(
+                &mut self.fb,
+                &derived,
+                &runs,
+                m,
+                vertices,
+                pipeline::threads(),
+            );
+        } else {
+            pipeline::draw_derived(&mut self.fb, &derived, m, vertices, pipeline::threads());
+        }
+        self.begin_materials.clear();
         self.material_pending = [0; 2];
     }
 }

@@ -360,3 +360,53 @@ fn colour_index_and_multisample_state_is_kept_and_reads_back() {
     assert_eq!(c.get_integerv(gl::NUM_COMPRESSED_TEXTURE_FORMATS), [0]);
     assert_eq!(c.get_error(), gl::NO_ERROR);
 }
+
+/// piglit's dlist-materials: glMaterial between glBegin and glEnd lights the vertices from the
+/// next one on — a flat-shaded strip of two quads, red then green, each triangle taking its
+/// provoking (last) vertex's material; immediate and compiled alike.
+#[test]
+fn a_material_set_between_begin_and_end_lights_the_vertices_after_it() {
+    const RED: [f32; 4] = [1.0, 0.0, 0.0, 1.0];
+    const GREEN: [f32; 4] = [0.0, 1.0, 0.0, 1.0];
+    const BLACK: [f32; 4] = [0.0, 0.0, 0.0, 1.0];
+    for pname in [gl::AMBIENT, gl::DIFFUSE, gl::SPECULAR, gl::EMISSION] {
+        for compiled in [false, true] {
+            let mut c = ctx();
+            c.enable(gl::LIGHTING);
+            c.enable(gl::LIGHT0);
+            for p in [gl::AMBIENT, gl::DIFFUSE, gl::SPECULAR] {
+                c.light(gl::LIGHT0, p, [1.0; 4]);
+            }
+            for p in [gl::AMBIENT, gl::DIFFUSE, gl::SPECULAR, gl::EMISSION] {
+                c.material(gl::FRONT_AND_BACK, p, BLACK);
+            }
+            if compiled {
+                c.new_list(1, gl::COMPILE);
+            }
+            c.shade_model(gl::FLAT);
+            c.begin(gl::TRIANGLE_STRIP);
+            c.normal3(0.0, 0.0, 1.0);
+            c.vertex2(-1.0, -1.0);
+            c.vertex2(-1.0, 1.0);
+            c.material(gl::FRONT_AND_BACK, pname, RED);
+            c.vertex2(0.0, -1.0);
+            c.vertex2(0.0, 1.0);
+            c.material(gl::FRONT_AND_BACK, pname, GREEN);
+            c.vertex2(1.0, -1.0);
+            c.vertex2(1.0, 1.0);
+            c.end();
+            if compiled {
+                c.end_list();
+                c.call_list(1);
+            }
+            let px = |c: &mut Context, x| {
+                c.read_pixels(x, 16, 1, 1, gl::RGBA, gl::UNSIGNED_BYTE)
+                    .unwrap()
+            };
+            assert_eq!(px(&mut c, 13)[..3], [255, 0, 0], "{pname:#x} {compiled}");
+            assert_eq!(px(&mut c, 18)[..3], [0, 255, 0], "{pname:#x} {compiled}");
+            // The current material is the last one set.
+            assert_eq!(c.get_material(gl::FRONT, pname), Some(GREEN.to_vec()));
+        }
+    }
+}
