@@ -109,6 +109,24 @@ for line in open(os.path.join(inc, "glext.h")):
     m = re.match(r"GLAPI\s.*?\b(gl[A-Z]\w*)\s*\(", line)
     if current and m:
         ext.append(("GL", current, m.group(1)))
+# Extensions whose calls glext.h declares only in the core version that took them in (the
+# extension's own block is empty): the names are checked against that block.
+IN_CORE = {
+    "GL_ARB_map_buffer_range": ("GL_VERSION_3_0", ["glMapBufferRange", "glFlushMappedBufferRange"]),
+}
+for extension, (block, names) in IN_CORE.items():
+    declared, current = set(), False
+    for line in open(os.path.join(inc, "glext.h")):
+        if line.strip() == f"#ifndef {block}":
+            current = True
+        elif current and line.startswith(f"#endif /* {block} */"):
+            current = False
+        m = re.match(r"GLAPI\s.*?\b(gl[A-Z]\w*)\s*\(", line)
+        if current and m:
+            declared.add(m.group(1))
+    for name in names:
+        assert name in declared, f"{name} is not in glext.h's {block}"
+        ext.append(("GL", extension[3:], name))
 seen, lines = set(), []
 # The aliases come last, after GLUT, as the support matrix lists them.
 for api, s, name in out + arb + ext:

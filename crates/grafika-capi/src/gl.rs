@@ -145,6 +145,62 @@ unsafe fn bytes(p: *const GLvoid, bytes: usize) -> Vec<u8> {
     }
 }
 
+/// The `n` bytes a pixel call reads at `p`: from the buffer bound to GL_PIXEL_UNPACK_BUFFER
+/// (`p` an offset into it) when one is bound — `None` after GL_INVALID_OPERATION for a range
+/// outside it or a mapped buffer — else client memory: GL_INVALID_VALUE (and `None`) for a
+/// null pointer to a non-empty image unless `null_ok`, nothing for an allowed one.
+///
+/// # Safety
+/// A non-null `p` with no buffer bound must be readable for `n` bytes.
+pub(crate) unsafe fn unpack_source(
+    c: &mut Context,
+    p: *const GLvoid,
+    n: usize,
+    null_ok: bool,
+) -> Option<Vec<u8>> {
+    if let Some(from_buffer) = c.unpack_buffer_bytes(p as usize, n) {
+        return from_buffer;
+    }
+    if n > 0 && p.is_null() && !null_ok {
+        c.set_error(gl::INVALID_VALUE);
+        return None;
+    }
+    Some(unsafe { bytes(p, n) })
+}
+
+/// A pixel call packing `n` bytes at `p`: `fill` packs into them (they hold what was there:
+/// the bytes the layout skips keep their values) and says whether it did. Into the buffer
+/// bound to GL_PIXEL_PACK_BUFFER (`p` an offset; GL_INVALID_OPERATION for a range outside it
+/// or a mapped buffer) when one is bound, else into client memory (GL_INVALID_VALUE for a null
+/// pointer to a non-empty image).
+///
+/// # Safety
+/// A non-null `p` with no buffer bound must be writable for `n` bytes.
+pub(crate) unsafe fn pack_target(
+    c: &mut Context,
+    p: *mut GLvoid,
+    n: usize,
+    fill: impl FnOnce(&mut Context, &mut [u8]) -> bool,
+) {
+    match c.pack_buffer_bytes(p as usize, n) {
+        Some(None) => {}
+        Some(Some(mut data)) => {
+            if fill(c, &mut data) {
+                c.write_pack_buffer(p as usize, &data);
+            }
+        }
+        None => {
+            if n > 0 && p.is_null() {
+                return c.set_error(gl::INVALID_VALUE);
+            }
+            let mut data = unsafe { bytes(p.cast_const(), n) };
+            if fill(c, &mut data) && n > 0 {
+                unsafe { write(p.cast::<u8>(), &data) };
+            }
+        }
+    }
+}
+
 /// The NUL-terminated copies of the strings glGetString and gluErrorString return, made once
 /// each and kept for the life of the program (as the specification requires of the pointers).
 pub(crate) fn c_string(s: &'static str) -> *const GLubyte {
@@ -257,33 +313,24 @@ c_api! {
     fn glBitmap(width: GLsizei, height: GLsizei, xorig: GLfloat, yorig: GLfloat, xmove: GLfloat, ymove: GLfloat, bitmap: *const GLubyte) {
         on(|c| {
             let n = c.bitmap_bytes(width, height).unwrap_or(0);
-            if n > 0 && bitmap.is_null() {
-                return c.set_error(gl::INVALID_VALUE);
+            if let Some(bits) = unsafe { unpack_source(c, bitmap.cast(), n, false) } {
+                c.bitmap(width, height, xorig, yorig, xmove, ymove, bits)
             }
-            let bits = unsafe { bytes(bitmap.cast(), n) };
-            c.bitmap(width, height, xorig, yorig, xmove, ymove, bits)
         })
     }
     fn glDrawPixels(width: GLsizei, height: GLsizei, format: GLenum, kind: GLenum, pixels: *const GLvoid) {
         on(|c| {
             let n = c.image_bytes(width, height, format, kind, false).unwrap_or(0);
-            if n > 0 && pixels.is_null() {
-                return c.set_error(gl::INVALID_VALUE);
+            if let Some(data) = unsafe { unpack_source(c, pixels, n, false) } {
+                c.draw_pixels(width, height, format, kind, data)
             }
-            let data = unsafe { bytes(pixels, n) };
-            c.draw_pixels(width, height, format, kind, data)
         })
     }
     fn glReadPixels(x: GLint, y: GLint, width: GLsizei, height: GLsizei, format: GLenum, kind: GLenum, pixels: *mut GLvoid) {
         on(|c| {
             let n = c.image_bytes(width, height, format, kind, true).unwrap_or(0);
-            if n > 0 && pixels.is_null() {
-                return c.set_error(gl::INVALID_VALUE);
-            }
-            // The bytes the layout skips or pads keep their values: read, packed into, written.
-            let mut data = unsafe { bytes(pixels.cast_const(), n) };
-            if c.read_pixels_into(x, y, width, height, format, kind, &mut data) {
-                unsafe { write(pixels.cast::<u8>(), &data) };
+            unsafe {
+                pack_target(c, pixels, n, |c, out| c.read_pixels_into(x, y, width, height, format, kind, out))
             }
         })
     }

@@ -145,7 +145,8 @@ pub fn gl_h() -> String {
          typedef int GLsizei;\ntypedef unsigned char GLubyte;\ntypedef unsigned short GLushort;\n\
          typedef unsigned int GLuint;\ntypedef float GLfloat;\ntypedef float GLclampf;\n\
          typedef double GLdouble;\ntypedef double GLclampd;\n\
-         typedef ptrdiff_t GLsizeiptrARB;\ntypedef ptrdiff_t GLintptrARB;\n\n",
+         typedef ptrdiff_t GLsizeiptrARB;\ntypedef ptrdiff_t GLintptrARB;\n\
+         typedef ptrdiff_t GLsizeiptr;\ntypedef ptrdiff_t GLintptr;\n\n",
     );
     s.push_str(&defines(GL_CONSTS, "GL_", None));
     s.push_str(&defines(GL_EXT_CONSTS, "GL_", None));

@@ -54,6 +54,8 @@ pub mod types {
     pub type GLvoid = std::ffi::c_void;
     pub type GLsizeiptrARB = isize;
     pub type GLintptrARB = isize;
+    pub type GLsizeiptr = isize;
+    pub type GLintptr = isize;
     pub use std::ffi::{c_char, c_int, c_uint, c_void};
 }
 

@@ -16,6 +16,8 @@ mod window;
 
 #[path = "c_programs/glx.rs"]
 mod glx;
+#[path = "c_programs/pixel_buffers.rs"]
+mod pixel_buffers;
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};

@@ -1,8 +1,10 @@
 //! The entry points of the OpenGL 1.x-era extensions grafika advertises beyond OpenGL 1.3's own
 //! (glext.h): GL_ARB_window_pos's glWindowPos*ARB, GL_EXT_vertex_array's *EXT calls (the
 //! 1.1 vertex arrays with an element count, which grafika checks and otherwise ignores, as
-//! the extension allows), GL_EXT_texture3D's aliases of OpenGL 1.2's 3D texture calls and
-//! GL_ARB_vertex_buffer_object's buffer objects.
+//! the extension allows), GL_EXT_texture3D's aliases of OpenGL 1.2's 3D texture calls,
+//! GL_ARB_vertex_buffer_object's buffer objects and GL_ARB_map_buffer_range's mapping of part of
+//! one. (GL_ARB_pixel_buffer_object has no calls of its own: the pixel calls read and write
+//! the bound buffer, `super::unpack_source` and `super::pack_target`.)
 
 use super::{index::glIndexPointer, on, on_array};
 use crate::current::with_gl;
@@ -117,6 +119,12 @@ c_api! {
         with_gl(std::ptr::null_mut(), |c| c.map_buffer(target, access).cast())
     }
     fn glUnmapBufferARB(target: GLenum) -> GLboolean { with_gl(0, |c| c.unmap_buffer(target).into()) }
+    fn glMapBufferRange(target: GLenum, offset: GLintptr, length: GLsizeiptr, access: GLbitfield) -> *mut GLvoid {
+        with_gl(std::ptr::null_mut(), |c| c.map_buffer_range(target, offset, length, access).cast())
+    }
+    fn glFlushMappedBufferRange(target: GLenum, offset: GLintptr, length: GLsizeiptr) {
+        on(|c| c.flush_mapped_buffer_range(target, offset, length))
+    }
     fn glGetBufferParameterivARB(target: GLenum, pname: GLenum, params: *mut GLint) {
         on(|c| {
             if let Some(v) = c.get_buffer_parameter(target, pname) {

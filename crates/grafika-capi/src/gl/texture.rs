@@ -2,7 +2,7 @@
 //! Debian's libGL also exports): texture objects, images, parameters, the texture environment,
 //! coordinate generation, texture units and the typed forms of glTexCoord and glMultiTexCoord.
 
-use super::{bytes, on, on_array, with_params};
+use super::{bytes, on, on_array, pack_target, unpack_source, with_params};
 use crate::types::*;
 use crate::{c_api, write};
 use grafika::gl::consts as gl;
@@ -48,17 +48,20 @@ fn int_params(pname: GLenum, v: [GLint; 4]) -> [f32; 4] {
 /// # Safety
 /// A non-null `pixels` must point to the image the unpack settings describe.
 unsafe fn image(
-    c: &Context,
+    c: &mut Context,
     size: [i32; 3],
     format: GLenum,
     kind: GLenum,
     pixels: *const GLvoid,
-) -> Option<Vec<u8>> {
-    if pixels.is_null() {
-        return None;
-    }
+) -> Result<Option<Vec<u8>>, ()> {
     let n = c.texture_image_bytes(size, format, kind).unwrap_or(0);
-    Some(unsafe { bytes(pixels, n) })
+    if let Some(from_buffer) = c.unpack_buffer_bytes(pixels as usize, n) {
+        return from_buffer.map(Some).ok_or(());
+    }
+    if pixels.is_null() {
+        return Ok(None);
+    }
+    Ok(Some(unsafe { bytes(pixels, n) }))
 }
 
 /// Writes a query's values (nothing for a null pointer or an empty answer).
@@ -82,7 +85,9 @@ fn tex_image(
     kind: GLenum,
     pixels: *const GLvoid,
 ) {
-    let data = unsafe { image(c, size, format, kind, pixels) };
+    let Ok(data) = (unsafe { image(c, size, format, kind, pixels) }) else {
+        return;
+    };
     let a = TexImage {
         target,
         level,
@@ -114,7 +119,9 @@ fn tex_sub_image(
 ) {
     // A null pointer is checked as the call and writes nothing (as Mesa does).
     let n = c.texture_image_bytes(size, format, kind).unwrap_or(0);
-    let data = unsafe { bytes(pixels, n) };
+    let Some(data) = (unsafe { unpack_source(c, pixels, n, true) }) else {
+        return;
+    };
     let a = TexSubImage {
         target,
         level,
@@ -303,14 +310,7 @@ c_api! {
     fn glGetTexImage(target: GLenum, level: GLint, format: GLenum, kind: GLenum, pixels: *mut GLvoid) {
         on(|c| {
             let n = c.tex_image_bytes(target, level, format, kind).unwrap_or(0);
-            if n > 0 && pixels.is_null() {
-                return c.set_error(gl::INVALID_VALUE);
-            }
-            // The bytes the layout skips keep their values: read, packed into, written.
-            let mut data = unsafe { bytes(pixels.cast_const(), n) };
-            if c.get_tex_image_into(target, level, format, kind, &mut data) && n > 0 {
-                unsafe { write(pixels.cast::<u8>(), &data) };
-            }
+            unsafe { pack_target(c, pixels, n, |c, out| c.get_tex_image_into(target, level, format, kind, out)) }
         })
     }
     fn glActiveTexture(texture: GLenum) { on(|c| c.active_texture(texture)) }

@@ -286,6 +286,10 @@ pub(crate) struct ClientState {
     pub(crate) array_buffer: u32,
     /// GL_ELEMENT_ARRAY_BUFFER_BINDING.
     pub(crate) element_buffer: u32,
+    /// GL_PIXEL_PACK_BUFFER_BINDING (GL_ARB_pixel_buffer_object).
+    pub(crate) pack_buffer: u32,
+    /// GL_PIXEL_UNPACK_BUFFER_BINDING.
+    pub(crate) unpack_buffer: u32,
 }
 
 /// Bytes of one component of `kind`.
@@ -439,6 +443,8 @@ impl Context {
             gl::EDGE_FLAG_ARRAY_STRIDE => stride(Array::EdgeFlag),
             gl::ARRAY_BUFFER_BINDING => f64::from(self.client.array_buffer),
             gl::ELEMENT_ARRAY_BUFFER_BINDING => f64::from(self.client.element_buffer),
+            gl::PIXEL_PACK_BUFFER_BINDING => f64::from(self.client.pack_buffer),
+            gl::PIXEL_UNPACK_BUFFER_BINDING => f64::from(self.client.unpack_buffer),
             gl::VERTEX_ARRAY_BUFFER_BINDING => buffer(Array::Vertex),
             gl::NORMAL_ARRAY_BUFFER_BINDING => buffer(Array::Normal),
             gl::COLOR_ARRAY_BUFFER_BINDING => buffer(Array::Color),

@@ -4,6 +4,12 @@
 //! indices pointer) is then an offset into the buffer. glMapBuffer hands the program the
 //! buffer's own storage; drawing from a mapped buffer is GL_INVALID_OPERATION.
 //!
+//! GL_ARB_pixel_buffer_object adds GL_PIXEL_UNPACK_BUFFER and GL_PIXEL_PACK_BUFFER: while one
+//! is bound, the C ABI's pixel calls read their image from it (glDrawPixels, glBitmap,
+//! glTexImage*, glTexSubImage*) or write it into it (glReadPixels, glGetTexImage), the pointer
+//! an offset ([`Context::unpack_buffer_bytes`], [`Context::pack_buffer_bytes`]).
+//! GL_ARB_map_buffer_range maps part of a store (glMapBufferRange, glFlushMappedBufferRange).
+//!
 //! The bindings are client state ([`super::arrays::ClientState`]: glPushClientAttrib's
 //! GL_CLIENT_VERTEX_ARRAY_BIT saves them); an array set while a buffer was bound keeps that
 //! buffer's name ([`super::arrays::ArraySource::Buffer`]) and reads whatever the buffer holds at
@@ -22,6 +28,9 @@ pub(crate) struct BufferObject {
     usage: u32,
     access: u32,
     mapped: bool,
+    /// The mapped range (offset, length) and glMapBufferRange's access bits.
+    map_range: (usize, usize),
+    access_flags: u32,
 }
 
 /// The buffer objects of a context.
@@ -68,6 +77,8 @@ impl Context {
         match target {
             gl::ARRAY_BUFFER => Some(self.client.array_buffer),
             gl::ELEMENT_ARRAY_BUFFER => Some(self.client.element_buffer),
+            gl::PIXEL_PACK_BUFFER => Some(self.client.pack_buffer),
+            gl::PIXEL_UNPACK_BUFFER => Some(self.client.unpack_buffer),
             _ => {
                 self.set_error(gl::INVALID_ENUM);
                 None
@@ -153,7 +164,12 @@ impl Context {
                 continue;
             }
             let c = &mut self.client;
-            for binding in [&mut c.array_buffer, &mut c.element_buffer] {
+            for binding in [
+                &mut c.array_buffer,
+                &mut c.element_buffer,
+                &mut c.pack_buffer,
+                &mut c.unpack_buffer,
+            ] {
                 if *binding == name {
                     *binding = 0;
                 }
@@ -168,7 +184,8 @@ impl Context {
     }
 
     /// glBindBuffer(target, name): `name` (made an object at its first binding) bound to
-    /// GL_ARRAY_BUFFER or GL_ELEMENT_ARRAY_BUFFER; 0 unbinds.
+    /// GL_ARRAY_BUFFER, GL_ELEMENT_ARRAY_BUFFER, GL_PIXEL_PACK_BUFFER or
+    /// GL_PIXEL_UNPACK_BUFFER; 0 unbinds.
     pub fn bind_buffer(&mut self, target: u32, name: u32) {
         if self.refused_in_begin() || self.buffer_binding(target).is_none() {
             return;
@@ -186,6 +203,8 @@ impl Context {
         }
         match target {
             gl::ARRAY_BUFFER => self.client.array_buffer = name,
+            gl::PIXEL_PACK_BUFFER => self.client.pack_buffer = name,
+            gl::PIXEL_UNPACK_BUFFER => self.client.unpack_buffer = name,
             _ => self.client.element_buffer = name,
         }
     }
@@ -224,7 +243,7 @@ impl Context {
             data: store,
             usage,
             access: gl::READ_WRITE,
-            mapped: false,
+            ..BufferObject::default()
         };
     }
 
@@ -271,7 +290,102 @@ impl Context {
         }
         b.mapped = true;
         b.access = access;
+        b.map_range = (0, b.data.len());
+        b.access_flags = match access {
+            gl::READ_ONLY => gl::MAP_READ_BIT,
+            gl::WRITE_ONLY => gl::MAP_WRITE_BIT,
+            _ => gl::MAP_READ_BIT | gl::MAP_WRITE_BIT,
+        };
         b.data.as_mut_ptr()
+    }
+
+    /// glMapBufferRange(target, offset, length, access): the address of bytes
+    /// `offset..offset + length` of the bound buffer's store, mapped until glUnmapBuffer. Null
+    /// with GL_INVALID_VALUE for a negative offset, an empty range, one beyond the store or an
+    /// unknown access bit; GL_INVALID_OPERATION without GL_MAP_READ_BIT or GL_MAP_WRITE_BIT,
+    /// for reading with an invalidate or unsynchronized bit, for an explicit flush without
+    /// writing, or when the buffer is mapped already. (The contents stay as they are whatever
+    /// the invalidate bits say, which the extension allows.)
+    pub fn map_buffer_range(
+        &mut self,
+        target: u32,
+        offset: isize,
+        length: isize,
+        access: u32,
+    ) -> *mut u8 {
+        if self.refused_in_begin() || self.buffer_binding(target).is_none() {
+            return std::ptr::null_mut();
+        }
+        let all = gl::MAP_READ_BIT
+            | gl::MAP_WRITE_BIT
+            | gl::MAP_INVALIDATE_RANGE_BIT
+            | gl::MAP_INVALIDATE_BUFFER_BIT
+            | gl::MAP_FLUSH_EXPLICIT_BIT
+            | gl::MAP_UNSYNCHRONIZED_BIT;
+        let (read, write) = (
+            access & gl::MAP_READ_BIT != 0,
+            access & gl::MAP_WRITE_BIT != 0,
+        );
+        let read_only_bits = gl::MAP_INVALIDATE_RANGE_BIT
+            | gl::MAP_INVALIDATE_BUFFER_BIT
+            | gl::MAP_UNSYNCHRONIZED_BIT;
+        if offset < 0 || length <= 0 || access & !all != 0 {
+            self.set_error(gl::INVALID_VALUE);
+            return std::ptr::null_mut();
+        }
+        if !(read || write)
+            || (read && access & read_only_bits != 0)
+            || (!write && access & gl::MAP_FLUSH_EXPLICIT_BIT != 0)
+        {
+            self.set_error(gl::INVALID_OPERATION);
+            return std::ptr::null_mut();
+        }
+        let Some(b) = self.bound_buffer(target) else {
+            return std::ptr::null_mut();
+        };
+        let (o, n) = (offset as usize, length as usize);
+        if o.checked_add(n).is_none_or(|end| end > b.data.len()) {
+            self.set_error(gl::INVALID_VALUE);
+            return std::ptr::null_mut();
+        }
+        if b.mapped {
+            self.set_error(gl::INVALID_OPERATION);
+            return std::ptr::null_mut();
+        }
+        b.mapped = true;
+        b.access = match (read, write) {
+            (true, true) => gl::READ_WRITE,
+            (true, false) => gl::READ_ONLY,
+            _ => gl::WRITE_ONLY,
+        };
+        b.map_range = (o, n);
+        b.access_flags = access;
+        // SAFETY: o + n ≤ the store's length, checked above.
+        unsafe { b.data.as_mut_ptr().add(o) }
+    }
+
+    /// glFlushMappedBufferRange(target, offset, length): nothing to do (the program writes the
+    /// store itself), but checked: GL_INVALID_OPERATION unless the buffer is mapped with
+    /// GL_MAP_FLUSH_EXPLICIT_BIT, GL_INVALID_VALUE for a range outside the mapped one.
+    pub fn flush_mapped_buffer_range(&mut self, target: u32, offset: isize, length: isize) {
+        if self.refused_in_begin() || self.buffer_binding(target).is_none() {
+            return;
+        }
+        let Some(b) = self.bound_buffer(target) else {
+            return;
+        };
+        let (mapped, flags, (_, n)) = (b.mapped, b.access_flags, b.map_range);
+        if !mapped || flags & gl::MAP_FLUSH_EXPLICIT_BIT == 0 {
+            return self.set_error(gl::INVALID_OPERATION);
+        }
+        let inside = offset >= 0
+            && length >= 0
+            && (offset as usize)
+                .checked_add(length as usize)
+                .is_some_and(|e| e <= n);
+        if !inside {
+            self.set_error(gl::INVALID_VALUE);
+        }
     }
 
     /// glUnmapBuffer(target): the mapping ended; `true` (the store is never lost here).
@@ -281,6 +395,7 @@ impl Context {
             return false;
         };
         let was_mapped = std::mem::replace(&mut b.mapped, false);
+        (b.map_range, b.access_flags) = ((0, 0), 0);
         if !was_mapped {
             self.set_error(gl::INVALID_OPERATION);
             return false;
@@ -298,6 +413,9 @@ impl Context {
             gl::BUFFER_USAGE => Some(i64::from(b.usage)),
             gl::BUFFER_ACCESS => Some(i64::from(b.access)),
             gl::BUFFER_MAPPED => Some(i64::from(b.mapped)),
+            gl::BUFFER_ACCESS_FLAGS => Some(i64::from(b.access_flags)),
+            gl::BUFFER_MAP_OFFSET => Some(b.map_range.0 as i64),
+            gl::BUFFER_MAP_LENGTH => Some(b.map_range.1 as i64),
             _ => None,
         };
         if v.is_none() {
@@ -317,7 +435,8 @@ impl Context {
         }
         let b = self.bound_buffer(target)?;
         Some(if b.mapped {
-            b.data.as_mut_ptr()
+            // SAFETY: the mapped range lies in the store.
+            unsafe { b.data.as_mut_ptr().add(b.map_range.0) }
         } else {
             std::ptr::null_mut()
         })
@@ -327,7 +446,39 @@ impl Context {
     /// when none is bound. GL_INVALID_OPERATION (and `Some(None)`) when it is mapped or the
     /// range leaves its store.
     pub fn element_buffer_bytes(&mut self, offset: usize, len: usize) -> Option<Option<Vec<u8>>> {
-        let name = self.client.element_buffer;
+        self.bound_bytes(self.client.element_buffer, offset, len)
+    }
+
+    /// The `len` bytes at `offset` of the buffer bound to GL_PIXEL_UNPACK_BUFFER — what a pixel
+    /// call reads while one is bound, its pointer an offset — or `None` when none is bound.
+    /// GL_INVALID_OPERATION (and `Some(None)`) when it is mapped or the range leaves its store.
+    pub fn unpack_buffer_bytes(&mut self, offset: usize, len: usize) -> Option<Option<Vec<u8>>> {
+        self.bound_bytes(self.client.unpack_buffer, offset, len)
+    }
+
+    /// The `len` bytes at `offset` of the buffer bound to GL_PIXEL_PACK_BUFFER (for a pixel
+    /// call to pack into and hand back to [`Context::write_pack_buffer`]), or `None` when none
+    /// is bound; the errors of [`Context::unpack_buffer_bytes`].
+    pub fn pack_buffer_bytes(&mut self, offset: usize, len: usize) -> Option<Option<Vec<u8>>> {
+        self.bound_bytes(self.client.pack_buffer, offset, len)
+    }
+
+    /// Writes `bytes` at `offset` of the buffer bound to GL_PIXEL_PACK_BUFFER (a range
+    /// [`Context::pack_buffer_bytes`] checked).
+    pub fn write_pack_buffer(&mut self, offset: usize, bytes: &[u8]) {
+        let name = self.client.pack_buffer;
+        if let Some(b) = self.buffers.objects.get_mut(&name) {
+            if let Some(dst) = offset
+                .checked_add(bytes.len())
+                .and_then(|end| b.data.get_mut(offset..end))
+            {
+                dst.copy_from_slice(bytes);
+            }
+        }
+    }
+
+    /// The `len` bytes at `offset` of buffer `name` (see [`Context::element_buffer_bytes`]).
+    fn bound_bytes(&mut self, name: u32, offset: usize, len: usize) -> Option<Option<Vec<u8>>> {
         if name == 0 {
             return None;
         }

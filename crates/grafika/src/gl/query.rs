@@ -14,7 +14,8 @@ pub const EXTENSION_NAMES: &str = "GL_ARB_multitexture GL_ARB_texture_cube_map \
      GL_ARB_texture_border_clamp GL_ARB_texture_mirrored_repeat GL_EXT_bgra \
      GL_EXT_packed_pixels GL_EXT_rescale_normal GL_EXT_texture_edge_clamp \
      GL_SGIS_texture_edge_clamp GL_SGIS_texture_lod GL_EXT_texture3D GL_ARB_window_pos \
-     GL_EXT_vertex_array GL_ARB_vertex_buffer_object GL_EXT_packed_depth_stencil GL_SGIS_generate_mipmap";
+     GL_EXT_vertex_array GL_ARB_vertex_buffer_object GL_EXT_packed_depth_stencil GL_SGIS_generate_mipmap GL_ARB_pixel_buffer_object \
+     GL_ARB_map_buffer_range";
 
 impl Context {
     /// glIsEnabled(cap); GL_INVALID_ENUM (and false) for an unknown one.

@@ -31,6 +31,23 @@ pub const DYNAMIC_DRAW: u32 = 0x88E8;
 pub const DYNAMIC_READ: u32 = 0x88E9;
 pub const DYNAMIC_COPY: u32 = 0x88EA;
 
+// GL_ARB_pixel_buffer_object (core in OpenGL 2.1).
+pub const PIXEL_PACK_BUFFER: u32 = 0x88EB;
+pub const PIXEL_UNPACK_BUFFER: u32 = 0x88EC;
+pub const PIXEL_PACK_BUFFER_BINDING: u32 = 0x88ED;
+pub const PIXEL_UNPACK_BUFFER_BINDING: u32 = 0x88EF;
+
+// GL_ARB_map_buffer_range (core in OpenGL 3.0).
+pub const MAP_READ_BIT: u32 = 0x0001;
+pub const MAP_WRITE_BIT: u32 = 0x0002;
+pub const MAP_INVALIDATE_RANGE_BIT: u32 = 0x0004;
+pub const MAP_INVALIDATE_BUFFER_BIT: u32 = 0x0008;
+pub const MAP_FLUSH_EXPLICIT_BIT: u32 = 0x0010;
+pub const MAP_UNSYNCHRONIZED_BIT: u32 = 0x0020;
+pub const BUFFER_ACCESS_FLAGS: u32 = 0x911F;
+pub const BUFFER_MAP_LENGTH: u32 = 0x9120;
+pub const BUFFER_MAP_OFFSET: u32 = 0x9121;
+
 // The texture level queries of GL_ARB_depth_texture and GL_EXT_packed_depth_stencil.
 pub const TEXTURE_DEPTH_SIZE: u32 = 0x884A;
 pub const TEXTURE_STENCIL_SIZE: u32 = 0x88F1;
