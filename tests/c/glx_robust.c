@@ -89,6 +89,7 @@ static int destroyed(void) {
     printf("an X error was reported: %d\n", x_errors > before);
     printf("current context after the refusal: %s\n", glXGetCurrentContext() ? "set" : "none");
     glXDestroyContext(dpy, ctx);
+    XFree(vi);
     return 0;
 }
 
@@ -132,6 +133,9 @@ static int threads(void) {
     XImage *img = XGetImage(dpy, jobs[0].win, 32, 32, 1, 1, AllPlanes, ZPixmap);
     printf("first window's centre is white: %d\n", (XGetPixel(img, 0, 0) & 0xffffff) == 0xffffff);
     XDestroyImage(img);
+    for (int k = 0; k < 2; k++)
+        glXDestroyContext(dpy, jobs[k].ctx);
+    XFree(vi);
     return 0;
 }
 

@@ -455,6 +455,51 @@ impl Layout {
         }
     }
 
+    /// For a colour format in GL_FLOAT: every group as tight RGBA floats (as
+    /// [`Layout::unpack_rgba8`] gives bytes: luminance in R, G and B, the missing colour
+    /// components 0 and alpha 1) — what [`Layout::unpack`] gives, without the f64 groups.
+    /// `None` for another format or type, or when `data` is shorter than [`Layout::extent`].
+    pub fn unpack_rgba_f32(&self, data: &[u8]) -> Option<Vec<[f32; 4]>> {
+        if self.kind != gl::FLOAT || self.comps.contains(&5) || self.comps.contains(&4) {
+            return None;
+        }
+        if data.len() < self.extent() {
+            return None;
+        }
+        let mut out = Vec::with_capacity(self.width * self.height * self.depth);
+        if self.width == 0 {
+            return Some(out);
+        }
+        let swap = self.store.swap_bytes;
+        let value = |b: &[u8]| {
+            let mut w = [b[0], b[1], b[2], b[3]];
+            if swap {
+                w.reverse();
+            }
+            f32::from_ne_bytes(w)
+        };
+        let per = self.per_group;
+        for k in 0..self.depth {
+            for j in 0..self.height {
+                let (start, _) = self.at(0, j, k);
+                let row = &data[start..start + self.width * per * 4];
+                out.extend(row.chunks_exact(per * 4).map(|g| {
+                    let mut v = [0.0, 0.0, 0.0, 1.0];
+                    for (&c, e) in self.comps.iter().zip(g.chunks_exact(4)) {
+                        let x = value(e);
+                        if c == 6 {
+                            v[..3].fill(x);
+                        } else {
+                            v[c] = x;
+                        }
+                    }
+                    v
+                }));
+            }
+        }
+        Some(out)
+    }
+
     /// [`Layout::unpack_rgba8`] for groups of `N` bytes, each output component taken as
     /// `from` says.
     fn rows_rgba8<const N: usize>(&self, data: &[u8], from: [u8; 4]) -> Vec<[u8; 4]> {

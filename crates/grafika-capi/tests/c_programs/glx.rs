@@ -190,3 +190,49 @@ fn glxgears_draws_its_gears_where_mesa_does() {
         assert!(off < 2.0, "{name} gear's centroid {off:.1} px from Mesa's");
     }
 }
+
+/// valgrind memcheck on GLX programs on grafika under Xvfb: glx_basic (windows, swaps, a resize,
+/// a pbuffer, the queries) and glx_robust's destroyed-context and two-thread cases — no error,
+/// nothing definitely lost (valgrind exits 9 otherwise).
+#[test]
+fn memcheck_is_clean_on_glx_programs() {
+    require("/usr/bin/valgrind", "valgrind");
+    require("/usr/bin/xvfb-run", "xvfb");
+    let basic = build(
+        Way::DropIn,
+        "vg_glx_basic",
+        &["glx_basic.c"],
+        &["-lGL", "-lX11"],
+    );
+    let robust = build(
+        Way::DropIn,
+        "vg_glx_robust",
+        &["glx_robust.c"],
+        &["-lGL", "-lX11", "-lpthread"],
+    );
+    for (exe, args) in [
+        (&basic, vec![]),
+        (&robust, vec!["destroyed"]),
+        (&robust, vec!["threads"]),
+    ] {
+        let out = Command::new("xvfb-run")
+            .args(["-a", "-s", "-screen 0 320x240x24", "valgrind"])
+            .args([
+                "--error-exitcode=9",
+                "--leak-check=full",
+                "--errors-for-leak-kinds=definite",
+            ])
+            .arg(exe)
+            .args(&args)
+            .env("LD_LIBRARY_PATH", gl_dir())
+            .output()
+            .expect("running xvfb-run valgrind");
+        let report = String::from_utf8_lossy(&out.stderr);
+        assert!(
+            out.status.success() && report.contains("ERROR SUMMARY: 0 errors"),
+            "{} {args:?} under memcheck: {:?}\n{report}",
+            exe.display(),
+            out.status
+        );
+    }
+}

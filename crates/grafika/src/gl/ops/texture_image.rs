@@ -99,6 +99,20 @@ pub(in crate::gl) fn unpack_image(
         *format = gl::RGBA;
         return;
     }
+    if *kind == gl::FLOAT && *format != gl::COLOR_INDEX {
+        match layout.unpack_rgba_f32(data) {
+            Some(pixels) => {
+                let mut bytes = Vec::with_capacity(16 * pixels.len());
+                for v in pixels.into_flattened() {
+                    bytes.extend_from_slice(&v.to_ne_bytes());
+                }
+                *data = bytes;
+            }
+            None => data.clear(),
+        }
+        *format = gl::RGBA;
+        return;
+    }
     let Some(groups) = layout.unpack(data) else {
         data.clear(); // too short: the call says GL_INVALID_OPERATION
         return;
@@ -335,7 +349,24 @@ impl Context {
             );
         }
         let data = data.get(..canonical_bytes(kind) * count)?;
-        if kind == gl::UNSIGNED_BYTE && self.transfer.is_identity(Groups::Color) {
+        let identity = self.transfer.is_identity(Groups::Color);
+        if kind == gl::FLOAT && identity {
+            // Floats quantized straight to the internal format.
+            return Some(
+                data.chunks_exact(16)
+                    .map(|p| {
+                        let v = |k: usize| {
+                            f32::from_ne_bytes([p[4 * k], p[4 * k + 1], p[4 * k + 2], p[4 * k + 3]])
+                        };
+                        base.select(
+                            [v(0), v(1), v(2), v(3)]
+                                .map(|x| crate::texture::quantized(f64::from(x), bits)),
+                        )
+                    })
+                    .collect(),
+            );
+        }
+        if kind == gl::UNSIGNED_BYTE && identity {
             // The fast path: each byte value's quantized component looked up.
             let lut: [f32; 256] =
                 std::array::from_fn(|v| crate::texture::quantized(v as f64 / 255.0, bits));

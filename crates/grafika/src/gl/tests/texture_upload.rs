@@ -1,6 +1,7 @@
-//! glTexImage's byte fast path (client bytes kept as bytes, each value's quantized component
-//! looked up) against the general path (the same image as floats): the same texels for every
-//! colour format, internal format and unpack layout, with and without pixel transfer.
+//! glTexImage's fast paths (client bytes kept as bytes, each value's quantized component looked
+//! up; client floats quantized straight) against each other and the general path (the same
+//! image as shorts): the same texels for every colour format, internal format and unpack
+//! layout, with and without pixel transfer.
 
 use super::*;
 
@@ -100,6 +101,50 @@ fn byte_images_give_the_texels_their_float_images_give() {
                 assert_eq!(
                     from_bytes, from_floats,
                     "format {format:#x}, internal {internal:#x}, transfer {transfer}"
+                );
+                // The general path (shorts: v · 257 stands for v / 255 exactly), and the floats
+                // byte-swapped.
+                let shorts: Vec<u8> = values
+                    .iter()
+                    .flat_map(|&v| (u16::from(v) * 257).to_ne_bytes())
+                    .collect();
+                c.tex_image_2d(
+                    gl::TEXTURE_2D,
+                    0,
+                    args.0,
+                    args.1,
+                    args.2,
+                    0,
+                    args.4,
+                    gl::UNSIGNED_SHORT,
+                    Some(&shorts),
+                );
+                assert_eq!(
+                    level0(&mut c),
+                    from_floats,
+                    "shorts {format:#x} {internal:#x}"
+                );
+                let swapped: Vec<u8> = floats
+                    .chunks_exact(4)
+                    .flat_map(|b| [b[3], b[2], b[1], b[0]])
+                    .collect();
+                c.pixel_store(gl::UNPACK_SWAP_BYTES, 1);
+                c.tex_image_2d(
+                    gl::TEXTURE_2D,
+                    0,
+                    args.0,
+                    args.1,
+                    args.2,
+                    0,
+                    args.4,
+                    gl::FLOAT,
+                    Some(&swapped),
+                );
+                c.pixel_store(gl::UNPACK_SWAP_BYTES, 0);
+                assert_eq!(
+                    level0(&mut c),
+                    from_floats,
+                    "swapped {format:#x} {internal:#x}"
                 );
             }
         }
