@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
-"""Runs piglit's OpenGL 1.0-1.3 groups (`spec@!opengl 1.0` ... `1.3` of Debian's piglit package,
-without the multisample `samples=N` variants) on grafika's libGL.so.1 and on Mesa llvmpipe, each
+"""Runs piglit's OpenGL 1.0-1.3 groups (`spec@!opengl 1.0` ... `1.3` of Debian's piglit package)
+and the groups of the 1.x-era extensions grafika advertises (GROUPS below), without the
+multisample `samples=N` variants, on grafika's libGL.so.1 and on Mesa llvmpipe, each
 test binary with -auto under its own Xvfb server (PIGLIT_PLATFORM=glx, grafika's library first
 on LD_LIBRARY_PATH), and writes tests/piglit/results.md: pass / fail / skip / crash / timeout
 per test for both, and the totals. Needs piglit, xvfb and `cargo xtask gl` (run first).
@@ -32,13 +33,22 @@ GL_DIR = os.path.join(ROOT, "target", "gl")
 RESULTS = ("pass", "fail", "skip", "crash", "timeout")
 
 
+# The OpenGL 1.0-1.3 groups, and the groups of the 1.x-era extensions grafika advertises that
+# piglit has tests for.
+GROUPS = (
+    r"spec@(!opengl 1\.[0-3]|arb_vertex_buffer_object|arb_pixel_buffer_object"
+    r"|arb_map_buffer_range|arb_texture_cube_map|ext_packed_depth_stencil|sgis_generate_mipmap"
+    r"|ext_texture_env_combine)@"
+)
+
+
 def tests(pattern):
     """(name, argv) of each test of the groups."""
     profile = ET.parse(gzip.open(os.path.join(PIGLIT, "tests", "opengl.xml.gz"))).getroot()
     out = []
     for t in profile.iter("Test"):
         name = t.get("name")
-        if not re.match(r"spec@!opengl 1\.[0-3]@", name) or "samples=" in name:
+        if not re.match(GROUPS, name) or "samples=" in name:
             continue
         if pattern and not re.search(pattern, name):
             continue
@@ -97,8 +107,8 @@ def read_expected(path):
 def write_expected(path, rows, old):
     """The expected-results file of `rows` (name, result, note)."""
     lines = [
-        "# piglit's OpenGL 1.0-1.3 tests (tests/piglit/run.py) that do not pass on grafika, one",
-        "# `RESULT | TEST | REASON` line each; every test not listed must pass. `cargo xtask",
+        "# piglit's OpenGL 1.0-1.3 and extension tests (tests/piglit/run.py) that do not pass on grafika,",
+        "# one `RESULT | TEST | REASON` line each; every test not listed must pass. `cargo xtask",
         "# piglit` (and CI) fails on any change: a new failure, or a listed test that now passes",
         "# (take it off the list). Skips are the tests that ask for more than OpenGL 1.3 — piglit",
         "# checks the version and extensions first; the reason is what piglit printed.",
@@ -121,7 +131,7 @@ def results_md(rows):
     count = lambda col, r: sum(1 for x in col if x == r)
     both = sum(1 for _, o, m in rows if o == "pass" and m == "pass")
     lines = [
-        "# piglit: OpenGL 1.0-1.3 on grafika and on Mesa llvmpipe",
+        "# piglit: OpenGL 1.0-1.3 and its era's extensions on grafika and on Mesa llvmpipe",
         "",
         "Written by `tests/piglit/run.py` (Debian 12's piglit, GLX under Xvfb, `-auto`; the",
         "`samples=N` variants left out). grafika: its libGL.so.1 from `cargo xtask gl`; Mesa:",
@@ -134,7 +144,12 @@ def results_md(rows):
     for label, col in (("grafika", ours), ("llvmpipe", mesa)):
         lines.append(f"| {label} | " + " | ".join(str(count(col, r)) for r in RESULTS) + " |")
     skipped = sum(1 for _, o, m in rows if o == "skip" and m == "pass")
-    lines += ["", f"Passing on both: {both} of {count(mesa, 'pass')} that llvmpipe passes.",
+    core = [(n, o, m) for n, o, m in rows if n.startswith("spec@!opengl")]
+    core_both = sum(1 for _, o, m in core if o == "pass" and m == "pass")
+    core_mesa = sum(1 for _, _, m in core if m == "pass")
+    lines += ["", f"Passing on both: {both} of {count(mesa, 'pass')} that llvmpipe passes — in the "
+              f"OpenGL 1.0-1.3 groups {core_both} of {core_mesa}, in the extension groups "
+              f"{both - core_both} of {count(mesa, 'pass') - core_mesa}.",
               f"{skipped} skip on grafika where llvmpipe (a GL 4.5 compatibility context) passes: they",
               "ask for more than OpenGL 1.3 (GLSL, a newer GL version, extensions grafika does not",
               "advertise), which piglit checks before it runs them.", "",
@@ -143,7 +158,7 @@ def results_md(rows):
     with open(os.path.join(HERE, "results.md"), "w") as f:
         f.write("\n".join(lines) + "\n")
     print("\n".join(lines[7:11]))
-    print(f"passing on both: {both}")
+    print(f"passing on both: {both} (OpenGL 1.0-1.3 groups: {core_both} of {core_mesa})")
 
 
 def main():

@@ -347,7 +347,9 @@ impl Context {
     /// glDrawPixels: pixel (i, j) becomes the fragments whose centres lie in its zoomed
     /// rectangle from the raster position, at the raster depth (a colour or index image), at
     /// its own depth in the raster colour (GL_DEPTH_COMPONENT); a stencil image is written
-    /// straight into the stencil buffer; GL_DEPTH_STENCIL is both, depth first.
+    /// straight into the stencil buffer, and a GL_DEPTH_STENCIL one into both buffers (OpenGL
+    /// 3.0 §4.3.1: past the pixel ownership and scissor tests, through the write masks, the
+    /// other per-fragment operations bypassed).
     fn draw_pixel_rect(&mut self, width: i32, height: i32, format: u32, kind: u32, data: &[u8]) {
         // The data is tight here (`unpack_rows` made it so, or glCopyPixels's own rows).
         let tight = Store {
@@ -384,10 +386,11 @@ impl Context {
             let cols = covered(rp.x + zx * i as f64, rp.x + zx * (i + 1) as f64, fw);
             rows.flat_map(move |y| cols.clone().map(move |x| (x, y)))
         };
-        if format != gl::STENCIL_INDEX {
-            self.draw_pixel_fragments(rp, w, h, format, &groups, &cells);
+        if !stencil {
+            return self.draw_pixel_fragments(rp, w, h, format, &groups, &cells);
         }
-        if stencil {
+        let depth_too = format == gl::DEPTH_STENCIL && self.depth_write;
+        {
             // Straight into the stencil buffer through the write mask, inside the window and
             // the scissor box.
             let mask = self.stencil.write_mask;
@@ -395,11 +398,17 @@ impl Context {
             let (x0, y0, x1, y1) = crate::pipeline::writable_rect(fw, fh, scissor);
             for j in 0..h {
                 for i in 0..w {
-                    let v = groups[j * w + i][5] as i64 as u8;
+                    let g = &groups[j * w + i];
+                    let v = g[5] as i64 as u8;
+                    let z = g[4].clamp(0.0, 1.0) as f32;
                     for (x, y) in cells(i, j) {
                         if (x0..x1).contains(&x) && (y0..y1).contains(&y) {
-                            let s = &mut self.fb.stencil[(y * fw + x) as usize];
+                            let k = (y * fw + x) as usize;
+                            let s = &mut self.fb.stencil[k];
                             *s = (*s & !mask) | (v & mask);
+                            if depth_too {
+                                self.fb.depth[k] = z;
+                            }
                         }
                     }
                 }
@@ -409,8 +418,7 @@ impl Context {
 
     /// The fragments of glDrawPixels's `w` × `h` `groups` (transferred) through the pipeline,
     /// each over the window pixels `cells(i, j)` covers: at the image's depth in the raster
-    /// colour for GL_DEPTH_COMPONENT and GL_DEPTH_STENCIL, else at the raster depth in the
-    /// image's colour.
+    /// colour for GL_DEPTH_COMPONENT, else at the raster depth in the image's colour.
     fn draw_pixel_fragments<C, I>(
         &mut self,
         rp: RasterPos,
@@ -431,9 +439,7 @@ impl Context {
         let fragment = move |g: &[f64; 6]| -> (f32, [f32; 4]) {
             match format {
                 // Depth from the image, the colour the raster position's.
-                gl::DEPTH_COMPONENT | gl::DEPTH_STENCIL => {
-                    (g[4].clamp(0.0, 1.0) as f32, shade(rp.color))
-                }
+                gl::DEPTH_COMPONENT => (g[4].clamp(0.0, 1.0) as f32, shade(rp.color)),
                 // The index became RGBA through the GL_PIXEL_MAP_I_TO_* maps (whose default,
                 // one entry 0, gives transparent black).
                 _ => (

@@ -467,3 +467,40 @@ fn copy_tex_image_refuses_the_one_to_four_component_counts() {
     assert_eq!(c.get_error(), gl::NO_ERROR);
     assert_eq!(level_bytes(&mut c, 2).len(), 4);
 }
+
+/// piglit's ext_packed_depth_stencil-readdrawpixels: glDrawPixels(GL_DEPTH_STENCIL) writes both
+/// buffers without the depth test and without colour, through the depth and stencil masks.
+#[test]
+fn packed_depth_stencil_is_written_past_the_fragment_operations() {
+    let mut c = ctx();
+    c.clear_color(0.2, 0.4, 0.6, 1.0);
+    c.clear(gl::COLOR_BUFFER_BIT);
+    let image = [0x0000_0000u32, 0x0000_00ff, 0xffff_ff00, 0xffff_ffff];
+    c.window_pos3(0.0, 0.0, 0.0);
+    c.draw_pixels(
+        2,
+        2,
+        gl::DEPTH_STENCIL,
+        gl::UNSIGNED_INT_24_8,
+        bytes_of(&image),
+    );
+    let read = c.read_pixels(0, 0, 2, 2, gl::DEPTH_STENCIL, gl::UNSIGNED_INT_24_8);
+    assert_eq!(words_of(&read.unwrap()), image);
+    let colour = c
+        .read_pixels(0, 0, 1, 1, gl::RGBA, gl::UNSIGNED_BYTE)
+        .unwrap();
+    assert_eq!(colour, [51, 102, 153, 255], "no colour written");
+    // With the depth mask off only the stencil changes.
+    c.depth_mask(false);
+    c.stencil_mask(0x0F);
+    c.draw_pixels(
+        1,
+        1,
+        gl::DEPTH_STENCIL,
+        gl::UNSIGNED_INT_24_8,
+        bytes_of(&[0x8000_00AB]),
+    );
+    let read = c.read_pixels(0, 0, 1, 1, gl::DEPTH_STENCIL, gl::UNSIGNED_INT_24_8);
+    assert_eq!(words_of(&read.unwrap()), [0x0000_000B]);
+    assert_eq!(c.get_error(), gl::NO_ERROR);
+}
