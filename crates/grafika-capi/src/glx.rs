@@ -21,6 +21,7 @@ use x11_dl::xlib::{self, Display, XVisualInfo, Xlib};
 
 mod config;
 mod font;
+mod shm;
 
 use crate::c_api;
 use crate::current::{self, Current};
@@ -117,6 +118,27 @@ fn present(g: &mut GlxContext) {
     };
     let shift = |m: c_ulong| m.trailing_zeros();
     let pixels = picture.pixels();
+    // The picture in the image's layout: `bpl` bytes a row, `bytes` a pixel, in its byte order.
+    let fill = |data: &mut [u8], bpl: usize, bytes: usize, lsb: bool| {
+        for (y, out) in data.chunks_exact_mut(bpl).enumerate().take(h) {
+            // X's rows run down from the top; the picture's run up from the bottom
+            let row = &pixels[(h - 1 - y) * w..(h - y) * w];
+            for (p, o) in row.iter().zip(out.chunks_exact_mut(bytes)) {
+                let v = (u32::from(p.r) << shift(masks[0]))
+                    | (u32::from(p.g) << shift(masks[1]))
+                    | (u32::from(p.b) << shift(masks[2]));
+                if lsb {
+                    o.copy_from_slice(&v.to_le_bytes()[..bytes]);
+                } else {
+                    o.copy_from_slice(&v.to_be_bytes()[4 - bytes..]);
+                }
+            }
+        }
+    };
+    // SAFETY: the context's display and drawable, live while it is current.
+    if unsafe { shm::put(x, g.display, g.drawable, visual, (w, h), fill) } {
+        return;
+    }
     // SAFETY: Xlib lays the image out (bits per pixel and row length of the server's format for
     // depth 24); its data is `data`, cleared again before XDestroyImage so that Xlib frees only
     // the structure.
@@ -142,20 +164,7 @@ fn present(g: &mut GlxContext) {
             (*img).byte_order == xlib::LSBFirst,
         );
         let mut data = vec![0u8; bpl * h];
-        for (y, out) in data.chunks_exact_mut(bpl).enumerate() {
-            // X's rows run down from the top; the picture's run up from the bottom
-            let row = &pixels[(h - 1 - y) * w..(h - y) * w];
-            for (p, o) in row.iter().zip(out.chunks_exact_mut(bytes)) {
-                let v = (u32::from(p.r) << shift(masks[0]))
-                    | (u32::from(p.g) << shift(masks[1]))
-                    | (u32::from(p.b) << shift(masks[2]));
-                if lsb {
-                    o.copy_from_slice(&v.to_le_bytes()[..bytes]);
-                } else {
-                    o.copy_from_slice(&v.to_be_bytes()[4 - bytes..]);
-                }
-            }
-        }
+        fill(&mut data, bpl, bytes, lsb);
         (*img).data = data.as_mut_ptr().cast();
         let gc = (x.XCreateGC)(g.display, g.drawable, 0, std::ptr::null_mut());
         (x.XPutImage)(

@@ -8,7 +8,7 @@ use super::*;
 /// Xvfb — windows from glXChooseVisual and glXChooseFBConfig drawn, swapped and read back from
 /// the X server, a single-buffered one shown at glFlush, a resized window followed, a pbuffer,
 /// glXGetProcAddress and the queries (tests/c/glx_basic.c; its transcript
-/// tests/data/glx_basic.txt).
+/// tests/data/glx_basic.txt) — the same through MIT-SHM and through XPutImage.
 #[test]
 fn a_glx_program_draws_into_its_x_windows() {
     require("/usr/bin/xvfb-run", "xvfb");
@@ -19,15 +19,23 @@ fn a_glx_program_draws_into_its_x_windows() {
         &["glx_basic.c"],
         &["-lGL", "-lX11"],
     );
-    let out = Command::new("xvfb-run")
-        .args(["-a", "-s", "-screen 0 320x240x24"])
-        .arg(&exe)
-        .env("LD_LIBRARY_PATH", gl_dir())
-        .output()
-        .expect("running xvfb-run");
-    check_ok("glx_basic", &out);
     let want = std::fs::read_to_string(root().join("tests/data/glx_basic.txt")).unwrap();
-    assert_eq!(String::from_utf8_lossy(&out.stdout), want);
+    // Presented through MIT-SHM (Xvfb has it) and, with GRAFIKA_XSHM=0, through XPutImage.
+    for shm in ["1", "0"] {
+        let out = Command::new("xvfb-run")
+            .args(["-a", "-s", "-screen 0 320x240x24"])
+            .arg(&exe)
+            .env("LD_LIBRARY_PATH", gl_dir())
+            .env("GRAFIKA_XSHM", shm)
+            .output()
+            .expect("running xvfb-run");
+        check_ok("glx_basic", &out);
+        assert_eq!(
+            String::from_utf8_lossy(&out.stdout),
+            want,
+            "GRAFIKA_XSHM={shm}"
+        );
+    }
 }
 
 /// The lines `glx_robust CASE` prints on grafika under Xvfb, and its exit status.
