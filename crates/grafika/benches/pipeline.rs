@@ -1,7 +1,8 @@
 //! The pipeline benchmark of issue 5, at 1024×768: (a) a lit, smooth-shaded, depth-tested
 //! sphere of 200,000 triangles, (b) 200 large overlapping smooth triangles, (c) 100,000
 //! one-pixel lines, (f) the triangles of (b) textured: a 256 × 256 mipmapped texture, trilinear
-//! (LINEAR_MIPMAP_LINEAR), modulating the colours. The geometry is the same as benches/c/pipeline.c's (same formulas, same
+//! (LINEAR_MIPMAP_LINEAR), modulating the colours; (g) 20,000 long (400-pixel) lines, which
+//! the parallel bands share (no C counterpart). The geometry of the others is the same as benches/c/pipeline.c's (same formulas, same
 //! LCG), so benches/compare-mesa.sh can run both in one go. Prints the median of several frames
 //! for 1 and 2 threads (or the thread counts in GRAFIKA_BENCH_THREADS, e.g. "1,2").
 
@@ -174,6 +175,24 @@ fn scenes() -> Vec<Scene> {
         big_textured,
         area,
     ));
+    // (g) 20,000 smooth-coloured long lines, about 400 pixels each, every direction.
+    let mut long = Vec::new();
+    for _ in 0..20_000 {
+        let (x, y) = (rng.next() * f64::from(W), rng.next() * f64::from(H));
+        let angle = rng.next() * std::f64::consts::TAU;
+        let (dx, dy) = (400.0 * angle.cos(), 400.0 * angle.sin());
+        let c = [rng.next() as f32, rng.next() as f32, rng.next() as f32, 1.0];
+        long.push(Vertex::at(x - dx / 2.0, y - dy / 2.0, 0.0).with_color(c));
+        long.push(Vertex::at(x + dx / 2.0, y + dy / 2.0, 0.0).with_color([c[2], c[0], c[1], 1.0]));
+    }
+    out.push((
+        "g",
+        "20,000 long lines",
+        out[2].2.clone(),
+        Mode::Lines,
+        long,
+        20_000.0,
+    ));
     out
 }
 
@@ -207,7 +226,7 @@ fn main() {
                     count / median / 1e6,
                     count / 1e6
                 ),
-                "c" => format!("{:.2} M lines/s", count / median / 1e6),
+                "c" | "g" => format!("{:.2} M lines/s", count / median / 1e6),
                 _ => format!("{:.2} M triangles/s", count / median / 1e6),
             };
             println!("({id}) {name:<32} {t:>2}  {:>9.2}  {rate}", median * 1e3);

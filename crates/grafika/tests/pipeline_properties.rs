@@ -267,3 +267,57 @@ fn any_thread_count_gives_the_same_bytes() {
         assert!(render(threads) == one, "{threads} threads differ from 1");
     }
 }
+
+/// Long lines across many bands — x- and y-major, wide and thin, stippled strips, some running
+/// off the window, depth-tested and blended — give the same bytes on any thread count (each band
+/// draws only the fragments of its rows; the stipple counter still counts every fragment).
+#[test]
+fn lines_give_the_same_bytes_on_any_thread_count() {
+    use grafika::pipeline::{draw_with_threads, Compare, Shading};
+    use grafika::raster::style::LineStipple;
+    let mut r = 99u64;
+    let mut rnd = || {
+        r = r
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (r >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let mut verts = Vec::new();
+    for _ in 0..600 {
+        let z = rnd() * 1.8 - 0.9;
+        verts.push(
+            Vertex::at(rnd() * 2.6 - 1.3, rnd() * 2.6 - 1.3, z).with_color([
+                rnd() as f32,
+                rnd() as f32,
+                rnd() as f32,
+                0.6,
+            ]),
+        );
+    }
+    for (width, stipple, mode) in [
+        (1.0, None, Mode::Lines),
+        (3.0, None, Mode::Lines),
+        (1.0, Some(LineStipple::new(2, 0xF0F3)), Mode::LineStrip),
+        (4.0, Some(LineStipple::new(1, 0xAAAA)), Mode::LineLoop),
+    ] {
+        let mut st = State::new(320, 240);
+        st.depth_test = Some(Compare::Less);
+        st.shading = Shading::Gouraud;
+        st.blend = Some((BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha));
+        st.line_width = width;
+        st.line_stipple = stipple;
+        let render = |threads| {
+            let mut fb = Framebuffer::new(320, 240).unwrap();
+            draw_with_threads(&mut fb, &st, mode, &verts, threads);
+            (fb.color.pixels().to_vec(), fb.depth.clone())
+        };
+        let one = render(1);
+        assert!(one.0.iter().filter(|p| p.r > 0).count() > 1000);
+        for threads in [2, 3, 8] {
+            assert!(
+                render(threads) == one,
+                "{threads} threads differ from 1 ({width}, {mode:?})"
+            );
+        }
+    }
+}

@@ -113,6 +113,46 @@ impl Span {
         }
     }
 
+    /// The fragments (a range of k) that may fall in [x0, x1) × [y0, y1) — a band of rows, the
+    /// window and the scissor box — for a line `w` wide: the major coordinate exactly, the
+    /// minor one with a pixel to spare (each fragment is still tested). So a band draws its
+    /// share of a long line, not all of it.
+    fn within(&self, w: i32, (x0, x1): (i32, i32), (y0, y1): (i32, i32)) -> std::ops::Range<i64> {
+        let ((lo, hi), (minor_lo, minor_hi)) = if self.x_major {
+            ((x0, x1), (y0, y1))
+        } else {
+            ((y0, y1), (x0, x1))
+        };
+        let (lo, hi) = (i64::from(lo), i64::from(hi));
+        // The major coordinate first + step·k in [lo, hi).
+        let (mut k0, mut k1) = if self.step > 0 {
+            (lo - self.first, hi - self.first)
+        } else {
+            (self.first - hi + 1, self.first - lo + 1)
+        };
+        // The minor coordinate ⌈s_first + ds·k⌉ − 1 .. + w − 1 meeting [minor_lo, minor_hi):
+        // s_first + ds·k in [minor_lo − w − 1, minor_hi + 1].
+        let (s_lo, s_hi) = (
+            f64::from(minor_lo) - f64::from(w) - 1.0,
+            f64::from(minor_hi) + 1.0,
+        );
+        if self.ds == 0.0 {
+            if !(s_lo..=s_hi).contains(&self.s_first) {
+                return 0..0;
+            }
+        } else {
+            let (a, b) = (
+                (s_lo - self.s_first) / self.ds,
+                (s_hi - self.s_first) / self.ds,
+            );
+            let (a, b) = if a <= b { (a, b) } else { (b, a) };
+            let clamp = |v: f64| v.clamp(-1e15, 1e15) as i64;
+            k0 = k0.max(clamp(a.floor()) - 1);
+            k1 = k1.min(clamp(b.ceil()) + 2);
+        }
+        k0.max(0)..k1.min(self.n).max(k0.max(0))
+    }
+
     /// The k-th fragment's pixel (its column's or row's first) and parameter t along the segment.
     #[inline]
     fn fragment(&self, k: i64) -> (i32, i32, f32) {
@@ -230,10 +270,11 @@ fn fragments<const DEPTH: bool, const BLEND: bool>(
     ops: &Ops,
     target: &mut Target,
 ) {
-    for k in 0..span.n {
-        let s = *counter;
-        *counter += 1;
-        if stipple.is_some_and(|st| !st.is_on(s)) {
+    // The stipple counter counts every fragment of the segment, those of other bands too.
+    let base = *counter;
+    *counter += span.n.max(0) as u64;
+    for k in span.within(w, (target.x0, target.x1), (target.y0, target.y1)) {
+        if stipple.is_some_and(|st| !st.is_on(base + k as u64)) {
             continue;
         }
         let (px, py, t) = span.fragment(k);
@@ -302,5 +343,63 @@ pub(crate) fn point<const DEPTH: bool, const BLEND: bool>(
                 target.fragment::<DEPTH, BLEND>(ops, x, y, z, color);
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `Span::within` leaves out no fragment that falls in the box: checked against every
+    /// fragment of random segments, widths and boxes.
+    #[test]
+    fn within_keeps_every_fragment_in_the_box() {
+        let mut r = 7u64;
+        let mut rnd = |scale: f64| {
+            r = r
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (r >> 11) as f64 / (1u64 << 53) as f64 * scale
+        };
+        let point = |x, y| LinePoint {
+            x,
+            y,
+            z: 0.0,
+            color: [1.0; 4],
+            fog: 0.0,
+            inv_w: 1.0,
+        };
+        let mut kept = 0;
+        for case in 0..3000 {
+            let a = point(rnd(300.0) - 50.0, rnd(300.0) - 50.0);
+            // Some horizontal and vertical ones too.
+            let b = match case % 5 {
+                0 => point(rnd(300.0) - 50.0, a.y),
+                1 => point(a.x, rnd(300.0) - 50.0),
+                _ => point(rnd(300.0) - 50.0, rnd(300.0) - 50.0),
+            };
+            let w = 1 + case % 4;
+            let span = Span::new(&a, &b, w);
+            let x0 = rnd(200.0) as i32;
+            let y0 = rnd(200.0) as i32;
+            let (x1, y1) = (x0 + 1 + rnd(60.0) as i32, y0 + 1 + rnd(8.0) as i32);
+            let range = span.within(w, (x0, x1), (y0, y1));
+            for k in 0..span.n {
+                let (px, py, _) = span.fragment(k);
+                let inside = (0..w).any(|o| {
+                    let (x, y) = if span.x_major {
+                        (px, py + o)
+                    } else {
+                        (px + o, py)
+                    };
+                    (x0..x1).contains(&x) && (y0..y1).contains(&y)
+                });
+                if inside {
+                    kept += 1;
+                    assert!(range.contains(&k), "case {case}: k {k} outside {range:?}");
+                }
+            }
+        }
+        assert!(kept > 1000, "{kept}");
     }
 }
