@@ -5,9 +5,10 @@
 //! it (a server in another IPC namespace) is caught, so the caller falls back to XPutImage.
 //! `GRAFIKA_XSHM=0` turns it off.
 
+use std::collections::HashMap;
 use std::os::raw::{c_char, c_int, c_uint};
 use std::sync::atomic::{AtomicBool, Ordering};
-use std::sync::OnceLock;
+use std::sync::{Mutex, OnceLock};
 
 use x11_dl::xlib::{self, Display, Visual, XErrorEvent, Xlib};
 use x11_dl::xshm::{XShmSegmentInfo, Xext};
@@ -40,9 +41,21 @@ fn usable(x: &Xlib, xext: &Xext, dpy: *mut Display) -> bool {
     }
     // SAFETY: a live display (the caller's); the string is Xlib's.
     let name = unsafe { std::ffi::CStr::from_ptr((x.XDisplayString)(dpy)) };
-    let local = name.to_bytes().starts_with(b":") || name.to_bytes().starts_with(b"unix:");
-    // SAFETY: as above.
-    local && unsafe { (xext.XShmQueryExtension)(dpy) } != 0
+    let name = name.to_bytes();
+    if !(name.starts_with(b":") || name.starts_with(b"unix:")) {
+        return false;
+    }
+    // Asked once per display, under a lock: libXext records a display at its first query
+    // without one, and two threads' first queries at once would record it twice.
+    /// Whether each display (its address and name) has the extension.
+    type Known = HashMap<(usize, Vec<u8>), bool>;
+    static KNOWN: Mutex<Option<Known>> = Mutex::new(None);
+    let mut known = KNOWN.lock().unwrap_or_else(|e| e.into_inner());
+    *known
+        .get_or_insert_with(HashMap::new)
+        .entry((dpy as usize, name.to_vec()))
+        // SAFETY: as above.
+        .or_insert_with(|| unsafe { (xext.XShmQueryExtension)(dpy) } != 0)
 }
 
 /// Presents a `w` × `h` picture on `drawable` through a shared segment: `fill` writes the
