@@ -46,6 +46,8 @@ const LIBRARIES: &[&str] = &[
     "libosmesa6-dev",
     // Xlib's headers, for the GLX test program.
     "libx11-dev",
+    // libXext, which GLX presentation opens for MIT-SHM (without it, XPutImage serves).
+    "libxext6",
 ];
 
 /// Whether dpkg knows the package as installed.

@@ -122,13 +122,14 @@ pub(super) unsafe fn put(
         }
         info.shmaddr = addr.cast::<c_char>();
         (*img).data = info.shmaddr;
-        // The segment goes away once both sides have detached.
+        // Earlier requests' errors go to the program's handler, not to the trap.
         (x.XSync)(dpy, xlib::False);
         FAILED.store(false, Ordering::SeqCst);
         let previous = (x.XSetErrorHandler)(Some(trap));
         let attached = (xext.XShmAttach)(dpy, &mut info) != 0;
         (x.XSync)(dpy, xlib::False);
         (x.XSetErrorHandler)(previous);
+        // Marked for removal now: it goes away once both sides have detached.
         libc::shmctl(info.shmid, libc::IPC_RMID, std::ptr::null_mut());
         let ok = attached && !FAILED.load(Ordering::SeqCst);
         if ok {

@@ -5,6 +5,16 @@ fn ctx() -> Context {
     Context::new(32, 32).unwrap()
 }
 
+/// Level `level` of the bound 2D texture as glGetTexImage(GL_RGBA, `kind`) packs it.
+fn tex_level(c: &mut Context, level: i32, kind: u32) -> Vec<u8> {
+    let n = c
+        .tex_image_bytes(gl::TEXTURE_2D, level, gl::RGBA, kind)
+        .unwrap();
+    let mut out = vec![0u8; n];
+    assert!(c.get_tex_image_into(gl::TEXTURE_2D, level, gl::RGBA, kind, &mut out));
+    out
+}
+
 #[test]
 fn a_triangle_in_immediate_mode() {
     let mut c = ctx();

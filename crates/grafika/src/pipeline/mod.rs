@@ -171,10 +171,6 @@ pub fn draw_derived(
     vertices: &[Vertex],
     threads: usize,
 ) {
-    let vp = derived.state.viewport;
-    if vp.width <= 0 || vp.height <= 0 || vertices.is_empty() {
-        return;
-    }
     draw_derived_lit(fb, derived, &[], mode, vertices, threads);
 }
 
@@ -336,16 +332,24 @@ fn draw_scratch<const N: usize>(
         chunks,
     } = scratch;
     // 1. Vertex processing.
-    vertex::process_vertices(setup, vertices, threads, processed);
-    for (k, (start, d)) in lit.iter().enumerate() {
-        let end = lit
-            .get(k + 1)
-            .map_or(vertices.len(), |n| n.0)
-            .min(vertices.len());
-        if *start < end {
-            let mut run = Vec::new();
-            vertex::process_vertices(d, &vertices[*start..end], 1, &mut run);
-            processed[*start..end].clone_from_slice(&run);
+    if lit.is_empty() {
+        vertex::process_vertices(setup, vertices, threads, processed);
+    } else {
+        // Each run of vertices processed once under its own state (those before the first
+        // run under `setup`).
+        processed.clear();
+        let mut run = Vec::new();
+        let starts = std::iter::once((0, setup)).chain(lit.iter().map(|(s, d)| (*s, d)));
+        let ends = lit
+            .iter()
+            .map(|(s, _)| *s)
+            .chain(std::iter::once(vertices.len()));
+        for ((start, d), end) in starts.zip(ends) {
+            let end = end.min(vertices.len());
+            if start < end {
+                vertex::process_vertices(d, &vertices[start..end], 1, &mut run);
+                processed.extend_from_slice(&run);
+            }
         }
     }
     // 2. Assembly.

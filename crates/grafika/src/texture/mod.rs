@@ -45,22 +45,6 @@ pub enum Base {
 }
 
 impl Base {
-    /// The border colour `c` as a texel of this base format (OpenGL 1.3 §3.8.5: the border
-    /// colour is taken as the internal format takes an image's colours — R as luminance or
-    /// intensity, the missing components 0 or, for alpha, 1).
-    #[inline]
-    pub fn border(self, c: [f32; 4]) -> [f32; 4] {
-        let [r, g, b, a] = c;
-        match self {
-            Base::Alpha => [0.0, 0.0, 0.0, a],
-            Base::Luminance => [r, r, r, 1.0],
-            Base::LuminanceAlpha => [r, r, r, a],
-            Base::Intensity => [r; 4],
-            Base::Rgb => [r, g, b, 1.0],
-            Base::Rgba => c,
-        }
-    }
-
     /// The base format of a texture internal format of OpenGL 1.3's table 3.16 (also the
     /// legacy 1, 2, 3, 4), and the bits it keeps per component: 8 for the sized formats of at
     /// most 8 bits and the unsized ones, 16 for the larger (kept as 16-bit values); `None`
@@ -109,7 +93,8 @@ impl Base {
     }
 
     /// The texel of quantized RGBA components: the ones the base format keeps, the others 0
-    /// (colour) or 1 (alpha) — luminance and intensity taken from red.
+    /// (colour) or 1 (alpha) — luminance and intensity taken from red. Also the border colour
+    /// as a texel (OpenGL 1.3 §3.8.5: taken as the internal format takes an image's colours).
     #[inline]
     pub fn select(self, [r, g, b, a]: [f32; 4]) -> [f32; 4] {
         match self {
@@ -599,7 +584,7 @@ impl Texture {
         // The border colour only where a texel lies beyond the image: no work per sample.
         let fetch = |i: Option<i64>, j: Option<i64>| match (i, j) {
             (Some(i), Some(j)) => img.texels[(j * row + i) as usize],
-            _ => img.base.border(p.border),
+            _ => img.base.select(p.border),
         };
         if filter == Filter::Nearest {
             let i = index(Self::nearest(u, w, p.wrap[0]), w, p.wrap[0]);
@@ -638,7 +623,7 @@ impl Texture {
                 }
                 match index(ijk[a], sizes[a], p.wrap[a]) {
                     Some(i) => at[a] = i,
-                    None => return img.base.border(p.border),
+                    None => return img.base.select(p.border),
                 }
             }
             img.texel(at[0], at[1], at[2])

@@ -57,7 +57,7 @@ mod spec {
         for a in 0..axes {
             match slot(x[a], sizes[a], p.wrap[a]) {
                 Some(i) => at[a] = i,
-                None => return img.base.border(p.border).map(f64::from),
+                None => return img.base.select(p.border).map(f64::from),
             }
         }
         let k = ((at[2] * i64::from(img.height) + at[1]) * i64::from(img.width) + at[0]) as usize;

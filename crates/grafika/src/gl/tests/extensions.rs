@@ -361,12 +361,7 @@ fn packed_depth_stencil_refuses_other_pairs() {
 
 /// Level `level` of the bound 2D texture as RGBA bytes.
 fn level_bytes(c: &mut Context, level: i32) -> Vec<u8> {
-    let n = c
-        .tex_image_bytes(gl::TEXTURE_2D, level, gl::RGBA, gl::UNSIGNED_BYTE)
-        .unwrap();
-    let mut out = vec![0u8; n];
-    assert!(c.get_tex_image_into(gl::TEXTURE_2D, level, gl::RGBA, gl::UNSIGNED_BYTE, &mut out));
-    out
+    tex_level(c, level, gl::UNSIGNED_BYTE)
 }
 
 #[test]

@@ -7,14 +7,39 @@ use super::*;
 
 /// Level 0 of the bound 2D texture read back as RGBA floats.
 fn level0(c: &mut Context) -> Vec<f32> {
-    let n = c
-        .tex_image_bytes(gl::TEXTURE_2D, 0, gl::RGBA, gl::FLOAT)
-        .unwrap();
-    let mut out = vec![0u8; n];
-    assert!(c.get_tex_image_into(gl::TEXTURE_2D, 0, gl::RGBA, gl::FLOAT, &mut out));
-    out.chunks_exact(4)
+    tex_level(c, 0, gl::FLOAT)
+        .chunks_exact(4)
         .map(|b| f32::from_ne_bytes([b[0], b[1], b[2], b[3]]))
         .collect()
+}
+
+/// glTexImage2D of a `w` × `h` image in `format` and `kind` to level 0 (internal format
+/// `internal`), read back as [`level0`] gives it.
+fn upload(
+    c: &mut Context,
+    internal: u32,
+    (w, h): (usize, usize),
+    format: u32,
+    kind: u32,
+    data: &[u8],
+) -> Vec<f32> {
+    c.tex_image_2d(
+        gl::TEXTURE_2D,
+        0,
+        internal as i32,
+        w as i32,
+        h as i32,
+        0,
+        format,
+        kind,
+        Some(data),
+    );
+    assert_eq!(
+        c.get_error(),
+        gl::NO_ERROR,
+        "{format:#x} {internal:#x} {kind:#x}"
+    );
+    level0(c)
 }
 
 const FORMATS: [(u32, usize); 9] = [
@@ -64,20 +89,8 @@ fn byte_images_give_the_texels_their_float_images_give() {
                         bytes[j * row + 2 * comps + i] = values[j * w * comps + i];
                     }
                 }
-                let args = (internal as i32, w as i32, h as i32, 0, format);
-                c.tex_image_2d(
-                    gl::TEXTURE_2D,
-                    0,
-                    args.0,
-                    args.1,
-                    args.2,
-                    0,
-                    args.4,
-                    gl::UNSIGNED_BYTE,
-                    Some(&bytes),
-                );
-                assert_eq!(c.get_error(), gl::NO_ERROR, "{format:#x} {internal:#x}");
-                let from_bytes = level0(&mut c);
+                let from_bytes =
+                    upload(&mut c, internal, (w, h), format, gl::UNSIGNED_BYTE, &bytes);
                 // The same values as tight floats.
                 c.pixel_store(gl::UNPACK_ALIGNMENT, 4);
                 c.pixel_store(gl::UNPACK_SKIP_PIXELS, 0);
@@ -86,18 +99,7 @@ fn byte_images_give_the_texels_their_float_images_give() {
                     .iter()
                     .flat_map(|&v| (f32::from(v) / 255.0).to_ne_bytes())
                     .collect();
-                c.tex_image_2d(
-                    gl::TEXTURE_2D,
-                    0,
-                    args.0,
-                    args.1,
-                    args.2,
-                    0,
-                    args.4,
-                    gl::FLOAT,
-                    Some(&floats),
-                );
-                let from_floats = level0(&mut c);
+                let from_floats = upload(&mut c, internal, (w, h), format, gl::FLOAT, &floats);
                 assert_eq!(
                     from_bytes, from_floats,
                     "format {format:#x}, internal {internal:#x}, transfer {transfer}"
@@ -108,42 +110,24 @@ fn byte_images_give_the_texels_their_float_images_give() {
                     .iter()
                     .flat_map(|&v| (u16::from(v) * 257).to_ne_bytes())
                     .collect();
-                c.tex_image_2d(
-                    gl::TEXTURE_2D,
-                    0,
-                    args.0,
-                    args.1,
-                    args.2,
-                    0,
-                    args.4,
+                let from_shorts = upload(
+                    &mut c,
+                    internal,
+                    (w, h),
+                    format,
                     gl::UNSIGNED_SHORT,
-                    Some(&shorts),
+                    &shorts,
                 );
-                assert_eq!(
-                    level0(&mut c),
-                    from_floats,
-                    "shorts {format:#x} {internal:#x}"
-                );
+                assert_eq!(from_shorts, from_floats, "shorts {format:#x} {internal:#x}");
                 let swapped: Vec<u8> = floats
                     .chunks_exact(4)
                     .flat_map(|b| [b[3], b[2], b[1], b[0]])
                     .collect();
                 c.pixel_store(gl::UNPACK_SWAP_BYTES, 1);
-                c.tex_image_2d(
-                    gl::TEXTURE_2D,
-                    0,
-                    args.0,
-                    args.1,
-                    args.2,
-                    0,
-                    args.4,
-                    gl::FLOAT,
-                    Some(&swapped),
-                );
+                let from_swapped = upload(&mut c, internal, (w, h), format, gl::FLOAT, &swapped);
                 c.pixel_store(gl::UNPACK_SWAP_BYTES, 0);
                 assert_eq!(
-                    level0(&mut c),
-                    from_floats,
+                    from_swapped, from_floats,
                     "swapped {format:#x} {internal:#x}"
                 );
             }
