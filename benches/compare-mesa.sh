@@ -2,7 +2,8 @@
 # The pipeline benchmark (benches/c/pipeline.c: (a) a lit 199,712-triangle sphere from vertex
 # arrays, (b) 200 large smooth triangles, (c) 100,000 one-pixel lines, (d) the sphere in
 # immediate mode, (e) the sphere from a display list, (f) the triangles of (b) with a trilinear
-# 256x256 mipmapped texture, 1024x768) as one C program built once against
+# 256x256 mipmapped texture, (g) 20,000 400-pixel lines, (h) the triangles of (b) depth-tested
+# front to back, 1024x768) as one C program built once against
 # Debian's OSMesa, run unmodified on Mesa llvmpipe (LP_NUM_THREADS=1, 2), Mesa softpipe, and
 # grafika through its C ABI (LD_LIBRARY_PATH=target/gl, GRAFIKA_THREADS=1, 2). The
 # configurations alternate within each of REPS rounds (default 5); each run reports the median
@@ -24,7 +25,7 @@ for r in $(seq "$reps"); do
             llvmpipe-*) env GALLIUM_DRIVER=llvmpipe LP_NUM_THREADS="${c#llvmpipe-}" "$tmp/pipeline" "$frames" ;;
             grafika-*) env LD_LIBRARY_PATH="$root/target/gl" GRAFIKA_THREADS="${c#grafika-}" "$tmp/pipeline" "$frames" ;;
             softpipe) env GALLIUM_DRIVER=softpipe "$tmp/pipeline" 1 ;;
-        esac 2>/dev/null | sed -n "s/^(\([abcdef]\))[^0-9]*[0-9,]*[^0-9]*\([0-9][0-9]*\.[0-9]*\) .*/$c \1 \2/p" >> "$tmp/times"
+        esac 2>/dev/null | sed -n "s/^(\([a-h]\))[^0-9]*[0-9,]*[^0-9]*\([0-9][0-9]*\.[0-9]*\) .*/$c \1 \2/p" >> "$tmp/times"
     done
     echo "round $r of $reps done" >&2
 done
@@ -37,11 +38,12 @@ for line in open(sys.argv[1]):
 med = {k: statistics.median(v) for k, v in times.items()}
 names = {"a": "(a) lit sphere, 199,712 triangles", "b": "(b) 200 large triangles", "c": "(c) 100,000 lines",
          "d": "(d) the sphere in immediate mode", "e": "(e) the sphere from a display list",
-         "f": "(f) 200 textured triangles (trilinear)"}
+         "f": "(f) 200 textured triangles (trilinear)", "g": "(g) 20,000 long lines",
+         "h": "(h) the triangles of (b) front to back, depth-tested"}
 print(f"medians over {sys.argv[2]} rounds of {sys.argv[3]} frames (softpipe: 1 frame), ms")
 print("| scene | llvmpipe 1 | grafika 1 | grafika/llvmpipe 1 | llvmpipe 2 | grafika 2 | grafika/llvmpipe 2 | softpipe | grafika 1/softpipe |")
 print("| --- | --- | --- | --- | --- | --- | --- | --- | --- |")
-for s in "abcdef":
+for s in "abcdefgh":
     m = lambda c: med[(c, s)]
     print(f"| {names[s]} | {m('llvmpipe-1'):.1f} | {m('grafika-1'):.1f} | {m('llvmpipe-1') / m('grafika-1'):.2f}× "
           f"| {m('llvmpipe-2'):.1f} | {m('grafika-2'):.1f} | {m('llvmpipe-2') / m('grafika-2'):.2f}× "

@@ -3,8 +3,11 @@
  *   (a) a lit, smooth-shaded, depth-tested sphere of 199,712 triangles (glDrawArrays),
  *   (b) 200 large overlapping smooth triangles, (c) 100,000 one-pixel lines, (d) the sphere in
  *   immediate mode, (e) from a display list, (f) the triangles of (b) with a 256 x 256
- *   mipmapped texture, trilinear (GL_LINEAR_MIPMAP_LINEAR), modulating their colours.
- * Prints, per scene, the median of FRAMES frames (each ended by glFinish).
+ *   mipmapped texture, trilinear (GL_LINEAR_MIPMAP_LINEAR), modulating their colours,
+ *   (g) 20,000 smooth-coloured long (400-pixel) lines in every direction, (h) the triangles of
+ *   (b) depth-tested and drawn front to back (all but the first rejected where they overlap).
+ * Prints, per scene, the median of FRAMES frames (each ended by glFinish): `pipeline [FRAMES
+ * [SCENES]]`, SCENES the letters of the scenes to run (default all, e.g. "bh" for two).
  * Run with GALLIUM_DRIVER=llvmpipe (LP_NUM_THREADS=1 or 2) or GALLIUM_DRIVER=softpipe;
  * benches/compare-mesa.sh does that next to grafika. */
 #include <GL/osmesa.h>
@@ -13,6 +16,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 #include <time.h>
 
 #define W 1024
@@ -38,6 +42,7 @@ static int cmp(const void *a, const void *b) {
 int main(int argc, char **argv) {
     int frames = argc > 1 ? atoi(argv[1]) : 7;
     if (frames < 1 || frames > 100) frames = 7;
+    const char *only = argc > 2 ? argv[2] : "abcdefgh";
     GLubyte *buffer = malloc(W * H * 4);
     OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
     if (!buffer || !ctx || !OSMesaMakeCurrent(ctx, buffer, GL_UNSIGNED_BYTE, W, H)) {
@@ -78,13 +83,32 @@ int main(int argc, char **argv) {
         lines[4 * l] = x; lines[4 * l + 1] = y; lines[4 * l + 2] = x + dx; lines[4 * l + 3] = y + dy;
         for (int e = 0; e < 2; e++) { linec[6 * l + 3 * e] = r; linec[6 * l + 3 * e + 1] = g; linec[6 * l + 3 * e + 2] = b; }
     }
-    /* (e) the sphere of (a) as a display list, compiled once */
+    /* (g) 20,000 long lines, after (c) from the same LCG; (h) the triangles of (b), the t-th at
+     * eye z 0.9 - 1.8 t / 199 (in glOrtho(..., -1, 1) window depth grows with t) */
+    float *longl = malloc(sizeof(float) * 20000 * 4), *longc = malloc(sizeof(float) * 20000 * 6);
+    for (int l = 0; l < 20000; l++) {
+        double x = next() * W, y = next() * H, angle = next() * 2 * M_PI;
+        double dx = 400 * cos(angle), dy = 400 * sin(angle);
+        double r = next(), g = next(), b = next();
+        longl[4 * l] = x - dx / 2; longl[4 * l + 1] = y - dy / 2;
+        longl[4 * l + 2] = x + dx / 2; longl[4 * l + 3] = y + dy / 2;
+        longc[6 * l] = r; longc[6 * l + 1] = g; longc[6 * l + 2] = b;
+        longc[6 * l + 3] = b; longc[6 * l + 4] = r; longc[6 * l + 5] = g;
+    }
+    float deep[200 * 3 * 3];
+    for (int v = 0; v < 600; v++) {
+        deep[3 * v] = big[2 * v]; deep[3 * v + 1] = big[2 * v + 1];
+        deep[3 * v + 2] = 0.9 - 1.8 * (v / 3) / 199.0;
+    }
+    /* (e) the sphere of (a) as a display list, compiled once (when it runs) */
     GLuint list = glGenLists(1);
-    glNewList(list, GL_COMPILE);
-    glBegin(GL_TRIANGLES);
-    for (int v = 0; v < count; v++) { glColor4fv(&col[4 * v]); glNormal3fv(&pos[3 * v]); glVertex3fv(&pos[3 * v]); }
-    glEnd();
-    glEndList();
+    if (strchr(only, 'e')) {
+        glNewList(list, GL_COMPILE);
+        glBegin(GL_TRIANGLES);
+        for (int v = 0; v < count; v++) { glColor4fv(&col[4 * v]); glNormal3fv(&pos[3 * v]); glVertex3fv(&pos[3 * v]); }
+        glEnd();
+        glEndList();
+    }
     /* (f) the texture: every level of a 256 x 256 checkerboard of 8 x 8 cells, and the
      * triangles' texture coordinates, their positions over 128 pixels */
     GLuint tex;
@@ -105,7 +129,8 @@ int main(int argc, char **argv) {
     float bigt[200 * 3 * 2];
     for (int v = 0; v < 600 * 2; v++) bigt[v] = big[v] / 128.0f;
     printf("scene  median ms  per second\n");
-    for (int scene = 0; scene < 6; scene++) {
+    for (int scene = 0; scene < 8; scene++) {
+        if (!strchr(only, 'a' + scene)) continue;
         double times[100];
         for (int f = 0; f < frames; f++) {
             glViewport(0, 0, W, H);
@@ -152,6 +177,13 @@ int main(int argc, char **argv) {
                     glTexCoordPointer(2, GL_FLOAT, 0, bigt);
                     glDrawArrays(GL_TRIANGLES, 0, 600);
                     glDisable(GL_TEXTURE_2D); glDisableClientState(GL_TEXTURE_COORD_ARRAY);
+                } else if (scene == 6) {
+                    glVertexPointer(2, GL_FLOAT, 0, longl); glColorPointer(3, GL_FLOAT, 0, longc);
+                    glDrawArrays(GL_LINES, 0, 40000);
+                } else if (scene == 7) {
+                    glEnable(GL_DEPTH_TEST); glDepthFunc(GL_LESS);
+                    glVertexPointer(3, GL_FLOAT, 0, deep); glColorPointer(3, GL_FLOAT, 0, bigc);
+                    glDrawArrays(GL_TRIANGLES, 0, 600);
                 } else {
                     glVertexPointer(2, GL_FLOAT, 0, lines); glColorPointer(3, GL_FLOAT, 0, linec);
                     glDrawArrays(GL_LINES, 0, 200000);
@@ -168,6 +200,8 @@ int main(int argc, char **argv) {
         if (scene == 3) printf("(d) 199,712 triangles, immediate  %9.2f  %.2f M triangles/s\n", m * 1e3, count / 3 / m / 1e6);
         if (scene == 4) printf("(e) 199,712 triangles, list       %9.2f  %.2f M triangles/s\n", m * 1e3, count / 3 / m / 1e6);
         if (scene == 5) printf("(f) 200 textured triangles         %9.2f  %.1f Mpixels/s (%.1f M fragments)\n", m * 1e3, area / m / 1e6, area / 1e6);
+        if (scene == 6) printf("(g) 20,000 long lines              %9.2f  %.2f M lines/s\n", m * 1e3, 20000 / m / 1e6);
+        if (scene == 7) printf("(h) 200 triangles, front to back   %9.2f  %.1f Mpixels/s (%.1f M fragments)\n", m * 1e3, area / m / 1e6, area / 1e6);
     }
     OSMesaDestroyContext(ctx);
     return 0;

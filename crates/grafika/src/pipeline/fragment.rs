@@ -101,8 +101,38 @@ fn to_byte(v: f32) -> u8 {
     // leaves a float below 2²³ in magnitude rounded to an integer in the default rounding mode
     // (larger ones are integers already). The float-to-integer `as` then saturates and sends
     // NaN to 0, which is the clamp to [0, 1].
-    const MAGIC: f32 = 8_388_608.0;
     ((v * 255.0 + MAGIC) - MAGIC) as u8
+}
+
+/// 2²³: see [`to_byte`].
+const MAGIC: f32 = 8_388_608.0;
+
+/// The four components of `c` stored as bytes, each exactly as [`to_byte`] stores it — on
+/// x86-64 in one SSE2 vector (the same multiply, add and subtract in each lane; the clamp to
+/// [0, 255] by MAXPS with zero second, which turns NaN into 0, then MINPS; the conversion of
+/// the resulting integers is exact).
+#[inline(always)]
+pub(crate) fn to_rgba8(c: Rgba) -> Rgba8 {
+    #[cfg(target_arch = "x86_64")]
+    {
+        use std::arch::x86_64::*;
+        // SAFETY: SSE2 is part of x86-64's baseline, so these instructions exist on every
+        // x86-64 processor; none of them touches memory.
+        let [r, g, b, a] = unsafe {
+            let v = _mm_set_ps(c[3], c[2], c[1], c[0]);
+            let v = _mm_mul_ps(v, _mm_set1_ps(255.0));
+            let v = _mm_sub_ps(_mm_add_ps(v, _mm_set1_ps(MAGIC)), _mm_set1_ps(MAGIC));
+            let v = _mm_min_ps(_mm_max_ps(v, _mm_setzero_ps()), _mm_set1_ps(255.0));
+            let i = _mm_cvttps_epi32(v);
+            let bytes = _mm_packus_epi16(_mm_packs_epi32(i, i), i);
+            _mm_cvtsi128_si32(bytes).to_le_bytes()
+        };
+        Rgba8::new(r, g, b, a)
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        Rgba8::new(to_byte(c[0]), to_byte(c[1]), to_byte(c[2]), to_byte(c[3]))
+    }
 }
 
 fn factor(f: BlendFactor, src: Rgba, dst: Rgba, k: [f32; 4]) -> [f32; 4] {
@@ -205,8 +235,7 @@ impl Target<'_> {
             self.depth[i] = z;
         }
         if !BLEND {
-            let c = color;
-            self.color[i] = Rgba8::new(to_byte(c[0]), to_byte(c[1]), to_byte(c[2]), to_byte(c[3]));
+            self.color[i] = to_rgba8(color);
             return;
         }
         let dst = self.color[i];
@@ -221,10 +250,7 @@ impl Target<'_> {
                     op.apply(s[3], dst.a),
                 )
             }
-            None => {
-                let c = blend(ops, color, dst);
-                Rgba8::new(to_byte(c[0]), to_byte(c[1]), to_byte(c[2]), to_byte(c[3]))
-            }
+            None => to_rgba8(blend(ops, color, dst)),
         };
         let m = ops.color_mask;
         self.color[i] = Rgba8::new(
@@ -239,5 +265,34 @@ impl Target<'_> {
     #[inline]
     pub(crate) fn owns(&self, x: i32, y: i32) -> bool {
         x >= self.x0 && x < self.x1 && y >= self.y0 && y < self.y1
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_vector_store_rounds_as_the_scalar_one() {
+        // Every 4099th bit pattern (all signs, exponents, NaNs and infinities among them) and
+        // the values around each byte's rounding boundary, in every lane.
+        let mut values: Vec<f32> = (0..=u32::MAX).step_by(4099).map(f32::from_bits).collect();
+        for k in 0..=256 {
+            let edge = (k as f32 - 0.5) / 255.0;
+            values.extend([edge, edge.next_up(), edge.next_down(), k as f32 / 255.0]);
+        }
+        values.extend([
+            f32::NAN,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+            -0.0,
+            1e30,
+            -1e30,
+        ]);
+        for w in values.windows(4) {
+            let c = [w[0], w[1], w[2], w[3]];
+            let scalar = Rgba8::new(to_byte(c[0]), to_byte(c[1]), to_byte(c[2]), to_byte(c[3]));
+            assert_eq!(to_rgba8(c), scalar, "{c:?}");
+        }
     }
 }

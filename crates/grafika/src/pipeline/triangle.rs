@@ -244,13 +244,23 @@ pub(crate) fn rasterize<S: Shade, const DEPTH: bool, const BLEND: bool>(
                 let dz = dl[1] * dz1 + dl[2] * dz2;
                 let dc = shade.delta(dl);
                 let start = target.index(first, y);
-                for (i, x) in (start..start + (last - first + 1) as usize).zip(first..) {
-                    if target.stipple.as_ref().is_none_or(|s| s.is_set(x, y)) {
+                let pixels = start..start + (last - first + 1) as usize;
+                let mut next = |target: &mut Target, i: usize, write: bool| {
+                    if write {
                         target.fragment_at::<DEPTH, BLEND>(ops, i, depth.clamp(0.0, 1.0), color);
                     }
                     depth += dz;
                     for (c, d) in color.iter_mut().zip(dc) {
                         *c += d;
+                    }
+                };
+                // The stipple tested outside the loop: without one, every pixel is written.
+                match target.stipple {
+                    None => pixels.for_each(|i| next(target, i, true)),
+                    Some(st) => {
+                        for (i, x) in pixels.zip(first..) {
+                            next(target, i, st.is_set(x, y));
+                        }
                     }
                 }
             } else {
