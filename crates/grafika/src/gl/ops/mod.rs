@@ -155,7 +155,22 @@ macro_rules! gl_ops {
 
         impl Context {
             // The methods take the C call's arguments, however many (glBitmap has seven).
-            $( $(#[doc = $doc])* #[allow(clippy::too_many_arguments)] pub fn $method(&mut self, $($arg: $ty),*) { self.call(Op::$variant { $($arg: $arg.into()),* }); } )*
+            // Outside a display list a call that unpacks nothing runs its handler at once, with
+            // `execute`'s two rules applied from its flags known here: no op is made, looked up
+            // and matched (what immediate mode's millions of glVertex calls pay for otherwise).
+            $( $(#[doc = $doc])* #[allow(clippy::too_many_arguments)] pub fn $method(&mut self, $($arg: $ty),*) {
+                const FLAGS: u8 = 0 $(| flags::$flag)*;
+                if FLAGS & flags::UNPACK != 0 || self.compiling.is_some() {
+                    return self.call(Op::$variant { $($arg: $arg.into()),* });
+                }
+                if FLAGS & flags::IN_BEGIN == 0 && self.begin.is_some() {
+                    return self.set_error(gl::INVALID_OPERATION);
+                }
+                if FLAGS & flags::KEEPS_DERIVED == 0 {
+                    self.derived = None;
+                }
+                $topic::$handler(self, $({ let v: stored!($ty $(, $store)?) = $arg.into(); v }),*)
+            } )*
 
             /// Runs the op's handler.
             fn dispatch(&mut self, op: Op) {
