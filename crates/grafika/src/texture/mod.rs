@@ -579,6 +579,9 @@ impl Texture {
     fn filtered_2d(&self, img: &Image, s: f32, t: f32, filter: Filter) -> [f32; 4] {
         let p = &self.params;
         let (w, h) = (img.width, img.height);
+        if filter == Filter::Linear && p.wrap[0] == Wrap::Repeat && p.wrap[1] == Wrap::Repeat {
+            return repeated_bilinear(img, s, t);
+        }
         let (u, v) = (wrapped_u(s, w, p.wrap[0]), wrapped_u(t, h, p.wrap[1]));
         let row = i64::from(w);
         // The border colour only where a texel lies beyond the image: no work per sample.
@@ -596,13 +599,10 @@ impl Texture {
         let (a, b) = (x - i0 as f32, y - j0 as f32);
         let (i0, i1) = (index(i0, w, p.wrap[0]), index(i0 + 1, w, p.wrap[0]));
         let (j0, j1) = (index(j0, h, p.wrap[1]), index(j0 + 1, h, p.wrap[1]));
-        let (t00, t10, t01, t11) = (fetch(i0, j0), fetch(i1, j0), fetch(i0, j1), fetch(i1, j1));
-        let (w00, w10, w01, w11) = ((1.0 - a) * (1.0 - b), a * (1.0 - b), (1.0 - a) * b, a * b);
-        let mut out = [0.0f32; 4];
-        for k in 0..4 {
-            out[k] = w00 * t00[k] + w10 * t10[k] + w01 * t01[k] + w11 * t11[k];
-        }
-        out
+        bilinear(
+            [a, b],
+            [fetch(i0, j0), fetch(i1, j0), fetch(i0, j1), fetch(i1, j1)],
+        )
     }
 
     /// [`Texture::filtered`] for any number of coordinates.
@@ -661,6 +661,32 @@ impl Texture {
         }
         out
     }
+}
+
+/// The four texels `[t00, t10, t01, t11]` around a sample weighted by its fractions `[a, b]`
+/// along s and t.
+#[inline(always)]
+fn bilinear([a, b]: [f32; 2], [t00, t10, t01, t11]: [[f32; 4]; 4]) -> [f32; 4] {
+    let (w00, w10, w01, w11) = ((1.0 - a) * (1.0 - b), a * (1.0 - b), (1.0 - a) * b, a * b);
+    let mut out = [0.0f32; 4];
+    for k in 0..4 {
+        out[k] = w00 * t00[k] + w10 * t10[k] + w01 * t01[k] + w11 * t11[k];
+    }
+    out
+}
+
+/// Linear filtering of a 2D image under GL_REPEAT on both axes — the common case, with no
+/// border and no per-texel test of the wrap modes: the general path's arithmetic exactly.
+#[inline(always)]
+fn repeated_bilinear(img: &Image, s: f32, t: f32) -> [f32; 4] {
+    let (w, h) = (i64::from(img.width), i64::from(img.height));
+    let (x, y) = (img.width as f32 * s - 0.5, img.height as f32 * t - 0.5);
+    let (i0, j0) = (floor_i(x), floor_i(y));
+    let (a, b) = (x - i0 as f32, y - j0 as f32);
+    let (i0, i1) = (modulo(i0, w), modulo(i0 + 1, w));
+    let (j0, j1) = (modulo(j0, h) * w, modulo(j0 + 1, h) * w);
+    let at = |i: i64, j: i64| img.texels[(j + i) as usize];
+    bilinear([a, b], [at(i0, j0), at(i1, j0), at(i0, j1), at(i1, j1)])
 }
 
 /// The level of detail λ = log₂ ρ of a fragment whose texel coordinates (u, v, w) change by
