@@ -186,8 +186,64 @@ pub fn draw_derived_lit(
     vertices: &[Vertex],
     threads: usize,
 ) {
+    draw_source(fb, derived, lit, mode, vertices, threads);
+}
+
+/// Where vertex processing reads the application's vertices: a slice of them, or a source
+/// that makes each as it is asked for (a glDrawArrays from float arrays: its vertices are
+/// never written out and read back, which for a large draw is most of the memory traffic).
+pub(crate) trait VertexSource: Sync {
+    /// How many vertices there are.
+    fn count(&self) -> usize;
+    /// Vertex `i` (below [`VertexSource::count`]).
+    fn vertex(&self, i: usize) -> Vertex;
+    /// Vertex `i`'s edge flag.
+    fn edge_flag(&self, i: usize) -> bool {
+        self.vertex(i).edge_flag
+    }
+}
+
+impl VertexSource for [Vertex] {
+    fn count(&self) -> usize {
+        self.len()
+    }
+    #[inline(always)]
+    fn vertex(&self, i: usize) -> Vertex {
+        self[i]
+    }
+    fn edge_flag(&self, i: usize) -> bool {
+        self[i].edge_flag
+    }
+}
+
+/// Vertices `start..start + count` of another source.
+struct Run<'a, V: ?Sized> {
+    source: &'a V,
+    start: usize,
+    count: usize,
+}
+
+impl<V: VertexSource + ?Sized> VertexSource for Run<'_, V> {
+    fn count(&self) -> usize {
+        self.count
+    }
+    #[inline(always)]
+    fn vertex(&self, i: usize) -> Vertex {
+        self.source.vertex(self.start + i)
+    }
+}
+
+/// [`draw_derived_lit`] of the vertices of any source.
+pub(crate) fn draw_source<V: VertexSource + ?Sized>(
+    fb: &mut Framebuffer,
+    derived: &Derived,
+    lit: &[(usize, Derived)],
+    mode: Mode,
+    vertices: &V,
+    threads: usize,
+) {
     let vp = derived.state.viewport;
-    if vp.width <= 0 || vp.height <= 0 || vertices.is_empty() {
+    if vp.width <= 0 || vp.height <= 0 || vertices.count() == 0 {
         return;
     }
     SCRATCH.with_borrow_mut(|scratch| {
@@ -316,12 +372,12 @@ thread_local! {
     static SCRATCH: std::cell::RefCell<Scratches> = std::cell::RefCell::new(Scratches::default());
 }
 
-fn draw_scratch<const N: usize>(
+fn draw_scratch<const N: usize, V: VertexSource + ?Sized>(
     fb: &mut Framebuffer,
     setup: &Derived,
     lit: &[(usize, Derived)],
     mode: Mode,
-    vertices: &[Vertex],
+    vertices: &V,
     threads: usize,
     scratch: &mut Scratch<N>,
 ) {
@@ -343,11 +399,16 @@ fn draw_scratch<const N: usize>(
         let ends = lit
             .iter()
             .map(|(s, _)| *s)
-            .chain(std::iter::once(vertices.len()));
+            .chain(std::iter::once(vertices.count()));
         for ((start, d), end) in starts.zip(ends) {
-            let end = end.min(vertices.len());
+            let end = end.min(vertices.count());
             if start < end {
-                vertex::process_vertices(d, &vertices[start..end], 1, &mut run);
+                let part = Run {
+                    source: vertices,
+                    start,
+                    count: end - start,
+                };
+                vertex::process_vertices(d, &part, 1, &mut run);
                 processed.extend_from_slice(&run);
             }
         }
@@ -357,8 +418,8 @@ fn draw_scratch<const N: usize>(
     assembly::assemble(
         mode,
         state.quad_split,
-        vertices.len(),
-        |i| vertices[i].edge_flag,
+        vertices.count(),
+        |i| vertices.edge_flag(i),
         primitives,
     );
     // 3–5: clipping, window coordinates, facing, culling: everything up to rasterization,

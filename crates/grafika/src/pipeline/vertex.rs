@@ -145,9 +145,9 @@ pub fn raster_position(state: &State, p: Vec4) -> Option<(f64, f64, f64, f64)> {
 
 /// Processes `vertices` into `processed` (reused: it keeps its length from call to call when
 /// the count is unchanged) under the derived state `d`, on `threads` threads.
-pub(super) fn process_vertices<const N: usize>(
+pub(super) fn process_vertices<const N: usize, V: super::VertexSource + ?Sized>(
     d: &Derived,
-    vertices: &[Vertex],
+    vertices: &V,
     threads: usize,
     processed: &mut Vec<ClipVertex<Attrs<N>>>,
 ) {
@@ -232,27 +232,28 @@ pub(super) fn process_vertices<const N: usize>(
     // Vertices are independent: with more than one thread, chunks of them are processed in
     // parallel straight into place (the buffer keeps its length from frame to frame, so it is
     // only filled once).
-    let parallel = cfg!(feature = "parallel") && threads > 1 && vertices.len() >= PARALLEL_VERTICES;
+    let count = vertices.count();
+    let parallel = cfg!(feature = "parallel") && threads > 1 && count >= PARALLEL_VERTICES;
     #[cfg(feature = "parallel")]
     if parallel {
         use rayon::prelude::*;
-        if processed.len() != vertices.len() {
-            processed.resize(vertices.len(), process(&vertices[0]));
+        if processed.len() != count {
+            processed.resize(count, process(&vertices.vertex(0)));
         }
-        let chunk = vertices.len().div_ceil(threads * 4);
+        let chunk = count.div_ceil(threads * 4);
         pool().install(|| {
             processed
                 .par_chunks_mut(chunk)
-                .zip(vertices.par_chunks(chunk))
-                .for_each(|(out, vs)| {
-                    for (o, v) in out.iter_mut().zip(vs) {
-                        *o = process(v);
+                .enumerate()
+                .for_each(|(k, out)| {
+                    for (j, o) in out.iter_mut().enumerate() {
+                        *o = process(&vertices.vertex(k * chunk + j));
                     }
                 })
         });
     }
     if !parallel {
         processed.clear();
-        processed.extend(vertices.iter().map(process));
+        processed.extend((0..count).map(|i| process(&vertices.vertex(i))));
     }
 }

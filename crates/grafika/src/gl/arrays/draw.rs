@@ -6,7 +6,7 @@
 use super::{ArrayData, ClientArray, ClientArrays};
 use crate::gl::consts as gl;
 use crate::gl::Context;
-use crate::pipeline::MAX_TEXTURE_UNITS;
+use crate::pipeline::{VertexSource, MAX_TEXTURE_UNITS};
 
 impl Context {
     /// glArrayElement(i) from the enabled client arrays.
@@ -179,7 +179,11 @@ impl Context {
             return;
         }
         let first = first as usize;
-        self.draw_indices(mode, first..first + count as usize, arrays);
+        let range = first..first + count as usize;
+        if let Some(fast) = self.drawable_floats(arrays, range.end.checked_sub(1)) {
+            return self.draw_float_arrays(mode, &fast, |i| first + i, range.len());
+        }
+        self.draw_indices(mode, range, arrays);
     }
 
     /// glDrawElements(mode, indices) from `arrays`.
@@ -187,7 +191,73 @@ impl Context {
         if !self.check_draw(mode, indices.len() as i64) {
             return;
         }
+        let last = indices.iter().max().map(|&i| i as usize);
+        if let Some(fast) = self.drawable_floats(arrays, last) {
+            return self.draw_float_arrays(mode, &fast, |i| indices[i] as usize, indices.len());
+        }
         self.draw_indices(mode, indices.iter().map(|&i| i as usize), arrays);
+    }
+
+    /// The float arrays of a draw whose elements reach up to `last`, when it can be drawn
+    /// straight from them: not compiled into a list, in render mode, every element there.
+    fn drawable_floats<'a>(
+        &self,
+        arrays: &ClientArrays<'a>,
+        last: Option<usize>,
+    ) -> Option<FloatArrays<'a>> {
+        if self.compiling.is_some() || self.render_mode != gl::RENDER {
+            return None;
+        }
+        FloatArrays::new(arrays).filter(|f| f.holds(last))
+    }
+
+    /// Draws elements `element(0..count)` of float arrays that hold them all: what glBegin,
+    /// each element's calls and glEnd do, the vertices made from the arrays as vertex
+    /// processing reads them (none stored).
+    fn draw_float_arrays(
+        &mut self,
+        mode: u32,
+        arrays: &FloatArrays,
+        element: impl Fn(usize) -> usize + Sync,
+        count: usize,
+    ) {
+        let source = ArrayVertices {
+            arrays,
+            element,
+            count,
+            current: crate::pipeline::Vertex {
+                position: crate::math::vec4(0.0, 0.0, 0.0, 1.0),
+                color: self.color,
+                normal: self.normal,
+                edge_flag: self.edge_flag,
+                tex: self.tex_coords(),
+            },
+        };
+        self.begin(mode);
+        let Some(m) = self.begin else {
+            return;
+        };
+        // The current attributes as the last element leaves them (glColor inside glBegin
+        // marks the primitive for colour material, as the calls would).
+        if let Some(last) = count.checked_sub(1).map(|i| source.vertex(i)) {
+            for (u, a) in arrays.tex_coords.iter().enumerate() {
+                if a.is_some() {
+                    self.tex.units[u].current = last.tex[u];
+                }
+            }
+            if arrays.color.is_some() {
+                self.set_color(last.color);
+            }
+            if arrays.normal.is_some() {
+                self.normal = last.normal;
+            }
+        }
+        self.begin = None;
+        self.draw_from(m, &source);
+        if self.color_in_begin {
+            self.color_in_begin = false;
+            self.track_color_material();
+        }
     }
 }
 
@@ -228,6 +298,26 @@ impl<'a> FloatArrays<'a> {
         })
     }
 
+    /// Whether there is a vertex array and every enabled array holds element `last` (and so
+    /// every element before it); `None`, no element, is held.
+    fn holds(&self, last: Option<usize>) -> bool {
+        let Some(last) = last else {
+            return true;
+        };
+        let holds = |a: &Option<(&[f32], usize, usize)>| {
+            a.is_none_or(|(d, step, n)| {
+                last.checked_mul(step)
+                    .and_then(|s| s.checked_add(n))
+                    .is_some_and(|end| end <= d.len())
+            })
+        };
+        self.vertex.is_some()
+            && holds(&self.vertex)
+            && holds(&self.color)
+            && holds(&self.normal)
+            && self.tex_coords.iter().all(holds)
+    }
+
     /// Element `i` of each array (skipped where the array is too short), with the effect of
     /// glColor, glNormal and glVertex between glBegin and glEnd.
     #[inline(always)]
@@ -255,6 +345,54 @@ impl<'a> FloatArrays<'a> {
         if let Some(v) = self.vertex.and_then(|a| get(a, i)) {
             c.push_vertex(v[0].into(), v[1].into(), v[2].into(), v[3].into());
         }
+    }
+}
+
+/// The vertices of a draw from float arrays that hold all its elements: vertex `i` is element
+/// `element(i)` over the attributes current when the draw began, made when it is asked for.
+struct ArrayVertices<'a, F> {
+    arrays: &'a FloatArrays<'a>,
+    element: F,
+    count: usize,
+    current: crate::pipeline::Vertex,
+}
+
+impl<F: Fn(usize) -> usize + Sync> crate::pipeline::VertexSource for ArrayVertices<'_, F> {
+    fn count(&self) -> usize {
+        self.count
+    }
+
+    #[inline(always)]
+    fn vertex(&self, i: usize) -> crate::pipeline::Vertex {
+        #[inline(always)]
+        fn get((d, step, n): (&[f32], usize, usize), i: usize) -> [f32; 4] {
+            let mut out = [0.0, 0.0, 0.0, 1.0];
+            out[..n].copy_from_slice(&d[i * step..i * step + n]);
+            out
+        }
+        let (i, a) = ((self.element)(i), self.arrays);
+        let mut v = self.current;
+        for (u, t) in a.tex_coords.iter().enumerate() {
+            if let Some(t) = *t {
+                v.tex[u] = get(t, i);
+            }
+        }
+        if let Some(c) = a.color {
+            v.color = Context::clamped_color(get(c, i));
+        }
+        if let Some(n) = a.normal {
+            let n = get(n, i);
+            v.normal = crate::math::vec3(n[0].into(), n[1].into(), n[2].into());
+        }
+        if let Some(p) = a.vertex {
+            let p = get(p, i);
+            v.position = crate::math::vec4(p[0].into(), p[1].into(), p[2].into(), p[3].into());
+        }
+        v
+    }
+
+    fn edge_flag(&self, _: usize) -> bool {
+        self.current.edge_flag
     }
 }
 

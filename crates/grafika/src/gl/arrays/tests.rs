@@ -255,18 +255,30 @@ fn a_large_float_draw_makes_the_vertices_its_elements_make() {
     let n = 6000;
     let mut state = 7u64;
     let mut next = || {
-        state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        state = state
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
         (state >> 40) as f32 / (1u64 << 24) as f32
     };
     let (mut pos, mut col, mut nor, mut tex) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
     for k in 0..n {
         pos.extend([next() * 16.0, next() * 16.0, next() - 0.5]);
         let c = [next() * 1.4 - 0.2, next(), next(), 1.0];
-        col.extend(if k % 97 == 0 { [f32::NAN, 0.5, 2.0, 1.0] } else { c });
+        col.extend(if k % 97 == 0 {
+            [f32::NAN, 0.5, 2.0, 1.0]
+        } else {
+            c
+        });
         nor.extend([next() - 0.5, next() - 0.5, 1.0]);
         tex.extend([next(), next()]);
     }
-    let float = |size, data| Some(ClientArray { size, stride: 0, data: ArrayData::F32(data) });
+    let float = |size, data| {
+        Some(ClientArray {
+            size,
+            stride: 0,
+            data: ArrayData::F32(data),
+        })
+    };
     let arrays = ClientArrays {
         vertex: float(3, &pos),
         color: float(4, &col),
@@ -274,27 +286,45 @@ fn a_large_float_draw_makes_the_vertices_its_elements_make() {
         edge_flag: None,
         tex_coords: [float(2, &tex), None, None, None],
     };
-    let draw = |by_elements: bool| {
+    // glDrawElements of every element backwards and some twice.
+    let indices: Vec<u32> = (0..n as u32).rev().chain(0..300).collect();
+    let draw = |by_elements: bool, indexed: bool| {
         let mut c = Context::new(16, 16).unwrap();
         setup(&mut c);
         c.enable(gl::LIGHTING);
         c.enable(gl::LIGHT0);
         c.enable(gl::COLOR_MATERIAL);
         c.enable(gl::DEPTH_TEST);
+        let order: Vec<usize> = if indexed {
+            indices.iter().map(|&i| i as usize).collect()
+        } else {
+            (0..n as usize).collect()
+        };
         if by_elements {
             c.begin(gl::TRIANGLES);
-            for i in 0..n as usize {
+            for &i in &order {
                 c.array_element_from(i, &arrays);
             }
             c.end();
+        } else if indexed {
+            c.draw_elements_from(gl::TRIANGLES, &indices, &arrays);
         } else {
             c.draw_arrays_from(gl::TRIANGLES, 0, n, &arrays);
         }
         assert_eq!(c.get_error(), gl::NO_ERROR);
         let current = (c.color, c.normal, c.tex.units[0].current);
-        (c.framebuffer().color.clone(), current, c.get_material(gl::FRONT, gl::DIFFUSE))
+        (
+            c.framebuffer().color.clone(),
+            current,
+            c.get_material(gl::FRONT, gl::DIFFUSE),
+        )
     };
-    let (drawn, by_elements) = (draw(false), draw(true));
-    assert_eq!(drawn, by_elements);
-    assert!(drawn.0.get(8, 8).unwrap() != crate::Rgba8::BLACK, "the triangles were drawn");
+    for indexed in [false, true] {
+        let (drawn, by_elements) = (draw(false, indexed), draw(true, indexed));
+        assert_eq!(drawn, by_elements);
+        assert!(
+            drawn.0.get(8, 8).unwrap() != crate::Rgba8::BLACK,
+            "the triangles were drawn"
+        );
+    }
 }

@@ -119,6 +119,23 @@ impl Context {
         std::array::from_fn(|u| self.tex.units[u].current)
     }
 
+    /// [`Context::draw`] in render mode, with no glMaterial between glBegin and glEnd, of the
+    /// vertices of any source.
+    pub(in crate::gl) fn draw_from(&mut self, m: Mode, vertices: &impl pipeline::VertexSource) {
+        debug_assert!(self.render_mode == gl::RENDER && self.begin_materials.len() <= 1);
+        let derived = self.derived();
+        pipeline::draw_source(
+            &mut self.fb,
+            &derived,
+            &[],
+            m,
+            vertices,
+            pipeline::threads(),
+        );
+        self.begin_materials.clear();
+        self.material_pending = [0; 2];
+    }
+
     /// Draws `vertices` as `m` under the current state.
     pub(in crate::gl) fn draw(&mut self, m: Mode, vertices: &[Vertex]) {
         let derived = self.derived();
