@@ -276,9 +276,11 @@ macro_rules! matrix_common {
             #[inline]
             fn mul(self, v: $v) -> $v {
                 let a = [$(v.$f),+];
+                // Column by column (each row's sum still adds its terms from the first column
+                // on): every column scales and adds as one vector operation.
                 let mut out = [0.0; $n];
-                for (r, o) in out.iter_mut().enumerate() {
-                    for (c, x) in a.iter().enumerate() {
+                for (c, x) in a.iter().enumerate() {
+                    for (r, o) in out.iter_mut().enumerate() {
                         *o += self.m[c * $n + r] * x;
                     }
                 }

@@ -20,7 +20,7 @@ use super::vertex::NormalTransform;
 use super::{Face, Mode, PolygonMode, Rect, Shading, State, Winding};
 use crate::clip::homogeneous::{ClipVertex, Volume};
 use crate::light::{Lighting, Material, Rgba};
-use crate::math::Mat4;
+use crate::math::{Mat4, Vec3};
 
 /// The derived state of a [`State`]: everything a draw needs that follows from the state
 /// alone — the clip volume with the user planes, the viewport transform, the fragment path,
@@ -33,7 +33,7 @@ pub struct Derived {
     pub(super) has_stencil: bool,
     /// The clip volume with the user clip planes, in clip coordinates.
     pub(super) volume: Volume,
-    pub(super) window_from_ndc: Mat4,
+    pub(super) window_from_ndc: Viewport,
     pub(super) ops: Ops,
     pub(super) depth: bool,
     pub(super) blend: bool,
@@ -62,7 +62,7 @@ impl Derived {
         Derived {
             has_stencil,
             volume: clip_volume(&state),
-            window_from_ndc: window_from_ndc(&state),
+            window_from_ndc: Viewport::new(&window_from_ndc(&state)),
             ops,
             depth,
             blend,
@@ -110,6 +110,38 @@ pub fn window_from_ndc(state: &State) -> Mat4 {
         [0.0, 0.0, (f - n) / 2.0, (n + f) / 2.0],
         [0.0, 0.0, 0.0, 1.0],
     ])
+}
+
+/// [`window_from_ndc`] as the scale and offset of each axis, applied to a point with two
+/// operations per coordinate instead of a matrix product and a division — the same numbers bit
+/// for bit: the matrix's other terms are products with 0 added to the sum (each leaves it as it
+/// is, a −0 made +0 that adding the offset makes +0 anyway) and its w row gives exactly 1.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Viewport {
+    scale: [f64; 3],
+    offset: [f64; 3],
+}
+
+impl Viewport {
+    /// The transform of the viewport matrix `m`.
+    pub(super) fn new(m: &Mat4) -> Viewport {
+        Viewport {
+            scale: [m.get(0, 0), m.get(1, 1), m.get(2, 2)],
+            offset: [m.get(0, 3), m.get(1, 3), m.get(2, 3)],
+        }
+    }
+
+    /// The window coordinates of `ndc`; `None` where they are not finite.
+    #[inline]
+    pub(super) fn transform_point(&self, ndc: Vec3) -> Option<Vec3> {
+        let (k, o) = (self.scale, self.offset);
+        let w = crate::math::vec3(
+            k[0] * ndc.x + o[0],
+            k[1] * ndc.y + o[1],
+            k[2] * ndc.z + o[2],
+        );
+        w.is_finite().then_some(w)
+    }
 }
 
 /// The clip volume of `state`: OpenGL's view volume and the enabled user clip planes, taken from
@@ -483,6 +515,59 @@ fn prepare<const N: usize>(
                             if flags[e] && volume.contains(verts[i].position) {
                                 items.extend(s.point_item(&verts[i], back, edge_offset));
                             }
+                        }
+                    }
+                }
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::math::vec3;
+
+    #[test]
+    fn the_viewport_transform_is_the_matrix_product_bit_for_bit() {
+        let values = [
+            0.0,
+            -0.0,
+            1.0,
+            -1.0,
+            0.5,
+            -0.999_999_9,
+            1e-310,
+            -1e-300,
+            0.333,
+            7.25,
+            1e300,
+            -1e308,
+        ];
+        let mut state = State::new(64, 64);
+        for (x, width) in [(0, 1), (-512, 1024), (-3, 6), (7, 640), (0, 1023)] {
+            for (y, height) in [(0, 768), (-1, 2), (5, 3)] {
+                for depth_range in [(0.0, 1.0), (0.0, 0.0), (1.0, 0.0), (0.25, 0.75), (0.5, 0.5)] {
+                    state.viewport = Rect {
+                        x,
+                        y,
+                        width,
+                        height,
+                    };
+                    state.depth_range = depth_range;
+                    let m = window_from_ndc(&state);
+                    let v = Viewport::new(&m);
+                    for &a in &values {
+                        for &b in &values {
+                            let p = vec3(a, b, if a > b { b } else { -a });
+                            let bits =
+                                |q: Option<Vec3>| q.map(|q| [q.x, q.y, q.z].map(f64::to_bits));
+                            assert_eq!(
+                                bits(v.transform_point(p)),
+                                bits(m.transform_point(p)),
+                                "{p:?} in {:?}, {depth_range:?}",
+                                state.viewport
+                            );
                         }
                     }
                 }
