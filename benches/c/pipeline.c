@@ -1,4 +1,4 @@
-/* The issue-5 pipeline benchmark on Mesa, through OSMesa: the same three scenes as
+/* The issue-5 pipeline benchmark on Mesa, through OSMesa: the scenes of
  * crates/grafika/benches/pipeline.rs (same formulas, same LCG), 1024x768:
  *   (a) a lit, smooth-shaded, depth-tested sphere of 199,712 triangles (glDrawArrays),
  *   (b) 200 large overlapping smooth triangles, (c) 100,000 one-pixel lines, (d) the sphere in
@@ -7,7 +7,9 @@
  *   (g) 20,000 smooth-coloured long (400-pixel) lines in every direction, (h) the triangles of
  *   (b) depth-tested and drawn front to back (all but the first rejected where they overlap).
  * Prints, per scene, the median of FRAMES frames (each ended by glFinish): `pipeline [FRAMES
- * [SCENES]]`, SCENES the letters of the scenes to run (default all, e.g. "bh" for two).
+ * [SCENES]]`, SCENES the letters of the scenes to run (default all, e.g. "bh" for two). With
+ * PIPELINE_DUMP=PREFIX in the environment each scene's last frame is written as PREFIX-x.ppm
+ * (benches/compare-pictures.sh compares them before and after a change).
  * Run with GALLIUM_DRIVER=llvmpipe (LP_NUM_THREADS=1 or 2) or GALLIUM_DRIVER=softpipe;
  * benches/compare-mesa.sh does that next to grafika. */
 #include <GL/osmesa.h>
@@ -191,6 +193,16 @@ int main(int argc, char **argv) {
             }
             glFinish();
             times[f] = now() - start;
+        }
+        const char *dump = getenv("PIPELINE_DUMP");
+        if (dump) {
+            char path[4096];
+            snprintf(path, sizeof path, "%s-%c.ppm", dump, 'a' + scene);
+            FILE *out = fopen(path, "wb");
+            if (!out) { fprintf(stderr, "cannot write %s\n", path); return 1; }
+            fprintf(out, "P6\n%d %d\n255\n", W, H);
+            for (int i = 0; i < W * H; i++) fwrite(&buffer[4 * i], 1, 3, out);
+            fclose(out);
         }
         qsort(times, frames, sizeof(double), cmp);
         double m = times[frames / 2];
