@@ -282,8 +282,9 @@ fn lines_give_the_same_bytes_on_any_thread_count() {
             .wrapping_add(1442695040888963407);
         (r >> 11) as f64 / (1u64 << 53) as f64
     };
+    // Enough segments (2,500 lines) that they are prepared in parallel chunks where that may be.
     let mut verts = Vec::new();
-    for _ in 0..600 {
+    for _ in 0..5000 {
         let z = rnd() * 1.8 - 0.9;
         verts.push(
             Vertex::at(rnd() * 2.6 - 1.3, rnd() * 2.6 - 1.3, z).with_color([
@@ -299,6 +300,8 @@ fn lines_give_the_same_bytes_on_any_thread_count() {
         (3.0, None, Mode::Lines),
         (1.0, Some(LineStipple::new(2, 0xF0F3)), Mode::LineStrip),
         (4.0, Some(LineStipple::new(1, 0xAAAA)), Mode::LineLoop),
+        (1.0, Some(LineStipple::new(3, 0x0F0F)), Mode::Lines),
+        (2.0, None, Mode::LineStrip),
     ] {
         let mut st = State::new(320, 240);
         st.depth_test = Some(Compare::Less);

@@ -340,8 +340,9 @@ pub(super) fn facing(state: &State, win: &[WindowVertex]) -> Option<bool> {
 const MAX_CHUNKS: usize = 16;
 
 /// Prepares every primitive into `items`: one chunk, or with several threads and many
-/// primitives of a mode without lines (whose stipple counter runs from primitive to
-/// primitive), consecutive chunks prepared in parallel.
+/// primitives, consecutive chunks prepared in parallel — except for a stippled line strip or
+/// loop, whose stipple counter runs on from segment to segment (independent lines restart it,
+/// and without a stipple nothing reads it).
 pub(super) fn prepare_all<const N: usize>(
     s: &Derived,
     verts: &[ClipVertex<Attrs<N>>],
@@ -351,9 +352,10 @@ pub(super) fn prepare_all<const N: usize>(
     banding: &Banding,
     chunks: &mut Vec<Chunk<N>>,
 ) {
-    let lines = matches!(mode, Mode::Lines | Mode::LineStrip | Mode::LineLoop);
+    let counted =
+        matches!(mode, Mode::LineStrip | Mode::LineLoop) && s.state.line_stipple.is_some();
     let parallel =
-        cfg!(feature = "parallel") && threads > 1 && !lines && prims.len() >= PARALLEL_PRIMITIVES;
+        cfg!(feature = "parallel") && threads > 1 && !counted && prims.len() >= PARALLEL_PRIMITIVES;
     let wanted = if parallel {
         (threads * 2).min(MAX_CHUNKS)
     } else {
