@@ -378,9 +378,81 @@ impl Mat4 {
     }
 }
 
+/// 2⁵²: from here on every `f64` is an integer.
+const INTEGRAL: f64 = 4_503_599_627_370_496.0;
+
+/// `x.floor()` bit for bit (signed zeros, infinities and NaN included), without the call that
+/// x86-64's baseline instruction set (no SSE4.1 ROUNDSD) makes of it: truncation through an
+/// integer, corrected, the result given `x`'s sign (which floor, ceil and round always keep).
+#[inline(always)]
+pub(crate) fn floor(x: f64) -> f64 {
+    if x.is_nan() || x.abs() >= INTEGRAL {
+        return x;
+    }
+    let t = x as i64 as f64;
+    (if t > x { t - 1.0 } else { t }).copysign(x)
+}
+
+/// `x.ceil()` bit for bit, as [`floor`].
+#[inline(always)]
+pub(crate) fn ceil(x: f64) -> f64 {
+    if x.is_nan() || x.abs() >= INTEGRAL {
+        return x;
+    }
+    let t = x as i64 as f64;
+    (if t < x { t + 1.0 } else { t }).copysign(x)
+}
+
+/// `x.round()` (half away from zero) bit for bit, as [`floor`]: x − trunc(x) is exact.
+#[inline(always)]
+pub(crate) fn round(x: f64) -> f64 {
+    if x.is_nan() || x.abs() >= INTEGRAL {
+        return x;
+    }
+    let t = x as i64 as f64;
+    let f = x - t;
+    (if f >= 0.5 {
+        t + 1.0
+    } else if f <= -0.5 {
+        t - 1.0
+    } else {
+        t
+    })
+    .copysign(x)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn floor_ceil_and_round_are_the_library_ones_bit_for_bit() {
+        let same = |a: f64, b: f64| a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan());
+        let mut values: Vec<f64> = (0..=u64::MAX)
+            .step_by(0x0000_3F1B_0D09_8765)
+            .map(f64::from_bits)
+            .collect();
+        for k in -40..=40 {
+            let h = f64::from(k) / 2.0;
+            values.extend([h, h.next_up(), h.next_down(), h + 0.25]);
+        }
+        for e in [2.0f64.powi(52), 2.0f64.powi(53), 2.0f64.powi(63), 1e300] {
+            values.extend([e, -e, e.next_down(), -e.next_down(), e - 0.5, -(e - 0.5)]);
+        }
+        values.extend([
+            0.0,
+            -0.0,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NAN,
+            0.49999999999999994,
+        ]);
+        for x in values {
+            assert!(same(floor(x), x.floor()), "floor {x:e}");
+            assert!(same(ceil(x), x.ceil()), "ceil {x:e}");
+            assert!(same(round(x), x.round()), "round {x:e}");
+        }
+    }
 
     #[test]
     fn storage_is_column_major() {

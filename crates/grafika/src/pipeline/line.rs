@@ -8,6 +8,7 @@
 
 use super::fragment::{Ops, Target};
 use crate::light::Rgba;
+use crate::math::{ceil, floor, round};
 use crate::raster::smooth::smooth_line;
 use crate::raster::style::LineStipple;
 
@@ -59,7 +60,7 @@ impl Span {
         // a pixel boundary is exactly on it (and takes the lower pixel, as llvmpipe does)
         // rather than a rounding error to either side.
         let grid = f64::from(1u32 << super::SUBPIXEL_BITS);
-        let snap = |v: f64| (v * grid).round() / grid;
+        let snap = |v: f64| round(v * grid) / grid;
         let ((ax, ay), (bx, by)) = ((snap(a.x), snap(a.y)), (snap(b.x), snap(b.y)));
         let x_major = (bx - ax).abs() >= (by - ay).abs();
         let shift = f64::from(width - 1) / 2.0;
@@ -69,11 +70,11 @@ impl Span {
             ((ay, ax - shift), (by, bx - shift))
         };
         let (mut first, step, mut n) = if m1 >= m0 {
-            let first = (m0 - 0.5).ceil() as i64;
-            (first, 1, (m1 - 0.5).ceil() as i64 - first)
+            let first = ceil(m0 - 0.5) as i64;
+            (first, 1, ceil(m1 - 0.5) as i64 - first)
         } else {
-            let first = (m0 - 0.5).floor() as i64;
-            (first, -1, first - (m1 - 0.5).floor() as i64)
+            let first = floor(m0 - 0.5) as i64;
+            (first, -1, first - floor(m1 - 0.5) as i64)
         };
         let length = m1 - m0;
         let (slope, per_t) = if length != 0.0 {
@@ -88,9 +89,9 @@ impl Span {
         // The test is on the segment itself, before the width offset (as llvmpipe does it).
         let in_diamond = |major: i64, minor: f64, m: f64, s: f64| {
             let (minor, s) = (minor + shift, s + shift);
-            (major as f64 + 0.5 - m).abs() + ((minor.ceil() - 1.0) + 0.5 - s).abs() < 0.5
+            (major as f64 + 0.5 - m).abs() + ((ceil(minor) - 1.0) + 0.5 - s).abs() < 0.5
         };
-        if in_diamond(first - step, s0, m0, s0) && m0.floor() as i64 == first - step {
+        if in_diamond(first - step, s0, m0, s0) && floor(m0) as i64 == first - step {
             first -= step;
             n += 1;
         }
@@ -147,8 +148,8 @@ impl Span {
             );
             let (a, b) = if a <= b { (a, b) } else { (b, a) };
             let clamp = |v: f64| v.clamp(-1e15, 1e15) as i64;
-            k0 = k0.max(clamp(a.floor()) - 1);
-            k1 = k1.min(clamp(b.ceil()) + 2);
+            k0 = k0.max(clamp(floor(a)) - 1);
+            k1 = k1.min(clamp(ceil(b)) + 2);
         }
         k0.max(0)..k1.min(self.n).max(k0.max(0))
     }
@@ -158,7 +159,7 @@ impl Span {
     fn fragment(&self, k: i64) -> (i32, i32, f32) {
         let major = (self.first + self.step * k) as i32;
         let kf = k as f64;
-        let minor = ((self.s_first + self.ds * kf).ceil() - 1.0) as i32;
+        let minor = (ceil(self.s_first + self.ds * kf) - 1.0) as i32;
         let t = (self.t_first + self.dt * kf).clamp(0.0, 1.0) as f32;
         if self.x_major {
             (major, minor, t)

@@ -142,8 +142,8 @@ pub(crate) fn rasterize<S: Shade, const DEPTH: bool, const BLEND: bool>(
     }
     let fx = |p: &WindowVertex| {
         (
-            (p.x * SUBPIXEL as f64).round() as i64,
-            (p.y * SUBPIXEL as f64).round() as i64,
+            crate::math::round(p.x * SUBPIXEL as f64) as i64,
+            crate::math::round(p.y * SUBPIXEL as f64) as i64,
         )
     };
     let p = [fx(&v[0]), fx(&v[1]), fx(&v[2])];
