@@ -8,10 +8,10 @@ use super::{ImageSpec, Material, Object, ObjectKind, RenderSettings, Scene};
 use crate::math::{vec3, Vec3};
 
 /// A 64-bit LCG (Knuth's MMIX constants), top 53 bits as a number in [0, 1).
-struct Lcg(u64);
+pub(crate) struct Lcg(pub(crate) u64);
 
 impl Lcg {
-    fn next(&mut self) -> f64 {
+    pub(crate) fn next(&mut self) -> f64 {
         self.0 = self
             .0
             .wrapping_mul(6364136223846793005)

@@ -304,13 +304,7 @@ impl<'a> FloatArrays<'a> {
         let Some(last) = last else {
             return true;
         };
-        let holds = |a: &Option<(&[f32], usize, usize)>| {
-            a.is_none_or(|(d, step, n)| {
-                last.checked_mul(step)
-                    .and_then(|s| s.checked_add(n))
-                    .is_some_and(|end| end <= d.len())
-            })
-        };
+        let holds = |a: &Option<(&[f32], usize, usize)>| a.is_none_or(|a| get(a, last).is_some());
         self.vertex.is_some()
             && holds(&self.vertex)
             && holds(&self.color)
@@ -322,15 +316,6 @@ impl<'a> FloatArrays<'a> {
     /// glColor, glNormal and glVertex between glBegin and glEnd.
     #[inline(always)]
     fn element(&self, c: &mut Context, i: usize) {
-        #[inline(always)]
-        fn get(a: (&[f32], usize, usize), i: usize) -> Option<[f32; 4]> {
-            let (d, step, n) = a;
-            let start = i.checked_mul(step)?;
-            let d = d.get(start..start.checked_add(n)?)?;
-            let mut out = [0.0, 0.0, 0.0, 1.0];
-            out[..n].copy_from_slice(d);
-            Some(out)
-        }
         for (u, a) in self.tex_coords.iter().enumerate() {
             if let Some(t) = a.and_then(|a| get(a, i)) {
                 c.tex.units[u].current = t;
@@ -346,6 +331,17 @@ impl<'a> FloatArrays<'a> {
             c.push_vertex(v[0].into(), v[1].into(), v[2].into(), v[3].into());
         }
     }
+}
+
+/// Element `i` of a float array (data, step, components), z = 0 and w = 1 filled in; `None`
+/// where the array is too short.
+#[inline(always)]
+fn get((d, step, n): (&[f32], usize, usize), i: usize) -> Option<[f32; 4]> {
+    let start = i.checked_mul(step)?;
+    let d = d.get(start..start.checked_add(n)?)?;
+    let mut out = [0.0, 0.0, 0.0, 1.0];
+    out[..n].copy_from_slice(d);
+    Some(out)
 }
 
 /// The vertices of a draw from float arrays that hold all its elements: vertex `i` is element
@@ -364,28 +360,21 @@ impl<F: Fn(usize) -> usize + Sync> crate::pipeline::VertexSource for ArrayVertic
 
     #[inline(always)]
     fn vertex(&self, i: usize) -> crate::pipeline::Vertex {
-        #[inline(always)]
-        fn get((d, step, n): (&[f32], usize, usize), i: usize) -> [f32; 4] {
-            let mut out = [0.0, 0.0, 0.0, 1.0];
-            out[..n].copy_from_slice(&d[i * step..i * step + n]);
-            out
-        }
+        // Every element is there ([`FloatArrays::holds`]): `get` finds each one.
         let (i, a) = ((self.element)(i), self.arrays);
         let mut v = self.current;
         for (u, t) in a.tex_coords.iter().enumerate() {
-            if let Some(t) = *t {
-                v.tex[u] = get(t, i);
+            if let Some(t) = t.and_then(|t| get(t, i)) {
+                v.tex[u] = t;
             }
         }
-        if let Some(c) = a.color {
-            v.color = Context::clamped_color(get(c, i));
+        if let Some(c) = a.color.and_then(|c| get(c, i)) {
+            v.color = Context::clamped_color(c);
         }
-        if let Some(n) = a.normal {
-            let n = get(n, i);
+        if let Some(n) = a.normal.and_then(|n| get(n, i)) {
             v.normal = crate::math::vec3(n[0].into(), n[1].into(), n[2].into());
         }
-        if let Some(p) = a.vertex {
-            let p = get(p, i);
+        if let Some(p) = a.vertex.and_then(|p| get(p, i)) {
             v.position = crate::math::vec4(p[0].into(), p[1].into(), p[2].into(), p[3].into());
         }
         v

@@ -249,17 +249,13 @@ fn gl_enable_switches_a_client_array_as_mesa_does() {
 
 #[test]
 fn a_large_float_draw_makes_the_vertices_its_elements_make() {
-    // 6000 elements (enough to be gathered on several threads where there are several):
-    // glDrawArrays against the same elements one by one with glArrayElement, colours out of
-    // range and NaN among them, lit with glColorMaterial, textured coordinates carried.
+    // 6000 elements drawn straight from the arrays (processed on every thread there is):
+    // glDrawArrays and glDrawElements against the same elements one by one with
+    // glArrayElement, colours out of range and NaN among them, lit with glColorMaterial,
+    // texture coordinates carried.
     let n = 6000;
-    let mut state = 7u64;
-    let mut next = || {
-        state = state
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        (state >> 40) as f32 / (1u64 << 24) as f32
-    };
+    let mut lcg = crate::scene::random::Lcg(7);
+    let mut next = || lcg.next() as f32;
     let (mut pos, mut col, mut nor, mut tex) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
     for k in 0..n {
         pos.extend([next() * 16.0, next() * 16.0, next() - 0.5]);
