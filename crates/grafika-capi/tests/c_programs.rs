@@ -480,11 +480,6 @@ fn a_c_program_opens_a_real_window_both_ways() {
     }
 }
 
-/// A path in the compiled-against-grafika folder.
-fn way_dir_file(name: &str) -> String {
-    Way::Grafika.dir().join(name).to_str().unwrap().to_string()
-}
-
 /// GLUT menus in a real window on Xvfb: pressing the right button opens the pop-up at the
 /// cursor (its pixels drawn over the picture), moving onto the submenu entry opens the
 /// submenu, releasing over its second item calls the callback with that item's value; the menu
@@ -522,9 +517,7 @@ fn a_menu_pops_up_in_a_real_window_and_its_item_is_chosen() {
         if k == 2 {
             // The pop-up at (20, 20), its second row ("Colour", under the cursor) highlighted.
             std::thread::sleep(std::time::Duration::from_millis(300));
-            let file = way_dir_file("menu_popup.xwd");
-            window::x_tool(&display, "xwd", &["-root", "-silent", "-out", &file]).unwrap();
-            let (w, _, pixels) = window::parse_xwd(&std::fs::read(&file).unwrap());
+            let (w, _, pixels) = window::screenshot(&display);
             let at = |x: usize, y: usize| pixels[y * w + x];
             assert_eq!(at(24, 24), [222, 222, 222], "the pop-up's face");
             assert_eq!(at(24, 42), [48, 80, 160], "the highlighted row");

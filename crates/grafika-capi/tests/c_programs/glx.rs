@@ -133,15 +133,7 @@ fn glxgears(gl: Option<&Path>) -> (String, Vec<[u8; 3]>) {
     let report = rx
         .recv_timeout(std::time::Duration::from_secs(30))
         .expect("glxgears reports its frame rate");
-    let file = std::env::temp_dir().join(format!(
-        "grafika-glxgears-{}-{}.xwd",
-        std::process::id(),
-        gl.is_some()
-    ));
-    let path = file.to_str().unwrap();
-    window::x_tool(&display, "xwd", &["-root", "-silent", "-out", path]).expect("xwd works");
-    let (w, _, pixels) = window::parse_xwd(&std::fs::read(&file).unwrap());
-    let _ = std::fs::remove_file(&file);
+    let (w, _, pixels) = window::screenshot(&display);
     // The window is at the screen's top left (no window manager).
     let window = (0..300 * 300)
         .map(|k| pixels[(k / 300) * w + k % 300])

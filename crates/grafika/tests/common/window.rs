@@ -108,26 +108,66 @@ pub fn xvfb() -> (XServer, String) {
 /// Runs an X client to completion (bounded) and returns its standard output (which must be
 /// small: it is read after the client ends).
 pub fn x_tool(display: &str, program: &str, args: &[&str]) -> Option<Vec<u8>> {
+    x_tool_result(display, program, args).ok()
+}
+
+/// [`x_tool`], or why it failed: the client's exit status and standard error, or the time-out.
+pub fn x_tool_result(display: &str, program: &str, args: &[&str]) -> Result<Vec<u8>, String> {
     let mut child = Command::new(program)
         .args(args)
         .env("DISPLAY", display)
         .stdout(Stdio::piped())
-        .stderr(Stdio::null())
+        .stderr(Stdio::piped())
         .spawn()
-        .ok()?;
+        .map_err(|e| format!("{program} did not start: {e}"))?;
     let start = Instant::now();
     loop {
-        if let Some(status) = child.try_wait().ok()? {
-            let mut out = Vec::new();
-            std::io::Read::read_to_end(child.stdout.as_mut()?, &mut out).ok()?;
-            return status.success().then_some(out);
+        if let Some(status) = child.try_wait().map_err(|e| e.to_string())? {
+            let (mut out, mut err) = (Vec::new(), String::new());
+            if let Some(o) = child.stdout.as_mut() {
+                let _ = std::io::Read::read_to_end(o, &mut out);
+            }
+            if let Some(e) = child.stderr.as_mut() {
+                let _ = std::io::Read::read_to_string(e, &mut err);
+            }
+            return if status.success() {
+                Ok(out)
+            } else {
+                Err(format!("{program} {args:?}: {status}: {}", err.trim()))
+            };
         }
-        if start.elapsed() > Duration::from_secs(10) {
+        if start.elapsed() > Duration::from_secs(30) {
             let _ = child.kill();
-            return None;
+            let _ = child.wait();
+            return Err(format!("{program} {args:?} did not end within 30 s"));
         }
         std::thread::sleep(Duration::from_millis(20));
     }
+}
+
+/// A screenshot of the whole screen (width, height, RGB rows top first), by xwd. A loaded
+/// machine (the memcheck tests run beside these) can make one xwd fail or stall, so it is tried
+/// up to three times; the error names xwd's own message.
+pub fn screenshot(display: &str) -> (usize, usize, Vec<[u8; 3]>) {
+    // One file per screenshot: tests in parallel threads of one process take theirs at once.
+    static SHOTS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+    let mut errors = Vec::new();
+    for _ in 0..3 {
+        let n = SHOTS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        let file =
+            std::env::temp_dir().join(format!("grafika-shot-{}-{n}.xwd", std::process::id()));
+        let path = file.to_str().unwrap();
+        let taken = x_tool_result(display, "xwd", &["-root", "-silent", "-out", path]);
+        let shot = std::fs::read(&file);
+        let _ = std::fs::remove_file(&file);
+        match (taken, shot) {
+            (Ok(_), Ok(shot)) => return parse_xwd(&shot),
+            (Err(e), _) => errors.push(e),
+            (Ok(_), Err(e)) => errors.push(format!("xwd wrote no file: {e}")),
+        }
+        std::thread::sleep(Duration::from_millis(200));
+    }
+    panic!("xwd failed three times: {errors:?}");
 }
 
 /// The pixel rows of an XWD screenshot (ZPixmap, 32 or 24 bits per pixel: xwd reports 24
@@ -201,16 +241,7 @@ pub fn check_window(mut cmd: Command, title: &str, want: &grafika::Canvas) {
     let (w, h) = (want.width() as usize, want.height() as usize);
     let mut differing = usize::MAX;
     while start.elapsed() < Duration::from_secs(20) {
-        // One file per screenshot: tests in parallel threads of one process take theirs at once.
-        static SHOTS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
-        let n = SHOTS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-        let file =
-            std::env::temp_dir().join(format!("grafika-shot-{}-{n}.xwd", std::process::id()));
-        let path = file.to_str().unwrap();
-        x_tool(&display, "xwd", &["-root", "-silent", "-out", path]).expect("xwd works");
-        let shot = std::fs::read(&file).unwrap();
-        let _ = std::fs::remove_file(&file);
-        let (sw, _, pixels) = parse_xwd(&shot);
+        let (sw, _, pixels) = screenshot(&display);
         differing = (0..h)
             .flat_map(|y| (0..w).map(move |x| (x, y)))
             .filter(|&(x, y)| {
