@@ -159,6 +159,8 @@ pub(super) struct ActiveUnit {
     /// Whether the level of detail changes the result: mipmapping, or different minification
     /// and magnification filters.
     needs_lambda: bool,
+    /// The levels prepared for the common case of a 2D texture repeated on both axes.
+    repeat: Option<crate::texture::sample::Repeat2d>,
 }
 
 impl ActiveUnit {
@@ -166,7 +168,10 @@ impl ActiveUnit {
     /// colour `primary` for GL_COMBINE) with the texel at `str` and level of detail `lambda`.
     #[inline]
     fn apply(&self, primary: Rgba, cf: Rgba, str: [f32; 3], lambda: f32) -> Rgba {
-        let ct = self.texture.sample_complete(str, lambda);
+        let ct = match &self.repeat {
+            Some(plan) => self.texture.sample_repeat_2d(plan, str[0], str[1], lambda),
+            None => self.texture.sample_complete(str, lambda),
+        };
         if self.env.mode == env::Mode::Combine {
             combine(&self.env.combine, ct, primary, cf, self.env.color)
         } else {
@@ -202,6 +207,7 @@ pub(super) fn active_units(units: &[Option<TextureUnit>]) -> Vec<ActiveUnit> {
                 needs_lambda: t.params.min_filter.mipmapped()
                     || t.params.min_filter != t.params.mag_filter,
                 axes: t.dims.coordinates(),
+                repeat: t.repeat_2d(),
             })
         })
         .collect()
@@ -294,6 +300,38 @@ impl<'a, S, const N: usize, const SECONDARY_COLOR: bool> Textured<'a, S, N, SECO
     }
 }
 
+impl<S, const N: usize, const SECONDARY_COLOR: bool> Textured<'_, S, N, SECONDARY_COLOR> {
+    /// Unit `unit`'s first `AXES` coordinates at screen-linear weights `l`, perspective-correct,
+    /// and their level of detail (0 when the unit does not need one).
+    #[inline(always)]
+    fn coordinates<const AXES: usize>(&self, unit: &ActiveUnit, l: [f32; 3]) -> ([f32; 3], f32) {
+        let p = &self.p[unit.index];
+        let q = l[0] * p[0][3] + l[1] * p[1][3] + l[2] * p[2][3];
+        let inv_q = 1.0 / q;
+        let mut str = [0.0f32; 3];
+        let (mut dx, mut dy) = ([0.0f32; 3], [0.0f32; 3]);
+        for a in 0..AXES {
+            let c = (l[0] * p[0][a] + l[1] * p[1][a] + l[2] * p[2][a]) * inv_q;
+            str[a] = c;
+            let deriv = |d: &[f32; 3]| {
+                (d[0] * (p[0][a] - c * p[0][3])
+                    + d[1] * (p[1][a] - c * p[1][3])
+                    + d[2] * (p[2][a] - c * p[2][3]))
+                    * inv_q
+                    * unit.size[a]
+            };
+            dx[a] = deriv(&self.dl[0]);
+            dy[a] = deriv(&self.dl[1]);
+        }
+        let lambda = if unit.needs_lambda {
+            crate::texture::lambda(dx, dy)
+        } else {
+            0.0
+        };
+        (str, lambda)
+    }
+}
+
 impl<S: Shade, const N: usize, const SECONDARY_COLOR: bool> Shade
     for Textured<'_, S, N, SECONDARY_COLOR>
 {
@@ -308,28 +346,11 @@ impl<S: Shade, const N: usize, const SECONDARY_COLOR: bool> Shade
         let primary = self.inner.color_at(l, b);
         let mut cf = primary;
         for unit in self.units {
-            let p = &self.p[unit.index];
-            let q = l[0] * p[0][3] + l[1] * p[1][3] + l[2] * p[2][3];
-            let inv_q = 1.0 / q;
-            let mut str = [0.0f32; 3];
-            let (mut dx, mut dy) = ([0.0f32; 3], [0.0f32; 3]);
-            for a in 0..unit.axes {
-                let c = (l[0] * p[0][a] + l[1] * p[1][a] + l[2] * p[2][a]) * inv_q;
-                str[a] = c;
-                let deriv = |d: &[f32; 3]| {
-                    (d[0] * (p[0][a] - c * p[0][3])
-                        + d[1] * (p[1][a] - c * p[1][3])
-                        + d[2] * (p[2][a] - c * p[2][3]))
-                        * inv_q
-                        * unit.size[a]
-                };
-                dx[a] = deriv(&self.dl[0]);
-                dy[a] = deriv(&self.dl[1]);
-            }
-            let lambda = if unit.needs_lambda {
-                crate::texture::lambda(dx, dy)
-            } else {
-                0.0
+            // The loop over s, t, r unrolled for the unit's number of coordinates.
+            let (str, lambda) = match unit.axes {
+                1 => self.coordinates::<1>(unit, l),
+                2 => self.coordinates::<2>(unit, l),
+                _ => self.coordinates::<3>(unit, l),
             };
             cf = unit.apply(primary, cf, str, lambda);
         }

@@ -24,7 +24,7 @@
 pub mod combine;
 pub mod env;
 mod mipmap;
-mod sample;
+pub(crate) mod sample;
 pub use sample::lambda;
 
 use crate::error::{Error, Result};

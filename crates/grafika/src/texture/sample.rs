@@ -73,57 +73,282 @@ impl Texture {
     /// Sampling of face `face`'s levels as a texture of `dims`.
     #[inline(always)]
     fn sample_images(&self, dims: Dims, face: usize, str: [f32; 3], lambda: f32) -> [f32; 4] {
-        let p = &self.params;
-        let lambda = lambda.clamp(p.lod.0, p.lod.1);
-        let c = if p.mag_filter == Filter::Linear
-            && matches!(
-                p.min_filter,
-                Filter::NearestMipmapNearest | Filter::NearestMipmapLinear
-            ) {
-            0.5
-        } else {
-            0.0
+        let images = Images {
+            texture: self,
+            dims,
+            face,
+            str,
         };
-        let base = p.levels.0;
-        let level = |d: u32| self.image(d, face).expect("complete");
-        if lambda <= c || lambda.is_nan() {
-            return self.filtered(dims, level(base), str, p.mag_filter);
+        choose_levels(&self.params, || self.last_level(), lambda, &images)
+    }
+
+    /// [`Texture::sample_complete`] of a 2D texture under GL_REPEAT on s and t whose reachable
+    /// levels have power-of-two sizes, with those levels prepared by [`Texture::repeat_2d`]:
+    /// the same arithmetic, bit for bit, without the per-sample tests of the general path.
+    #[inline]
+    pub(crate) fn sample_repeat_2d(
+        &self,
+        plan: &Repeat2d,
+        s: f32,
+        t: f32,
+        lambda: f32,
+    ) -> [f32; 4] {
+        let levels = RepeatLevels {
+            texture: self,
+            plan,
+            s,
+            t,
+        };
+        choose_levels(&self.params, || plan.last, lambda, &levels)
+    }
+
+    /// The preparation of [`Texture::sample_repeat_2d`], for a complete 2D texture under
+    /// GL_REPEAT on s and t whose reachable levels are all powers of two on both axes; `None`
+    /// for any other texture (which samples by [`Texture::sample_complete`]).
+    pub(crate) fn repeat_2d(&self) -> Option<Repeat2d> {
+        let p = &self.params;
+        if self.dims != Dims::Two || p.wrap[0] != Wrap::Repeat || p.wrap[1] != Wrap::Repeat {
+            return None;
         }
-        let within = p.min_filter.within_level();
-        let q = self.last_level();
-        let at = base as f32 + lambda;
-        match p.min_filter {
-            Filter::Nearest | Filter::Linear => self.filtered(dims, level(base), str, p.min_filter),
-            Filter::NearestMipmapNearest | Filter::LinearMipmapNearest => {
-                let d = if lambda <= 0.5 {
-                    base
-                } else if at <= q as f32 + 0.5 {
-                    (-floor_i(-(at + 0.5)) as u32)
-                        .saturating_sub(1)
-                        .clamp(base, q)
-                } else {
-                    q
-                };
-                self.filtered(dims, level(d), str, within)
+        if !self.is_complete() {
+            return None;
+        }
+        let (base, last) = (p.levels.0, self.last_level());
+        let reached = if p.min_filter.mipmapped() { last } else { base };
+        let mut levels = vec![Level2d::default(); reached as usize + 1];
+        for (d, level) in levels.iter_mut().enumerate().skip(base as usize) {
+            let img = self.image(d as u32, 0)?;
+            // (i32 texel indices: at most 2³⁰ texels)
+            let pow2 = |n: u32| n.is_power_of_two() && n <= 1 << 15;
+            if !pow2(img.width) || !pow2(img.height) || img.depth != 1 {
+                return None;
             }
-            Filter::NearestMipmapLinear | Filter::LinearMipmapLinear => {
-                if at >= q as f32 {
-                    self.filtered(dims, level(q), str, within)
-                } else {
-                    let d1 = floor_i(at) as u32;
-                    let f = at - d1 as f32;
-                    let t1 = self.filtered(dims, level(d1), str, within);
-                    let t2 = self.filtered(dims, level(d1 + 1), str, within);
-                    let mut out = [0.0f32; 4];
-                    for k in 0..4 {
-                        out[k] = (1.0 - f) * t1[k] + f * t2[k];
-                    }
-                    out
+            *level = Level2d {
+                size: [img.width as f32, img.height as f32],
+                mask: [img.width as i32 - 1, img.height as i32 - 1],
+            };
+        }
+        Some(Repeat2d { last, levels })
+    }
+}
+
+/// A mipmap level as [`Texture::sample_repeat_2d`] addresses it.
+#[derive(Clone, Copy, Debug, Default)]
+struct Level2d {
+    /// Width and height as floats (u = width · s).
+    size: [f32; 2],
+    /// Width − 1 and height − 1: i mod n for the power-of-two n.
+    mask: [i32; 2],
+}
+
+/// What [`Texture::repeat_2d`] prepares: the last level q and each reachable level's sizes.
+#[derive(Clone, Debug)]
+pub(crate) struct Repeat2d {
+    last: u32,
+    levels: Vec<Level2d>,
+}
+
+/// How the levels of a texture are filtered, for the choice of levels ([`choose_levels`]).
+trait Levels {
+    /// Level `d` filtered by `filter` (Nearest or Linear).
+    fn one(&self, d: u32, filter: Filter) -> [f32; 4];
+    /// Levels `d` and `d + 1` filtered by `filter`.
+    #[inline(always)]
+    fn two(&self, d: u32, filter: Filter) -> ([f32; 4], [f32; 4]) {
+        (self.one(d, filter), self.one(d + 1, filter))
+    }
+}
+
+/// The texel colour at level of detail `lambda` (§3.8.8–3.8.9): magnification or
+/// minification, and for minification the level or the two levels the filter takes and their
+/// blend. `last` gives q, the last level.
+#[inline(always)]
+fn choose_levels<L: Levels>(
+    p: &super::Params,
+    last: impl Fn() -> u32,
+    lambda: f32,
+    levels: &L,
+) -> [f32; 4] {
+    let lambda = lambda.clamp(p.lod.0, p.lod.1);
+    let c = if p.mag_filter == Filter::Linear
+        && matches!(
+            p.min_filter,
+            Filter::NearestMipmapNearest | Filter::NearestMipmapLinear
+        ) {
+        0.5
+    } else {
+        0.0
+    };
+    let base = p.levels.0;
+    if lambda <= c || lambda.is_nan() {
+        return levels.one(base, p.mag_filter);
+    }
+    let within = p.min_filter.within_level();
+    let q = last();
+    let at = base as f32 + lambda;
+    match p.min_filter {
+        Filter::Nearest | Filter::Linear => levels.one(base, p.min_filter),
+        Filter::NearestMipmapNearest | Filter::LinearMipmapNearest => {
+            let d = if lambda <= 0.5 {
+                base
+            } else if at <= q as f32 + 0.5 {
+                (-floor_i(-(at + 0.5)) as u32)
+                    .saturating_sub(1)
+                    .clamp(base, q)
+            } else {
+                q
+            };
+            levels.one(d, within)
+        }
+        Filter::NearestMipmapLinear | Filter::LinearMipmapLinear => {
+            if at >= q as f32 {
+                levels.one(q, within)
+            } else {
+                let d1 = floor_i(at) as u32;
+                let f = at - d1 as f32;
+                let (t1, t2) = levels.two(d1, within);
+                let mut out = [0.0f32; 4];
+                for k in 0..4 {
+                    out[k] = (1.0 - f) * t1[k] + f * t2[k];
                 }
+                out
             }
         }
     }
+}
 
+/// The levels of face `face` of a texture sampled as `dims` at `str`: the general path.
+struct Images<'a> {
+    texture: &'a Texture,
+    dims: Dims,
+    face: usize,
+    str: [f32; 3],
+}
+
+impl Levels for Images<'_> {
+    #[inline(always)]
+    fn one(&self, d: u32, filter: Filter) -> [f32; 4] {
+        let img = self.texture.image(d, self.face).expect("complete");
+        self.texture.filtered(self.dims, img, self.str, filter)
+    }
+}
+
+/// The levels of a texture prepared by [`Texture::repeat_2d`], sampled at (s, t).
+struct RepeatLevels<'a> {
+    texture: &'a Texture,
+    plan: &'a Repeat2d,
+    s: f32,
+    t: f32,
+}
+
+impl RepeatLevels<'_> {
+    /// The texels of level `d` (of a 2D texture: `levels[d]`).
+    #[inline(always)]
+    fn texels(&self, d: u32) -> &[[f32; 4]] {
+        match self.texture.levels.get(d as usize) {
+            Some(Some(img)) => &img.texels,
+            _ => unreachable!("a complete texture has its levels"),
+        }
+    }
+
+    /// Row `j` (wrapped) of level `d`, whose width is `mask + 1`.
+    #[inline(always)]
+    fn row(&self, d: u32, j: i32) -> &[[f32; 4]] {
+        let level = &self.plan.levels[d as usize];
+        let width = level.mask[0] as usize + 1;
+        let start = (j & level.mask[1]) as usize * width;
+        &self.texels(d)[start..start + width]
+    }
+
+    /// Bilinear filtering of level `d` around the texel coordinates (x, y) = (u − ½, v − ½)
+    /// whose floors are (i0, j0): the arithmetic of [`repeated_bilinear`].
+    #[inline(always)]
+    fn bilinear_at(&self, d: u32, [x, y]: [f32; 2], [i0, j0]: [i32; 2]) -> [f32; 4] {
+        let wm = self.plan.levels[d as usize].mask[0];
+        let (a, b) = (x - i0 as f32, y - j0 as f32);
+        // (i & wm ≤ wm < the row's length: no further bounds checks)
+        let (i0, i1) = ((i0 & wm) as usize, ((i0 + 1) & wm) as usize);
+        let (r0, r1) = (self.row(d, j0), self.row(d, j0 + 1));
+        bilinear([a, b], [r0[i0], r0[i1], r1[i0], r1[i1]])
+    }
+
+    /// (u − ½, v − ½) on level `d`.
+    #[inline(always)]
+    fn corner(&self, d: u32) -> [f32; 2] {
+        let [w, h] = self.plan.levels[d as usize].size;
+        [w * self.s - 0.5, h * self.t - 0.5]
+    }
+}
+
+impl Levels for RepeatLevels<'_> {
+    #[inline(always)]
+    fn one(&self, d: u32, filter: Filter) -> [f32; 4] {
+        let level = &self.plan.levels[d as usize];
+        if filter == Filter::Nearest {
+            // Nearest under REPEAT: ⌊u⌋ and ⌊v⌋ wrapped (no clamping rule applies).
+            let [w, h] = level.size;
+            let i = floor_i(w * self.s) as i32 & level.mask[0];
+            return self.row(d, floor_i(h * self.t) as i32)[i as usize];
+        }
+        let [x, y] = self.corner(d);
+        match floor4([x, y, x, y]) {
+            Some([i, j, _, _]) => self.bilinear_at(d, [x, y], [i, j]),
+            None => repeated_bilinear(self.texture.image(d, 0).expect("complete"), self.s, self.t),
+        }
+    }
+
+    #[inline(always)]
+    fn two(&self, d: u32, filter: Filter) -> ([f32; 4], [f32; 4]) {
+        if filter == Filter::Nearest {
+            return (self.one(d, filter), self.one(d + 1, filter));
+        }
+        let ([x1, y1], [x2, y2]) = (self.corner(d), self.corner(d + 1));
+        match floor4([x1, y1, x2, y2]) {
+            Some([i1, j1, i2, j2]) => (
+                self.bilinear_at(d, [x1, y1], [i1, j1]),
+                self.bilinear_at(d + 1, [x2, y2], [i2, j2]),
+            ),
+            None => (self.one(d, filter), self.one(d + 1, filter)),
+        }
+    }
+}
+
+/// ⌊x⌋ of four values of magnitude below 2³⁰ (where it equals [`floor_i`]'s); `None` if any
+/// is larger or NaN. On x86-64 in one SSE2 vector: truncation, and one less where that rose.
+#[inline(always)]
+fn floor4(x: [f32; 4]) -> Option<[i32; 4]> {
+    const LIMIT: f32 = (1u32 << 30) as f32;
+    #[cfg(target_arch = "x86_64")]
+    {
+        use std::arch::x86_64::*;
+        // SAFETY: SSE2 is part of x86-64's baseline, so these instructions exist on every
+        // x86-64 processor; the one store writes the 16 bytes of a local [i32; 4].
+        unsafe {
+            let v = _mm_set_ps(x[3], x[2], x[1], x[0]);
+            let magnitude = _mm_andnot_ps(_mm_set1_ps(-0.0), v);
+            // false for NaN
+            if _mm_movemask_ps(_mm_cmplt_ps(magnitude, _mm_set1_ps(LIMIT))) != 0b1111 {
+                return None;
+            }
+            let i = _mm_cvttps_epi32(v);
+            let rose = _mm_castps_si128(_mm_cmpgt_ps(_mm_cvtepi32_ps(i), v));
+            let i = _mm_add_epi32(i, rose);
+            let mut out = [0i32; 4];
+            _mm_storeu_si128(out.as_mut_ptr().cast(), i);
+            Some(out)
+        }
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        if x.iter().all(|v| v.abs() < LIMIT) {
+            Some(x.map(|v| floor_i(v) as i32))
+        } else {
+            None
+        }
+    }
+}
+
+impl Texture {
     /// `img` sampled at `str` by `filter` (Nearest or Linear) as an image of `dims`.
     #[inline]
     fn filtered(&self, dims: Dims, img: &Image, str: [f32; 3], filter: Filter) -> [f32; 4] {

@@ -282,6 +282,62 @@ proptest! {
     }
 }
 
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(2000))]
+
+    /// The prepared path of 2D textures repeated on both axes gives the general path's texel
+    /// bit for bit: every filter, base and max level, LOD clamp, coordinates far out (where
+    /// its four-lane floor hands over to the scalar one) and any λ, NaN included.
+    #[test]
+    fn prepared_repeat_sampling_is_the_general_sampling_bit_for_bit(
+        log2 in prop::array::uniform2(0u32..6),
+        seed in any::<u64>(),
+        pick in prop::array::uniform6(0usize..30),
+        base in 0u32..3,
+        s in prop::array::uniform2(prop_oneof![
+            -3.0f32..3.0,
+            -1.0e9f32..1.0e9,
+            Just(f32::NAN),
+            Just(f32::INFINITY),
+            Just(0.5f32),
+        ]),
+        lambda in prop_oneof![-6.0f32..9.0, Just(f32::NAN), Just(0.5f32), Just(1.0f32)],
+        lod in (-3i32..2, 0i32..6),
+    ) {
+        let lod = (lod.0 as f32, (lod.0 + lod.1) as f32 + 0.25);
+        let mut t = texture(Dims::Two, [log2[0], log2[1], 0], seed, pick, lod);
+        t.params.wrap = [Wrap::Repeat; 3];
+        t.params.levels.0 = base.min(t.params.levels.1);
+        prop_assume!(t.is_complete());
+        let plan = t.repeat_2d().expect("a complete repeated power-of-two 2D texture");
+        let got = t.sample_repeat_2d(&plan, s[0], s[1], lambda);
+        let want = t.sample_complete([s[0], s[1], 0.0], lambda);
+        prop_assert_eq!(got.map(f32::to_bits), want.map(f32::to_bits), "at {:?} λ {}", s, lambda);
+    }
+}
+
+#[test]
+fn only_repeated_power_of_two_2d_textures_are_prepared() {
+    let image = |w, h| Image::new(w, h, 1, Base::Rgba, vec![[0.5; 4]; (w * h) as usize]).unwrap();
+    let mut t = Texture::new(Dims::Two);
+    t.params.min_filter = Filter::Linear;
+    t.levels.push(Some(image(4, 2)));
+    assert!(t.repeat_2d().is_some());
+    t.params.wrap[1] = Wrap::ClampToEdge;
+    assert!(t.repeat_2d().is_none(), "clamped on t");
+    t.params.wrap[1] = Wrap::Repeat;
+    t.levels[0] = Some(image(6, 2));
+    assert!(t.repeat_2d().is_none(), "not a power of two");
+    t.levels.clear();
+    assert!(t.repeat_2d().is_none(), "incomplete");
+    let mut cube = Texture::new(Dims::Three);
+    cube.levels.push(Some(
+        Image::new(2, 2, 2, Base::Rgba, vec![[0.5; 4]; 8]).unwrap(),
+    ));
+    cube.params.min_filter = Filter::Linear;
+    assert!(cube.repeat_2d().is_none(), "3D");
+}
+
 #[test]
 fn completeness_follows_the_levels() {
     let img = |n: u32| {
