@@ -208,6 +208,20 @@ impl Target<'_> {
         z: f32,
         color: Rgba,
     ) {
+        self.fragment_by::<DEPTH, BLEND>(ops, i, z, color, |z, stored| ops.depth.passes(z, stored));
+    }
+
+    /// [`Target::fragment_at`] with the depth test `depth_passes` (incoming, stored) — the
+    /// function of `ops.depth`, given by a caller that chose it once for many fragments.
+    #[inline(always)]
+    pub(crate) fn fragment_by<const DEPTH: bool, const BLEND: bool>(
+        &mut self,
+        ops: &Ops,
+        i: usize,
+        z: f32,
+        color: Rgba,
+        depth_passes: impl Fn(f32, f32) -> bool,
+    ) {
         if BLEND && !ops.alpha.0.passes(color[3], ops.alpha.1) {
             return;
         }
@@ -219,14 +233,14 @@ impl Target<'_> {
                     self.stencil[i] = st.update(st.fail, s);
                     return;
                 }
-                if DEPTH && !ops.depth.passes(z, self.depth[i]) {
+                if DEPTH && !depth_passes(z, self.depth[i]) {
                     self.stencil[i] = st.update(st.depth_fail, s);
                     return;
                 }
                 self.stencil[i] = st.update(st.pass, s);
             }
             _ => {
-                if DEPTH && !ops.depth.passes(z, self.depth[i]) {
+                if DEPTH && !depth_passes(z, self.depth[i]) {
                     return;
                 }
             }

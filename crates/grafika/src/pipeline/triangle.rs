@@ -238,30 +238,28 @@ pub(crate) fn rasterize<S: Shade, const DEPTH: bool, const BLEND: bool>(
                     (e[1] as f64 * inv_area) as f32,
                     (e[2] as f64 * inv_area) as f32,
                 ];
-                let mut depth = z0 + l[1] * dz1 + l[2] * dz2;
-                let mut color = shade.color(l);
+                let depth = z0 + l[1] * dz1 + l[2] * dz2;
+                let color = shade.color(l);
                 let dl = [dl_dx[0], dl_dx[1], dl_dx[2]];
-                let dz = dl[1] * dz1 + dl[2] * dz2;
-                let dc = shade.delta(dl);
+                let step = (dl[1] * dz1 + dl[2] * dz2, shade.delta(dl));
                 let start = target.index(first, y);
-                let pixels = start..start + (last - first + 1) as usize;
-                let mut next = |target: &mut Target, i: usize, write: bool| {
-                    if write {
-                        target.fragment_at::<DEPTH, BLEND>(ops, i, depth.clamp(0.0, 1.0), color);
-                    }
-                    depth += dz;
-                    for (c, d) in color.iter_mut().zip(dc) {
-                        *c += d;
-                    }
+                let span = Span {
+                    pixels: start..start + (last - first + 1) as usize,
+                    first,
+                    y,
+                    depth,
+                    color,
+                    step,
                 };
-                // The stipple tested outside the loop: without one, every pixel is written.
-                match target.stipple {
-                    None => pixels.for_each(|i| next(target, i, true)),
-                    Some(st) => {
-                        for (i, x) in pixels.zip(first..) {
-                            next(target, i, st.is_set(x, y));
-                        }
+                // The depth function chosen once per span for the common ones.
+                match ops.depth {
+                    super::state::Compare::Less if DEPTH => {
+                        span.run::<DEPTH, BLEND>(ops, target, |a, b| a < b)
                     }
+                    super::state::Compare::LessEqual if DEPTH => {
+                        span.run::<DEPTH, BLEND>(ops, target, |a, b| a <= b)
+                    }
+                    _ => span.run::<DEPTH, BLEND>(ops, target, |a, b| ops.depth.passes(a, b)),
                 }
             } else {
                 for x in first..=last {
@@ -289,6 +287,57 @@ pub(crate) fn rasterize<S: Shade, const DEPTH: bool, const BLEND: bool>(
         }
         for i in 0..3 {
             row_start[i] += step_y[i];
+        }
+    }
+}
+
+/// A span of an affine triangle whose colour is linear: its buffer indices, its first pixel's
+/// x and its row, the depth and colour there, and their change per pixel.
+struct Span {
+    pixels: std::ops::Range<usize>,
+    first: i32,
+    y: i32,
+    depth: f32,
+    color: Rgba,
+    step: (f32, Rgba),
+}
+
+impl Span {
+    /// Runs the span's fragments with the depth test `depth_passes`: colour and depth start
+    /// exactly and are stepped.
+    #[inline(always)]
+    fn run<const DEPTH: bool, const BLEND: bool>(
+        self,
+        ops: &Ops,
+        target: &mut Target,
+        depth_passes: impl Fn(f32, f32) -> bool + Copy,
+    ) {
+        let Span {
+            pixels,
+            first,
+            y,
+            mut depth,
+            mut color,
+            step: (dz, dc),
+        } = self;
+        let mut next = |target: &mut Target, i: usize, write: bool| {
+            if write {
+                let z = depth.clamp(0.0, 1.0);
+                target.fragment_by::<DEPTH, BLEND>(ops, i, z, color, depth_passes);
+            }
+            depth += dz;
+            for (c, d) in color.iter_mut().zip(dc) {
+                *c += d;
+            }
+        };
+        // The stipple tested outside the loop: without one, every pixel is written.
+        match target.stipple {
+            None => pixels.for_each(|i| next(target, i, true)),
+            Some(st) => {
+                for (i, x) in pixels.zip(first..) {
+                    next(target, i, st.is_set(x, y));
+                }
+            }
         }
     }
 }
