@@ -17,6 +17,22 @@ pub(super) enum Primitive {
     Triangle([usize; 3], usize, [bool; 3]),
 }
 
+impl Primitive {
+    /// The primitive with each vertex index `i` replaced by `to(i)`.
+    pub(super) fn renumber(&mut self, to: impl Fn(usize) -> usize) {
+        match self {
+            Primitive::Point(i) => *i = to(*i),
+            Primitive::Line(a, b, provoking, _) => {
+                (*a, *b, *provoking) = (to(*a), to(*b), to(*provoking));
+            }
+            Primitive::Triangle(v, provoking, _) => {
+                *v = v.map(&to);
+                *provoking = to(*provoking);
+            }
+        }
+    }
+}
+
 /// Primitive assembly (OpenGL 1.5 §2.6.1) for `n` vertices with edge flags `flag(i)`.
 pub(super) fn assemble(
     mode: Mode,

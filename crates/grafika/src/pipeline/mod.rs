@@ -242,31 +242,49 @@ pub(crate) fn draw_source<V: VertexSource + ?Sized>(
     vertices: &V,
     threads: usize,
 ) {
+    draw_sequence(fb, derived, lit, mode, vertices, None, threads);
+}
+
+/// [`draw_derived`] of the vertex sequence `indices` of `vertices`: the i-th vertex of the
+/// primitives is `vertices[indices[i]]`, and each distinct vertex is processed once (a display
+/// list's primitive whose vertices repeat — a mesh's shared corners — is drawn so). The same
+/// pictures as drawing the sequence itself: processing a vertex depends only on the vertex and
+/// the state. An index beyond `vertices` draws nothing.
+pub(crate) fn draw_indexed(
+    fb: &mut Framebuffer,
+    derived: &Derived,
+    mode: Mode,
+    vertices: &[Vertex],
+    indices: &[u32],
+    threads: usize,
+) {
+    if indices.iter().any(|&i| i as usize >= vertices.len()) {
+        return;
+    }
+    draw_sequence(fb, derived, &[], mode, vertices, Some(indices), threads);
+}
+
+/// [`draw_source`] through an optional index sequence (see [`draw_indexed`]).
+fn draw_sequence<V: VertexSource + ?Sized>(
+    fb: &mut Framebuffer,
+    derived: &Derived,
+    lit: &[(usize, Derived)],
+    mode: Mode,
+    vertices: &V,
+    indices: Option<&[u32]>,
+    threads: usize,
+) {
     let vp = derived.state.viewport;
     if vp.width <= 0 || vp.height <= 0 || vertices.count() == 0 {
         return;
     }
     SCRATCH.with_borrow_mut(|scratch| {
         if derived.units.is_empty() && !derived.secondary {
-            draw_scratch(
-                fb,
-                derived,
-                lit,
-                mode,
-                vertices,
-                threads,
-                &mut scratch.plain,
-            )
+            let scratch = &mut scratch.plain;
+            draw_scratch(fb, derived, lit, mode, vertices, indices, threads, scratch)
         } else {
-            draw_scratch(
-                fb,
-                derived,
-                lit,
-                mode,
-                vertices,
-                threads,
-                &mut scratch.textured,
-            )
+            let scratch = &mut scratch.textured;
+            draw_scratch(fb, derived, lit, mode, vertices, indices, threads, scratch)
         }
     });
 }
@@ -372,12 +390,14 @@ thread_local! {
     static SCRATCH: std::cell::RefCell<Scratches> = std::cell::RefCell::new(Scratches::default());
 }
 
+#[allow(clippy::too_many_arguments)]
 fn draw_scratch<const N: usize, V: VertexSource + ?Sized>(
     fb: &mut Framebuffer,
     setup: &Derived,
     lit: &[(usize, Derived)],
     mode: Mode,
     vertices: &V,
+    indices: Option<&[u32]>,
     threads: usize,
     scratch: &mut Scratch<N>,
 ) {
@@ -413,15 +433,26 @@ fn draw_scratch<const N: usize, V: VertexSource + ?Sized>(
             }
         }
     }
-    // 2. Assembly.
+    // 2. Assembly, of the sequence; through an index sequence, the primitives then name the
+    // processed vertices.
     primitives.clear();
-    assembly::assemble(
-        mode,
-        state.quad_split,
-        vertices.count(),
-        |i| vertices.edge_flag(i),
-        primitives,
-    );
+    match indices {
+        None => assembly::assemble(
+            mode,
+            state.quad_split,
+            vertices.count(),
+            |i| vertices.edge_flag(i),
+            primitives,
+        ),
+        Some(ix) => {
+            let at = |i: usize| ix[i] as usize;
+            let flag = |i: usize| vertices.edge_flag(at(i));
+            assembly::assemble(mode, state.quad_split, ix.len(), flag, primitives);
+            for p in primitives.iter_mut() {
+                p.renumber(at);
+            }
+        }
+    }
     // 3–5: clipping, window coordinates, facing, culling: everything up to rasterization,
     // once, in primitive order.
     // The rectangle fragments may touch: the framebuffer cut to the scissor box.

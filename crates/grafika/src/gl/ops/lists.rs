@@ -1,8 +1,9 @@
 //! Display lists (OpenGL 1.5 §5.4): names, compiling, calling. [`Context::call`] records every
 //! listable op while a list is compiled; glEndList then turns each complete glBegin … glEnd
 //! whose body is only glVertex, glColor, glNormal and glEdgeFlag into a ready primitive — its
-//! vertices as the pipeline takes them — so calling the list draws them without replaying a
-//! call per vertex. A list is immutable once compiled and shared, so glCallList copies nothing.
+//! distinct vertices as the pipeline takes them and its vertex sequence as indices into them —
+//! so calling the list draws them without replaying a call per vertex, and processes a vertex
+//! the primitive repeats (a mesh's shared corners) once. A list is immutable once compiled and shared, so glCallList copies nothing.
 
 use super::enums;
 use crate::gl::consts as gl;
@@ -10,6 +11,9 @@ use crate::gl::{Compiling, Context, Op};
 use crate::light::Rgba;
 use crate::math::{vec3, vec4, Vec3};
 use crate::pipeline::{Mode, Vertex};
+
+#[cfg(test)]
+mod tests;
 
 /// What a compiled vertex holds of an attribute the list had not set yet: GL's initial values.
 const PLACEHOLDER: Vertex = Vertex {
@@ -53,8 +57,11 @@ enum Item {
 #[derive(Debug)]
 struct Primitive {
     mode: Mode,
-    /// The vertices with the attributes the list gave them.
+    /// The distinct vertices with the attributes the list gave them: a mesh's shared corners
+    /// are processed once a call.
     vertices: Vec<Vertex>,
+    /// The primitive's vertex sequence, as indices into `vertices`.
+    sequence: Vec<u32>,
     /// How many leading vertices take the current colour, normal, edge flag at call time.
     inherit: [usize; 3],
     /// The colour, normal and edge flag the list leaves current, if it set them.
@@ -75,19 +82,31 @@ impl Primitive {
         let mut p = Primitive {
             mode,
             vertices: Vec::new(),
+            sequence: Vec::new(),
             inherit: [0; 3],
             last_color: None,
             last_normal: None,
             last_edge_flag: None,
         };
         let mut current = PLACEHOLDER;
+        let mut distinct = Distinct::default();
         for op in body {
-            let n = p.vertices.len();
+            let n = p.sequence.len();
             match *op {
-                Op::Vertex { x, y, z, w } => p.vertices.push(Vertex {
-                    position: vec4(x, y, z, w),
-                    ..current
-                }),
+                Op::Vertex { x, y, z, w } => {
+                    let v = Vertex {
+                        position: vec4(x, y, z, w),
+                        ..current
+                    };
+                    // Whether it is one of the leading vertices given an attribute at call time.
+                    let leading = [
+                        p.last_color.is_none(),
+                        p.last_normal.is_none(),
+                        p.last_edge_flag.is_none(),
+                    ];
+                    let index = distinct.index(&mut p.vertices, v, leading)?;
+                    p.sequence.push(index);
+                }
                 Op::Color { r, g, b, a } => {
                     current.color = Context::clamped_color([r, g, b, a]);
                     if p.last_color.is_none() {
@@ -112,7 +131,7 @@ impl Primitive {
                 _ => return None,
             }
         }
-        let n = p.vertices.len();
+        let n = p.sequence.len();
         for (k, set) in [
             p.last_color.is_some(),
             p.last_normal.is_some(),
@@ -126,6 +145,79 @@ impl Primitive {
             }
         }
         Some(p)
+    }
+
+    /// The vertex sequence itself.
+    fn sequence(&self) -> impl Iterator<Item = &Vertex> {
+        self.sequence.iter().map(|&i| &self.vertices[i as usize])
+    }
+}
+
+/// The f32 of a vertex: colour and each unit's texture coordinates (an even number).
+const FLOATS: usize = 4 + 4 * crate::pipeline::MAX_TEXTURE_UNITS;
+/// The words [`Distinct::words`] makes of a vertex.
+const WORDS: usize = 7 + FLOATS / 2 + 1;
+
+/// The distinct vertices of a primitive being folded: a vertex equal bit for bit to an earlier
+/// one (and, as it, among the leading vertices for each inherited attribute or not) is that
+/// vertex again. Found by a hash of the bits; a vertex whose hash an unequal one has taken is
+/// kept as a new vertex (merging is only a saving).
+#[derive(Default)]
+struct Distinct {
+    by_hash: std::collections::HashMap<u64, u32>,
+    /// Per distinct vertex, its `leading` flags.
+    leading: Vec<[bool; 3]>,
+}
+
+impl Distinct {
+    /// The index in `vertices` of `v` with the flags `leading`, pushed if it is new; `None`
+    /// beyond 2³² vertices.
+    fn index(&mut self, vertices: &mut Vec<Vertex>, v: Vertex, leading: [bool; 3]) -> Option<u32> {
+        let words = Self::words(&v, leading);
+        let hash = words.iter().fold(0u64, |h, &w| {
+            (h.rotate_left(5) ^ w).wrapping_mul(0x517c_c1b7_2722_0a95)
+        });
+        let next = u32::try_from(vertices.len()).ok()?;
+        match self.by_hash.entry(hash) {
+            std::collections::hash_map::Entry::Occupied(e) => {
+                let i = *e.get();
+                let same = Self::words(&vertices[i as usize], self.leading[i as usize]) == words;
+                if same {
+                    return Some(i);
+                }
+            }
+            std::collections::hash_map::Entry::Vacant(e) => {
+                e.insert(next);
+            }
+        }
+        vertices.push(v);
+        self.leading.push(leading);
+        Some(next)
+    }
+
+    /// Every bit of a vertex and its flags: the seven f64 of position and normal, the f32 of
+    /// colour and texture coordinates two to a word, then the flags.
+    fn words(v: &Vertex, leading: [bool; 3]) -> [u64; WORDS] {
+        let (p, n) = (v.position, v.normal);
+        let mut w = [0u64; WORDS];
+        for (w, x) in w.iter_mut().zip([p.x, p.y, p.z, p.w, n.x, n.y, n.z]) {
+            *w = x.to_bits();
+        }
+        let mut floats = [0u32; FLOATS];
+        for (b, f) in floats
+            .iter_mut()
+            .zip(v.color.iter().chain(v.tex.iter().flatten()))
+        {
+            *b = f.to_bits();
+        }
+        for (w, pair) in w[7..WORDS - 1].iter_mut().zip(floats.chunks_exact(2)) {
+            *w = u64::from(pair[0]) << 32 | u64::from(pair[1]);
+        }
+        w[WORDS - 1] = u64::from(v.edge_flag)
+            | u64::from(leading[0]) << 1
+            | u64::from(leading[1]) << 2
+            | u64::from(leading[2]) << 3;
+        w
     }
 }
 
@@ -316,7 +408,12 @@ impl Context {
             super::vertex::begin(self, enums::mode_enum(p.mode));
             self.begin = None;
             self.end_state(p);
-            self.draw(p.mode, &p.vertices);
+            if self.render_mode == gl::RENDER && self.begin_materials.len() <= 1 {
+                self.draw_indexed(p.mode, &p.vertices, &p.sequence);
+            } else {
+                let sequence: Vec<Vertex> = p.sequence().copied().collect();
+                self.draw(p.mode, &sequence);
+            }
             self.color_in_begin = false;
             if p.last_color.is_some() && self.caps.color_material {
                 self.track_color_material();
@@ -331,7 +428,7 @@ impl Context {
         let (color, normal, edge_flag) = (self.color, self.normal, self.edge_flag);
         let tex = self.tex_coords();
         self.vertices
-            .extend(p.vertices.iter().enumerate().map(|(k, v)| Vertex {
+            .extend(p.sequence().enumerate().map(|(k, v)| Vertex {
                 tex,
                 color: if k < p.inherit[0] { color } else { v.color },
                 normal: if k < p.inherit[1] { normal } else { v.normal },

@@ -136,6 +136,17 @@ impl Context {
         self.material_pending = [0; 2];
     }
 
+    /// [`Context::draw_from`] of the vertex sequence `sequence` of `vertices` (indices into
+    /// them), each distinct vertex processed once.
+    pub(in crate::gl) fn draw_indexed(&mut self, m: Mode, vertices: &[Vertex], sequence: &[u32]) {
+        debug_assert!(self.render_mode == gl::RENDER && self.begin_materials.len() <= 1);
+        let derived = self.derived();
+        let threads = pipeline::threads();
+        pipeline::draw_indexed(&mut self.fb, &derived, m, vertices, sequence, threads);
+        self.begin_materials.clear();
+        self.material_pending = [0; 2];
+    }
+
     /// Draws `vertices` as `m` under the current state.
     pub(in crate::gl) fn draw(&mut self, m: Mode, vertices: &[Vertex]) {
         let derived = self.derived();
