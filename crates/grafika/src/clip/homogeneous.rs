@@ -94,6 +94,9 @@ impl<A: Interpolate> ClipVertex<A> {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Volume {
     planes: Vec<Vec4>,
+    /// Whether the planes are exactly [`Volume::gl`]'s (then [`Volume::contains`] compares
+    /// coordinates instead of taking dot products, with the same results).
+    gl_cube: bool,
 }
 
 impl Volume {
@@ -108,6 +111,7 @@ impl Volume {
                 vec4(0.0, 0.0, 1.0, 1.0),
                 vec4(0.0, 0.0, -1.0, 1.0),
             ],
+            gl_cube: true,
         }
     }
 
@@ -122,6 +126,7 @@ impl Volume {
                 vec4(0.0, 0.0, 1.0, 1.0),
                 vec4(0.0, 0.0, -1.0, 0.0),
             ],
+            gl_cube: false,
         }
     }
 
@@ -136,12 +141,15 @@ impl Volume {
                 vec4(0.0, 0.0, 1.0, 1.0),    // z ≥ −1
                 vec4(0.0, 0.0, -1.0, z_min), // z ≤ z_min
             ],
+            gl_cube: false,
         }
     }
 
     /// The same volume cut by further planes (p · v ≥ 0 keeps v).
     pub fn with_planes(mut self, planes: impl IntoIterator<Item = Vec4>) -> Volume {
+        let before = self.planes.len();
         self.planes.extend(planes);
+        self.gl_cube &= self.planes.len() == before;
         self
     }
 
@@ -152,7 +160,24 @@ impl Volume {
 
     /// Whether a point is inside (w = 0 counts as outside, NaN too).
     pub fn contains(&self, v: Vec4) -> bool {
-        v.is_finite() && v.w > 0.0 && self.planes.iter().all(|p| p.dot(v) >= 0.0)
+        if !(v.is_finite() && v.w > 0.0) {
+            return false;
+        }
+        if self.gl_cube {
+            // (±1, 0, 0, 1) · v is (((0 ± x) + 0·y) + 0·z) + w: with finite coordinates the
+            // zero terms change at most the sign of a zero, so it is w ± x, rounded once.
+            return [
+                v.w + v.x,
+                v.w - v.x,
+                v.w + v.y,
+                v.w - v.y,
+                v.w + v.z,
+                v.w - v.z,
+            ]
+            .iter()
+            .all(|&d| d >= 0.0);
+        }
+        self.planes.iter().all(|p| p.dot(v) >= 0.0)
     }
 
     /// The visible part of the segment a → b (Liang–Barsky in homogeneous coordinates), its
@@ -226,6 +251,52 @@ mod tests {
         ClipVertex {
             position: vec4(x, y, z, w),
             attributes: c,
+        }
+    }
+
+    /// The coordinate comparisons of the GL cube decide as the planes' dot products do, for
+    /// coordinates of every size and sign, on and near the boundary, zeros of both signs and
+    /// non-finite ones; the same volume given by its planes takes the dot products.
+    #[test]
+    fn the_gl_cube_compares_coordinates_as_its_planes_decide() {
+        let gl = Volume::gl();
+        let planes = Volume::canonical_parallel().with_planes([]);
+        let by_planes = Volume {
+            planes: gl.planes.clone(),
+            gl_cube: false,
+        };
+        assert!(!planes.gl_cube && !gl.clone().with_planes([vec4(0.0, 0.0, 0.0, 1.0)]).gl_cube);
+        assert!(gl.clone().with_planes([]).gl_cube);
+        let mut rng = crate::scene::random::Lcg(19);
+        let special = [
+            0.0,
+            -0.0,
+            1.0,
+            -1.0,
+            1e-300,
+            -1e-300,
+            1e300,
+            f64::INFINITY,
+            f64::NAN,
+        ];
+        for k in 0..200_000 {
+            let mut c = [0.0f64; 4];
+            for x in &mut c {
+                let r = rng.next();
+                *x = if k % 7 == 0 {
+                    special[(r * special.len() as f64) as usize % special.len()]
+                } else {
+                    (r * 4.0 - 2.0) * 10f64.powi((rng.next() * 12.0) as i32 - 6)
+                };
+            }
+            // Points on a boundary: x = ±w exactly, and one ulp either side.
+            if k % 3 == 0 {
+                let sign = if rng.next() < 0.5 { -1.0 } else { 1.0 };
+                let bits = (sign * c[3]).to_bits();
+                c[(k / 3) % 3] = f64::from_bits(bits.wrapping_add(k as u64 % 3).wrapping_sub(1));
+            }
+            let p = vec4(c[0], c[1], c[2], c[3]);
+            assert_eq!(gl.contains(p), by_planes.contains(p), "{p:?}");
         }
     }
 
