@@ -166,7 +166,7 @@ pub(super) struct ActiveUnit {
 impl ActiveUnit {
     /// The unit's texture function applied to the colour `cf` so far (the fragment's primary
     /// colour `primary` for GL_COMBINE) with the texel at `str` and level of detail `lambda`.
-    #[inline]
+    #[inline(always)]
     fn apply(&self, primary: Rgba, cf: Rgba, str: [f32; 3], lambda: f32) -> Rgba {
         let ct = match &self.repeat {
             Some(plan) => self.texture.sample_repeat_2d(plan, str[0], str[1], lambda),

@@ -38,8 +38,11 @@ pub enum Mode {
 /// The fragment colour `cf` after texture function `mode` with texel `ct` of base format
 /// `base` and environment colour `cc` (GL_COMBINE, which needs more, leaves `cf` as it is:
 /// see [`super::combine::combine`]).
+#[inline]
 pub fn apply(mode: Mode, base: Base, cf: [f32; 4], ct: [f32; 4], cc: [f32; 4]) -> [f32; 4] {
-    let rgb = |f: &dyn Fn(usize) -> f32| [f(0), f(1), f(2)];
+    fn rgb(f: impl Fn(usize) -> f32) -> [f32; 3] {
+        [f(0), f(1), f(2)]
+    }
     let with = |c: [f32; 3], a: f32| [c[0], c[1], c[2], a];
     let fc = [cf[0], cf[1], cf[2]];
     let (af, at) = (cf[3], ct[3]);
@@ -62,7 +65,7 @@ pub fn apply(mode: Mode, base: Base, cf: [f32; 4], ct: [f32; 4], cc: [f32; 4]) -
         ),
         Mode::Modulate => with(
             if has_color {
-                rgb(&|k| fc[k] * tc[k])
+                rgb(|k| fc[k] * tc[k])
             } else {
                 fc
             },
@@ -76,12 +79,12 @@ pub fn apply(mode: Mode, base: Base, cf: [f32; 4], ct: [f32; 4], cc: [f32; 4]) -
         ),
         Mode::Decal => match base {
             Base::Rgb => with(tc, af),
-            Base::Rgba => with(rgb(&|k| fc[k] * (1.0 - at) + tc[k] * at), af),
+            Base::Rgba => with(rgb(|k| fc[k] * (1.0 - at) + tc[k] * at), af),
             _ => cf,
         },
         Mode::Blend => with(
             if has_color {
-                rgb(&|k| fc[k] * (1.0 - tc[k]) + cc[k] * tc[k])
+                rgb(|k| fc[k] * (1.0 - tc[k]) + cc[k] * tc[k])
             } else {
                 fc
             },
@@ -96,7 +99,7 @@ pub fn apply(mode: Mode, base: Base, cf: [f32; 4], ct: [f32; 4], cc: [f32; 4]) -
         Mode::Combine => cf,
         Mode::Add => with(
             if has_color {
-                rgb(&|k| add(fc[k], tc[k]))
+                rgb(|k| add(fc[k], tc[k]))
             } else {
                 fc
             },
