@@ -5,6 +5,7 @@
 
 use grafika::gl::consts as gl;
 use grafika::gl::Context;
+use grafika::Rgba8;
 
 use crate::c_api;
 use crate::current::{self, Current};
@@ -48,22 +49,27 @@ pub(crate) fn copy_out() {
     let (Some(c), false) = (o.context.as_ref(), o.buffer.is_null()) else {
         return;
     };
-    let order: &[usize] = match o.format {
-        OSMESA_BGRA => &[2, 1, 0, 3],
-        OSMESA_ARGB => &[3, 0, 1, 2],
-        OSMESA_RGB => &[0, 1, 2],
-        OSMESA_BGR => &[2, 1, 0],
-        _ => &[0, 1, 2, 3],
-    };
     let pixels = c.framebuffer().color.pixels();
-    let n = order.len();
-    let out =
-        unsafe { std::slice::from_raw_parts_mut(o.buffer.cast::<u8>(), o.width * o.height * n) };
-    for (px, dst) in pixels.iter().zip(out.chunks_exact_mut(n)) {
-        let rgba = [px.r, px.g, px.b, px.a];
-        for (d, &k) in dst.iter_mut().zip(order) {
-            *d = rgba[k];
-        }
+    let bytes = |n: usize| {
+        // SAFETY: as above, the buffer holds width × height pixels of n bytes.
+        unsafe { std::slice::from_raw_parts_mut(o.buffer.cast::<u8>(), o.width * o.height * n) }
+    };
+    // Each format's byte order as a function the compiler sees whole (a loop it can vectorize),
+    // not an order looked up per byte.
+    match o.format {
+        OSMESA_BGRA => store(pixels, bytes(4), |p| [p.b, p.g, p.r, p.a]),
+        OSMESA_ARGB => store(pixels, bytes(4), |p| [p.a, p.r, p.g, p.b]),
+        OSMESA_RGB => store(pixels, bytes(3), |p| [p.r, p.g, p.b]),
+        OSMESA_BGR => store(pixels, bytes(3), |p| [p.b, p.g, p.r]),
+        _ => store(pixels, bytes(4), |p| [p.r, p.g, p.b, p.a]),
+    }
+}
+
+/// Writes each pixel's `N` bytes `order(pixel)` to `out`, pixel after pixel.
+#[inline(always)]
+fn store<const N: usize>(pixels: &[Rgba8], out: &mut [u8], order: impl Fn(&Rgba8) -> [u8; N]) {
+    for (px, dst) in pixels.iter().zip(out.chunks_exact_mut(N)) {
+        dst.copy_from_slice(&order(px));
     }
 }
 

@@ -412,6 +412,28 @@ fn way_no_pie_metrics() -> Output {
     r
 }
 
+/// tests/c/osmesa_formats.c: every OSMesa colour format's bytes where the format puts them, on
+/// grafika; the four-byte formats' expectations checked on Mesa's own libOSMesa too.
+#[test]
+fn osmesa_writes_each_colour_format_s_bytes_in_its_order() {
+    let exe = build(
+        Way::DropIn,
+        "osmesa_formats",
+        &["osmesa_formats.c"],
+        OSMESA_LIBS,
+    );
+    let out = run(&exe, &[], &[]);
+    check_ok("osmesa_formats on grafika", &out);
+    assert_eq!(String::from_utf8_lossy(&out.stdout), "ok\n");
+    let mesa = Command::new(&exe)
+        .args(["RGBA", "BGRA", "ARGB"])
+        .env_remove("LD_LIBRARY_PATH")
+        .output()
+        .expect("running the program");
+    check_ok("osmesa_formats on Mesa", &mesa);
+    assert_eq!(String::from_utf8_lossy(&mesa.stdout), "ok\n");
+}
+
 #[test]
 fn invalid_use_sets_gl_errors_or_ends_as_freeglut_does() {
     let exe = build(Way::Grafika, "capi_errors", &["capi_errors.c"], ALL_LIBS);
