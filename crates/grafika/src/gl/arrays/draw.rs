@@ -334,14 +334,19 @@ impl<'a> FloatArrays<'a> {
 }
 
 /// Element `i` of a float array (data, step, components), z = 0 and w = 1 filled in; `None`
-/// where the array is too short.
+/// where the array is too short (or its size is not 1 to 4).
 #[inline(always)]
 fn get((d, step, n): (&[f32], usize, usize), i: usize) -> Option<[f32; 4]> {
     let start = i.checked_mul(step)?;
     let d = d.get(start..start.checked_add(n)?)?;
-    let mut out = [0.0, 0.0, 0.0, 1.0];
-    out[..n].copy_from_slice(d);
-    Some(out)
+    // One arm per size: fixed-size moves, not a call to memcpy for every attribute.
+    Some(match *d {
+        [x] => [x, 0.0, 0.0, 1.0],
+        [x, y] => [x, y, 0.0, 1.0],
+        [x, y, z] => [x, y, z, 1.0],
+        [x, y, z, w] => [x, y, z, w],
+        _ => return None,
+    })
 }
 
 /// The vertices of a draw from float arrays that hold all its elements: vertex `i` is element
