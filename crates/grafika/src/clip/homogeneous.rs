@@ -260,12 +260,12 @@ mod tests {
     #[test]
     fn the_gl_cube_compares_coordinates_as_its_planes_decide() {
         let gl = Volume::gl();
-        let planes = Volume::canonical_parallel().with_planes([]);
+        let parallel = Volume::canonical_parallel().with_planes([]);
         let by_planes = Volume {
             planes: gl.planes.clone(),
             gl_cube: false,
         };
-        assert!(!planes.gl_cube && !gl.clone().with_planes([vec4(0.0, 0.0, 0.0, 1.0)]).gl_cube);
+        assert!(!parallel.gl_cube && !gl.clone().with_planes([vec4(0.0, 0.0, 0.0, 1.0)]).gl_cube);
         assert!(gl.clone().with_planes([]).gl_cube);
         let mut rng = crate::scene::random::Lcg(19);
         let special = [

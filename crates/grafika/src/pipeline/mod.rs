@@ -436,22 +436,12 @@ fn draw_scratch<const N: usize, V: VertexSource + ?Sized>(
     // 2. Assembly, of the sequence; through an index sequence, the primitives then name the
     // processed vertices.
     primitives.clear();
-    match indices {
-        None => assembly::assemble(
-            mode,
-            state.quad_split,
-            vertices.count(),
-            |i| vertices.edge_flag(i),
-            primitives,
-        ),
-        Some(ix) => {
-            let at = |i: usize| ix[i] as usize;
-            let flag = |i: usize| vertices.edge_flag(at(i));
-            assembly::assemble(mode, state.quad_split, ix.len(), flag, primitives);
-            for p in primitives.iter_mut() {
-                p.renumber(at);
-            }
-        }
+    let at = |i: usize| indices.map_or(i, |ix| ix[i] as usize);
+    let n = indices.map_or(vertices.count(), <[u32]>::len);
+    let flag = |i: usize| vertices.edge_flag(at(i));
+    assembly::assemble(mode, state.quad_split, n, flag, primitives);
+    if indices.is_some() {
+        primitives.iter_mut().for_each(|p| p.renumber(at));
     }
     // 3–5: clipping, window coordinates, facing, culling: everything up to rasterization,
     // once, in primitive order.

@@ -105,8 +105,8 @@ pub fn xvfb() -> (XServer, String) {
     panic!("no X display could be started with Xvfb");
 }
 
-/// Runs an X client to completion (bounded) and returns its standard output (which must be
-/// small: it is read after the client ends).
+/// Runs an X client to completion (bounded) and returns its standard output (which, like its
+/// standard error, must be small: both are read after the client ends).
 pub fn x_tool(display: &str, program: &str, args: &[&str]) -> Option<Vec<u8>> {
     x_tool_result(display, program, args).ok()
 }

@@ -3,7 +3,8 @@
 //! whose body is only glVertex, glColor, glNormal and glEdgeFlag into a ready primitive — its
 //! distinct vertices as the pipeline takes them and its vertex sequence as indices into them —
 //! so calling the list draws them without replaying a call per vertex, and processes a vertex
-//! the primitive repeats (a mesh's shared corners) once. A list is immutable once compiled and shared, so glCallList copies nothing.
+//! the primitive repeats (a mesh's shared corners) once. A list is immutable once compiled and
+//! shared, so glCallList copies nothing.
 
 use super::enums;
 use crate::gl::consts as gl;
