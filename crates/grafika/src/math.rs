@@ -421,6 +421,87 @@ pub(crate) fn round(x: f64) -> f64 {
     .copysign(x)
 }
 
+/// Four values side by side, for work done on four vertices at once (structure of arrays):
+/// every operation is the scalar one in each lane, so a lane's result is bit for bit what
+/// the scalar code gives that vertex, and the compiler is free to keep the four in one vector
+/// register (two SSE2 ones on x86-64's baseline, one AVX one where the caller is compiled for
+/// AVX).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct F4(pub(crate) [f64; 4]);
+
+impl F4 {
+    /// `x` in every lane.
+    #[inline(always)]
+    pub(crate) fn splat(x: f64) -> F4 {
+        F4([x; 4])
+    }
+
+    /// Lane k of the result is `f` of lane k.
+    #[inline(always)]
+    pub(crate) fn map(self, f: impl Fn(f64) -> f64) -> F4 {
+        F4(each4(|k| f(self.0[k])))
+    }
+
+    /// Lane k of the result is `f` of lane k of `self` and of `o`.
+    #[inline(always)]
+    pub(crate) fn zip(self, o: F4, f: impl Fn(f64, f64) -> f64) -> F4 {
+        F4(each4(|k| f(self.0[k], o.0[k])))
+    }
+}
+
+macro_rules! lane_op {
+    ($trait:ident, $f:ident, $op:tt) => {
+        impl std::ops::$trait for F4 {
+            type Output = F4;
+            #[inline(always)]
+            fn $f(self, o: F4) -> F4 {
+                self.zip(o, |a, b| a $op b)
+            }
+        }
+    };
+}
+
+lane_op!(Add, add, +);
+lane_op!(Sub, sub, -);
+lane_op!(Mul, mul, *);
+lane_op!(Div, div, /);
+
+/// `[f(0), f(1), f(2), f(3)]`, written out: `array::from_fn` and `array::map` need not be
+/// inlined into code compiled for AVX, and the lanes are only fast inlined.
+#[inline(always)]
+pub(crate) fn each4<T>(mut f: impl FnMut(usize) -> T) -> [T; 4] {
+    [f(0), f(1), f(2), f(3)]
+}
+
+/// `[f(0), f(1), f(2)]`, as [`each4`].
+#[inline(always)]
+pub(crate) fn each3<T>(mut f: impl FnMut(usize) -> T) -> [T; 3] {
+    [f(0), f(1), f(2)]
+}
+
+/// Four 3D vectors, by coordinate.
+pub(crate) type Vec3x4 = [F4; 3];
+
+/// `m · v` of four homogeneous vectors given by coordinate, as [`Mat4`]'s `* Vec4` computes
+/// each: row r is 0 + m[r][0]·x + m[r][1]·y + m[r][2]·z + m[r][3]·w, added in that order.
+#[inline(always)]
+pub(crate) fn transform4(m: &Mat4, v: [F4; 4]) -> [F4; 4] {
+    let row = |r: usize| {
+        let mut sum = F4::splat(0.0);
+        for (c, x) in v.iter().enumerate() {
+            sum = sum + F4::splat(m.m[c * 4 + r]) * *x;
+        }
+        sum
+    };
+    each4(row)
+}
+
+/// The dot product of four vectors with `o`, as [`Vec3::dot`] computes each.
+#[inline(always)]
+pub(crate) fn dot4(v: Vec3x4, o: Vec3) -> F4 {
+    F4::splat(0.0) + v[0] * F4::splat(o.x) + v[1] * F4::splat(o.y) + v[2] * F4::splat(o.z)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -17,6 +17,7 @@
 //! (−VPᵢ·ŝᵢ ≥ cos cutoff), 0 outside it, 1 when cutoff = 180°. The colour is clamped to [0, 1] and
 //! its alpha is the diffuse material alpha.
 
+mod lanes;
 mod textbook;
 
 pub use textbook::{textbook, TextbookLight};

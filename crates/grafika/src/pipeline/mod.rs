@@ -2,7 +2,9 @@
 //!
 //! [`draw`] takes object-space vertices through the fixed-function stages, one file each:
 //!
-//! 1. vertex processing (`vertex.rs`) — eye and clip coordinates, normals, lighting per vertex;
+//! 1. vertex processing (`vertex.rs`) — eye and clip coordinates, normals, lighting per vertex
+//!    (four vertices at a time in `lanes.rs` for untextured draws unlit or lit by directional
+//!    lights);
 //! 2. primitive assembly (`assembly.rs`) — the ten modes into points, lines and triangles with
 //!    provoking vertices and edge flags;
 //! 3. clipping, 4. the perspective divide and viewport, 5. facing, culling and polygon mode
@@ -23,6 +25,7 @@ mod bins;
 mod feedback;
 mod fragment;
 pub mod framebuffer;
+mod lanes;
 mod line;
 mod rasterize;
 mod setup;

@@ -7,6 +7,7 @@
 //! chunks. Also the raster position (§2.13), which is a vertex processed alone.
 
 use super::attributes::{Attrs, SECONDARY, TEXTURED_SLOTS};
+use super::lanes::Lanes;
 #[cfg(feature = "parallel")]
 use super::pool;
 use super::setup::{window_from_ndc, Derived};
@@ -23,9 +24,9 @@ const PARALLEL_VERTICES: usize = 4096;
 /// GL_RESCALE_NORMAL's factor or GL_NORMALIZE.
 #[derive(Clone, Copy, Debug)]
 pub(super) struct NormalTransform {
-    matrix: Mat4,
-    rescale: f64,
-    fix: NormalFix,
+    pub(super) matrix: Mat4,
+    pub(super) rescale: f64,
+    pub(super) fix: NormalFix,
 }
 
 impl NormalTransform {
@@ -143,14 +144,11 @@ pub fn raster_position(state: &State, p: Vec4) -> Option<(f64, f64, f64, f64)> {
         .then_some((win.x, win.y, win.z, distance))
 }
 
-/// Processes `vertices` into `processed` (reused: it keeps its length from call to call when
-/// the count is unchanged) under the derived state `d`, on `threads` threads.
-pub(super) fn process_vertices<const N: usize, V: super::VertexSource + ?Sized>(
+/// Vertex processing of one vertex under the derived state `d`: the general path, for any
+/// state (the lanes of `lanes.rs` take the common cases four at a time, to the same bits).
+pub(super) fn processor<const N: usize>(
     d: &Derived,
-    vertices: &V,
-    threads: usize,
-    processed: &mut Vec<ClipVertex<Attrs<N>>>,
-) {
+) -> impl Fn(&Vertex) -> ClipVertex<Attrs<N>> + Sync + '_ {
     let state = &d.state;
     let lit = state.lighting.as_ref();
     let uses_color_material = lit.is_some_and(|l| l.color_material.is_some());
@@ -159,7 +157,7 @@ pub(super) fn process_vertices<const N: usize, V: super::VertexSource + ?Sized>(
     // A textured draw carries GL_SEPARATE_SPECULAR_COLOR's secondary colours to add after
     // texturing (an untextured one adds them at once: there is nothing between).
     let split = N >= TEXTURED_SLOTS && lit.is_some_and(|l| l.model.separate_specular);
-    let process = |v: &Vertex| {
+    move |v: &Vertex| {
         let mut secondary = [[0.0f32; 3]; 2];
         let eye4 = eye_from_object * v.position;
         let clip = state.projection * eye4;
@@ -228,32 +226,52 @@ pub(super) fn process_vertices<const N: usize, V: super::VertexSource + ?Sized>(
             position: clip,
             attributes,
         }
+    }
+}
+
+/// Processes `vertices` into `processed` (reused: it keeps its length from call to call when
+/// the count is unchanged) under the derived state `d`, on `threads` threads.
+pub(super) fn process_vertices<const N: usize, V: super::VertexSource + ?Sized>(
+    d: &Derived,
+    vertices: &V,
+    threads: usize,
+    processed: &mut Vec<ClipVertex<Attrs<N>>>,
+) {
+    let process = processor::<N>(d);
+    // Untextured vertices lit by directional lights or unlit go through four at a time.
+    let lanes = Lanes::new::<N>(d);
+    let fill = |first: usize, out: &mut [ClipVertex<Attrs<N>>]| match &lanes {
+        Some(lanes) => lanes.fill(vertices, first, out),
+        None => {
+            for (j, o) in out.iter_mut().enumerate() {
+                *o = process(&vertices.vertex(first + j));
+            }
+        }
     };
     // Vertices are independent: with more than one thread, chunks of them are processed in
     // parallel straight into place (the buffer keeps its length from frame to frame, so it is
     // only filled once).
     let count = vertices.count();
+    if count == 0 {
+        processed.clear();
+        return;
+    }
+    if processed.len() != count {
+        processed.resize(count, process(&vertices.vertex(0)));
+    }
     let parallel = cfg!(feature = "parallel") && threads > 1 && count >= PARALLEL_VERTICES;
     #[cfg(feature = "parallel")]
     if parallel {
         use rayon::prelude::*;
-        if processed.len() != count {
-            processed.resize(count, process(&vertices.vertex(0)));
-        }
         let chunk = count.div_ceil(threads * 4);
         pool().install(|| {
             processed
                 .par_chunks_mut(chunk)
                 .enumerate()
-                .for_each(|(k, out)| {
-                    for (j, o) in out.iter_mut().enumerate() {
-                        *o = process(&vertices.vertex(k * chunk + j));
-                    }
-                })
+                .for_each(|(k, out)| fill(k * chunk, out))
         });
     }
     if !parallel {
-        processed.clear();
-        processed.extend((0..count).map(|i| process(&vertices.vertex(i))));
+        fill(0, processed);
     }
 }
