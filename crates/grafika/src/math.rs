@@ -389,8 +389,9 @@ pub(crate) fn floor(x: f64) -> f64 {
     if x.is_nan() || x.abs() >= INTEGRAL {
         return x;
     }
-    let t = x as i64 as f64;
-    (if t > x { t - 1.0 } else { t }).copysign(x)
+    // (the corrections as integers from comparisons: no branch to mispredict)
+    let t = x as i64;
+    ((t - i64::from(t as f64 > x)) as f64).copysign(x)
 }
 
 /// `x.ceil()` bit for bit, as [`floor`].
@@ -399,8 +400,8 @@ pub(crate) fn ceil(x: f64) -> f64 {
     if x.is_nan() || x.abs() >= INTEGRAL {
         return x;
     }
-    let t = x as i64 as f64;
-    (if t < x { t + 1.0 } else { t }).copysign(x)
+    let t = x as i64;
+    ((t + i64::from((t as f64) < x)) as f64).copysign(x)
 }
 
 /// `x.round()` (half away from zero) bit for bit, as [`floor`]: x − trunc(x) is exact.
@@ -409,16 +410,9 @@ pub(crate) fn round(x: f64) -> f64 {
     if x.is_nan() || x.abs() >= INTEGRAL {
         return x;
     }
-    let t = x as i64 as f64;
-    let f = x - t;
-    (if f >= 0.5 {
-        t + 1.0
-    } else if f <= -0.5 {
-        t - 1.0
-    } else {
-        t
-    })
-    .copysign(x)
+    let t = x as i64;
+    let f = x - t as f64;
+    ((t + i64::from(f >= 0.5) - i64::from(f <= -0.5)) as f64).copysign(x)
 }
 
 /// Four values side by side, for work done on four vertices at once (structure of arrays):

@@ -185,9 +185,9 @@ pub(crate) fn rasterize<S: Shade, const DEPTH: bool, const BLEND: bool>(
         step_y[i] = dx * SUBPIXEL;
         row_start[i] = dx * (sy - a.1) - dy * (sx - a.0);
         // Left (going down) and bottom (horizontal, going right) edges of the counter-clockwise
-        // walk keep their pixels.
-        let keeps = dy < 0 || (dy == 0 && dx > 0);
-        bias[i] = if keeps { 0 } else { 1 };
+        // walk keep their pixels (tested without branches: which edges these are is random).
+        let keeps = (dy < 0) | ((dy == 0) & (dx > 0));
+        bias[i] = i64::from(!keeps);
     }
     let inv_area = 1.0 / area as f64;
     let iwf = iw.map(|v| v as f32);
@@ -203,13 +203,20 @@ pub(crate) fn rasterize<S: Shade, const DEPTH: bool, const BLEND: bool>(
         // row on one side (or leaves it all in or all out), so only the span is visited.
         let (mut lo, mut hi) = (0i64, width - 1);
         if width <= 8 {
-            // Narrow: trimming the row by tests is cheaper than by divisions.
-            let inside = |k: i64| (0..3).all(|i| row_start[i] - bias[i] + k * step_x[i] >= 0);
-            while lo <= hi && !inside(lo) {
-                lo += 1;
+            // Narrow: every pixel of the row tested (cheaper than divisions), into a mask of
+            // those inside (all three biased edge functions ≥ 0: their OR's sign bit clear),
+            // without branches — a small triangle's rows start and end anywhere.
+            let mut inside = 0u32;
+            for k in 0..width {
+                let e = |i: usize| row_start[i] - bias[i] + k * step_x[i];
+                inside |= u32::from((e(0) | e(1) | e(2)) >= 0) << k;
             }
-            while hi >= lo && !inside(hi) {
-                hi -= 1;
+            // (the inside pixels are consecutive: the triangle is convex)
+            if inside == 0 {
+                hi = -1;
+            } else {
+                lo = i64::from(inside.trailing_zeros());
+                hi = i64::from(31 - inside.leading_zeros());
             }
         } else {
             for i in 0..3 {
