@@ -153,9 +153,12 @@ pub(crate) unsafe fn read<const N: usize, T: Copy>(p: *const T) -> Option<[T; N]
     if p.is_null() {
         None
     } else {
-        Some(std::array::from_fn(|i| unsafe {
-            p.add(i).read_unaligned()
-        }))
+        // (a loop, not array::from_fn, which need not be inlined: this runs per glVertex*v)
+        let mut values = [unsafe { p.read_unaligned() }; N];
+        for (i, v) in values.iter_mut().enumerate().skip(1) {
+            *v = unsafe { p.add(i).read_unaligned() };
+        }
+        Some(values)
     }
 }
 

@@ -26,7 +26,7 @@ impl Primitive {
                 (*a, *b, *provoking) = (to(*a), to(*b), to(*provoking));
             }
             Primitive::Triangle(v, provoking, _) => {
-                *v = v.map(&to);
+                *v = [to(v[0]), to(v[1]), to(v[2])];
                 *provoking = to(*provoking);
             }
         }
@@ -54,7 +54,7 @@ pub(super) fn assemble(
         Mode::LineStrip | Mode::LineLoop => {}
         Mode::Triangles => out.extend((0..n / 3).map(|i| {
             let v = [3 * i, 3 * i + 1, 3 * i + 2];
-            Triangle(v, v[2], v.map(&flag))
+            Triangle(v, v[2], [flag(v[0]), flag(v[1]), flag(v[2])])
         })),
         Mode::TriangleStrip => out.extend((0..n.saturating_sub(2)).map(|i| {
             let v = if i % 2 == 0 {

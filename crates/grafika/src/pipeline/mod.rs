@@ -441,7 +441,10 @@ fn draw_scratch<const N: usize, V: VertexSource + ?Sized>(
     primitives.clear();
     let at = |i: usize| indices.map_or(i, |ix| ix[i] as usize);
     let n = indices.map_or(vertices.count(), <[u32]>::len);
-    let flag = |i: usize| vertices.edge_flag(at(i));
+    // Edge flags matter only to polygons drawn as lines or points: a filled draw does not
+    // read them (a pass over every vertex).
+    let filled = state.polygon_mode.iter().all(|&m| m == PolygonMode::Fill);
+    let flag = |i: usize| filled || vertices.edge_flag(at(i));
     assembly::assemble(mode, state.quad_split, n, flag, primitives);
     if indices.is_some() {
         primitives.iter_mut().for_each(|p| p.renumber(at));

@@ -97,7 +97,9 @@ impl Context {
 
     /// A colour as glColor stores it: clamped to [0, 1], NaN as 0.
     pub(in crate::gl) fn clamped_color(c: [f32; 4]) -> [f32; 4] {
-        c.map(|c| if c.is_nan() { 0.0 } else { c.clamp(0.0, 1.0) })
+        // (written out, not array::map, which need not be inlined: this runs per glColor)
+        let clamped = |c: f32| if c.is_nan() { 0.0 } else { c.clamp(0.0, 1.0) };
+        [clamped(c[0]), clamped(c[1]), clamped(c[2]), clamped(c[3])]
     }
 
     /// glVertex's effect inside glBegin/glEnd: a vertex with the current colour, normal and
@@ -116,7 +118,12 @@ impl Context {
     /// The current texture coordinates of every unit.
     #[inline]
     pub(in crate::gl) fn tex_coords(&self) -> [[f32; 4]; pipeline::MAX_TEXTURE_UNITS] {
-        std::array::from_fn(|u| self.tex.units[u].current)
+        // (a loop, not array::from_fn, which need not be inlined: this runs per glVertex)
+        let mut t = [pipeline::DEFAULT_TEX_COORD; pipeline::MAX_TEXTURE_UNITS];
+        for (t, unit) in t.iter_mut().zip(&self.tex.units) {
+            *t = unit.current;
+        }
+        t
     }
 
     /// [`Context::draw`] in render mode, with no glMaterial between glBegin and glEnd, of the
