@@ -268,6 +268,54 @@ fn any_thread_count_gives_the_same_bytes() {
     }
 }
 
+/// Small triangles whose corners lie just above, on and just below the borders of the bands
+/// of rows (8 rows each here for every thread count above 1): each reaches every band its
+/// fragments are in, so any thread count gives the same bytes.
+#[test]
+fn triangles_at_band_borders_give_the_same_bytes_on_any_thread_count() {
+    use grafika::pipeline::{draw_with_threads, Compare, Shading};
+    let mut st = State::new(160, 120);
+    st.projection = gl::ortho(0.0, 160.0, 0.0, 120.0, -1.0, 1.0).unwrap();
+    st.depth_test = Some(Compare::Less);
+    st.shading = Shading::Gouraud;
+    let offsets = [
+        -0.5 - 1.0 / 512.0,
+        -0.5,
+        -0.25,
+        -1.0 / 512.0,
+        0.0,
+        1.0 / 512.0,
+        0.5,
+        0.75,
+    ];
+    let mut verts = Vec::new();
+    let mut k = 0.0;
+    for border in (8..120).step_by(8) {
+        for (i, &a) in offsets.iter().enumerate() {
+            for &b in &offsets {
+                let (x, y) = (2.0 + (k * 1.7) % 150.0, f64::from(border));
+                k += 1.0;
+                let c = [(i as f32) / 8.0, 0.5, (b + 1.0) as f32, 1.0];
+                verts.extend([
+                    Vertex::at(x, y + a, 0.0).with_color(c),
+                    Vertex::at(x + 2.5, y + b, 0.1).with_color(c),
+                    Vertex::at(x + 1.0, y + a + b + 1.1, -0.1).with_color(c),
+                ]);
+            }
+        }
+    }
+    let render = |threads| {
+        let mut fb = Framebuffer::new(160, 120).unwrap();
+        draw_with_threads(&mut fb, &st, Mode::Triangles, &verts, threads);
+        (fb.color.pixels().to_vec(), fb.depth.clone())
+    };
+    let one = render(1);
+    assert!(one.0.iter().filter(|p| p.g > 0).count() > 1000);
+    for threads in [2, 3, 8] {
+        assert!(render(threads) == one, "{threads} threads differ from 1");
+    }
+}
+
 /// Long lines across many bands — x- and y-major, wide and thin, stippled strips, some running
 /// off the window, depth-tested and blended — give the same bytes on any thread count (each band
 /// draws only the fragments of its rows; the stipple counter still counts every fragment).

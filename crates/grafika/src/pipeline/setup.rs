@@ -203,15 +203,19 @@ pub(super) enum Item<const N: usize> {
 impl<const N: usize> Item<N> {
     /// The window rows (as a y range, inclusive) the item can touch.
     pub(super) fn rows(&self, st: &State) -> (f64, f64) {
-        let (lo, hi) = match self {
+        // A filled triangle's fragments are in the rows whose centres its snapped corners
+        // span (half a row and 1/512 beyond its extent at most); a wide or smooth line or
+        // point reaches further.
+        let reach = || 2.0 + f64::from(st.line_width.max(st.point_size));
+        let (lo, hi, pad) = match self {
             Item::Triangle(v, ..) => (
-                v.iter().map(|p| p.y).fold(f64::INFINITY, f64::min),
-                v.iter().map(|p| p.y).fold(f64::NEG_INFINITY, f64::max),
+                v[0].y.min(v[1].y).min(v[2].y),
+                v[0].y.max(v[1].y).max(v[2].y),
+                1.0,
             ),
-            Item::Line { a, b, .. } => (a.y.min(b.y), a.y.max(b.y)),
-            Item::Point(p, _) => (p.y, p.y),
+            Item::Line { a, b, .. } => (a.y.min(b.y), a.y.max(b.y), reach()),
+            Item::Point(p, _) => (p.y, p.y, reach()),
         };
-        let pad = 2.0 + f64::from(st.line_width.max(st.point_size));
         (lo - pad, hi + pad)
     }
 }
