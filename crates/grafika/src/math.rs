@@ -415,6 +415,16 @@ pub(crate) fn round(x: f64) -> f64 {
     ((t + i64::from(f >= 0.5) - i64::from(f <= -0.5)) as f64).copysign(x)
 }
 
+/// `x.round() as i64` for |x| < 2⁶² (NaN gives 0, as the cast does): [`round`] without its
+/// checks and its way back to a float.
+#[inline(always)]
+pub(crate) fn round_to_int(x: f64) -> i64 {
+    debug_assert!(x.is_nan() || x.abs() < 4.611_686_018_427_388e18);
+    let t = x as i64;
+    let f = x - t as f64;
+    t + i64::from(f >= 0.5) - i64::from(f <= -0.5)
+}
+
 /// Four values side by side, for work done on four vertices at once (structure of arrays):
 /// every operation is the scalar one in each lane, so a lane's result is bit for bit what
 /// the scalar code gives that vertex, and the compiler is free to keep the four in one vector
@@ -523,6 +533,9 @@ mod tests {
             0.49999999999999994,
         ]);
         for x in values {
+            if x.is_nan() || x.abs() < 4.6e18 {
+                assert_eq!(round_to_int(x), x.round() as i64, "round_to_int {x:e}");
+            }
             assert!(same(floor(x), x.floor()), "floor {x:e}");
             assert!(same(ceil(x), x.ceil()), "ceil {x:e}");
             assert!(same(round(x), x.round()), "round {x:e}");

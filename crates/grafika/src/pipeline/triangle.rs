@@ -140,10 +140,11 @@ pub(crate) fn rasterize<S: Shade, const DEPTH: bool, const BLEND: bool>(
     {
         return;
     }
+    // (|x|, |y| < 2²⁴: their multiples of 2⁸ round without checks)
     let fx = |p: &WindowVertex| {
         (
-            crate::math::round(p.x * SUBPIXEL as f64) as i64,
-            crate::math::round(p.y * SUBPIXEL as f64) as i64,
+            crate::math::round_to_int(p.x * SUBPIXEL as f64),
+            crate::math::round_to_int(p.y * SUBPIXEL as f64),
         )
     };
     let p = [fx(&v[0]), fx(&v[1]), fx(&v[2])];
