@@ -319,6 +319,7 @@ fn extent_scratch<const N: usize>(
         processed,
         primitives,
         chunks,
+        ..
     } = scratch;
     vertex::process_vertices(setup, vertices, 1, processed);
     primitives.clear();
@@ -336,7 +337,7 @@ fn extent_scratch<const N: usize>(
         y1: 1,
         h: 1,
     };
-    setup::prepare_all(setup, processed, primitives, mode, 1, &banding, chunks);
+    setup::prepare_all(setup, processed, &[], primitives, mode, 1, &banding, chunks);
     let mut extent: Option<(f64, f64)> = None;
     let mut take = |z: f64| {
         let z = z.clamp(0.0, 1.0);
@@ -361,10 +362,15 @@ type Band<'a> = (
     ((&'a mut [crate::color::Rgba8], &'a mut [f32]), &'a mut [u8]),
 );
 
+/// From how many vertices the corners are computed in parallel.
+const PARALLEL_CORNERS: usize = 4096;
+
 /// Buffers reused from call to call (one set per thread), so a frame allocates nothing once
 /// the buffers have grown to its size.
 struct Scratch<const N: usize> {
     processed: Vec<ClipVertex<Attrs<N>>>,
+    /// Each processed vertex's clip test and window position, for draws that share them.
+    corners: Vec<setup::Corner>,
     primitives: Vec<assembly::Primitive>,
     /// The prepared items, in primitive order, in one or more consecutive chunks (one per
     /// thread that prepared them).
@@ -375,6 +381,7 @@ impl<const N: usize> Default for Scratch<N> {
     fn default() -> Self {
         Scratch {
             processed: Vec::new(),
+            corners: Vec::new(),
             primitives: Vec::new(),
             chunks: Vec::new(),
         }
@@ -407,6 +414,7 @@ fn draw_scratch<const N: usize, V: VertexSource + ?Sized>(
     let state = &setup.state;
     let Scratch {
         processed,
+        corners,
         primitives,
         chunks,
     } = scratch;
@@ -472,8 +480,30 @@ fn draw_scratch<const N: usize, V: VertexSource + ?Sized>(
         y1,
         h,
     };
+    // Where triangles share their vertices (strips, fans, an index sequence), each vertex's
+    // clip test and window position are computed once, not once per triangle that has it.
+    corners.clear();
+    let polygons = matches!(
+        mode,
+        Mode::Triangles
+            | Mode::TriangleStrip
+            | Mode::TriangleFan
+            | Mode::Quads
+            | Mode::QuadStrip
+            | Mode::Polygon
+    );
+    if polygons && primitives.len() * 3 >= processed.len() * 2 {
+        #[cfg(feature = "parallel")]
+        if threads > 1 && processed.len() >= PARALLEL_CORNERS {
+            use rayon::prelude::*;
+            pool().install(|| corners.par_extend(processed.par_iter().map(|v| setup.corner(v))));
+        }
+        if corners.is_empty() {
+            corners.extend(processed.iter().map(|v| setup.corner(v)));
+        }
+    }
     setup::prepare_all(
-        setup, processed, primitives, mode, threads, &banding, chunks,
+        setup, processed, corners, primitives, mode, threads, &banding, chunks,
     );
     if chunks.iter().all(|c| c.items.is_empty()) {
         return;

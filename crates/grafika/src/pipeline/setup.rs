@@ -220,7 +220,26 @@ impl<const N: usize> Item<N> {
     }
 }
 
+/// A processed vertex as set-up sees it: outside the clip volume, or inside it with its window
+/// position (`None` where that is not finite). Computed once per vertex for a draw whose
+/// vertices several triangles share (strips, fans, an index sequence), instead of once per
+/// triangle that has it.
+#[derive(Clone, Copy, Debug)]
+pub(super) enum Corner {
+    Outside,
+    Inside(Option<WindowVertex>),
+}
+
 impl Derived {
+    /// `v` as set-up sees it.
+    pub(super) fn corner<const N: usize>(&self, v: &ClipVertex<Attrs<N>>) -> Corner {
+        if self.volume.contains(v.position) {
+            Corner::Inside(self.to_window(v))
+        } else {
+            Corner::Outside
+        }
+    }
+
     pub(super) fn to_window<const N: usize>(
         &self,
         v: &ClipVertex<Attrs<N>>,
@@ -346,10 +365,12 @@ const MAX_CHUNKS: usize = 16;
 /// Prepares every primitive into `items`: one chunk, or with several threads and many
 /// primitives, consecutive chunks prepared in parallel — except for a stippled line strip or
 /// loop, whose stipple counter runs on from segment to segment (independent lines restart it,
-/// and without a stipple nothing reads it).
+/// and without a stipple nothing reads it). `corners` is empty or each vertex's [`Corner`].
+#[allow(clippy::too_many_arguments)]
 pub(super) fn prepare_all<const N: usize>(
     s: &Derived,
     verts: &[ClipVertex<Attrs<N>>],
+    corners: &[Corner],
     prims: &[Primitive],
     mode: Mode,
     threads: usize,
@@ -372,7 +393,7 @@ pub(super) fn prepare_all<const N: usize>(
     let state = &s.state;
     let run = |chunk: &mut Chunk<N>, p: &[Primitive]| {
         chunk.items.clear();
-        prepare(s, verts, p, &mut chunk.items);
+        prepare(s, verts, corners, p, &mut chunk.items);
         chunk.bin(state, banding);
     };
     #[cfg(feature = "parallel")]
@@ -392,9 +413,12 @@ pub(super) fn prepare_all<const N: usize>(
 /// From how many primitives preparation is split across threads.
 const PARALLEL_PRIMITIVES: usize = 2048;
 
+/// Prepares `prims` of the processed vertices `verts` into `items`; `precomputed` is empty or
+/// each vertex's [`Corner`].
 fn prepare<const N: usize>(
     s: &Derived,
     verts: &[ClipVertex<Attrs<N>>],
+    precomputed: &[Corner],
     prims: &[Primitive],
     items: &mut Vec<Item<N>>,
 ) {
@@ -422,7 +446,11 @@ fn prepare<const N: usize>(
             }
             Primitive::Triangle(v, provoking, flags) => {
                 // Most triangles need no clipping: use their vertices where they are.
-                let inside = v.iter().all(|&i| volume.contains(verts[i].position));
+                let known = (!precomputed.is_empty()).then(|| v.map(|i| precomputed[i]));
+                let inside = match known {
+                    Some(k) => k.iter().all(|c| matches!(c, Corner::Inside(_))),
+                    None => v.iter().all(|&i| volume.contains(verts[i].position)),
+                };
                 let unclipped = v.map(|i| &verts[i]);
                 let clipped: Vec<&ClipVertex<Attrs<N>>>;
                 let corners: &[&ClipVertex<Attrs<N>>] = if inside {
@@ -438,11 +466,12 @@ fn prepare<const N: usize>(
                     &clipped
                 };
                 win.clear();
-                for c in corners {
-                    match s.to_window(c) {
-                        Some(w) => win.push(w),
-                        None => break,
-                    }
+                match known {
+                    Some(k) if inside => win.extend(k.iter().map_while(|c| match c {
+                        Corner::Inside(w) => *w,
+                        Corner::Outside => None,
+                    })),
+                    _ => win.extend(corners.iter().map_while(|c| s.to_window(c))),
                 }
                 if win.len() != corners.len() {
                     continue;
