@@ -342,6 +342,7 @@ impl<S: Shade, const N: usize, const SECONDARY_COLOR: bool> Shade
         self.color_at(b, b)
     }
 
+    #[inline(always)]
     fn color_at(&self, l: [f32; 3], b: [f32; 3]) -> Rgba {
         let primary = self.inner.color_at(l, b);
         let mut cf = primary;
