@@ -138,6 +138,12 @@ fn check_ok(what: &str, out: &Output) {
     );
 }
 
+/// [`check_ok`], and the program printed exactly "ok" (a C test that checks itself).
+fn check_says_ok(what: &str, out: &Output) {
+    check_ok(what, out);
+    assert_eq!(String::from_utf8_lossy(&out.stdout), "ok\n", "{what}");
+}
+
 /// A binary PPM (P6) as a canvas.
 fn read_ppm(path: &Path) -> Canvas {
     let data = std::fs::read(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
@@ -392,8 +398,7 @@ fn binaries_built_against_debians_mesa_and_freeglut_run_on_grafika_unmodified() 
     // The binary really ran on grafika: its vendor string says so.
     let exe = build(Way::DropIn, "capi_errors", &["capi_errors.c"], ALL_LIBS);
     let out = run(&exe, &["gl"], &[]);
-    check_ok("capi_errors gl (drop-in)", &out);
-    assert_eq!(String::from_utf8_lossy(&out.stdout), "ok\n");
+    check_says_ok("capi_errors gl (drop-in)", &out);
 }
 
 /// tests/c/glut_metrics.c built the drop-in way without PIE, run on grafika.
@@ -423,23 +428,20 @@ fn osmesa_writes_each_colour_format_s_bytes_in_its_order() {
         OSMESA_LIBS,
     );
     let out = run(&exe, &[], &[]);
-    check_ok("osmesa_formats on grafika", &out);
-    assert_eq!(String::from_utf8_lossy(&out.stdout), "ok\n");
+    check_says_ok("osmesa_formats on grafika", &out);
     let mesa = Command::new(&exe)
         .args(["RGBA", "BGRA", "ARGB"])
         .env_remove("LD_LIBRARY_PATH")
         .output()
         .expect("running the program");
-    check_ok("osmesa_formats on Mesa", &mesa);
-    assert_eq!(String::from_utf8_lossy(&mesa.stdout), "ok\n");
+    check_says_ok("osmesa_formats on Mesa", &mesa);
 }
 
 #[test]
 fn invalid_use_sets_gl_errors_or_ends_as_freeglut_does() {
     let exe = build(Way::Grafika, "capi_errors", &["capi_errors.c"], ALL_LIBS);
     let out = run(&exe, &["gl"], &[]);
-    check_ok("capi_errors gl", &out);
-    assert_eq!(String::from_utf8_lossy(&out.stdout), "ok\n");
+    check_says_ok("capi_errors gl", &out);
     let frame = Way::Grafika.dir().join("capi_errors.png");
     let headless = [("GRAFIKA_OUTPUT", frame.to_str().unwrap())];
     // (case, environment, the message freeglut's would have).

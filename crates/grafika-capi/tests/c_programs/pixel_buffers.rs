@@ -14,9 +14,7 @@ fn pixel_calls_read_and_write_bound_buffers() {
         OSMESA_LIBS,
     );
     let out = run(&exe, &[], &[]);
-    check_ok("pixel_buffers", &out);
-    assert_eq!(String::from_utf8_lossy(&out.stdout), "ok\n");
+    check_says_ok("pixel_buffers", &out);
     let mesa = Command::new(&exe).output().expect("running on Mesa");
-    check_ok("pixel_buffers on Mesa", &mesa);
-    assert_eq!(String::from_utf8_lossy(&mesa.stdout), "ok\n");
+    check_says_ok("pixel_buffers on Mesa", &mesa);
 }

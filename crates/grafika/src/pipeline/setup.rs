@@ -365,12 +365,12 @@ const MAX_CHUNKS: usize = 16;
 /// Prepares every primitive into `items`: one chunk, or with several threads and many
 /// primitives, consecutive chunks prepared in parallel — except for a stippled line strip or
 /// loop, whose stipple counter runs on from segment to segment (independent lines restart it,
-/// and without a stipple nothing reads it). `corners` is empty or each vertex's [`Corner`].
+/// and without a stipple nothing reads it). `precomputed` is empty or each vertex's [`Corner`].
 #[allow(clippy::too_many_arguments)]
 pub(super) fn prepare_all<const N: usize>(
     s: &Derived,
     verts: &[ClipVertex<Attrs<N>>],
-    corners: &[Corner],
+    precomputed: &[Corner],
     prims: &[Primitive],
     mode: Mode,
     threads: usize,
@@ -393,7 +393,7 @@ pub(super) fn prepare_all<const N: usize>(
     let state = &s.state;
     let run = |chunk: &mut Chunk<N>, p: &[Primitive]| {
         chunk.items.clear();
-        prepare(s, verts, corners, p, &mut chunk.items);
+        prepare(s, verts, precomputed, p, &mut chunk.items);
         chunk.bin(state, banding);
     };
     #[cfg(feature = "parallel")]

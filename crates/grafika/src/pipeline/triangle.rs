@@ -127,6 +127,29 @@ pub(crate) fn signed_area(v: &[WindowVertex; 3]) -> f64 {
     (v[1].x - v[0].x) * (v[2].y - v[0].y) - (v[2].x - v[0].x) * (v[1].y - v[0].y)
 }
 
+/// `$body` with `$passes` bound to the depth test of `$ops` (incoming, stored), chosen once for
+/// the fragments the body makes: its own closure for GL_LESS and GL_LEQUAL, the common ones, so
+/// the comparison is inlined into the body's loop (written out once for each); the general
+/// comparison otherwise, or when `$depth` (the depth test) is off.
+macro_rules! with_depth_test {
+    ($ops:expr, $depth:expr, |$passes:ident| $body:expr) => {
+        match $ops.depth {
+            super::state::Compare::Less if $depth => {
+                let $passes = |a: f32, b: f32| a < b;
+                $body
+            }
+            super::state::Compare::LessEqual if $depth => {
+                let $passes = |a: f32, b: f32| a <= b;
+                $body
+            }
+            _ => {
+                let $passes = |a: f32, b: f32| $ops.depth.passes(a, b);
+                $body
+            }
+        }
+    };
+}
+
 /// Rasterizes one triangle into `target` (either winding).
 pub(crate) fn rasterize<S: Shade, const DEPTH: bool, const BLEND: bool>(
     v: [WindowVertex; 3],
@@ -259,59 +282,35 @@ pub(crate) fn rasterize<S: Shade, const DEPTH: bool, const BLEND: bool>(
                     color,
                     step,
                 };
-                // The depth function chosen once per span for the common ones.
-                match ops.depth {
-                    super::state::Compare::Less if DEPTH => {
-                        span.run::<DEPTH, BLEND>(ops, target, |a, b| a < b)
-                    }
-                    super::state::Compare::LessEqual if DEPTH => {
-                        span.run::<DEPTH, BLEND>(ops, target, |a, b| a <= b)
-                    }
-                    _ => span.run::<DEPTH, BLEND>(ops, target, |a, b| ops.depth.passes(a, b)),
-                }
+                with_depth_test!(ops, DEPTH, |passes| span
+                    .run::<DEPTH, BLEND>(ops, target, passes))
             } else {
                 // Each pixel's weights from its edge functions (perspective-correct where 1/w
-                // differs); the depth function chosen once per span for the common ones (the
-                // loop written out for each by the macro).
-                macro_rules! pixels {
-                    ($depth_passes:expr) => {
-                        for x in first..=last {
-                            let l = [
-                                (e[0] as f64 * inv_area) as f32,
-                                (e[1] as f64 * inv_area) as f32,
-                                (e[2] as f64 * inv_area) as f32,
-                            ];
-                            let depth = (z0 + l[1] * dz1 + l[2] * dz2).clamp(0.0, 1.0);
-                            let b = if affine {
-                                l
-                            } else {
-                                let q = [l[0] * iwf[0], l[1] * iwf[1], l[2] * iwf[2]];
-                                let s = 1.0 / (q[0] + q[1] + q[2]);
-                                [q[0] * s, q[1] * s, q[2] * s]
-                            };
-                            if target.stipple.as_ref().is_none_or(|s| s.is_set(x, y)) {
-                                let (i, color) = (target.index(x, y), shade.color_at(l, b));
-                                target.fragment_by::<DEPTH, BLEND>(
-                                    ops,
-                                    i,
-                                    depth,
-                                    color,
-                                    $depth_passes,
-                                );
-                            }
-                            for i in 0..3 {
-                                e[i] += step_x[i];
-                            }
+                // differs).
+                with_depth_test!(ops, DEPTH, |passes| {
+                    for x in first..=last {
+                        let l = [
+                            (e[0] as f64 * inv_area) as f32,
+                            (e[1] as f64 * inv_area) as f32,
+                            (e[2] as f64 * inv_area) as f32,
+                        ];
+                        let depth = (z0 + l[1] * dz1 + l[2] * dz2).clamp(0.0, 1.0);
+                        let b = if affine {
+                            l
+                        } else {
+                            let q = [l[0] * iwf[0], l[1] * iwf[1], l[2] * iwf[2]];
+                            let s = 1.0 / (q[0] + q[1] + q[2]);
+                            [q[0] * s, q[1] * s, q[2] * s]
+                        };
+                        if target.stipple.as_ref().is_none_or(|s| s.is_set(x, y)) {
+                            let (i, color) = (target.index(x, y), shade.color_at(l, b));
+                            target.fragment_by::<DEPTH, BLEND>(ops, i, depth, color, passes);
                         }
-                    };
-                }
-                match ops.depth {
-                    super::state::Compare::Less if DEPTH => pixels!(|a: f32, b: f32| a < b),
-                    super::state::Compare::LessEqual if DEPTH => {
-                        pixels!(|a: f32, b: f32| a <= b)
+                        for i in 0..3 {
+                            e[i] += step_x[i];
+                        }
                     }
-                    _ => pixels!(|a: f32, b: f32| ops.depth.passes(a, b)),
-                }
+                })
             }
         }
         for i in 0..3 {
