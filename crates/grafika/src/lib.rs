@@ -57,6 +57,7 @@ pub mod raster;
 pub mod scene;
 pub mod shadow;
 pub mod showcase;
+pub mod structure;
 pub mod text;
 pub mod texture;
 pub mod trace;

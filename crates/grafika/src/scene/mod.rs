@@ -315,68 +315,7 @@ impl Scene {
 fn flatten(objects: &[Object], m: Option<Mat4>, prefix: &str, out: &mut Vec<Surface>) {
     for (i, o) in objects.iter().enumerate() {
         let path = format!("{prefix}[{i}]");
-        let surface = |material: usize, shape: Shape| Surface {
-            name: o.name.clone(),
-            path: path.clone(),
-            material,
-            shape,
-        };
-        let point = |p: Vec3| match m {
-            Some(m) => m.transform_point(p).unwrap_or(p),
-            None => p,
-        };
         match &o.kind {
-            ObjectKind::Sphere {
-                center,
-                radius,
-                material,
-            } => out.push(surface(
-                *material,
-                Shape::Sphere {
-                    center: *center,
-                    radius: *radius,
-                    to_world: m.map(|m| (m, m.inverse().expect("checked when read"))),
-                },
-            )),
-            ObjectKind::Plane {
-                point: p,
-                normal,
-                material,
-                checker,
-            } => {
-                let (wp, wn, to_local) = match m {
-                    Some(m) => {
-                        let inv = m.inverse().expect("checked when read");
-                        let n = inv.transpose().transform_direction(*normal);
-                        (point(*p), n.normalized().unwrap_or(*normal), Some(inv))
-                    }
-                    None => (*p, *normal, None),
-                };
-                out.push(surface(
-                    *material,
-                    Shape::Plane {
-                        point: wp,
-                        normal: wn,
-                        checker: checker.map(|c| (c, to_local)),
-                    },
-                ));
-            }
-            ObjectKind::Polygon { vertices, material } => {
-                let vertices: Vec<Vec3> = vertices.iter().map(|&v| point(v)).collect();
-                let normal = newell_normal(&vertices)
-                    .normalized()
-                    .unwrap_or(crate::math::vec3(0.0, 0.0, 1.0));
-                out.push(surface(*material, Shape::Polygon { vertices, normal }));
-            }
-            ObjectKind::Mesh {
-                smooth,
-                material,
-                mesh,
-                ..
-            } => out.push(surface(
-                *material,
-                Shape::Mesh(Arc::new(mesh.to_world(m, *smooth))),
-            )),
             ObjectKind::Group { transform, objects } => {
                 let m = Some(match m {
                     Some(m) => m * *transform,
@@ -384,8 +323,78 @@ fn flatten(objects: &[Object], m: Option<Mat4>, prefix: &str, out: &mut Vec<Surf
                 });
                 flatten(objects, m, &format!("{path}.objects"), out);
             }
+            kind => {
+                if let Some((material, shape)) = shape_of(kind, m) {
+                    out.push(Surface {
+                        name: o.name.clone(),
+                        path,
+                        material,
+                        shape,
+                    });
+                }
+            }
         }
     }
+}
+
+/// The material and world-space shape of an object that is not a group, mapped into the world
+/// by `m` (`None`: the identity); `None` for a group.
+pub(crate) fn shape_of(kind: &ObjectKind, m: Option<Mat4>) -> Option<(usize, Shape)> {
+    let point = |p: Vec3| match m {
+        Some(m) => m.transform_point(p).unwrap_or(p),
+        None => p,
+    };
+    Some(match kind {
+        ObjectKind::Sphere {
+            center,
+            radius,
+            material,
+        } => (
+            *material,
+            Shape::Sphere {
+                center: *center,
+                radius: *radius,
+                to_world: m.map(|m| (m, m.inverse().expect("checked when read"))),
+            },
+        ),
+        ObjectKind::Plane {
+            point: p,
+            normal,
+            material,
+            checker,
+        } => {
+            let (wp, wn, to_local) = match m {
+                Some(m) => {
+                    let inv = m.inverse().expect("checked when read");
+                    let n = inv.transpose().transform_direction(*normal);
+                    (point(*p), n.normalized().unwrap_or(*normal), Some(inv))
+                }
+                None => (*p, *normal, None),
+            };
+            (
+                *material,
+                Shape::Plane {
+                    point: wp,
+                    normal: wn,
+                    checker: checker.map(|c| (c, to_local)),
+                },
+            )
+        }
+        ObjectKind::Polygon { vertices, material } => {
+            let vertices: Vec<Vec3> = vertices.iter().map(|&v| point(v)).collect();
+            let normal = newell_normal(&vertices)
+                .normalized()
+                .unwrap_or(crate::math::vec3(0.0, 0.0, 1.0));
+            (*material, Shape::Polygon { vertices, normal })
+        }
+        ObjectKind::Mesh {
+            smooth,
+            material,
+            mesh,
+            ..
+        } => (*material, Shape::Mesh(Arc::new(mesh.to_world(m, *smooth)))),
+        ObjectKind::Group { .. } => return None,
+    })
 }
 
 /// Newell's normal of a polygon: its length is twice the polygon's area.
