@@ -122,6 +122,23 @@ enum Command {
         #[arg(long)]
         threads: Option<usize>,
     },
+    /// Open a scene in the interactive viewer: a window at the scene's image size (headless
+    /// with GRAFIKA_OUTPUT=out.png: the last frame written there). Left drag orbits, middle or
+    /// right drag pans, the wheel zooms, a click picks (its name and structure path printed);
+    /// keys 1-7 z-buffer, depth-sort, bsp, warnock, scanline, ray-cast, ray-trace, 8-0 roberts,
+    /// appel, haloed, F1-F6 shadows none, projected, scanline, two-pass, volumes, map; arrows
+    /// and Page Up/Down move the picked object, s saves, p writes a screenshot, q or Esc exits.
+    View {
+        /// The scene file.
+        scene: PathBuf,
+        /// Scripted events, one a line: click X Y, drag X0 Y0 X1 Y1, pan X0 Y0 X1 Y1,
+        /// wheel N, key NAME (window pixels from the top left).
+        #[arg(long)]
+        events: Option<PathBuf>,
+        /// Where `s` saves the scene (default: the scene file itself).
+        #[arg(long)]
+        save: Option<PathBuf>,
+    },
     /// Plot y = f(x, z) with the horizon-line algorithm (slides 295–305) as PNG and/or SVG.
     Plot {
         /// The function, an expression in x and z: numbers, + - * / ^, parentheses, unary minus,
@@ -355,6 +372,11 @@ fn main() -> ExitCode {
             )
         }
         Some(Command::Scene { name, json, n }) => example_scene(&name, &json, n),
+        Some(Command::View {
+            scene,
+            events,
+            save,
+        }) => view(&scene, events.as_deref(), save),
         Some(Command::Povray {
             scene,
             pov,
@@ -509,6 +531,26 @@ fn render(
     }
     println!("wrote {} ({w} x {h}, {})", png.display(), visible.name());
     Ok(())
+}
+
+fn view(
+    scene: &std::path::Path,
+    events: Option<&std::path::Path>,
+    save: Option<PathBuf>,
+) -> Result<(), String> {
+    let viewer = grafika::viewer::Viewer::load(scene, save.unwrap_or_else(|| scene.into()))
+        .map_err(|e| e.to_string())?;
+    let events = match events {
+        Some(path) => {
+            let text =
+                std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+            let (w, h) = viewer.size();
+            grafika::viewer::parse_events(&text, &path.display().to_string(), w, h)
+                .map_err(|e| e.to_string())?
+        }
+        None => Vec::new(),
+    };
+    grafika::viewer::run(viewer, events).map_err(|e| e.to_string())
 }
 
 fn example_scene(name: &str, json: &std::path::Path, n: Option<usize>) -> Result<(), String> {

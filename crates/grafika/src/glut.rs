@@ -81,6 +81,61 @@ type MouseCallback = Box<dyn FnMut(&mut Glut, i32, i32, i32, i32)>;
 type MotionCallback = Box<dyn FnMut(&mut Glut, i32, i32)>;
 type TimerCallback = Box<dyn FnMut(&mut Glut, i32)>;
 
+/// An input event as the window system delivers it, with the pointer position in window
+/// pixels from the top left: what [`Glut::deliver`] hands to the program's callbacks (a
+/// scripted run, such as `grafika view --events`, is a list of them).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Event {
+    /// An ASCII key went down: glutKeyboardFunc's callback.
+    Key {
+        /// The character.
+        key: u8,
+        /// Pointer x.
+        x: i32,
+        /// Pointer y.
+        y: i32,
+    },
+    /// A special key (GLUT_KEY_LEFT …) went down: glutSpecialFunc's callback.
+    Special {
+        /// The GLUT_KEY_* code.
+        key: i32,
+        /// Pointer x.
+        x: i32,
+        /// Pointer y.
+        y: i32,
+    },
+    /// A mouse button went down or up: glutMouseFunc's callback.
+    Mouse {
+        /// GLUT_LEFT_BUTTON, GLUT_MIDDLE_BUTTON or GLUT_RIGHT_BUTTON.
+        button: i32,
+        /// GLUT_DOWN or GLUT_UP.
+        state: i32,
+        /// Pointer x.
+        x: i32,
+        /// Pointer y.
+        y: i32,
+    },
+    /// The pointer moved, with a button down (glutMotionFunc) or not (glutPassiveMotionFunc).
+    Motion {
+        /// Whether a button is down.
+        dragging: bool,
+        /// Pointer x.
+        x: i32,
+        /// Pointer y.
+        y: i32,
+    },
+    /// The wheel turned one step (+1 away from the user): glutMouseWheelFunc's callback, or
+    /// buttons 3 and 4 as freeglut reports them without one.
+    Wheel {
+        /// +1 or −1.
+        direction: i32,
+        /// Pointer x.
+        x: i32,
+        /// Pointer y.
+        y: i32,
+    },
+}
+
 /// Where frames go when running headless.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Headless {
@@ -278,7 +333,6 @@ impl Glut {
     }
 
     /// An ASCII key went down at (x, y).
-    #[cfg_attr(not(feature = "window"), allow(dead_code))] // events come from a window
     pub(crate) fn key_down(&mut self, key: u8, x: i32, y: i32) {
         if let Some(mut f) = self.keyboard.take() {
             f(self, key, x, y);
@@ -287,7 +341,6 @@ impl Glut {
     }
 
     /// A special key went down at (x, y).
-    #[cfg_attr(not(feature = "window"), allow(dead_code))] // events come from a window
     pub(crate) fn special_down(&mut self, key: i32, x: i32, y: i32) {
         if let Some(mut f) = self.special.take() {
             f(self, key, x, y);
@@ -296,7 +349,6 @@ impl Glut {
     }
 
     /// A mouse button changed at (x, y).
-    #[cfg_attr(not(feature = "window"), allow(dead_code))] // events come from a window
     pub(crate) fn mouse_button(&mut self, button: i32, state: i32, x: i32, y: i32) {
         // A button with a menu attached belongs to the menu (GLUT 3 §6.7).
         if self.menus.attached(button).is_some() {
@@ -309,7 +361,6 @@ impl Glut {
     }
 
     /// The mouse moved to (x, y), with a button down or not.
-    #[cfg_attr(not(feature = "window"), allow(dead_code))] // events come from a window
     pub(crate) fn mouse_moved(&mut self, dragging: bool, x: i32, y: i32) {
         let slot = if dragging {
             &mut self.motion
@@ -325,6 +376,29 @@ impl Glut {
             };
             slot.get_or_insert(f);
         }
+    }
+
+    /// Hands `e` to the callback registered for it, as if the window system had delivered it
+    /// (a redisplay it asks for runs in the next turn of the loop).
+    pub fn deliver(&mut self, e: Event) {
+        match e {
+            Event::Key { key, x, y } => self.key_down(key, x, y),
+            Event::Special { key, x, y } => self.special_down(key, x, y),
+            Event::Mouse {
+                button,
+                state,
+                x,
+                y,
+            } => self.mouse_button(button, state, x, y),
+            Event::Motion { dragging, x, y } => self.mouse_moved(dragging, x, y),
+            Event::Wheel { direction, x, y } => self.wheel(direction, x, y),
+        }
+    }
+
+    /// Runs the main loop in memory until nothing is left to do (no redisplay pending, no
+    /// timer, no idle callback) or glutLeaveMainLoop, and returns the window's picture then.
+    pub fn settle(&mut self) -> crate::Canvas {
+        self.render_frame(u64::MAX)
     }
 
     /// Whether a display callback is registered (glutMainLoop needs one).

@@ -63,6 +63,7 @@ pub mod texture;
 pub mod trace;
 pub mod transform;
 pub mod view;
+pub mod viewer;
 pub mod visible;
 
 pub use canvas::{Canvas, Pixel, Span};

@@ -151,26 +151,22 @@ impl Glut {
     }
 
     /// An ASCII key went up at (x, y).
-    #[cfg_attr(not(feature = "window"), allow(dead_code))] // events come from a window
     pub(crate) fn key_up(&mut self, key: u8, x: i32, y: i32) {
         deliver!(self, keyboard_up, key, x, y);
     }
 
     /// A special key went up at (x, y).
-    #[cfg_attr(not(feature = "window"), allow(dead_code))] // events come from a window
     pub(crate) fn special_up(&mut self, key: i32, x: i32, y: i32) {
         deliver!(self, special_up, key, x, y);
     }
 
     /// The pointer entered (or left) the window.
-    #[cfg_attr(not(feature = "window"), allow(dead_code))] // events come from a window
     pub(crate) fn entered(&mut self, inside: bool) {
         deliver!(self, entry, if inside { GLUT_ENTERED } else { GLUT_LEFT });
     }
 
     /// The wheel turned by `direction` (±1) at (x, y): to glutMouseWheelFunc's callback, else
     /// as a press and release of button 3 (up) or 4 (down), as freeglut does.
-    #[cfg_attr(not(feature = "window"), allow(dead_code))] // events come from a window
     pub(crate) fn wheel(&mut self, direction: i32, x: i32, y: i32) {
         if self.ext.mouse_wheel.is_some() {
             deliver!(self, mouse_wheel, 0, direction, x, y);

@@ -54,8 +54,14 @@ impl Drop for XServer {
     }
 }
 
-/// An X server on a free display number, accepting connections, and that number.
+/// An X server on a free display number, accepting connections, and that number (a screen
+/// of 640 × 480).
 pub fn xvfb() -> (XServer, String) {
+    xvfb_of("640x480x24")
+}
+
+/// [`xvfb`] with the screen `screen` (WIDTHxHEIGHTxDEPTH).
+pub fn xvfb_of(screen: &str) -> (XServer, String) {
     for n in 90..190 {
         if Path::new(&format!("/tmp/.X{n}-lock")).exists() {
             continue;
@@ -68,7 +74,7 @@ pub fn xvfb() -> (XServer, String) {
                 &format!(":{n}"),
                 "-screen",
                 "0",
-                "640x480x24",
+                screen,
                 "-nolisten",
                 "tcp",
                 // Without it the server resets when its last client leaves — right after the

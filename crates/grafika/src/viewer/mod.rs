@@ -1,0 +1,907 @@
+//! The interactive scene viewer (`grafika view SCENE.json`): the course's interactive graphics
+//! system (slides 20–24) — a user model ([`crate::structure`]) shown by every renderer, an
+//! event loop (GLUT's, [`crate::glut`]) in which the user looks around, selects and edits, and a
+//! picture that refreshes by itself when the model changes.
+//!
+//! The window opens at the scene's image size, from the scene's camera. The mouse: a left drag
+//! orbits the camera about the point looked at, a middle (or right) drag pans, the wheel zooms;
+//! a left click (press and release within [`CLICK_SLOP`] pixels) picks the nearest object by the
+//! ray through the pixel, outlines it and prints its name and structure path on stdout. Keys
+//! ([`KEYS`]): `1`–`7` the visible-surface algorithms and the ray tracer, `8`–`0` the hidden-line
+//! drawings, F1–F6 the shadow methods (with the current visible-surface algorithm), the arrow keys
+//! (and Page Up/Down, towards and away) move the picked object by [`STEP_PIXELS`] pixels at its
+//! depth, `s` saves the scene, `p` writes a screenshot PNG, `q` or ESC exits. The bottom
+//! [`STATUS_HEIGHT`] rows are the status line: the renderer, its frame time and counters, the
+//! picked object. The ray tracer refines progressively: a picture traced at 1/[`COARSE`] of the
+//! size (each sample a block) comes first, the full one right after.
+//!
+//! Headless (`GRAFIKA_OUTPUT=out.png`), the same program runs without a window: the events of
+//! `--events FILE` ([`parse_events`]) go through the same GLUT callbacks, each followed by the
+//! redisplays it causes, and the last frame is written — the picture the window would show.
+
+use std::cell::RefCell;
+use std::path::{Path, PathBuf};
+use std::rc::Rc;
+
+use crate::canvas::Canvas;
+use crate::color::Rgba8;
+use crate::error::{Error, Result};
+use crate::glut::{self, Event, Glut};
+use crate::math::Vec3;
+use crate::scene::Scene;
+use crate::structure::{pick, PickPath, StructureId, Structures};
+use crate::{hidden, shadow, visible};
+
+#[cfg(test)]
+mod tests;
+
+/// The status line's height in pixels (the bottom rows of the window).
+pub const STATUS_HEIGHT: u32 = 18;
+/// How far an arrow key moves the picked object, in pixels at its depth.
+pub const STEP_PIXELS: f64 = 16.0;
+/// A press and release closer than this (pixels, each axis) is a click, not a drag.
+pub const CLICK_SLOP: i32 = 3;
+/// The ray tracer's first picture is traced at 1/COARSE of the width and height.
+pub const COARSE: u32 = 8;
+/// Degrees the camera orbits per pixel dragged.
+pub const ORBIT_DEGREES_PER_PIXEL: f64 = 0.5;
+
+/// The renderer keys: key, what it shows.
+pub const KEYS: [(&str, &str); 17] = [
+    ("1", "z-buffer"),
+    ("2", "depth-sort"),
+    ("3", "bsp"),
+    ("4", "warnock"),
+    ("5", "scanline"),
+    ("6", "ray-cast"),
+    ("7", "ray-trace"),
+    ("8", "roberts"),
+    ("9", "appel"),
+    ("0", "haloed"),
+    ("F1", "shadows: none"),
+    ("F2", "shadows: projected"),
+    ("F3", "shadows: scanline"),
+    ("F4", "shadows: two-pass"),
+    ("F5", "shadows: volumes"),
+    ("F6", "shadows: map"),
+    ("arrows, Page Up/Down", "move the picked object"),
+];
+
+/// What draws the picture.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Renderer {
+    /// A visible-surface algorithm, with shadows by a method (`None`: none).
+    Surfaces(visible::Algorithm, Option<shadow::Method>),
+    /// The ray tracer.
+    RayTrace,
+    /// A hidden-line drawing.
+    Lines(hidden::Algorithm),
+}
+
+impl Renderer {
+    /// The name on the status line: the command line's (`z-buffer`, `ray-trace`, `roberts`,
+    /// `z-buffer + map shadows`).
+    pub fn name(&self) -> String {
+        match self {
+            Renderer::Surfaces(a, None) => a.name().to_string(),
+            Renderer::Surfaces(a, Some(m)) => format!("{} + {} shadows", a.name(), m.name()),
+            Renderer::RayTrace => "ray-trace".into(),
+            Renderer::Lines(a) => a.name().to_string(),
+        }
+    }
+}
+
+/// A rendered frame: the picture (without the status line) and what the status line says.
+#[derive(Clone, Debug)]
+pub struct Frame {
+    /// The picture, the picked object outlined.
+    pub image: Canvas,
+    /// The status line's text.
+    pub status: String,
+    /// Whether it is the ray tracer's coarse first picture.
+    pub coarse: bool,
+}
+
+/// A drag in progress.
+#[derive(Clone, Copy, Debug)]
+struct Drag {
+    button: i32,
+    start: (i32, i32),
+    last: (i32, i32),
+    moved: bool,
+}
+
+/// The viewer's state: the scene's settings, its objects as structures, the renderer, the
+/// picked object and the last frame.
+pub struct Viewer {
+    /// The scene without its objects (camera, lights, materials, settings).
+    shell: Scene,
+    structures: Structures,
+    root: StructureId,
+    renderer: Renderer,
+    picked: Option<(PickPath, f64)>,
+    save_to: PathBuf,
+    screenshots: u32,
+    screenshot_stem: String,
+    frame: Option<Frame>,
+    drag: Option<Drag>,
+    /// The window size.
+    size: (u32, u32),
+}
+
+fn invalid(what: &'static str, detail: String) -> Error {
+    Error::Invalid { what, detail }
+}
+
+impl Viewer {
+    /// The viewer of the scene file `path`; `s` saves to `save_to`.
+    pub fn load(path: &Path, save_to: PathBuf) -> Result<Viewer> {
+        let scene = Scene::load(path)?;
+        let stem = path
+            .file_stem()
+            .map(|s| s.to_string_lossy().into_owned())
+            .unwrap_or_else(|| "scene".into());
+        Ok(Viewer::new(scene, save_to, stem))
+    }
+
+    /// The viewer of `scene`; `s` saves to `save_to`, `p` writes `STEM-N.png`.
+    pub fn new(mut scene: Scene, save_to: PathBuf, stem: String) -> Viewer {
+        let mut structures = Structures::new();
+        let objects = std::mem::take(&mut scene.objects);
+        let root = structures.from_scene(&objects);
+        let size = (scene.image.width, scene.image.height);
+        Viewer {
+            shell: scene,
+            structures,
+            root,
+            renderer: Renderer::Surfaces(visible::Algorithm::ZBuffer, None),
+            picked: None,
+            save_to,
+            screenshots: 0,
+            screenshot_stem: stem,
+            frame: None,
+            drag: None,
+            size,
+        }
+    }
+
+    /// The window size (the scene's image size until the window is resized).
+    pub fn size(&self) -> (u32, u32) {
+        self.size
+    }
+
+    /// The renderer now.
+    pub fn renderer(&self) -> Renderer {
+        self.renderer
+    }
+
+    /// The picked object's path.
+    pub fn picked(&self) -> Option<&PickPath> {
+        self.picked.as_ref().map(|p| &p.0)
+    }
+
+    /// The structures (the model being edited).
+    pub fn structures(&self) -> &Structures {
+        &self.structures
+    }
+
+    /// The scene as it is now: the settings and camera with the structures' objects.
+    pub fn scene(&self) -> Scene {
+        Scene {
+            objects: self.structures.to_objects(self.root),
+            ..self.shell.clone()
+        }
+    }
+
+    /// The picture changed: the next display renders again.
+    fn changed(&mut self) {
+        self.frame = None;
+    }
+
+    /// Switches the renderer.
+    pub fn set_renderer(&mut self, r: Renderer) {
+        if r != self.renderer {
+            self.renderer = r;
+            self.changed();
+        }
+    }
+
+    /// The frame for the window's size (rendered if anything changed since the last one);
+    /// `coarse_first`: the ray tracer's coarse picture when there is no frame yet.
+    pub fn frame(&mut self, coarse_first: bool) -> Result<&Frame> {
+        let stale = match &self.frame {
+            None => true,
+            Some(f) => f.coarse && !coarse_first,
+        };
+        if stale {
+            let frame = match self.render(coarse_first && self.renderer == Renderer::RayTrace) {
+                Ok(f) => f,
+                // A renderer that cannot draw this scene (hidden lines of a sphere) says so on
+                // the status line; the viewer goes on.
+                Err(e) => Frame {
+                    image: Canvas::filled(
+                        self.size.0,
+                        self.size.1,
+                        crate::scene::shade::to_rgba8(self.shell.render.background),
+                    )?,
+                    status: format!("{}: {e}", self.renderer.name()),
+                    coarse: false,
+                },
+            };
+            self.frame = Some(frame);
+        }
+        Ok(self.frame.as_ref().expect("just rendered"))
+    }
+
+    /// Renders a frame.
+    fn render(&mut self, coarse: bool) -> Result<Frame> {
+        let (w, h) = self.size;
+        let start = std::time::Instant::now();
+        let t = self.structures.traverse();
+        let derived = t.derived;
+        let (mut image, counters, visibility) = match self.renderer {
+            Renderer::Surfaces(a, method) => {
+                let mut stats = visible::Stats::default();
+                let vis = visible::visibility(&self.shell, &t.surfaces, a, w, h, &mut stats)?;
+                let image = match method {
+                    None => visible::shade(&self.shell, &t.surfaces, &vis)?,
+                    Some(m) => {
+                        let options = shadow::Options::default();
+                        let mask =
+                            shadow::mask(&self.shell, &t.surfaces, &vis, m, &options, &mut stats)?;
+                        visible::shade_with(&self.shell, &t.surfaces, &vis, |i, j, l| {
+                            f64::from(mask.at(i, j, l))
+                        })?
+                    }
+                };
+                let counters = stats.to_string().lines().next().unwrap_or("").to_string();
+                (image, counters, Some(vis))
+            }
+            Renderer::RayTrace => {
+                let scene = self.scene();
+                let k = if coarse { COARSE } else { 1 };
+                let (cw, ch) = (w.div_ceil(k).max(1), h.div_ceil(k).max(1));
+                let r = crate::trace::render(
+                    &scene,
+                    cw,
+                    ch,
+                    &crate::trace::Options::default(),
+                    crate::visible::NO_PROGRESS,
+                )?;
+                let image = if k == 1 {
+                    r.image
+                } else {
+                    blocks(&r.image, k, w, h)?
+                };
+                let what = if coarse { "coarse, " } else { "" };
+                (image, format!("{what}{} rays", r.counts.total()), None)
+            }
+            Renderer::Lines(a) => {
+                let scene = self.scene();
+                let r = hidden::lines(&scene, a, w, h, 4.0)?;
+                let image = r
+                    .drawing(hidden::Hidden::None)
+                    .to_canvas(&crate::drawing::Pen::default())?;
+                (image, format!("{} pieces", r.pieces.len()), None)
+            }
+        };
+        let ms = start.elapsed().as_secs_f64() * 1e3;
+        if let Some((path, _)) = &self.picked {
+            if let Some(k) = t.paths.iter().position(|p| p.target() == path.target()) {
+                let vis = match visibility {
+                    Some(v) => v,
+                    None => {
+                        let mut stats = visible::Stats::default();
+                        visible::visibility(
+                            &self.shell,
+                            &t.surfaces,
+                            visible::Algorithm::ZBuffer,
+                            w,
+                            h,
+                            &mut stats,
+                        )?
+                    }
+                };
+                outline(&mut image, &vis, k as u32);
+            }
+        }
+        let picked = match &self.picked {
+            Some((p, _)) => format!(" | picked {}", p.display_name()),
+            None => String::new(),
+        };
+        Ok(Frame {
+            image,
+            status: format!(
+                "{} | {ms:.1} ms | {counters} | {derived} derived{picked}",
+                self.renderer.name()
+            ),
+            coarse,
+        })
+    }
+
+    /// The camera's frame for the window.
+    fn view(&self) -> crate::scene::camera::View {
+        self.shell.camera.view(self.size.0, self.size.1)
+    }
+
+    /// A click at window pixel (x, y): picks the nearest object, or nothing. Returns the line
+    /// printed on stdout.
+    pub fn click(&mut self, x: i32, y: i32) -> String {
+        let t = self.structures.traverse();
+        let ray = self.view().ray_at(f64::from(x) + 0.5, f64::from(y) + 0.5);
+        let line = match pick(&t.surfaces, &ray) {
+            Some((k, dist)) => {
+                let path = t.paths[k].clone();
+                let line = format!("picked {}: {path}", path.display_name());
+                let depth = ray.dir.dot(self.view().f) * dist;
+                self.picked = Some((path, depth));
+                line
+            }
+            None => {
+                self.picked = None;
+                format!("picked nothing at ({x}, {y})")
+            }
+        };
+        self.changed();
+        line
+    }
+
+    /// Moves the picked object by `(right, up, forward)` steps of [`STEP_PIXELS`] pixels at its
+    /// depth; nothing without a picked object.
+    pub fn move_picked(&mut self, steps: (f64, f64, f64)) -> Result<()> {
+        let Some((path, depth)) = self.picked.clone() else {
+            return Ok(());
+        };
+        let view = self.view();
+        let per_pixel = if view.perspective {
+            2.0 * view.sy * depth.max(1e-9) / f64::from(self.size.1)
+        } else {
+            2.0 * view.sy / f64::from(self.size.1)
+        };
+        let s = STEP_PIXELS * per_pixel;
+        let d = view.r * (steps.0 * s) + view.u * (steps.1 * s) + view.f * (steps.2 * s);
+        let (structure, element) = path.target();
+        let to_world = self.structures.transform_at(&path);
+        let now = self.structures.translate(structure, element, to_world, d)?;
+        let mut path = path;
+        if let Some(last) = path.levels.last_mut() {
+            last.element = now;
+        }
+        self.picked = Some((path, depth + steps.2 * s));
+        self.changed();
+        Ok(())
+    }
+
+    /// Orbits the camera about the point looked at: `dx` pixels about the up direction, `dy`
+    /// about the right one.
+    pub fn orbit(&mut self, dx: i32, dy: i32) {
+        let c = &mut self.shell.camera;
+        let v = c.view(self.size.0, self.size.1);
+        let offset = c.eye - c.look_at;
+        let yaw = rotate(
+            offset,
+            c.up.normalized().unwrap_or(v.u),
+            -f64::from(dx) * ORBIT_DEGREES_PER_PIXEL,
+        );
+        let right = v.r;
+        let pitched = rotate(yaw, right, -f64::from(dy) * ORBIT_DEGREES_PER_PIXEL);
+        // Not over the pole: the view direction stays away from up.
+        let up = c.up.normalized().unwrap_or(v.u);
+        let next = if pitched
+            .normalized()
+            .is_some_and(|p| p.dot(up).abs() < 0.995)
+        {
+            pitched
+        } else {
+            yaw
+        };
+        c.eye = c.look_at + next;
+        self.changed();
+    }
+
+    /// Moves the camera and the point looked at by (−dx, dy) pixels at the look-at distance.
+    pub fn pan(&mut self, dx: i32, dy: i32) {
+        let v = self.view();
+        let c = &mut self.shell.camera;
+        let dist = (c.look_at - c.eye).length();
+        let per_pixel = if v.perspective {
+            2.0 * v.sy * dist / f64::from(self.size.1)
+        } else {
+            2.0 * v.sy / f64::from(self.size.1)
+        };
+        let d = v.r * (-f64::from(dx) * per_pixel) + v.u * (f64::from(dy) * per_pixel);
+        c.eye = c.eye + d;
+        c.look_at = c.look_at + d;
+        self.changed();
+    }
+
+    /// Zooms: the eye 10 % closer to the point looked at per step (`steps` < 0: farther); an
+    /// orthographic view's height shrinks instead.
+    pub fn zoom(&mut self, steps: i32) {
+        let f = 0.9f64.powi(steps.clamp(-50, 50));
+        let c = &mut self.shell.camera;
+        match &mut c.projection {
+            crate::scene::camera::Projection::Orthographic { height } => *height *= f,
+            crate::scene::camera::Projection::Perspective { .. } => {
+                c.eye = c.look_at + (c.eye - c.look_at) * f;
+            }
+        }
+        self.changed();
+    }
+
+    /// Saves the scene (objects, camera and settings) as `grafika-scene/1` JSON.
+    pub fn save(&self) -> Result<String> {
+        std::fs::write(&self.save_to, self.scene().to_json()).map_err(|source| Error::Io {
+            path: self.save_to.clone(),
+            source,
+        })?;
+        Ok(format!("saved {}", self.save_to.display()))
+    }
+
+    /// The next screenshot's path: `STEM-N.png` in the current folder.
+    fn next_screenshot(&mut self) -> PathBuf {
+        self.screenshots += 1;
+        PathBuf::from(format!("{}-{}.png", self.screenshot_stem, self.screenshots))
+    }
+
+    /// A mouse button event; returns what to print.
+    fn mouse(&mut self, button: i32, state: i32, x: i32, y: i32) -> Option<String> {
+        match (button, state) {
+            (3, glut::GLUT_DOWN) => {
+                self.zoom(1);
+                None
+            }
+            (4, glut::GLUT_DOWN) => {
+                self.zoom(-1);
+                None
+            }
+            (b, glut::GLUT_DOWN) if b <= glut::GLUT_RIGHT_BUTTON => {
+                self.drag = Some(Drag {
+                    button: b,
+                    start: (x, y),
+                    last: (x, y),
+                    moved: false,
+                });
+                None
+            }
+            (b, glut::GLUT_UP) => {
+                let d = self.drag.take()?;
+                (d.button == b && b == glut::GLUT_LEFT_BUTTON && !d.moved).then(|| self.click(x, y))
+            }
+            _ => None,
+        }
+    }
+
+    /// The pointer moved with a button down.
+    fn motion(&mut self, x: i32, y: i32) {
+        let Some(mut d) = self.drag else { return };
+        if !d.moved && (x - d.start.0).abs() <= CLICK_SLOP && (y - d.start.1).abs() <= CLICK_SLOP {
+            return;
+        }
+        d.moved = true;
+        let (dx, dy) = (x - d.last.0, y - d.last.1);
+        d.last = (x, y);
+        self.drag = Some(d);
+        if d.button == glut::GLUT_LEFT_BUTTON {
+            self.orbit(dx, dy);
+        } else {
+            self.pan(dx, dy);
+        }
+    }
+
+    /// A key: what it does, and what to print.
+    fn key(&mut self, key: u8) -> Result<(bool, Option<String>)> {
+        use visible::Algorithm as A;
+        let surfaces = |v: &Viewer, a: A| match v.renderer {
+            Renderer::Surfaces(_, m) => Renderer::Surfaces(a, m),
+            _ => Renderer::Surfaces(a, None),
+        };
+        let r = match key {
+            b'1' => surfaces(self, A::ZBuffer),
+            b'2' => surfaces(self, A::DepthSort),
+            b'3' => surfaces(self, A::Bsp),
+            b'4' => surfaces(self, A::Warnock),
+            b'5' => surfaces(self, A::Scanline),
+            b'6' => surfaces(self, A::RayCast),
+            b'7' => Renderer::RayTrace,
+            b'8' => Renderer::Lines(hidden::Algorithm::Roberts),
+            b'9' => Renderer::Lines(hidden::Algorithm::Appel),
+            b'0' => Renderer::Lines(hidden::Algorithm::Haloed),
+            b's' => return Ok((false, Some(self.save()?))),
+            b'q' | 27 => return Ok((true, None)),
+            _ => return Ok((false, None)),
+        };
+        self.set_renderer(r);
+        Ok((false, None))
+    }
+
+    /// A special key.
+    fn special(&mut self, key: i32) -> Result<()> {
+        let algorithm = match self.renderer {
+            Renderer::Surfaces(a, _) => a,
+            _ => visible::Algorithm::ZBuffer,
+        };
+        let method = |m: shadow::Method| {
+            Renderer::Surfaces(algorithm, (m != shadow::Method::None).then_some(m))
+        };
+        match key {
+            glut::GLUT_KEY_LEFT => self.move_picked((-1.0, 0.0, 0.0))?,
+            glut::GLUT_KEY_RIGHT => self.move_picked((1.0, 0.0, 0.0))?,
+            glut::GLUT_KEY_UP => self.move_picked((0.0, 1.0, 0.0))?,
+            glut::GLUT_KEY_DOWN => self.move_picked((0.0, -1.0, 0.0))?,
+            glut::GLUT_KEY_PAGE_UP => self.move_picked((0.0, 0.0, 1.0))?,
+            glut::GLUT_KEY_PAGE_DOWN => self.move_picked((0.0, 0.0, -1.0))?,
+            k @ glut::GLUT_KEY_F1..=glut::GLUT_KEY_F6 => self.set_renderer(method(
+                shadow::Method::ALL[(k - glut::GLUT_KEY_F1) as usize],
+            )),
+            _ => {}
+        }
+        Ok(())
+    }
+}
+
+/// `v` turned by `degrees` about the unit `axis` (Rodrigues).
+fn rotate(v: Vec3, axis: Vec3, degrees: f64) -> Vec3 {
+    let (s, c) = degrees.to_radians().sin_cos();
+    v * c + axis.cross(v) * s + axis * (axis.dot(v) * (1.0 - c))
+}
+
+/// A `w` × `h` picture of `small`'s pixels as `k` × `k` blocks (the top-left block is pixel
+/// (0, 0) of both; rows bottom first, as canvases are).
+fn blocks(small: &Canvas, k: u32, w: u32, h: u32) -> Result<Canvas> {
+    let mut out = Canvas::new(w, h)?;
+    let sh = small.height();
+    for y in 0..h {
+        let from_top = (h - 1 - y) / k;
+        let sy = sh - 1 - from_top.min(sh - 1);
+        for x in 0..w {
+            let c = small.get((x / k) as i32, sy as i32).unwrap_or(Rgba8::BLACK);
+            out.set(x as i32, y as i32, c);
+        }
+    }
+    Ok(out)
+}
+
+/// The outline colour of the picked object.
+pub const OUTLINE: Rgba8 = Rgba8 {
+    r: 255,
+    g: 200,
+    b: 0,
+    a: 255,
+};
+
+/// Paints [`OUTLINE`] on the pixels of surface `k` that have a pixel of something else (or of
+/// nothing) beside them.
+fn outline(image: &mut Canvas, vis: &visible::Visibility, k: u32) {
+    let (w, h) = (vis.width as i32, vis.height as i32);
+    let is = |i: i32, j: i32| {
+        (0..w).contains(&i)
+            && (0..h).contains(&j)
+            && vis
+                .at(i as u32, j as u32)
+                .is_some_and(|hit| hit.surface == k)
+    };
+    for j in 0..h {
+        for i in 0..w {
+            if is(i, j) && !(is(i - 1, j) && is(i + 1, j) && is(i, j - 1) && is(i, j + 1)) {
+                image.set(i, h - 1 - j, OUTLINE);
+            }
+        }
+    }
+}
+
+/// The events of an events file: one a line — `click X Y`, `drag X0 Y0 X1 Y1` (left button:
+/// orbit), `pan X0 Y0 X1 Y1` (middle button), `wheel N` (N steps, negative away), `key NAME`
+/// (a character, or Left, Right, Up, Down, PageUp, PageDown, Home, End, Escape, Space, F1–F12);
+/// blank lines and `#` comments are skipped. Positions are window pixels from the top left and
+/// must lie in the `width × height` window. An unreadable line is an error naming it.
+pub fn parse_events(text: &str, source: &str, width: u32, height: u32) -> Result<Vec<Event>> {
+    let mut out = Vec::new();
+    for (n, line) in text.lines().enumerate() {
+        let line = line.split('#').next().unwrap_or("").trim();
+        if line.is_empty() {
+            continue;
+        }
+        let bad = |why: &str| {
+            invalid(
+                "events",
+                format!("{source}:{}: {why}: \"{line}\" (one of: click X Y, drag X0 Y0 X1 Y1, pan X0 Y0 X1 Y1, wheel N, key NAME)", n + 1),
+            )
+        };
+        let words: Vec<&str> = line.split_whitespace().collect();
+        let numbers = |k: usize| -> Result<Vec<i32>> {
+            if words.len() != k + 1 {
+                return Err(bad(&format!("{} takes {k} numbers", words[0])));
+            }
+            words[1..]
+                .iter()
+                .map(|w| {
+                    w.parse::<i32>()
+                        .map_err(|_| bad(&format!("\"{w}\" is not a whole number")))
+                })
+                .collect()
+        };
+        let inside = |x: i32, y: i32| -> Result<()> {
+            if x < 0 || y < 0 || x >= width as i32 || y >= height as i32 {
+                return Err(bad(&format!(
+                    "({x}, {y}) is outside the {width} × {height} window"
+                )));
+            }
+            Ok(())
+        };
+        let button = |b: i32, state: i32, x: i32, y: i32| Event::Mouse {
+            button: b,
+            state,
+            x,
+            y,
+        };
+        match words[0] {
+            "click" => {
+                let p = numbers(2)?;
+                inside(p[0], p[1])?;
+                out.push(button(glut::GLUT_LEFT_BUTTON, glut::GLUT_DOWN, p[0], p[1]));
+                out.push(button(glut::GLUT_LEFT_BUTTON, glut::GLUT_UP, p[0], p[1]));
+            }
+            "drag" | "pan" => {
+                let p = numbers(4)?;
+                inside(p[0], p[1])?;
+                inside(p[2], p[3])?;
+                let b = if words[0] == "drag" {
+                    glut::GLUT_LEFT_BUTTON
+                } else {
+                    glut::GLUT_MIDDLE_BUTTON
+                };
+                out.push(button(b, glut::GLUT_DOWN, p[0], p[1]));
+                // The way there in steps of at most 8 pixels, as a pointer moves.
+                let steps = ((p[2] - p[0]).abs().max((p[3] - p[1]).abs()) / 8).max(1);
+                for s in 1..=steps {
+                    out.push(Event::Motion {
+                        dragging: true,
+                        x: p[0] + (p[2] - p[0]) * s / steps,
+                        y: p[1] + (p[3] - p[1]) * s / steps,
+                    });
+                }
+                out.push(button(b, glut::GLUT_UP, p[2], p[3]));
+            }
+            "wheel" => {
+                let p = numbers(1)?;
+                if p[0].abs() > 100 {
+                    return Err(bad("at most 100 steps"));
+                }
+                let (x, y) = (width as i32 / 2, height as i32 / 2);
+                for _ in 0..p[0].unsigned_abs() {
+                    out.push(Event::Wheel {
+                        direction: p[0].signum(),
+                        x,
+                        y,
+                    });
+                }
+            }
+            "key" => {
+                if words.len() != 2 {
+                    return Err(bad("key takes one name"));
+                }
+                let (x, y) = (width as i32 / 2, height as i32 / 2);
+                out.push(key_event(words[1], x, y).ok_or_else(|| bad("unknown key"))?);
+            }
+            _ => return Err(bad("unknown event")),
+        }
+    }
+    Ok(out)
+}
+
+/// The event of key `name` at (x, y).
+fn key_event(name: &str, x: i32, y: i32) -> Option<Event> {
+    let special = |key| Some(Event::Special { key, x, y });
+    let ascii = |key| Some(Event::Key { key, x, y });
+    match name {
+        "Left" => special(glut::GLUT_KEY_LEFT),
+        "Right" => special(glut::GLUT_KEY_RIGHT),
+        "Up" => special(glut::GLUT_KEY_UP),
+        "Down" => special(glut::GLUT_KEY_DOWN),
+        "PageUp" => special(glut::GLUT_KEY_PAGE_UP),
+        "PageDown" => special(glut::GLUT_KEY_PAGE_DOWN),
+        "Home" => special(glut::GLUT_KEY_HOME),
+        "End" => special(glut::GLUT_KEY_END),
+        "Escape" | "Esc" => ascii(27),
+        "Space" => ascii(b' '),
+        f if f.starts_with('F') && f.len() > 1 => {
+            let n: i32 = f[1..].parse().ok()?;
+            (1..=12).contains(&n).then_some(Event::Special {
+                key: glut::GLUT_KEY_F1 + n - 1,
+                x,
+                y,
+            })
+        }
+        c if c.len() == 1 && c.is_ascii() => ascii(c.as_bytes()[0]),
+        _ => None,
+    }
+}
+
+/// Draws `frame` into the window's context: the picture, then the status line over its
+/// bottom rows.
+fn draw(g: &mut Glut, frame: &Frame) {
+    let (w, h) = (frame.image.width(), frame.image.height());
+    let c = &mut g.gl;
+    use crate::gl;
+    c.viewport(0, 0, w as i32, h as i32);
+    c.matrix_mode(gl::PROJECTION);
+    c.load_identity();
+    c.glu_ortho_2d(0.0, f64::from(w), 0.0, f64::from(h));
+    c.matrix_mode(gl::MODELVIEW);
+    c.load_identity();
+    c.disable(gl::DEPTH_TEST);
+    c.raster_pos2d(0.0, 0.0);
+    let bytes: Vec<u8> = frame
+        .image
+        .pixels()
+        .iter()
+        .flat_map(|p| [p.r, p.g, p.b, 255])
+        .collect();
+    c.draw_pixels(w as i32, h as i32, gl::RGBA, gl::UNSIGNED_BYTE, bytes);
+    c.color3(0.12, 0.12, 0.16);
+    c.rect(0.0, 0.0, f64::from(w), f64::from(STATUS_HEIGHT));
+    c.color3(1.0, 1.0, 1.0);
+    c.raster_pos2d(4.0, 4.0);
+    c.glut_bitmap_string(
+        crate::text::GlutBitmapFont::Fixed8By13,
+        frame.status.as_bytes(),
+    );
+}
+
+/// Runs the viewer of `viewer` with the scripted `events` first: in a window, or headless
+/// when `GRAFIKA_OUTPUT` names a PNG (then the last frame is written there). Lines the viewer
+/// prints (picks, saves, screenshots) go to stdout.
+pub fn run(viewer: Viewer, events: Vec<Event>) -> Result<()> {
+    let (w, h) = viewer.size;
+    let title = format!("grafika view: {}", viewer.shell.name);
+    let mut g = Glut::create_window(&title, glut::GLUT_DOUBLE | glut::GLUT_RGB, w, h)?;
+    let v = Rc::new(RefCell::new(viewer));
+    let failure: Rc<RefCell<Option<Error>>> = Rc::new(RefCell::new(None));
+    let fail = {
+        let failure = failure.clone();
+        move |g: &mut Glut, e: Error| {
+            failure.borrow_mut().get_or_insert(e);
+            g.leave_main_loop();
+        }
+    };
+    {
+        let v = v.clone();
+        let fail = fail.clone();
+        g.reshape_func(move |g, w, h| {
+            let mut v = v.borrow_mut();
+            let size = (w.max(1) as u32, h.max(1) as u32);
+            if size != v.size {
+                v.size = size;
+                v.changed();
+            }
+            let _ = &fail;
+            g.post_redisplay();
+        });
+    }
+    {
+        let v = v.clone();
+        let fail = fail.clone();
+        g.display_func(move |g| {
+            let mut vb = v.borrow_mut();
+            match vb.frame(true) {
+                Ok(frame) => {
+                    let frame = frame.clone();
+                    let coarse = frame.coarse;
+                    drop(vb);
+                    draw(g, &frame);
+                    g.swap_buffers();
+                    if coarse {
+                        // the full picture right after the coarse one is shown
+                        let v = v.clone();
+                        let fail = fail.clone();
+                        g.timer_func(
+                            0,
+                            move |g, _| {
+                                let r = v.borrow_mut().frame(false).map(|_| ());
+                                match r {
+                                    Ok(()) => g.post_redisplay(),
+                                    Err(e) => fail(g, e),
+                                }
+                            },
+                            0,
+                        );
+                    }
+                }
+                Err(e) => {
+                    drop(vb);
+                    fail(g, e)
+                }
+            }
+        });
+    }
+    {
+        let v = v.clone();
+        let fail = fail.clone();
+        g.keyboard_func(move |g, key, _, _| {
+            if key == b'p' {
+                let path = v.borrow_mut().next_screenshot();
+                let mut shot = g.gl.front_buffer().clone();
+                shot.make_opaque();
+                match shot.write_png(&path) {
+                    Ok(()) => println!("wrote {}", path.display()),
+                    Err(e) => fail(g, e),
+                }
+                return;
+            }
+            let r = v.borrow_mut().key(key);
+            match r {
+                Ok((quit, line)) => {
+                    if let Some(line) = line {
+                        println!("{line}");
+                    }
+                    if quit {
+                        g.leave_main_loop();
+                    }
+                    g.post_redisplay();
+                }
+                Err(e) => fail(g, e),
+            }
+        });
+    }
+    {
+        let v = v.clone();
+        let fail = fail.clone();
+        g.special_func(move |g, key, _, _| {
+            let r = v.borrow_mut().special(key);
+            match r {
+                Ok(()) => g.post_redisplay(),
+                Err(e) => fail(g, e),
+            }
+        });
+    }
+    {
+        let v = v.clone();
+        g.mouse_func(move |g, button, state, x, y| {
+            let line = v.borrow_mut().mouse(button, state, x, y);
+            if let Some(line) = line {
+                println!("{line}");
+            }
+            g.post_redisplay();
+        });
+    }
+    {
+        let v = v.clone();
+        g.motion_func(move |g, x, y| {
+            v.borrow_mut().motion(x, y);
+            g.post_redisplay();
+        });
+    }
+    let headless = glut::Headless::from_env();
+    if headless.is_some() {
+        // the first frame, as the window would show it before any input
+        g.settle();
+    }
+    for e in events {
+        if g.left_main_loop() {
+            break;
+        }
+        g.deliver(e);
+        if headless.is_some() {
+            g.settle();
+        }
+    }
+    if let Some(e) = failure.borrow_mut().take() {
+        return Err(e);
+    }
+    match headless {
+        Some(h) => {
+            let image = g.settle();
+            image.write_png(&h.output)?;
+        }
+        None => {
+            if !g.left_main_loop() {
+                g.main_loop()?;
+            }
+        }
+    }
+    if let Some(e) = failure.borrow_mut().take() {
+        return Err(e);
+    }
+    Ok(())
+}
