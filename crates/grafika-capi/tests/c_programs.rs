@@ -623,3 +623,127 @@ fn every_function_debian_s_gl_glu_and_glut_export_is_exported() {
     let missing: Vec<&String> = wanted.iter().filter(|n| !ours.contains(*n)).collect();
     assert!(missing.is_empty(), "not exported: {missing:?}");
 }
+
+/// Slide 23's event loop in C (tests/c/exercises/select_loop.c), one binary built against
+/// Debian's Mesa and freeglut, in a real window on Xvfb — on Mesa, then on grafika: the same
+/// clicks print the same selections, an arrow key moves the selected square, the two windows
+/// show the same picture, and `q` exits with status 0.
+#[test]
+fn the_slide_23_event_loop_runs_the_same_on_mesa_and_on_grafika() {
+    let exe = build(
+        Way::DropIn,
+        "select_loop",
+        &["exercises/select_loop.c"],
+        GLUT_LIBS,
+    );
+    window::require_x_tools();
+    let mut pictures = Vec::new();
+    for on_grafika in [false, true] {
+        let (_server, display) = window::xvfb();
+        let mut cmd = Command::new(&exe);
+        if on_grafika {
+            cmd.env("LD_LIBRARY_PATH", gl_dir());
+        }
+        let child = cmd
+            .env("DISPLAY", &display)
+            .env_remove("GRAFIKA_OUTPUT")
+            .stdout(std::process::Stdio::piped())
+            .stderr(std::process::Stdio::null())
+            .spawn()
+            .unwrap();
+        let mut program = window::Guard(child);
+        let out = program.0.stdout.take().unwrap();
+        let (tx, lines) = std::sync::mpsc::channel();
+        std::thread::spawn(move || {
+            use std::io::BufRead;
+            for line in std::io::BufReader::new(out).lines() {
+                if tx.send(line.unwrap_or_default()).is_err() {
+                    break;
+                }
+            }
+        });
+        let xdotool = |args: &[&str]| window::x_tool(&display, "xdotool", args);
+        let start = std::time::Instant::now();
+        let id = loop {
+            if let Some(o) = xdotool(&["search", "--name", "select_loop"]) {
+                if let Some(id) = String::from_utf8_lossy(&o).split_whitespace().next() {
+                    break id.to_string();
+                }
+            }
+            assert!(start.elapsed().as_secs() < 20, "no window appeared");
+            std::thread::sleep(std::time::Duration::from_millis(100));
+        };
+        std::thread::sleep(std::time::Duration::from_millis(500));
+        let wait = std::time::Duration::from_secs(20);
+        let mut said = Vec::new();
+        for (x, y) in [("150", "100"), ("10", "10"), ("150", "100")] {
+            xdotool(&["mousemove", x, y, "click", "1"]).expect("xdotool click");
+            said.push(lines.recv_timeout(wait).expect("a line on stdout"));
+        }
+        assert_eq!(
+            said,
+            ["selected green", "selected nothing", "selected green"]
+        );
+        xdotool(&["windowfocus", "--sync", &id]);
+        xdotool(&["key", "--window", &id, "Right"]).expect("xdotool key");
+        // The moved square: green at x 185, the background at x 125 (row 100 from the top).
+        let start = std::time::Instant::now();
+        let shot = loop {
+            let (sw, _, pixels) = window::screenshot(&display);
+            let at = |x: usize, y: usize| pixels[y * sw + x];
+            let moved = at(185, 100)[1] > 150 && at(125, 100)[1] < 60;
+            if moved {
+                // (with a margin: the windows may be placed a pixel apart)
+                let rows: Vec<[u8; 3]> = (0..204)
+                    .flat_map(|y| (0..304).map(move |x| (x, y)))
+                    .map(|(x, y)| at(x, y))
+                    .collect();
+                break rows;
+            }
+            assert!(
+                start.elapsed() < wait,
+                "the square did not move (grafika: {on_grafika})"
+            );
+            std::thread::sleep(std::time::Duration::from_millis(100));
+        };
+        pictures.push(shot);
+        xdotool(&["key", "--window", &id, "q"]);
+        let start = std::time::Instant::now();
+        let status = loop {
+            if let Some(s) = program.0.try_wait().unwrap() {
+                break s;
+            }
+            assert!(start.elapsed() < wait, "q did not end the program");
+            std::thread::sleep(std::time::Duration::from_millis(50));
+        };
+        assert!(status.success(), "exit status {status}");
+    }
+    // Without a window manager freeglut's window on Mesa and grafika's are placed up to two
+    // pixels apart: the window's inside (its 296 × 196 pixels away from the edges) is compared
+    // at the placement that matches best. Mesa's GLX window turns some float colours into
+    // bytes one step lower than its OSMesa does (0.12 → 30 in one channel, 31 in another),
+    // so a channel may differ by 1; anything more is a difference.
+    let (mesa, ours) = (&pictures[0], &pictures[1]);
+    let differing = |dx: i64, dy: i64| {
+        (2..198i64)
+            .flat_map(|y| (2..298i64).map(move |x| (x, y)))
+            .filter(|&(x, y)| {
+                let (a, b) = (
+                    ours[(y * 304 + x) as usize],
+                    mesa[((y + dy) * 304 + x + dx) as usize],
+                );
+                (0..3).any(|k| a[k].abs_diff(b[k]) > 1)
+            })
+            .count()
+    };
+    let best = (-2..=2i64)
+        .flat_map(|dy| (-2..=2i64).map(move |dx| (dx, dy)))
+        .map(|(dx, dy)| (differing(dx, dy), dx, dy))
+        .min()
+        .unwrap();
+    assert_eq!(
+        best.0, 0,
+        "pixels of grafika's window that differ from Mesa's (best placement {}, {})",
+        best.1, best.2
+    );
+}

@@ -412,6 +412,14 @@ impl Context {
         &self.fb.color
     }
 
+    /// Puts `image` into the colour buffer being drawn into, its bottom-left corner at the
+    /// buffer's (clipped to the buffer): what glDrawPixels of its RGBA bytes at raster position
+    /// (0, 0) does with the initial pixel-transfer state and no fragment operations on, as one
+    /// copy (the viewer shows its renderers' pictures so).
+    pub(crate) fn put_picture(&mut self, image: &crate::Canvas) {
+        self.fb.color.blit(image, 0, 0);
+    }
+
     /// How many frames glFlush and glFinish have presented.
     pub fn presented(&self) -> u64 {
         self.presented

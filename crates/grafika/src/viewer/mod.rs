@@ -718,8 +718,8 @@ fn key_event(name: &str, x: i32, y: i32) -> Option<Event> {
     }
 }
 
-/// Draws `frame` into the window's context: the picture, then the status line over its
-/// bottom rows.
+/// Draws `frame` into the window's context: the picture (copied in), then the status line over
+/// its bottom rows (a GL rectangle and GLUT bitmap text).
 fn draw(g: &mut Glut, frame: &Frame) {
     let (w, h) = (frame.image.width(), frame.image.height());
     let c = &mut g.gl;
@@ -731,14 +731,7 @@ fn draw(g: &mut Glut, frame: &Frame) {
     c.matrix_mode(gl::MODELVIEW);
     c.load_identity();
     c.disable(gl::DEPTH_TEST);
-    c.raster_pos2d(0.0, 0.0);
-    let bytes: Vec<u8> = frame
-        .image
-        .pixels()
-        .iter()
-        .flat_map(|p| [p.r, p.g, p.b, 255])
-        .collect();
-    c.draw_pixels(w as i32, h as i32, gl::RGBA, gl::UNSIGNED_BYTE, bytes);
+    c.put_picture(&frame.image);
     c.color3(0.12, 0.12, 0.16);
     c.rect(0.0, 0.0, f64::from(w), f64::from(STATUS_HEIGHT));
     c.color3(1.0, 1.0, 1.0);
