@@ -6,7 +6,8 @@
 //! code, and an OpenGL 1.x + GLU + GLUT interface over them ([`gl`], [`glut`]); the visible
 //! surface algorithms ([`visible`]), the ray tracer ([`trace`]), hidden lines ([`hidden`]) and
 //! function plots ([`plot`]) over one scene model ([`scene`]), with the five shadow methods
-//! ([`shadow`]). The interactive viewer is the course's part still to be built.
+//! ([`shadow`]); the interactive system — hierarchical structures ([`structure`]) and the
+//! viewer over them ([`viewer`], `grafika view`).
 //!
 //! ```
 //! use grafika::gl::{self, Context};

@@ -9,8 +9,8 @@
 //! ray through the pixel, outlines it and prints its name and structure path on stdout. Keys
 //! ([`KEYS`]): `1`–`7` the visible-surface algorithms and the ray tracer, `8`–`0` the hidden-line
 //! drawings, F1–F6 the shadow methods (with the current visible-surface algorithm), the arrow keys
-//! (and Page Up/Down, towards and away) move the picked object by [`STEP_PIXELS`] pixels at its
-//! depth, `s` saves the scene, `p` writes a screenshot PNG, `q` or ESC exits. The bottom
+//! (and Page Up/Down, away and towards) move the picked object by [`STEP_PIXELS`] pixels at the
+//! depth of the point clicked, `s` saves the scene, `p` writes a screenshot PNG, `q` or ESC exits. The bottom
 //! [`STATUS_HEIGHT`] rows are the status line: the renderer, its frame time and counters, the
 //! picked object. The ray tracer refines progressively: a picture traced at 1/[`COARSE`] of the
 //! size (each sample a block) comes first, the full one right after.
@@ -37,7 +37,7 @@ mod tests;
 
 /// The status line's height in pixels (the bottom rows of the window).
 pub const STATUS_HEIGHT: u32 = 18;
-/// How far an arrow key moves the picked object, in pixels at its depth.
+/// How far an arrow key moves the picked object, in pixels at the depth of the point clicked.
 pub const STEP_PIXELS: f64 = 16.0;
 /// A press and release closer than this (pixels, each axis) is a click, not a drag.
 pub const CLICK_SLOP: i32 = 3;
@@ -346,8 +346,8 @@ impl Viewer {
         line
     }
 
-    /// Moves the picked object by `(right, up, forward)` steps of [`STEP_PIXELS`] pixels at its
-    /// depth; nothing without a picked object.
+    /// Moves the picked object by `(right, up, forward)` steps of [`STEP_PIXELS`] pixels at the
+    /// depth of the point clicked; nothing without a picked object.
     pub fn move_picked(&mut self, steps: (f64, f64, f64)) -> Result<()> {
         let Some((path, depth)) = self.picked.clone() else {
             return Ok(());
