@@ -235,6 +235,17 @@ pub(crate) fn par_rows<T: Send, R: Send>(
         .collect()
 }
 
+/// `f` of each item, in order: on the thread pool when there is more than one thread (the
+/// same results either way).
+pub(crate) fn par_map<T: Sync, R: Send>(items: &[T], f: impl Fn(&T) -> R + Sync) -> Vec<R> {
+    #[cfg(feature = "parallel")]
+    if crate::pipeline::threads() > 1 && items.len() > 1024 {
+        use rayon::prelude::*;
+        return crate::pipeline::pool().install(|| items.par_iter().map(&f).collect());
+    }
+    items.iter().map(f).collect()
+}
+
 /// A [`Progress`] that ignores what it is told.
 pub const NO_PROGRESS: Progress<'static> = &|_| {};
 

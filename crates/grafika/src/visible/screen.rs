@@ -261,30 +261,41 @@ impl Projector {
 pub fn project(facets: &[Facet], view: &View, stats: &mut Stats) -> (Vec<ScreenPolygon>, DepthMap) {
     stats.add("polygons in", facets.len() as u64);
     let projector = Projector::new(facets, view);
+    // Each facet culled or clipped once (in parallel: facets are independent), in order.
+    enum Fate {
+        Culled,
+        Clipped,
+        Kept(Vec<Vec3>),
+    }
+    let fates = super::par_map(facets, |f| {
+        if projector.is_back_face(f) {
+            Fate::Culled
+        } else {
+            projector.eye_polygon(f).map_or(Fate::Clipped, Fate::Kept)
+        }
+    });
     let (mut culled, mut clipped) = (0u64, 0u64);
-    // Clipped once; the depth buffer's near and far fitted to what is kept (half the nearest
-    // and twice the farthest distance).
+    // The depth buffer's near and far fitted to what is kept (half the nearest and twice the
+    // farthest distance).
     let mut kept = Vec::with_capacity(facets.len());
     let (mut lo, mut hi) = (f64::INFINITY, 0.0f64);
-    for f in facets {
-        if projector.is_back_face(f) {
-            culled += 1;
-            continue;
-        }
-        match projector.eye_polygon(f) {
-            Some(e) => {
+    for (fate, f) in fates.into_iter().zip(facets) {
+        match fate {
+            Fate::Culled => culled += 1,
+            Fate::Clipped => clipped += 1,
+            Fate::Kept(e) => {
                 for q in &e {
                     lo = lo.min(q.z);
                     hi = hi.max(q.z);
                 }
                 kept.push((e, f));
             }
-            None => clipped += 1,
         }
     }
+    let screen = super::par_map(&kept, |(e, f)| projector.to_screen(e, f));
     let mut out = Vec::with_capacity(kept.len());
-    for (e, f) in &kept {
-        match projector.to_screen(e, f) {
+    for p in screen {
+        match p {
             Some(p) => out.push(p),
             None => clipped += 1,
         }
