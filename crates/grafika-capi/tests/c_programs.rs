@@ -652,27 +652,9 @@ fn the_slide_23_event_loop_runs_the_same_on_mesa_and_on_grafika() {
             .spawn()
             .unwrap();
         let mut program = window::Guard(child);
-        let out = program.0.stdout.take().unwrap();
-        let (tx, lines) = std::sync::mpsc::channel();
-        std::thread::spawn(move || {
-            use std::io::BufRead;
-            for line in std::io::BufReader::new(out).lines() {
-                if tx.send(line.unwrap_or_default()).is_err() {
-                    break;
-                }
-            }
-        });
+        let lines = window::stdout_lines(&mut program);
         let xdotool = |args: &[&str]| window::x_tool(&display, "xdotool", args);
-        let start = std::time::Instant::now();
-        let id = loop {
-            if let Some(o) = xdotool(&["search", "--name", "select_loop"]) {
-                if let Some(id) = String::from_utf8_lossy(&o).split_whitespace().next() {
-                    break id.to_string();
-                }
-            }
-            assert!(start.elapsed().as_secs() < 20, "no window appeared");
-            std::thread::sleep(std::time::Duration::from_millis(100));
-        };
+        let id = window::window_id(&display, "select_loop", &mut program);
         std::thread::sleep(std::time::Duration::from_millis(500));
         let wait = std::time::Duration::from_secs(20);
         let mut said = Vec::new();
@@ -708,15 +690,7 @@ fn the_slide_23_event_loop_runs_the_same_on_mesa_and_on_grafika() {
         };
         pictures.push(shot);
         xdotool(&["key", "--window", &id, "q"]);
-        let start = std::time::Instant::now();
-        let status = loop {
-            if let Some(s) = program.0.try_wait().unwrap() {
-                break s;
-            }
-            assert!(start.elapsed() < wait, "q did not end the program");
-            std::thread::sleep(std::time::Duration::from_millis(50));
-        };
-        assert!(status.success(), "exit status {status}");
+        window::ends_with_success(&mut program, "q");
     }
     // Without a window manager freeglut's window on Mesa and grafika's are placed up to two
     // pixels apart: the window's inside (its 296 × 196 pixels away from the edges) is compared

@@ -9,7 +9,6 @@ mod common;
 #[path = "../../grafika/tests/common/window.rs"]
 mod window;
 
-use std::io::BufRead;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
@@ -161,38 +160,8 @@ fn the_viewer_in_a_real_window_picks_moves_switches_and_exits() {
         .spawn()
         .unwrap();
     let mut viewer = window::Guard(child);
-    let lines = {
-        let out = viewer.0.stdout.take().unwrap();
-        let (tx, rx) = std::sync::mpsc::channel();
-        std::thread::spawn(move || {
-            for line in std::io::BufReader::new(out).lines() {
-                if tx.send(line.unwrap_or_default()).is_err() {
-                    break;
-                }
-            }
-        });
-        rx
-    };
-    let start = Instant::now();
-    let id = loop {
-        let found = window::x_tool(&display, "xdotool", &["search", "--name", "grafika view"]);
-        if let Some(id) = found.and_then(|o| {
-            String::from_utf8_lossy(&o)
-                .split_whitespace()
-                .next()
-                .map(String::from)
-        }) {
-            break id;
-        }
-        assert!(
-            start.elapsed() < Duration::from_secs(20),
-            "no window appeared"
-        );
-        if let Some(status) = viewer.0.try_wait().unwrap() {
-            panic!("the viewer exited ({status}) before opening its window");
-        }
-        std::thread::sleep(Duration::from_millis(100));
-    };
+    let lines = window::stdout_lines(&mut viewer);
+    let id = window::window_id(&display, "grafika view", &mut viewer);
     let xdo = |args: &[&str]| {
         window::x_tool_result(&display, "xdotool", args).unwrap();
     };
@@ -267,16 +236,5 @@ fn the_viewer_in_a_real_window_picks_moves_switches_and_exits() {
     assert_eq!(differing(&shot, &want, 0..h - STATUS_HEIGHT, 0..w), 0);
     // ESC ends it with status 0 (xdotool's key release may then find no window: not checked).
     window::x_tool(&display, "xdotool", &["key", "--window", &id, "Escape"]);
-    let start = Instant::now();
-    let status = loop {
-        if let Some(s) = viewer.0.try_wait().unwrap() {
-            break s;
-        }
-        assert!(
-            start.elapsed() < Duration::from_secs(10),
-            "ESC did not end the viewer"
-        );
-        std::thread::sleep(Duration::from_millis(50));
-    };
-    assert!(status.success(), "exit status {status}");
+    window::ends_with_success(&mut viewer, "ESC");
 }

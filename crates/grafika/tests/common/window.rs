@@ -209,6 +209,62 @@ pub fn parse_xwd(d: &[u8]) -> (usize, usize, Vec<[u8; 3]>) {
     (width, height, pixels)
 }
 
+/// The lines the child writes on its (piped) standard output, as they come.
+pub fn stdout_lines(program: &mut Guard) -> std::sync::mpsc::Receiver<String> {
+    let out = program.0.stdout.take().expect("stdout piped");
+    let (tx, rx) = std::sync::mpsc::channel();
+    std::thread::spawn(move || {
+        use std::io::BufRead;
+        for line in std::io::BufReader::new(out).lines() {
+            if tx.send(line.unwrap_or_default()).is_err() {
+                break;
+            }
+        }
+    });
+    rx
+}
+
+/// The id of the window titled `title` once it appears (within 20 s); fails if `program`
+/// exits first.
+pub fn window_id(display: &str, title: &str, program: &mut Guard) -> String {
+    let start = Instant::now();
+    loop {
+        if let Some(out) = x_tool(display, "xdotool", &["search", "--name", title]) {
+            if let Some(id) = String::from_utf8_lossy(&out).split_whitespace().next() {
+                return id.to_string();
+            }
+        }
+        assert!(
+            start.elapsed() < Duration::from_secs(20),
+            "no window appeared"
+        );
+        if let Some(status) = program.0.try_wait().unwrap() {
+            let mut err = String::new();
+            if let Some(e) = program.0.stderr.as_mut() {
+                let _ = std::io::Read::read_to_string(e, &mut err);
+            }
+            panic!("the program exited ({status}) before opening its window: {err}");
+        }
+        std::thread::sleep(Duration::from_millis(100));
+    }
+}
+
+/// Waits (10 s at most) for `program` to end after `what`, and checks it ended with status 0.
+pub fn ends_with_success(program: &mut Guard, what: &str) {
+    let start = Instant::now();
+    let status = loop {
+        if let Some(status) = program.0.try_wait().unwrap() {
+            break status;
+        }
+        assert!(
+            start.elapsed() < Duration::from_secs(10),
+            "{what} did not end the program"
+        );
+        std::thread::sleep(Duration::from_millis(50));
+    };
+    assert!(status.success(), "exit status {status} after {what}");
+}
+
 /// Runs `cmd` (with DISPLAY set to a fresh Xvfb) and checks that a window titled `title`
 /// appears, that the screen's top-left corner becomes exactly `want`, and that ESC sent to the
 /// window ends the program with status 0.
@@ -226,24 +282,8 @@ pub fn check_window(mut cmd: Command, title: &str, want: &grafika::Canvas) {
     let mut program = Guard(child);
     // Wait for the window, then for its picture: the screenshot's top left (no window manager
     // places it elsewhere) must become exactly the headless rendering.
+    let id = window_id(&display, title, &mut program);
     let start = Instant::now();
-    let id = loop {
-        if let Some(out) = x_tool(&display, "xdotool", &["search", "--name", title]) {
-            if let Some(id) = String::from_utf8_lossy(&out).split_whitespace().next() {
-                break id.to_string();
-            }
-        }
-        assert!(
-            start.elapsed() < Duration::from_secs(20),
-            "no window appeared"
-        );
-        if let Some(status) = program.0.try_wait().unwrap() {
-            let mut err = String::new();
-            std::io::Read::read_to_string(program.0.stderr.as_mut().unwrap(), &mut err).unwrap();
-            panic!("the program exited ({status}) before opening its window: {err}");
-        }
-        std::thread::sleep(Duration::from_millis(100));
-    };
     let (w, h) = (want.width() as usize, want.height() as usize);
     let mut differing = usize::MAX;
     while start.elapsed() < Duration::from_secs(20) {
@@ -267,16 +307,5 @@ pub fn check_window(mut cmd: Command, title: &str, want: &grafika::Canvas) {
     // ESC: the keyboard callback leaves the main loop (or exits); the program ends with 0.
     x_tool(&display, "xdotool", &["windowfocus", "--sync", &id]);
     x_tool(&display, "xdotool", &["key", "--window", &id, "Escape"]);
-    let start = Instant::now();
-    let status = loop {
-        if let Some(status) = program.0.try_wait().unwrap() {
-            break status;
-        }
-        assert!(
-            start.elapsed() < Duration::from_secs(10),
-            "ESC did not end the program"
-        );
-        std::thread::sleep(Duration::from_millis(50));
-    };
-    assert!(status.success(), "exit status {status}");
+    ends_with_success(&mut program, "ESC");
 }
