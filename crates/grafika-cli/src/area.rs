@@ -131,7 +131,7 @@ pub(crate) fn parse_vertex(pair: &str) -> Result<(f64, f64), String> {
 }
 
 /// Parses "X,Y X,Y ...; X,Y ..." into contours (empty contours dropped).
-fn parse_contours(s: &str) -> Result<Vec<Vec<(f64, f64)>>, String> {
+pub(crate) fn parse_contours(s: &str) -> Result<Vec<Vec<(f64, f64)>>, String> {
     s.split(';')
         .map(|contour| {
             contour
@@ -157,7 +157,7 @@ fn spans_in(spans: impl IntoIterator<Item = Span>, clip: Option<PixelRect>) -> V
         .collect()
 }
 
-fn closed(mut points: Vec<(f64, f64)>) -> Vec<(f64, f64)> {
+pub(crate) fn closed(mut points: Vec<(f64, f64)>) -> Vec<(f64, f64)> {
     if let Some(&first) = points.first() {
         points.push(first);
     }

@@ -91,6 +91,20 @@ fn picture(
     closed: bool,
     result: &[Vec2],
 ) -> Result<(), String> {
+    clip_picture(w, input, closed, result)?
+        .write_png(path)
+        .map_err(|e| e.to_string())?;
+    eprintln!("wrote {}", path.display());
+    Ok(())
+}
+
+/// The clipping figure: the window, the input dashed, the result thick.
+pub(crate) fn clip_picture(
+    w: &Window,
+    input: &[Vec2],
+    closed: bool,
+    result: &[Vec2],
+) -> Result<grafika::Canvas, String> {
     let corners = [
         vec2(w.x_min, w.y_min),
         vec2(w.x_max, w.y_min),
@@ -113,11 +127,7 @@ fn picture(
     for i in 0..segments {
         plot.thick_line(result[i], result[(i + 1) % m], 3.0, RESULT);
     }
-    plot.into_canvas()
-        .write_png(path)
-        .map_err(|e| e.to_string())?;
-    eprintln!("wrote {}", path.display());
-    Ok(())
+    Ok(plot.into_canvas())
 }
 
 pub fn run_clip(command: ClipCommand) -> Result<(), String> {

@@ -4,6 +4,7 @@ mod area;
 mod geometry;
 mod plot;
 mod raster;
+mod serve;
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -121,6 +122,19 @@ enum Command {
         /// Rendering threads (default: GRAFIKA_THREADS, or every core).
         #[arg(long)]
         threads: Option<usize>,
+    },
+    /// Serve the web explorer of the algorithms: one page and a JSON/PNG API over the library
+    /// (GET /api/raster/line, circle, ellipse, polygon; /api/clip/line), on 127.0.0.1.
+    Serve {
+        /// The port (0: any free one; the first line printed says which).
+        #[arg(long, default_value_t = 8080)]
+        port: u16,
+        /// The address to listen on.
+        #[arg(long, default_value = "127.0.0.1")]
+        host: String,
+        /// Open the page in a browser (xdg-open).
+        #[arg(long)]
+        open: bool,
     },
     /// Open a scene in the interactive viewer: a window at the scene's image size (headless
     /// with GRAFIKA_OUTPUT=out.png: the last frame written there). Left drag orbits, middle or
@@ -372,6 +386,7 @@ fn main() -> ExitCode {
             )
         }
         Some(Command::Scene { name, json, n }) => example_scene(&name, &json, n),
+        Some(Command::Serve { port, host, open }) => serve::run(&host, port, open),
         Some(Command::View {
             scene,
             events,

@@ -225,7 +225,7 @@ pub(crate) fn no_clip_with_trace(output: &Output) -> Result<(), String> {
 }
 
 /// Enough polyline points for a smooth ideal curve of size `r` in the figure.
-fn curve_points(r: f64) -> usize {
+pub(crate) fn curve_points(r: f64) -> usize {
     ((r * 16.0) as usize).clamp(64, 4096)
 }
 
@@ -264,17 +264,28 @@ pub(crate) fn emit<I: Iterator<Item = Pixel>>(
     let Some(path) = &output.png else {
         return print_pixels(pixels());
     };
-    let bounds = output.clip.or(extent).ok_or("nothing to draw")?;
-    let mut fig = GridFigure::new(bounds, output.scale).map_err(|e| e.to_string())?;
-    fig.light_all(pixels(), INK);
-    for curve in ideal {
-        fig.curve(curve, IDEAL);
-    }
-    fig.render()
-        .and_then(|c| c.write_png(path))
+    figure(pixels(), output.clip.or(extent), output.scale, ideal)?
+        .write_png(path)
         .map_err(|e| e.to_string())?;
     println!("wrote {}", path.display());
     Ok(())
+}
+
+/// The magnified picture of `pixels` on the grid `bounds` (`None`: nothing to draw), `scale`
+/// picture pixels a cell, the ideal curves drawn over them.
+pub(crate) fn figure(
+    pixels: impl Iterator<Item = Pixel>,
+    bounds: Option<PixelRect>,
+    scale: u32,
+    ideal: Vec<Vec<(f64, f64)>>,
+) -> Result<grafika::Canvas, String> {
+    let bounds = bounds.ok_or("nothing to draw")?;
+    let mut fig = GridFigure::new(bounds, scale).map_err(|e| e.to_string())?;
+    fig.light_all(pixels, INK);
+    for curve in ideal {
+        fig.curve(curve, IDEAL);
+    }
+    fig.render().map_err(|e| e.to_string())
 }
 
 /// A closed pipe (`| head`) ends the output quietly; other write errors are reported.

@@ -364,16 +364,27 @@ impl Canvas {
     /// Writes the canvas as an 8-bit RGBA PNG, top row first.
     pub fn write_png(&self, path: impl AsRef<Path>) -> Result<()> {
         let path = path.as_ref();
-        let io = |source| Error::Io {
+        let file = File::create(path).map_err(|source| Error::Io {
             path: path.to_path_buf(),
             source,
-        };
+        })?;
+        self.encode_png(BufWriter::new(file), path)
+    }
+
+    /// The canvas as the bytes of an 8-bit RGBA PNG file, top row first.
+    pub fn to_png(&self) -> Result<Vec<u8>> {
+        let mut out = Vec::new();
+        self.encode_png(&mut out, Path::new("(memory)"))?;
+        Ok(out)
+    }
+
+    /// Encodes the canvas as PNG into `w`; errors name `path`.
+    fn encode_png(&self, w: impl std::io::Write, path: &Path) -> Result<()> {
         let png_err = |e: png::EncodingError| Error::Png {
             path: path.to_path_buf(),
             detail: e.to_string(),
         };
-        let file = File::create(path).map_err(io)?;
-        let mut encoder = png::Encoder::new(BufWriter::new(file), self.width, self.height);
+        let mut encoder = png::Encoder::new(w, self.width, self.height);
         encoder.set_color(png::ColorType::Rgba);
         encoder.set_depth(png::BitDepth::Eight);
         // fdeflate's fast mode: several times quicker than the default for files a little

@@ -1,0 +1,365 @@
+//! `grafika serve`: the web explorer's API over HTTP, as a browser uses it — the same pixels and
+//! trace rows as `grafika raster … --trace`, HTTP 400 with a JSON message for bad or oversized
+//! parameters, 100 requests at once without an error, and the page itself.
+
+mod common;
+
+use std::io::{BufRead, Read, Write};
+use std::net::TcpStream;
+use std::process::{Command, Stdio};
+
+use common::{grafika, stdout};
+
+/// A running `grafika serve --port 0`, killed when dropped, and its address.
+struct Server(std::process::Child, String);
+
+impl Drop for Server {
+    fn drop(&mut self) {
+        let _ = self.0.kill();
+        let _ = self.0.wait();
+    }
+}
+
+fn serve() -> Server {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_grafika"))
+        .args(["serve", "--port", "0"])
+        .stdout(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut line = String::new();
+    std::io::BufReader::new(child.stdout.as_mut().unwrap())
+        .read_line(&mut line)
+        .unwrap();
+    let addr = line
+        .trim()
+        .strip_prefix("listening on http://")
+        .and_then(|a| a.strip_suffix('/'))
+        .unwrap_or_else(|| panic!("the first line: {line:?}"))
+        .to_string();
+    assert!(
+        addr.starts_with("127.0.0.1:"),
+        "binds to 127.0.0.1 by default: {addr}"
+    );
+    Server(child, addr)
+}
+
+/// GET `path` from the server: status, content type, body.
+fn get(addr: &str, path: &str) -> (u16, String, Vec<u8>) {
+    let mut s = TcpStream::connect(addr).unwrap();
+    write!(
+        s,
+        "GET {path} HTTP/1.1\r\nHost: {addr}\r\nConnection: close\r\n\r\n"
+    )
+    .unwrap();
+    let mut raw = Vec::new();
+    s.read_to_end(&mut raw).unwrap();
+    let split = raw
+        .windows(4)
+        .position(|w| w == b"\r\n\r\n")
+        .expect("a header");
+    let head = String::from_utf8_lossy(&raw[..split]).into_owned();
+    let status = head.split_whitespace().nth(1).unwrap().parse().unwrap();
+    let content_type = head
+        .lines()
+        .find_map(|l| {
+            l.to_ascii_lowercase()
+                .strip_prefix("content-type:")
+                .map(|v| v.trim().to_string())
+        })
+        .unwrap_or_default();
+    let mut body = raw[split + 4..].to_vec();
+    if head
+        .to_ascii_lowercase()
+        .contains("transfer-encoding: chunked")
+    {
+        body = unchunk(&body);
+    }
+    (status, content_type, body)
+}
+
+fn unchunk(mut b: &[u8]) -> Vec<u8> {
+    let mut out = Vec::new();
+    loop {
+        let end = b.windows(2).position(|w| w == b"\r\n").unwrap();
+        let n = usize::from_str_radix(std::str::from_utf8(&b[..end]).unwrap().trim(), 16).unwrap();
+        if n == 0 {
+            return out;
+        }
+        out.extend_from_slice(&b[end + 2..end + 2 + n]);
+        b = &b[end + 2 + n + 2..];
+    }
+}
+
+fn json(addr: &str, path: &str) -> serde_json::Value {
+    let (status, ct, body) = get(addr, path);
+    assert_eq!(status, 200, "{path}: {}", String::from_utf8_lossy(&body));
+    assert_eq!(ct, "application/json");
+    serde_json::from_slice(&body).unwrap()
+}
+
+/// The pixels `grafika raster ARGS` prints.
+fn cli_pixels(args: &[&str]) -> Vec<(i64, i64)> {
+    let o = grafika(args);
+    assert!(o.status.success());
+    stdout(&o)
+        .lines()
+        .map(|l| {
+            let mut w = l.split_whitespace().map(|v| v.parse().unwrap());
+            (w.next().unwrap(), w.next().unwrap())
+        })
+        .collect()
+}
+
+fn api_pixels(v: &serde_json::Value) -> Vec<(i64, i64)> {
+    v["pixels"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|p| (p[0].as_i64().unwrap(), p[1].as_i64().unwrap()))
+        .collect()
+}
+
+/// A cell as a number where it is one (the API's numbers are the CLI's cells, not their
+/// formatting: 2.0000 there is 2.0 here), else its text.
+fn cell(s: &str) -> String {
+    match s.parse::<f64>() {
+        Ok(v) => format!("{v}"),
+        Err(_) => s.to_string(),
+    }
+}
+
+/// The trace's rows as the CLI prints them: the cells in the columns' order, `-` for none.
+fn api_rows(v: &serde_json::Value) -> Vec<Vec<String>> {
+    let cols: Vec<&str> = v["columns"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| c.as_str().unwrap())
+        .collect();
+    v["trace"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| {
+            cols.iter()
+                .map(|c| match &r[*c] {
+                    serde_json::Value::Null => "-".to_string(),
+                    serde_json::Value::String(s) => cell(s),
+                    n => cell(&n.to_string()),
+                })
+                .collect()
+        })
+        .collect()
+}
+
+fn cli_rows(args: &[&str]) -> Vec<Vec<String>> {
+    let o = grafika(args);
+    assert!(o.status.success());
+    stdout(&o)
+        .lines()
+        .skip(1)
+        .map(|l| l.split_whitespace().map(cell).collect())
+        .collect()
+}
+
+#[test]
+fn every_endpoint_answers_as_the_command_line_does() {
+    let s = serve();
+    let a = &s.1;
+    for alg in ["midpoint", "dda"] {
+        let v = json(
+            a,
+            &format!("/api/raster/line?x0=-3&y0=2&x1=17&y1=9&algorithm={alg}"),
+        );
+        let args = ["raster", "line", "-3", "2", "17", "9", "--algorithm", alg];
+        assert_eq!(api_pixels(&v), cli_pixels(&args), "{alg}");
+        let mut traced = args.to_vec();
+        traced.push("--trace");
+        assert_eq!(api_rows(&v), cli_rows(&traced), "{alg} trace");
+    }
+    for alg in ["midpoint", "midpoint2", "polar", "explicit"] {
+        let v = json(
+            a,
+            &format!("/api/raster/circle?xc=5&yc=-4&r=13&algorithm={alg}"),
+        );
+        let args = ["raster", "circle", "5", "-4", "13", "--algorithm", alg];
+        assert_eq!(api_pixels(&v), cli_pixels(&args), "{alg}");
+        let mut traced = args.to_vec();
+        traced.push("--trace");
+        assert_eq!(api_rows(&v), cli_rows(&traced), "{alg} trace");
+    }
+    let v = json(a, "/api/raster/ellipse?xc=1&yc=2&a=12&b=5");
+    assert_eq!(
+        api_pixels(&v),
+        cli_pixels(&["raster", "ellipse", "1", "2", "12", "5"])
+    );
+    assert_eq!(
+        api_rows(&v),
+        cli_rows(&["raster", "ellipse", "1", "2", "12", "5", "--trace"])
+    );
+    for rule in ["even-odd", "nonzero"] {
+        let v = json(
+            a,
+            &format!("/api/raster/polygon?vertices=0,0+20,0+20,12+3,15%3B5,3+9,3+9,7&rule={rule}"),
+        );
+        let cli = cli_pixels(&[
+            "raster",
+            "polygon",
+            "0,0 20,0 20,12 3,15; 5,3 9,3 9,7",
+            "--rule",
+            rule,
+        ]);
+        assert_eq!(api_pixels(&v), cli, "{rule}");
+        assert!(!v["edge_table"].as_array().unwrap().is_empty());
+        assert!(v["trace"].as_array().unwrap().len() > 10);
+    }
+    for alg in [
+        "cohen-sutherland",
+        "liang-barsky",
+        "cyrus-beck",
+        "equations",
+    ] {
+        let v = json(
+            a,
+            &format!("/api/clip/line?x0=-5&y0=1&x1=25&y1=14&window=0,0,20,10&algorithm={alg}"),
+        );
+        let o = grafika(&[
+            "clip",
+            "line",
+            "-5",
+            "1",
+            "25",
+            "14",
+            "--window",
+            "0",
+            "0",
+            "20",
+            "10",
+            "--algorithm",
+            alg,
+            "--trace",
+        ]);
+        let lines: Vec<String> = stdout(&o).lines().map(String::from).collect();
+        let steps: Vec<String> = v["trace"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|s| s.as_str().unwrap().to_string())
+            .collect();
+        assert_eq!(steps, lines[..lines.len() - 1], "{alg}");
+        let seg: Vec<String> = v["segment"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|n| n.as_f64().unwrap().to_string())
+            .collect();
+        assert_eq!(seg.join(" "), lines[lines.len() - 1], "{alg}");
+    }
+    // Pictures: PNG files of the figure.
+    for path in [
+        "/api/raster/line?x0=0&y0=0&x1=8&y1=3&format=png&scale=10",
+        "/api/raster/circle?xc=0&yc=0&r=6&format=png",
+        "/api/raster/polygon?vertices=0,0+9,0+4,7&format=png&scale=4",
+        "/api/clip/line?x0=0&y0=0&x1=10&y1=10&window=2,2,8,6&format=png",
+    ] {
+        let (status, ct, body) = get(a, path);
+        assert_eq!((status, ct.as_str()), (200, "image/png"), "{path}");
+        assert_eq!(&body[..8], b"\x89PNG\r\n\x1a\n", "{path}");
+    }
+    let (status, ct, body) = get(a, "/");
+    assert_eq!((status, ct.as_str()), (200, "text/html; charset=utf-8"));
+    assert!(String::from_utf8_lossy(&body).contains("/api/raster/line"));
+}
+
+#[test]
+fn bad_and_oversized_requests_get_400_with_a_message() {
+    let s = serve();
+    let a = &s.1;
+    for (path, want) in [
+        ("/api/raster/line?x0=1&y0=2&x1=3", "missing parameter y1"),
+        (
+            "/api/raster/line?x0=a&y0=2&x1=3&y1=4",
+            "x0=\"a\" is not a whole number",
+        ),
+        ("/api/raster/line?x0=0&y0=0&x1=9999999&y1=4", "too large"),
+        (
+            "/api/raster/line?x0=0&y0=0&x1=1&y1=4&algorithm=magic",
+            "one of midpoint, dda",
+        ),
+        ("/api/raster/circle?xc=0&yc=0&r=-3", "radius"),
+        ("/api/raster/circle?xc=0&yc=0&r=100000", "too large"),
+        (
+            "/api/raster/ellipse?xc=0&yc=0&a=3&b=NaN",
+            "not a whole number",
+        ),
+        ("/api/raster/polygon?vertices=0,0+1e9,0+5,5", "too large"),
+        ("/api/raster/polygon?vertices=0,0+x,0+5,5", "x"),
+        (
+            "/api/raster/polygon?vertices=0,0+3,0+5,5&rule=odd",
+            "one of even-odd, nonzero",
+        ),
+        (
+            "/api/clip/line?x0=0&y0=0&x1=1&y1=1&window=1,2,3",
+            "four numbers",
+        ),
+        (
+            "/api/clip/line?x0=0&y0=0&x1=1&y1=1&window=5,5,1,1",
+            "min < max",
+        ),
+        (
+            "/api/clip/line?x0=inf&y0=0&x1=1&y1=1&window=0,0,2,2",
+            "not finite",
+        ),
+        (
+            "/api/raster/line?x0=0&y0=0&x1=8&y1=3&format=png&scale=100000",
+            "scale",
+        ),
+        ("/api/raster/line?x0=%ZZ", "escape"),
+    ] {
+        let (status, ct, body) = get(a, path);
+        let text = String::from_utf8_lossy(&body).into_owned();
+        assert_eq!(status, 400, "{path}: {text}");
+        assert_eq!(ct, "application/json", "{path}");
+        let v: serde_json::Value = serde_json::from_str(&text).unwrap();
+        let message = v["error"].as_str().unwrap_or_default();
+        assert!(message.contains(want), "{path}: {message}");
+    }
+    let (status, _, _) = get(a, "/nowhere");
+    assert_eq!(status, 404);
+    // A long polygon is refused, not drawn.
+    let many: Vec<String> = (0..2000)
+        .map(|k| format!("{},{}", k % 500, (k * 7) % 500))
+        .collect();
+    let (status, _, body) = get(
+        a,
+        &format!("/api/raster/polygon?vertices={}", many.join("+")),
+    );
+    assert_eq!(status, 400, "{}", String::from_utf8_lossy(&body));
+}
+
+#[test]
+fn a_hundred_requests_at_once_all_succeed() {
+    let s = serve();
+    let a = s.1.clone();
+    let want = json(&a, "/api/raster/circle?xc=0&yc=0&r=40");
+    let threads: Vec<_> = (0..100)
+        .map(|k| {
+            let a = a.clone();
+            std::thread::spawn(move || {
+                if k % 2 == 0 {
+                    json(&a, "/api/raster/circle?xc=0&yc=0&r=40")
+                } else {
+                    json(&a, &format!("/api/raster/line?x0=0&y0=0&x1={k}&y1=7"))
+                }
+            })
+        })
+        .collect();
+    for (k, t) in threads.into_iter().enumerate() {
+        let v = t.join().expect("the request thread");
+        if k % 2 == 0 {
+            assert_eq!(v, want);
+        } else {
+            assert_eq!(v["pixels"].as_array().unwrap().len(), k.max(7) + 1);
+        }
+    }
+}
