@@ -26,7 +26,12 @@ const PROGRAMS: &[(&str, &str)] = &[
     ("nm", "binutils"),
     ("pkg-config", "pkg-config"),
     ("valgrind", "valgrind"),
+    ("chromium", "chromium"),
 ];
+
+/// The web explorer's browser test: its npm packages (playwright-core, locked in
+/// package-lock.json), installed with `npm ci` when missing.
+const WEB_TESTS: &str = "crates/grafika-cli/web/tests";
 
 /// The libraries winit and softbuffer open at run time for an X11 window (libX11, libX11-xcb,
 /// libXcursor, libXi, libxkbcommon, libxkbcommon-x11, libxcb).
@@ -87,7 +92,24 @@ fn install_missing() -> Result<(), String> {
                 .filter(|package| dpkg && !installed(package)),
         )
         .collect();
-    install(missing)
+    install(missing)?;
+    // Node and npm by what is on the PATH only: a Node from elsewhere (nodesource) brings its
+    // own npm, which Debian's npm package would conflict with.
+    if !on_path("node") {
+        install(vec!["nodejs", "npm"])?;
+    } else if !on_path("npm") {
+        install(vec!["npm"])?;
+    }
+    let web = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("..")
+        .join(WEB_TESTS);
+    if !web.join("node_modules/playwright-core").exists() {
+        eprintln!("xtask: npm ci in {WEB_TESTS}");
+        run(Command::new("npm")
+            .args(["ci", "--no-audit", "--no-fund"])
+            .current_dir(&web))?;
+    }
+    Ok(())
 }
 
 /// Installs `missing` with apt-get (as root, or through sudo); nothing when it is empty.
