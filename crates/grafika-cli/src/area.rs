@@ -150,6 +150,50 @@ fn no_trace(output: &Output, what: &str) -> Result<(), String> {
     Ok(())
 }
 
+/// The pixels of the thick line from (x0, y0) to (x1, y1) of `width` by `method` (within
+/// `clip`), and its ideal figure: the centre line and the w-wide outline.
+pub(crate) fn thick_line(
+    [x0, y0, x1, y1]: [i32; 4],
+    width: f64,
+    method: ThickMethod,
+    clip: Option<PixelRect>,
+) -> Result<(Vec<Pixel>, Vec<Vec<(f64, f64)>>), String> {
+    let err = |e: grafika::Error| e.to_string();
+    let whole = |w: f64| -> Result<u32, String> {
+        if w.fract() != 0.0 || !(1.0..=10_000.0).contains(&w) {
+            return Err(format!(
+                "width {w}: this method needs a whole number of pixels from 1 to 10000"
+            ));
+        }
+        Ok(w as u32)
+    };
+    let (p0, p1) = (Pixel::new(x0, y0), Pixel::new(x1, y1));
+    let spans = match method {
+        ThickMethod::Replicate => thick::replicate(p0, p1, whole(width)?),
+        ThickMethod::PenSquare => thick::pen(p0, p1, Brush::Square(whole(width)?)),
+        ThickMethod::PenCircle => thick::pen(p0, p1, Brush::Circle(whole(width)?)),
+        ThickMethod::Area => thick::area((x0.into(), y0.into()), (x1.into(), y1.into()), width),
+    }
+    .map_err(err)?;
+    let pixels = spans_in(spans, clip);
+    let (a, b) = (
+        (f64::from(x0), f64::from(y0)),
+        (f64::from(x1), f64::from(y1)),
+    );
+    let len = (b.0 - a.0).hypot(b.1 - a.1).max(1e-9);
+    let (nx, ny) = (
+        -(b.1 - a.1) / len * width / 2.0,
+        (b.0 - a.0) / len * width / 2.0,
+    );
+    let outline = closed(vec![
+        (a.0 - nx, a.1 - ny),
+        (b.0 - nx, b.1 - ny),
+        (b.0 + nx, b.1 + ny),
+        (a.0 + nx, a.1 + ny),
+    ]);
+    Ok((pixels, vec![vec![a, b], outline]))
+}
+
 fn spans_in(spans: impl IntoIterator<Item = Span>, clip: Option<PixelRect>) -> Vec<Pixel> {
     let clip = clip.unwrap_or(EVERYWHERE);
     fill::pixels_of(spans)
@@ -256,48 +300,9 @@ pub fn run(primitive: AreaPrimitive) -> Result<(), String> {
             output,
         } => {
             no_trace(&output, "thick-line")?;
-            let whole = |w: f64| -> Result<u32, String> {
-                if w.fract() != 0.0 || !(1.0..=10_000.0).contains(&w) {
-                    return Err(format!(
-                        "--width {w}: this method needs a whole number of pixels from 1 to 10000"
-                    ));
-                }
-                Ok(w as u32)
-            };
-            let (p0, p1) = (Pixel::new(x0, y0), Pixel::new(x1, y1));
-            let spans = match method {
-                ThickMethod::Replicate => thick::replicate(p0, p1, whole(width)?),
-                ThickMethod::PenSquare => thick::pen(p0, p1, Brush::Square(whole(width)?)),
-                ThickMethod::PenCircle => thick::pen(p0, p1, Brush::Circle(whole(width)?)),
-                ThickMethod::Area => {
-                    thick::area((x0.into(), y0.into()), (x1.into(), y1.into()), width)
-                }
-            }
-            .map_err(err)?;
-            let pixels = spans_in(spans, output.clip);
-            // The ideal thick line: its centre line and its w-wide outline.
-            let (a, b) = (
-                (f64::from(x0), f64::from(y0)),
-                (f64::from(x1), f64::from(y1)),
-            );
-            let len = (b.0 - a.0).hypot(b.1 - a.1).max(1e-9);
-            let (nx, ny) = (
-                -(b.1 - a.1) / len * width / 2.0,
-                (b.0 - a.0) / len * width / 2.0,
-            );
-            let outline = closed(vec![
-                (a.0 - nx, a.1 - ny),
-                (b.0 - nx, b.1 - ny),
-                (b.0 + nx, b.1 + ny),
-                (a.0 + nx, a.1 + ny),
-            ]);
-            let extent = GridFigure::fit(pixels.iter().copied(), &outline, 1);
-            emit(
-                &output,
-                || pixels.iter().copied(),
-                extent,
-                vec![vec![a, b], outline],
-            )
+            let (pixels, ideal) = thick_line([x0, y0, x1, y1], width, method, output.clip)?;
+            let extent = GridFigure::fit(pixels.iter().copied(), &ideal[1], 1);
+            emit(&output, || pixels.iter().copied(), extent, ideal)
         }
         AreaPrimitive::StyledLine {
             x0,

@@ -8,7 +8,11 @@
 //! `/api/raster/circle?xc=&yc=&r=&algorithm=midpoint|midpoint2|polar|explicit`,
 //! `/api/raster/ellipse?xc=&yc=&a=&b=`,
 //! `/api/raster/polygon?vertices=X,Y+X,Y…[;X,Y+…]&rule=even-odd|nonzero`,
-//! `/api/clip/line?x0=&y0=&x1=&y1=&window=XMIN,YMIN,XMAX,YMAX&algorithm=cohen-sutherland|liang-barsky|cyrus-beck|equations`.
+//! `/api/raster/thick-line?x0=&y0=&x1=&y1=&width=&method=replicate|pen-square|pen-circle|area`
+//! (no trace),
+//! `/api/clip/line?x0=&y0=&x1=&y1=&window=XMIN,YMIN,XMAX,YMAX&algorithm=cohen-sutherland|liang-barsky|cyrus-beck|equations`,
+//! `/api/clip/polygon?vertices=X,Y+…&window=…` (Sutherland–Hodgman: the polygon after each
+//! window edge, and the result as `"polygon"`).
 //! JSON: `{"pixels": [[x, y], …], "trace": [{column: value, …}, …], "columns": [names in
 //! the CLI's order]}` (a polygon adds `"edge_table"` and `"edge_table_columns"`, a clipped line
 //! `"segment"`; its trace is the CLI's lines of text). A bad parameter is HTTP 400 with
@@ -33,6 +37,10 @@ pub const RADIUS_LIMIT: i64 = 4_096;
 pub const POLYGON_LIMIT: f64 = 512.0;
 /// The most vertices of a polygon.
 pub const VERTEX_LIMIT: usize = 1_000;
+/// The largest |coordinate| of a thick line's ends.
+pub const THICK_LIMIT: i64 = 4_096;
+/// The widest thick line.
+pub const WIDTH_LIMIT: f64 = 64.0;
 /// The largest magnification of a picture.
 pub const SCALE_LIMIT: u32 = 64;
 
@@ -365,14 +373,40 @@ fn raster_polygon(q: &Query) -> Result<Reply, String> {
     ))
 }
 
-fn clip_line(q: &Query) -> Result<Reply, String> {
+fn raster_thick_line(q: &Query) -> Result<Reply, String> {
+    let l = THICK_LIMIT;
+    let ends = [
+        q.int("x0", l)? as i32,
+        q.int("y0", l)? as i32,
+        q.int("x1", l)? as i32,
+        q.int("y1", l)? as i32,
+    ];
+    let width = q.number("width", WIDTH_LIMIT)?;
+    use crate::area::ThickMethod;
+    let method = match q.or("method", "area") {
+        "replicate" => ThickMethod::Replicate,
+        "pen-square" => ThickMethod::PenSquare,
+        "pen-circle" => ThickMethod::PenCircle,
+        "area" => ThickMethod::Area,
+        other => {
+            return Err(format!(
+                "method=\"{other}\": one of replicate, pen-square, pen-circle, area"
+            ))
+        }
+    };
+    let (p, ideal) = crate::area::thick_line(ends, width, method, None)?;
+    if let Some(reply) = png_of(q, |scale| {
+        let extent = GridFigure::fit(p.iter().copied(), &ideal[1], 1);
+        crate::raster::figure(p.iter().copied(), extent, scale, ideal.clone())
+    }) {
+        return reply;
+    }
+    Ok(answer(pixels(p.into_iter()), (json!([]), json!([])), &[]))
+}
+
+/// The window of a clipping request.
+fn window_of(q: &Query) -> Result<Window, String> {
     let l = LIMIT as f64;
-    let (x0, y0, x1, y1) = (
-        q.number("x0", l)?,
-        q.number("y0", l)?,
-        q.number("x1", l)?,
-        q.number("y1", l)?,
-    );
     let w: Vec<f64> = q
         .text("window")?
         .split(',')
@@ -381,7 +415,52 @@ fn clip_line(q: &Query) -> Result<Reply, String> {
     if w.len() != 4 {
         return Err("window=XMIN,YMIN,XMAX,YMAX: four numbers".into());
     }
-    let window = Window::new(w[0], w[1], w[2], w[3]).map_err(|e| e.to_string())?;
+    Window::new(w[0], w[1], w[2], w[3]).map_err(|e| e.to_string())
+}
+
+fn clip_polygon(q: &Query) -> Result<Reply, String> {
+    let window = window_of(q)?;
+    let text = q.text("vertices")?.replace('+', " ");
+    let points: Vec<grafika::math::Vec2> = text
+        .split_whitespace()
+        .map(|pair| {
+            let (x, y) = crate::area::parse_vertex(pair)?;
+            Ok(vec2(
+                number(&x.to_string(), "a vertex's x", LIMIT as f64)?,
+                number(&y.to_string(), "a vertex's y", LIMIT as f64)?,
+            ))
+        })
+        .collect::<Result<_, String>>()?;
+    if points.len() > VERTEX_LIMIT {
+        return Err(format!("{} vertices: at most {VERTEX_LIMIT}", points.len()));
+    }
+    let (clipped, stages) = grafika::clip::polygon::sutherland_hodgman(&points, &window);
+    if let Some(reply) = png_of(q, |_| {
+        crate::geometry::clip_picture(&window, &points, true, &clipped)
+    }) {
+        return reply;
+    }
+    let xy = |v: &[grafika::math::Vec2]| json!(v.iter().map(|p| [p.x, p.y]).collect::<Vec<_>>());
+    let trace: Vec<Value> = stages
+        .iter()
+        .map(|(edge, pts)| json!({ "edge": edge.to_string(), "polygon": xy(pts) }))
+        .collect();
+    Ok(answer(
+        json!([]),
+        (json!(trace), json!(["edge", "polygon"])),
+        &[("polygon", xy(&clipped))],
+    ))
+}
+
+fn clip_line(q: &Query) -> Result<Reply, String> {
+    let l = LIMIT as f64;
+    let (x0, y0, x1, y1) = (
+        q.number("x0", l)?,
+        q.number("y0", l)?,
+        q.number("x1", l)?,
+        q.number("y1", l)?,
+    );
+    let window = window_of(q)?;
     use grafika::clip::line::Algorithm;
     let alg = match q.or("algorithm", "cohen-sutherland") {
         "cohen-sutherland" => Algorithm::CohenSutherland,
@@ -435,7 +514,9 @@ pub fn handle(url: &str) -> Reply {
         "/api/raster/circle" => raster_circle,
         "/api/raster/ellipse" => raster_ellipse,
         "/api/raster/polygon" => raster_polygon,
+        "/api/raster/thick-line" => raster_thick_line,
         "/api/clip/line" => clip_line,
+        "/api/clip/polygon" => clip_polygon,
         _ => return Reply::error(404, &format!("no such page: {path}")),
     };
     match Query::parse(query).and_then(|q| route(&q)) {

@@ -65,7 +65,9 @@ fn the_explorer_works_in_chromium() {
         "explorer.mjs: {}",
         String::from_utf8_lossy(&out.stderr)
     );
-    for kind in ["line", "circle", "ellipse", "polygon", "clip"] {
+    for kind in [
+        "line", "circle", "ellipse", "polygon", "thick", "clip", "clippoly",
+    ] {
         let shot = shots.join(format!("explorer-{kind}.png"));
         let picture = grafika::canvas::Canvas::read_png(&shot).unwrap();
         assert_eq!((picture.width(), picture.height()), (1300, 780), "{kind}");

@@ -255,12 +255,76 @@ fn every_endpoint_answers_as_the_command_line_does() {
             .collect();
         assert_eq!(seg.join(" "), lines[lines.len() - 1], "{alg}");
     }
+    for method in ["area", "replicate", "pen-square", "pen-circle"] {
+        let v = json(
+            a,
+            &format!("/api/raster/thick-line?x0=-2&y0=1&x1=19&y1=9&width=5&method={method}"),
+        );
+        let cli = cli_pixels(&[
+            "raster",
+            "thick-line",
+            "-2",
+            "1",
+            "19",
+            "9",
+            "--width",
+            "5",
+            "--method",
+            method,
+        ]);
+        assert_eq!(api_pixels(&v), cli, "{method}");
+    }
+    let v = json(
+        a,
+        "/api/clip/polygon?vertices=-5,-5+25,3+10,18&window=0,0,20,10",
+    );
+    let o = grafika(&[
+        "clip",
+        "polygon",
+        "-5,-5 25,3 10,18",
+        "--window",
+        "0",
+        "0",
+        "20",
+        "10",
+        "--trace",
+    ]);
+    let lines: Vec<String> = stdout(&o).lines().map(String::from).collect();
+    let show = |p: &serde_json::Value| {
+        let pts: Vec<String> = p
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|q| format!("{},{}", q[0].as_f64().unwrap(), q[1].as_f64().unwrap()))
+            .collect();
+        if pts.is_empty() {
+            "empty".to_string()
+        } else {
+            pts.join(" ")
+        }
+    };
+    let stages: Vec<String> = v["trace"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|s| {
+            format!(
+                "after {}: {}",
+                s["edge"].as_str().unwrap(),
+                show(&s["polygon"])
+            )
+        })
+        .collect();
+    assert_eq!(stages, lines[..lines.len() - 1]);
+    assert_eq!(show(&v["polygon"]), lines[lines.len() - 1]);
     // Pictures: PNG files of the figure.
     for path in [
         "/api/raster/line?x0=0&y0=0&x1=8&y1=3&format=png&scale=10",
         "/api/raster/circle?xc=0&yc=0&r=6&format=png",
         "/api/raster/polygon?vertices=0,0+9,0+4,7&format=png&scale=4",
         "/api/clip/line?x0=0&y0=0&x1=10&y1=10&window=2,2,8,6&format=png",
+        "/api/raster/thick-line?x0=0&y0=0&x1=9&y1=4&width=3&format=png",
+        "/api/clip/polygon?vertices=-5,-5+25,3+10,18&window=0,0,20,10&format=png",
     ] {
         let (status, ct, body) = get(a, path);
         assert_eq!((status, ct.as_str()), (200, "image/png"), "{path}");
@@ -315,6 +379,15 @@ fn bad_and_oversized_requests_get_400_with_a_message() {
             "scale",
         ),
         ("/api/raster/line?x0=%ZZ", "escape"),
+        (
+            "/api/raster/thick-line?x0=0&y0=0&x1=9&y1=4&width=1000",
+            "too large",
+        ),
+        (
+            "/api/raster/thick-line?x0=0&y0=0&x1=9&y1=4&width=2.5&method=replicate",
+            "whole number",
+        ),
+        ("/api/clip/polygon?vertices=0,0+5,5+q&window=0,0,2,2", "q"),
     ] {
         let (status, ct, body) = get(a, path);
         let text = String::from_utf8_lossy(&body).into_owned();

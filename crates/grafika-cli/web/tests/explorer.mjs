@@ -17,13 +17,14 @@ try {
   page.on("console", (m) => { if (m.type() === "error") errors.push(m.text()); });
   page.on("pageerror", (e) => errors.push(String(e)));
   const settled = () => page.waitForFunction(() => window.explorerReady === true);
-  for (const kind of ["line", "circle", "ellipse", "polygon", "clip"]) {
+  for (const kind of ["line", "circle", "ellipse", "polygon", "thick", "clip", "clippoly"]) {
     await page.goto(url);
     await settled();
     await page.selectOption("#kind", kind);
     await page.waitForFunction((k) => window.explorerReady && window.explorerState.kind === k, kind);
     const rows = await page.locator("#trace tr[data-i]").count();
-    if (rows === 0) fail(`${kind}: no trace rows`);
+    const drawn = await page.evaluate(() => window.explorerData.pixels.length);
+    if (kind === "thick" ? drawn === 0 : rows === 0) fail(`${kind}: nothing shown`);
     await page.screenshot({ path: `${shots}/explorer-${kind}.png` });
   }
   if (errors.length) fail(`console errors: ${errors.join(" | ")}`);
