@@ -150,6 +150,9 @@ fn no_trace(output: &Output, what: &str) -> Result<(), String> {
     Ok(())
 }
 
+/// Polylines of a figure's ideal shapes, in grid coordinates.
+pub(crate) type Curves = Vec<Vec<(f64, f64)>>;
+
 /// The pixels of the thick line from (x0, y0) to (x1, y1) of `width` by `method` (within
 /// `clip`), and its ideal figure: the centre line and the w-wide outline.
 pub(crate) fn thick_line(
@@ -157,7 +160,7 @@ pub(crate) fn thick_line(
     width: f64,
     method: ThickMethod,
     clip: Option<PixelRect>,
-) -> Result<(Vec<Pixel>, Vec<Vec<(f64, f64)>>), String> {
+) -> Result<(Vec<Pixel>, Curves), String> {
     let err = |e: grafika::Error| e.to_string();
     let whole = |w: f64| -> Result<u32, String> {
         if w.fract() != 0.0 || !(1.0..=10_000.0).contains(&w) {
