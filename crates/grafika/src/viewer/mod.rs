@@ -760,16 +760,14 @@ pub fn run(viewer: Viewer, events: Vec<Event>) -> Result<()> {
     };
     {
         let v = v.clone();
-        let fail = fail.clone();
-        g.reshape_func(move |g, w, h| {
+        // (GLUT redisplays after a reshape by itself)
+        g.reshape_func(move |_, w, h| {
             let mut v = v.borrow_mut();
             let size = (w.max(1) as u32, h.max(1) as u32);
             if size != v.size {
                 v.size = size;
                 v.changed();
             }
-            let _ = &fail;
-            g.post_redisplay();
         });
     }
     {
