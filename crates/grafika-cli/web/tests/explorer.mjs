@@ -60,6 +60,22 @@ try {
   await again.waitForFunction(() => window.explorerReady === true);
   const reopened = await again.evaluate(() => window.explorerState);
   if (JSON.stringify(reopened) !== JSON.stringify(after.state)) fail("the URL does not bring the view back");
+  // Side by side: the midpoint circle against the polar one; the differences the page counts
+  // are those of the two answers.
+  await page.goto(url);
+  await settled();
+  await page.selectOption("#kind", "circle");
+  await page.waitForFunction(() => window.explorerReady && window.explorerState.kind === "circle");
+  await page.selectOption("#versus", "polar");
+  await page.waitForFunction(() => window.explorerReady && window.explorerCompare !== null);
+  const counted = await page.evaluate(() => window.explorerCompare);
+  const p = (await page.evaluate(() => window.explorerState)).p;
+  const ask = async (alg) => (await (await fetch(`${url}api/raster/circle?xc=${p.xc}&yc=${p.yc}&r=${p.r}&algorithm=${alg}`)).json()).pixels.map(String);
+  const [mid, polar] = [new Set(await ask("midpoint")), new Set(await ask("polar"))];
+  const onlyA = [...mid].filter((k) => !polar.has(k)).length, onlyB = [...polar].filter((k) => !mid.has(k)).length;
+  if (counted.onlyA !== onlyA || counted.onlyB !== onlyB) fail(`compare: ${JSON.stringify(counted)} vs ${onlyA}, ${onlyB}`);
+  if (onlyA + onlyB === 0) fail("the two circles should differ somewhere");
+  await page.screenshot({ path: `${shots}/explorer-compare.png` });
   if (errors.length) fail(`console errors: ${errors.join(" | ")}`);
   console.log(JSON.stringify({ state: after.state, pixels: after.pixels }));
 } finally {
