@@ -12,7 +12,10 @@
 //! (no trace),
 //! `/api/clip/line?x0=&y0=&x1=&y1=&window=XMIN,YMIN,XMAX,YMAX&algorithm=cohen-sutherland|liang-barsky|cyrus-beck|equations`,
 //! `/api/clip/polygon?vertices=X,Y+…&window=…` (Sutherland–Hodgman: the polygon after each
-//! window edge, and the result as `"polygon"`).
+//! window edge, and the result as `"polygon"`),
+//! `/api/scene/render?scene=whitted|boxes|shadows|sphere-field|terrain&algorithm=…&width=&height=`
+//! (a small example scene by any visible-surface, ray-tracing or hidden-line algorithm: PNG, or
+//! with `format=json` the counters as the trace).
 //! JSON: `{"pixels": [[x, y], …], "trace": [{column: value, …}, …], "columns": [names in
 //! the CLI's order]}` (a polygon adds `"edge_table"` and `"edge_table_columns"`, a clipped line
 //! `"segment"`; its trace is the CLI's lines of text). A bad parameter is HTTP 400 with
@@ -499,6 +502,98 @@ fn clip_line(q: &Query) -> Result<Reply, String> {
     ))
 }
 
+/// The example scenes the scene page offers, with the sizes it renders them at.
+const SCENES: [(&str, Option<usize>); 5] = [
+    ("whitted", None),
+    ("boxes", None),
+    ("shadows", None),
+    ("sphere-field", Some(64)),
+    ("terrain", Some(2_000)),
+];
+/// The largest scene picture.
+pub const SCENE_LIMIT: (i64, i64) = (640, 480);
+
+/// A small example scene rendered by a visible-surface algorithm, the ray tracer or a
+/// hidden-line algorithm: the PNG, or with `format=json` the algorithm's counters and the time.
+fn scene_render(q: &Query) -> Result<Reply, String> {
+    let name = q.or("scene", "whitted");
+    let &(_, n) = SCENES.iter().find(|(s, _)| *s == name).ok_or_else(|| {
+        let names: Vec<&str> = SCENES.iter().map(|s| s.0).collect();
+        format!("scene=\"{name}\": one of {}", names.join(", "))
+    })?;
+    let scene = grafika::scene::examples::by_name(name, n).expect("a known example");
+    let size = |key: &str, limit: i64, default: &str| -> Result<u32, String> {
+        let t = q.or(key, default);
+        t.parse::<i64>()
+            .ok()
+            .filter(|v| (16..=limit).contains(v))
+            .map(|v| v as u32)
+            .ok_or_else(|| format!("{key}=\"{t}\" must be a whole number from 16 to {limit}"))
+    };
+    let (w, h) = (
+        size("width", SCENE_LIMIT.0, "320")?,
+        size("height", SCENE_LIMIT.1, "240")?,
+    );
+    let algorithm = q.or("algorithm", "z-buffer");
+    let start = std::time::Instant::now();
+    let err = |e: grafika::Error| e.to_string();
+    let (image, stats): (grafika::Canvas, Vec<(String, u64)>) = if let Some(a) =
+        grafika::visible::Algorithm::from_name(algorithm)
+    {
+        let r = grafika::visible::render(&scene, a, w, h).map_err(err)?;
+        let stats = r
+            .stats
+            .entries
+            .iter()
+            .map(|(k, v)| (k.to_string(), *v))
+            .collect();
+        (r.image, stats)
+    } else if let Some(a) = grafika::hidden::Algorithm::from_name(algorithm) {
+        let r = grafika::hidden::lines(&scene, a, w, h, 4.0).map_err(err)?;
+        let image = r
+            .drawing(grafika::hidden::Hidden::None)
+            .to_canvas(&grafika::drawing::Pen::default())
+            .map_err(err)?;
+        let stats = r
+            .stats
+            .entries
+            .iter()
+            .map(|(k, v)| (k.to_string(), *v))
+            .collect();
+        (image, stats)
+    } else if algorithm == "ray-trace" {
+        let r = grafika::trace::render(
+            &scene,
+            w,
+            h,
+            &grafika::trace::Options::default(),
+            grafika::visible::NO_PROGRESS,
+        )
+        .map_err(err)?;
+        (r.image, vec![("rays".into(), r.counts.total())])
+    } else {
+        return Err(format!(
+                "algorithm=\"{algorithm}\": one of z-buffer, depth-sort, bsp, warnock, scanline, ray-cast, ray-trace, roberts, appel, haloed"
+            ));
+    };
+    if q.or("format", "png") == "json" {
+        let stats: Vec<Value> = stats
+            .iter()
+            .map(|(k, v)| json!({ "counter": k, "value": v }))
+            .collect();
+        return Ok(answer(
+            json!([]),
+            (json!(stats), json!(["counter", "value"])),
+            &[("milliseconds", json!(start.elapsed().as_millis() as u64))],
+        ));
+    }
+    Ok(Reply {
+        status: 200,
+        content_type: "image/png",
+        body: image.to_png().map_err(err)?,
+    })
+}
+
 /// The answer to a GET of `url` (path and query).
 pub fn handle(url: &str) -> Reply {
     let (path, query) = url.split_once('?').unwrap_or((url, ""));
@@ -517,6 +612,7 @@ pub fn handle(url: &str) -> Reply {
         "/api/raster/thick-line" => raster_thick_line,
         "/api/clip/line" => clip_line,
         "/api/clip/polygon" => clip_polygon,
+        "/api/scene/render" => scene_render,
         _ => return Reply::error(404, &format!("no such page: {path}")),
     };
     match Query::parse(query).and_then(|q| route(&q)) {

@@ -317,6 +317,24 @@ fn every_endpoint_answers_as_the_command_line_does() {
         .collect();
     assert_eq!(stages, lines[..lines.len() - 1]);
     assert_eq!(show(&v["polygon"]), lines[lines.len() - 1]);
+    // A scene picture is the library's render of it, byte for byte.
+    let (status, ct, body) = get(
+        a,
+        "/api/scene/render?scene=boxes&algorithm=warnock&width=96&height=64",
+    );
+    assert_eq!((status, ct.as_str()), (200, "image/png"));
+    let dir = common::scratch("serve-scene");
+    std::fs::write(dir.join("api.png"), &body).unwrap();
+    let api = grafika::canvas::Canvas::read_png(dir.join("api.png")).unwrap();
+    let scene = grafika::scene::examples::by_name("boxes", None).unwrap();
+    let want =
+        grafika::visible::render(&scene, grafika::visible::Algorithm::Warnock, 96, 64).unwrap();
+    assert_eq!(api.pixels(), want.image.pixels());
+    let v = json(
+        a,
+        "/api/scene/render?scene=whitted&algorithm=ray-trace&width=64&height=48&format=json",
+    );
+    assert_eq!(v["trace"][0]["counter"], "rays");
     // Pictures: PNG files of the figure.
     for path in [
         "/api/raster/line?x0=0&y0=0&x1=8&y1=3&format=png&scale=10",
@@ -388,6 +406,13 @@ fn bad_and_oversized_requests_get_400_with_a_message() {
             "whole number",
         ),
         ("/api/clip/polygon?vertices=0,0+5,5+q&window=0,0,2,2", "q"),
+        ("/api/scene/render?scene=moon", "one of whitted"),
+        ("/api/scene/render?scene=boxes&width=5000", "from 16 to 640"),
+        (
+            "/api/scene/render?scene=boxes&algorithm=paint",
+            "one of z-buffer",
+        ),
+        ("/api/scene/render?scene=whitted&algorithm=roberts", "plane"),
     ] {
         let (status, ct, body) = get(a, path);
         let text = String::from_utf8_lossy(&body).into_owned();

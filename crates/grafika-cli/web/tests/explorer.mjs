@@ -17,7 +17,7 @@ try {
   page.on("console", (m) => { if (m.type() === "error") errors.push(m.text()); });
   page.on("pageerror", (e) => errors.push(String(e)));
   const settled = () => page.waitForFunction(() => window.explorerReady === true);
-  for (const kind of ["line", "circle", "ellipse", "polygon", "thick", "clip", "clippoly"]) {
+  for (const kind of ["line", "circle", "ellipse", "polygon", "thick", "clip", "clippoly", "scene"]) {
     await page.goto(url);
     await settled();
     await page.selectOption("#kind", kind);
@@ -25,6 +25,16 @@ try {
     const rows = await page.locator("#trace tr[data-i]").count();
     const drawn = await page.evaluate(() => window.explorerData.pixels.length);
     if (kind === "thick" ? drawn === 0 : rows === 0) fail(`${kind}: nothing shown`);
+    if (kind === "scene") {
+      // the picture is on the canvas: not all one colour
+      const colours = await page.evaluate(() => {
+        const d = document.querySelector("#grid").getContext("2d").getImageData(0, 0, 320, 240).data;
+        const seen = new Set();
+        for (let i = 0; i < d.length; i += 4) seen.add(d[i] + "," + d[i + 1] + "," + d[i + 2]);
+        return seen.size;
+      });
+      if (colours < 10) fail(`scene: ${colours} colours on the canvas`);
+    }
     await page.screenshot({ path: `${shots}/explorer-${kind}.png` });
   }
   if (errors.length) fail(`console errors: ${errors.join(" | ")}`);
