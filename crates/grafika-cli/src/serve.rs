@@ -537,30 +537,16 @@ fn scene_render(q: &Query) -> Result<Reply, String> {
     let algorithm = q.or("algorithm", "z-buffer");
     let start = std::time::Instant::now();
     let err = |e: grafika::Error| e.to_string();
-    let (image, stats): (grafika::Canvas, Vec<(String, u64)>) = if let Some(a) =
-        grafika::visible::Algorithm::from_name(algorithm)
-    {
+    let (image, stats) = if let Some(a) = grafika::visible::Algorithm::from_name(algorithm) {
         let r = grafika::visible::render(&scene, a, w, h).map_err(err)?;
-        let stats = r
-            .stats
-            .entries
-            .iter()
-            .map(|(k, v)| (k.to_string(), *v))
-            .collect();
-        (r.image, stats)
+        (r.image, r.stats)
     } else if let Some(a) = grafika::hidden::Algorithm::from_name(algorithm) {
         let r = grafika::hidden::lines(&scene, a, w, h, 4.0).map_err(err)?;
         let image = r
             .drawing(grafika::hidden::Hidden::None)
             .to_canvas(&grafika::drawing::Pen::default())
             .map_err(err)?;
-        let stats = r
-            .stats
-            .entries
-            .iter()
-            .map(|(k, v)| (k.to_string(), *v))
-            .collect();
-        (image, stats)
+        (image, r.stats)
     } else if algorithm == "ray-trace" {
         let r = grafika::trace::render(
             &scene,
@@ -570,14 +556,17 @@ fn scene_render(q: &Query) -> Result<Reply, String> {
             grafika::visible::NO_PROGRESS,
         )
         .map_err(err)?;
-        (r.image, vec![("rays".into(), r.counts.total())])
+        let mut stats = grafika::visible::Stats::default();
+        stats.add("rays", r.counts.total());
+        (r.image, stats)
     } else {
         return Err(format!(
-                "algorithm=\"{algorithm}\": one of z-buffer, depth-sort, bsp, warnock, scanline, ray-cast, ray-trace, roberts, appel, haloed"
-            ));
+            "algorithm=\"{algorithm}\": one of z-buffer, depth-sort, bsp, warnock, scanline, ray-cast, ray-trace, roberts, appel, haloed"
+        ));
     };
     if q.or("format", "png") == "json" {
         let stats: Vec<Value> = stats
+            .entries
             .iter()
             .map(|(k, v)| json!({ "counter": k, "value": v }))
             .collect();

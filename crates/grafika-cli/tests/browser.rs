@@ -9,9 +9,8 @@
 
 mod common;
 
-use std::io::BufRead;
 use std::path::Path;
-use std::process::{Command, Stdio};
+use std::process::Command;
 
 use common::{grafika, scratch, stdout};
 
@@ -37,20 +36,8 @@ fn the_explorer_works_in_chromium() {
             "the browser test needs {what}: run `cargo xtask test`, which installs it"
         );
     }
-    let mut server = Command::new(env!("CARGO_BIN_EXE_grafika"))
-        .args(["serve", "--port", "0"])
-        .stdout(Stdio::piped())
-        .spawn()
-        .unwrap();
-    let mut line = String::new();
-    std::io::BufReader::new(server.stdout.as_mut().unwrap())
-        .read_line(&mut line)
-        .unwrap();
-    let url = line
-        .trim()
-        .strip_prefix("listening on ")
-        .unwrap()
-        .to_string();
+    let server = common::serve();
+    let url = format!("http://{}/", server.1);
     let shots = scratch("browser");
     let out = Command::new("node")
         .arg(Path::new(WEB_TESTS).join("explorer.mjs"))
@@ -59,8 +46,7 @@ fn the_explorer_works_in_chromium() {
         .current_dir(WEB_TESTS)
         .output()
         .unwrap();
-    let _ = server.kill();
-    let _ = server.wait();
+    drop(server);
     assert!(
         out.status.success(),
         "explorer.mjs: {}",

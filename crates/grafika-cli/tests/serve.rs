@@ -4,43 +4,19 @@
 
 mod common;
 
-use std::io::{BufRead, Read, Write};
+use std::io::{Read, Write};
 use std::net::TcpStream;
-use std::process::{Command, Stdio};
 
 use common::{grafika, stdout};
 
-/// A running `grafika serve --port 0`, killed when dropped, and its address.
-struct Server(std::process::Child, String);
-
-impl Drop for Server {
-    fn drop(&mut self) {
-        let _ = self.0.kill();
-        let _ = self.0.wait();
-    }
-}
-
-fn serve() -> Server {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_grafika"))
-        .args(["serve", "--port", "0"])
-        .stdout(Stdio::piped())
-        .spawn()
-        .unwrap();
-    let mut line = String::new();
-    std::io::BufReader::new(child.stdout.as_mut().unwrap())
-        .read_line(&mut line)
-        .unwrap();
-    let addr = line
-        .trim()
-        .strip_prefix("listening on http://")
-        .and_then(|a| a.strip_suffix('/'))
-        .unwrap_or_else(|| panic!("the first line: {line:?}"))
-        .to_string();
+fn serve() -> common::Server {
+    let s = common::serve();
     assert!(
-        addr.starts_with("127.0.0.1:"),
-        "binds to 127.0.0.1 by default: {addr}"
+        s.1.starts_with("127.0.0.1:"),
+        "binds to 127.0.0.1 by default: {}",
+        s.1
     );
-    Server(child, addr)
+    s
 }
 
 /// GET `path` from the server: status, content type, body.
