@@ -1,6 +1,7 @@
 use super::*;
 use crate::math::vec3;
 use crate::scene::examples;
+use crate::scene::Object;
 use proptest::prelude::*;
 
 fn sizes(name: &str) -> Option<usize> {

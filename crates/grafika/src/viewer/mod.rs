@@ -19,21 +19,25 @@
 //! `--events FILE` ([`parse_events`]) go through the same GLUT callbacks, each followed by the
 //! redisplays it causes, and the last frame is written — the picture the window would show.
 
-use std::cell::RefCell;
 use std::path::{Path, PathBuf};
-use std::rc::Rc;
 
 use crate::canvas::Canvas;
 use crate::color::Rgba8;
 use crate::error::{Error, Result};
-use crate::glut::{self, Event, Glut};
+use crate::glut;
 use crate::math::Vec3;
 use crate::scene::Scene;
 use crate::structure::{pick, PickPath, StructureId, Structures};
 use crate::{hidden, shadow, visible};
 
+mod events;
+mod program;
+mod render;
 #[cfg(test)]
 mod tests;
+
+pub use events::parse_events;
+pub use program::run;
 
 /// The status line's height in pixels (the bottom rows of the window).
 pub const STATUS_HEIGHT: u32 = 18;
@@ -66,6 +70,14 @@ pub const KEYS: [(&str, &str); 17] = [
     ("F6", "shadows: map"),
     ("arrows, Page Up/Down", "move the picked object"),
 ];
+
+/// The outline colour of the picked object.
+pub const OUTLINE: Rgba8 = Rgba8 {
+    r: 255,
+    g: 200,
+    b: 0,
+    a: 255,
+};
 
 /// What draws the picture.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -204,119 +216,6 @@ impl Viewer {
             self.renderer = r;
             self.changed();
         }
-    }
-
-    /// The frame for the window's size (rendered if anything changed since the last one);
-    /// `coarse_first`: the ray tracer's coarse picture when there is no frame yet.
-    pub fn frame(&mut self, coarse_first: bool) -> Result<&Frame> {
-        let stale = match &self.frame {
-            None => true,
-            Some(f) => f.coarse && !coarse_first,
-        };
-        if stale {
-            let frame = match self.render(coarse_first && self.renderer == Renderer::RayTrace) {
-                Ok(f) => f,
-                // A renderer that cannot draw this scene (hidden lines of a sphere) says so on
-                // the status line; the viewer goes on.
-                Err(e) => Frame {
-                    image: Canvas::filled(
-                        self.size.0,
-                        self.size.1,
-                        crate::scene::shade::to_rgba8(self.shell.render.background),
-                    )?,
-                    status: format!("{}: {e}", self.renderer.name()),
-                    coarse: false,
-                },
-            };
-            self.frame = Some(frame);
-        }
-        Ok(self.frame.as_ref().expect("just rendered"))
-    }
-
-    /// Renders a frame.
-    fn render(&mut self, coarse: bool) -> Result<Frame> {
-        let (w, h) = self.size;
-        let start = std::time::Instant::now();
-        let t = self.structures.traverse();
-        let derived = t.derived;
-        let (mut image, counters, visibility) = match self.renderer {
-            Renderer::Surfaces(a, method) => {
-                let mut stats = visible::Stats::default();
-                let vis = visible::visibility(&self.shell, &t.surfaces, a, w, h, &mut stats)?;
-                let image = match method {
-                    None => visible::shade(&self.shell, &t.surfaces, &vis)?,
-                    Some(m) => {
-                        let options = shadow::Options::default();
-                        let mask =
-                            shadow::mask(&self.shell, &t.surfaces, &vis, m, &options, &mut stats)?;
-                        visible::shade_with(&self.shell, &t.surfaces, &vis, |i, j, l| {
-                            f64::from(mask.at(i, j, l))
-                        })?
-                    }
-                };
-                let counters = stats.to_string().lines().next().unwrap_or("").to_string();
-                (image, counters, Some(vis))
-            }
-            Renderer::RayTrace => {
-                let scene = self.scene();
-                let k = if coarse { COARSE } else { 1 };
-                let (cw, ch) = (w.div_ceil(k).max(1), h.div_ceil(k).max(1));
-                let r = crate::trace::render(
-                    &scene,
-                    cw,
-                    ch,
-                    &crate::trace::Options::default(),
-                    crate::visible::NO_PROGRESS,
-                )?;
-                let image = if k == 1 {
-                    r.image
-                } else {
-                    blocks(&r.image, k, w, h)?
-                };
-                let what = if coarse { "coarse, " } else { "" };
-                (image, format!("{what}{} rays", r.counts.total()), None)
-            }
-            Renderer::Lines(a) => {
-                let scene = self.scene();
-                let r = hidden::lines(&scene, a, w, h, 4.0)?;
-                let image = r
-                    .drawing(hidden::Hidden::None)
-                    .to_canvas(&crate::drawing::Pen::default())?;
-                (image, format!("{} pieces", r.pieces.len()), None)
-            }
-        };
-        let ms = start.elapsed().as_secs_f64() * 1e3;
-        if let Some((path, _)) = &self.picked {
-            if let Some(k) = t.paths.iter().position(|p| p.target() == path.target()) {
-                let vis = match visibility {
-                    Some(v) => v,
-                    None => {
-                        let mut stats = visible::Stats::default();
-                        visible::visibility(
-                            &self.shell,
-                            &t.surfaces,
-                            visible::Algorithm::ZBuffer,
-                            w,
-                            h,
-                            &mut stats,
-                        )?
-                    }
-                };
-                outline(&mut image, &vis, k as u32);
-            }
-        }
-        let picked = match &self.picked {
-            Some((p, _)) => format!(" | picked {}", p.display_name()),
-            None => String::new(),
-        };
-        Ok(Frame {
-            image,
-            status: format!(
-                "{} | {ms:.1} ms | {counters} | {derived} derived{picked}",
-                self.renderer.name()
-            ),
-            coarse,
-        })
     }
 
     /// The camera's frame for the window.
@@ -544,355 +443,4 @@ impl Viewer {
 fn rotate(v: Vec3, axis: Vec3, degrees: f64) -> Vec3 {
     let (s, c) = degrees.to_radians().sin_cos();
     v * c + axis.cross(v) * s + axis * (axis.dot(v) * (1.0 - c))
-}
-
-/// A `w` × `h` picture of `small`'s pixels as `k` × `k` blocks (the top-left block is pixel
-/// (0, 0) of both; rows bottom first, as canvases are).
-fn blocks(small: &Canvas, k: u32, w: u32, h: u32) -> Result<Canvas> {
-    let mut out = Canvas::new(w, h)?;
-    let sh = small.height();
-    for y in 0..h {
-        let from_top = (h - 1 - y) / k;
-        let sy = sh - 1 - from_top.min(sh - 1);
-        for x in 0..w {
-            let c = small.get((x / k) as i32, sy as i32).unwrap_or(Rgba8::BLACK);
-            out.set(x as i32, y as i32, c);
-        }
-    }
-    Ok(out)
-}
-
-/// The outline colour of the picked object.
-pub const OUTLINE: Rgba8 = Rgba8 {
-    r: 255,
-    g: 200,
-    b: 0,
-    a: 255,
-};
-
-/// Paints [`OUTLINE`] on the pixels of surface `k` that have a pixel of something else (or of
-/// nothing) beside them.
-fn outline(image: &mut Canvas, vis: &visible::Visibility, k: u32) {
-    let (w, h) = (vis.width as i32, vis.height as i32);
-    let is = |i: i32, j: i32| {
-        (0..w).contains(&i)
-            && (0..h).contains(&j)
-            && vis
-                .at(i as u32, j as u32)
-                .is_some_and(|hit| hit.surface == k)
-    };
-    for j in 0..h {
-        for i in 0..w {
-            if is(i, j) && !(is(i - 1, j) && is(i + 1, j) && is(i, j - 1) && is(i, j + 1)) {
-                image.set(i, h - 1 - j, OUTLINE);
-            }
-        }
-    }
-}
-
-/// The events of an events file: one a line — `click X Y`, `drag X0 Y0 X1 Y1` (left button:
-/// orbit), `pan X0 Y0 X1 Y1` (middle button), `wheel N` (N steps, negative away), `key NAME`
-/// (a character, or Left, Right, Up, Down, PageUp, PageDown, Home, End, Escape, Space, F1–F12);
-/// blank lines and `#` comments are skipped. Positions are window pixels from the top left and
-/// must lie in the `width × height` window. An unreadable line is an error naming it.
-pub fn parse_events(text: &str, source: &str, width: u32, height: u32) -> Result<Vec<Event>> {
-    let mut out = Vec::new();
-    for (n, line) in text.lines().enumerate() {
-        let line = line.split('#').next().unwrap_or("").trim();
-        if line.is_empty() {
-            continue;
-        }
-        let bad = |why: &str| {
-            invalid(
-                "events",
-                format!("{source}:{}: {why}: \"{line}\" (one of: click X Y, drag X0 Y0 X1 Y1, pan X0 Y0 X1 Y1, wheel N, key NAME)", n + 1),
-            )
-        };
-        let words: Vec<&str> = line.split_whitespace().collect();
-        let numbers = |k: usize| -> Result<Vec<i32>> {
-            if words.len() != k + 1 {
-                return Err(bad(&format!("{} takes {k} numbers", words[0])));
-            }
-            words[1..]
-                .iter()
-                .map(|w| {
-                    w.parse::<i32>()
-                        .map_err(|_| bad(&format!("\"{w}\" is not a whole number")))
-                })
-                .collect()
-        };
-        let inside = |x: i32, y: i32| -> Result<()> {
-            if x < 0 || y < 0 || x >= width as i32 || y >= height as i32 {
-                return Err(bad(&format!(
-                    "({x}, {y}) is outside the {width} × {height} window"
-                )));
-            }
-            Ok(())
-        };
-        let button = |b: i32, state: i32, x: i32, y: i32| Event::Mouse {
-            button: b,
-            state,
-            x,
-            y,
-        };
-        match words[0] {
-            "click" => {
-                let p = numbers(2)?;
-                inside(p[0], p[1])?;
-                out.push(button(glut::GLUT_LEFT_BUTTON, glut::GLUT_DOWN, p[0], p[1]));
-                out.push(button(glut::GLUT_LEFT_BUTTON, glut::GLUT_UP, p[0], p[1]));
-            }
-            "drag" | "pan" => {
-                let p = numbers(4)?;
-                inside(p[0], p[1])?;
-                inside(p[2], p[3])?;
-                let b = if words[0] == "drag" {
-                    glut::GLUT_LEFT_BUTTON
-                } else {
-                    glut::GLUT_MIDDLE_BUTTON
-                };
-                out.push(button(b, glut::GLUT_DOWN, p[0], p[1]));
-                // The way there in steps of at most 8 pixels, as a pointer moves.
-                let steps = ((p[2] - p[0]).abs().max((p[3] - p[1]).abs()) / 8).max(1);
-                for s in 1..=steps {
-                    out.push(Event::Motion {
-                        dragging: true,
-                        x: p[0] + (p[2] - p[0]) * s / steps,
-                        y: p[1] + (p[3] - p[1]) * s / steps,
-                    });
-                }
-                out.push(button(b, glut::GLUT_UP, p[2], p[3]));
-            }
-            "wheel" => {
-                let p = numbers(1)?;
-                if p[0].abs() > 100 {
-                    return Err(bad("at most 100 steps"));
-                }
-                let (x, y) = (width as i32 / 2, height as i32 / 2);
-                for _ in 0..p[0].unsigned_abs() {
-                    out.push(Event::Wheel {
-                        direction: p[0].signum(),
-                        x,
-                        y,
-                    });
-                }
-            }
-            "key" => {
-                if words.len() != 2 {
-                    return Err(bad("key takes one name"));
-                }
-                let (x, y) = (width as i32 / 2, height as i32 / 2);
-                out.push(key_event(words[1], x, y).ok_or_else(|| bad("unknown key"))?);
-            }
-            _ => return Err(bad("unknown event")),
-        }
-    }
-    Ok(out)
-}
-
-/// The event of key `name` at (x, y).
-fn key_event(name: &str, x: i32, y: i32) -> Option<Event> {
-    let special = |key| Some(Event::Special { key, x, y });
-    let ascii = |key| Some(Event::Key { key, x, y });
-    match name {
-        "Left" => special(glut::GLUT_KEY_LEFT),
-        "Right" => special(glut::GLUT_KEY_RIGHT),
-        "Up" => special(glut::GLUT_KEY_UP),
-        "Down" => special(glut::GLUT_KEY_DOWN),
-        "PageUp" => special(glut::GLUT_KEY_PAGE_UP),
-        "PageDown" => special(glut::GLUT_KEY_PAGE_DOWN),
-        "Home" => special(glut::GLUT_KEY_HOME),
-        "End" => special(glut::GLUT_KEY_END),
-        "Escape" | "Esc" => ascii(27),
-        "Space" => ascii(b' '),
-        f if f.starts_with('F') && f.len() > 1 => {
-            let n: i32 = f[1..].parse().ok()?;
-            (1..=12).contains(&n).then_some(Event::Special {
-                key: glut::GLUT_KEY_F1 + n - 1,
-                x,
-                y,
-            })
-        }
-        c if c.len() == 1 && c.is_ascii() => ascii(c.as_bytes()[0]),
-        _ => None,
-    }
-}
-
-/// Draws `frame` into the window's context: the picture (copied in), then the status line over
-/// its bottom rows (a GL rectangle and GLUT bitmap text).
-fn draw(g: &mut Glut, frame: &Frame) {
-    let (w, h) = (frame.image.width(), frame.image.height());
-    let c = &mut g.gl;
-    use crate::gl;
-    c.viewport(0, 0, w as i32, h as i32);
-    c.matrix_mode(gl::PROJECTION);
-    c.load_identity();
-    c.glu_ortho_2d(0.0, f64::from(w), 0.0, f64::from(h));
-    c.matrix_mode(gl::MODELVIEW);
-    c.load_identity();
-    c.disable(gl::DEPTH_TEST);
-    c.put_picture(&frame.image);
-    c.color3(0.12, 0.12, 0.16);
-    c.rect(0.0, 0.0, f64::from(w), f64::from(STATUS_HEIGHT));
-    c.color3(1.0, 1.0, 1.0);
-    c.raster_pos2d(4.0, 4.0);
-    c.glut_bitmap_string(
-        crate::text::GlutBitmapFont::Fixed8By13,
-        frame.status.as_bytes(),
-    );
-}
-
-/// Runs the viewer of `viewer` with the scripted `events` first: in a window, or headless
-/// when `GRAFIKA_OUTPUT` names a PNG (then the last frame is written there). Lines the viewer
-/// prints (picks, saves, screenshots) go to stdout.
-pub fn run(viewer: Viewer, events: Vec<Event>) -> Result<()> {
-    let (w, h) = viewer.size;
-    let title = format!("grafika view: {}", viewer.shell.name);
-    let mut g = Glut::create_window(&title, glut::GLUT_DOUBLE | glut::GLUT_RGB, w, h)?;
-    let v = Rc::new(RefCell::new(viewer));
-    let failure: Rc<RefCell<Option<Error>>> = Rc::new(RefCell::new(None));
-    let fail = {
-        let failure = failure.clone();
-        move |g: &mut Glut, e: Error| {
-            failure.borrow_mut().get_or_insert(e);
-            g.leave_main_loop();
-        }
-    };
-    {
-        let v = v.clone();
-        // (GLUT redisplays after a reshape by itself)
-        g.reshape_func(move |_, w, h| {
-            let mut v = v.borrow_mut();
-            let size = (w.max(1) as u32, h.max(1) as u32);
-            if size != v.size {
-                v.size = size;
-                v.changed();
-            }
-        });
-    }
-    {
-        let v = v.clone();
-        let fail = fail.clone();
-        g.display_func(move |g| {
-            let mut vb = v.borrow_mut();
-            match vb.frame(true) {
-                Ok(frame) => {
-                    let frame = frame.clone();
-                    let coarse = frame.coarse;
-                    drop(vb);
-                    draw(g, &frame);
-                    g.swap_buffers();
-                    if coarse {
-                        // the full picture right after the coarse one is shown
-                        let v = v.clone();
-                        let fail = fail.clone();
-                        g.timer_func(
-                            0,
-                            move |g, _| {
-                                let r = v.borrow_mut().frame(false).map(|_| ());
-                                match r {
-                                    Ok(()) => g.post_redisplay(),
-                                    Err(e) => fail(g, e),
-                                }
-                            },
-                            0,
-                        );
-                    }
-                }
-                Err(e) => {
-                    drop(vb);
-                    fail(g, e)
-                }
-            }
-        });
-    }
-    {
-        let v = v.clone();
-        let fail = fail.clone();
-        g.keyboard_func(move |g, key, _, _| {
-            if key == b'p' {
-                let path = v.borrow_mut().next_screenshot();
-                let mut shot = g.gl.front_buffer().clone();
-                shot.make_opaque();
-                match shot.write_png(&path) {
-                    Ok(()) => println!("wrote {}", path.display()),
-                    Err(e) => fail(g, e),
-                }
-                return;
-            }
-            let r = v.borrow_mut().key(key);
-            match r {
-                Ok((quit, line)) => {
-                    if let Some(line) = line {
-                        println!("{line}");
-                    }
-                    if quit {
-                        g.leave_main_loop();
-                    }
-                    g.post_redisplay();
-                }
-                Err(e) => fail(g, e),
-            }
-        });
-    }
-    {
-        let v = v.clone();
-        let fail = fail.clone();
-        g.special_func(move |g, key, _, _| {
-            let r = v.borrow_mut().special(key);
-            match r {
-                Ok(()) => g.post_redisplay(),
-                Err(e) => fail(g, e),
-            }
-        });
-    }
-    {
-        let v = v.clone();
-        g.mouse_func(move |g, button, state, x, y| {
-            let line = v.borrow_mut().mouse(button, state, x, y);
-            if let Some(line) = line {
-                println!("{line}");
-            }
-            g.post_redisplay();
-        });
-    }
-    {
-        let v = v.clone();
-        g.motion_func(move |g, x, y| {
-            v.borrow_mut().motion(x, y);
-            g.post_redisplay();
-        });
-    }
-    let headless = glut::Headless::from_env();
-    if headless.is_some() {
-        // the first frame, as the window would show it before any input
-        g.settle();
-    }
-    for e in events {
-        if g.left_main_loop() {
-            break;
-        }
-        g.deliver(e);
-        if headless.is_some() {
-            g.settle();
-        }
-    }
-    if let Some(e) = failure.borrow_mut().take() {
-        return Err(e);
-    }
-    match headless {
-        Some(h) => {
-            let image = g.settle();
-            image.write_png(&h.output)?;
-        }
-        None => {
-            if !g.left_main_loop() {
-                g.main_loop()?;
-            }
-        }
-    }
-    if let Some(e) = failure.borrow_mut().take() {
-        return Err(e);
-    }
-    Ok(())
 }

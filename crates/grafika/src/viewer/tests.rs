@@ -1,4 +1,5 @@
 use super::*;
+use crate::glut::Event;
 use crate::scene::examples;
 
 fn whitted() -> Viewer {
