@@ -78,7 +78,7 @@ pub struct Structures {
     open: Option<(StructureId, usize)>,
     posted: Vec<StructureId>,
     clock: u64,
-    cache: HashMap<Key, Derived>,
+    cache: HashMap<Key, std::sync::Arc<Derived>>,
 }
 
 fn invalid(detail: String) -> Error {

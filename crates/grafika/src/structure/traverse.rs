@@ -2,6 +2,7 @@
 //! derives again only what changed.
 
 use std::collections::HashMap;
+use std::sync::Arc;
 
 use crate::math::Mat4;
 use crate::scene::Surface;
@@ -33,7 +34,8 @@ impl Inherited {
     }
 }
 
-/// What a traversal keeps of an executed structure: the stamp it was derived at and its
+/// What a traversal keeps of an executed structure (shared: a structure reused from the last
+/// traversal is not copied): the stamp it was derived at and its
 /// surfaces with their paths relative to it.
 #[derive(Clone, Debug)]
 pub(super) struct Derived {
@@ -97,10 +99,10 @@ impl Structures {
         id: StructureId,
         inherited: Inherited,
         memo: &mut HashMap<StructureId, u64>,
-        cache: &mut HashMap<Key, Derived>,
-        kept: &mut HashMap<Key, Derived>,
+        cache: &mut HashMap<Key, Arc<Derived>>,
+        kept: &mut HashMap<Key, Arc<Derived>>,
         derived: &mut usize,
-    ) -> Derived {
+    ) -> Arc<Derived> {
         let key = (id, inherited.key());
         let stamp = self.deep_stamp(id, memo);
         if let Some(d) = kept.get(&key) {
@@ -167,6 +169,7 @@ impl Structures {
                 }
             }
         }
+        let d = Arc::new(d);
         kept.insert(key, d.clone());
         d
     }
@@ -174,7 +177,11 @@ impl Structures {
 
 /// Moves the kept derivations under `children` from the last traversal's `cache` into this
 /// one's (`kept`): a structure reused whole reuses everything under it.
-fn keep(children: &[Key], cache: &mut HashMap<Key, Derived>, kept: &mut HashMap<Key, Derived>) {
+fn keep(
+    children: &[Key],
+    cache: &mut HashMap<Key, Arc<Derived>>,
+    kept: &mut HashMap<Key, Arc<Derived>>,
+) {
     for key in children {
         if let Some(d) = cache.remove(key) {
             keep(&d.children, cache, kept);

@@ -66,35 +66,34 @@ pub fn run(viewer: Viewer, events: Vec<Event>) -> Result<()> {
         let v = v.clone();
         let fail = fail.clone();
         g.display_func(move |g| {
-            let mut vb = v.borrow_mut();
-            match vb.frame(true) {
-                Ok(frame) => {
-                    let frame = frame.clone();
-                    let coarse = frame.coarse;
-                    drop(vb);
-                    draw(g, &frame);
-                    g.swap_buffers();
-                    if coarse {
-                        // the full picture right after the coarse one is shown
-                        let v = v.clone();
-                        let fail = fail.clone();
-                        g.timer_func(
-                            0,
-                            move |g, _| {
-                                let r = v.borrow_mut().frame(false).map(|_| ());
-                                match r {
-                                    Ok(()) => g.post_redisplay(),
-                                    Err(e) => fail(g, e),
-                                }
-                            },
-                            0,
-                        );
-                    }
-                }
-                Err(e) => {
-                    drop(vb);
-                    fail(g, e)
-                }
+            // drawn from the viewer's own frame (no copy of the picture)
+            let shown = {
+                let mut vb = v.borrow_mut();
+                vb.frame(true).map(|frame| {
+                    draw(g, frame);
+                    frame.coarse
+                })
+            };
+            let coarse = match shown {
+                Ok(coarse) => coarse,
+                Err(e) => return fail(g, e),
+            };
+            g.swap_buffers();
+            if coarse {
+                // the full picture right after the coarse one is shown
+                let v = v.clone();
+                let fail = fail.clone();
+                g.timer_func(
+                    0,
+                    move |g, _| {
+                        let r = v.borrow_mut().frame(false).map(|_| ());
+                        match r {
+                            Ok(()) => g.post_redisplay(),
+                            Err(e) => fail(g, e),
+                        }
+                    },
+                    0,
+                );
             }
         });
     }
