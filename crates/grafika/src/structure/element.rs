@@ -108,7 +108,7 @@ impl Primitive {
     }
 
     /// The primitive moved by `d` (in its own coordinates); `None` for a mesh, whose vertices
-    /// are its file's (a mesh moves by a transform: [`Structures::translate`]).
+    /// are its file's (a mesh moves by a transform: [`Structures::translate`](super::Structures::translate)).
     pub fn translated(&self, d: Vec3) -> Option<Primitive> {
         Some(match self.clone() {
             Primitive::Sphere { center, radius } => Primitive::Sphere {

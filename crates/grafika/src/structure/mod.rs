@@ -11,7 +11,7 @@
 //!
 //! **Posted** structures are displayed: [`Structures::traverse`] walks each from its first
 //! element with the identity transform, no material and no pick name, and turns primitives into
-//! world-space [`Surface`]s. An EXECUTE STRUCTURE element traverses the other structure with
+//! world-space [`Surface`](crate::scene::Surface)s. An EXECUTE STRUCTURE element traverses the other structure with
 //! the attributes in effect — it **inherits** them — and its changes to them end when it
 //! returns. A [`Element::Transform`] composes with the transform in effect (current × M, as
 //! glMultMatrix and the scene file's groups do); a structure starts with no pick name of its own
