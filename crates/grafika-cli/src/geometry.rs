@@ -355,7 +355,57 @@ pub enum ProjectKind {
     },
 }
 
-pub fn run_project(kind: ProjectKind) -> Result<(), String> {
+/// A projection's arguments without the program name: `["frustum", "--left", "-1", …]` (the
+/// web explorer's query, read as the command line would be).
+pub fn project_kind_from(args: &[String]) -> Result<ProjectKind, String> {
+    #[derive(clap::Parser)]
+    #[command(no_binary_name = true)]
+    struct Arguments {
+        #[command(subcommand)]
+        kind: ProjectKind,
+    }
+    use clap::Parser;
+    Arguments::try_parse_from(args)
+        .map(|a| a.kind)
+        .map_err(|e| {
+            use clap::error::ErrorKind;
+            if matches!(
+                e.kind(),
+                ErrorKind::DisplayHelp
+                    | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand
+                    | ErrorKind::DisplayVersion
+            ) {
+                return "help is not a projection's argument".to_string();
+            }
+            if e.kind() == ErrorKind::InvalidSubcommand {
+                let command = <ProjectKind as clap::Subcommand>::augment_subcommands(
+                    clap::Command::new("project"),
+                );
+                let kinds: Vec<&str> = command.get_subcommands().map(|c| c.get_name()).collect();
+                return format!(
+                    "\"{}\" is not a projection: one of {}",
+                    args[0],
+                    kinds.join(", ")
+                );
+            }
+            // clap's message without its "error: ", the usage and the help hint.
+            let text = e.to_string();
+            let lines: Vec<&str> = text
+                .lines()
+                .map(str::trim)
+                .take_while(|l| !l.starts_with("Usage:"))
+                .filter(|l| !l.is_empty())
+                .collect();
+            let message = lines.join(" ");
+            message
+                .strip_prefix("error: ")
+                .unwrap_or(&message)
+                .to_string()
+        })
+}
+
+/// The matrix of a projection kind.
+pub fn project_matrix(kind: ProjectKind) -> Result<Mat4, String> {
     let m: Result<Mat4, grafika::Error> = match kind {
         ProjectKind::Ortho {
             bounds: b,
@@ -419,7 +469,11 @@ pub fn run_project(kind: ProjectKind) -> Result<(), String> {
         .normalizing(),
         ProjectKind::CanonicalToParallel { z_min } => perspective_to_parallel(z_min),
     };
-    let m = m.map_err(|e| e.to_string())?;
+    m.map_err(|e| e.to_string())
+}
+
+pub fn run_project(kind: ProjectKind) -> Result<(), String> {
+    let m = project_matrix(kind)?;
     for row in m.rows() {
         // −0 prints as 0.
         let cells: Vec<String> = row

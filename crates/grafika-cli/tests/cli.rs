@@ -504,18 +504,7 @@ fn clip_commands() {
 
 #[test]
 fn project_commands_print_four_rows() {
-    let rows = |args: &[&str]| -> Vec<Vec<f64>> {
-        let o = grafika(args);
-        assert!(
-            o.status.success(),
-            "{args:?}: {}",
-            String::from_utf8_lossy(&o.stderr)
-        );
-        stdout(&o)
-            .lines()
-            .map(|l| l.split(' ').map(|v| v.parse().unwrap()).collect())
-            .collect()
-    };
+    let rows = common::printed_matrix;
     let m = rows(&[
         "project",
         "perspective",

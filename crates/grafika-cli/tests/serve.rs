@@ -7,7 +7,7 @@ mod common;
 use std::io::{Read, Write};
 use std::net::TcpStream;
 
-use common::{grafika, stdout};
+use common::{grafika, printed_matrix, printed_pixels, stdout};
 
 fn serve() -> common::Server {
     let s = common::serve();
@@ -73,19 +73,6 @@ fn json(addr: &str, path: &str) -> serde_json::Value {
     serde_json::from_slice(&body).unwrap()
 }
 
-/// The pixels `grafika raster ARGS` prints.
-fn cli_pixels(args: &[&str]) -> Vec<(i64, i64)> {
-    let o = grafika(args);
-    assert!(o.status.success());
-    stdout(&o)
-        .lines()
-        .map(|l| {
-            let mut w = l.split_whitespace().map(|v| v.parse().unwrap());
-            (w.next().unwrap(), w.next().unwrap())
-        })
-        .collect()
-}
-
 fn api_pixels(v: &serde_json::Value) -> Vec<(i64, i64)> {
     v["pixels"]
         .as_array()
@@ -148,7 +135,7 @@ fn every_endpoint_answers_as_the_command_line_does() {
             &format!("/api/raster/line?x0=-3&y0=2&x1=17&y1=9&algorithm={alg}"),
         );
         let args = ["raster", "line", "-3", "2", "17", "9", "--algorithm", alg];
-        assert_eq!(api_pixels(&v), cli_pixels(&args), "{alg}");
+        assert_eq!(api_pixels(&v), printed_pixels(&args), "{alg}");
         let mut traced = args.to_vec();
         traced.push("--trace");
         assert_eq!(api_rows(&v), cli_rows(&traced), "{alg} trace");
@@ -159,7 +146,7 @@ fn every_endpoint_answers_as_the_command_line_does() {
             &format!("/api/raster/circle?xc=5&yc=-4&r=13&algorithm={alg}"),
         );
         let args = ["raster", "circle", "5", "-4", "13", "--algorithm", alg];
-        assert_eq!(api_pixels(&v), cli_pixels(&args), "{alg}");
+        assert_eq!(api_pixels(&v), printed_pixels(&args), "{alg}");
         let mut traced = args.to_vec();
         traced.push("--trace");
         assert_eq!(api_rows(&v), cli_rows(&traced), "{alg} trace");
@@ -167,7 +154,7 @@ fn every_endpoint_answers_as_the_command_line_does() {
     let v = json(a, "/api/raster/ellipse?xc=1&yc=2&a=12&b=5");
     assert_eq!(
         api_pixels(&v),
-        cli_pixels(&["raster", "ellipse", "1", "2", "12", "5"])
+        printed_pixels(&["raster", "ellipse", "1", "2", "12", "5"])
     );
     assert_eq!(
         api_rows(&v),
@@ -178,7 +165,7 @@ fn every_endpoint_answers_as_the_command_line_does() {
             a,
             &format!("/api/raster/polygon?vertices=0,0+20,0+20,12+3,15%3B5,3+9,3+9,7&rule={rule}"),
         );
-        let cli = cli_pixels(&[
+        let cli = printed_pixels(&[
             "raster",
             "polygon",
             "0,0 20,0 20,12 3,15; 5,3 9,3 9,7",
@@ -236,7 +223,7 @@ fn every_endpoint_answers_as_the_command_line_does() {
             a,
             &format!("/api/raster/thick-line?x0=-2&y0=1&x1=19&y1=9&width=5&method={method}"),
         );
-        let cli = cli_pixels(&[
+        let cli = printed_pixels(&[
             "raster",
             "thick-line",
             "-2",
@@ -306,6 +293,27 @@ fn every_endpoint_answers_as_the_command_line_does() {
     let want =
         grafika::visible::render(&scene, grafika::visible::Algorithm::Warnock, 96, 64).unwrap();
     assert_eq!(api.pixels(), want.image.pixels());
+    // Orbited as `grafika view`'s drag orbits the camera.
+    let (status, _, body) = get(
+        a,
+        "/api/scene/render?scene=boxes&algorithm=z-buffer&width=96&height=64&turn=30&tilt=-12",
+    );
+    assert_eq!(status, 200);
+    std::fs::write(dir.join("orbited.png"), &body).unwrap();
+    let api = grafika::canvas::Canvas::read_png(dir.join("orbited.png")).unwrap();
+    let mut orbited = scene.clone();
+    orbited.camera.orbit(30.0, -12.0, (96, 64));
+    let want =
+        grafika::visible::render(&orbited, grafika::visible::Algorithm::ZBuffer, 96, 64).unwrap();
+    assert_eq!(api.pixels(), want.image.pixels());
+    assert_ne!(
+        api.pixels(),
+        grafika::visible::render(&scene, grafika::visible::Algorithm::ZBuffer, 96, 64)
+            .unwrap()
+            .image
+            .pixels(),
+        "the orbit moves the camera"
+    );
     let v = json(
         a,
         "/api/scene/render?scene=whitted&algorithm=ray-trace&width=64&height=48&format=json",
@@ -389,6 +397,26 @@ fn bad_and_oversized_requests_get_400_with_a_message() {
             "one of z-buffer",
         ),
         ("/api/scene/render?scene=whitted&algorithm=roberts", "plane"),
+        ("/api/scene/render?scene=boxes&turn=x", "turn"),
+        ("/api/scene/render?scene=boxes&tilt=1e9", "too large"),
+        ("/api/project?kind=fisheye", "one of ortho, frustum"),
+        ("/api/project", "missing parameter kind"),
+        ("/api/project?kind=frustum&left=1", "--right"),
+        ("/api/project?kind=front&left=--help", "not a number"),
+        ("/api/project?kind=front&help=", "not a number"),
+        (
+            "/api/project?kind=front&zoom=2",
+            "unexpected argument '--zoom'",
+        ),
+        ("/api/project?kind=isometric&octant=1,1", "3 values"),
+        ("/api/project?kind=perspective-d&d=0", "d = 0"),
+        (
+            "/api/project?kind=rotate&angle=nan&axis=0,1,0",
+            "not finite",
+        ),
+        ("/api/project?kind=front&at=1,2", "three numbers"),
+        ("/api/project?kind=front&size=-1", "positive"),
+        ("/api/project?kind=front&at=1e300,0,0", "too large"),
     ] {
         let (status, ct, body) = get(a, path);
         let text = String::from_utf8_lossy(&body).into_owned();
@@ -435,5 +463,127 @@ fn a_hundred_requests_at_once_all_succeed() {
         } else {
             assert_eq!(v["pixels"].as_array().unwrap().len(), k.max(7) + 1);
         }
+    }
+}
+
+/// The explorer's projection page's kinds with the arguments it starts them with.
+const PROJECTIONS: [(&str, &str); 20] = [
+    ("perspective", "fovy=50&aspect=1&near=1&far=200&at=0,0,-40"),
+    ("frustum", "left=-1&right=1&bottom=-1&top=1&near=2&far=100&at=0,0,-40"),
+    ("ortho", "left=-20&right=20&bottom=-20&top=20&near=-50&far=50"),
+    ("ortho2d", "left=-20&right=20&bottom=-20&top=20"),
+    ("look-at", "eye=30,20,40&center=0,0,0&up=0,1,0&size=14"),
+    ("rotate", "angle=30&axis=0,1,0"),
+    ("viewport", "rect=0,0,32,32&near=0&far=1&size=1"),
+    ("perspective-d", "d=30&at=0,0,40"),
+    ("perspective-zero", "d=40&at=0,0,30"),
+    ("orthographic", ""),
+    ("general", "zp=0&q=40&dop=0,0,-1&at=0,0,30"),
+    ("front", ""),
+    ("top", "size=14"),
+    ("side", "size=14"),
+    ("axonometric", "about-y=30&about-x=20"),
+    ("isometric", "octant=1,1,1&size=14"),
+    ("cavalier", "phi=30&at=0,-3,0&size=12"),
+    ("cabinet", "phi=30&at=0,-2,0&size=14"),
+    (
+        "phigs",
+        "vrp=0,0,0&vpn=0,0,1&vup=0,1,0&prp=0,0,60&window=-20,20,-20,20&front=30&back=-30&perspective=1",
+    ),
+    ("canonical-to-parallel", "z-min=-0.3&at=0,0.05,-0.6&size=0.3"),
+];
+
+#[test]
+fn projections_are_grafika_project_s_matrices_applied_to_the_house() {
+    let s = serve();
+    let a = &s.1;
+    for (kind, args) in PROJECTIONS {
+        let v = json(
+            a,
+            &format!("/api/project?kind={kind}&{args}&turn=30&tilt=15"),
+        );
+        // The matrix is the one `grafika project` prints for the same arguments.
+        let mut cli_args = vec!["project".to_string(), kind.to_string()];
+        for pair in args.split('&').filter(|p| !p.is_empty()) {
+            let (k, val) = pair.split_once('=').unwrap();
+            if matches!(k, "at" | "size") {
+                continue;
+            }
+            if k == "perspective" {
+                cli_args.push("--perspective".into());
+                continue;
+            }
+            cli_args.push(format!("--{k}"));
+            cli_args.extend(val.split(',').map(String::from));
+        }
+        let cli_args: Vec<&str> = cli_args.iter().map(String::as_str).collect();
+        let cli = printed_matrix(&cli_args);
+        let m: Vec<Vec<f64>> = v["matrix"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|r| {
+                r.as_array()
+                    .unwrap()
+                    .iter()
+                    .map(|x| x.as_f64().unwrap())
+                    .collect()
+            })
+            .collect();
+        assert_eq!(m, cli, "{kind}");
+        // Each vertex: its homogeneous image is the matrix times the world point, then divided.
+        let rows = v["trace"].as_array().unwrap();
+        assert_eq!(rows.len(), 10, "{kind}: the house's vertices");
+        let f = |r: &serde_json::Value, k: &str| r[k].as_f64().unwrap();
+        let mut inside = 0;
+        for r in rows {
+            let h = common::apply(&m, [f(r, "x"), f(r, "y"), f(r, "z")]);
+            for (i, k) in ["xh", "yh", "zh", "w"].iter().enumerate() {
+                assert!(
+                    (h[i] - f(r, k)).abs() <= 1e-9 * (1.0 + h[i].abs()),
+                    "{kind} {k}: {r}"
+                );
+            }
+            assert!(h[3] > 0.0, "{kind}: every vertex is in front: {r}");
+            assert!((f(r, "x/w") - h[0] / h[3]).abs() < 1e-9 * (1.0 + f(r, "x/w").abs()));
+            assert!((f(r, "y/w") - h[1] / h[3]).abs() < 1e-9 * (1.0 + f(r, "y/w").abs()));
+            // The vertex's grid cell is drawn when it is on the grid.
+            let g = (f(r, "grid x").round() as i64, f(r, "grid y").round() as i64);
+            if (0..32).contains(&g.0) && (0..32).contains(&g.1) {
+                inside += 1;
+                assert!(api_pixels(&v).contains(&g), "{kind}: vertex {r} not drawn");
+            }
+        }
+        assert_eq!(
+            inside, 10,
+            "{kind}: the page's arguments frame the whole house"
+        );
+        // An edge is the midpoint line between its ends' cells (all of it on the grid here).
+        let edge = &v["edges"][0];
+        let end = |i: &serde_json::Value| {
+            let r = &rows[i.as_u64().unwrap() as usize];
+            (f(r, "grid x").round() as i64).to_string()
+                + " "
+                + &(f(r, "grid y").round() as i64).to_string()
+        };
+        let (e0, e1) = (end(&edge[0]), end(&edge[1]));
+        let mut line: Vec<&str> = vec!["raster", "line"];
+        line.extend(e0.split(' '));
+        line.extend(e1.split(' '));
+        let drawn = api_pixels(&v);
+        for p in printed_pixels(&line) {
+            assert!(drawn.contains(&p), "{kind}: {p:?} of the edge {edge}");
+        }
+    }
+    // Behind the centre of projection: those vertices have no image, their edges are not drawn.
+    let v = json(a, "/api/project?kind=perspective-d&d=30&at=0,0,0");
+    let rows = v["trace"].as_array().unwrap();
+    let behind = rows
+        .iter()
+        .filter(|r| r["w"].as_f64().unwrap() <= 0.0)
+        .count();
+    assert!(behind > 0 && behind < 10, "{behind}");
+    for (r, p) in rows.iter().zip(v["points"].as_array().unwrap()) {
+        assert_eq!(r["w"].as_f64().unwrap() <= 0.0, p.is_null(), "{r}");
     }
 }

@@ -18,6 +18,42 @@ pub fn stdout(o: &Output) -> String {
     String::from_utf8(o.stdout.clone()).unwrap()
 }
 
+/// The standard output of `grafika ARGS`, which must succeed.
+pub fn succeeded(args: &[&str]) -> String {
+    let o = grafika(args);
+    assert!(
+        o.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    stdout(&o)
+}
+
+/// The pixels `grafika raster ARGS` prints, `X Y` a line.
+pub fn printed_pixels(args: &[&str]) -> Vec<(i64, i64)> {
+    succeeded(args)
+        .lines()
+        .map(|l| {
+            let mut w = l.split_whitespace().map(|v| v.parse().unwrap());
+            (w.next().unwrap(), w.next().unwrap())
+        })
+        .collect()
+}
+
+/// The matrix `grafika project ARGS` prints, four rows of four numbers.
+pub fn printed_matrix(args: &[&str]) -> Vec<Vec<f64>> {
+    succeeded(args)
+        .lines()
+        .map(|l| l.split_whitespace().map(|v| v.parse().unwrap()).collect())
+        .collect()
+}
+
+/// The matrix (rows) times the point (x, y, z, 1).
+pub fn apply(m: &[Vec<f64>], p: [f64; 3]) -> [f64; 4] {
+    let p = [p[0], p[1], p[2], 1.0];
+    std::array::from_fn(|i| (0..4).map(|j| m[i][j] * p[j]).sum())
+}
+
 /// Its standard error.
 pub fn stderr(o: &Output) -> String {
     String::from_utf8(o.stderr.clone()).unwrap()

@@ -73,6 +73,25 @@ pub struct View {
 }
 
 impl Camera {
+    /// Orbits the eye about the point looked at: `yaw` degrees about the up direction, then
+    /// `pitch` degrees about the view's right direction (for a `size` picture) — but not over
+    /// the pole: a pitch that would bring the view within about 6° of up is left out.
+    pub fn orbit(&mut self, yaw: f64, pitch: f64, size: (u32, u32)) {
+        let v = self.view(size.0, size.1);
+        let up = self.up.normalized().unwrap_or(v.u);
+        let turned = rotate(self.eye - self.look_at, up, yaw);
+        let pitched = rotate(turned, v.r, pitch);
+        let next = if pitched
+            .normalized()
+            .is_some_and(|p| p.dot(up).abs() < 0.995)
+        {
+            pitched
+        } else {
+            turned
+        };
+        self.eye = self.look_at + next;
+    }
+
     /// The camera's frame for a `width` × `height` picture. The scene reader has checked that
     /// the frame exists (look_at ≠ eye, up not along the view).
     pub fn view(&self, width: u32, height: u32) -> View {
@@ -151,4 +170,10 @@ impl View {
             (1.0 - py / self.sy) * f64::from(self.height) / 2.0,
         )
     }
+}
+
+/// `v` turned by `degrees` about the unit `axis` (Rodrigues).
+fn rotate(v: Vec3, axis: Vec3, degrees: f64) -> Vec3 {
+    let (s, c) = degrees.to_radians().sin_cos();
+    v * c + axis.cross(v) * s + axis * (axis.dot(v) * (1.0 - c))
 }

@@ -8,7 +8,7 @@ use crate::clip::Window;
 use crate::color::Rgba8;
 use crate::error::Result;
 use crate::figure::{bounds, Plot};
-use crate::math::{vec2, vec3, Mat4, Vec2, Vec3};
+use crate::math::{vec2, vec3, Mat4, Vec2};
 use crate::transform::d2::Rect;
 use crate::transform::d3;
 use crate::view::{gl, projection};
@@ -180,28 +180,8 @@ pub(super) fn sutherland_hodgman_plate() -> Result<Canvas> {
     side_by_side(&panels, 10)
 }
 
-/// Foley's house: a pentagonal front at z = 0, the back at z = −24.
-fn house() -> (Vec<Vec3>, Vec<(usize, usize)>) {
-    let front = [
-        (0.0, 0.0),
-        (16.0, 0.0),
-        (16.0, 10.0),
-        (8.0, 16.0),
-        (0.0, 10.0),
-    ];
-    let mut v: Vec<Vec3> = front.iter().map(|&(x, y)| vec3(x, y, 0.0)).collect();
-    v.extend(front.iter().map(|&(x, y)| vec3(x, y, -24.0)));
-    let mut e = Vec::new();
-    for i in 0..5 {
-        e.push((i, (i + 1) % 5));
-        e.push((5 + i, 5 + (i + 1) % 5));
-        e.push((i, 5 + i));
-    }
-    (v, e)
-}
-
 fn wireframe(m: &Mat4) -> Result<Canvas> {
-    let (vertices, edges) = house();
+    let (vertices, edges) = projection::house();
     // Centre the house on the origin first.
     let to_centre = d3::translate(vec3(-8.0, -8.0, 12.0));
     let projected: Vec<Vec2> = vertices

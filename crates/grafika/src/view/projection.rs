@@ -182,6 +182,28 @@ pub fn n_point_view(n: u32, distance: f64) -> Result<Mat4> {
     Ok(d3::translate(vec3(0.0, 0.0, -distance)) * turn)
 }
 
+/// Foley's house, the course's object for projections: a pentagonal front at z = 0 (x from 0
+/// to 16, the eaves at y = 10, the ridge at y = 16), the back at z = −24; its 10 vertices (the
+/// front's five, then the back's) and 15 edges.
+pub fn house() -> (Vec<Vec3>, Vec<(usize, usize)>) {
+    let front = [
+        (0.0, 0.0),
+        (16.0, 0.0),
+        (16.0, 10.0),
+        (8.0, 16.0),
+        (0.0, 10.0),
+    ];
+    let mut v: Vec<Vec3> = front.iter().map(|&(x, y)| vec3(x, y, 0.0)).collect();
+    v.extend(front.iter().map(|&(x, y)| vec3(x, y, -24.0)));
+    let mut e = Vec::new();
+    for i in 0..5 {
+        e.push((i, (i + 1) % 5));
+        e.push((5 + i, 5 + (i + 1) % 5));
+        e.push((i, 5 + i));
+    }
+    (v, e)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -25,7 +25,6 @@ use crate::canvas::Canvas;
 use crate::color::Rgba8;
 use crate::error::{Error, Result};
 use crate::glut;
-use crate::math::Vec3;
 use crate::scene::Scene;
 use crate::structure::{pick, PickPath, StructureId, Structures};
 use crate::{hidden, shadow, visible};
@@ -274,27 +273,11 @@ impl Viewer {
     /// Orbits the camera about the point looked at: `dx` pixels about the up direction, `dy`
     /// about the right one.
     pub fn orbit(&mut self, dx: i32, dy: i32) {
-        let c = &mut self.shell.camera;
-        let v = c.view(self.size.0, self.size.1);
-        let offset = c.eye - c.look_at;
-        let yaw = rotate(
-            offset,
-            c.up.normalized().unwrap_or(v.u),
+        self.shell.camera.orbit(
             -f64::from(dx) * ORBIT_DEGREES_PER_PIXEL,
+            -f64::from(dy) * ORBIT_DEGREES_PER_PIXEL,
+            self.size,
         );
-        let right = v.r;
-        let pitched = rotate(yaw, right, -f64::from(dy) * ORBIT_DEGREES_PER_PIXEL);
-        // Not over the pole: the view direction stays away from up.
-        let up = c.up.normalized().unwrap_or(v.u);
-        let next = if pitched
-            .normalized()
-            .is_some_and(|p| p.dot(up).abs() < 0.995)
-        {
-            pitched
-        } else {
-            yaw
-        };
-        c.eye = c.look_at + next;
         self.changed();
     }
 
@@ -437,10 +420,4 @@ impl Viewer {
         }
         Ok(())
     }
-}
-
-/// `v` turned by `degrees` about the unit `axis` (Rodrigues).
-fn rotate(v: Vec3, axis: Vec3, degrees: f64) -> Vec3 {
-    let (s, c) = degrees.to_radians().sin_cos();
-    v * c + axis.cross(v) * s + axis * (axis.dot(v) * (1.0 - c))
 }
