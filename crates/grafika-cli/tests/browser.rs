@@ -172,7 +172,7 @@ fn the_explorer_works_in_chromium() {
         .as_array()
         .unwrap()
         .iter()
-        .map(|s| s.as_str().unwrap())
+        .map(|s| s["text"].as_str().unwrap())
         .collect();
     assert_eq!(steps, lines[..lines.len() - 1]);
     let segment: Vec<String> = v["clip"]["segment"]
@@ -182,7 +182,7 @@ fn the_explorer_works_in_chromium() {
         .map(|x| x.as_f64().unwrap().to_string())
         .collect();
     assert_eq!(segment.join(" "), lines[lines.len() - 1]);
-    let step = hovered("clip").as_str().unwrap();
+    let step = hovered("clip")["text"].as_str().unwrap();
     let ring = &v["clip"]["marks"][0];
     let point = format!(
         "({}, {})",

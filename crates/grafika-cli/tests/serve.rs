@@ -207,7 +207,7 @@ fn every_endpoint_answers_as_the_command_line_does() {
             .as_array()
             .unwrap()
             .iter()
-            .map(|s| s.as_str().unwrap().to_string())
+            .map(|s| s["text"].as_str().unwrap().to_string())
             .collect();
         assert_eq!(steps, lines[..lines.len() - 1], "{alg}");
         let seg: Vec<String> = v["segment"]

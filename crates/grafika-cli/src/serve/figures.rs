@@ -274,7 +274,14 @@ pub(super) fn clip_line(q: &Query) -> Result<Reply, String> {
     };
     Ok(answer(
         visible,
-        (json!(steps), json!(["step"])),
+        (
+            steps
+                .iter()
+                .enumerate()
+                .map(|(k, text)| json!({ "step": k, "text": text }))
+                .collect(),
+            json!(["step", "text"]),
+        ),
         &[("segment", json!(segment.map(|(a, b)| [a.x, a.y, b.x, b.y])))],
     ))
 }

@@ -22,7 +22,7 @@
 //! `views::project`).
 //! JSON: `{"pixels": [[x, y], …], "trace": [{column: value, …}, …], "columns": [names in
 //! the CLI's order]}` (a polygon adds `"edge_table"` and `"edge_table_columns"`, a clipped line
-//! `"segment"`; its trace is the CLI's lines of text). A bad parameter is HTTP 400 with
+//! `"segment"`, its trace rows the CLI's lines as `{"step", "text"}`). A bad parameter is HTTP 400 with
 //! `{"error": "…"}`; sizes are capped ([`LIMIT`], [`RADIUS_LIMIT`], [`POLYGON_LIMIT`],
 //! [`SCALE_LIMIT`]) so that every answer is bounded.
 
