@@ -2,8 +2,10 @@
 
 mod area;
 mod geometry;
+mod pieces;
 mod plot;
 mod raster;
+mod render;
 mod serve;
 
 use std::path::PathBuf;
@@ -122,6 +124,20 @@ enum Command {
         /// Rendering threads (default: GRAFIKA_THREADS, or every core).
         #[arg(long)]
         threads: Option<usize>,
+        /// Only tile I of N (0 ≤ I < N): a PNG of that part of the picture with its placement,
+        /// the picture's size and a checksum in its header; an existing valid tile is kept.
+        #[arg(long, value_name = "I/N")]
+        tile: Option<String>,
+    },
+    /// Assemble the tiles of `grafika render --tile` into the picture; when a tile is missing,
+    /// corrupt or of another picture, say which and write nothing (exit status 1).
+    Merge {
+        /// The tile files, in any order.
+        #[arg(required = true)]
+        tiles: Vec<PathBuf>,
+        /// The picture to write.
+        #[arg(long)]
+        png: PathBuf,
     },
     /// Serve the web explorer of the algorithms: one page and a JSON/PNG API over the library
     /// (GET /api/raster/line, circle, ellipse, polygon; /api/clip/line), on 127.0.0.1.
@@ -226,6 +242,8 @@ pub struct Output {
     pub png: Option<PathBuf>,
     /// The SVG to write.
     pub svg: Option<PathBuf>,
+    /// `I/N`: the PNG is tile I of N.
+    pub tile: Option<String>,
 }
 
 impl Output {
@@ -235,16 +253,11 @@ impl Output {
         drawing: &grafika::drawing::Drawing,
         pen: &grafika::drawing::Pen,
         what: &str,
+        piece: Option<&pieces::Piece>,
     ) -> Result<(), String> {
         if let Some(png) = &self.png {
             let c = drawing.to_canvas(pen).map_err(|e| e.to_string())?;
-            c.write_png(png).map_err(|e| e.to_string())?;
-            println!(
-                "wrote {} ({} x {}, {what})",
-                png.display(),
-                c.width(),
-                c.height()
-            );
+            pieces::write_png(&c, png, piece, what)?;
         }
         if let Some(svg) = &self.svg {
             std::fs::write(svg, drawing.to_svg(pen))
@@ -252,6 +265,29 @@ impl Output {
             println!("wrote {} ({what})", svg.display());
         }
         Ok(())
+    }
+
+    /// The tile to write, when one is asked for, of the `size` picture of `scene` drawn with
+    /// `arguments`; `Ok(None)` also when it is there already (said so): nothing to do.
+    pub fn piece(
+        &self,
+        scene: &std::path::Path,
+        size: (u32, u32),
+        arguments: &str,
+    ) -> Result<Option<pieces::Piece>, String> {
+        let Some(spec) = &self.tile else {
+            return Ok(None);
+        };
+        if self.svg.is_some() {
+            return Err("--svg with --tile: a drawing is not cut into tiles".into());
+        }
+        let png = self.png.as_ref().ok_or("--tile needs --png")?;
+        let piece = pieces::Piece::new(spec, size, scene, arguments)?;
+        if piece.done(png) {
+            piece.skipped(png);
+            return Ok(None);
+        }
+        Ok(Some(piece))
     }
 
     /// An error unless at least one file is asked for.
@@ -321,6 +357,7 @@ fn main() -> ExitCode {
             height,
             stats,
             threads,
+            tile,
         }) => match grafika::hidden::Algorithm::from_name(&algorithm) {
             Some(lines) => plot::hidden_lines(
                 &scene,
@@ -333,6 +370,7 @@ fn main() -> ExitCode {
                 Output {
                     png: Some(png),
                     svg,
+                    tile,
                 },
             ),
             None => {
@@ -346,15 +384,16 @@ fn main() -> ExitCode {
                         },
                     )
                 });
-                render(
-                    &scene,
-                    &algorithm,
-                    &png,
-                    (width, height),
+                render::run(render::Render {
+                    scene: &scene,
+                    algorithm: &algorithm,
+                    png: &png,
+                    size: (width, height),
                     stats,
                     threads,
                     shadows,
-                )
+                    tile: tile.as_deref(),
+                })
             }
         },
         Some(Command::Plot {
@@ -382,9 +421,14 @@ fn main() -> ExitCode {
                 (view[0], view[1]),
                 (width, height),
                 &pen,
-                Output { png, svg },
+                Output {
+                    png,
+                    svg,
+                    tile: None,
+                },
             )
         }
+        Some(Command::Merge { tiles, png }) => pieces::merge(&tiles, &png),
         Some(Command::Scene { name, json, n }) => example_scene(&name, &json, n),
         Some(Command::Serve { port, host, open }) => serve::run(&host, port, open),
         Some(Command::View {
@@ -425,126 +469,6 @@ fn set_text(
         picture.width(),
         picture.height()
     );
-    Ok(())
-}
-
-/// The ray tracer's name for `--algorithm`.
-const RAY_TRACE: &str = "ray-trace";
-
-fn render(
-    scene: &std::path::Path,
-    algorithm: &str,
-    png: &std::path::Path,
-    (width, height): (Option<u32>, Option<u32>),
-    stats: bool,
-    threads: Option<usize>,
-    shadows: Option<(String, grafika::shadow::Options)>,
-) -> Result<(), String> {
-    use grafika::visible::Algorithm;
-    let visible = Algorithm::from_name(algorithm);
-    if visible.is_none() && algorithm != RAY_TRACE {
-        let mut names: Vec<&str> = Algorithm::ALL.iter().map(|a| a.name()).collect();
-        names.push(RAY_TRACE);
-        names.extend(grafika::hidden::Algorithm::ALL.iter().map(|a| a.name()));
-        return Err(format!(
-            "unknown algorithm \"{algorithm}\" (one of: {})",
-            names.join(", ")
-        ));
-    }
-    if threads == Some(0) {
-        return Err("--threads must be at least 1".into());
-    }
-    if let Some(n) = threads {
-        // Before any thread pool exists: the visible-surface algorithms and the pipeline read
-        // it once.
-        std::env::set_var("GRAFIKA_THREADS", n.to_string());
-    }
-    let scene = grafika::scene::Scene::load(scene).map_err(|e| e.to_string())?;
-    let (w, h) = (
-        width.unwrap_or(scene.image.width),
-        height.unwrap_or(scene.image.height),
-    );
-    let start = std::time::Instant::now();
-    // A bar on stderr when it is a terminal (indicatif draws nothing otherwise), shown once a
-    // render has taken a moment.
-    let bar = indicatif::ProgressBar::with_draw_target(
-        Some(1000),
-        indicatif::ProgressDrawTarget::stderr_with_hz(10),
-    );
-    bar.set_style(
-        indicatif::ProgressStyle::with_template("{msg} [{bar:40}] {percent}% {elapsed}")
-            .expect("a valid template")
-            .progress_chars("=> "),
-    );
-    bar.set_message(algorithm.to_string());
-    let progress = |f: f64| {
-        if start.elapsed().as_millis() > 300 {
-            bar.set_position((f.clamp(0.0, 1.0) * 1000.0) as u64);
-        }
-    };
-    let Some(visible) = visible else {
-        if shadows.is_some() {
-            return Err(
-                "--shadows is for the visible-surface algorithms: the ray tracer casts shadow rays (the scene's render.shadows)"
-                    .into(),
-            );
-        }
-        let options = grafika::trace::Options {
-            threads,
-            ..Default::default()
-        };
-        let r =
-            grafika::trace::render(&scene, w, h, &options, &progress).map_err(|e| e.to_string());
-        bar.finish_and_clear();
-        let r = r?;
-        r.image.write_png(png).map_err(|e| e.to_string())?;
-        let c = r.counts;
-        eprintln!(
-            "ray-trace: {} rays cast (camera {}, reflected {}, refracted {}, shadow {}) in {:.3} s, {:.2} Mrays/s; hierarchy of {} primitives built in {:.3} s",
-            c.total(),
-            c.camera,
-            c.reflected,
-            c.refracted,
-            c.shadow,
-            r.trace_time.as_secs_f64(),
-            r.mrays_per_second(),
-            r.prims,
-            r.build_time.as_secs_f64(),
-        );
-        if stats {
-            eprintln!("hierarchy nodes: {}", r.nodes);
-            eprintln!("hierarchy bytes: {}", r.memory);
-            eprintln!("milliseconds: {}", start.elapsed().as_millis());
-        }
-        println!("wrote {} ({w} x {h}, {RAY_TRACE})", png.display());
-        return Ok(());
-    };
-    let r = match &shadows {
-        None => grafika::visible::render_with_progress(&scene, visible, w, h, &progress),
-        Some((name, options)) => {
-            let method = grafika::shadow::Method::from_name(name).ok_or_else(|| {
-                let names: Vec<&str> = grafika::shadow::Method::ALL
-                    .iter()
-                    .map(|m| m.name())
-                    .collect();
-                format!(
-                    "unknown --shadows \"{name}\" (one of: {})",
-                    names.join(", ")
-                )
-            })?;
-            grafika::shadow::render(&scene, visible, method, w, h, options).map(|(r, _)| r)
-        }
-    }
-    .map_err(|e| e.to_string());
-    bar.finish_and_clear();
-    let r = r?;
-    let elapsed = start.elapsed();
-    r.image.write_png(png).map_err(|e| e.to_string())?;
-    if stats {
-        eprint!("{}", r.stats);
-        eprintln!("milliseconds: {}", elapsed.as_millis());
-    }
-    println!("wrote {} ({w} x {h}, {})", png.display(), visible.name());
     Ok(())
 }
 

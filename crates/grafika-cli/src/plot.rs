@@ -42,7 +42,7 @@ pub fn run(
         p.break_points,
         elapsed.as_secs_f64()
     );
-    out.write(&p.drawing(), pen, "horizon-line plot")
+    out.write(&p.drawing(), pen, "horizon-line plot", None)
 }
 
 /// `grafika render SCENE --algorithm roberts|appel|haloed`.
@@ -66,11 +66,17 @@ pub fn hidden_lines(
             "--hidden {hidden}: haloed lines have no hidden parts, only gaps (--hidden applies to roberts and appel)"
         ));
     }
+    let scene_path = scene;
     let scene = grafika::scene::Scene::load(scene).map_err(|e| e.to_string())?;
     let (w, h) = (
         width.unwrap_or(scene.image.width),
         height.unwrap_or(scene.image.height),
     );
+    let arguments = format!("{} {w}x{h} {hidden} {halo} {antialias}", algorithm.name());
+    let piece = out.piece(scene_path, (w, h), &arguments)?;
+    if out.tile.is_some() && piece.is_none() {
+        return Ok(()); // the tile is there already
+    }
     let start = std::time::Instant::now();
     let r = lines(&scene, algorithm, w, h, halo).map_err(|e| e.to_string())?;
     let elapsed = start.elapsed();
@@ -91,5 +97,5 @@ pub fn hidden_lines(
         antialias,
         ..Pen::default()
     };
-    out.write(&r.drawing(style), &pen, algorithm.name())
+    out.write(&r.drawing(style), &pen, algorithm.name(), piece.as_ref())
 }

@@ -368,23 +368,39 @@ impl Canvas {
             path: path.to_path_buf(),
             source,
         })?;
-        self.encode_png(BufWriter::new(file), path)
+        self.encode_png(BufWriter::new(file), path, &[])
+    }
+
+    /// Writes the canvas as [`Canvas::write_png`] does, with `text` as tEXt chunks (keyword,
+    /// text; Latin-1, keywords of 1 to 79 bytes) before the image data.
+    pub fn write_png_with_text(&self, path: impl AsRef<Path>, text: &[(&str, &str)]) -> Result<()> {
+        let path = path.as_ref();
+        let file = File::create(path).map_err(|source| Error::Io {
+            path: path.to_path_buf(),
+            source,
+        })?;
+        self.encode_png(BufWriter::new(file), path, text)
     }
 
     /// The canvas as the bytes of an 8-bit RGBA PNG file, top row first.
     pub fn to_png(&self) -> Result<Vec<u8>> {
         let mut out = Vec::new();
-        self.encode_png(&mut out, Path::new("(memory)"))?;
+        self.encode_png(&mut out, Path::new("(memory)"), &[])?;
         Ok(out)
     }
 
-    /// Encodes the canvas as PNG into `w`; errors name `path`.
-    fn encode_png(&self, w: impl std::io::Write, path: &Path) -> Result<()> {
+    /// Encodes the canvas as PNG into `w` with `text` chunks; errors name `path`.
+    fn encode_png(&self, w: impl std::io::Write, path: &Path, text: &[(&str, &str)]) -> Result<()> {
         let png_err = |e: png::EncodingError| Error::Png {
             path: path.to_path_buf(),
             detail: e.to_string(),
         };
         let mut encoder = png::Encoder::new(w, self.width, self.height);
+        for (keyword, value) in text {
+            encoder
+                .add_text_chunk(keyword.to_string(), value.to_string())
+                .map_err(png_err)?;
+        }
         encoder.set_color(png::ColorType::Rgba);
         encoder.set_depth(png::BitDepth::Eight);
         // fdeflate's fast mode: several times quicker than the default for files a little
@@ -400,6 +416,12 @@ impl Canvas {
     /// Reads a PNG (any bit depth and colour type the `png` crate expands to 8-bit grey, grey
     /// with alpha, RGB or RGBA) into a canvas.
     pub fn read_png(path: impl AsRef<Path>) -> Result<Canvas> {
+        Canvas::read_png_with_text(path).map(|(canvas, _)| canvas)
+    }
+
+    /// Reads a PNG as [`Canvas::read_png`] does, and its tEXt chunks (keyword, text) that come
+    /// before the image data.
+    pub fn read_png_with_text(path: impl AsRef<Path>) -> Result<(Canvas, Vec<(String, String)>)> {
         let path = path.as_ref();
         let png_err = |detail: String| Error::Png {
             path: path.to_path_buf(),
@@ -446,7 +468,39 @@ impl Canvas {
                 canvas.pixels[y * width as usize + x] = c;
             }
         }
-        Ok(canvas)
+        let text = reader
+            .info()
+            .uncompressed_latin1_text
+            .iter()
+            .map(|t| (t.keyword.clone(), t.text.clone()))
+            .collect();
+        Ok((canvas, text))
+    }
+
+    /// The `width` × `height` part whose top-left pixel is (`x`, `y`) counted from the top-left
+    /// corner (as in a PNG file). Errors when it is empty or reaches outside.
+    pub fn region(&self, x: u32, y: u32, width: u32, height: u32) -> Result<Canvas> {
+        let fits = |at: u32, len: u32, size: u32| at.checked_add(len).is_some_and(|e| e <= size);
+        if width == 0 || height == 0 || !fits(x, width, self.width) || !fits(y, height, self.height)
+        {
+            return Err(Error::Invalid {
+                what: "canvas region",
+                detail: format!(
+                    "{width}×{height} at ({x}, {y}) of a {}×{} canvas",
+                    self.width, self.height
+                ),
+            });
+        }
+        let mut out = Canvas::new(width, height)?;
+        let w = self.width as usize;
+        for row in 0..height {
+            // Bottom-up rows: the region's bottom row is the picture's row y + height − 1.
+            let from = (self.height - 1 - (y + row)) as usize * w + x as usize;
+            let to = (height - 1 - row) as usize * width as usize;
+            out.pixels[to..to + width as usize]
+                .copy_from_slice(&self.pixels[from..from + width as usize]);
+        }
+        Ok(out)
     }
 }
 

@@ -61,6 +61,7 @@ pub mod showcase;
 pub mod structure;
 pub mod text;
 pub mod texture;
+pub mod tile;
 pub mod trace;
 pub mod transform;
 pub mod view;

@@ -267,6 +267,9 @@ pub struct Options {
     pub threads: Option<usize>,
     /// The side of a square tile in pixels (≥ 1).
     pub tile: u32,
+    /// Only this part of the `width` × `height` picture (from its top-left corner): the traced
+    /// image is the region's size, each pixel exactly the whole picture's there.
+    pub region: Option<crate::tile::Region>,
 }
 
 impl Default for Options {
@@ -274,6 +277,7 @@ impl Default for Options {
         Options {
             threads: None,
             tile: 16,
+            region: None,
         }
     }
 }
@@ -312,17 +316,33 @@ pub fn render(
     options: &Options,
     progress: Progress,
 ) -> Result<Traced> {
-    let mut image = Canvas::filled(width, height, Rgba8::default())?;
     if options.tile == 0 {
         return Err(Error::Invalid {
             what: "tile size",
             detail: "0".into(),
         });
     }
+    let region = options.region.unwrap_or(crate::tile::Region {
+        x: 0,
+        y: 0,
+        width,
+        height,
+    });
+    let inside = |at: u32, len: u32, size: u32| at.checked_add(len).is_some_and(|e| e <= size);
+    if !inside(region.x, region.width, width) || !inside(region.y, region.height, height) {
+        return Err(Error::Invalid {
+            what: "trace region",
+            detail: format!("{region:?} is not inside the {width}×{height} picture"),
+        });
+    }
+    let mut image = Canvas::filled(region.width, region.height, Rgba8::default())?;
     let threads = options.threads.unwrap_or_else(crate::pipeline::threads);
     let view = scene.camera.view(width, height);
     let samples = scene.image.samples_per_pixel;
     let tile = options.tile;
+    // Tiles over the region, in its own coordinates; pixels traced at the picture's.
+    let (ox, oy) = (region.x, region.y);
+    let (width, height) = (region.width, region.height);
     let (tx, ty) = (width.div_ceil(tile), height.div_ceil(tile));
     let tiles = tx as usize * ty as usize;
     let done = AtomicUsize::new(0);
@@ -337,7 +357,7 @@ pub fn render(
             let mut pixels = Vec::with_capacity(((x1 - x0) * (y1 - y0)) as usize);
             for j in y0..y1 {
                 for i in x0..x1 {
-                    let c = tracer.pixel(&view, i, j, samples, &mut counts);
+                    let c = tracer.pixel(&view, ox + i, oy + j, samples, &mut counts);
                     pixels.push(shade::to_rgba8(c));
                 }
             }

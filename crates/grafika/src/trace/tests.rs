@@ -228,6 +228,7 @@ fn the_picture_is_the_same_for_any_threads_and_tiles() {
         &Options {
             threads: Some(1),
             tile: 16,
+            ..Default::default()
         },
         crate::visible::NO_PROGRESS,
     )
@@ -240,6 +241,7 @@ fn the_picture_is_the_same_for_any_threads_and_tiles() {
             &Options {
                 threads: Some(threads),
                 tile,
+                ..Default::default()
             },
             crate::visible::NO_PROGRESS,
         )
@@ -250,6 +252,46 @@ fn the_picture_is_the_same_for_any_threads_and_tiles() {
         );
         assert_eq!(one.counts, other.counts);
     }
+    // A region is that part of the picture exactly, for any threads; one outside is refused.
+    for (threads, (x, y, w, h)) in [
+        (1, (0, 0, 96, 72)),
+        (2, (17, 5, 40, 33)),
+        (3, (95, 71, 1, 1)),
+    ] {
+        let region = crate::tile::Region {
+            x,
+            y,
+            width: w,
+            height: h,
+        };
+        let part = render(
+            &s,
+            96,
+            72,
+            &Options {
+                threads: Some(threads),
+                tile: 7,
+                region: Some(region),
+            },
+            crate::visible::NO_PROGRESS,
+        )
+        .unwrap();
+        assert_eq!(
+            part.image.pixels(),
+            one.image.region(x, y, w, h).unwrap().pixels(),
+            "{region:?}"
+        );
+    }
+    let outside = Options {
+        region: Some(crate::tile::Region {
+            x: 90,
+            y: 0,
+            width: 7,
+            height: 1,
+        }),
+        ..Default::default()
+    };
+    assert!(render(&s, 96, 72, &outside, crate::visible::NO_PROGRESS).is_err());
     // Reflection, refraction and shadows all happen in it.
     let c = one.counts;
     assert!(c.reflected > 0 && c.refracted > 0 && c.shadow > 0, "{c:?}");
@@ -259,7 +301,8 @@ fn the_picture_is_the_same_for_any_threads_and_tiles() {
         8,
         &Options {
             threads: Some(0),
-            tile: 16
+            tile: 16,
+            ..Default::default()
         },
         crate::visible::NO_PROGRESS
     )
@@ -270,7 +313,8 @@ fn the_picture_is_the_same_for_any_threads_and_tiles() {
         8,
         &Options {
             threads: None,
-            tile: 0
+            tile: 0,
+            ..Default::default()
         },
         crate::visible::NO_PROGRESS
     )
