@@ -128,6 +128,10 @@ enum Command {
         /// the picture's size and a checksum in its header; an existing valid tile is kept.
         #[arg(long, value_name = "I/N")]
         tile: Option<String>,
+        /// Frames A to B (both included) of the scene's animation, each a still picture
+        /// written to --png with its run of # replaced by the frame number (frame-####.png).
+        #[arg(long, value_name = "A..B")]
+        frames: Option<String>,
     },
     /// Assemble the tiles of `grafika render --tile` into the picture; when a tile is missing,
     /// corrupt or of another picture, say which and write nothing (exit status 1).
@@ -244,6 +248,8 @@ pub struct Output {
     pub svg: Option<PathBuf>,
     /// `I/N`: the PNG is tile I of N.
     pub tile: Option<String>,
+    /// `A..B`: frames of the scene's animation.
+    pub frames: Option<String>,
 }
 
 impl Output {
@@ -265,29 +271,6 @@ impl Output {
             println!("wrote {} ({what})", svg.display());
         }
         Ok(())
-    }
-
-    /// The tile to write, when one is asked for, of the `size` picture of `scene` drawn with
-    /// `arguments`; `Ok(None)` also when it is there already (said so): nothing to do.
-    pub fn piece(
-        &self,
-        scene: &std::path::Path,
-        size: (u32, u32),
-        arguments: &str,
-    ) -> Result<Option<pieces::Piece>, String> {
-        let Some(spec) = &self.tile else {
-            return Ok(None);
-        };
-        if self.svg.is_some() {
-            return Err("--svg with --tile: a drawing is not cut into tiles".into());
-        }
-        let png = self.png.as_ref().ok_or("--tile needs --png")?;
-        let piece = pieces::Piece::new(spec, size, scene, arguments)?;
-        if piece.done(png) {
-            piece.skipped(png);
-            return Ok(None);
-        }
-        Ok(Some(piece))
     }
 
     /// An error unless at least one file is asked for.
@@ -358,6 +341,7 @@ fn main() -> ExitCode {
             stats,
             threads,
             tile,
+            frames,
         }) => match grafika::hidden::Algorithm::from_name(&algorithm) {
             Some(lines) => plot::hidden_lines(
                 &scene,
@@ -371,6 +355,7 @@ fn main() -> ExitCode {
                     png: Some(png),
                     svg,
                     tile,
+                    frames,
                 },
             ),
             None => {
@@ -393,6 +378,7 @@ fn main() -> ExitCode {
                     threads,
                     shadows,
                     tile: tile.as_deref(),
+                    frames: frames.as_deref(),
                 })
             }
         },
@@ -425,6 +411,7 @@ fn main() -> ExitCode {
                     png,
                     svg,
                     tile: None,
+                    frames: None,
                 },
             )
         }

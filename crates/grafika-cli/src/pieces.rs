@@ -4,6 +4,7 @@
 
 use std::path::{Path, PathBuf};
 
+use grafika::scene::Scene;
 use grafika::tile::{self, Region, Tiling};
 use grafika::Canvas;
 
@@ -165,5 +166,101 @@ pub fn merge(tiles: &[PathBuf], png: &Path) -> Result<(), String> {
         picture.height(),
         tiles.len()
     );
+    Ok(())
+}
+
+/// What one `grafika render` writes: from which scene file, where, which tile, at what size,
+/// with which arguments that change the picture (they name the job).
+pub struct Job<'a> {
+    /// The scene file.
+    pub scene: &'a Path,
+    /// The PNG; with frames, its run of `#` is the frame number.
+    pub png: &'a Path,
+    /// `I/N`, or the whole picture.
+    pub tile: Option<&'a str>,
+    /// The picture's size.
+    pub size: (u32, u32),
+    /// The arguments that change the picture.
+    pub arguments: &'a str,
+}
+
+/// `A..B` (both included) as the frames A to B.
+pub fn parse_frames(spec: &str, frames: u32) -> Result<std::ops::RangeInclusive<u32>, String> {
+    let bad = |why: String| format!("--frames \"{spec}\": {why}");
+    let (a, b) = spec
+        .split_once("..")
+        .ok_or_else(|| bad("A..B, the first and the last frame".into()))?;
+    let number = |t: &str| -> Result<u32, String> {
+        t.trim()
+            .parse()
+            .map_err(|_| bad(format!("\"{t}\" is not a frame number")))
+    };
+    let (a, b) = (number(a)?, number(b)?);
+    if a > b || b >= frames {
+        return Err(bad(format!(
+            "the scene has frames 0 to {}, and A ≤ B",
+            frames - 1
+        )));
+    }
+    Ok(a..=b)
+}
+
+/// `png` with the run of `#` in its file name replaced by `frame`, zero-padded to its length
+/// (`out/f-####.png`, frame 7: `out/f-0007.png`).
+pub fn frame_png(png: &Path, frame: u32) -> Result<PathBuf, String> {
+    let name = png
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    let (Some(start), Some(end)) = (name.find('#'), name.rfind('#')) else {
+        return Err(format!(
+            "--png {}: with --frames the name needs a run of # for the frame number (frame-####.png)",
+            png.display()
+        ));
+    };
+    let width = end - start + 1;
+    if name[start..=end].chars().any(|c| c != '#') {
+        return Err(format!("--png {}: one run of #", png.display()));
+    }
+    let named = format!("{}{frame:0width$}{}", &name[..start], &name[end + 1..]);
+    Ok(png.with_file_name(named))
+}
+
+/// Calls `render` for the still picture, or for each frame of `frames` (`A..B`) of the
+/// scene's animation: frame F as a still scene, to [`frame_png`], as tile 0/1 of its picture
+/// (or the job's tile of it) so that a rerun keeps the frames already there. A valid piece
+/// already there is skipped.
+pub fn for_each_frame(
+    frames: Option<&str>,
+    scene: &Scene,
+    job: &Job,
+    mut render: impl FnMut(&Scene, &Path, Option<Piece>) -> Result<(), String>,
+) -> Result<(), String> {
+    let piece = |tile: &str, png: &Path, arguments: &str| -> Result<Option<Piece>, String> {
+        let piece = Piece::new(tile, job.size, job.scene, arguments)?;
+        if piece.done(png) {
+            piece.skipped(png);
+            return Ok(None);
+        }
+        Ok(Some(piece))
+    };
+    let Some(spec) = frames else {
+        return match job.tile {
+            None => render(scene, job.png, None),
+            Some(tile) => match piece(tile, job.png, job.arguments)? {
+                Some(p) => render(scene, job.png, Some(p)),
+                None => Ok(()),
+            },
+        };
+    };
+    let count = scene.animation.as_ref().map_or(1, |a| a.frames);
+    for frame in parse_frames(spec, count)? {
+        let png = frame_png(job.png, frame)?;
+        let arguments = format!("{} frame={frame}", job.arguments);
+        if let Some(p) = piece(job.tile.unwrap_or("0/1"), &png, &arguments)? {
+            let still = scene.frame(frame).map_err(|e| e.to_string())?;
+            render(&still, &png, Some(p))?;
+        }
+    }
     Ok(())
 }

@@ -73,29 +73,44 @@ pub fn hidden_lines(
         height.unwrap_or(scene.image.height),
     );
     let arguments = format!("{} {w}x{h} {hidden} {halo} {antialias}", algorithm.name());
-    let piece = out.piece(scene_path, (w, h), &arguments)?;
-    if out.tile.is_some() && piece.is_none() {
-        return Ok(()); // the tile is there already
+    if (out.tile.is_some() || out.frames.is_some()) && out.svg.is_some() {
+        return Err("--svg with --tile or --frames: a drawing is not cut into pieces".into());
     }
-    let start = std::time::Instant::now();
-    let r = lines(&scene, algorithm, w, h, halo).map_err(|e| e.to_string())?;
-    let elapsed = start.elapsed();
-    if stats {
-        eprint!("{}", r.stats);
-        eprintln!("milliseconds: {}", elapsed.as_millis());
-    }
-    eprintln!(
-        "{}: {} edges, {} pieces ({:.0} px visible, {:.0} px hidden) in {:.3} s",
-        algorithm.name(),
-        r.model.edges.len(),
-        r.pieces.len(),
-        r.length(true),
-        r.length(false),
-        elapsed.as_secs_f64()
-    );
-    let pen = Pen {
-        antialias,
-        ..Pen::default()
+    let png = out.png.clone().ok_or("nothing to write: give --png")?;
+    let job = crate::pieces::Job {
+        scene: scene_path,
+        png: &png,
+        tile: out.tile.as_deref(),
+        size: (w, h),
+        arguments: &arguments,
     };
-    out.write(&r.drawing(style), &pen, algorithm.name(), piece.as_ref())
+    crate::pieces::for_each_frame(out.frames.as_deref(), &scene, &job, |scene, png, piece| {
+        let start = std::time::Instant::now();
+        let r = lines(scene, algorithm, w, h, halo).map_err(|e| e.to_string())?;
+        let elapsed = start.elapsed();
+        if stats {
+            eprint!("{}", r.stats);
+            eprintln!("milliseconds: {}", elapsed.as_millis());
+        }
+        eprintln!(
+            "{}: {} edges, {} pieces ({:.0} px visible, {:.0} px hidden) in {:.3} s",
+            algorithm.name(),
+            r.model.edges.len(),
+            r.pieces.len(),
+            r.length(true),
+            r.length(false),
+            elapsed.as_secs_f64()
+        );
+        let pen = Pen {
+            antialias,
+            ..Pen::default()
+        };
+        let here = Output {
+            png: Some(png.to_path_buf()),
+            svg: out.svg.clone(),
+            tile: None,
+            frames: None,
+        };
+        here.write(&r.drawing(style), &pen, algorithm.name(), piece.as_ref())
+    })
 }

@@ -3,7 +3,7 @@
 
 use std::path::Path;
 
-use crate::pieces::{write_png, Piece};
+use crate::pieces::{for_each_frame, write_png, Job, Piece};
 
 /// The ray tracer's name for `--algorithm`.
 pub const RAY_TRACE: &str = "ray-trace";
@@ -26,6 +26,8 @@ pub struct Render<'a> {
     pub shadows: Option<(String, grafika::shadow::Options)>,
     /// `I/N`: only tile I of N.
     pub tile: Option<&'a str>,
+    /// `A..B`: frames A to B of the scene's animation.
+    pub frames: Option<&'a str>,
 }
 
 /// Renders as [`Render`] asks.
@@ -39,6 +41,7 @@ pub fn run(job: Render) -> Result<(), String> {
         threads,
         shadows,
         tile,
+        frames,
     } = job;
     use grafika::visible::Algorithm;
     let visible = Algorithm::from_name(algorithm);
@@ -64,102 +67,103 @@ pub fn run(job: Render) -> Result<(), String> {
         width.unwrap_or(scene.image.width),
         height.unwrap_or(scene.image.height),
     );
-    // A tile: what changes the picture names the job; a valid tile already there is kept.
-    let piece = match tile {
-        None => None,
-        Some(spec) => {
-            let arguments = format!(
-                "{algorithm} {w}x{h} shadows={:?}",
-                shadows.as_ref().map(|(name, o)| (name, o.map_size, o.pcf))
-            );
-            let piece = Piece::new(spec, (w, h), scene_path, &arguments)?;
-            if piece.done(png) {
-                piece.skipped(png);
-                return Ok(());
+    let arguments = format!(
+        "{algorithm} {w}x{h} shadows={:?}",
+        shadows.as_ref().map(|(name, o)| (name, o.map_size, o.pcf))
+    );
+    let one = |scene: &grafika::scene::Scene,
+               png: &Path,
+               piece: Option<Piece>|
+     -> Result<(), String> {
+        let start = std::time::Instant::now();
+        // A bar on stderr when it is a terminal (indicatif draws nothing otherwise), shown once a
+        // render has taken a moment.
+        let bar = indicatif::ProgressBar::with_draw_target(
+            Some(1000),
+            indicatif::ProgressDrawTarget::stderr_with_hz(10),
+        );
+        bar.set_style(
+            indicatif::ProgressStyle::with_template("{msg} [{bar:40}] {percent}% {elapsed}")
+                .expect("a valid template")
+                .progress_chars("=> "),
+        );
+        bar.set_message(algorithm.to_string());
+        let progress = |f: f64| {
+            if start.elapsed().as_millis() > 300 {
+                bar.set_position((f.clamp(0.0, 1.0) * 1000.0) as u64);
             }
-            Some(piece)
-        }
-    };
-    let start = std::time::Instant::now();
-    // A bar on stderr when it is a terminal (indicatif draws nothing otherwise), shown once a
-    // render has taken a moment.
-    let bar = indicatif::ProgressBar::with_draw_target(
-        Some(1000),
-        indicatif::ProgressDrawTarget::stderr_with_hz(10),
-    );
-    bar.set_style(
-        indicatif::ProgressStyle::with_template("{msg} [{bar:40}] {percent}% {elapsed}")
-            .expect("a valid template")
-            .progress_chars("=> "),
-    );
-    bar.set_message(algorithm.to_string());
-    let progress = |f: f64| {
-        if start.elapsed().as_millis() > 300 {
-            bar.set_position((f.clamp(0.0, 1.0) * 1000.0) as u64);
-        }
-    };
-    let Some(visible) = visible else {
-        if shadows.is_some() {
-            return Err(
-                "--shadows is for the visible-surface algorithms: the ray tracer casts shadow rays (the scene's render.shadows)"
-                    .into(),
-            );
-        }
-        // A tile traces its own pixels only.
-        let options = grafika::trace::Options {
-            threads,
-            region: piece.as_ref().map(Piece::region),
-            ..Default::default()
         };
-        let r =
-            grafika::trace::render(&scene, w, h, &options, &progress).map_err(|e| e.to_string());
+        let Some(visible) = visible else {
+            if shadows.is_some() {
+                return Err(
+                    "--shadows is for the visible-surface algorithms: the ray tracer casts shadow rays (the scene's render.shadows)"
+                        .into(),
+                );
+            }
+            // A tile traces its own pixels only.
+            let options = grafika::trace::Options {
+                threads,
+                region: piece.as_ref().map(Piece::region),
+                ..Default::default()
+            };
+            let r =
+                grafika::trace::render(scene, w, h, &options, &progress).map_err(|e| e.to_string());
+            bar.finish_and_clear();
+            let r = r?;
+            let c = r.counts;
+            eprintln!(
+                "ray-trace: {} rays cast (camera {}, reflected {}, refracted {}, shadow {}) in {:.3} s, {:.2} Mrays/s; hierarchy of {} primitives built in {:.3} s",
+                c.total(),
+                c.camera,
+                c.reflected,
+                c.refracted,
+                c.shadow,
+                r.trace_time.as_secs_f64(),
+                r.mrays_per_second(),
+                r.prims,
+                r.build_time.as_secs_f64(),
+            );
+            if stats {
+                eprintln!("hierarchy nodes: {}", r.nodes);
+                eprintln!("hierarchy bytes: {}", r.memory);
+                eprintln!("milliseconds: {}", start.elapsed().as_millis());
+            }
+            return write_png(&r.image, png, piece.as_ref(), RAY_TRACE);
+        };
+        let r = match &shadows {
+            None => grafika::visible::render_with_progress(scene, visible, w, h, &progress),
+            Some((name, options)) => {
+                let method = grafika::shadow::Method::from_name(name).ok_or_else(|| {
+                    let names: Vec<&str> = grafika::shadow::Method::ALL
+                        .iter()
+                        .map(|m| m.name())
+                        .collect();
+                    format!(
+                        "unknown --shadows \"{name}\" (one of: {})",
+                        names.join(", ")
+                    )
+                })?;
+                grafika::shadow::render(scene, visible, method, w, h, options).map(|(r, _)| r)
+            }
+        }
+        .map_err(|e| e.to_string());
         bar.finish_and_clear();
         let r = r?;
-        let c = r.counts;
-        eprintln!(
-            "ray-trace: {} rays cast (camera {}, reflected {}, refracted {}, shadow {}) in {:.3} s, {:.2} Mrays/s; hierarchy of {} primitives built in {:.3} s",
-            c.total(),
-            c.camera,
-            c.reflected,
-            c.refracted,
-            c.shadow,
-            r.trace_time.as_secs_f64(),
-            r.mrays_per_second(),
-            r.prims,
-            r.build_time.as_secs_f64(),
-        );
+        let elapsed = start.elapsed();
         if stats {
-            eprintln!("hierarchy nodes: {}", r.nodes);
-            eprintln!("hierarchy bytes: {}", r.memory);
-            eprintln!("milliseconds: {}", start.elapsed().as_millis());
+            eprint!("{}", r.stats);
+            eprintln!("milliseconds: {}", elapsed.as_millis());
         }
-        return write_png(&r.image, png, piece.as_ref(), RAY_TRACE);
+        // A tile of a scan-converting algorithm is cut from the whole picture: their cost is the
+        // scene's set-up (projection, sorting, subdivision), which every tile needs anyway.
+        write_png(&r.image, png, piece.as_ref(), visible.name())
     };
-    let r = match &shadows {
-        None => grafika::visible::render_with_progress(&scene, visible, w, h, &progress),
-        Some((name, options)) => {
-            let method = grafika::shadow::Method::from_name(name).ok_or_else(|| {
-                let names: Vec<&str> = grafika::shadow::Method::ALL
-                    .iter()
-                    .map(|m| m.name())
-                    .collect();
-                format!(
-                    "unknown --shadows \"{name}\" (one of: {})",
-                    names.join(", ")
-                )
-            })?;
-            grafika::shadow::render(&scene, visible, method, w, h, options).map(|(r, _)| r)
-        }
-    }
-    .map_err(|e| e.to_string());
-    bar.finish_and_clear();
-    let r = r?;
-    let elapsed = start.elapsed();
-    if stats {
-        eprint!("{}", r.stats);
-        eprintln!("milliseconds: {}", elapsed.as_millis());
-    }
-    // A tile of a scan-converting algorithm is cut from the whole picture: their cost is the
-    // scene's set-up (projection, sorting, subdivision), which every tile needs anyway.
-    write_png(&r.image, png, piece.as_ref(), visible.name())
+    let job = Job {
+        scene: scene_path,
+        png,
+        tile,
+        size: (w, h),
+        arguments: &arguments,
+    };
+    for_each_frame(frames, &scene, &job, one)
 }

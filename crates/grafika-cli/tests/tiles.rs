@@ -169,3 +169,95 @@ fn reruns_keep_valid_tiles_and_merges_name_what_is_wrong() {
         stderr(&o)
     );
 }
+
+const TURNTABLE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../scenes/turntable.json");
+
+#[test]
+fn frames_in_pieces_are_the_one_process_frames() {
+    let dir = scratch("frames");
+    let scene = PathBuf::from(TURNTABLE);
+    let frame = |run: &str, f: u32| dir.join(format!("{run}-{f:03}.png"));
+    for algorithm in ["z-buffer", "ray-trace", "appel"] {
+        // One process renders the eight frames; two others four each.
+        let all = dir.join(format!("{algorithm}-one-###.png"));
+        render(&scene, algorithm, &all, &["--frames", "0..7"]);
+        for range in ["0..3", "4..7"] {
+            let part = dir.join(format!("{algorithm}-split-###.png"));
+            render(
+                &scene,
+                algorithm,
+                &part,
+                &["--frames", range, "--threads", "1"],
+            );
+        }
+        let still = grafika::scene::Scene::load(&scene).unwrap();
+        for f in 0..8 {
+            let one = std::fs::read(frame(&format!("{algorithm}-one"), f)).unwrap();
+            let split = std::fs::read(frame(&format!("{algorithm}-split"), f)).unwrap();
+            assert_eq!(one, split, "{algorithm} frame {f}");
+            // Each frame is the library's picture of that frame's still scene.
+            if algorithm == "z-buffer" {
+                let want = grafika::visible::render(
+                    &still.frame(f).unwrap(),
+                    grafika::visible::Algorithm::ZBuffer,
+                    96,
+                    72,
+                )
+                .unwrap();
+                let (got, header) = grafika::tile::read(frame("z-buffer-one", f)).unwrap();
+                assert_eq!(got.pixels(), want.image.pixels(), "frame {f}");
+                assert_eq!((header.index, header.count), (0, 1));
+            }
+        }
+        // The frames differ: the table turns.
+        assert_ne!(
+            std::fs::read(frame(&format!("{algorithm}-one"), 0)).unwrap(),
+            std::fs::read(frame(&format!("{algorithm}-one"), 7)).unwrap()
+        );
+    }
+    // A rerun keeps the frames that are there; one frame in four tiles merges into its frame.
+    let all = dir.join("z-buffer-one-###.png");
+    let out = render(&scene, "z-buffer", &all, &["--frames", "0..7"]);
+    assert_eq!(out.matches("skipped").count(), 8, "{out}");
+    let mut tiles = Vec::new();
+    for i in 0..4 {
+        let t = dir.join(format!("tiled-{i}-#.png"));
+        render(
+            &scene,
+            "z-buffer",
+            &t,
+            &["--frames", "5..5", "--tile", &format!("{i}/4")],
+        );
+        tiles.push(dir.join(format!("tiled-{i}-5.png")));
+    }
+    let merged = dir.join("merged-5.png");
+    let mut args = vec!["merge"];
+    args.extend(tiles.iter().map(|t| t.to_str().unwrap()));
+    args.extend(["--png", merged.to_str().unwrap()]);
+    assert!(grafika(&args).status.success());
+    let (five, _) = grafika::tile::read(frame("z-buffer-one", 5)).unwrap();
+    assert_eq!(
+        grafika::Canvas::read_png(&merged).unwrap().pixels(),
+        five.pixels()
+    );
+    // Bad ranges and names.
+    for (frames, png, want) in [
+        ("5..2", "f-#.png", "A ≤ B"),
+        ("0..8", "f-#.png", "frames 0 to 7"),
+        ("x..2", "f-#.png", "not a frame number"),
+        ("3", "f-#.png", "A..B"),
+        ("0..1", "f.png", "run of #"),
+    ] {
+        let png = dir.join(png);
+        let o = grafika(&[
+            "render",
+            TURNTABLE,
+            "--png",
+            png.to_str().unwrap(),
+            "--frames",
+            frames,
+        ]);
+        assert_eq!(o.status.code(), Some(1), "{frames}");
+        assert!(stderr(&o).contains(want), "{frames}: {}", stderr(&o));
+    }
+}

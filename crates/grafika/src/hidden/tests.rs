@@ -123,6 +123,7 @@ fn scene_of(meshes: Vec<Mesh>, camera: Camera) -> Scene {
             })
             .collect(),
         base: Default::default(),
+        animation: None,
     }
 }
 

@@ -136,6 +136,7 @@ pub fn sphere_field(n: usize) -> Scene {
         materials,
         objects,
         base: Default::default(),
+        animation: None,
     }
 }
 
@@ -203,6 +204,7 @@ pub fn terrain(n: usize) -> Scene {
             mesh: Arc::new(mesh),
         })],
         base: Default::default(),
+        animation: None,
     }
 }
 
@@ -326,6 +328,7 @@ pub fn boxes(n: usize) -> Scene {
             mesh: Arc::new(mesh),
         })],
         base: Default::default(),
+        animation: None,
     }
 }
 

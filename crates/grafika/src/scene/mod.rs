@@ -14,6 +14,7 @@
 //! A malformed file is refused with an [`Error::Scene`] naming the place (`objects[2]
 //! "floor"`) and the key.
 
+pub mod animation;
 pub mod camera;
 pub mod examples;
 pub mod intersect;
@@ -30,6 +31,7 @@ use std::sync::Arc;
 use crate::error::{Error, Result};
 use crate::math::{Mat4, Vec3};
 
+pub use animation::Animation;
 pub use camera::Camera;
 
 /// The schema string every scene file starts with.
@@ -54,6 +56,8 @@ pub struct Scene {
     pub objects: Vec<Object>,
     /// The folder mesh files are relative to.
     pub base: PathBuf,
+    /// Keyframes of the camera and of named groups, if the scene moves ([`Scene::frame`]).
+    pub animation: Option<Animation>,
 }
 
 /// `image`: the picture's size and sampling.

@@ -21,7 +21,7 @@ fn usable(x: f64) -> bool {
     x.is_finite() && x.abs() <= MAX_MAGNITUDE
 }
 
-fn err(at: &str, detail: impl Into<String>) -> Error {
+pub(super) fn err(at: &str, detail: impl Into<String>) -> Error {
     Error::Scene {
         file: None,
         at: at.to_string(),
@@ -39,34 +39,34 @@ fn key_at(at: &str, key: &str) -> String {
 }
 
 /// A JSON object and where it is, for reading its keys.
-struct Obj<'a> {
-    map: &'a Map<String, Value>,
+pub(super) struct Obj<'a> {
+    pub(super) map: &'a Map<String, Value>,
     at: String,
 }
 
 impl<'a> Obj<'a> {
-    fn new(v: &'a Value, at: String) -> Result<Obj<'a>> {
+    pub(super) fn new(v: &'a Value, at: String) -> Result<Obj<'a>> {
         match v.as_object() {
             Some(map) => Ok(Obj { map, at }),
             None => Err(err(&at, format!("expected an object, got {}", kind(v)))),
         }
     }
 
-    fn key(&self, key: &str) -> String {
+    pub(super) fn key(&self, key: &str) -> String {
         key_at(&self.at, key)
     }
 
-    fn get(&self, key: &str) -> Option<&'a Value> {
+    pub(super) fn get(&self, key: &str) -> Option<&'a Value> {
         self.map.get(key)
     }
 
-    fn required(&self, key: &str) -> Result<&'a Value> {
+    pub(super) fn required(&self, key: &str) -> Result<&'a Value> {
         self.get(key)
             .ok_or_else(|| err(&self.key(key), "missing (required)"))
     }
 
     /// A finite number, checked by `ok` (described by `what`).
-    fn number(
+    pub(super) fn number(
         &self,
         key: &str,
         default: Option<f64>,
@@ -91,7 +91,13 @@ impl<'a> Obj<'a> {
         }
     }
 
-    fn integer(&self, key: &str, default: Option<u32>, min: u32, max: u32) -> Result<u32> {
+    pub(super) fn integer(
+        &self,
+        key: &str,
+        default: Option<u32>,
+        min: u32,
+        max: u32,
+    ) -> Result<u32> {
         let v = match (self.get(key), default) {
             (None, Some(d)) => return Ok(d),
             (None, None) => return Err(err(&self.key(key), "missing (required)")),
@@ -106,7 +112,7 @@ impl<'a> Obj<'a> {
         }
     }
 
-    fn vector(&self, key: &str, default: Option<Vec3>) -> Result<Vec3> {
+    pub(super) fn vector(&self, key: &str, default: Option<Vec3>) -> Result<Vec3> {
         match (self.get(key), default) {
             (None, Some(d)) => Ok(d),
             (None, None) => Err(err(&self.key(key), "missing (required)")),
@@ -114,7 +120,7 @@ impl<'a> Obj<'a> {
         }
     }
 
-    fn boolean(&self, key: &str, default: bool) -> Result<bool> {
+    pub(super) fn boolean(&self, key: &str, default: bool) -> Result<bool> {
         match self.get(key) {
             None => Ok(default),
             Some(Value::Bool(b)) => Ok(*b),
@@ -125,7 +131,7 @@ impl<'a> Obj<'a> {
         }
     }
 
-    fn string(&self, key: &str) -> Result<Option<&'a str>> {
+    pub(super) fn string(&self, key: &str) -> Result<Option<&'a str>> {
         match self.get(key) {
             None => Ok(None),
             Some(Value::String(s)) => Ok(Some(s)),
@@ -136,7 +142,7 @@ impl<'a> Obj<'a> {
         }
     }
 
-    fn array(&self, key: &str) -> Result<Option<&'a Vec<Value>>> {
+    pub(super) fn array(&self, key: &str) -> Result<Option<&'a Vec<Value>>> {
         match self.get(key) {
             None => Ok(None),
             Some(Value::Array(a)) => Ok(Some(a)),
@@ -265,6 +271,13 @@ pub(super) fn read(text: &str, base: &Path) -> Result<Scene> {
         None => Vec::new(),
         Some(a) => read_objects(a, "objects", &materials, base, 0)?,
     };
+    let animation = match top.get("animation") {
+        None => None,
+        Some(v) => Some(super::animation::read(
+            &Obj::new(v, "animation".into())?,
+            &objects,
+        )?),
+    };
     Ok(Scene {
         name,
         image,
@@ -274,10 +287,11 @@ pub(super) fn read(text: &str, base: &Path) -> Result<Scene> {
         materials,
         objects,
         base: base.to_path_buf(),
+        animation,
     })
 }
 
-fn read_camera(c: &Obj) -> Result<Camera> {
+pub(super) fn read_camera(c: &Obj) -> Result<Camera> {
     let eye = c.vector("eye", None)?;
     let look_at = c.vector("look_at", None)?;
     let up = c.vector("up", None)?;
@@ -558,22 +572,27 @@ pub(crate) fn check_polygon(v: &[Vec3]) -> std::result::Result<(), String> {
     Ok(())
 }
 
-fn vec_json(v: Vec3) -> Value {
+pub(super) fn vec_json(v: Vec3) -> Value {
     json!([v.x, v.y, v.z])
+}
+
+/// A camera as the file writes it.
+pub(super) fn camera_json(c: &Camera) -> Value {
+    match c.projection {
+        camera::Projection::Perspective { vfov_deg } => json!({
+            "eye": vec_json(c.eye), "look_at": vec_json(c.look_at),
+            "up": vec_json(c.up), "vfov_deg": vfov_deg,
+        }),
+        camera::Projection::Orthographic { height } => json!({
+            "projection": "orthographic", "eye": vec_json(c.eye),
+            "look_at": vec_json(c.look_at), "up": vec_json(c.up), "height": height,
+        }),
+    }
 }
 
 /// Writes a scene.
 pub(super) fn write(s: &Scene) -> String {
-    let camera = match s.camera.projection {
-        camera::Projection::Perspective { vfov_deg } => json!({
-            "eye": vec_json(s.camera.eye), "look_at": vec_json(s.camera.look_at),
-            "up": vec_json(s.camera.up), "vfov_deg": vfov_deg,
-        }),
-        camera::Projection::Orthographic { height } => json!({
-            "projection": "orthographic", "eye": vec_json(s.camera.eye),
-            "look_at": vec_json(s.camera.look_at), "up": vec_json(s.camera.up), "height": height,
-        }),
-    };
+    let camera = camera_json(&s.camera);
     let r = &s.render;
     let materials: Map<String, Value> = s
         .materials
@@ -603,6 +622,10 @@ pub(super) fn write(s: &Scene) -> String {
         "materials": materials,
         "objects": write_objects(&s.objects, s),
     });
+    let mut root = root;
+    if let Some(a) = &s.animation {
+        root["animation"] = a.to_json();
+    }
     serde_json::to_string_pretty(&root).expect("a JSON value always serializes")
 }
 

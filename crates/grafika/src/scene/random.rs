@@ -85,6 +85,7 @@ pub fn flat(polygons: Vec<(Vec<Vec3>, usize)>, colors: &[Vec3], width: u32, heig
         materials,
         objects,
         base: Default::default(),
+        animation: None,
     }
 }
 

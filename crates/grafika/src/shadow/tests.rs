@@ -119,6 +119,7 @@ pub(super) fn scene(seed: u64) -> Scene {
         materials: vec![("grey".into(), material)],
         objects,
         base: Default::default(),
+        animation: None,
     }
 }
 
