@@ -1,5 +1,6 @@
 //! `cargo xtask test [ARGS]`: installs the system packages the tests need when they are
-//! missing (Xvfb, xdotool and xwd for the real-window tests, glxgears, the X client libraries
+//! missing (Xvfb, xdotool and xwd for the real-window tests, Slurm, munge and GNU parallel for
+//! the cluster test, glxgears, the X client libraries
 //! a winit window loads at run time, and gcc with Debian's Mesa, GLU, freeglut and OSMesa development
 //! packages for the C programs built the drop-in way, through apt-get), then runs `cargo test
 //! --workspace --release [ARGS]` (the C tests lay out their own copy of target/gl).
@@ -27,6 +28,9 @@ const PROGRAMS: &[(&str, &str)] = &[
     ("pkg-config", "pkg-config"),
     ("valgrind", "valgrind"),
     ("chromium", "chromium"),
+    ("sbatch", "slurm-wlm"),
+    ("munge", "munge"),
+    ("parallel", "parallel"),
 ];
 
 /// The web explorer's browser test: its npm packages (playwright-core, locked in

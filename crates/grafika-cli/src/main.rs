@@ -136,12 +136,19 @@ enum Command {
     /// Assemble the tiles of `grafika render --tile` into the picture; when a tile is missing,
     /// corrupt or of another picture, say which and write nothing (exit status 1).
     Merge {
-        /// The tile files, in any order.
+        /// The tile files, in any order (with --missing, some may not exist).
         #[arg(required = true)]
         tiles: Vec<PathBuf>,
         /// The picture to write.
+        #[arg(long, required_unless_present = "missing")]
+        png: Option<PathBuf>,
+        /// The number of tiles there must be (else the first valid tile's count).
         #[arg(long)]
-        png: PathBuf,
+        count: Option<u32>,
+        /// Write nothing: print the indices of the tiles that no valid file holds,
+        /// comma-separated (for `sbatch --array`), or an empty line when all are there.
+        #[arg(long, requires = "count")]
+        missing: bool,
     },
     /// Serve the web explorer of the algorithms: one page and a JSON/PNG API over the library
     /// (GET /api/raster/line, circle, ellipse, polygon; /api/clip/line), on 127.0.0.1.
@@ -415,7 +422,12 @@ fn main() -> ExitCode {
                 },
             )
         }
-        Some(Command::Merge { tiles, png }) => pieces::merge(&tiles, &png),
+        Some(Command::Merge {
+            tiles,
+            png,
+            count,
+            missing,
+        }) => pieces::merge(&tiles, png.as_deref(), count, missing),
         Some(Command::Scene { name, json, n }) => example_scene(&name, &json, n),
         Some(Command::Serve { port, host, open }) => serve::run(&host, port, open),
         Some(Command::View {

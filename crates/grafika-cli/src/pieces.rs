@@ -153,11 +153,26 @@ pub fn write_png(
     Ok(())
 }
 
-/// `grafika merge TILE.png… --png OUT.png`: the whole picture, or an error listing the
-/// missing, corrupt and foreign tiles (and nothing written).
-pub fn merge(tiles: &[PathBuf], png: &Path) -> Result<(), String> {
-    let picture =
-        tile::merge(tiles).map_err(|report| format!("{} not written: {report}", png.display()))?;
+/// `grafika merge TILE.png… --png OUT.png [--count N] [--missing]`: the whole picture, or an
+/// error listing the missing, corrupt and foreign tiles (and nothing written); with `missing`,
+/// only the indices of the tiles no valid file holds.
+pub fn merge(
+    tiles: &[PathBuf],
+    png: Option<&Path>,
+    count: Option<u32>,
+    missing: bool,
+) -> Result<(), String> {
+    let picture = tile::merge_counted(tiles, count);
+    if missing {
+        let list: Vec<String> = match &picture {
+            Ok(_) => Vec::new(),
+            Err(report) => report.missing.iter().map(u32::to_string).collect(),
+        };
+        println!("{}", list.join(","));
+        return Ok(());
+    }
+    let png = png.ok_or("--png OUT.png: where the picture goes")?;
+    let picture = picture.map_err(|report| format!("{} not written: {report}", png.display()))?;
     picture.write_png(png).map_err(|e| e.to_string())?;
     println!(
         "wrote {} ({} x {}, {} tiles)",

@@ -292,6 +292,15 @@ impl std::fmt::Display for Incomplete {
 /// picture must be there once, valid, from the same job; otherwise nothing is assembled and
 /// the answer says what is missing or wrong.
 pub fn merge<P: AsRef<Path>>(paths: &[P]) -> std::result::Result<Canvas, Incomplete> {
+    merge_counted(paths, None)
+}
+
+/// [`merge`], with the number of tiles there must be: tiles of another count are foreign, and
+/// when no file is a valid tile all `count` are missing.
+pub fn merge_counted<P: AsRef<Path>>(
+    paths: &[P],
+    count: Option<u32>,
+) -> std::result::Result<Canvas, Incomplete> {
     let mut report = Incomplete::default();
     let mut tiles: Vec<(PathBuf, Canvas, Header)> = Vec::new();
     for p in paths {
@@ -304,11 +313,21 @@ pub fn merge<P: AsRef<Path>>(paths: &[P]) -> std::result::Result<Canvas, Incompl
             Err(e) => report.corrupt.push((path, e.to_string())),
         }
     }
-    let Some((_, _, first)) = tiles.first() else {
-        if report.corrupt.is_empty() {
+    let first = tiles
+        .iter()
+        .map(|t| &t.2)
+        .find(|h| count.is_none_or(|n| h.count == n));
+    let Some(first) = first else {
+        if report.corrupt.is_empty() && tiles.is_empty() {
             report
                 .corrupt
                 .push((PathBuf::from("(no files)"), "no tiles given".into()));
+        }
+        report.missing = (0..count.unwrap_or(0)).collect();
+        for (path, _, h) in &tiles {
+            report
+                .foreign
+                .push((path.clone(), format!("a tile of {}", h.count)));
         }
         return Err(report);
     };
