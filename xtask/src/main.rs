@@ -10,6 +10,9 @@
 //! expected results `tests/piglit/expected.txt` (`tests/piglit/run.py --check`): any change —
 //! a new failure, or a listed one that now passes — fails it.
 //!
+//! `cargo xtask fuzz [--calls N] [--seed S] [--target …]`: runs `crates/grafika-fuzz` in release
+//! mode (long random call sequences through the GL context and the parsers; see its docs).
+//!
 //! `cargo xtask gl`: builds grafika-capi in release mode and lays out `target/gl/` —
 //! `libGL.so.1`, `libGLU.so.1`, `libglut.so.3` (and `.3.12`), `libOSMesa.so.8`, the unversioned
 //! `.so` names, `include/GL/{gl,glu,glut,freeglut,osmesa}.h` and `grafika-gl.pc`.
@@ -182,9 +185,13 @@ fn main() -> ExitCode {
         }),
         Some("gl") => gl().map(|dir| eprintln!("xtask: grafika's GL is in {}", dir.display())),
         Some("piglit") => piglit(&args[1..]),
+        // The fuzzer (crates/grafika-fuzz) in release mode; its options as they are.
+        Some("fuzz") => run(cargo()
+            .args(["run", "--release", "--quiet", "-p", "grafika-fuzz", "--"])
+            .args(&args[1..])),
         _ => {
             eprintln!(
-                "usage: cargo xtask test [ARGS for cargo test] | cargo xtask gl | cargo xtask piglit"
+                "usage: cargo xtask test [ARGS for cargo test] | cargo xtask gl | cargo xtask piglit | cargo xtask fuzz [--calls N] [--seed S] [--target rust|scene|obj|events|plot|all]"
             );
             return ExitCode::from(2);
         }

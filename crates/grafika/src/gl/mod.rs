@@ -444,6 +444,19 @@ impl Context {
         inside
     }
 
+    /// Whether a glBegin is open (until its glEnd only the calls allowed there are taken, and
+    /// glGetError is not among them): what a caller that checks errors after each call — a
+    /// fuzzer, a debugging layer — must know first.
+    pub fn inside_begin(&self) -> bool {
+        self.begin.is_some()
+    }
+
+    /// Whether a display list is being compiled (glNewList … glEndList), and whether its calls
+    /// are also executed (GL_COMPILE_AND_EXECUTE).
+    pub fn compiling(&self) -> Option<bool> {
+        self.compiling.as_ref().map(|c| c.execute)
+    }
+
     /// glGetError: the pending error, cleared. Between glBegin and glEnd it is itself an error
     /// (OpenGL 1.5 §2.5): it answers GL_NO_ERROR and leaves GL_INVALID_OPERATION pending, as
     /// Mesa does.

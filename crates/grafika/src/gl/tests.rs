@@ -168,9 +168,10 @@ fn errors_follow_the_specification() {
             gl::INVALID_VALUE,
         ),
         (
+            // (the source outside the window is undefined: only the window's part is copied)
             "copy pixels of a huge rectangle",
             |c| c.copy_pixels(0, 0, 1 << 20, 1 << 20, gl::COLOR),
-            gl::OUT_OF_MEMORY,
+            gl::NO_ERROR,
         ),
         (
             "read pixels of a huge rectangle",

@@ -164,6 +164,17 @@ pub(super) fn eval_point2(c: &mut Context, i: i32, j: i32) {
     c.eval_at(f64::from(u), Some(f64::from(v)));
 }
 
+/// The most grid points one glEvalMesh evaluates: the specification bounds neither range, so
+/// glEvalMesh2(…, 0, 2³¹ − 1, 0, 2³¹ − 1) would run for centuries; beyond this it sets
+/// GL_OUT_OF_MEMORY and draws nothing, in bounded time.
+pub const MAX_MESH_POINTS: i64 = 1 << 22;
+
+/// The points of the mesh i1..=i2 × j1..=j2 (0 when a range is empty).
+fn mesh_points(i1: i32, i2: i32, j1: i32, j2: i32) -> i64 {
+    let span = |a: i32, b: i32| (i64::from(b) - i64::from(a) + 1).max(0);
+    span(i1, i2) * span(j1, j2)
+}
+
 /// glEvalMesh1(mode, i1, i2): GL_POINT or GL_LINE.
 pub(super) fn eval_mesh1(c: &mut Context, mode: u32, i1: i32, i2: i32) {
     let prim = match mode {
@@ -171,6 +182,9 @@ pub(super) fn eval_mesh1(c: &mut Context, mode: u32, i1: i32, i2: i32) {
         gl::LINE => gl::LINE_STRIP,
         _ => return c.set_error(gl::INVALID_ENUM),
     };
+    if mesh_points(i1, i2, 0, 0) > MAX_MESH_POINTS {
+        return c.set_error(gl::OUT_OF_MEMORY);
+    }
     let (n, u1, u2) = c.eval.grid1;
     let du = (u2 - u1) / n as f32;
     let mut u = u1 + i1 as f32 * du;
@@ -188,6 +202,12 @@ pub(super) fn eval_mesh1(c: &mut Context, mode: u32, i1: i32, i2: i32) {
 pub(super) fn eval_mesh2(c: &mut Context, mode: u32, i1: i32, i2: i32, j1: i32, j2: i32) {
     if !matches!(mode, gl::POINT | gl::LINE | gl::FILL) {
         return c.set_error(gl::INVALID_ENUM);
+    }
+    match mesh_points(i1, i2, j1, j2) {
+        // An empty range draws nothing (the loops over the other one would draw empty strips).
+        0 => return,
+        n if n > MAX_MESH_POINTS => return c.set_error(gl::OUT_OF_MEMORY),
+        _ => {}
     }
     let (nu, gu1, gu2, nv, gv1, gv2) = c.eval.grid2;
     let (du, dv) = ((gu2 - gu1) / nu as f32, (gv2 - gv1) / nv as f32);

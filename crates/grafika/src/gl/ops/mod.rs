@@ -25,6 +25,7 @@ pub(super) mod eval;
 pub(super) mod feedback;
 pub(super) mod fragment;
 pub(super) mod frame;
+pub mod fuzz;
 pub(super) mod lighting;
 pub(super) mod lists;
 pub(super) mod matrix;
@@ -129,6 +130,11 @@ macro_rules! gl_ops {
             handler: stringify!($handler),
             flags: 0 $(| flags::$flag)*,
         }),*];
+
+        /// Random calls ([`fuzz`]): one constructor per table entry, in table order.
+        const FUZZERS: &[fn(&mut fuzz::Fuzz) -> Op] = &[$(
+            |_f: &mut fuzz::Fuzz| Op::$variant { $($arg: <$ty as fuzz::FuzzArg>::fuzz(_f).into()),* }
+        ),*];
 
         impl Op {
             /// One call of every table entry, with arguments made by [`SampleArg`]: what the

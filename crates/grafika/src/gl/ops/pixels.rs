@@ -473,12 +473,32 @@ impl Context {
         if width < 0 || height < 0 {
             return self.set_error(gl::INVALID_VALUE);
         }
-        if self.raster.is_none() {
+        let Some(saved) = self.raster else {
             return;
-        }
+        };
+        // Pixels read from outside the window are undefined (OpenGL 1.5 §4.3.3): only the part
+        // of the source inside it is copied, to where it goes — so a call's work is bounded by
+        // the window, whatever its width and height (a glCopyPixels 2²⁰ wide read and drew
+        // gigabytes).
+        let clip = |at: i32, len: i32, size: i32| {
+            let (a, b) = (
+                i64::from(at).max(0),
+                (i64::from(at) + i64::from(len)).min(i64::from(size)),
+            );
+            (a < b).then(|| ((a - i64::from(at)) as i32, a as i32, (b - a) as i32))
+        };
+        let (Some((skip_x, x, width)), Some((skip_y, y, height))) =
+            (clip(x, width, self.width), clip(y, height, self.height))
+        else {
+            return;
+        };
         let (w, h) = (width as usize, height as usize);
         if w.saturating_mul(h) > MAX_RECT_PIXELS {
             return self.set_error(gl::OUT_OF_MEMORY);
+        }
+        if let Some(r) = &mut self.raster {
+            r.x += f64::from(skip_x) * f64::from(self.zoom.0);
+            r.y += f64::from(skip_y) * f64::from(self.zoom.1);
         }
         self.sync_color_buffers();
         let (format, kind, data) = match kind {
@@ -505,6 +525,7 @@ impl Context {
             }
         };
         self.draw_pixel_rect(width, height, format, kind, &data);
+        self.raster = Some(saved);
     }
 
     /// The values `at(framebuffer, index)` of the `w` × `h` rectangle at (x, y), bottom row

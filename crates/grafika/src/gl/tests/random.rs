@@ -298,3 +298,50 @@ fn every_table_entry_is_called() {
         }
     }
 }
+
+/// Found by `cargo xtask fuzz` (seed 1): glEvalMesh2 over ranges of 2³¹ points, or with one
+/// range empty and the other 10⁹ long, ran for hours. Now: GL_OUT_OF_MEMORY, or nothing drawn,
+/// at once.
+#[test]
+fn huge_evaluator_meshes_end_at_once() {
+    let mut c = ctx();
+    let start = std::time::Instant::now();
+    c.eval_mesh2(gl::LINE, -1_447_435_225, 1_048_576, i32::MIN, 64);
+    assert_eq!(c.get_error(), gl::OUT_OF_MEMORY);
+    c.eval_mesh2(gl::LINE, 49, 19, -1_003_020_102, 43);
+    assert_eq!(c.get_error(), gl::NO_ERROR);
+    c.eval_mesh1(gl::POINT, i32::MIN, i32::MAX);
+    assert_eq!(c.get_error(), gl::OUT_OF_MEMORY);
+    assert!(start.elapsed().as_secs() < 5, "{:?}", start.elapsed());
+}
+
+/// Found by `cargo xtask fuzz` (seed 20261224): glCopyPixels 2²⁰ wide read and drew 53 million
+/// pixels (2.7 GB, over 10 s). The source outside the window is undefined, so only its part
+/// inside is copied — to where it goes: the same picture as copying a window-sized source.
+#[test]
+fn huge_copies_copy_the_window_s_part() {
+    let draw = |c: &mut Context, w: i32, h: i32| {
+        c.clear_color(0.2, 0.4, 0.6, 1.0);
+        c.clear(gl::COLOR_BUFFER_BIT);
+        c.begin(gl::TRIANGLES);
+        c.color4(1.0, 0.0, 0.0, 1.0);
+        c.vertex4(-1.0, -1.0, 0.0, 1.0);
+        c.vertex4(0.0, -1.0, 0.0, 1.0);
+        c.vertex4(-1.0, 0.0, 0.0, 1.0);
+        c.end();
+        c.window_pos3(2.0, 1.0, 0.0);
+        c.pixel_zoom(0.5, 0.5);
+        let start = std::time::Instant::now();
+        c.copy_pixels(-4, -2, w, h, gl::COLOR);
+        assert!(start.elapsed().as_secs() < 2, "{:?}", start.elapsed());
+        assert_eq!(c.get_error(), gl::NO_ERROR);
+        let (cw, ch) = (c.width, c.height);
+        c.read_pixels(0, 0, cw, ch, gl::RGBA, gl::UNSIGNED_BYTE)
+            .unwrap()
+    };
+    let (mut a, mut b) = (ctx(), ctx());
+    let w = a.width;
+    // The window's part of a source from (−4, −2) 2²⁰ wide is that of one 4 + w wide.
+    assert_eq!(draw(&mut a, 1 << 20, 53), draw(&mut b, 4 + w, 53));
+    assert_ne!(draw(&mut a, 1 << 20, 1 << 20), draw(&mut b, 1, 1));
+}
