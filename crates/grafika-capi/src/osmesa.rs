@@ -115,6 +115,14 @@ c_api! {
         drop(unsafe { Box::from_raw(ctx) });
     }
     fn OSMesaMakeCurrent(ctx: OSMesaContext, buffer: *mut GLvoid, kind: GLenum, width: GLsizei, height: GLsizei) -> GLboolean {
+        // No context and no buffer: this thread lets go of its context (as Mesa's does), so
+        // that another thread may make it current.
+        if ctx.is_null() && buffer.is_null() {
+            if matches!(current::get(), Current::OsMesa(_)) {
+                current::set(Current::None);
+            }
+            return 1;
+        }
         let Some(o) = (unsafe { ctx.as_mut() }) else {
             return 0;
         };

@@ -15,17 +15,6 @@ pub struct Gl;
 
 const SIZE: (u32, u32) = (64, 48);
 
-/// GL's errors.
-const ERRORS: [u32; 7] = [
-    gl::NO_ERROR,
-    gl::INVALID_ENUM,
-    gl::INVALID_VALUE,
-    gl::INVALID_OPERATION,
-    gl::STACK_OVERFLOW,
-    gl::STACK_UNDERFLOW,
-    gl::OUT_OF_MEMORY,
-];
-
 fn ops(seed: u64, n: usize) -> Vec<Op> {
     let mut f = Fuzz::new(seed);
     (0..n).map(|_| f.op()).collect()
@@ -235,7 +224,7 @@ impl Target for Gl {
                     panic: false,
                 })
             };
-            if !ERRORS.contains(&e) {
+            if !gl::ERRORS.contains(&e) {
                 return wrong(format!("glGetError gave {e:#x}, not one of GL's errors"));
             }
             if refused_in_begin && inside && e == gl::NO_ERROR {

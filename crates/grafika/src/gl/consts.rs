@@ -21,6 +21,16 @@ pub const INVALID_OPERATION: u32 = 0x0502;
 pub const STACK_OVERFLOW: u32 = 0x0503;
 pub const STACK_UNDERFLOW: u32 = 0x0504;
 pub const OUT_OF_MEMORY: u32 = 0x0505;
+/// Every value glGetError may answer (OpenGL 1.5 §2.5, Table 2.3, and GL_NO_ERROR).
+pub const ERRORS: [u32; 7] = [
+    NO_ERROR,
+    INVALID_ENUM,
+    INVALID_VALUE,
+    INVALID_OPERATION,
+    STACK_OVERFLOW,
+    STACK_UNDERFLOW,
+    OUT_OF_MEMORY,
+];
 
 // Matrix modes.
 pub const MODELVIEW: u32 = 0x1700;

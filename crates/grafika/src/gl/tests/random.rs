@@ -276,20 +276,7 @@ fn every_table_entry_is_called() {
                     c.end(); // glGetError is refused inside glBegin/glEnd
                 }
                 let e = c.get_error();
-                assert!(
-                    [
-                        gl::NO_ERROR,
-                        gl::INVALID_ENUM,
-                        gl::INVALID_VALUE,
-                        gl::INVALID_OPERATION,
-                        gl::STACK_OVERFLOW,
-                        gl::STACK_UNDERFLOW,
-                        gl::OUT_OF_MEMORY,
-                    ]
-                    .contains(&e),
-                    "{} gave {e:#x}",
-                    entry.name
-                );
+                assert!(gl::ERRORS.contains(&e), "{} gave {e:#x}", entry.name);
                 // Between glBegin and glEnd, a call that may not stand there is refused.
                 if setting == 1 && !entry.in_begin() {
                     assert_eq!(e, gl::INVALID_OPERATION, "{} inside glBegin", entry.name);
