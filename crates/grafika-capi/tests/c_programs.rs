@@ -20,6 +20,8 @@ mod glx;
 mod memcheck;
 #[path = "c_programs/pixel_buffers.rs"]
 mod pixel_buffers;
+#[path = "c_programs/soak.rs"]
+mod soak;
 #[path = "c_programs/threads.rs"]
 mod threads;
 
