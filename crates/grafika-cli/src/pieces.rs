@@ -8,6 +8,27 @@ use grafika::scene::Scene;
 use grafika::tile::{self, Region, Tiling};
 use grafika::Canvas;
 
+/// The job of rendering `scene` with `arguments` (those that change the picture, in a fixed
+/// order): the scene file's name and a checksum of its bytes and of the arguments.
+pub fn job_name(scene: &Path, arguments: &str) -> Result<String, String> {
+    let bytes = std::fs::read(scene).map_err(|e| format!("{}: {e}", scene.display()))?;
+    let sum = tile::fnv1a(tile::fnv1a(tile::FNV_START, &bytes), arguments.as_bytes());
+    let stem: String = scene
+        .file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_default()
+        .chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || c == '-' || c == '_' {
+                c
+            } else {
+                '_'
+            }
+        })
+        .collect();
+    Ok(format!("{stem}-{sum:016x}"))
+}
+
 /// One tile to render: which, of how many, of what.
 #[derive(Clone, Debug)]
 pub struct Piece {
@@ -34,43 +55,15 @@ pub fn parse_tile(spec: &str) -> Result<(u32, u32), String> {
     Ok((i, n))
 }
 
-/// FNV-1a (64 bits), continuing from `h`.
-fn fnv(h: u64, bytes: &[u8]) -> u64 {
-    bytes
-        .iter()
-        .fold(h, |h, b| (h ^ u64::from(*b)).wrapping_mul(0x0100_0000_01b3))
-}
-
 impl Piece {
-    /// Tile `spec` (`I/N`) of the `size` picture of `scene` rendered with `arguments` (those
-    /// that change the picture, in a fixed order).
-    pub fn new(
-        spec: &str,
-        size: (u32, u32),
-        scene: &Path,
-        arguments: &str,
-    ) -> Result<Piece, String> {
+    /// Tile `spec` (`I/N`) of the `size` picture of the job [`job_name`] names.
+    pub fn new(spec: &str, size: (u32, u32), job: &str) -> Result<Piece, String> {
         let (index, count) = parse_tile(spec)?;
         let tiling = Tiling::new(count, size.0, size.1).map_err(|e| e.to_string())?;
-        let bytes = std::fs::read(scene).map_err(|e| format!("{}: {e}", scene.display()))?;
-        let sum = fnv(fnv(0xcbf2_9ce4_8422_2325, &bytes), arguments.as_bytes());
-        let stem: String = scene
-            .file_stem()
-            .map(|s| s.to_string_lossy().into_owned())
-            .unwrap_or_default()
-            .chars()
-            .map(|c| {
-                if c.is_ascii_alphanumeric() || c == '-' || c == '_' {
-                    c
-                } else {
-                    '_'
-                }
-            })
-            .collect();
         Ok(Piece {
             tiling,
             index,
-            job: format!("{stem}-{sum:016x}"),
+            job: job.to_string(),
         })
     }
 
@@ -127,14 +120,17 @@ pub fn write_png(
         }
         Some(p) => {
             let r = p.region();
+            // The ray tracer's picture is the tile already; the others' is cut.
+            let cut;
             let part = if (picture.width(), picture.height()) == (r.width, r.height) {
-                picture.clone()
+                picture
             } else {
-                picture.region(r.x, r.y, r.width, r.height).map_err(err)?
+                cut = picture.region(r.x, r.y, r.width, r.height).map_err(err)?;
+                &cut
             };
             // Written beside and renamed: a killed task leaves no half-written tile behind.
             let partial = png.with_extension("partial.png");
-            tile::write(&partial, &part, &p.tiling, p.index, &p.job).map_err(err)?;
+            tile::write(&partial, part, &p.tiling, p.index, &p.job).map_err(err)?;
             std::fs::rename(&partial, png).map_err(|e| format!("{}: {e}", png.display()))?;
             println!(
                 "wrote {} (tile {}/{}: {} x {} at ({}, {}) of {} x {}, {what})",
@@ -251,8 +247,14 @@ pub fn for_each_frame(
     job: &Job,
     mut render: impl FnMut(&Scene, &Path, Option<Piece>) -> Result<(), String>,
 ) -> Result<(), String> {
-    let piece = |tile: &str, png: &Path, arguments: &str| -> Result<Option<Piece>, String> {
-        let piece = Piece::new(tile, job.size, job.scene, arguments)?;
+    // The scene file is read once for the job's name; each frame's job adds its number.
+    let base = if frames.is_some() || job.tile.is_some() {
+        job_name(job.scene, job.arguments)?
+    } else {
+        String::new()
+    };
+    let piece = |tile: &str, png: &Path, name: &str| -> Result<Option<Piece>, String> {
+        let piece = Piece::new(tile, job.size, name)?;
         if piece.done(png) {
             piece.skipped(png);
             return Ok(None);
@@ -262,7 +264,7 @@ pub fn for_each_frame(
     let Some(spec) = frames else {
         return match job.tile {
             None => render(scene, job.png, None),
-            Some(tile) => match piece(tile, job.png, job.arguments)? {
+            Some(tile) => match piece(tile, job.png, &base)? {
                 Some(p) => render(scene, job.png, Some(p)),
                 None => Ok(()),
             },
@@ -271,8 +273,7 @@ pub fn for_each_frame(
     let count = scene.animation.as_ref().map_or(1, |a| a.frames);
     for frame in parse_frames(spec, count)? {
         let png = frame_png(job.png, frame)?;
-        let arguments = format!("{} frame={frame}", job.arguments);
-        if let Some(p) = piece(job.tile.unwrap_or("0/1"), &png, &arguments)? {
+        if let Some(p) = piece(job.tile.unwrap_or("0/1"), &png, &format!("{base}-f{frame}"))? {
             let still = scene.frame(frame).map_err(|e| e.to_string())?;
             render(&still, &png, Some(p))?;
         }

@@ -115,11 +115,8 @@ pub trait Target {
 
 /// The chunk seed of chunk `k` of the run `seed`.
 fn chunk_seed(seed: u64, target: &str, k: u64) -> u64 {
-    let mut h = seed ^ 0xcbf2_9ce4_8422_2325;
-    for b in target.bytes().chain(k.to_le_bytes()) {
-        h = (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3);
-    }
-    h
+    use grafika::tile::{fnv1a, FNV_START};
+    fnv1a(fnv1a(seed ^ FNV_START, target.as_bytes()), &k.to_le_bytes())
 }
 
 /// The calls of a failing chunk cut down while it still fails (delta debugging, bounded).

@@ -114,14 +114,19 @@ impl Tiling {
     }
 }
 
+/// FNV-1a's starting value (64 bits).
+pub const FNV_START: u64 = 0xcbf2_9ce4_8422_2325;
+
+/// FNV-1a (64 bits) of `bytes`, continuing from `h` ([`FNV_START`] for a new sum).
+pub fn fnv1a(h: u64, bytes: &[u8]) -> u64 {
+    bytes
+        .iter()
+        .fold(h, |h, b| (h ^ u64::from(*b)).wrapping_mul(0x0100_0000_01b3))
+}
+
 /// FNV-1a (64 bits) of the picture's RGBA bytes, top row first.
 pub fn checksum(picture: &Canvas) -> u64 {
-    picture
-        .to_rgba_top_down()
-        .iter()
-        .fold(0xcbf2_9ce4_8422_2325, |h: u64, b| {
-            (h ^ u64::from(*b)).wrapping_mul(0x0100_0000_01b3)
-        })
+    fnv1a(FNV_START, &picture.to_rgba_top_down())
 }
 
 /// What a tile file says about itself.
